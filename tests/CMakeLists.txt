@@ -1,0 +1,26 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+# Unit tests of core: one executable per tests/unit/test_<topic>.cpp, label "unit".
+file(GLOB GRASPBOX_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/test_*.cpp)
+foreach(src ${GRASPBOX_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+  target_link_libraries(${name} PRIVATE graspbox::core GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    GRASPBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    GRASPBOX_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit
+    ENVIRONMENT "GRASPBOX_DATA_DIR=${CMAKE_SOURCE_DIR}/resources")
+endforeach()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
+if(GRASPBOX_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
+  add_subdirectory(gui)
+endif()
+if(GRASPBOX_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

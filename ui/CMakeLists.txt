@@ -1,0 +1,5 @@
+set(CMAKE_AUTOMOC ON)
+file(GLOB GRASPBOX_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(graspbox_ui STATIC ${GRASPBOX_UI_SOURCES})
+target_include_directories(graspbox_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(graspbox_ui PUBLIC graspbox::core Qt5::Widgets Qt5::OpenGL ${VTK_LIBRARIES})
