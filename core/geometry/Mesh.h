@@ -41,7 +41,8 @@ struct MassProperties {
 double surfaceArea(const Mesh& mesh);
 /// True when every undirected edge is used by exactly two triangles.
 bool isClosed(const Mesh& mesh);
-/// Affine dimension of the vertex set: 0 (a point), 1 (collinear), 2 (coplanar), 3 (solid).
+/// Affine dimension of the vertex set: 0 (a point), 1 (collinear), 2 (coplanar), 3 (solid); -1 when
+/// there are no vertices. tolerance is relative to the bounds' diagonal (absolute for a point).
 int affineDimension(const Mesh& mesh, double tolerance = 1e-9);
 /// Throws GeometryError (naming `what`) when the mesh cannot bound a solid: empty, non-finite, or
 /// all points collinear or coplanar.
