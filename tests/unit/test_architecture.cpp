@@ -1,0 +1,126 @@
+// The layering rules of docs/CONTRIBUTING.md, checked from the #include lines of core/.
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::map<std::string, int>& layerRanks()
+{
+  static const std::map<std::string, int> ranks = {{"util", 0}, {"geometry", 1}, {"model", 2},
+    {"collision", 3}, {"hand", 4}, {"closure", 4}, {"search", 5}, {"path", 5}, {"io", 5},
+    {"planner", 6}};
+  return ranks;
+}
+
+struct Include
+{
+  std::string file;  // relative to core/
+  std::string target;
+  bool quoted;
+};
+
+std::vector<Include> coreIncludes()
+{
+  std::vector<Include> out;
+  const fs::path core = fs::path(graspbox::test::sourceDir()) / "core";
+  const std::regex inc(R"(^\s*#\s*include\s*([<"])([^>"]+)[>"])");
+  for (const auto& entry : fs::recursive_directory_iterator(core))
+  {
+    const auto ext = entry.path().extension().string();
+    if (ext != ".h" && ext != ".cpp" && ext != ".in")
+      continue;
+    std::ifstream in(entry.path());
+    std::string line;
+    while (std::getline(in, line))
+    {
+      std::smatch m;
+      if (std::regex_search(line, m, inc))
+        out.push_back({fs::relative(entry.path(), core).string(), m[2], m[1] == "\""});
+    }
+  }
+  return out;
+}
+
+std::string topFolder(const std::string& path)
+{
+  const auto slash = path.find('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash);
+}
+
+} // namespace
+
+TEST(Architecture, CoreHasIncludesToCheck)
+{
+  // Guards the other tests: an empty scan would make them pass vacuously.
+  EXPECT_GT(coreIncludes().size(), 20u);
+}
+
+TEST(Architecture, CoreIncludesNoQtAndNoVtk)
+{
+  const std::regex forbidden(R"(^(Q[A-Z][A-Za-z]*|qt[a-z]*/.*|vtk[A-Za-z0-9_]*\.h|QVTK.*)$)");
+  for (const auto& inc : coreIncludes())
+    EXPECT_FALSE(std::regex_match(inc.target, forbidden)) << inc.file << " includes " << inc.target;
+}
+
+TEST(Architecture, EveryCoreFolderIsAKnownLayer)
+{
+  for (const auto& inc : coreIncludes())
+  {
+    const std::string folder = topFolder(inc.file);
+    EXPECT_TRUE(layerRanks().count(folder)) << inc.file << " is in no known layer";
+  }
+}
+
+TEST(Architecture, CoreIncludesPointOnlyDownTheLayers)
+{
+  for (const auto& inc : coreIncludes())
+  {
+    if (!inc.quoted)
+      continue;
+    const std::string from = topFolder(inc.file);
+    const std::string to = topFolder(inc.target);
+    if (!layerRanks().count(from) || !layerRanks().count(to))
+      continue;
+    if (from == to)
+      continue;
+    EXPECT_LT(layerRanks().at(to), layerRanks().at(from))
+      << inc.file << " (layer " << from << ") includes " << inc.target << " (layer " << to << ")";
+  }
+}
+
+TEST(Architecture, ThirdPartyLibrariesStayInTheirModules)
+{
+  // Which core folders may include which third-party headers (by include prefix).
+  const std::vector<std::pair<std::string, std::set<std::string>>> allowed = {
+    {"fcl/", {"collision"}}, {"libqhull", {"geometry", "closure"}}, {"assimp/", {"io"}},
+    {"urdf", {"io"}}, {"yaml-cpp/", {"io"}}, {"nlohmann/", {"io", "search", "path", "planner"}},
+    {"ompl/", {"path"}}, {"boost/", {"path"}}};
+  for (const auto& inc : coreIncludes())
+    for (const auto& [prefix, folders] : allowed)
+      if (inc.target.rfind(prefix, 0) == 0)
+      {
+        const bool header = inc.file.size() > 2 && inc.file.substr(inc.file.size() - 2) == ".h";
+        EXPECT_TRUE(folders.count(topFolder(inc.file))) << inc.file << " includes " << inc.target;
+        EXPECT_FALSE(header) << "public header " << inc.file << " leaks " << inc.target;
+      }
+}
+
+TEST(Architecture, DetectsAnUpwardInclude)
+{
+  // The rule itself, on a made-up include: geometry including search must be flagged.
+  EXPECT_GT(layerRanks().at("search"), layerRanks().at("geometry"));
+  const std::regex forbidden(R"(^(Q[A-Z][A-Za-z]*|qt[a-z]*/.*|vtk[A-Za-z0-9_]*\.h|QVTK.*)$)");
+  EXPECT_TRUE(std::regex_match(std::string("QWidget"), forbidden));
+  EXPECT_TRUE(std::regex_match(std::string("vtkActor.h"), forbidden));
+  EXPECT_FALSE(std::regex_match(std::string("geometry/Mesh.h"), forbidden));
+}

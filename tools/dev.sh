@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Graspbox's two developer commands, for a fresh Debian 12 machine:
+#   tools/dev.sh run    install what is missing, build, start the graspbox window on the built-in scene
+#   tools/dev.sh test   install what is missing, build, run the whole test suite with ctest (GUI and
+#                       render tests under Xvfb), then the core unit tests under ASan + UBSan
+# Environment: BUILD_DIR (default build), JOBS (default: number of cores), GRASPBOX_SKIP_ASAN=1.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+cmd=${1:-}
+build=${BUILD_DIR:-build}
+jobs=${JOBS:-$(nproc)}
+export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
+
+configure_and_build() {
+  local dir=$1; shift
+  cmake -S . -B "$dir" -G Ninja "$@" >"$dir.configure.log" 2>&1 || { cat "$dir.configure.log"; exit 1; }
+  ninja -C "$dir" -j "$jobs"
+}
+
+case "$cmd" in
+  run)
+    packaging/install-deps.sh
+    configure_and_build "$build"
+    shift
+    exec "$build/bin/graspbox" "$@"
+    ;;
+  test)
+    packaging/install-deps.sh
+    start=$(date +%s)
+    configure_and_build "$build"
+    # Render and GUI tests need an X server: run the whole suite under Xvfb (Mesa llvmpipe).
+    status=0
+    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir "$build" --output-on-failure -j "$jobs" || status=$?
+    if [[ ${GRASPBOX_SKIP_ASAN:-0} != 1 ]]; then
+      # Core and its unit tests again, under AddressSanitizer + UndefinedBehaviorSanitizer.
+      configure_and_build "$build-asan" -DGRASPBOX_SANITIZE=ON -DGRASPBOX_BUILD_UI=OFF \
+        -DGRASPBOX_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=Debug -DGRASPBOX_CLI_TESTS=OFF
+      ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+        ctest --test-dir "$build-asan" -L unit --output-on-failure -j "$jobs" || status=$?
+    fi
+    echo "tools/dev.sh test: $(( $(date +%s) - start )) s after package install, status $status"
+    exit $status
+    ;;
+  *)
+    echo "usage: tools/dev.sh run|test" >&2
+    exit 2
+    ;;
+esac
