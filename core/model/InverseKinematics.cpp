@@ -1,0 +1,219 @@
+// Damped least squares IK with adaptive damping, clamping and random restarts.
+#include "model/InverseKinematics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "model/Kinematics.h"
+#include "util/Error.h"
+
+namespace graspbox {
+
+namespace {
+
+struct Eval
+{
+  Eigen::VectorXd error;  // 6 (or 3): position error then rotation-vector error, world frame
+  double position = 0.0;
+  double orientation = 0.0;
+  double cost = 0.0;  // squared norm of the error
+  std::vector<Eigen::Isometry3d> poses;
+};
+
+class Solver
+{
+ public:
+  Solver(const RobotModel& model, const IkRequest& req, std::vector<int> vars)
+      : model_(model), req_(req), vars_(std::move(vars))
+  {
+  }
+
+  Eval evaluate(const Eigen::VectorXd& q) const
+  {
+    Eval e;
+    e.poses = forwardKinematics(model_, q);
+    const Eigen::Isometry3d& tip = e.poses[req_.tipLink];
+    const Eigen::Vector3d dp = req_.target.translation() - tip * req_.pointInTip;
+    e.position = dp.norm();
+    if (req_.positionOnly)
+    {
+      e.error = dp;
+    }
+    else
+    {
+      const Eigen::AngleAxisd aa(req_.target.linear() * tip.linear().transpose());
+      e.orientation = std::abs(aa.angle());
+      e.error.resize(6);
+      e.error << dp, aa.angle() * aa.axis();
+    }
+    e.cost = e.error.squaredNorm();
+    return e;
+  }
+
+  bool converged(const Eval& e) const
+  {
+    return e.position <= req_.positionTolerance &&
+           (req_.positionOnly || e.orientation <= req_.orientationTolerance);
+  }
+
+  /// One attempt from q; returns the best point reached and adds the iterations used.
+  Eigen::VectorXd run(Eigen::VectorXd q, Eval& best, int& iterations) const
+  {
+    const int rows = req_.positionOnly ? 3 : 6;
+    const int n = static_cast<int>(vars_.size());
+    Eval cur = evaluate(q);
+    double lambda = req_.damping;
+    int stalls = 0;
+    for (int it = 0; it < req_.maxIterations && !converged(cur); ++it)
+    {
+      ++iterations;
+      const Eigen::MatrixXd Jfull = linkJacobian(model_, cur.poses, req_.tipLink, req_.pointInTip);
+      Eigen::MatrixXd J(rows, n);
+      for (int c = 0; c < n; ++c)
+        J.col(c) = Jfull.col(vars_[c]).head(rows);
+      // dq = J^T (J J^T + lambda^2 I)^-1 e
+      Eigen::MatrixXd A = J * J.transpose();
+      A.diagonal().array() += lambda * lambda;
+      Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(cur.error);
+      // Bound the step so a near-singular configuration cannot throw the arm far away.
+      const double maxStep = 0.5;
+      const double biggest = dq.cwiseAbs().maxCoeff();
+      if (biggest > maxStep)
+        dq *= maxStep / biggest;
+      Eigen::VectorXd cand = q;
+      for (int c = 0; c < n; ++c)
+        cand[vars_[c]] += dq[c];
+      cand = model_.clamp(cand);
+      model_.applyMimic(cand);
+      Eval next = evaluate(cand);
+      if (next.cost < cur.cost)
+      {
+        const bool small = cur.cost - next.cost < 1e-12 * (1.0 + cur.cost);
+        q = cand;
+        cur = std::move(next);
+        lambda = std::max(lambda * 0.5, 1e-6);
+        stalls = small ? stalls + 1 : 0;
+      }
+      else
+      {
+        lambda = std::min(lambda * 4.0, 1e3);
+        ++stalls;
+      }
+      if (stalls >= 10)
+        break;  // stuck (local minimum or at a limit): let the next restart try
+    }
+    best = std::move(cur);
+    return q;
+  }
+
+ private:
+  const RobotModel& model_;
+  const IkRequest& req_;
+  std::vector<int> vars_;
+};
+
+double wrapAngle(double a)
+{
+  a = std::fmod(a + M_PI, 2.0 * M_PI);
+  if (a < 0.0)
+    a += 2.0 * M_PI;
+  return a - M_PI;
+}
+
+}  // namespace
+
+IkResult solveIk(
+    const RobotModel& model, const Eigen::VectorXd& seed, const IkRequest& request, Random& rng)
+{
+  if (seed.size() != model.dof())
+    throw InvalidArgument("solveIk: seed of size " + std::to_string(seed.size()) + ", expected " +
+                          std::to_string(model.dof()));
+  if (!seed.allFinite())
+    throw InvalidArgument("solveIk: non-finite seed");
+  if (request.tipLink < 0 || request.tipLink >= static_cast<int>(model.links().size()))
+    throw InvalidArgument("solveIk: tip link " + std::to_string(request.tipLink) + " out of range");
+  if (request.maxIterations < 1 || request.restarts < 0)
+    throw InvalidArgument("solveIk: maxIterations must be >= 1 and restarts >= 0");
+  if (!(request.damping > 0.0) || !std::isfinite(request.damping))
+    throw InvalidArgument("solveIk: damping must be positive");
+  if (!request.target.matrix().allFinite() || !request.pointInTip.allFinite())
+    throw InvalidArgument("solveIk: non-finite target or point");
+  if (!(request.positionTolerance >= 0.0) || !(request.orientationTolerance >= 0.0))
+    throw InvalidArgument("solveIk: negative tolerance");
+
+  std::vector<int> vars = request.variables;
+  if (vars.empty())
+  {
+    for (int ji : model.jointsBetween(model.rootLink(), request.tipLink))
+      if (!model.joint(ji).isMimic())
+        vars.push_back(model.joint(ji).variable);
+  }
+  for (int v : vars)
+  {
+    if (v < 0 || v >= model.dof())
+      throw InvalidArgument("solveIk: variable " + std::to_string(v) + " out of range");
+    if (model.joint(model.variableJoint(v)).isMimic())
+      throw InvalidArgument("solveIk: variable " + std::to_string(v) + " (joint '" +
+                            model.joint(model.variableJoint(v)).name +
+                            "') is a mimic variable; list its leader instead");
+  }
+  std::sort(vars.begin(), vars.end());
+  vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
+
+  Solver solver(model, request, vars);
+  IkResult result;
+  Eigen::VectorXd start = model.clamp(seed);
+  model.applyMimic(start);
+  double bestCost = std::numeric_limits<double>::infinity();
+  Eval bestEval;
+  int iterations = 0;
+  for (int attempt = 0; attempt <= request.restarts; ++attempt)
+  {
+    Eigen::VectorXd q0 = start;
+    if (attempt > 0)
+    {
+      for (int v : vars)
+      {
+        const Joint& j = model.joint(model.variableJoint(v));
+        q0[v] = j.lower < j.upper ? rng.uniform(j.lower, j.upper) : j.lower;
+      }
+      model.applyMimic(q0);
+    }
+    Eval e;
+    Eigen::VectorXd q = solver.run(q0, e, iterations);
+    const bool ok = solver.converged(e);
+    // Keep the converged answer first, else the smallest error.
+    if (ok || e.cost < bestCost)
+    {
+      bestCost = e.cost;
+      result.q = q;
+      bestEval = e;
+    }
+    if (ok)
+    {
+      result.success = true;
+      break;
+    }
+  }
+  // Wrap continuous joints (their poses are unchanged by a full turn); not those that lead
+  // mimic joints, whose followers would turn by multiplier x 2 pi.
+  std::vector<char> leads(model.dof(), 0);
+  for (int v = 0; v < model.dof(); ++v)
+    if (model.joint(model.variableJoint(v)).isMimic())
+      leads[resolveMimic(model, v).leader] = 1;
+  for (int v = 0; v < model.dof(); ++v)
+  {
+    const Joint& j = model.joint(model.variableJoint(v));
+    if (j.type == JointType::Continuous && !j.isMimic() && !leads[v])
+      result.q[v] = wrapAngle(result.q[v]);
+  }
+  model.applyMimic(result.q);
+  result.positionError = bestEval.position;
+  result.orientationError = request.positionOnly ? 0.0 : bestEval.orientation;
+  result.iterations = iterations;
+  return result;
+}
+
+}  // namespace graspbox
