@@ -1,0 +1,352 @@
+// CollisionWorld and self-collision filtering against analytic distances and hand-built cases.
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+#include "collision/CollisionWorld.h"
+#include "collision/SelfCollisionFilter.h"
+#include "model/Kinematics.h"
+#include "model/RobotModel.h"
+#include "util/Error.h"
+#include "util/Random.h"
+
+using namespace graspbox;
+using test::isApprox;
+
+namespace {
+
+Geometry box(const Eigen::Vector3d& size, const Eigen::Vector3d& at = Eigen::Vector3d::Zero())
+{
+  Geometry g;
+  g.kind = Geometry::Kind::Box;
+  g.size = size;
+  g.origin.translation() = at;
+  return g;
+}
+
+Geometry sphere(double r, const Eigen::Vector3d& at = Eigen::Vector3d::Zero())
+{
+  Geometry g;
+  g.kind = Geometry::Kind::Sphere;
+  g.radius = r;
+  g.origin.translation() = at;
+  return g;
+}
+
+Geometry meshGeometry(const Mesh& m)
+{
+  Geometry g;
+  g.kind = Geometry::Kind::Mesh;
+  g.mesh = std::make_shared<Mesh>(m);
+  return g;
+}
+
+/// A robot of one free-floating link "probe" (placed with setRobotState) with the given
+/// geometry, and a geometry-less root "world" it hangs from.
+std::shared_ptr<RobotModel> probe(const Geometry& g)
+{
+  Link world, p;
+  world.name = "world";
+  p.name = "probe";
+  p.collisions.push_back(g);
+  Joint j;
+  j.name = "fix";
+  j.type = JointType::Fixed;
+  j.parentLink = 0;
+  j.childLink = 1;
+  return std::make_shared<RobotModel>("probe", std::vector<Link>{world, p}, std::vector<Joint>{j});
+}
+
+void placeProbe(CollisionWorld& w, const Eigen::Isometry3d& T)
+{
+  w.setRobotState({Eigen::Isometry3d::Identity(), T});
+}
+
+Eigen::Isometry3d at(const Eigen::Vector3d& p, double yaw = 0.0)
+{
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translate(p);
+  T.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  return T;
+}
+
+Eigen::Isometry3d tilted(const Eigen::Vector3d& p)
+{
+  Eigen::Isometry3d T = at(p);
+  T.rotate(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -2, 0.5).normalized()));
+  return T;
+}
+
+}  // namespace
+
+TEST(CollisionWorld, SphereLinkToBoxObstacleIsCentreDistanceMinusRadius)
+{
+  CollisionWorld w(probe(sphere(0.05)));
+  const Eigen::Isometry3d boxPose = tilted(Eigen::Vector3d(1, 2, 0.5));
+  const int obs = w.addObstacle("table", box(Eigen::Vector3d(0.4, 0.4, 0.4)), boxPose);
+  EXPECT_EQ(w.obstacleName(obs), "table");
+  // Sphere centre 0.3 in front of the box's +x face (which is at 0.2) -> d = 0.1 - 0.05.
+  placeProbe(w, boxPose * at(Eigen::Vector3d(0.3, 0.1, 0.05)));
+  const DistanceResult r = w.linkObstacleDistance(1, obs);
+  ASSERT_TRUE(r.valid());
+  EXPECT_NEAR(r.distance, 0.05, 1e-6);
+  EXPECT_TRUE(isApprox(r.pointOnLink, boxPose * Eigen::Vector3d(0.25, 0.1, 0.05), 1e-5));
+  EXPECT_TRUE(isApprox(r.pointOnObject, boxPose * Eigen::Vector3d(0.2, 0.1, 0.05), 1e-5));
+  EXPECT_TRUE(isApprox(r.objectNormal, boxPose.linear() * Eigen::Vector3d::UnitX(), 1e-5));
+  EXPECT_FALSE(w.checkRobot().inCollision);
+
+  // Penetrating by 0.03: negative distance, flagged, normal still outward.
+  placeProbe(w, boxPose * at(Eigen::Vector3d(0.22, 0.0, 0.0)));
+  const DistanceResult p = w.linkObstacleDistance(1, obs);
+  EXPECT_NEAR(p.distance, -0.03, 1e-5);
+  EXPECT_TRUE(isApprox(p.objectNormal, boxPose.linear() * Eigen::Vector3d::UnitX(), 1e-4));
+  const CollisionReport rep = w.checkRobot();
+  ASSERT_TRUE(rep.inCollision);
+  ASSERT_EQ(rep.pairs.size(), 1u);
+  EXPECT_EQ(rep.pairs[0], std::make_pair(std::string("probe"), std::string("table")));
+  CollisionCheckRequest noEnv;
+  noEnv.environment = false;
+  EXPECT_FALSE(w.checkRobot(noEnv).inCollision);
+}
+
+TEST(CollisionWorld, SphereLinkToMeshObstacleUsesTheTriangleNormal)
+{
+  CollisionWorld w(probe(sphere(0.05)));
+  const Eigen::Isometry3d boxPose = tilted(Eigen::Vector3d(-1, 0, 0.2));
+  const int obs = w.addObstacle("crate", makeBox(Eigen::Vector3d(0.4, 0.4, 0.4)), boxPose);
+  placeProbe(w, boxPose * at(Eigen::Vector3d(0.03, -0.02, 0.3)));  // above the +z face
+  const DistanceResult r = w.linkObstacleDistance(1, obs);
+  // The tessellated sphere is at most ~1% of its radius short of the true sphere.
+  EXPECT_NEAR(r.distance, 0.05, 0.0006);
+  EXPECT_GE(r.distance, 0.05 - 1e-9);
+  EXPECT_TRUE(isApprox(r.objectNormal, boxPose.linear() * Eigen::Vector3d::UnitZ(), 1e-9));
+  EXPECT_NEAR((boxPose.inverse() * r.pointOnObject).z(), 0.2, 1e-9);
+  EXPECT_GE(r.objectTriangle, 0);
+}
+
+TEST(CollisionWorld, BoxToBoxDistancesFaceAndEdge)
+{
+  CollisionWorld w(probe(box(Eigen::Vector3d(0.1, 0.1, 0.1))));
+  const int obs = w.addObstacle("big", box(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
+  placeProbe(w, at(Eigen::Vector3d(0.5, 0.05, 0.0)));
+  EXPECT_NEAR(w.linkObstacleDistance(1, obs).distance, 0.25, 1e-6);
+  // Turned 45 degrees about z: its vertical edge at x = 0.5 - 0.05 sqrt(2) is nearest.
+  placeProbe(w, at(Eigen::Vector3d(0.5, 0.0, 0.0), M_PI / 4));
+  const DistanceResult r = w.linkObstacleDistance(1, obs);
+  EXPECT_NEAR(r.distance, 0.3 - 0.05 * std::sqrt(2.0), 1e-6);
+  EXPECT_NEAR(r.pointOnObject.x(), 0.2, 1e-6);
+  EXPECT_NEAR(r.pointOnLink.x(), 0.5 - 0.05 * std::sqrt(2.0), 1e-6);
+  // The same against the obstacle given as a mesh (mesh-mesh path).
+  const int meshObs = w.addObstacle("bigmesh", makeBox(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
+  EXPECT_NEAR(w.linkObstacleDistance(1, meshObs).distance, 0.3 - 0.05 * std::sqrt(2.0), 1e-9);
+}
+
+TEST(CollisionWorld, BoxMeshObjectNormalIsTheFaceNormal)
+{
+  CollisionWorld w(probe(box(Eigen::Vector3d(0.02, 0.02, 0.02))));
+  const Mesh cube = makeBox(Eigen::Vector3d(0.2, 0.2, 0.2));
+  const Eigen::Isometry3d objPose = tilted(Eigen::Vector3d(0.4, -0.3, 0.8));
+  w.setObject(cube, {cube}, objPose);
+  ASSERT_TRUE(w.hasObject());
+  const Eigen::Vector3d faces[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+      Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
+  for (const Eigen::Vector3d& n : faces)
+  {
+    // Probe centre 0.06 out of the face centre, offset within the face: d = 0.06 - 0.01.
+    const Eigen::Vector3d inFace = (Eigen::Vector3d(0.03, -0.02, 0.01).array() * (1.0 - n.cwiseAbs().array())).matrix();
+    placeProbe(w, objPose * at(0.16 * n + inFace));
+    DistanceRequest exact;
+    exact.useConvexPieces = false;
+    const DistanceResult m = w.linkObjectDistance(1, exact);
+    const DistanceResult c = w.linkObjectDistance(1);
+    EXPECT_NEAR(m.distance, 0.05, 1e-9);
+    EXPECT_EQ(m.objectPiece, -1);
+    EXPECT_EQ(c.objectPiece, 0);
+    EXPECT_NEAR(c.distance, m.distance, 1e-6);
+    EXPECT_TRUE(isApprox(m.objectNormal, objPose.linear() * n, 1e-9));
+    EXPECT_TRUE(isApprox(c.objectNormal, objPose.linear() * n, 1e-5));
+    EXPECT_NEAR((objPose.inverse() * m.pointOnObject).dot(n), 0.1, 1e-9);
+    EXPECT_NEAR((objPose.inverse() * m.pointOnLink).dot(n), 0.15, 1e-9);
+    EXPECT_FALSE(w.linkCollidesObject(1));
+  }
+}
+
+TEST(CollisionWorld, ConvexPieceDistanceEqualsMeshDistanceForAConvexObject)
+{
+  CollisionWorld w(probe(box(Eigen::Vector3d(0.03, 0.05, 0.02))));
+  const Mesh obj = makeBox(Eigen::Vector3d(0.3, 0.1, 0.2));
+  w.setObject(obj, {obj}, Eigen::Isometry3d::Identity());
+  Random rng(8);
+  int measured = 0;
+  for (int k = 0; k < 40; ++k)
+  {
+    Eigen::Isometry3d T = at(rng.uniformInBox(Eigen::Vector3d(0.5, 0.5, 0.5)));
+    T.rotate(Eigen::AngleAxisd(rng.uniform(0, M_PI), Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized()));
+    placeProbe(w, T);
+    DistanceRequest exact;
+    exact.useConvexPieces = false;
+    const double dm = w.linkObjectDistance(1, exact).distance;
+    if (dm <= 1e-3)
+      continue;  // separated poses only: the mesh query measures no penetration
+    ++measured;
+    EXPECT_NEAR(w.linkObjectDistance(1).distance, dm, 1e-6) << "pose " << k;
+  }
+  EXPECT_GT(measured, 20);
+}
+
+TEST(CollisionWorld, PenetrationAndContainmentOfTheObject)
+{
+  CollisionWorld w(probe(sphere(0.02)));
+  const Mesh cube = makeBox(Eigen::Vector3d(0.2, 0.2, 0.2));
+  w.setObject(cube, {cube}, Eigen::Isometry3d::Identity());
+  DistanceRequest exact;
+  exact.useConvexPieces = false;
+  // Crossing the +x face by 0.01.
+  placeProbe(w, at(Eigen::Vector3d(0.11, 0, 0)));
+  EXPECT_TRUE(w.linkCollidesObject(1));
+  EXPECT_EQ(w.linkObjectDistance(1, exact).distance, 0.0);
+  EXPECT_NEAR(w.linkObjectDistance(1).distance, -0.01, 1e-5);
+  // Wholly inside, 0.05 from the nearest face: the surfaces are 0.03 apart.
+  placeProbe(w, at(Eigen::Vector3d(0.05, 0, 0)));
+  EXPECT_TRUE(w.linkCollidesObject(1));
+  EXPECT_NEAR(w.linkObjectDistance(1, exact).distance, -0.03, 0.0003);
+  EXPECT_NEAR(w.linkObjectDistance(1).distance, -0.07, 1e-4);
+  const CollisionReport rep = w.checkRobot();
+  ASSERT_TRUE(rep.inCollision);
+  EXPECT_EQ(rep.pairs[0], std::make_pair(std::string("probe"), std::string("object")));
+  CollisionCheckRequest req;
+  req.objectExcludedLinks = {1};
+  EXPECT_FALSE(w.checkRobot(req).inCollision);
+  // Outside.
+  placeProbe(w, at(Eigen::Vector3d(0.0, 0.3, 0)));
+  EXPECT_FALSE(w.linkCollidesObject(1));
+  EXPECT_FALSE(w.checkRobot().inCollision);
+  w.clearObject();
+  EXPECT_FALSE(w.linkObjectDistance(1).valid());
+}
+
+TEST(CollisionWorld, LinksWithoutGeometryAreSkipped)
+{
+  CollisionWorld w(probe(sphere(0.05)));
+  w.setObject(makeBox(Eigen::Vector3d(1, 1, 1)), {}, Eigen::Isometry3d::Identity());
+  w.addObstacle("floor", box(Eigen::Vector3d(2, 2, 2)), Eigen::Isometry3d::Identity());
+  EXPECT_FALSE(w.linkHasGeometry(0));
+  EXPECT_FALSE(w.linkObjectDistance(0).valid());
+  EXPECT_FALSE(w.linkCollidesObject(0));
+  // The probe is at the origin, inside both; the world link is not reported.
+  const CollisionReport rep = w.checkRobot();
+  for (const auto& pr : rep.pairs)
+    EXPECT_NE(pr.first, "world");
+  EXPECT_EQ(rep.pairs.size(), 2u);
+  EXPECT_THROW(w.linkObjectDistance(5), InvalidArgument);
+  EXPECT_THROW(w.setRobotState({}), InvalidArgument);
+}
+
+TEST(CollisionWorld, MeshLinkGeometry)
+{
+  // A mesh link (a box mesh) against a primitive box obstacle goes through the mesh path.
+  CollisionWorld w(probe(meshGeometry(makeBox(Eigen::Vector3d(0.1, 0.1, 0.1)))));
+  const int obs = w.addObstacle("b", box(Eigen::Vector3d(0.2, 0.2, 0.2)), at(Eigen::Vector3d(0, 0, -0.3)));
+  placeProbe(w, Eigen::Isometry3d::Identity());
+  const DistanceResult r = w.linkObstacleDistance(1, obs);
+  EXPECT_NEAR(r.distance, 0.3 - 0.05 - 0.1, 1e-9);
+  EXPECT_TRUE(isApprox(r.objectNormal, Eigen::Vector3d::UnitZ(), 1e-9));
+  placeProbe(w, at(Eigen::Vector3d(0, 0, -0.2)));
+  EXPECT_TRUE(w.checkRobot().inCollision);
+}
+
+namespace {
+
+// base (box) with three children about z at its origin: "arm" (a long box along x), "rotor" (a
+// sphere of radius 0.3 around the axis, always overlapping the arm), "swing" (a small box at
+// radius 0.4, hit by the arm only when their angles are close).
+std::shared_ptr<RobotModel> turntable()
+{
+  std::vector<Link> links(4);
+  links[0].name = "base";
+  links[0].collisions.push_back(box(Eigen::Vector3d(0.1, 0.1, 0.1)));
+  links[1].name = "arm";
+  links[1].collisions.push_back(box(Eigen::Vector3d(0.6, 0.05, 0.05), Eigen::Vector3d(0.3, 0, 0)));
+  links[2].name = "rotor";
+  links[2].collisions.push_back(sphere(0.3));
+  links[3].name = "swing";
+  links[3].collisions.push_back(box(Eigen::Vector3d(0.05, 0.1, 0.05), Eigen::Vector3d(0.4, 0, 0)));
+  std::vector<Joint> joints;
+  for (int c = 1; c <= 3; ++c)
+  {
+    Joint j;
+    j.name = "j" + std::to_string(c);
+    j.type = JointType::Revolute;
+    j.parentLink = 0;
+    j.childLink = c;
+    j.lower = -M_PI;
+    j.upper = M_PI;
+    joints.push_back(j);
+  }
+  return std::make_shared<RobotModel>("turntable", links, joints);
+}
+
+}  // namespace
+
+TEST(SelfCollisionFilter, IgnoresAdjacentAndAlwaysTouchingPairsOnly)
+{
+  const auto m = turntable();
+  Random rng(21);
+  const auto ignored = computeAlwaysIgnoredPairs(*m, rng, 200);
+  const std::vector<std::pair<int, int>> expected{{0, 1}, {0, 2}, {0, 3}, {1, 2}};
+  EXPECT_EQ(ignored, expected);
+
+  // arm-swing really collides sometimes: aligned yes, opposite no.
+  CollisionWorld w(m);
+  w.setAllowedPairs(ignored);
+  EXPECT_TRUE(w.isAllowed(2, 1));
+  Eigen::VectorXd q(3);
+  q << 0.3, -1.0, 0.3;
+  w.setJointValues(q);
+  EXPECT_TRUE(w.linksCollide(1, 3));
+  const CollisionReport rep = w.checkRobot();
+  ASSERT_TRUE(rep.inCollision);
+  ASSERT_EQ(rep.pairs.size(), 1u);
+  EXPECT_EQ(rep.pairs[0], std::make_pair(std::string("arm"), std::string("swing")));
+  q << 0.3, -1.0, 0.3 + M_PI;
+  w.setJointValues(q);
+  EXPECT_FALSE(w.linksCollide(1, 3));
+  EXPECT_FALSE(w.checkRobot().inCollision);
+  EXPECT_TRUE(w.linksCollide(1, 2));  // the filtered pair does overlap
+}
+
+TEST(SelfCollisionFilter, AdjacencySkipsFixedJointsAndGeometrylessLinks)
+{
+  // base(geom) -rev-> knuckle(no geom) -rev-> finger(geom) -fixed-> pad(geom) -rev-> nail(geom)
+  std::vector<Link> links(5);
+  const char* names[5] = {"base", "knuckle", "finger", "pad", "nail"};
+  for (int i = 0; i < 5; ++i)
+  {
+    links[i].name = names[i];
+    if (i != 1)
+      links[i].collisions.push_back(sphere(0.01));
+  }
+  std::vector<Joint> joints;
+  const JointType types[4] = {JointType::Revolute, JointType::Revolute, JointType::Fixed, JointType::Revolute};
+  for (int i = 0; i < 4; ++i)
+  {
+    Joint j;
+    j.name = "j" + std::to_string(i);
+    j.type = types[i];
+    j.parentLink = i;
+    j.childLink = i + 1;
+    j.origin.translation() = Eigen::Vector3d(0.1, 0, 0);
+    j.lower = -1;
+    j.upper = 1;
+    joints.push_back(j);
+  }
+  const RobotModel m("finger", links, joints);
+  const std::vector<std::pair<int, int>> expected{{0, 2}, {0, 3}, {2, 3}, {2, 4}, {3, 4}};
+  EXPECT_EQ(adjacentLinkPairs(m), expected);
+  Random rng(2);
+  // Small spheres 0.1 apart never touch: nothing is added by sampling; base-nail stays checked.
+  EXPECT_EQ(computeAlwaysIgnoredPairs(m, rng, 50), expected);
+  EXPECT_THROW(computeAlwaysIgnoredPairs(m, rng, 0), InvalidArgument);
+}
