@@ -6,30 +6,32 @@
 // mesh-mesh (the primitive tessellated), whose results FCL gives in world frame and argument order.
 #include "collision/CollisionWorld.h"
 
+#include "model/Kinematics.h"
+#include "util/Error.h"
+
+#include <fcl/fcl.h>
+
 #include <algorithm>
 #include <cmath>
 #include <set>
 
-#include <fcl/fcl.h>
+namespace graspbox
+{
 
-#include "model/Kinematics.h"
-#include "util/Error.h"
-
-namespace graspbox {
-
-namespace {
+namespace
+{
 
 using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 
 /// One piece of geometry in its owner's frame (a link, an obstacle, the object).
 struct Shape
 {
-  std::shared_ptr<fcl::CollisionGeometryd> native;  // FCL shape or BVH, for collide()
-  bool primitive = false;                            // native is convex: signed GJK distance
-  std::shared_ptr<Bvh> bvh;                          // triangle mesh of the geometry
-  Mesh mesh;                                         // the same triangles, geometry frame
-  bool closed = false;                               // mesh bounds a solid (inside tests)
-  Eigen::Isometry3d local = Eigen::Isometry3d::Identity();  // geometry frame in owner frame
+  std::shared_ptr<fcl::CollisionGeometryd> native;         // FCL shape or BVH, for collide()
+  bool primitive = false;                                  // native is convex: signed GJK distance
+  std::shared_ptr<Bvh> bvh;                                // triangle mesh of the geometry
+  Mesh mesh;                                               // the same triangles, geometry frame
+  bool closed = false;                                     // mesh bounds a solid (inside tests)
+  Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); // geometry frame in owner frame
 };
 
 std::shared_ptr<Bvh> makeBvh(const Mesh& mesh)
@@ -73,13 +75,14 @@ Shape meshShape(const Mesh& mesh, const std::string& what)
 Shape convexShape(const Mesh& mesh, const std::string& what)
 {
   Shape s = meshShape(mesh, what);
-  auto verts = std::make_shared<std::vector<fcl::Vector3d>>(mesh.vertices.begin(), mesh.vertices.end());
+  auto verts =
+    std::make_shared<std::vector<fcl::Vector3d>>(mesh.vertices.begin(), mesh.vertices.end());
   auto faces = std::make_shared<std::vector<int>>();
   faces->reserve(4 * mesh.triangles.size());
   for (const Eigen::Vector3i& t : mesh.triangles)
   {
     faces->push_back(3);
-    faces->insert(faces->end(), {t[0], t[1], t[2]});
+    faces->insert(faces->end(), { t[0], t[1], t[2] });
   }
   s.native = std::make_shared<fcl::Convexd>(verts, static_cast<int>(mesh.triangles.size()), faces);
   s.native->computeLocalAABB();
@@ -93,21 +96,21 @@ Shape geometryShape(const Geometry& g, const std::string& what)
   Shape s;
   switch (g.kind)
   {
-  case Geometry::Kind::Box:
-    s.native = std::make_shared<fcl::Boxd>(g.size.x(), g.size.y(), g.size.z());
-    break;
-  case Geometry::Kind::Cylinder:
-    s.native = std::make_shared<fcl::Cylinderd>(g.radius, g.length);
-    break;
-  case Geometry::Kind::Sphere:
-    s.native = std::make_shared<fcl::Sphered>(g.radius);
-    break;
-  case Geometry::Kind::Mesh:
-    if (!g.mesh)
-      throw InvalidArgument("CollisionWorld: " + what + " is a mesh geometry without a mesh");
-    s = meshShape(*g.mesh, what);
-    s.local = g.origin;
-    return s;
+    case Geometry::Kind::Box:
+      s.native = std::make_shared<fcl::Boxd>(g.size.x(), g.size.y(), g.size.z());
+      break;
+    case Geometry::Kind::Cylinder:
+      s.native = std::make_shared<fcl::Cylinderd>(g.radius, g.length);
+      break;
+    case Geometry::Kind::Sphere:
+      s.native = std::make_shared<fcl::Sphered>(g.radius);
+      break;
+    case Geometry::Kind::Mesh:
+      if (!g.mesh)
+        throw InvalidArgument("CollisionWorld: " + what + " is a mesh geometry without a mesh");
+      s = meshShape(*g.mesh, what);
+      s.local = g.origin;
+      return s;
   }
   s.mesh = g.toMesh();
   requireMesh(s.mesh, what);
@@ -123,14 +126,14 @@ Eigen::Vector3d triangleNormal(const Mesh& m, int t)
 {
   const Eigen::Vector3i& f = m.triangles[t];
   const Eigen::Vector3d n =
-      (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
+    (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
   const double len = n.norm();
   return len > 0.0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
 }
 
 // Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
 Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-    const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {
   const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -166,7 +169,8 @@ int nearestTriangle(const Mesh& m, const Eigen::Vector3d& p)
   {
     const Eigen::Vector3i& f = m.triangles[t];
     const double d =
-        (closestOnTriangle(p, m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]) - p).squaredNorm();
+      (closestOnTriangle(p, m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]) - p)
+        .squaredNorm();
     if (d < bestD)
     {
       bestD = d;
@@ -206,8 +210,8 @@ bool insideMesh(const Mesh& m, const Eigen::Vector3d& p)
 
 /// Whether the solid of `inner` (at Ti) lies inside the closed mesh of `outer` (at To), judged by
 /// one vertex; meaningful only when their surfaces do not intersect.
-bool containedIn(const Shape& inner, const Eigen::Isometry3d& Ti, const Shape& outer,
-    const Eigen::Isometry3d& To)
+bool containedIn(
+  const Shape& inner, const Eigen::Isometry3d& Ti, const Shape& outer, const Eigen::Isometry3d& To)
 {
   if (!outer.closed || inner.mesh.vertices.empty())
     return false;
@@ -222,7 +226,8 @@ struct Raw
 };
 
 /// Distance between shape a at Ta and shape b at Tb (world poses of the geometry frames).
-Raw pairDistance(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b, const Eigen::Isometry3d& Tb)
+Raw pairDistance(
+  const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b, const Eigen::Isometry3d& Tb)
 {
   Raw r;
   if (a.primitive && b.primitive)
@@ -249,8 +254,8 @@ Raw pairDistance(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b, co
   return r;
 }
 
-bool pairCollides(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b, const Eigen::Isometry3d& Tb,
-    bool containment)
+bool pairCollides(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b,
+  const Eigen::Isometry3d& Tb, bool containment)
 {
   fcl::CollisionObjectd oa(a.native, Ta), ob(b.native, Tb);
   fcl::CollisionRequestd req;
@@ -274,17 +279,18 @@ Eigen::Vector3d surfaceNormal(const Shape& b, const Eigen::Isometry3d& Tb, const
   if (len > 1e-9)
     return r.d >= 0.0 ? Eigen::Vector3d(diff / len) : Eigen::Vector3d(-diff / len);
   const int t = nearestTriangle(b.mesh, Tb.inverse() * r.pb);
-  return t >= 0 ? Eigen::Vector3d(Tb.linear() * triangleNormal(b.mesh, t)) : Eigen::Vector3d::Zero();
+  return t >= 0 ? Eigen::Vector3d(Tb.linear() * triangleNormal(b.mesh, t))
+                : Eigen::Vector3d::Zero();
 }
 
 struct Obstacle
 {
   std::string name;
   Shape shape;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // owner frame in the world
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity(); // owner frame in the world
 };
 
-}  // namespace
+} // namespace
 
 struct CollisionWorld::Impl
 {
@@ -302,7 +308,7 @@ struct CollisionWorld::Impl
   {
     if (link < 0 || link >= static_cast<int>(linkShapes.size()))
       throw InvalidArgument(std::string("CollisionWorld::") + fn + ": link index " +
-                            std::to_string(link) + " out of range");
+        std::to_string(link) + " out of range");
   }
 
   Eigen::Isometry3d linkGeomPose(int link, int g) const
@@ -312,7 +318,7 @@ struct CollisionWorld::Impl
 
   /// Smallest distance from the link to a set of shapes sharing one owner pose.
   DistanceResult distanceTo(int link, const std::vector<const Shape*>& targets,
-      const Eigen::Isometry3d& ownerPose, bool pieces) const
+    const Eigen::Isometry3d& ownerPose, bool pieces) const
   {
     DistanceResult best;
     for (std::size_t g = 0; g < linkShapes[link].size(); ++g)
@@ -343,7 +349,7 @@ struct CollisionWorld::Impl
     for (std::size_t i = 0; i < linkShapes[a].size(); ++i)
       for (std::size_t j = 0; j < linkShapes[b].size(); ++j)
         if (pairCollides(linkShapes[a][i], linkGeomPose(a, static_cast<int>(i)), linkShapes[b][j],
-                linkGeomPose(b, static_cast<int>(j)), true))
+              linkGeomPose(b, static_cast<int>(j)), true))
           return true;
     return false;
   }
@@ -352,7 +358,7 @@ struct CollisionWorld::Impl
   {
     for (std::size_t i = 0; i < linkShapes[link].size(); ++i)
       if (pairCollides(linkShapes[link][i], linkGeomPose(link, static_cast<int>(i)), o.shape,
-              o.pose * o.shape.local, true))
+            o.pose * o.shape.local, true))
         return true;
     return false;
   }
@@ -363,13 +369,14 @@ struct CollisionWorld::Impl
       return false;
     for (std::size_t i = 0; i < linkShapes[link].size(); ++i)
       if (pairCollides(linkShapes[link][i], linkGeomPose(link, static_cast<int>(i)), objectMesh,
-              objectPose * objectMesh.local, true))
+            objectPose * objectMesh.local, true))
         return true;
     return false;
   }
 };
 
-CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> model) : impl_(std::make_unique<Impl>())
+CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> model)
+  : impl_(std::make_unique<Impl>())
 {
   if (!model)
     throw InvalidArgument("CollisionWorld: null robot model");
@@ -379,8 +386,8 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> model) : impl_(
   impl_->poses.assign(links.size(), Eigen::Isometry3d::Identity());
   for (std::size_t l = 0; l < links.size(); ++l)
     for (std::size_t g = 0; g < links[l].collisions.size(); ++g)
-      impl_->linkShapes[l].push_back(geometryShape(links[l].collisions[g],
-          "link '" + links[l].name + "' collision " + std::to_string(g)));
+      impl_->linkShapes[l].push_back(geometryShape(
+        links[l].collisions[g], "link '" + links[l].name + "' collision " + std::to_string(g)));
 }
 
 CollisionWorld::~CollisionWorld() = default;
@@ -396,7 +403,7 @@ void CollisionWorld::setRobotState(const std::vector<Eigen::Isometry3d>& linkPos
 {
   if (linkPoses.size() != impl_->linkShapes.size())
     throw InvalidArgument("CollisionWorld::setRobotState: " + std::to_string(linkPoses.size()) +
-                          " poses for " + std::to_string(impl_->linkShapes.size()) + " links");
+      " poses for " + std::to_string(impl_->linkShapes.size()) + " links");
   for (const Eigen::Isometry3d& T : linkPoses)
     if (!T.matrix().allFinite())
       throw InvalidArgument("CollisionWorld::setRobotState: non-finite link pose");
@@ -419,19 +426,21 @@ bool CollisionWorld::linkHasGeometry(int link) const
   return !impl_->linkShapes[link].empty();
 }
 
-int CollisionWorld::addObstacle(const std::string& name, const Mesh& mesh, const Eigen::Isometry3d& pose)
+int CollisionWorld::addObstacle(
+  const std::string& name, const Mesh& mesh, const Eigen::Isometry3d& pose)
 {
   if (!pose.matrix().allFinite())
     throw InvalidArgument("CollisionWorld::addObstacle: non-finite pose");
-  impl_->obstacles.push_back({name, meshShape(mesh, "obstacle '" + name + "'"), pose});
+  impl_->obstacles.push_back({ name, meshShape(mesh, "obstacle '" + name + "'"), pose });
   return static_cast<int>(impl_->obstacles.size()) - 1;
 }
 
-int CollisionWorld::addObstacle(const std::string& name, const Geometry& shape, const Eigen::Isometry3d& pose)
+int CollisionWorld::addObstacle(
+  const std::string& name, const Geometry& shape, const Eigen::Isometry3d& pose)
 {
   if (!pose.matrix().allFinite() || !shape.origin.matrix().allFinite())
     throw InvalidArgument("CollisionWorld::addObstacle: non-finite pose");
-  impl_->obstacles.push_back({name, geometryShape(shape, "obstacle '" + name + "'"), pose});
+  impl_->obstacles.push_back({ name, geometryShape(shape, "obstacle '" + name + "'"), pose });
   return static_cast<int>(impl_->obstacles.size()) - 1;
 }
 
@@ -461,7 +470,8 @@ void CollisionWorld::clearObstacles()
   impl_->obstacles.clear();
 }
 
-void CollisionWorld::setObject(const Mesh& mesh, const std::vector<Mesh>& convexPieces, const Eigen::Isometry3d& pose)
+void CollisionWorld::setObject(
+  const Mesh& mesh, const std::vector<Mesh>& convexPieces, const Eigen::Isometry3d& pose)
 {
   if (!pose.matrix().allFinite())
     throw InvalidArgument("CollisionWorld::setObject: non-finite pose");
@@ -521,7 +531,7 @@ DistanceResult CollisionWorld::linkObstacleDistance(int link, int obstacle) cons
   if (obstacle < 0 || obstacle >= obstacleCount())
     throw InvalidArgument("CollisionWorld::linkObstacleDistance: obstacle index out of range");
   const Obstacle& o = impl_->obstacles[obstacle];
-  return impl_->distanceTo(link, {&o.shape}, o.pose, false);
+  return impl_->distanceTo(link, { &o.shape }, o.pose, false);
 }
 
 bool CollisionWorld::linksCollide(int a, int b) const
@@ -554,7 +564,7 @@ void CollisionWorld::allowPair(int a, int b)
 
 bool CollisionWorld::isAllowed(int a, int b) const
 {
-  return impl_->allowed.count({std::min(a, b), std::max(a, b)}) > 0;
+  return impl_->allowed.count({ std::min(a, b), std::max(a, b) }) > 0;
 }
 
 CollisionReport CollisionWorld::checkRobot(const CollisionCheckRequest& request) const
@@ -562,7 +572,8 @@ CollisionReport CollisionWorld::checkRobot(const CollisionCheckRequest& request)
   CollisionReport report;
   const auto& links = impl_->model->links();
   const int nl = static_cast<int>(links.size());
-  auto hit = [&](const std::string& a, const std::string& b) {
+  auto hit = [&](const std::string& a, const std::string& b)
+  {
     report.inCollision = true;
     report.pairs.emplace_back(a, b);
     return request.stopAtFirst;
@@ -579,17 +590,18 @@ CollisionReport CollisionWorld::checkRobot(const CollisionCheckRequest& request)
   if (request.environment)
     for (int l = 0; l < nl; ++l)
       for (const Obstacle& o : impl_->obstacles)
-        if (!impl_->linkShapes[l].empty() && impl_->linkVsObstacle(l, o) && hit(links[l].name, o.name))
+        if (!impl_->linkShapes[l].empty() && impl_->linkVsObstacle(l, o) &&
+          hit(links[l].name, o.name))
           return report;
   if (request.object && impl_->hasObject)
   {
     std::set<int> excluded(request.objectExcludedLinks.begin(), request.objectExcludedLinks.end());
     for (int l = 0; l < nl; ++l)
       if (!excluded.count(l) && !impl_->linkShapes[l].empty() && impl_->linkVsObject(l) &&
-          hit(links[l].name, "object"))
+        hit(links[l].name, "object"))
         return report;
   }
   return report;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

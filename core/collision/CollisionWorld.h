@@ -17,19 +17,20 @@
 //   between the surfaces, found by a ray-parity inside test.
 // A query that has nothing to measure (link without geometry, no object) returns distance
 // +infinity and valid() false.
+#include "geometry/Mesh.h"
+#include "model/RobotModel.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
 #include <limits>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
-#include "geometry/Mesh.h"
-#include "model/RobotModel.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 struct DistanceRequest
 {
@@ -40,28 +41,31 @@ struct DistanceRequest
 
 struct DistanceResult
 {
-  double distance = std::numeric_limits<double>::infinity();  ///< m; see the header comment
-  Eigen::Vector3d pointOnLink = Eigen::Vector3d::Zero();       ///< world frame
-  Eigen::Vector3d pointOnObject = Eigen::Vector3d::Zero();     ///< world frame (or obstacle)
+  double distance = std::numeric_limits<double>::infinity(); ///< m; see the header comment
+  Eigen::Vector3d pointOnLink = Eigen::Vector3d::Zero();     ///< world frame
+  Eigen::Vector3d pointOnObject = Eigen::Vector3d::Zero();   ///< world frame (or obstacle)
   /// Outward unit normal of the object's (obstacle's) surface at pointOnObject, world frame.
   /// Exact mesh: the normal of the nearest triangle (FCL's primitive index). Convex pieces and
   /// primitives: the direction pointOnLink - pointOnObject when separated, its opposite when
   /// penetrating, and the normal of the nearest face when the two points coincide.
   Eigen::Vector3d objectNormal = Eigen::Vector3d::Zero();
-  int linkGeometry = -1;    ///< index into Link::collisions of the nearest geometry
-  int objectPiece = -1;     ///< convex piece used, -1 for the exact mesh (or an obstacle)
-  int objectTriangle = -1;  ///< triangle of the object's (obstacle's) mesh, -1 when none
-  bool valid() const { return distance < std::numeric_limits<double>::infinity(); }
+  int linkGeometry = -1;   ///< index into Link::collisions of the nearest geometry
+  int objectPiece = -1;    ///< convex piece used, -1 for the exact mesh (or an obstacle)
+  int objectTriangle = -1; ///< triangle of the object's (obstacle's) mesh, -1 when none
+  bool valid() const
+  {
+    return distance < std::numeric_limits<double>::infinity();
+  }
 };
 
 struct CollisionCheckRequest
 {
-  bool self = true;         ///< link-link pairs, except the allowed ones
-  bool environment = true;  ///< link-obstacle pairs
-  bool object = true;       ///< link-object pairs (exact mesh)
+  bool self = true;        ///< link-link pairs, except the allowed ones
+  bool environment = true; ///< link-obstacle pairs
+  bool object = true;      ///< link-object pairs (exact mesh)
   /// Links not checked against the object (the fingers meant to touch it).
   std::vector<int> objectExcludedLinks;
-  bool stopAtFirst = false;  ///< return after the first colliding pair
+  bool stopAtFirst = false; ///< return after the first colliding pair
 };
 
 struct CollisionReport
@@ -73,7 +77,7 @@ struct CollisionReport
 
 class CollisionWorld
 {
- public:
+public:
   /// Builds the FCL geometry of every link's collision geometries. Robot at the zero pose (every
   /// link at identity) until setRobotState. Throws InvalidArgument for a null model.
   explicit CollisionWorld(std::shared_ptr<const RobotModel> model);
@@ -88,8 +92,8 @@ class CollisionWorld
   /// size mismatch or non-finite pose.
   void setRobotState(const std::vector<Eigen::Isometry3d>& linkPoses);
   /// forwardKinematics(model, q, base) then setRobotState. q taken as given (apply mimic first).
-  void setJointValues(const Eigen::VectorXd& q,
-      const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
+  void setJointValues(
+    const Eigen::VectorXd& q, const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
   const std::vector<Eigen::Isometry3d>& linkPoses() const;
   /// True when the link has at least one collision geometry.
   bool linkHasGeometry(int link) const;
@@ -107,7 +111,8 @@ class CollisionWorld
   /// The grasped object: its exact mesh (a BVH) and optional convex pieces (each a closed convex
   /// mesh, e.g. convex hulls of its parts), all in the object frame, placed at `pose`. Replaces
   /// any previous object. Throws InvalidArgument for an empty or non-finite mesh or piece.
-  void setObject(const Mesh& mesh, const std::vector<Mesh>& convexPieces, const Eigen::Isometry3d& pose);
+  void setObject(
+    const Mesh& mesh, const std::vector<Mesh>& convexPieces, const Eigen::Isometry3d& pose);
   void setObjectPose(const Eigen::Isometry3d& pose);
   bool hasObject() const;
   void clearObject();
@@ -132,9 +137,9 @@ class CollisionWorld
   /// The checks the request asks for, on the current state.
   CollisionReport checkRobot(const CollisionCheckRequest& request = {}) const;
 
- private:
+private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace graspbox
+} // namespace graspbox

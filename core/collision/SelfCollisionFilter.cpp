@@ -1,17 +1,19 @@
 // Self-collision filtering: adjacency from the tree, "always touching" pairs from sampling.
 #include "collision/SelfCollisionFilter.h"
 
-#include <algorithm>
-#include <memory>
-#include <set>
-
 #include "collision/CollisionWorld.h"
 #include "model/Kinematics.h"
 #include "util/Error.h"
 
-namespace graspbox {
+#include <algorithm>
+#include <memory>
+#include <set>
 
-namespace {
+namespace graspbox
+{
+
+namespace
+{
 
 /// Rigid group of each link: the topmost link reached through fixed joints.
 std::vector<int> rigidGroups(const RobotModel& m)
@@ -25,19 +27,20 @@ std::vector<int> rigidGroups(const RobotModel& m)
   return group;
 }
 
-}  // namespace
+} // namespace
 
 std::vector<std::pair<int, int>> adjacentLinkPairs(const RobotModel& model)
 {
   const int nl = static_cast<int>(model.links().size());
   const std::vector<int> group = rigidGroups(model);
-  std::vector<std::vector<int>> members(nl);  // links with geometry per group head
+  std::vector<std::vector<int>> members(nl); // links with geometry per group head
   for (int l = 0; l < nl; ++l)
     if (!model.link(l).collisions.empty())
       members[group[l]].push_back(l);
 
   std::set<std::pair<int, int>> pairs;
-  auto addAll = [&](const std::vector<int>& A, const std::vector<int>& B) {
+  auto addAll = [&](const std::vector<int>& A, const std::vector<int>& B)
+  {
     for (int a : A)
       for (int b : B)
         if (a != b)
@@ -61,11 +64,11 @@ std::vector<std::pair<int, int>> adjacentLinkPairs(const RobotModel& model)
       l = up;
     }
   }
-  return {pairs.begin(), pairs.end()};
+  return { pairs.begin(), pairs.end() };
 }
 
 std::vector<std::pair<int, int>> computeAlwaysIgnoredPairs(
-    const RobotModel& model, Random& rng, int samples)
+  const RobotModel& model, Random& rng, int samples)
 {
   if (samples < 1)
     throw InvalidArgument("computeAlwaysIgnoredPairs: samples must be >= 1");
@@ -78,7 +81,7 @@ std::vector<std::pair<int, int>> computeAlwaysIgnoredPairs(
   std::vector<std::pair<int, int>> candidates;
   for (int a = 0; a < nl; ++a)
     for (int b = a + 1; b < nl; ++b)
-      if (world.linkHasGeometry(a) && world.linkHasGeometry(b) && !ignored.count({a, b}))
+      if (world.linkHasGeometry(a) && world.linkHasGeometry(b) && !ignored.count({ a, b }))
         candidates.emplace_back(a, b);
 
   // A pair stays a candidate while it has collided in every posture so far.
@@ -99,7 +102,7 @@ std::vector<std::pair<int, int>> computeAlwaysIgnoredPairs(
     candidates = std::move(still);
   }
   ignored.insert(candidates.begin(), candidates.end());
-  return {ignored.begin(), ignored.end()};
+  return { ignored.begin(), ignored.end() };
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -2,13 +2,14 @@
 // Which link pairs a self-collision check may skip, found once per robot (as MoveIt's setup
 // assistant does): adjacent links, rigidly attached links, and pairs touching in every sampled
 // posture. See docs/model.md for the rule.
-#include <utility>
-#include <vector>
-
 #include "model/RobotModel.h"
 #include "util/Random.h"
 
-namespace graspbox {
+#include <utility>
+#include <vector>
+
+namespace graspbox
+{
 
 /// Pairs (a < b, sorted) of links with collision geometry that never need checking because of the
 /// tree alone: links joined by fixed joints only (constant relative pose), and links whose rigid
@@ -21,6 +22,6 @@ std::vector<std::pair<int, int>> adjacentLinkPairs(const RobotModel& model);
 /// continuous joints in [-pi, pi), mimic joints derived). Sorted, a < b. Throws InvalidArgument
 /// when samples < 1.
 std::vector<std::pair<int, int>> computeAlwaysIgnoredPairs(
-    const RobotModel& model, Random& rng, int samples = 200);
+  const RobotModel& model, Random& rng, int samples = 200);
 
-}  // namespace graspbox
+} // namespace graspbox

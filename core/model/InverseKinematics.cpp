@@ -1,32 +1,36 @@
 // Damped least squares IK with adaptive damping, clamping and random restarts.
 #include "model/InverseKinematics.h"
 
+#include "model/Kinematics.h"
+#include "util/Error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "model/Kinematics.h"
-#include "util/Error.h"
+namespace graspbox
+{
 
-namespace graspbox {
-
-namespace {
+namespace
+{
 
 struct Eval
 {
-  Eigen::VectorXd error;  // 6 (or 3): position error then rotation-vector error, world frame
+  Eigen::VectorXd error; // 6 (or 3): position error then rotation-vector error, world frame
   double position = 0.0;
   double orientation = 0.0;
-  double cost = 0.0;  // squared norm of the error
+  double cost = 0.0; // squared norm of the error
   std::vector<Eigen::Isometry3d> poses;
 };
 
 class Solver
 {
- public:
+public:
   Solver(const RobotModel& model, const IkRequest& req, std::vector<int> vars)
-      : model_(model), req_(req), vars_(std::move(vars))
+    : model_(model)
+    , req_(req)
+    , vars_(std::move(vars))
   {
   }
 
@@ -55,7 +59,7 @@ class Solver
   bool converged(const Eval& e) const
   {
     return e.position <= req_.positionTolerance &&
-           (req_.positionOnly || e.orientation <= req_.orientationTolerance);
+      (req_.positionOnly || e.orientation <= req_.orientationTolerance);
   }
 
   /// One attempt from q; returns the best point reached and adds the iterations used.
@@ -73,10 +77,36 @@ class Solver
       Eigen::MatrixXd J(rows, n);
       for (int c = 0; c < n; ++c)
         J.col(c) = Jfull.col(vars_[c]).head(rows);
-      // dq = J^T (J J^T + lambda^2 I)^-1 e
-      Eigen::MatrixXd A = J * J.transpose();
-      A.diagonal().array() += lambda * lambda;
-      Eigen::VectorXd dq = J.transpose() * A.ldlt().solve(cur.error);
+      // dq = J^T (J J^T + lambda^2 I)^-1 e, over the variables not pinned at a limit: a variable
+      // at a bound that the step would push further out is frozen and the step solved again, so
+      // the others can still slide along the limit instead of the clamp swallowing the step.
+      Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
+      std::vector<char> frozen(n, 0);
+      for (int pass = 0; pass <= n; ++pass)
+      {
+        Eigen::MatrixXd Ja = J;
+        for (int c = 0; c < n; ++c)
+          if (frozen[c])
+            Ja.col(c).setZero();
+        Eigen::MatrixXd A = Ja * Ja.transpose();
+        A.diagonal().array() += lambda * lambda;
+        dq = Ja.transpose() * A.ldlt().solve(cur.error);
+        bool changed = false;
+        for (int c = 0; c < n; ++c)
+        {
+          const Joint& j = model_.joint(model_.variableJoint(vars_[c]));
+          if (frozen[c] || j.type == JointType::Continuous)
+            continue;
+          const double x = q[vars_[c]];
+          if ((x <= j.lower + 1e-12 && dq[c] < 0.0) || (x >= j.upper - 1e-12 && dq[c] > 0.0))
+          {
+            frozen[c] = 1;
+            changed = true;
+          }
+        }
+        if (!changed)
+          break;
+      }
       // Bound the step so a near-singular configuration cannot throw the arm far away.
       const double maxStep = 0.5;
       const double biggest = dq.cwiseAbs().maxCoeff();
@@ -102,13 +132,13 @@ class Solver
         ++stalls;
       }
       if (stalls >= 10)
-        break;  // stuck (local minimum or at a limit): let the next restart try
+        break; // stuck (local minimum or at a limit): let the next restart try
     }
     best = std::move(cur);
     return q;
   }
 
- private:
+private:
   const RobotModel& model_;
   const IkRequest& req_;
   std::vector<int> vars_;
@@ -122,14 +152,14 @@ double wrapAngle(double a)
   return a - M_PI;
 }
 
-}  // namespace
+} // namespace
 
 IkResult solveIk(
-    const RobotModel& model, const Eigen::VectorXd& seed, const IkRequest& request, Random& rng)
+  const RobotModel& model, const Eigen::VectorXd& seed, const IkRequest& request, Random& rng)
 {
   if (seed.size() != model.dof())
     throw InvalidArgument("solveIk: seed of size " + std::to_string(seed.size()) + ", expected " +
-                          std::to_string(model.dof()));
+      std::to_string(model.dof()));
   if (!seed.allFinite())
     throw InvalidArgument("solveIk: non-finite seed");
   if (request.tipLink < 0 || request.tipLink >= static_cast<int>(model.links().size()))
@@ -156,8 +186,8 @@ IkResult solveIk(
       throw InvalidArgument("solveIk: variable " + std::to_string(v) + " out of range");
     if (model.joint(model.variableJoint(v)).isMimic())
       throw InvalidArgument("solveIk: variable " + std::to_string(v) + " (joint '" +
-                            model.joint(model.variableJoint(v)).name +
-                            "') is a mimic variable; list its leader instead");
+        model.joint(model.variableJoint(v)).name +
+        "') is a mimic variable; list its leader instead");
   }
   std::sort(vars.begin(), vars.end());
   vars.erase(std::unique(vars.begin(), vars.end()), vars.end());
@@ -216,4 +246,4 @@ IkResult solveIk(
   return result;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,19 +1,21 @@
 // Forward kinematics and geometric Jacobians.
 #include "model/Kinematics.h"
 
-#include <string>
-
 #include "util/Error.h"
 
-namespace graspbox {
+#include <string>
 
-namespace {
+namespace graspbox
+{
+
+namespace
+{
 
 void checkQ(const RobotModel& model, const Eigen::VectorXd& q, const char* fn)
 {
   if (q.size() != model.dof())
     throw InvalidArgument(std::string(fn) + ": joint vector of size " + std::to_string(q.size()) +
-                          ", expected " + std::to_string(model.dof()));
+      ", expected " + std::to_string(model.dof()));
   if (!q.allFinite())
     throw InvalidArgument(std::string(fn) + ": non-finite joint value");
 }
@@ -21,8 +23,8 @@ void checkQ(const RobotModel& model, const Eigen::VectorXd& q, const char* fn)
 void checkLink(const RobotModel& model, int link, const char* fn)
 {
   if (link < 0 || link >= static_cast<int>(model.links().size()))
-    throw InvalidArgument(std::string(fn) + ": link index " + std::to_string(link) +
-                          " out of range");
+    throw InvalidArgument(
+      std::string(fn) + ": link index " + std::to_string(link) + " out of range");
 }
 
 /// Child link pose in the parent link frame for joint j at value x.
@@ -31,15 +33,15 @@ Eigen::Isometry3d jointTransform(const Joint& j, double x)
   Eigen::Isometry3d T = j.origin;
   switch (j.type)
   {
-  case JointType::Revolute:
-  case JointType::Continuous:
-    T.rotate(Eigen::AngleAxisd(x, j.axis));
-    break;
-  case JointType::Prismatic:
-    T.translate(x * j.axis);
-    break;
-  case JointType::Fixed:
-    break;
+    case JointType::Revolute:
+    case JointType::Continuous:
+      T.rotate(Eigen::AngleAxisd(x, j.axis));
+      break;
+    case JointType::Prismatic:
+      T.translate(x * j.axis);
+      break;
+    case JointType::Fixed:
+      break;
   }
   return T;
 }
@@ -49,10 +51,10 @@ double jointValue(const Joint& j, const Eigen::VectorXd& q)
   return j.variable >= 0 ? q[j.variable] : 0.0;
 }
 
-}  // namespace
+} // namespace
 
 std::vector<Eigen::Isometry3d> forwardKinematics(
-    const RobotModel& model, const Eigen::VectorXd& q, const Eigen::Isometry3d& base)
+  const RobotModel& model, const Eigen::VectorXd& q, const Eigen::Isometry3d& base)
 {
   checkQ(model, q, "forwardKinematics");
   std::vector<Eigen::Isometry3d> poses(model.links().size(), Eigen::Isometry3d::Identity());
@@ -64,7 +66,7 @@ std::vector<Eigen::Isometry3d> forwardKinematics(
 }
 
 Eigen::Isometry3d linkPose(
-    const RobotModel& model, const Eigen::VectorXd& q, int link, const Eigen::Isometry3d& base)
+  const RobotModel& model, const Eigen::VectorXd& q, int link, const Eigen::Isometry3d& base)
 {
   checkQ(model, q, "linkPose");
   checkLink(model, link, "linkPose");
@@ -99,11 +101,11 @@ MimicSource resolveMimic(const RobotModel& model, int variable)
 }
 
 Eigen::MatrixXd linkJacobian(const RobotModel& model, const std::vector<Eigen::Isometry3d>& poses,
-    int link, const Eigen::Vector3d& pointInLink)
+  int link, const Eigen::Vector3d& pointInLink)
 {
   if (poses.size() != model.links().size())
     throw InvalidArgument("linkJacobian: " + std::to_string(poses.size()) + " poses for " +
-                          std::to_string(model.links().size()) + " links");
+      std::to_string(model.links().size()) + " links");
   checkLink(model, link, "linkJacobian");
   if (!pointInLink.allFinite())
     throw InvalidArgument("linkJacobian: non-finite point");
@@ -134,10 +136,10 @@ Eigen::MatrixXd linkJacobian(const RobotModel& model, const std::vector<Eigen::I
 }
 
 Eigen::MatrixXd linkJacobian(const RobotModel& model, const Eigen::VectorXd& q, int link,
-    const Eigen::Vector3d& pointInLink, const Eigen::Isometry3d& base)
+  const Eigen::Vector3d& pointInLink, const Eigen::Isometry3d& base)
 {
   checkQ(model, q, "linkJacobian");
   return linkJacobian(model, forwardKinematics(model, q, base), link, pointInLink);
 }
 
-}  // namespace graspbox
+} // namespace graspbox

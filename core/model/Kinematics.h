@@ -6,14 +6,15 @@
 // model's variable order. Radians for revolute and continuous joints, metres for prismatic ones.
 // FK takes every entry of q as given, mimic entries too: call RobotModel::applyMimic(q) first when
 // the mimic joints must follow their leaders.
-#include <vector>
+#include "model/RobotModel.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "model/RobotModel.h"
+#include <vector>
 
-namespace graspbox {
+namespace graspbox
+{
 
 /// World pose of every link (indexed like RobotModel::links()). The root link is at `base`
 /// (identity by default). A joint places its child at parentPose * origin * motion(q), where
@@ -21,12 +22,12 @@ namespace graspbox {
 /// (prismatic) or the identity (fixed). Continuous joints are not wrapped.
 /// Throws InvalidArgument when q.size() != model.dof() or q has a non-finite entry.
 std::vector<Eigen::Isometry3d> forwardKinematics(const RobotModel& model, const Eigen::VectorXd& q,
-    const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
+  const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
 
 /// World pose of one link (same conventions as forwardKinematics; only its chain is evaluated).
 /// Throws InvalidArgument on a bad q or link index.
 Eigen::Isometry3d linkPose(const RobotModel& model, const Eigen::VectorXd& q, int link,
-    const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
+  const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
 
 /// A mimic variable as an affine function of the non-mimic variable at the end of its chain of
 /// leaders: q[variable] = multiplier * q[leader] + offset. For a non-mimic variable: itself, 1, 0.
@@ -49,12 +50,12 @@ MimicSource resolveMimic(const RobotModel& model, int variable);
 /// follow them. Joints not between the root and `link` give zero columns.
 /// Throws InvalidArgument on a bad q, link index or non-finite point.
 Eigen::MatrixXd linkJacobian(const RobotModel& model, const Eigen::VectorXd& q, int link,
-    const Eigen::Vector3d& pointInLink = Eigen::Vector3d::Zero(),
-    const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
+  const Eigen::Vector3d& pointInLink = Eigen::Vector3d::Zero(),
+  const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
 
 /// The same Jacobian from link poses already computed by forwardKinematics (no FK inside).
 /// Throws InvalidArgument when poses.size() != number of links or the link index is bad.
 Eigen::MatrixXd linkJacobian(const RobotModel& model, const std::vector<Eigen::Isometry3d>& poses,
-    int link, const Eigen::Vector3d& pointInLink = Eigen::Vector3d::Zero());
+  int link, const Eigen::Vector3d& pointInLink = Eigen::Vector3d::Zero());
 
-}  // namespace graspbox
+} // namespace graspbox

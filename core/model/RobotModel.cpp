@@ -2,14 +2,16 @@
 // variables, limits and mimic handling.
 #include "model/RobotModel.h"
 
+#include "util/Error.h"
+
 #include <cmath>
 #include <set>
 
-#include "util/Error.h"
+namespace graspbox
+{
 
-namespace graspbox {
-
-namespace {
+namespace
+{
 
 bool finiteIso(const Eigen::Isometry3d& T)
 {
@@ -28,47 +30,47 @@ void validateGeometry(const std::string& robot, const std::string& link, const G
     fail(robot, where + "non-finite origin");
   switch (g.kind)
   {
-  case Geometry::Kind::Box:
-    if (!g.size.allFinite() || (g.size.array() < 0.0).any())
-      fail(robot, where + "box size must be finite and non-negative");
-    break;
-  case Geometry::Kind::Cylinder:
-    if (!std::isfinite(g.radius) || !std::isfinite(g.length) || g.radius < 0.0 || g.length < 0.0)
-      fail(robot, where + "cylinder radius and length must be finite and non-negative");
-    break;
-  case Geometry::Kind::Sphere:
-    if (!std::isfinite(g.radius) || g.radius < 0.0)
-      fail(robot, where + "sphere radius must be finite and non-negative");
-    break;
-  case Geometry::Kind::Mesh:
-    if (!g.mesh)
-      fail(robot, where + "mesh geometry without a mesh");
-    if (!g.mesh->allFinite())
-      fail(robot, where + "mesh has non-finite vertices");
-    break;
+    case Geometry::Kind::Box:
+      if (!g.size.allFinite() || (g.size.array() < 0.0).any())
+        fail(robot, where + "box size must be finite and non-negative");
+      break;
+    case Geometry::Kind::Cylinder:
+      if (!std::isfinite(g.radius) || !std::isfinite(g.length) || g.radius < 0.0 || g.length < 0.0)
+        fail(robot, where + "cylinder radius and length must be finite and non-negative");
+      break;
+    case Geometry::Kind::Sphere:
+      if (!std::isfinite(g.radius) || g.radius < 0.0)
+        fail(robot, where + "sphere radius must be finite and non-negative");
+      break;
+    case Geometry::Kind::Mesh:
+      if (!g.mesh)
+        fail(robot, where + "mesh geometry without a mesh");
+      if (!g.mesh->allFinite())
+        fail(robot, where + "mesh has non-finite vertices");
+      break;
   }
 }
 
-}  // namespace
+} // namespace
 
 Mesh Geometry::toMesh() const
 {
   switch (kind)
   {
-  case Kind::Box:
-    return makeBox(size);
-  case Kind::Cylinder:
-    return makeCylinder(radius, length);
-  case Kind::Sphere:
-    return makeSphere(radius);
-  case Kind::Mesh:
-    return mesh ? *mesh : Mesh{};
+    case Kind::Box:
+      return makeBox(size);
+    case Kind::Cylinder:
+      return makeCylinder(radius, length);
+    case Kind::Sphere:
+      return makeSphere(radius);
+    case Kind::Mesh:
+      return mesh ? *mesh : Mesh{};
   }
   return Mesh{};
 }
 
 RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints)
-    : name_(std::move(name))
+  : name_(std::move(name))
 {
   const int nl = static_cast<int>(links.size());
   const int nj = static_cast<int>(joints.size());
@@ -96,7 +98,7 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
       fail(name_, "duplicate joint name '" + j.name + "'");
 
   // Joint values.
-  std::vector<int> parentOf(nl, -1);  // input joint index whose child is the link
+  std::vector<int> parentOf(nl, -1); // input joint index whose child is the link
   for (int i = 0; i < nj; ++i)
   {
     Joint& j = joints[i];
@@ -108,8 +110,9 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
     if (j.parentLink == j.childLink)
       fail(name_, where + "parent and child are the same link");
     if (parentOf[j.childLink] >= 0)
-      fail(name_, "link '" + links[j.childLink].name + "' is the child of two joints ('" +
-                      joints[parentOf[j.childLink]].name + "' and '" + j.name + "')");
+      fail(name_,
+        "link '" + links[j.childLink].name + "' is the child of two joints ('" +
+          joints[parentOf[j.childLink]].name + "' and '" + j.name + "')");
     parentOf[j.childLink] = i;
     if (!finiteIso(j.origin))
       fail(name_, where + "non-finite origin");
@@ -175,20 +178,21 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
   if (roots.empty())
     fail(name_, "no root link (the joints form a cycle)");
   if (roots.size() > 1)
-    fail(name_, "more than one root link ('" + links[roots[0]].name + "' and '" +
-                    links[roots[1]].name + "')");
+    fail(name_,
+      "more than one root link ('" + links[roots[0]].name + "' and '" + links[roots[1]].name +
+        "')");
   root_ = roots[0];
 
   // Children per link in input order, then a depth-first (pre-order) walk from the root.
   std::vector<std::vector<int>> children(nl);
   for (int i = 0; i < nj; ++i)
     children[joints[i].parentLink].push_back(i);
-  std::vector<int> order;  // input joint indices in depth-first order
+  std::vector<int> order; // input joint indices in depth-first order
   order.reserve(nj);
   std::vector<char> reached(nl, 0);
   reached[root_] = 1;
   // Explicit stack of (link, next child to visit): children are visited in input order.
-  std::vector<std::pair<int, std::size_t>> frames{{root_, 0}};
+  std::vector<std::pair<int, std::size_t>> frames{ { root_, 0 } };
   while (!frames.empty())
   {
     auto& [link, next] = frames.back();
@@ -277,7 +281,7 @@ Eigen::VectorXd RobotModel::clamp(const Eigen::VectorXd& q) const
 {
   if (q.size() != dof())
     throw InvalidArgument("RobotModel::clamp: joint vector of size " + std::to_string(q.size()) +
-                          ", expected " + std::to_string(dof()));
+      ", expected " + std::to_string(dof()));
   Eigen::VectorXd out = q;
   for (int v = 0; v < dof(); ++v)
   {
@@ -293,7 +297,7 @@ void RobotModel::applyMimic(Eigen::VectorXd& q) const
 {
   if (q.size() != dof())
     throw InvalidArgument("RobotModel::applyMimic: joint vector of size " +
-                          std::to_string(q.size()) + ", expected " + std::to_string(dof()));
+      std::to_string(q.size()) + ", expected " + std::to_string(dof()));
   // Each mimic variable is an affine function of its ultimate (non-mimic) leader: compose the
   // chain's maps, so the result does not depend on the order in which variables are visited.
   for (int v = 0; v < dof(); ++v)
@@ -301,7 +305,7 @@ void RobotModel::applyMimic(Eigen::VectorXd& q) const
     int k = variableJoints_[v];
     if (!joints_[k].isMimic())
       continue;
-    double m = 1.0, o = 0.0;  // q_v = m * q_leader + o
+    double m = 1.0, o = 0.0; // q_v = m * q_leader + o
     while (joints_[k].isMimic())
     {
       const Joint& j = joints_[k];
@@ -334,8 +338,8 @@ bool RobotModel::withinLimits(const Eigen::VectorXd& q, double tolerance) const
 std::vector<int> RobotModel::chainTo(int link) const
 {
   if (link < 0 || link >= static_cast<int>(links_.size()))
-    throw InvalidArgument("RobotModel::chainTo: link index " + std::to_string(link) +
-                          " out of range");
+    throw InvalidArgument(
+      "RobotModel::chainTo: link index " + std::to_string(link) + " out of range");
   std::vector<int> chain;
   int l = link;
   while (true)
@@ -346,7 +350,7 @@ std::vector<int> RobotModel::chainTo(int link) const
       break;
     l = joints_[pj].parentLink;
   }
-  return {chain.rbegin(), chain.rend()};
+  return { chain.rbegin(), chain.rend() };
 }
 
 std::vector<int> RobotModel::jointsBetween(int from, int to) const
@@ -361,12 +365,12 @@ std::vector<int> RobotModel::jointsBetween(int from, int to) const
     const int pj = links_[l].parentJoint;
     if (pj < 0)
       throw InvalidArgument("RobotModel::jointsBetween: link '" + links_[from].name +
-                            "' is not an ancestor of '" + links_[to].name + "'");
+        "' is not an ancestor of '" + links_[to].name + "'");
     if (joints_[pj].movable())
       js.push_back(pj);
     l = joints_[pj].parentLink;
   }
-  return {js.rbegin(), js.rend()};
+  return { js.rbegin(), js.rend() };
 }
 
-}  // namespace graspbox
+} // namespace graspbox

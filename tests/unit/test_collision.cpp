@@ -1,9 +1,4 @@
 // CollisionWorld and self-collision filtering against analytic distances and hand-built cases.
-#include <cmath>
-#include <memory>
-
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
 #include "collision/CollisionWorld.h"
 #include "collision/SelfCollisionFilter.h"
@@ -12,10 +7,15 @@
 #include "util/Error.h"
 #include "util/Random.h"
 
+#include <cmath>
+#include <gtest/gtest.h>
+#include <memory>
+
 using namespace graspbox;
 using test::isApprox;
 
-namespace {
+namespace
+{
 
 Geometry box(const Eigen::Vector3d& size, const Eigen::Vector3d& at = Eigen::Vector3d::Zero())
 {
@@ -56,12 +56,13 @@ std::shared_ptr<RobotModel> probe(const Geometry& g)
   j.type = JointType::Fixed;
   j.parentLink = 0;
   j.childLink = 1;
-  return std::make_shared<RobotModel>("probe", std::vector<Link>{world, p}, std::vector<Joint>{j});
+  return std::make_shared<RobotModel>(
+    "probe", std::vector<Link>{ world, p }, std::vector<Joint>{ j });
 }
 
 void placeProbe(CollisionWorld& w, const Eigen::Isometry3d& T)
 {
-  w.setRobotState({Eigen::Isometry3d::Identity(), T});
+  w.setRobotState({ Eigen::Isometry3d::Identity(), T });
 }
 
 Eigen::Isometry3d at(const Eigen::Vector3d& p, double yaw = 0.0)
@@ -79,7 +80,7 @@ Eigen::Isometry3d tilted(const Eigen::Vector3d& p)
   return T;
 }
 
-}  // namespace
+} // namespace
 
 TEST(CollisionWorld, SphereLinkToBoxObstacleIsCentreDistanceMinusRadius)
 {
@@ -116,7 +117,7 @@ TEST(CollisionWorld, SphereLinkToMeshObstacleUsesTheTriangleNormal)
   CollisionWorld w(probe(sphere(0.05)));
   const Eigen::Isometry3d boxPose = tilted(Eigen::Vector3d(-1, 0, 0.2));
   const int obs = w.addObstacle("crate", makeBox(Eigen::Vector3d(0.4, 0.4, 0.4)), boxPose);
-  placeProbe(w, boxPose * at(Eigen::Vector3d(0.03, -0.02, 0.3)));  // above the +z face
+  placeProbe(w, boxPose * at(Eigen::Vector3d(0.03, -0.02, 0.3))); // above the +z face
   const DistanceResult r = w.linkObstacleDistance(1, obs);
   // The tessellated sphere is at most ~1% of its radius short of the true sphere.
   EXPECT_NEAR(r.distance, 0.05, 0.0006);
@@ -129,7 +130,8 @@ TEST(CollisionWorld, SphereLinkToMeshObstacleUsesTheTriangleNormal)
 TEST(CollisionWorld, BoxToBoxDistancesFaceAndEdge)
 {
   CollisionWorld w(probe(box(Eigen::Vector3d(0.1, 0.1, 0.1))));
-  const int obs = w.addObstacle("big", box(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
+  const int obs =
+    w.addObstacle("big", box(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
   placeProbe(w, at(Eigen::Vector3d(0.5, 0.05, 0.0)));
   EXPECT_NEAR(w.linkObstacleDistance(1, obs).distance, 0.25, 1e-6);
   // Turned 45 degrees about z: its vertical edge at x = 0.5 - 0.05 sqrt(2) is nearest.
@@ -139,7 +141,8 @@ TEST(CollisionWorld, BoxToBoxDistancesFaceAndEdge)
   EXPECT_NEAR(r.pointOnObject.x(), 0.2, 1e-6);
   EXPECT_NEAR(r.pointOnLink.x(), 0.5 - 0.05 * std::sqrt(2.0), 1e-6);
   // The same against the obstacle given as a mesh (mesh-mesh path).
-  const int meshObs = w.addObstacle("bigmesh", makeBox(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
+  const int meshObs = w.addObstacle(
+    "bigmesh", makeBox(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
   EXPECT_NEAR(w.linkObstacleDistance(1, meshObs).distance, 0.3 - 0.05 * std::sqrt(2.0), 1e-9);
 }
 
@@ -148,14 +151,16 @@ TEST(CollisionWorld, BoxMeshObjectNormalIsTheFaceNormal)
   CollisionWorld w(probe(box(Eigen::Vector3d(0.02, 0.02, 0.02))));
   const Mesh cube = makeBox(Eigen::Vector3d(0.2, 0.2, 0.2));
   const Eigen::Isometry3d objPose = tilted(Eigen::Vector3d(0.4, -0.3, 0.8));
-  w.setObject(cube, {cube}, objPose);
+  w.setObject(cube, { cube }, objPose);
   ASSERT_TRUE(w.hasObject());
-  const Eigen::Vector3d faces[6] = {Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
-      Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
+  const Eigen::Vector3d faces[6] = { Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+    Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+    -Eigen::Vector3d::UnitZ() };
   for (const Eigen::Vector3d& n : faces)
   {
     // Probe centre 0.06 out of the face centre, offset within the face: d = 0.06 - 0.01.
-    const Eigen::Vector3d inFace = (Eigen::Vector3d(0.03, -0.02, 0.01).array() * (1.0 - n.cwiseAbs().array())).matrix();
+    const Eigen::Vector3d inFace =
+      (Eigen::Vector3d(0.03, -0.02, 0.01).array() * (1.0 - n.cwiseAbs().array())).matrix();
     placeProbe(w, objPose * at(0.16 * n + inFace));
     DistanceRequest exact;
     exact.useConvexPieces = false;
@@ -177,19 +182,20 @@ TEST(CollisionWorld, ConvexPieceDistanceEqualsMeshDistanceForAConvexObject)
 {
   CollisionWorld w(probe(box(Eigen::Vector3d(0.03, 0.05, 0.02))));
   const Mesh obj = makeBox(Eigen::Vector3d(0.3, 0.1, 0.2));
-  w.setObject(obj, {obj}, Eigen::Isometry3d::Identity());
+  w.setObject(obj, { obj }, Eigen::Isometry3d::Identity());
   Random rng(8);
   int measured = 0;
   for (int k = 0; k < 40; ++k)
   {
     Eigen::Isometry3d T = at(rng.uniformInBox(Eigen::Vector3d(0.5, 0.5, 0.5)));
-    T.rotate(Eigen::AngleAxisd(rng.uniform(0, M_PI), Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized()));
+    T.rotate(Eigen::AngleAxisd(rng.uniform(0, M_PI),
+      Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized()));
     placeProbe(w, T);
     DistanceRequest exact;
     exact.useConvexPieces = false;
     const double dm = w.linkObjectDistance(1, exact).distance;
     if (dm <= 1e-3)
-      continue;  // separated poses only: the mesh query measures no penetration
+      continue; // separated poses only: the mesh query measures no penetration
     ++measured;
     EXPECT_NEAR(w.linkObjectDistance(1).distance, dm, 1e-6) << "pose " << k;
   }
@@ -200,7 +206,7 @@ TEST(CollisionWorld, PenetrationAndContainmentOfTheObject)
 {
   CollisionWorld w(probe(sphere(0.02)));
   const Mesh cube = makeBox(Eigen::Vector3d(0.2, 0.2, 0.2));
-  w.setObject(cube, {cube}, Eigen::Isometry3d::Identity());
+  w.setObject(cube, { cube }, Eigen::Isometry3d::Identity());
   DistanceRequest exact;
   exact.useConvexPieces = false;
   // Crossing the +x face by 0.01.
@@ -217,7 +223,7 @@ TEST(CollisionWorld, PenetrationAndContainmentOfTheObject)
   ASSERT_TRUE(rep.inCollision);
   EXPECT_EQ(rep.pairs[0], std::make_pair(std::string("probe"), std::string("object")));
   CollisionCheckRequest req;
-  req.objectExcludedLinks = {1};
+  req.objectExcludedLinks = { 1 };
   EXPECT_FALSE(w.checkRobot(req).inCollision);
   // Outside.
   placeProbe(w, at(Eigen::Vector3d(0.0, 0.3, 0)));
@@ -248,7 +254,8 @@ TEST(CollisionWorld, MeshLinkGeometry)
 {
   // A mesh link (a box mesh) against a primitive box obstacle goes through the mesh path.
   CollisionWorld w(probe(meshGeometry(makeBox(Eigen::Vector3d(0.1, 0.1, 0.1)))));
-  const int obs = w.addObstacle("b", box(Eigen::Vector3d(0.2, 0.2, 0.2)), at(Eigen::Vector3d(0, 0, -0.3)));
+  const int obs =
+    w.addObstacle("b", box(Eigen::Vector3d(0.2, 0.2, 0.2)), at(Eigen::Vector3d(0, 0, -0.3)));
   placeProbe(w, Eigen::Isometry3d::Identity());
   const DistanceResult r = w.linkObstacleDistance(1, obs);
   EXPECT_NEAR(r.distance, 0.3 - 0.05 - 0.1, 1e-9);
@@ -257,7 +264,8 @@ TEST(CollisionWorld, MeshLinkGeometry)
   EXPECT_TRUE(w.checkRobot().inCollision);
 }
 
-namespace {
+namespace
+{
 
 // base (box) with three children about z at its origin: "arm" (a long box along x), "rotor" (a
 // sphere of radius 0.3 around the axis, always overlapping the arm), "swing" (a small box at
@@ -288,14 +296,14 @@ std::shared_ptr<RobotModel> turntable()
   return std::make_shared<RobotModel>("turntable", links, joints);
 }
 
-}  // namespace
+} // namespace
 
 TEST(SelfCollisionFilter, IgnoresAdjacentAndAlwaysTouchingPairsOnly)
 {
   const auto m = turntable();
   Random rng(21);
   const auto ignored = computeAlwaysIgnoredPairs(*m, rng, 200);
-  const std::vector<std::pair<int, int>> expected{{0, 1}, {0, 2}, {0, 3}, {1, 2}};
+  const std::vector<std::pair<int, int>> expected{ { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 } };
   EXPECT_EQ(ignored, expected);
 
   // arm-swing really collides sometimes: aligned yes, opposite no.
@@ -314,14 +322,14 @@ TEST(SelfCollisionFilter, IgnoresAdjacentAndAlwaysTouchingPairsOnly)
   w.setJointValues(q);
   EXPECT_FALSE(w.linksCollide(1, 3));
   EXPECT_FALSE(w.checkRobot().inCollision);
-  EXPECT_TRUE(w.linksCollide(1, 2));  // the filtered pair does overlap
+  EXPECT_TRUE(w.linksCollide(1, 2)); // the filtered pair does overlap
 }
 
 TEST(SelfCollisionFilter, AdjacencySkipsFixedJointsAndGeometrylessLinks)
 {
   // base(geom) -rev-> knuckle(no geom) -rev-> finger(geom) -fixed-> pad(geom) -rev-> nail(geom)
   std::vector<Link> links(5);
-  const char* names[5] = {"base", "knuckle", "finger", "pad", "nail"};
+  const char* names[5] = { "base", "knuckle", "finger", "pad", "nail" };
   for (int i = 0; i < 5; ++i)
   {
     links[i].name = names[i];
@@ -329,7 +337,8 @@ TEST(SelfCollisionFilter, AdjacencySkipsFixedJointsAndGeometrylessLinks)
       links[i].collisions.push_back(sphere(0.01));
   }
   std::vector<Joint> joints;
-  const JointType types[4] = {JointType::Revolute, JointType::Revolute, JointType::Fixed, JointType::Revolute};
+  const JointType types[4] = { JointType::Revolute, JointType::Revolute, JointType::Fixed,
+    JointType::Revolute };
   for (int i = 0; i < 4; ++i)
   {
     Joint j;
@@ -343,7 +352,8 @@ TEST(SelfCollisionFilter, AdjacencySkipsFixedJointsAndGeometrylessLinks)
     joints.push_back(j);
   }
   const RobotModel m("finger", links, joints);
-  const std::vector<std::pair<int, int>> expected{{0, 2}, {0, 3}, {2, 3}, {2, 4}, {3, 4}};
+  const std::vector<std::pair<int, int>> expected{ { 0, 2 }, { 0, 3 }, { 2, 3 }, { 2, 4 },
+    { 3, 4 } };
   EXPECT_EQ(adjacentLinkPairs(m), expected);
   Random rng(2);
   // Small spheres 0.1 apart never touch: nothing is added by sampling; base-nail stays checked.

@@ -1,9 +1,5 @@
 // Inverse kinematics: success on reachable targets made by FK, limits, unreachable targets,
 // position-only mode with a mimic finger, determinism.
-#include <cmath>
-
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
@@ -11,9 +7,13 @@
 #include "util/Error.h"
 #include "util/Random.h"
 
+#include <cmath>
+#include <gtest/gtest.h>
+
 using namespace graspbox;
 
-namespace {
+namespace
+{
 
 Link makeLink(const std::string& name)
 {
@@ -23,7 +23,7 @@ Link makeLink(const std::string& name)
 }
 
 Joint makeJoint(const std::string& name, JointType type, int parent, int child,
-    const Eigen::Vector3d& xyz, const Eigen::Vector3d& axis, double lo, double hi)
+  const Eigen::Vector3d& xyz, const Eigen::Vector3d& axis, double lo, double hi)
 {
   Joint j;
   j.name = name;
@@ -42,19 +42,19 @@ Joint makeJoint(const std::string& name, JointType type, int parent, int child,
 RobotModel sevenDofArm()
 {
   std::vector<Link> links;
-  for (const char* n : {"base", "s1", "s2", "s3", "upper", "w1", "w2", "w3", "tool"})
+  for (const char* n : { "base", "s1", "s2", "s3", "upper", "w1", "w2", "w3", "tool" })
     links.push_back(makeLink(n));
   const Eigen::Vector3d X = Eigen::Vector3d::UnitX(), Y = Eigen::Vector3d::UnitY(),
                         Z = Eigen::Vector3d::UnitZ(), O = Eigen::Vector3d::Zero();
-  std::vector<Joint> joints{
-      makeJoint("sz", JointType::Revolute, 0, 1, Eigen::Vector3d(0, 0, 0.3), Z, -2.8, 2.8),
-      makeJoint("sy", JointType::Revolute, 1, 2, O, Y, -2.0, 2.0),
-      makeJoint("sx", JointType::Revolute, 2, 3, O, X, -2.8, 2.8),
-      makeJoint("ey", JointType::Revolute, 3, 4, Eigen::Vector3d(0, 0, 0.35), Y, 0.1, 2.6),
-      makeJoint("wz", JointType::Revolute, 4, 5, Eigen::Vector3d(0, 0, 0.3), Z, -2.8, 2.8),
-      makeJoint("wy", JointType::Revolute, 5, 6, O, Y, -1.8, 1.8),
-      makeJoint("wx", JointType::Revolute, 6, 7, O, X, -2.8, 2.8),
-      makeJoint("toolj", JointType::Fixed, 7, 8, Eigen::Vector3d(0, 0, 0.1), Z, 0, 0)};
+  std::vector<Joint> joints{ makeJoint("sz", JointType::Revolute, 0, 1, Eigen::Vector3d(0, 0, 0.3),
+                               Z, -2.8, 2.8),
+    makeJoint("sy", JointType::Revolute, 1, 2, O, Y, -2.0, 2.0),
+    makeJoint("sx", JointType::Revolute, 2, 3, O, X, -2.8, 2.8),
+    makeJoint("ey", JointType::Revolute, 3, 4, Eigen::Vector3d(0, 0, 0.35), Y, 0.1, 2.6),
+    makeJoint("wz", JointType::Revolute, 4, 5, Eigen::Vector3d(0, 0, 0.3), Z, -2.8, 2.8),
+    makeJoint("wy", JointType::Revolute, 5, 6, O, Y, -1.8, 1.8),
+    makeJoint("wx", JointType::Revolute, 6, 7, O, X, -2.8, 2.8),
+    makeJoint("toolj", JointType::Fixed, 7, 8, Eigen::Vector3d(0, 0, 0.1), Z, 0, 0) };
   return RobotModel("arm7", links, joints);
 }
 
@@ -75,7 +75,7 @@ double rotationAngle(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B)
   return std::abs(Eigen::AngleAxisd(A * B.transpose()).angle());
 }
 
-}  // namespace
+} // namespace
 
 TEST(InverseKinematics, SolvesReachablePoseTargetsOfASevenDofArm)
 {
@@ -116,7 +116,7 @@ TEST(InverseKinematics, RespectsJointLimitsAndMovesOnlyTheGivenVariables)
   const int tool = m.linkIndex("tool");
   Random targets(5), rng(9);
   Eigen::VectorXd seed = m.neutral();
-  seed[0] = 0.5;  // the first shoulder joint stays here
+  seed[0] = 0.5; // the first shoulder joint stays here
   for (int k = 0; k < 20; ++k)
   {
     Eigen::VectorXd qTrue = randomWithinLimits(m, targets);
@@ -124,7 +124,7 @@ TEST(InverseKinematics, RespectsJointLimitsAndMovesOnlyTheGivenVariables)
     IkRequest req;
     req.tipLink = tool;
     req.target = linkPose(m, qTrue, tool);
-    req.variables = {1, 2, 3, 4, 5, 6};
+    req.variables = { 1, 2, 3, 4, 5, 6 };
     const IkResult r = solveIk(m, seed, req, rng);
     EXPECT_TRUE(m.withinLimits(r.q, 0.0));
     EXPECT_DOUBLE_EQ(r.q[0], 0.5);
@@ -136,7 +136,7 @@ TEST(InverseKinematics, UnreachableTargetFailsWithinTheIterationBound)
   const RobotModel m = sevenDofArm();
   IkRequest req;
   req.tipLink = m.linkIndex("tool");
-  req.target.translation() = Eigen::Vector3d(3.0, 0.0, 0.3);  // the arm reaches ~0.75 m
+  req.target.translation() = Eigen::Vector3d(3.0, 0.0, 0.3); // the arm reaches ~0.75 m
   req.maxIterations = 50;
   req.restarts = 3;
   Random rng(1);
@@ -155,13 +155,14 @@ TEST(InverseKinematics, PositionOnlyFingertipWithMimicDistalJoint)
   // A planar finger in xz: base -mcp(y)-> proximal (0.05) -pip(y)-> middle (0.03) -dip (mimic
   // pip, x1)-> distal (0.02) -fixed-> tip.
   std::vector<Link> links;
-  for (const char* n : {"palm", "prox", "mid", "dist", "tip"})
+  for (const char* n : { "palm", "prox", "mid", "dist", "tip" })
     links.push_back(makeLink(n));
   const Eigen::Vector3d Y = Eigen::Vector3d::UnitY();
-  std::vector<Joint> joints{makeJoint("mcp", JointType::Revolute, 0, 1, Eigen::Vector3d::Zero(), Y, 0.0, 1.6),
-      makeJoint("pip", JointType::Revolute, 1, 2, Eigen::Vector3d(0, 0, 0.05), Y, 0.0, 1.6),
-      makeJoint("dip", JointType::Revolute, 2, 3, Eigen::Vector3d(0, 0, 0.03), Y, 0.0, 1.6),
-      makeJoint("tipj", JointType::Fixed, 3, 4, Eigen::Vector3d(0, 0, 0.02), Y, 0, 0)};
+  std::vector<Joint> joints{ makeJoint("mcp", JointType::Revolute, 0, 1, Eigen::Vector3d::Zero(), Y,
+                               0.0, 1.6),
+    makeJoint("pip", JointType::Revolute, 1, 2, Eigen::Vector3d(0, 0, 0.05), Y, 0.0, 1.6),
+    makeJoint("dip", JointType::Revolute, 2, 3, Eigen::Vector3d(0, 0, 0.03), Y, 0.0, 1.6),
+    makeJoint("tipj", JointType::Fixed, 3, 4, Eigen::Vector3d(0, 0, 0.02), Y, 0, 0) };
   joints[2].mimicJoint = 1;
   const RobotModel m("finger", links, joints);
   ASSERT_EQ(m.independentVariables().size(), 2u);
@@ -178,16 +179,16 @@ TEST(InverseKinematics, PositionOnlyFingertipWithMimicDistalJoint)
     if (!r.success)
       continue;
     ++ok;
-    EXPECT_NEAR(r.q[2], r.q[1], 1e-12);  // the mimic followed
+    EXPECT_NEAR(r.q[2], r.q[1], 1e-12); // the mimic followed
     EXPECT_EQ(r.orientationError, 0.0);
     EXPECT_LE((linkPose(m, r.q, req.tipLink).translation() - req.target.translation()).norm(),
-        req.positionTolerance);
+      req.positionTolerance);
   }
   EXPECT_GE(ok, 29);
   // A mimic variable cannot be asked to move on its own.
   IkRequest bad;
   bad.tipLink = 4;
-  bad.variables = {2};
+  bad.variables = { 2 };
   EXPECT_THROW(solveIk(m, m.neutral(), bad, rng), InvalidArgument);
 }
 

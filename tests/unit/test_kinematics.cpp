@@ -1,18 +1,18 @@
 // Forward kinematics and Jacobians against hand-computed poses and finite differences.
-#include <cmath>
-
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
 #include "model/Kinematics.h"
 #include "model/RobotModel.h"
 #include "util/Error.h"
 #include "util/Random.h"
 
+#include <cmath>
+#include <gtest/gtest.h>
+
 using namespace graspbox;
 using test::isApprox;
 
-namespace {
+namespace
+{
 
 Link makeLink(const std::string& name)
 {
@@ -22,7 +22,7 @@ Link makeLink(const std::string& name)
 }
 
 Joint makeJoint(const std::string& name, JointType type, int parent, int child,
-    const Eigen::Vector3d& xyz, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ())
+  const Eigen::Vector3d& xyz, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ())
 {
   Joint j;
   j.name = name;
@@ -41,10 +41,10 @@ constexpr double L1 = 0.7, L2 = 0.4;
 // Planar arm in the xy plane: base -q1-> upper -q2-> fore -fixed-> tip, L1 and L2 long.
 RobotModel planarArm()
 {
-  std::vector<Link> links{makeLink("base"), makeLink("upper"), makeLink("fore"), makeLink("tip")};
-  std::vector<Joint> joints{makeJoint("q1", JointType::Revolute, 0, 1, Eigen::Vector3d::Zero()),
-      makeJoint("q2", JointType::Revolute, 1, 2, Eigen::Vector3d(L1, 0, 0)),
-      makeJoint("tipj", JointType::Fixed, 2, 3, Eigen::Vector3d(L2, 0, 0))};
+  std::vector<Link> links{ makeLink("base"), makeLink("upper"), makeLink("fore"), makeLink("tip") };
+  std::vector<Joint> joints{ makeJoint("q1", JointType::Revolute, 0, 1, Eigen::Vector3d::Zero()),
+    makeJoint("q2", JointType::Revolute, 1, 2, Eigen::Vector3d(L1, 0, 0)),
+    makeJoint("tipj", JointType::Fixed, 2, 3, Eigen::Vector3d(L2, 0, 0)) };
   return RobotModel("planar", links, joints);
 }
 
@@ -56,15 +56,15 @@ RobotModel spatialChain()
   for (int i = 0; i <= 6; ++i)
     links.push_back(makeLink("l" + std::to_string(i)));
   std::vector<Joint> joints;
-  const Eigen::Vector3d axes[6] = {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 1, 0),
-      Eigen::Vector3d(1, 1, 0).normalized(), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0),
-      Eigen::Vector3d(0.3, -0.2, 1).normalized()};
-  const JointType types[6] = {JointType::Revolute, JointType::Revolute, JointType::Prismatic,
-      JointType::Revolute, JointType::Continuous, JointType::Revolute};
+  const Eigen::Vector3d axes[6] = { Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 1, 0),
+    Eigen::Vector3d(1, 1, 0).normalized(), Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(1, 0, 0),
+    Eigen::Vector3d(0.3, -0.2, 1).normalized() };
+  const JointType types[6] = { JointType::Revolute, JointType::Revolute, JointType::Prismatic,
+    JointType::Revolute, JointType::Continuous, JointType::Revolute };
   for (int i = 0; i < 6; ++i)
   {
     Joint j = makeJoint("j" + std::to_string(i), types[i], i, i + 1,
-        Eigen::Vector3d(0.05 * i, 0.1, 0.2 + 0.03 * i), axes[i]);
+      Eigen::Vector3d(0.05 * i, 0.1, 0.2 + 0.03 * i), axes[i]);
     j.origin.rotate(Eigen::AngleAxisd(0.3 * (i + 1), Eigen::Vector3d(1, 2, 3).normalized()));
     joints.push_back(j);
   }
@@ -74,7 +74,7 @@ RobotModel spatialChain()
   return RobotModel("spatial", links, joints);
 }
 
-}  // namespace
+} // namespace
 
 TEST(ForwardKinematics, PlanarTwoLinkArmMatchesCosSin)
 {
@@ -115,24 +115,24 @@ TEST(ForwardKinematics, BasePoseMovesTheWholeTree)
 
 TEST(ForwardKinematics, PrismaticJointTranslatesAlongItsAxisInTheJointFrame)
 {
-  Joint j = makeJoint("slide", JointType::Prismatic, 0, 1, Eigen::Vector3d(0.1, 0, 0),
-      Eigen::Vector3d::UnitX());
-  j.origin.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));  // joint x = world y
-  const RobotModel m("p", {makeLink("a"), makeLink("b")}, {j});
+  Joint j = makeJoint(
+    "slide", JointType::Prismatic, 0, 1, Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d::UnitX());
+  j.origin.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ())); // joint x = world y
+  const RobotModel m("p", { makeLink("a"), makeLink("b") }, { j });
   Eigen::VectorXd q(1);
   q << 0.25;
   const Eigen::Isometry3d T = linkPose(m, q, 1);
   EXPECT_TRUE(isApprox(T.translation(), Eigen::Vector3d(0.1, 0.25, 0), 1e-12));
   EXPECT_TRUE(isApprox(
-      T.linear(), Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix(), 1e-12));
+    T.linear(), Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix(), 1e-12));
 }
 
 TEST(ForwardKinematics, FixedChainComposesOrigins)
 {
   Joint a = makeJoint("a", JointType::Fixed, 0, 1, Eigen::Vector3d(0, 0, 1));
-  a.origin.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()));  // y -> z, z -> -y
+  a.origin.rotate(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX())); // y -> z, z -> -y
   Joint b = makeJoint("b", JointType::Fixed, 1, 2, Eigen::Vector3d(0, 0, 0.5));
-  const RobotModel m("f", {makeLink("r"), makeLink("m"), makeLink("e")}, {a, b});
+  const RobotModel m("f", { makeLink("r"), makeLink("m"), makeLink("e") }, { a, b });
   EXPECT_EQ(m.dof(), 0);
   const auto poses = forwardKinematics(m, Eigen::VectorXd());
   // b's offset (0,0,0.5) in m's frame is (0,-0.5,0) in the world.
@@ -142,13 +142,13 @@ TEST(ForwardKinematics, FixedChainComposesOrigins)
 TEST(ForwardKinematics, MimicJointFollowsItsLeader)
 {
   // base -lead-> a -follow (mimic: 2 lead + 0.1)-> b -fixed-> tip, all about z, unit offsets.
-  std::vector<Joint> js{makeJoint("lead", JointType::Revolute, 0, 1, Eigen::Vector3d::Zero()),
-      makeJoint("follow", JointType::Revolute, 1, 2, Eigen::Vector3d(1, 0, 0)),
-      makeJoint("tipj", JointType::Fixed, 2, 3, Eigen::Vector3d(1, 0, 0))};
+  std::vector<Joint> js{ makeJoint("lead", JointType::Revolute, 0, 1, Eigen::Vector3d::Zero()),
+    makeJoint("follow", JointType::Revolute, 1, 2, Eigen::Vector3d(1, 0, 0)),
+    makeJoint("tipj", JointType::Fixed, 2, 3, Eigen::Vector3d(1, 0, 0)) };
   js[1].mimicJoint = 0;
   js[1].mimicMultiplier = 2.0;
   js[1].mimicOffset = 0.1;
-  const RobotModel m("m", {makeLink("base"), makeLink("a"), makeLink("b"), makeLink("tip")}, js);
+  const RobotModel m("m", { makeLink("base"), makeLink("a"), makeLink("b"), makeLink("tip") }, js);
   Eigen::VectorXd q(2);
   q << 0.4, 0.0;
   m.applyMimic(q);
@@ -221,7 +221,7 @@ TEST(Jacobian, MatchesCentralFiniteDifferencesWithMimicFolded)
     EXPECT_TRUE(isApprox(J.col(mimicVar), Eigen::VectorXd::Zero(6), 0.0));
     // The leader's column really carries the mimic: it differs from the leader's own motion.
     Eigen::VectorXd qp = q;
-    qp[leaderVar] += 1e-6;  // mimic deliberately not applied
+    qp[leaderVar] += 1e-6; // mimic deliberately not applied
     const Eigen::Vector3d own = (linkPose(m, qp, 6) * point - linkPose(m, q, 6) * point) / 1e-6;
     EXPECT_GT((J.col(leaderVar).head<3>() - own).norm(), 1e-3);
   }
@@ -237,6 +237,6 @@ TEST(Jacobian, PosesOverloadAgreesWithJointVectorOverload)
   Eigen::VectorXd q = Eigen::VectorXd::Constant(6, 0.3);
   m.applyMimic(q);
   EXPECT_TRUE(isApprox(linkJacobian(m, forwardKinematics(m, q), 4, Eigen::Vector3d(1, 0, 0)),
-      linkJacobian(m, q, 4, Eigen::Vector3d(1, 0, 0)), 0.0));
+    linkJacobian(m, q, 4, Eigen::Vector3d(1, 0, 0)), 0.0));
   EXPECT_THROW(linkJacobian(m, std::vector<Eigen::Isometry3d>(2), 4), InvalidArgument);
 }

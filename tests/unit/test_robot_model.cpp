@@ -1,17 +1,17 @@
 // RobotModel: validation, depth-first ordering, variables, limits, mimic, chains.
-#include <cmath>
-#include <limits>
-#include <memory>
-
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
 #include "model/RobotModel.h"
 #include "util/Error.h"
 
+#include <cmath>
+#include <gtest/gtest.h>
+#include <limits>
+#include <memory>
+
 using namespace graspbox;
 
-namespace {
+namespace
+{
 
 Link makeLink(const std::string& name)
 {
@@ -20,8 +20,8 @@ Link makeLink(const std::string& name)
   return l;
 }
 
-Joint makeJoint(const std::string& name, JointType type, int parent, int child, double lo = -1.0,
-    double hi = 1.0)
+Joint makeJoint(
+  const std::string& name, JointType type, int parent, int child, double lo = -1.0, double hi = 1.0)
 {
   Joint j;
   j.name = name;
@@ -36,14 +36,14 @@ Joint makeJoint(const std::string& name, JointType type, int parent, int child, 
 // base(0) -> a(1) -> b(2), base -> c(3); joints listed child-first to force reordering.
 RobotModel branchyModel()
 {
-  std::vector<Link> links{makeLink("base"), makeLink("a"), makeLink("b"), makeLink("c")};
-  std::vector<Joint> joints{makeJoint("j_ab", JointType::Revolute, 1, 2),
-      makeJoint("j_base_c", JointType::Prismatic, 0, 3, 0.0, 0.2),
-      makeJoint("j_base_a", JointType::Continuous, 0, 1, 0.0, 0.0)};
+  std::vector<Link> links{ makeLink("base"), makeLink("a"), makeLink("b"), makeLink("c") };
+  std::vector<Joint> joints{ makeJoint("j_ab", JointType::Revolute, 1, 2),
+    makeJoint("j_base_c", JointType::Prismatic, 0, 3, 0.0, 0.2),
+    makeJoint("j_base_a", JointType::Continuous, 0, 1, 0.0, 0.0) };
   return RobotModel("branchy", links, joints);
 }
 
-}  // namespace
+} // namespace
 
 TEST(RobotModel, OrdersJointsDepthFirstAndNumbersVariables)
 {
@@ -66,7 +66,7 @@ TEST(RobotModel, OrdersJointsDepthFirstAndNumbersVariables)
       EXPECT_LT(pj, m.jointIndex(j.name));
   }
   EXPECT_EQ(m.link(2).parentJoint, 2);
-  EXPECT_EQ(m.link(0).childJoints, (std::vector<int>{0, 1}));
+  EXPECT_EQ(m.link(0).childJoints, (std::vector<int>{ 0, 1 }));
   EXPECT_EQ(m.linkIndex("b"), 2);
   EXPECT_EQ(m.linkIndex("nope"), -1);
   EXPECT_EQ(m.jointIndex("j_ab"), 2);
@@ -80,7 +80,7 @@ TEST(RobotModel, ContinuousJointsGetSamplingRangeAndAreNotClamped)
   EXPECT_DOUBLE_EQ(c.lower, -M_PI);
   EXPECT_DOUBLE_EQ(c.upper, M_PI);
   Eigen::VectorXd q(3);
-  q << 0.5, 10.0, -3.0;  // prismatic above 0.2, continuous far out, revolute below -1
+  q << 0.5, 10.0, -3.0; // prismatic above 0.2, continuous far out, revolute below -1
   const Eigen::VectorXd c2 = m.clamp(q);
   EXPECT_DOUBLE_EQ(c2[0], 0.2);
   EXPECT_DOUBLE_EQ(c2[1], 10.0);
@@ -96,9 +96,9 @@ TEST(RobotModel, ContinuousJointsGetSamplingRangeAndAreNotClamped)
 
 TEST(RobotModel, NeutralIsZeroClampedIntoLimits)
 {
-  std::vector<Link> links{makeLink("l0"), makeLink("l1"), makeLink("l2")};
-  std::vector<Joint> joints{makeJoint("j1", JointType::Revolute, 0, 1, 0.3, 1.0),
-      makeJoint("j2", JointType::Prismatic, 1, 2, -0.5, -0.1)};
+  std::vector<Link> links{ makeLink("l0"), makeLink("l1"), makeLink("l2") };
+  std::vector<Joint> joints{ makeJoint("j1", JointType::Revolute, 0, 1, 0.3, 1.0),
+    makeJoint("j2", JointType::Prismatic, 1, 2, -0.5, -0.1) };
   const RobotModel m("n", links, joints);
   const Eigen::VectorXd q = m.neutral();
   EXPECT_DOUBLE_EQ(q[0], 0.3);
@@ -108,23 +108,23 @@ TEST(RobotModel, NeutralIsZeroClampedIntoLimits)
 TEST(RobotModel, MimicChainsFollowTheirLeader)
 {
   // l0 -j0-> l1 -j1 (mimic j0: 2x+0.1)-> l2 -j2 (mimic j1: -1x+0.5)-> l3
-  std::vector<Link> links{makeLink("l0"), makeLink("l1"), makeLink("l2"), makeLink("l3")};
-  std::vector<Joint> joints{makeJoint("j0", JointType::Revolute, 0, 1, -2, 2),
-      makeJoint("j1", JointType::Revolute, 1, 2, -5, 5),
-      makeJoint("j2", JointType::Revolute, 2, 3, -5, 5)};
+  std::vector<Link> links{ makeLink("l0"), makeLink("l1"), makeLink("l2"), makeLink("l3") };
+  std::vector<Joint> joints{ makeJoint("j0", JointType::Revolute, 0, 1, -2, 2),
+    makeJoint("j1", JointType::Revolute, 1, 2, -5, 5),
+    makeJoint("j2", JointType::Revolute, 2, 3, -5, 5) };
   // Listed in reverse so the mimic indices must be remapped by the reordering.
-  std::vector<Joint> rev{joints[2], joints[1], joints[0]};
-  rev[0].mimicJoint = 1;  // j2 mimics j1
+  std::vector<Joint> rev{ joints[2], joints[1], joints[0] };
+  rev[0].mimicJoint = 1; // j2 mimics j1
   rev[0].mimicMultiplier = -1.0;
   rev[0].mimicOffset = 0.5;
-  rev[1].mimicJoint = 2;  // j1 mimics j0
+  rev[1].mimicJoint = 2; // j1 mimics j0
   rev[1].mimicMultiplier = 2.0;
   rev[1].mimicOffset = 0.1;
   const RobotModel m("mimic", links, rev);
   ASSERT_EQ(m.joint(0).name, "j0");
   EXPECT_EQ(m.joint(1).mimicJoint, 0);
   EXPECT_EQ(m.joint(2).mimicJoint, 1);
-  EXPECT_EQ(m.independentVariables(), (std::vector<int>{0}));
+  EXPECT_EQ(m.independentVariables(), (std::vector<int>{ 0 }));
   Eigen::VectorXd q(3);
   q << 0.7, 99.0, -99.0;
   m.applyMimic(q);
@@ -138,14 +138,14 @@ TEST(RobotModel, MimicChainsFollowTheirLeader)
 
 TEST(RobotModel, ChainToAndJointsBetween)
 {
-  std::vector<Link> links{makeLink("r"), makeLink("a"), makeLink("b"), makeLink("c")};
-  std::vector<Joint> joints{makeJoint("ra", JointType::Revolute, 0, 1),
-      makeJoint("ab", JointType::Fixed, 1, 2), makeJoint("bc", JointType::Prismatic, 2, 3)};
+  std::vector<Link> links{ makeLink("r"), makeLink("a"), makeLink("b"), makeLink("c") };
+  std::vector<Joint> joints{ makeJoint("ra", JointType::Revolute, 0, 1),
+    makeJoint("ab", JointType::Fixed, 1, 2), makeJoint("bc", JointType::Prismatic, 2, 3) };
   const RobotModel m("chain", links, joints);
-  EXPECT_EQ(m.chainTo(3), (std::vector<int>{0, 1, 2, 3}));
-  EXPECT_EQ(m.chainTo(0), (std::vector<int>{0}));
-  EXPECT_EQ(m.jointsBetween(0, 3), (std::vector<int>{0, 2}));  // the fixed joint is skipped
-  EXPECT_EQ(m.jointsBetween(1, 3), (std::vector<int>{2}));
+  EXPECT_EQ(m.chainTo(3), (std::vector<int>{ 0, 1, 2, 3 }));
+  EXPECT_EQ(m.chainTo(0), (std::vector<int>{ 0 }));
+  EXPECT_EQ(m.jointsBetween(0, 3), (std::vector<int>{ 0, 2 })); // the fixed joint is skipped
+  EXPECT_EQ(m.jointsBetween(1, 3), (std::vector<int>{ 2 }));
   EXPECT_TRUE(m.jointsBetween(2, 2).empty());
   EXPECT_THROW(m.jointsBetween(3, 1), InvalidArgument);
   EXPECT_THROW(m.chainTo(7), InvalidArgument);
@@ -153,57 +153,61 @@ TEST(RobotModel, ChainToAndJointsBetween)
 
 TEST(RobotModel, RejectsBadTrees)
 {
-  auto links3 = [] { return std::vector<Link>{makeLink("a"), makeLink("b"), makeLink("c")}; };
+  auto links3 = [] { return std::vector<Link>{ makeLink("a"), makeLink("b"), makeLink("c") }; };
   // Two roots.
-  EXPECT_THROW(RobotModel("x", links3(), {makeJoint("j", JointType::Fixed, 0, 1)}),
-      InvalidArgument);
+  EXPECT_THROW(
+    RobotModel("x", links3(), { makeJoint("j", JointType::Fixed, 0, 1) }), InvalidArgument);
   // Cycle b -> c -> b beside root a.
-  EXPECT_THROW(RobotModel("x", links3(),
-                   {makeJoint("j1", JointType::Fixed, 1, 2), makeJoint("j2", JointType::Fixed, 2, 1)}),
-      InvalidArgument);
+  EXPECT_THROW(
+    RobotModel("x", links3(),
+      { makeJoint("j1", JointType::Fixed, 1, 2), makeJoint("j2", JointType::Fixed, 2, 1) }),
+    InvalidArgument);
   // Unknown link index.
-  EXPECT_THROW(RobotModel("x", links3(),
-                   {makeJoint("j1", JointType::Fixed, 0, 1), makeJoint("j2", JointType::Fixed, 1, 5)}),
-      InvalidArgument);
+  EXPECT_THROW(
+    RobotModel("x", links3(),
+      { makeJoint("j1", JointType::Fixed, 0, 1), makeJoint("j2", JointType::Fixed, 1, 5) }),
+    InvalidArgument);
   // A link with two parents.
-  EXPECT_THROW(RobotModel("x", links3(),
-                   {makeJoint("j1", JointType::Fixed, 0, 2), makeJoint("j2", JointType::Fixed, 1, 2)}),
-      InvalidArgument);
+  EXPECT_THROW(
+    RobotModel("x", links3(),
+      { makeJoint("j1", JointType::Fixed, 0, 2), makeJoint("j2", JointType::Fixed, 1, 2) }),
+    InvalidArgument);
   // Zero axis.
   Joint z = makeJoint("j1", JointType::Revolute, 0, 1);
   z.axis.setZero();
-  EXPECT_THROW(RobotModel("x", links3(), {z, makeJoint("j2", JointType::Fixed, 1, 2)}),
-      InvalidArgument);
+  EXPECT_THROW(
+    RobotModel("x", links3(), { z, makeJoint("j2", JointType::Fixed, 1, 2) }), InvalidArgument);
   // lower > upper.
   EXPECT_THROW(RobotModel("x", links3(),
-                   {makeJoint("j1", JointType::Revolute, 0, 1, 1.0, -1.0),
-                       makeJoint("j2", JointType::Fixed, 1, 2)}),
-      InvalidArgument);
+                 { makeJoint("j1", JointType::Revolute, 0, 1, 1.0, -1.0),
+                   makeJoint("j2", JointType::Fixed, 1, 2) }),
+    InvalidArgument);
   // Non-finite origin.
   Joint nf = makeJoint("j1", JointType::Fixed, 0, 1);
   nf.origin.translation().x() = std::numeric_limits<double>::infinity();
-  EXPECT_THROW(RobotModel("x", links3(), {nf, makeJoint("j2", JointType::Fixed, 1, 2)}),
-      InvalidArgument);
+  EXPECT_THROW(
+    RobotModel("x", links3(), { nf, makeJoint("j2", JointType::Fixed, 1, 2) }), InvalidArgument);
   // Non-finite limit.
   EXPECT_THROW(RobotModel("x", links3(),
-                   {makeJoint("j1", JointType::Prismatic, 0, 1, 0.0, std::nan("")),
-                       makeJoint("j2", JointType::Fixed, 1, 2)}),
-      InvalidArgument);
+                 { makeJoint("j1", JointType::Prismatic, 0, 1, 0.0, std::nan("")),
+                   makeJoint("j2", JointType::Fixed, 1, 2) }),
+    InvalidArgument);
   // Duplicate link names.
-  EXPECT_THROW(RobotModel("x", {makeLink("a"), makeLink("a")}, {makeJoint("j", JointType::Fixed, 0, 1)}),
-      InvalidArgument);
+  EXPECT_THROW(
+    RobotModel("x", { makeLink("a"), makeLink("a") }, { makeJoint("j", JointType::Fixed, 0, 1) }),
+    InvalidArgument);
 }
 
 TEST(RobotModel, RejectsMimicCycles)
 {
-  std::vector<Link> links{makeLink("a"), makeLink("b"), makeLink("c")};
+  std::vector<Link> links{ makeLink("a"), makeLink("b"), makeLink("c") };
   Joint j1 = makeJoint("j1", JointType::Revolute, 0, 1);
   Joint j2 = makeJoint("j2", JointType::Revolute, 1, 2);
   j1.mimicJoint = 1;
   j2.mimicJoint = 0;
   try
   {
-    RobotModel("x", links, {j1, j2});
+    RobotModel("x", links, { j1, j2 });
     FAIL() << "no throw";
   }
   catch (const InvalidArgument& e)
@@ -212,15 +216,15 @@ TEST(RobotModel, RejectsMimicCycles)
   }
   Joint self = makeJoint("j1", JointType::Revolute, 0, 1);
   self.mimicJoint = 0;
-  EXPECT_THROW(RobotModel("x", links, {self, makeJoint("j2", JointType::Fixed, 1, 2)}),
-      InvalidArgument);
+  EXPECT_THROW(
+    RobotModel("x", links, { self, makeJoint("j2", JointType::Fixed, 1, 2) }), InvalidArgument);
 }
 
 TEST(RobotModel, NormalisesAxes)
 {
   Joint j = makeJoint("j", JointType::Revolute, 0, 1);
   j.axis = Eigen::Vector3d(0, 3, 4);
-  const RobotModel m("x", {makeLink("a"), makeLink("b")}, {j});
+  const RobotModel m("x", { makeLink("a"), makeLink("b") }, { j });
   EXPECT_TRUE(test::isApprox(m.joint(0).axis, Eigen::Vector3d(0, 0.6, 0.8), 1e-15));
 }
 
@@ -229,7 +233,7 @@ TEST(Geometry, ToMeshGivesTheShapeInTheGeometryFrame)
   Geometry g;
   g.kind = Geometry::Kind::Box;
   g.size = Eigen::Vector3d(0.2, 0.4, 0.6);
-  g.origin.translation() = Eigen::Vector3d(5, 5, 5);  // must not be applied
+  g.origin.translation() = Eigen::Vector3d(5, 5, 5); // must not be applied
   const Mesh box = g.toMesh();
   ASSERT_FALSE(box.empty());
   const Eigen::AlignedBox3d b = box.bounds();
