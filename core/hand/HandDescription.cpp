@@ -1,0 +1,264 @@
+#include "hand/HandDescription.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "util/Error.h"
+
+namespace graspbox
+{
+
+int HandDescription::fingerIndex(const std::string& name) const
+{
+  for (std::size_t i = 0; i < fingers.size(); ++i)
+    if (fingers[i].name == name)
+      return static_cast<int>(i);
+  return -1;
+}
+
+const GraspStyle* HandDescription::style(int id) const
+{
+  for (const auto& s : styles)
+    if (s.id == id)
+      return &s;
+  return nullptr;
+}
+
+std::vector<int> HandDescription::handVariables() const
+{
+  std::vector<int> v;
+  for (const auto& f : fingers)
+    v.insert(v.end(), f.variables.begin(), f.variables.end());
+  return v;
+}
+
+namespace
+{
+
+bool sameArm(const ArmDescription& a, const ArmDescription& b)
+{
+  return a.baseLink == b.baseLink && a.joints == b.joints && a.wristJoints == b.wristJoints;
+}
+
+bool sameFinger(const FingerDescription& a, const FingerDescription& b)
+{
+  return a.name == b.name && a.joints == b.joints && a.contactLinks == b.contactLinks &&
+         a.closingJoint == b.closingJoint;
+}
+
+std::string quoted(const std::string& s)
+{
+  return "'" + s + "'";
+}
+
+int needLink(const RobotModel& robot, const std::string& name, const std::string& what)
+{
+  const int i = robot.linkIndex(name);
+  if (i < 0)
+    throw InvalidArgument(what + ": unknown link " + quoted(name));
+  return i;
+}
+
+int needMovableJoint(const RobotModel& robot, const std::string& name, const std::string& what)
+{
+  const int i = robot.jointIndex(name);
+  if (i < 0)
+    throw InvalidArgument(what + ": unknown joint " + quoted(name));
+  if (!robot.joint(i).movable())
+    throw InvalidArgument(what + ": joint " + quoted(name) + " is fixed");
+  return i;
+}
+
+// A posture over the hand joints: known, hand joints only, every non-mimic hand joint given,
+// mimic values consistent, within limits.
+void checkPosture(const RobotModel& robot, const std::map<std::string, double>& posture,
+  const std::set<int>& handJoints, const std::string& what)
+{
+  Eigen::VectorXd q = robot.neutral();
+  for (const auto& [name, value] : posture)
+  {
+    const int j = needMovableJoint(robot, name, what);
+    if (!handJoints.count(j))
+      throw InvalidArgument(what + ": joint " + quoted(name) + " is not a finger joint");
+    if (!std::isfinite(value))
+      throw InvalidArgument(what + ": joint " + quoted(name) + " value is not finite");
+    q[robot.joint(j).variable] = value;
+  }
+  for (int j : handJoints)
+    if (!robot.joint(j).isMimic() && !posture.count(robot.joint(j).name))
+      throw InvalidArgument(what + ": misses joint " + quoted(robot.joint(j).name));
+  Eigen::VectorXd derived = q;
+  robot.applyMimic(derived);
+  for (const auto& [name, value] : posture)
+  {
+    const Joint& jt = robot.joint(robot.jointIndex(name));
+    if (jt.isMimic() && std::abs(derived[jt.variable] - value) > 1e-6)
+      throw InvalidArgument(what + ": mimic joint " + quoted(name) + " = " + std::to_string(value) +
+                            " disagrees with its leader (" + std::to_string(derived[jt.variable]) +
+                            ")");
+    if (jt.type != JointType::Continuous &&
+        (value < jt.lower - 1e-9 || value > jt.upper + 1e-9))
+      throw InvalidArgument(what + ": joint " + quoted(name) + " = " + std::to_string(value) +
+                            " outside its limits [" + std::to_string(jt.lower) + ", " +
+                            std::to_string(jt.upper) + "]");
+  }
+}
+
+}  // namespace
+
+bool operator==(const HandDescription& a, const HandDescription& b)
+{
+  if (a.version != b.version || a.robotFile != b.robotFile || a.palmLink != b.palmLink ||
+      !sameArm(a.arm, b.arm) || a.fingers.size() != b.fingers.size() ||
+      a.openPosture != b.openPosture || a.styles != b.styles)
+    return false;
+  for (std::size_t i = 0; i < a.fingers.size(); ++i)
+    if (!sameFinger(a.fingers[i], b.fingers[i]))
+      return false;
+  return true;
+}
+
+void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
+{
+  hand.palmLinkIndex = needLink(robot, hand.palmLink, "palm_link");
+
+  // arm
+  ArmDescription& arm = hand.arm;
+  arm.baseLinkIndex = needLink(robot, arm.baseLink, "arm");
+  if (arm.joints.empty())
+    throw InvalidArgument("arm: no joints");
+  const std::vector<int> chain = robot.jointsBetween(arm.baseLinkIndex, hand.palmLinkIndex);
+  arm.jointIndices.clear();
+  arm.variables.clear();
+  arm.wristVariables.clear();
+  std::set<int> armJoints;
+  for (const auto& name : arm.joints)
+  {
+    const int j = needMovableJoint(robot, name, "arm");
+    if (std::find(chain.begin(), chain.end(), j) == chain.end())
+      throw InvalidArgument("arm: joint " + quoted(name) + " is not between base link " +
+                            quoted(arm.baseLink) + " and palm link " + quoted(hand.palmLink));
+    if (!armJoints.insert(j).second)
+      throw InvalidArgument("arm: joint " + quoted(name) + " listed twice");
+    arm.jointIndices.push_back(j);
+    arm.variables.push_back(robot.joint(j).variable);
+  }
+  for (const auto& name : arm.wristJoints)
+  {
+    const int j = needMovableJoint(robot, name, "arm: wrist_joints");
+    if (!armJoints.count(j))
+      throw InvalidArgument("arm: wrist joint " + quoted(name) + " is not an arm joint");
+    arm.wristVariables.push_back(robot.joint(j).variable);
+  }
+
+  // fingers
+  if (hand.fingers.empty())
+    throw InvalidArgument("fingers: none given");
+  std::set<int> handJoints;
+  std::set<std::string> fingerNames;
+  for (auto& f : hand.fingers)
+  {
+    const std::string what = "finger " + quoted(f.name);
+    if (f.name.empty())
+      throw InvalidArgument("fingers: a finger has no name");
+    if (!fingerNames.insert(f.name).second)
+      throw InvalidArgument(what + ": defined twice");
+    if (f.joints.empty())
+      throw InvalidArgument(what + ": no joints");
+    f.jointIndices.clear();
+    f.variables.clear();
+    f.contactLinkIndices.clear();
+    for (const auto& name : f.joints)
+    {
+      const int j = needMovableJoint(robot, name, what);
+      if (armJoints.count(j))
+        throw InvalidArgument(what + ": joint " + quoted(name) + " is an arm joint");
+      if (!handJoints.insert(j).second)
+        throw InvalidArgument(what + ": joint " + quoted(name) + " belongs to another finger");
+      f.jointIndices.push_back(j);
+      f.variables.push_back(robot.joint(j).variable);
+    }
+    if (f.contactLinks.empty())
+      throw InvalidArgument(what + ": no contact_links");
+    for (const auto& name : f.contactLinks)
+      f.contactLinkIndices.push_back(needLink(robot, name, what));
+    const int c = needMovableJoint(robot, f.closingJoint, what);
+    if (std::find(f.jointIndices.begin(), f.jointIndices.end(), c) == f.jointIndices.end())
+      throw InvalidArgument(
+        what + ": closing joint " + quoted(f.closingJoint) + " is not one of its joints");
+    if (robot.joint(c).isMimic())
+      throw InvalidArgument(what + ": closing joint " + quoted(f.closingJoint) + " is a mimic joint");
+    f.closingJointIndex = c;
+    f.closingVariable = robot.joint(c).variable;
+  }
+
+  checkPosture(robot, hand.openPosture, handJoints, "open_posture");
+
+  // styles
+  std::set<int> ids;
+  for (auto& s : hand.styles)
+  {
+    const std::string what = "style " + std::to_string(s.id);
+    if (!ids.insert(s.id).second)
+      throw InvalidArgument(what + ": duplicate style id");
+    if (s.name.empty())
+      throw InvalidArgument(what + ": no name");
+    if (!(s.m_max > 0.0) || !std::isfinite(s.m_max))
+      throw InvalidArgument(what + ": m_max must be > 0 kg");
+    validateGrc(s.grc, what);
+    if (s.fingers.empty())
+      throw InvalidArgument(what + ": no fingers");
+    std::set<std::string> used;
+    for (auto& sf : s.fingers)
+    {
+      const int fi = hand.fingerIndex(sf.finger);
+      if (fi < 0)
+        throw InvalidArgument(what + ": unknown finger " + quoted(sf.finger));
+      if (!used.insert(sf.finger).second)
+        throw InvalidArgument(what + ": finger " + quoted(sf.finger) + " listed twice");
+      const FingerDescription& f = hand.fingers[fi];
+      sf.fingerIndex = fi;
+      if (sf.contactLinks.empty())
+        sf.contactLinks = f.contactLinks;
+      if (sf.closingJoint.empty())
+        sf.closingJoint = f.closingJoint;
+      sf.contactLinkIndices.clear();
+      for (const auto& name : sf.contactLinks)
+        sf.contactLinkIndices.push_back(needLink(robot, name, what));
+      const int c = needMovableJoint(robot, sf.closingJoint, what);
+      if (std::find(f.jointIndices.begin(), f.jointIndices.end(), c) == f.jointIndices.end())
+        throw InvalidArgument(what + ": closing joint " + quoted(sf.closingJoint) +
+                              " is not a joint of finger " + quoted(f.name));
+      if (robot.joint(c).isMimic())
+        throw InvalidArgument(
+          what + ": closing joint " + quoted(sf.closingJoint) + " is a mimic joint");
+      if (sf.closingSign != 1.0 && sf.closingSign != -1.0)
+        throw InvalidArgument(what + ": closing sign of finger " + quoted(sf.finger) +
+                              " must be 1 or -1");
+      sf.closingJointIndex = c;
+      sf.closingVariable = robot.joint(c).variable;
+    }
+    checkPosture(robot, s.referencePosture, handJoints, what + ": reference_posture");
+  }
+}
+
+Eigen::VectorXd applyPosture(const RobotModel& robot, const Eigen::VectorXd& q,
+  const std::map<std::string, double>& posture)
+{
+  if (q.size() != robot.dof())
+    throw InvalidArgument("applyPosture: q has " + std::to_string(q.size()) +
+                          " entries, the robot " + std::to_string(robot.dof()));
+  Eigen::VectorXd out = q;
+  for (const auto& [name, value] : posture)
+  {
+    const int j = robot.jointIndex(name);
+    if (j < 0 || !robot.joint(j).movable())
+      throw InvalidArgument("applyPosture: " + quoted(name) + " is not a movable joint");
+    out[robot.joint(j).variable] = value;
+  }
+  robot.applyMimic(out);
+  return out;
+}
+
+}  // namespace graspbox

@@ -1,0 +1,92 @@
+#pragma once
+// What the planner must know about a hand/arm beyond its URDF: the palm link (its frame is the
+// palm frame of the GRCs), the arm chain, the fingers (joints, contact links, closing joints), the
+// open posture used on the approach path, and the grasping styles. Names are kept alongside the
+// RobotModel indices they resolve to, so a description can be written back (io/HandFile.h).
+// File format: docs/hand-file.md.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hand/GraspStyle.h"
+#include "model/RobotModel.h"
+
+namespace graspbox
+{
+
+struct ArmDescription
+{
+  std::string baseLink;                 ///< the arm's fixed base (e.g. the torso)
+  std::vector<std::string> joints;      ///< the arm's joints from the base to the palm
+  std::vector<std::string> wristJoints;  ///< the subset that orients the palm (paper: wrist norm)
+
+  int baseLinkIndex = -1;
+  std::vector<int> jointIndices;       ///< RobotModel joint indices of `joints`
+  std::vector<int> variables;          ///< q indices of `joints`
+  std::vector<int> wristVariables;     ///< q indices of `wristJoints`
+};
+
+struct FingerDescription
+{
+  std::string name;                       ///< e.g. "thumb"
+  std::vector<std::string> joints;        ///< every joint of the finger, mimic ones included
+  std::vector<std::string> contactLinks;  ///< links meant to touch the object (default for styles)
+  std::string closingJoint;               ///< the joint closing the finger (default for styles)
+
+  std::vector<int> jointIndices;
+  std::vector<int> variables;
+  std::vector<int> contactLinkIndices;
+  int closingJointIndex = -1;
+  int closingVariable = -1;
+};
+
+struct HandDescription
+{
+  int version = 1;          ///< format version the description was read with / is written as
+  std::string sourceFile;   ///< the file it was loaded from ("" when built in code)
+  std::string robotFile;    ///< the robot URDF as written in the file (relative to that file)
+  std::string palmLink;
+  ArmDescription arm;
+  std::vector<FingerDescription> fingers;
+  /// Every hand joint's value with the fingers fully open (used on the approach path).
+  std::map<std::string, double> openPosture;
+  std::vector<GraspStyle> styles;
+
+  int palmLinkIndex = -1;
+
+  /// Index into `fingers`, -1 when absent.
+  int fingerIndex(const std::string& name) const;
+  /// nullptr when no style has this id.
+  const GraspStyle* style(int id) const;
+  /// q indices of every finger joint (mimic ones included), finger by finger.
+  std::vector<int> handVariables() const;
+};
+
+/// Descriptions are equal when every named field is (sourceFile and the derived indices are not
+/// compared).
+bool operator==(const HandDescription& a, const HandDescription& b);
+inline bool operator!=(const HandDescription& a, const HandDescription& b)
+{
+  return !(a == b);
+}
+
+/// Checks `hand` against `robot` and fills every index. Checks: palm and base links exist; arm
+/// joints exist, are movable and lie between the base link and the palm; wrist joints are arm
+/// joints; finger names are unique, finger joints exist, are movable, belong to one finger only and
+/// are not arm joints; contact links exist; a closing joint is a non-mimic joint of its finger;
+/// the open posture and every reference posture give every non-mimic hand joint, name only hand
+/// joints, agree with the mimic relations (1e-6) and lie within the joint limits (1e-9); styles
+/// have unique ids, a name, m_max > 0, a valid GRC (validateGrc), at least one finger, each known
+/// and used once, closing signs of +-1.
+/// Throws InvalidArgument with a one-line reason, e.g. "style 229: unknown joint 'x'".
+void resolveHandDescription(HandDescription& hand, const RobotModel& robot);
+
+/// q with the joints named in `posture` set to the given values, then every mimic variable derived
+/// from its leader (RobotModel::applyMimic). Throws InvalidArgument when q.size() != robot.dof()
+/// or a name is not a movable joint of `robot`.
+Eigen::VectorXd applyPosture(const RobotModel& robot, const Eigen::VectorXd& q,
+  const std::map<std::string, double>& posture);
+
+}  // namespace graspbox

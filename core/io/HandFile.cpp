@@ -1,0 +1,489 @@
+// Hand description files: YAML in, YAML out (docs/hand-file.md). yaml-cpp stays in this file.
+#include "io/HandFile.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <set>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <yaml-cpp/yaml.h>
+
+#include "util/Error.h"
+#include "util/Log.h"
+
+namespace graspbox
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+constexpr int kVersion = 1;
+
+// ------------------------------------------------------------------------------------------ read
+
+struct Reader
+{
+  std::string file;
+
+  [[noreturn]] void fail(const std::string& fault) const
+  {
+    throw LoadError(file, fault);
+  }
+
+  void warnUnknown(const YAML::Node& map, const std::set<std::string>& known,
+    const std::string& where) const
+  {
+    for (const auto& kv : map)
+    {
+      const std::string key = kv.first.Scalar();
+      if (!known.count(key))
+        log::warn(file + ": " + where + "unknown key '" + key + "' ignored");
+    }
+  }
+
+  YAML::Node need(const YAML::Node& map, const char* key, const std::string& where) const
+  {
+    const YAML::Node n = map[key];
+    if (!n.IsDefined() || n.IsNull())
+      fail(where + "missing '" + key + "'");
+    return n;
+  }
+
+  std::string str(const YAML::Node& n, const std::string& what) const
+  {
+    if (!n.IsScalar())
+      fail(what + " must be a string");
+    return n.Scalar();
+  }
+
+  double num(const YAML::Node& n, const std::string& what) const
+  {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v))
+      fail(what + " must be a number");
+    if (!std::isfinite(v))
+      fail(what + " must be finite");
+    return v;
+  }
+
+  int integer(const YAML::Node& n, const std::string& what) const
+  {
+    int v = 0;
+    if (!n.IsScalar() || !YAML::convert<int>::decode(n, v))
+      fail(what + " must be an integer");
+    return v;
+  }
+
+  Eigen::Vector3d vec3(const YAML::Node& n, const std::string& what) const
+  {
+    if (!n.IsSequence() || n.size() != 3)
+      fail(what + " must be a list of 3 numbers");
+    return Eigen::Vector3d(num(n[0], what), num(n[1], what), num(n[2], what));
+  }
+
+  std::vector<std::string> names(const YAML::Node& n, const std::string& what) const
+  {
+    std::vector<std::string> out;
+    if (n.IsScalar())
+      out.push_back(n.Scalar());
+    else if (n.IsSequence())
+      for (const auto& e : n)
+        out.push_back(str(e, what));
+    else
+      fail(what + " must be a name or a list of names");
+    return out;
+  }
+
+  std::map<std::string, double> posture(const YAML::Node& n, const std::string& what) const
+  {
+    if (!n.IsMap())
+      fail(what + " must be a map joint: value");
+    std::map<std::string, double> out;
+    for (const auto& kv : n)
+      out[kv.first.Scalar()] = num(kv.second, what + " '" + kv.first.Scalar() + "'");
+    return out;
+  }
+};
+
+YAML::Node parseFile(const std::string& file)
+{
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    throw LoadError(file, "cannot read: no such file");
+  try
+  {
+    YAML::Node root = YAML::LoadFile(file);
+    if (!root.IsMap())
+      throw LoadError(file, "not a hand file (expected a YAML map)");
+    return root;
+  }
+  catch (const YAML::ParserException& e)
+  {
+    throw LoadError(file, "malformed YAML: line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  catch (const YAML::BadFile&)
+  {
+    throw LoadError(file, "cannot read");
+  }
+}
+
+HandDescription parseHand(const Reader& r, const YAML::Node& root)
+{
+  HandDescription hand;
+  r.warnUnknown(root,
+    {"graspbox_hand", "robot", "palm_link", "arm", "fingers", "open_posture", "styles"}, "");
+  const YAML::Node version = root["graspbox_hand"];
+  if (!version.IsDefined())
+    r.fail("missing 'graspbox_hand' (format version); not a hand file?");
+  hand.version = r.integer(version, "graspbox_hand");
+  if (hand.version < 1 || hand.version > kVersion)
+    r.fail("unsupported graspbox_hand version " + std::to_string(hand.version) +
+           " (this build reads " + std::to_string(kVersion) + ")");
+  hand.robotFile = r.str(r.need(root, "robot", ""), "robot");
+  hand.palmLink = r.str(r.need(root, "palm_link", ""), "palm_link");
+
+  const YAML::Node arm = r.need(root, "arm", "");
+  if (!arm.IsMap())
+    r.fail("arm must be a map");
+  r.warnUnknown(arm, {"base_link", "joints", "wrist_joints"}, "arm: ");
+  hand.arm.baseLink = r.str(r.need(arm, "base_link", "arm: "), "arm: base_link");
+  hand.arm.joints = r.names(r.need(arm, "joints", "arm: "), "arm: joints");
+  if (arm["wrist_joints"].IsDefined())
+    hand.arm.wristJoints = r.names(arm["wrist_joints"], "arm: wrist_joints");
+
+  const YAML::Node fingers = r.need(root, "fingers", "");
+  if (!fingers.IsSequence())
+    r.fail("fingers must be a list");
+  for (const auto& fn : fingers)
+  {
+    if (!fn.IsMap())
+      r.fail("fingers: each finger must be a map");
+    FingerDescription f;
+    f.name = r.str(r.need(fn, "name", "fingers: "), "fingers: name");
+    const std::string w = "finger '" + f.name + "': ";
+    r.warnUnknown(fn, {"name", "joints", "contact_links", "closing_joint"}, w);
+    f.joints = r.names(r.need(fn, "joints", w), w + "joints");
+    f.contactLinks = r.names(r.need(fn, "contact_links", w), w + "contact_links");
+    f.closingJoint = r.str(r.need(fn, "closing_joint", w), w + "closing_joint");
+    hand.fingers.push_back(std::move(f));
+  }
+
+  hand.openPosture = r.posture(r.need(root, "open_posture", ""), "open_posture");
+
+  const YAML::Node styles = r.need(root, "styles", "");
+  if (!styles.IsSequence())
+    r.fail("styles must be a list");
+  for (const auto& sn : styles)
+  {
+    if (!sn.IsMap())
+      r.fail("styles: each style must be a map");
+    GraspStyle s;
+    s.id = r.integer(r.need(sn, "id", "styles: "), "styles: id");
+    const std::string w = "style " + std::to_string(s.id) + ": ";
+    r.warnUnknown(sn,
+      {"id", "name", "type", "m_max", "grc", "fingers", "contact_links", "closing_joints",
+        "closing_signs", "reference_posture"},
+      w);
+    s.name = r.str(r.need(sn, "name", w), w + "name");
+    const std::string type = r.str(r.need(sn, "type", w), w + "type");
+    if (type == "fingertip")
+      s.type = GraspType::Fingertip;
+    else if (type == "enveloping")
+      s.type = GraspType::Enveloping;
+    else
+      r.fail(w + "type must be 'fingertip' or 'enveloping', not '" + type + "'");
+    s.m_max = r.num(r.need(sn, "m_max", w), w + "m_max");
+    const YAML::Node grc = r.need(sn, "grc", w);
+    if (!grc.IsMap())
+      r.fail(w + "grc must be a map");
+    r.warnUnknown(grc, {"position", "rpy", "edges", "approach"}, w + "grc: ");
+    s.grc.position = r.vec3(r.need(grc, "position", w + "grc: "), w + "grc position");
+    s.grc.rpy = grc["rpy"].IsDefined() ? r.vec3(grc["rpy"], w + "grc rpy") : Eigen::Vector3d::Zero();
+    s.grc.edges = r.vec3(r.need(grc, "edges", w + "grc: "), w + "grc edges");
+    s.grc.approach = r.vec3(r.need(grc, "approach", w + "grc: "), w + "grc approach");
+    for (const auto& name : r.names(r.need(sn, "fingers", w), w + "fingers"))
+    {
+      StyleFinger sf;
+      sf.finger = name;
+      s.fingers.push_back(sf);
+    }
+    // Optional per-finger overrides; keys must be fingers of this style.
+    auto perFinger = [&](const char* key) {
+      const YAML::Node m = sn[key];
+      if (!m.IsDefined() || m.IsNull())
+        return std::map<std::string, YAML::Node>();
+      if (!m.IsMap())
+        r.fail(w + key + " must be a map finger: value");
+      std::map<std::string, YAML::Node> out;
+      for (const auto& kv : m)
+      {
+        bool found = false;
+        for (const auto& sf : s.fingers)
+          found = found || sf.finger == kv.first.Scalar();
+        if (!found)
+          r.fail(w + key + ": finger '" + kv.first.Scalar() + "' is not one of the style's fingers");
+        out[kv.first.Scalar()] = kv.second;
+      }
+      return out;
+    };
+    const auto contacts = perFinger("contact_links");
+    const auto closing = perFinger("closing_joints");
+    const auto signs = perFinger("closing_signs");
+    for (auto& sf : s.fingers)
+    {
+      if (contacts.count(sf.finger))
+        sf.contactLinks = r.names(contacts.at(sf.finger), w + "contact_links");
+      if (closing.count(sf.finger))
+        sf.closingJoint = r.str(closing.at(sf.finger), w + "closing_joints");
+      if (signs.count(sf.finger))
+        sf.closingSign = r.num(signs.at(sf.finger), w + "closing_signs");
+    }
+    s.referencePosture = r.posture(r.need(sn, "reference_posture", w), w + "reference_posture");
+    hand.styles.push_back(std::move(s));
+  }
+  return hand;
+}
+
+// ----------------------------------------------------------------------------------------- write
+
+// The shortest decimal that reads back as exactly `v`.
+std::string number(double v)
+{
+  if (!std::isfinite(v))
+    throw InvalidArgument("saveHandFile: non-finite number");
+  if (v == 0.0)
+    return "0";
+  char buf[40];
+  for (int precision = 1; precision <= 17; ++precision)
+  {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v)
+      break;
+  }
+  return buf;
+}
+
+void emitVec(YAML::Emitter& out, const Eigen::Vector3d& v)
+{
+  out << YAML::Flow << YAML::BeginSeq << number(v.x()) << number(v.y()) << number(v.z())
+      << YAML::EndSeq;
+}
+
+void emitNames(YAML::Emitter& out, const std::vector<std::string>& names)
+{
+  if (names.size() == 1)
+  {
+    out << names.front();
+    return;
+  }
+  out << YAML::Flow << YAML::BeginSeq;
+  for (const auto& n : names)
+    out << n;
+  out << YAML::EndSeq;
+}
+
+void emitPosture(YAML::Emitter& out, const std::map<std::string, double>& posture)
+{
+  out << YAML::Flow << YAML::BeginMap;
+  for (const auto& [name, value] : posture)
+    out << YAML::Key << name << YAML::Value << number(value);
+  out << YAML::EndMap;
+}
+
+std::string emitHand(const HandDescription& hand, const std::string& robotFile)
+{
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "graspbox_hand" << YAML::Value << kVersion;
+  out << YAML::Key << "robot" << YAML::Value << robotFile;
+  out << YAML::Key << "palm_link" << YAML::Value << hand.palmLink;
+  out << YAML::Key << "arm" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "base_link" << YAML::Value << hand.arm.baseLink;
+  out << YAML::Key << "joints" << YAML::Value << YAML::Flow << hand.arm.joints;
+  out << YAML::Key << "wrist_joints" << YAML::Value << YAML::Flow << hand.arm.wristJoints;
+  out << YAML::EndMap;
+  out << YAML::Key << "fingers" << YAML::Value << YAML::BeginSeq;
+  for (const auto& f : hand.fingers)
+  {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "name" << YAML::Value << f.name;
+    out << YAML::Key << "joints" << YAML::Value << YAML::Flow << f.joints;
+    out << YAML::Key << "contact_links" << YAML::Value << YAML::Flow << f.contactLinks;
+    out << YAML::Key << "closing_joint" << YAML::Value << f.closingJoint;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "open_posture" << YAML::Value;
+  emitPosture(out, hand.openPosture);
+  out << YAML::Key << "styles" << YAML::Value << YAML::BeginSeq;
+  for (const auto& s : hand.styles)
+  {
+    out << YAML::BeginMap;
+    out << YAML::Key << "id" << YAML::Value << s.id;
+    out << YAML::Key << "name" << YAML::Value << s.name;
+    out << YAML::Key << "type" << YAML::Value << graspTypeName(s.type);
+    out << YAML::Key << "m_max" << YAML::Value << number(s.m_max);
+    out << YAML::Key << "grc" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "position" << YAML::Value;
+    emitVec(out, s.grc.position);
+    out << YAML::Key << "rpy" << YAML::Value;
+    emitVec(out, s.grc.rpy);
+    out << YAML::Key << "edges" << YAML::Value;
+    emitVec(out, s.grc.edges);
+    out << YAML::Key << "approach" << YAML::Value;
+    emitVec(out, s.grc.approach);
+    out << YAML::EndMap;
+    out << YAML::Key << "fingers" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& sf : s.fingers)
+      out << sf.finger;
+    out << YAML::EndSeq;
+    // Written in full (defaults resolved), so the file does not depend on the finger defaults.
+    out << YAML::Key << "contact_links" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& sf : s.fingers)
+    {
+      out << YAML::Key << sf.finger << YAML::Value;
+      emitNames(out, sf.contactLinks);
+    }
+    out << YAML::EndMap;
+    out << YAML::Key << "closing_joints" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& sf : s.fingers)
+      out << YAML::Key << sf.finger << YAML::Value << sf.closingJoint;
+    out << YAML::EndMap;
+    bool anySign = false;
+    for (const auto& sf : s.fingers)
+      anySign = anySign || sf.closingSign != 1.0;
+    if (anySign)
+    {
+      out << YAML::Key << "closing_signs" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      for (const auto& sf : s.fingers)
+        if (sf.closingSign != 1.0)
+          out << YAML::Key << sf.finger << YAML::Value << number(sf.closingSign);
+      out << YAML::EndMap;
+    }
+    out << YAML::Key << "reference_posture" << YAML::Value;
+    emitPosture(out, s.referencePosture);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+  if (!out.good())
+    throw InvalidArgument(std::string("saveHandFile: ") + out.GetLastError());
+  return std::string("# Graspbox hand description (docs/hand-file.md)\n") + out.c_str() + "\n";
+}
+
+void writeAtomically(const std::string& file, const std::string& text)
+{
+  auto fail = [&](const std::string& reason) { throw Error(file + ": cannot write: " + reason); };
+  std::string tmpl = file + ".tmp-XXXXXX";
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0)
+    fail(std::strerror(errno));
+  const std::string tmp(name.data());
+  auto abandon = [&](const std::string& reason) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    fail(reason);
+  };
+  std::size_t done = 0;
+  while (done < text.size())
+  {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0)
+    {
+      if (errno == EINTR)
+        continue;
+      abandon(std::strerror(errno));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  // Keep an existing file's permissions; a new file gets rw-r--r-- (mkstemp made it rw-------).
+  struct stat old
+  {
+  };
+  const mode_t mode = ::stat(file.c_str(), &old) == 0 ? (old.st_mode & 07777) : 0644;
+  if (::fchmod(fd, mode) != 0 || ::fsync(fd) != 0)
+    abandon(std::strerror(errno));
+  if (::close(fd) != 0)
+  {
+    const std::string reason = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    fail(reason);
+  }
+  if (::rename(tmp.c_str(), file.c_str()) != 0)
+  {
+    const std::string reason = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    fail(reason);
+  }
+  // Make the rename itself durable; failing here loses nothing already written.
+  fs::path dir = fs::path(file).parent_path();
+  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dfd >= 0)
+  {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+}  // namespace
+
+std::string handFileRobotPath(const std::string& handFile)
+{
+  const YAML::Node root = parseFile(handFile);
+  Reader r{handFile};
+  const std::string robot = r.str(r.need(root, "robot", ""), "robot");
+  const fs::path p(robot);
+  if (p.is_absolute())
+    return robot;
+  return (fs::path(handFile).parent_path() / p).lexically_normal().string();
+}
+
+HandDescription loadHandFile(const std::string& file, const RobotModel& robot)
+{
+  const YAML::Node root = parseFile(file);
+  const Reader r{file};
+  HandDescription hand;
+  try
+  {
+    hand = parseHand(r, root);
+  }
+  catch (const YAML::Exception& e)
+  {
+    r.fail(std::string("malformed hand file: ") + e.what());
+  }
+  hand.sourceFile = file;
+  try
+  {
+    resolveHandDescription(hand, robot);
+  }
+  catch (const InvalidArgument& e)
+  {
+    r.fail(e.what());
+  }
+  return hand;
+}
+
+void saveHandFile(const HandDescription& hand, const std::string& file)
+{
+  std::string robotFile = hand.robotFile;
+  if (!hand.sourceFile.empty() && !robotFile.empty() && fs::path(robotFile).is_relative())
+  {
+    const fs::path target =
+      (fs::absolute(fs::path(hand.sourceFile)).parent_path() / robotFile).lexically_normal();
+    const fs::path rel = target.lexically_relative(fs::absolute(fs::path(file)).parent_path());
+    robotFile = rel.empty() ? target.string() : rel.string();
+  }
+  writeAtomically(file, emitHand(hand, robotFile));
+}
+
+}  // namespace graspbox
