@@ -1,7 +1,9 @@
 // Mesh operations and mass properties against analytic formulas.
 #include "TestSupport.h"
+#include "geometry/ConvexHull.h"
 #include "geometry/Mesh.h"
 #include "util/Error.h"
+#include "util/Random.h"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -342,4 +344,67 @@ TEST(Mesh, RotationKeepsVolumeAndArea)
   EXPECT_NEAR(a.volume, b.volume, 1e-15);
   EXPECT_NEAR(a.area, b.area, 1e-15);
   EXPECT_TRUE(isApprox(b.centerOfMass, T * a.centerOfMass, 1e-14));
+}
+
+TEST(ConvexHull, CubeCornersWithInteriorPoints)
+{
+  std::vector<Eigen::Vector3d> pts;
+  for (int i = 0; i < 8; ++i)
+    pts.emplace_back(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
+  Random rng(7);
+  for (int i = 0; i < 200; ++i)
+    pts.push_back(rng.uniformInBox(Eigen::Vector3d::Constant(0.49)));
+  pts.push_back({ 0.5, 0.0, 0.0 }); // on a face: not a vertex of the hull
+  const Mesh hull = convexHull(pts);
+  EXPECT_EQ(hull.triangleCount(), 12u);
+  EXPECT_EQ(hull.vertices.size(), 8u);
+  EXPECT_TRUE(isClosed(hull));
+  EXPECT_NEAR(signedVolume(hull), 1.0, 1e-12); // outward wound
+  EXPECT_TRUE(outwardFrom(hull, Eigen::Vector3d::Zero()));
+  EXPECT_NEAR(computeMassProperties(hull).area, 6.0, 1e-12);
+}
+
+TEST(ConvexHull, SpherePointsGiveTheInscribedPolyhedron)
+{
+  const double R = 0.08;
+  const Mesh sphere = makeSphere(R, 12, 24);
+  const Mesh hull = convexHull(sphere.vertices);
+  EXPECT_TRUE(isClosed(hull));
+  EXPECT_EQ(hull.vertices.size(), sphere.vertices.size());
+  const double v = signedVolume(hull);
+  // The UV sphere is convex, so its hull is the same solid: the frusta formula is exact.
+  EXPECT_NEAR(v, polygonalSphere(R, 12, 24).volume, 1e-13);
+  const double ball = 4.0 / 3.0 * kPi * R * R * R;
+  EXPECT_LT(v, ball);
+  EXPECT_GT(v, 0.97 * ball);
+}
+
+TEST(ConvexHull, DegenerateInputThrowsWithoutAborting)
+{
+  EXPECT_THROW(convexHull({}), GeometryError);
+  EXPECT_THROW(convexHull({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }), GeometryError);
+  std::vector<Eigen::Vector3d> flat;
+  for (int i = 0; i < 10; ++i)
+    flat.emplace_back(std::cos(i), std::sin(i), 0.25);
+  try
+  {
+    convexHull(flat);
+    FAIL() << "coplanar points must throw";
+  }
+  catch (const GeometryError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("coplanar"), std::string::npos) << e.what();
+  }
+  std::vector<Eigen::Vector3d> line = { { 0, 0, 0 }, { 1, 1, 1 }, { 2, 2, 2 }, { 3, 3, 3 },
+    { 4, 4, 4 } };
+  EXPECT_THROW(convexHull(line), GeometryError);
+  std::vector<Eigen::Vector3d> nan = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  nan[2].x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(convexHull(nan), GeometryError);
+  // Duplicates of a tetrahedron's corners are fine.
+  std::vector<Eigen::Vector3d> dup = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+    { 0, 0, 0 }, { 1, 0, 0 } };
+  const Mesh tet = convexHull(dup);
+  EXPECT_EQ(tet.triangleCount(), 4u);
+  EXPECT_NEAR(signedVolume(tet), 1.0 / 6.0, 1e-15);
 }
