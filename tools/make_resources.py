@@ -115,7 +115,7 @@ def cross(a, b):
 
 def fmt(x):
     """Short, exact-enough decimal for files (no -0)."""
-    s = "%.6g" % x
+    s = "%.12g" % x
     if s in ("-0", "-0.0"):
         s = "0"
     return s

@@ -152,31 +152,31 @@
   <link name="index_proximal">
     <inertial><mass value="0.02"/><inertia ixx="2e-05" ixy="0" ixz="0" iyy="2e-05" iyz="0" izz="2e-05"/></inertial>
     <visual>
-      <origin xyz="0.0225 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0225 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.009" length="0.045"/></geometry>
       <material name="index_proximal_color"><color rgba="0.9 0.75 0.55 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.0225 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0225 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.009" length="0.045"/></geometry>
     </collision>
   </link>
   <link name="index_middle">
     <inertial><mass value="0.015"/><inertia ixx="1.5e-05" ixy="0" ixz="0" iyy="1.5e-05" iyz="0" izz="1.5e-05"/></inertial>
     <visual>
-      <origin xyz="0.014 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.014 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0085" length="0.028"/></geometry>
       <material name="index_middle_color"><color rgba="0.9 0.75 0.55 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.014 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.014 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0085" length="0.028"/></geometry>
     </collision>
   </link>
   <link name="index_tip">
     <inertial><mass value="0.01"/><inertia ixx="1e-05" ixy="0" ixz="0" iyy="1e-05" iyz="0" izz="1e-05"/></inertial>
     <visual>
-      <origin xyz="0.012 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.012 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.024"/></geometry>
       <material name="index_tip_color"><color rgba="0.85 0.45 0.35 1"/></material>
     </visual>
@@ -186,7 +186,7 @@
       <material name="index_tip_color"><color rgba="0.85 0.45 0.35 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.012 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.012 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.024"/></geometry>
     </collision>
     <collision>
@@ -209,31 +209,31 @@
   <link name="middle_proximal">
     <inertial><mass value="0.02"/><inertia ixx="2e-05" ixy="0" ixz="0" iyy="2e-05" iyz="0" izz="2e-05"/></inertial>
     <visual>
-      <origin xyz="0.024 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.024 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.009" length="0.048"/></geometry>
       <material name="middle_proximal_color"><color rgba="0.9 0.75 0.55 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.024 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.024 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.009" length="0.048"/></geometry>
     </collision>
   </link>
   <link name="middle_middle">
     <inertial><mass value="0.015"/><inertia ixx="1.5e-05" ixy="0" ixz="0" iyy="1.5e-05" iyz="0" izz="1.5e-05"/></inertial>
     <visual>
-      <origin xyz="0.015 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.015 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0085" length="0.03"/></geometry>
       <material name="middle_middle_color"><color rgba="0.9 0.75 0.55 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.015 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.015 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0085" length="0.03"/></geometry>
     </collision>
   </link>
   <link name="middle_tip">
     <inertial><mass value="0.01"/><inertia ixx="1e-05" ixy="0" ixz="0" iyy="1e-05" iyz="0" izz="1e-05"/></inertial>
     <visual>
-      <origin xyz="0.0125 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0125 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.025"/></geometry>
       <material name="middle_tip_color"><color rgba="0.85 0.45 0.35 1"/></material>
     </visual>
@@ -243,7 +243,7 @@
       <material name="middle_tip_color"><color rgba="0.85 0.45 0.35 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.0125 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0125 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.025"/></geometry>
     </collision>
     <collision>
@@ -266,31 +266,31 @@
   <link name="third_proximal">
     <inertial><mass value="0.02"/><inertia ixx="2e-05" ixy="0" ixz="0" iyy="2e-05" iyz="0" izz="2e-05"/></inertial>
     <visual>
-      <origin xyz="0.022 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.022 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.009" length="0.044"/></geometry>
       <material name="third_proximal_color"><color rgba="0.9 0.75 0.55 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.022 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.022 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.009" length="0.044"/></geometry>
     </collision>
   </link>
   <link name="third_middle">
     <inertial><mass value="0.015"/><inertia ixx="1.5e-05" ixy="0" ixz="0" iyy="1.5e-05" iyz="0" izz="1.5e-05"/></inertial>
     <visual>
-      <origin xyz="0.0135 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0135 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0085" length="0.027"/></geometry>
       <material name="third_middle_color"><color rgba="0.9 0.75 0.55 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.0135 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0135 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0085" length="0.027"/></geometry>
     </collision>
   </link>
   <link name="third_tip">
     <inertial><mass value="0.01"/><inertia ixx="1e-05" ixy="0" ixz="0" iyy="1e-05" iyz="0" izz="1e-05"/></inertial>
     <visual>
-      <origin xyz="0.0115 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0115 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.023"/></geometry>
       <material name="third_tip_color"><color rgba="0.85 0.45 0.35 1"/></material>
     </visual>
@@ -300,7 +300,7 @@
       <material name="third_tip_color"><color rgba="0.85 0.45 0.35 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.0115 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0115 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.008" length="0.023"/></geometry>
     </collision>
     <collision>
@@ -323,43 +323,43 @@
   <link name="thumb_metacarpal">
     <inertial><mass value="0.03"/><inertia ixx="3e-05" ixy="0" ixz="0" iyy="3e-05" iyz="0" izz="3e-05"/></inertial>
     <visual>
-      <origin xyz="0.02 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.02 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.011" length="0.04"/></geometry>
       <material name="thumb_metacarpal_color"><color rgba="0.9 0.75 0.55 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.02 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.02 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.011" length="0.04"/></geometry>
     </collision>
   </link>
   <link name="thumb_proximal">
     <inertial><mass value="0.02"/><inertia ixx="2e-05" ixy="0" ixz="0" iyy="2e-05" iyz="0" izz="2e-05"/></inertial>
     <visual>
-      <origin xyz="0.0175 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0175 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0105" length="0.035"/></geometry>
       <material name="thumb_proximal_color"><color rgba="0.9 0.75 0.55 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.0175 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.0175 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0105" length="0.035"/></geometry>
     </collision>
   </link>
   <link name="thumb_middle">
     <inertial><mass value="0.015"/><inertia ixx="1.5e-05" ixy="0" ixz="0" iyy="1.5e-05" iyz="0" izz="1.5e-05"/></inertial>
     <visual>
-      <origin xyz="0.014 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.014 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.01" length="0.028"/></geometry>
       <material name="thumb_middle_color"><color rgba="0.9 0.75 0.55 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.014 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.014 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.01" length="0.028"/></geometry>
     </collision>
   </link>
   <link name="thumb_tip">
     <inertial><mass value="0.01"/><inertia ixx="1e-05" ixy="0" ixz="0" iyy="1e-05" iyz="0" izz="1e-05"/></inertial>
     <visual>
-      <origin xyz="0.012 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.012 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0095" length="0.024"/></geometry>
       <material name="thumb_tip_color"><color rgba="0.85 0.45 0.35 1"/></material>
     </visual>
@@ -369,7 +369,7 @@
       <material name="thumb_tip_color"><color rgba="0.85 0.45 0.35 1"/></material>
     </visual>
     <collision>
-      <origin xyz="0.012 0 0" rpy="0 1.5708 0"/>
+      <origin xyz="0.012 0 0" rpy="0 1.57079632679 0"/>
       <geometry><cylinder radius="0.0095" length="0.024"/></geometry>
     </collision>
     <collision>
@@ -429,7 +429,7 @@
   <joint name="palm_mount" type="fixed">
     <parent link="r_wrist_flange"/>
     <child link="palm"/>
-    <origin xyz="0 0 -0.07" rpy="0 1.5708 1.5708"/>
+    <origin xyz="0 0 -0.07" rpy="0 1.57079632679 1.57079632679"/>
   </joint>
   <joint name="index_abd" type="revolute">
     <parent link="palm"/>
@@ -528,7 +528,7 @@
   <joint name="thumb_abd" type="revolute">
     <parent link="thumb_base"/>
     <child link="thumb_metacarpal"/>
-    <origin xyz="0 0 0" rpy="0 0 -0.785398"/>
+    <origin xyz="0 0 0" rpy="0 0 -0.785398163397"/>
     <axis xyz="0 0 1"/>
     <limit lower="-0.4" upper="1.2" velocity="3" effort="2"/>
   </joint>

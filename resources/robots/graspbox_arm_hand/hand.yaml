@@ -15,7 +15,7 @@ styles:
     name: prehension by subterminal opposition
     type: fingertip
     m_max: 0.3
-    grc: {position: [0.065, -0.03, 0.06], rpy: [0, 0, 1.5708], edges: [0.1, 0.06, 0.03], approach: [0, 0, 1]}
+    grc: {position: [0.065, -0.03, 0.06], rpy: [0, 0, 1.57079632679], edges: [0.1, 0.06, 0.03], approach: [0, 0, 1]}
     fingers: [thumb, index]
     contact_links: {thumb: thumb_tip, index: index_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2}
@@ -24,7 +24,7 @@ styles:
     name: prehension by subtermino-lateral opposition
     type: fingertip
     m_max: 0.3
-    grc: {position: [0.0747875, -0.043, 0.0511144], rpy: [0, 0, -1.5708], edges: [0.015, 0.06, 0.08], approach: [1, 0, 0]}
+    grc: {position: [0.074787549828, -0.043, 0.051114395544], rpy: [0, 0, -1.57079632679], edges: [0.015, 0.06, 0.08], approach: [1, 0, 0]}
     fingers: [thumb, index]
     contact_links: {thumb: thumb_tip, index: index_middle}
     closing_joints: {thumb: thumb_abd, index: index_abd}
@@ -34,7 +34,7 @@ styles:
     name: interdigital latero-lateral prehension
     type: fingertip
     m_max: 0.2
-    grc: {position: [0.114587, -0.0139196, 0.0112339], rpy: [1.5708, 0, 0], edges: [0.015, 0.1, 0.015], approach: [1, 0, 0]}
+    grc: {position: [0.114586868237, -0.0139196436395, 0.0112339161566], rpy: [1.57079632679, 0, 0], edges: [0.015, 0.1, 0.015], approach: [1, 0, 0]}
     fingers: [index, middle]
     contact_links: {index: index_middle, middle: middle_middle}
     closing_joints: {index: index_abd, middle: middle_abd}
@@ -44,7 +44,7 @@ styles:
     name: pollici-tridigital prehension
     type: fingertip
     m_max: 0.5
-    grc: {position: [0.06, 0, 0.065], rpy: [0, 0, 1.5708], edges: [0.3, 0.06, 0.03], approach: [0, 0, 1]}
+    grc: {position: [0.06, 0, 0.065], rpy: [0, 0, 1.57079632679], edges: [0.3, 0.06, 0.03], approach: [0, 0, 1]}
     fingers: [thumb, index, middle, third]
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2, middle: middle_flex2, third: third_flex2}
@@ -53,7 +53,7 @@ styles:
     name: digito-palmar prehension
     type: enveloping
     m_max: 1
-    grc: {position: [0.03, 0, 0.0625], rpy: [0, 0, 1.5708], edges: [0.3, 0.03, 0.1], approach: [0, 0, 1]}
+    grc: {position: [0.03, 0, 0.0625], rpy: [0, 0, 1.57079632679], edges: [0.3, 0.03, 0.1], approach: [0, 0, 1]}
     fingers: [thumb, index, middle, third]
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2, middle: middle_flex2, third: third_flex2}
@@ -62,7 +62,7 @@ styles:
     name: full palmar prehension
     type: enveloping
     m_max: 3
-    grc: {position: [0.05, 0, 0.0475], rpy: [0, 0, 1.5708], edges: [0.5, 0.07, 0.07], approach: [0, 0, 1]}
+    grc: {position: [0.05, 0, 0.0475], rpy: [0, 0, 1.57079632679], edges: [0.5, 0.07, 0.07], approach: [0, 0, 1]}
     fingers: [thumb, index, middle, third]
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2, middle: middle_flex2, third: third_flex2}
