@@ -1,0 +1,42 @@
+#pragma once
+// The subcommands of graspbox-cli, each a small function over core.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "planner/Workspace.h"
+
+namespace graspbox::cli {
+
+/// Options shared by every command that loads models.
+struct ModelOptions
+{
+  std::string scene, robot, hand, object;
+  std::optional<double> mass, scale;
+  std::vector<std::string> packagePaths;
+  void add(CLI::App* cmd);
+  WorkspaceRequest request() const;
+};
+
+class Commands
+{
+public:
+  explicit Commands(CLI::App& app);
+  /// Runs the parsed subcommand; returns the exit code.
+  int run();
+
+private:
+  int info();
+  int closure();
+
+  CLI::App& app_;
+  ModelOptions models_;
+  bool json_ = false;
+  std::string contactsFile_;
+  std::vector<std::pair<CLI::App*, std::function<int()>>> handlers_;
+};
+
+}  // namespace graspbox::cli

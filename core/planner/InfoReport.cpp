@@ -1,0 +1,168 @@
+#include "planner/InfoReport.h"
+
+#include <iomanip>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "collision/CollisionWorld.h"
+#include "geometry/Mesh.h"
+
+namespace graspbox {
+
+namespace {
+const char* jointTypeName(JointType t)
+{
+  switch (t)
+  {
+    case JointType::Revolute: return "revolute";
+    case JointType::Continuous: return "continuous";
+    case JointType::Prismatic: return "prismatic";
+    case JointType::Fixed: return "fixed";
+  }
+  return "?";
+}
+nlohmann::json vec(const Eigen::Vector3d& v)
+{
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
+}  // namespace
+
+InfoReport makeInfoReport(const Workspace& ws)
+{
+  InfoReport r;
+  const RobotModel& robot = *ws.robot;
+  r.robotName = robot.name();
+  r.robotFile = ws.robotFile;
+  r.handFile = ws.handFile;
+  r.sceneFile = ws.sceneFile;
+  r.dof = robot.dof();
+  r.independentDof = static_cast<int>(robot.independentVariables().size());
+  for (int v = 0; v < robot.dof(); ++v)
+  {
+    const Joint& j = robot.joint(robot.variableJoint(v));
+    JointInfo ji;
+    ji.name = j.name;
+    ji.type = jointTypeName(j.type);
+    ji.lower = j.lower;
+    ji.upper = j.upper;
+    ji.velocity = j.velocity;
+    if (j.isMimic())
+    {
+      ji.mimic = robot.joint(j.mimicJoint).name;
+      ji.multiplier = j.mimicMultiplier;
+      ji.offset = j.mimicOffset;
+    }
+    r.joints.push_back(ji);
+  }
+  for (const Link& l : robot.links())
+    r.links.push_back(l.name);
+  if (ws.hand)
+    for (const GraspStyle& s : ws.hand->styles)
+      r.styles.push_back(s.id);
+  if (ws.object)
+  {
+    const ObjectModel& o = *ws.object;
+    const Mesh world = o.mesh.transformed(o.pose);
+    const MassProperties mp = computeMassProperties(world);
+    ObjectInfo oi;
+    oi.name = o.name;
+    oi.triangles = o.mesh.triangleCount();
+    oi.area = mp.area;
+    oi.volume = mp.volume;
+    oi.mass = o.mass;
+    oi.closed = mp.closed;
+    oi.centerOfMass = mp.centerOfMass;
+    const Eigen::AlignedBox3d b = world.bounds();
+    oi.boundsMin = b.min();
+    oi.boundsMax = b.max();
+    r.object = oi;
+  }
+  const auto world = makeCollisionWorld(ws);
+  const CollisionReport cr = world->checkRobot();
+  r.initialPostureCollisionFree = !cr.inCollision;
+  r.collisions = cr.pairs;
+  return r;
+}
+
+std::string toJson(const InfoReport& r)
+{
+  nlohmann::json j;
+  j["robot"] = {{"name", r.robotName}, {"file", r.robotFile}};
+  if (!r.handFile.empty())
+    j["hand_file"] = r.handFile;
+  if (!r.sceneFile.empty())
+    j["scene_file"] = r.sceneFile;
+  j["dof"] = r.dof;
+  j["independent_dof"] = r.independentDof;
+  j["joints"] = nlohmann::json::array();
+  for (const JointInfo& ji : r.joints)
+  {
+    nlohmann::json o = {{"name", ji.name}, {"type", ji.type}, {"lower", ji.lower},
+      {"upper", ji.upper}, {"velocity", ji.velocity}};
+    if (!ji.mimic.empty())
+      o["mimic"] = {{"joint", ji.mimic}, {"multiplier", ji.multiplier}, {"offset", ji.offset}};
+    j["joints"].push_back(o);
+  }
+  j["links"] = r.links;
+  j["styles"] = r.styles;
+  if (r.object)
+  {
+    const ObjectInfo& o = *r.object;
+    j["object"] = {{"name", o.name}, {"triangles", o.triangles}, {"area", o.area},
+      {"volume", o.volume}, {"mass", o.mass}, {"closed", o.closed},
+      {"center_of_mass", vec(o.centerOfMass)},
+      {"bounds", {{"min", vec(o.boundsMin)}, {"max", vec(o.boundsMax)}}}};
+  }
+  j["initial_posture_collision_free"] = r.initialPostureCollisionFree;
+  j["collisions"] = nlohmann::json::array();
+  for (const auto& [a, b] : r.collisions)
+    j["collisions"].push_back({a, b});
+  return j.dump(2) + "\n";
+}
+
+std::string toText(const InfoReport& r)
+{
+  std::ostringstream s;
+  s << std::setprecision(6);
+  s << "robot: " << r.robotName << " (" << r.robotFile << ")\n";
+  if (!r.handFile.empty())
+    s << "hand file: " << r.handFile << "\n";
+  s << "dof: " << r.dof << " (" << r.independentDof << " independent)\n";
+  s << "joints:\n";
+  for (const JointInfo& ji : r.joints)
+  {
+    s << "  " << std::left << std::setw(24) << ji.name << std::setw(11) << ji.type << " ["
+      << ji.lower << ", " << ji.upper << "]";
+    if (!ji.mimic.empty())
+      s << "  mimic " << ji.mimic << " x " << ji.multiplier << " + " << ji.offset;
+    s << "\n";
+  }
+  s << "links (" << r.links.size() << "):";
+  for (const auto& l : r.links)
+    s << " " << l;
+  s << "\n";
+  if (!r.styles.empty())
+  {
+    s << "grasp styles:";
+    for (int id : r.styles)
+      s << " " << id;
+    s << "\n";
+  }
+  if (r.object)
+  {
+    const ObjectInfo& o = *r.object;
+    s << "object: " << o.name << "\n"
+      << "  triangles: " << o.triangles << (o.closed ? " (closed)" : " (not closed)") << "\n"
+      << "  area: " << o.area << " m^2\n  volume: " << o.volume << " m^3\n  mass: " << o.mass
+      << " kg\n  center of mass: " << o.centerOfMass.transpose() << " m\n  bounds: "
+      << o.boundsMin.transpose() << " .. " << o.boundsMax.transpose() << " m\n";
+  }
+  s << "initial posture: " << (r.initialPostureCollisionFree ? "collision free" : "IN COLLISION");
+  for (const auto& [a, b] : r.collisions)
+    s << "\n  " << a << " - " << b;
+  s << "\n";
+  return s.str();
+}
+
+}  // namespace graspbox

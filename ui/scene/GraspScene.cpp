@@ -1,0 +1,568 @@
+#include "scene/GraspScene.h"
+
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+
+#include <vtkActor.h>
+#include <vtkArrowSource.h>
+#include <vtkAxesActor.h>
+#include <vtkBillboardTextActor3D.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCubeSource.h>
+#include <vtkLight.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPNGWriter.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProp3DCollection.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkTextProperty.h>
+#include <vtkTransform.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "scene/VtkMesh.h"
+#include "util/Error.h"
+
+namespace graspbox::ui {
+
+namespace {
+
+const char* const kLayerNames[] = {"robot", "object", "environment", "ocps", "grcs", "contacts",
+  "cones", "ellipsoids", "collisions", "roadmap", "axes"};
+
+vtkSmartPointer<vtkActor> meshActor(const vtkSmartPointer<vtkPolyData>& poly)
+{
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+void setPose(vtkActor* actor, const Eigen::Isometry3d& T)
+{
+  double m[16];
+  toVtkMatrix(T, m);
+  auto mat = vtkSmartPointer<vtkMatrix4x4>::New();
+  mat->DeepCopy(m);
+  actor->SetUserMatrix(mat);
+}
+
+void setColor(vtkActor* actor, const Eigen::Vector3d& c, double opacity = 1.0)
+{
+  actor->GetProperty()->SetColor(c.x(), c.y(), c.z());
+  actor->GetProperty()->SetOpacity(opacity);
+}
+
+/// Lines from pairs of points.
+vtkSmartPointer<vtkPolyData> lines(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& segs)
+{
+  auto pts = vtkSmartPointer<vtkPoints>::New();
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto& [a, b] : segs)
+  {
+    const vtkIdType ia = pts->InsertNextPoint(a.data());
+    const vtkIdType ib = pts->InsertNextPoint(b.data());
+    const vtkIdType ids[2] = {ia, ib};
+    cells->InsertNextCell(2, ids);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(pts);
+  poly->SetLines(cells);
+  return poly;
+}
+
+/// Any unit vector perpendicular to n.
+Eigen::Vector3d perpendicular(const Eigen::Vector3d& n)
+{
+  const Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return n.cross(a).normalized();
+}
+
+/// Transform taking the +x axis to direction d (for VTK's arrow source, which points along +x).
+Eigen::Isometry3d alongX(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, double length)
+{
+  const Eigen::Vector3d x = d.normalized();
+  const Eigen::Vector3d y = perpendicular(x);
+  const Eigen::Vector3d z = x.cross(y);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = x * length;
+  T.linear().col(1) = y * length;
+  T.linear().col(2) = z * length;
+  T.translation() = origin;
+  return T;
+}
+
+void setAffine(vtkActor* actor, const Eigen::Isometry3d& T)
+{
+  // Isometry3d may carry a scaled linear part here (alongX); VTK takes any 4x4.
+  setPose(actor, T);
+}
+
+}  // namespace
+
+const char* layerName(Layer layer)
+{
+  const int i = static_cast<int>(layer);
+  return i >= 0 && i < static_cast<int>(Layer::Count) ? kLayerNames[i] : "?";
+}
+
+Layer layerFromName(const std::string& name)
+{
+  for (int i = 0; i < static_cast<int>(Layer::Count); ++i)
+    if (name == kLayerNames[i])
+      return static_cast<Layer>(i);
+  return Layer::Count;
+}
+
+CameraPreset cameraPresetFromName(const std::string& name)
+{
+  static const std::map<std::string, CameraPreset> names = {{"front", CameraPreset::Front},
+    {"top", CameraPreset::Top}, {"side", CameraPreset::Side}, {"iso", CameraPreset::Iso},
+    {"fit", CameraPreset::FitAll}};
+  const auto it = names.find(name);
+  if (it == names.end())
+    throw InvalidArgument("unknown camera preset '" + name + "' (front, top, side, iso, fit)");
+  return it->second;
+}
+
+struct GraspScene::Impl
+{
+  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  std::shared_ptr<const RobotModel> robot;
+  struct LinkActor
+  {
+    int link;
+    Eigen::Isometry3d origin;
+    Eigen::Vector3d color;
+    vtkSmartPointer<vtkActor> actor;
+  };
+  std::vector<LinkActor> robotActors;
+  std::vector<Eigen::Isometry3d> robotPoses;
+  std::vector<int> highlighted;
+  std::array<std::vector<vtkSmartPointer<vtkProp>>, static_cast<size_t>(Layer::Count)> props;
+  std::array<bool, static_cast<size_t>(Layer::Count)> visible{};
+
+  Impl()
+  {
+    visible.fill(true);
+    visible[static_cast<size_t>(Layer::Ellipsoids)] = false;
+    visible[static_cast<size_t>(Layer::Axes)] = false;
+    renderer->SetBackground(0.93, 0.94, 0.96);
+    renderer->SetBackground2(0.70, 0.74, 0.80);
+    renderer->GradientBackgroundOn();
+    // FXAA off: llvmpipe renders it, but it blurs thin lines and labels.
+    auto axes = vtkSmartPointer<vtkAxesActor>::New();
+    axes->SetTotalLength(0.2, 0.2, 0.2);
+    axes->SetAxisLabels(false);
+    add(Layer::Axes, axes);
+  }
+
+  void add(Layer layer, const vtkSmartPointer<vtkProp>& prop)
+  {
+    props[static_cast<size_t>(layer)].push_back(prop);
+    prop->SetVisibility(visible[static_cast<size_t>(layer)]);
+    renderer->AddViewProp(prop);
+  }
+
+  void clear(Layer layer)
+  {
+    for (auto& p : props[static_cast<size_t>(layer)])
+      renderer->RemoveViewProp(p);
+    props[static_cast<size_t>(layer)].clear();
+  }
+
+  void addModel(Layer layer, const RobotModel& model, const std::vector<Eigen::Isometry3d>& poses,
+    std::vector<LinkActor>* keep)
+  {
+    std::map<const Mesh*, vtkSmartPointer<vtkPolyData>> cache;
+    for (int l = 0; l < static_cast<int>(model.links().size()); ++l)
+    {
+      for (const Geometry& g : model.link(l).visuals)
+      {
+        vtkSmartPointer<vtkPolyData> poly;
+        if (g.kind == Geometry::Kind::Mesh && g.mesh)
+        {
+          auto& c = cache[g.mesh.get()];
+          if (!c)
+            c = toPolyData(*g.mesh);
+          poly = c;
+        }
+        else
+        {
+          poly = toPolyData(g.toMesh(), g.kind != Geometry::Kind::Box);
+        }
+        auto actor = meshActor(poly);
+        const Eigen::Vector3d color = g.rgba.head<3>();
+        setColor(actor, color, g.rgba[3]);
+        actor->GetProperty()->SetSpecular(0.3);
+        actor->GetProperty()->SetSpecularPower(20);
+        if (l < static_cast<int>(poses.size()))
+          setPose(actor, poses[l] * g.origin);
+        add(layer, actor);
+        if (keep)
+          keep->push_back({l, g.origin, color, actor});
+      }
+    }
+  }
+
+  void boxes(Layer layer, const std::vector<SceneBox>& list, bool solid)
+  {
+    clear(layer);
+    for (const SceneBox& b : list)
+    {
+      auto cube = vtkSmartPointer<vtkCubeSource>::New();
+      cube->SetXLength(std::max(b.edges.x(), 1e-4));
+      cube->SetYLength(std::max(b.edges.y(), 1e-4));
+      cube->SetZLength(std::max(b.edges.z(), 1e-4));
+      cube->Update();
+      vtkSmartPointer<vtkPolyData> poly = cube->GetOutput();
+      if (solid)
+      {
+        auto fill = meshActor(poly);
+        setColor(fill, b.color, 0.25);
+        setPose(fill, b.pose);
+        add(layer, fill);
+      }
+      auto edges = meshActor(poly);
+      setColor(edges, b.color, 1.0);
+      edges->GetProperty()->SetRepresentationToWireframe();
+      edges->GetProperty()->SetLineWidth(2.0);
+      edges->GetProperty()->LightingOff();
+      setPose(edges, b.pose);
+      add(layer, edges);
+      for (int f : b.markedFaces)
+      {
+        const int axis = f / 2;
+        const double sign = (f % 2 == 0) ? 1.0 : -1.0;
+        auto face = vtkSmartPointer<vtkCubeSource>::New();
+        Eigen::Vector3d e = b.edges;
+        e[axis] = 1e-4;
+        face->SetXLength(std::max(e.x(), 1e-4));
+        face->SetYLength(std::max(e.y(), 1e-4));
+        face->SetZLength(std::max(e.z(), 1e-4));
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        c[axis] = sign * b.edges[axis] / 2;
+        face->SetCenter(c.data());
+        face->Update();
+        auto fa = meshActor(face->GetOutput());
+        setColor(fa, Eigen::Vector3d(1.0, 0.55, 0.1), 0.55);
+        setPose(fa, b.pose);
+        add(layer, fa);
+      }
+      if (b.arrow.norm() > 0)
+      {
+        auto arrowSrc = vtkSmartPointer<vtkArrowSource>::New();
+        arrowSrc->SetTipResolution(24);
+        arrowSrc->SetShaftResolution(24);
+        arrowSrc->Update();
+        auto arrow = meshActor(arrowSrc->GetOutput());
+        setColor(arrow, b.color);
+        setAffine(arrow, alongX(b.pose.translation(), b.arrow, b.arrow.norm()));
+        add(layer, arrow);
+      }
+      if (!b.label.empty())
+      {
+        auto text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+        text->SetInput(b.label.c_str());
+        const Eigen::Vector3d p = b.pose * Eigen::Vector3d(0, 0, b.edges.z() / 2 + 0.01);
+        text->SetPosition(p.x(), p.y(), p.z());
+        text->GetTextProperty()->SetFontSize(14);
+        text->GetTextProperty()->SetColor(0.05, 0.05, 0.1);
+        text->GetTextProperty()->SetBold(true);
+        add(layer, text);
+      }
+    }
+  }
+
+  void applyRobotPose()
+  {
+    for (auto& la : robotActors)
+    {
+      if (la.link < static_cast<int>(robotPoses.size()))
+        setPose(la.actor, robotPoses[la.link] * la.origin);
+      const bool red = std::find(highlighted.begin(), highlighted.end(), la.link) != highlighted.end();
+      setColor(la.actor, red ? Eigen::Vector3d(0.9, 0.1, 0.1) : la.color);
+    }
+  }
+};
+
+GraspScene::GraspScene() : d_(std::make_unique<Impl>()) {}
+GraspScene::~GraspScene() = default;
+
+vtkRenderer* GraspScene::renderer() const
+{
+  return d_->renderer;
+}
+
+void GraspScene::setRobot(std::shared_ptr<const RobotModel> robot)
+{
+  d_->clear(Layer::Robot);
+  d_->robotActors.clear();
+  d_->robot = std::move(robot);
+  if (d_->robot)
+    d_->addModel(Layer::Robot, *d_->robot, d_->robotPoses, &d_->robotActors);
+}
+
+void GraspScene::setRobotPose(const std::vector<Eigen::Isometry3d>& linkPoses)
+{
+  d_->robotPoses = linkPoses;
+  d_->applyRobotPose();
+}
+
+void GraspScene::addEnvironment(const RobotModel& model, const std::vector<Eigen::Isometry3d>& linkPoses)
+{
+  d_->addModel(Layer::Environment, model, linkPoses, nullptr);
+}
+
+void GraspScene::clearEnvironment()
+{
+  d_->clear(Layer::Environment);
+}
+
+void GraspScene::setObject(const ObjectModel& object)
+{
+  d_->clear(Layer::Object);
+  if (object.mesh.empty())
+    return;
+  auto actor = meshActor(toPolyData(object.mesh));
+  setColor(actor, Eigen::Vector3d(0.85, 0.62, 0.35));
+  actor->GetProperty()->SetSpecular(0.4);
+  actor->GetProperty()->SetSpecularPower(30);
+  setPose(actor, object.pose);
+  d_->add(Layer::Object, actor);
+}
+
+void GraspScene::setOcps(const std::vector<SceneBox>& boxes)
+{
+  d_->boxes(Layer::Ocps, boxes, true);
+}
+
+void GraspScene::setGrcs(const std::vector<SceneBox>& boxes)
+{
+  d_->boxes(Layer::Grcs, boxes, false);
+}
+
+void GraspScene::setContacts(const std::vector<SceneContact>& contacts, double mu, int k)
+{
+  d_->clear(Layer::Contacts);
+  d_->clear(Layer::FrictionCones);
+  d_->clear(Layer::Ellipsoids);
+  const double coneLength = 0.04;
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> normals;
+  for (const SceneContact& c : contacts)
+  {
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    sphere->SetRadius(0.005);
+    sphere->SetThetaResolution(16);
+    sphere->SetPhiResolution(12);
+    sphere->SetCenter(c.position.data());
+    sphere->Update();
+    auto dot = meshActor(sphere->GetOutput());
+    setColor(dot, Eigen::Vector3d(0.9, 0.1, 0.1));
+    d_->add(Layer::Contacts, dot);
+    const Eigen::Vector3d n = c.normal.normalized();
+    normals.push_back({c.position, c.position - n * coneLength * 1.2});
+
+    // Polyhedral friction cone: apex at the contact, opening outward (against the inward normal:
+    // the finger pushes along n, the cone of admissible forces is drawn on the finger's side).
+    const Eigen::Vector3d t1 = perpendicular(n);
+    const Eigen::Vector3d t2 = n.cross(t1);
+    auto pts = vtkSmartPointer<vtkPoints>::New();
+    auto tris = vtkSmartPointer<vtkCellArray>::New();
+    pts->InsertNextPoint(c.position.data());
+    for (int j = 0; j < k; ++j)
+    {
+      const double a = 2 * M_PI * j / k;
+      const Eigen::Vector3d edge = n + mu * (std::cos(a) * t1 + std::sin(a) * t2);
+      const Eigen::Vector3d p = c.position - edge.normalized() * coneLength;
+      pts->InsertNextPoint(p.data());
+    }
+    for (int j = 0; j < k; ++j)
+    {
+      const vtkIdType ids[3] = {0, 1 + j, 1 + (j + 1) % k};
+      tris->InsertNextCell(3, ids);
+    }
+    auto cone = vtkSmartPointer<vtkPolyData>::New();
+    cone->SetPoints(pts);
+    cone->SetPolys(tris);
+    auto ca = meshActor(cone);
+    setColor(ca, Eigen::Vector3d(0.1, 0.7, 0.3), 0.35);
+    d_->add(Layer::FrictionCones, ca);
+
+    // Ellipsoid approximation (eq. 2) drawn in the same scale: centre at f_max n, semi-axes mu f_max
+    // (tangential) and alpha f_max (normal), with f_max mapped to the cone length and alpha = 0.5.
+    auto ell = vtkSmartPointer<vtkSphereSource>::New();
+    ell->SetThetaResolution(24);
+    ell->SetPhiResolution(16);
+    ell->Update();
+    auto ea = meshActor(ell->GetOutput());
+    Eigen::Isometry3d E = Eigen::Isometry3d::Identity();
+    E.linear().col(0) = t1 * mu * coneLength;
+    E.linear().col(1) = t2 * mu * coneLength;
+    E.linear().col(2) = n * 0.5 * coneLength;
+    E.translation() = c.position - n * coneLength;
+    setAffine(ea, E);
+    setColor(ea, Eigen::Vector3d(0.6, 0.3, 0.8), 0.3);
+    d_->add(Layer::Ellipsoids, ea);
+  }
+  if (!normals.empty())
+  {
+    auto na = meshActor(lines(normals));
+    setColor(na, Eigen::Vector3d(0.8, 0.0, 0.0));
+    na->GetProperty()->SetLineWidth(3.0);
+    na->GetProperty()->LightingOff();
+    d_->add(Layer::Contacts, na);
+  }
+}
+
+void GraspScene::setHighlightedLinks(const std::vector<int>& links)
+{
+  d_->highlighted = links;
+  d_->applyRobotPose();
+}
+
+void GraspScene::setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
+  const std::vector<std::pair<int, int>>& edges, const std::vector<Eigen::Vector3d>& path)
+{
+  d_->clear(Layer::Roadmap);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> segs;
+  for (const auto& [a, b] : edges)
+    if (a >= 0 && b >= 0 && a < static_cast<int>(vertices.size()) && b < static_cast<int>(vertices.size()))
+      segs.push_back({vertices[a], vertices[b]});
+  if (!segs.empty())
+  {
+    auto ea = meshActor(lines(segs));
+    setColor(ea, Eigen::Vector3d(0.4, 0.4, 0.5), 0.6);
+    ea->GetProperty()->LightingOff();
+    d_->add(Layer::Roadmap, ea);
+  }
+  for (const auto& v : vertices)
+  {
+    auto s = vtkSmartPointer<vtkSphereSource>::New();
+    s->SetRadius(0.004);
+    s->SetCenter(v.data());
+    s->Update();
+    auto a = meshActor(s->GetOutput());
+    setColor(a, Eigen::Vector3d(0.2, 0.2, 0.3));
+    d_->add(Layer::Roadmap, a);
+  }
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> psegs;
+  for (std::size_t i = 1; i < path.size(); ++i)
+    psegs.push_back({path[i - 1], path[i]});
+  if (!psegs.empty())
+  {
+    auto pa = meshActor(lines(psegs));
+    setColor(pa, Eigen::Vector3d(1.0, 0.5, 0.0));
+    pa->GetProperty()->SetLineWidth(4.0);
+    pa->GetProperty()->LightingOff();
+    d_->add(Layer::Roadmap, pa);
+  }
+}
+
+void GraspScene::setLayerVisible(Layer layer, bool visible)
+{
+  const auto i = static_cast<size_t>(layer);
+  if (i >= d_->visible.size())
+    return;
+  d_->visible[i] = visible;
+  for (auto& p : d_->props[i])
+    p->SetVisibility(visible);
+}
+
+bool GraspScene::layerVisible(Layer layer) const
+{
+  const auto i = static_cast<size_t>(layer);
+  return i < d_->visible.size() && d_->visible[i];
+}
+
+std::array<double, 6> GraspScene::visibleBounds() const
+{
+  std::array<double, 6> b{};
+  d_->renderer->ComputeVisiblePropBounds(b.data());
+  return b;
+}
+
+void GraspScene::setCamera(CameraPreset preset)
+{
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  const auto b = visibleBounds();
+  const bool valid = b[0] <= b[1];
+  const Eigen::Vector3d c = valid ? Eigen::Vector3d((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2)
+                                  : Eigen::Vector3d::Zero();
+  Eigen::Vector3d dir(1, 0, 0), up(0, 0, 1);
+  switch (preset)
+  {
+    case CameraPreset::Front: dir = {1, 0, 0}; break;
+    case CameraPreset::Top: dir = {0, 0, 1}; up = {1, 0, 0}; break;
+    case CameraPreset::Side: dir = {0, -1, 0}; break;
+    case CameraPreset::Iso:
+    case CameraPreset::FitAll: dir = Eigen::Vector3d(1.0, -0.8, 0.6).normalized(); break;
+  }
+  cam->SetFocalPoint(c.data());
+  const Eigen::Vector3d pos = c + dir;
+  cam->SetPosition(pos.data());
+  cam->SetViewUp(up.data());
+  cam->SetViewAngle(30.0);
+  d_->renderer->ResetCamera();
+  d_->renderer->ResetCameraClippingRange();
+}
+
+void GraspScene::setCamera(const Eigen::Vector3d& position, const Eigen::Vector3d& focalPoint,
+  const Eigen::Vector3d& up, double viewAngleDeg)
+{
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  cam->SetPosition(position.data());
+  cam->SetFocalPoint(focalPoint.data());
+  cam->SetViewUp(up.data());
+  cam->SetViewAngle(viewAngleDeg);
+  d_->renderer->ResetCameraClippingRange();
+}
+
+bool GraspScene::renderToPng(const std::string& file, int width, int height, std::string* error) const
+{
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display)
+  {
+    if (error)
+      *error = "no X display (DISPLAY is not set): offscreen rendering needs an X server such as Xvfb";
+    return false;
+  }
+  if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
+  {
+    if (error)
+      *error = "image size must be between 1 and 8192 pixels";
+    return false;
+  }
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetSize(width, height);
+  window->SetMultiSamples(0);
+  window->AddRenderer(d_->renderer);
+  d_->renderer->ResetCameraClippingRange();
+  window->Render();
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
+  writer->SetFileName(file.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  window->RemoveRenderer(d_->renderer);
+  const bool ok = writer->GetErrorCode() == 0;
+  if (!ok && error)
+    *error = "cannot write " + file;
+  return ok;
+}
+
+}  // namespace graspbox::ui

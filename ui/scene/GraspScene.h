@@ -1,0 +1,113 @@
+#pragma once
+// The 3-D scene of Graspbox, in VTK and without Qt: actors for the robot's links, the object, the
+// environment (table), and the planner's overlays. The window (ui/widgets) and the headless mode
+// (offscreen screenshots) both show this same scene.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "geometry/ObjectModel.h"
+#include "model/RobotModel.h"
+
+class vtkRenderer;
+
+namespace graspbox::ui {
+
+enum class Layer
+{
+  Robot,
+  Object,
+  Environment,
+  Ocps,
+  Grcs,
+  Contacts,
+  FrictionCones,
+  Ellipsoids,
+  Collisions,
+  Roadmap,
+  Axes,
+  Count
+};
+const char* layerName(Layer layer);
+/// Layer by name ("ocps", "grcs", ...); Layer::Count when unknown.
+Layer layerFromName(const std::string& name);
+
+enum class CameraPreset
+{
+  Front,
+  Top,
+  Side,
+  Iso,
+  FitAll
+};
+/// Preset by name ("front", "top", "side", "iso", "fit"); throws InvalidArgument when unknown.
+CameraPreset cameraPresetFromName(const std::string& name);
+
+/// An overlay box (an OCP or a GRC): world pose of its centre frame and its edge lengths.
+struct SceneBox
+{
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d edges = Eigen::Vector3d::Zero();
+  Eigen::Vector3d color{0.2, 0.6, 1.0};
+  std::string label;
+  std::vector<int> markedFaces;  ///< faces (+x,-x,+y,-y,+z,-z) drawn in a warning colour
+  Eigen::Vector3d arrow = Eigen::Vector3d::Zero();  ///< world direction from the centre; 0: none
+};
+
+/// A contact point with its inward normal; with a friction cone (mu, k) and ellipsoid when asked.
+struct SceneContact
+{
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< inward unit normal (into the object)
+};
+
+class GraspScene
+{
+public:
+  GraspScene();
+  ~GraspScene();
+  GraspScene(const GraspScene&) = delete;
+  GraspScene& operator=(const GraspScene&) = delete;
+
+  vtkRenderer* renderer() const;
+
+  /// Shows the robot's visual geometry; call setRobotPose after it.
+  void setRobot(std::shared_ptr<const RobotModel> robot);
+  /// World poses of every link (forwardKinematics' output).
+  void setRobotPose(const std::vector<Eigen::Isometry3d>& linkPoses);
+  /// Adds a static model (e.g. the table) with its link poses.
+  void addEnvironment(const RobotModel& model, const std::vector<Eigen::Isometry3d>& linkPoses);
+  void clearEnvironment();
+  void setObject(const ObjectModel& object);
+  void setOcps(const std::vector<SceneBox>& boxes);
+  void setGrcs(const std::vector<SceneBox>& boxes);
+  /// Contacts with normals; cones are drawn as k-sided polyhedral cones of half-angle atan(mu).
+  void setContacts(const std::vector<SceneContact>& contacts, double mu = 0.5, int k = 8);
+  /// Links drawn in red (collisions).
+  void setHighlightedLinks(const std::vector<int>& links);
+  /// Roadmap: vertex points and edges (pairs of vertex indices), and a highlighted path.
+  void setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
+    const std::vector<std::pair<int, int>>& edges, const std::vector<Eigen::Vector3d>& path);
+
+  void setLayerVisible(Layer layer, bool visible);
+  bool layerVisible(Layer layer) const;
+
+  void setCamera(CameraPreset preset);
+  void setCamera(const Eigen::Vector3d& position, const Eigen::Vector3d& focalPoint,
+    const Eigen::Vector3d& up, double viewAngleDeg);
+  /// Bounds of everything visible: (xmin, xmax, ymin, ymax, zmin, zmax).
+  std::array<double, 6> visibleBounds() const;
+
+  /// Renders offscreen at width x height into a PNG (needs an X display: Debian's VTK is X only).
+  /// Returns false and sets *error on failure.
+  bool renderToPng(const std::string& file, int width, int height, std::string* error) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> d_;
+};
+
+}  // namespace graspbox::ui

@@ -1,0 +1,44 @@
+#pragma once
+// The posture editor: a slider and a spin box (degrees, or millimetres for prismatic joints) per
+// movable joint, within its limits. Mimic joints are shown, follow their leader, and cannot be
+// edited.
+#include <vector>
+
+#include <QWidget>
+
+class QSlider;
+class QDoubleSpinBox;
+class QVBoxLayout;
+
+namespace graspbox::ui {
+
+class Document;
+
+class PosturePanel : public QWidget
+{
+  Q_OBJECT
+public:
+  PosturePanel(Document* doc, QWidget* parent = nullptr);
+  /// The slider of variable v (nullptr when out of range), for tests and shortcuts.
+  QSlider* slider(int variable) const;
+  QDoubleSpinBox* spinBox(int variable) const;
+
+private:
+  void rebuild();
+  void refresh();
+  void setVariableFromUi(int variable, double displayValue);
+
+  Document* doc_;
+  QVBoxLayout* rows_ = nullptr;
+  QWidget* content_ = nullptr;
+  struct Row
+  {
+    QSlider* slider;
+    QDoubleSpinBox* spin;
+    double scale;  ///< display units per joint unit
+  };
+  std::vector<Row> rowsByVariable_;
+  bool updating_ = false;
+};
+
+}  // namespace graspbox::ui

@@ -1,0 +1,85 @@
+#include "widgets/SceneView.h"
+
+#include <QVBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderer.h>
+#include <vtkWindowToImageFilter.h>
+
+#include "scene/GraspScene.h"
+#include "scene/WorkspaceScene.h"
+#include "widgets/Document.h"
+
+namespace graspbox::ui {
+
+SceneView::SceneView(Document* doc, QWidget* parent)
+  : QWidget(parent), doc_(doc), scene_(std::make_unique<GraspScene>())
+{
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  widget_ = new QVTKOpenGLNativeWidget(this);
+  auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  widget_->setRenderWindow(window);
+  window->AddRenderer(scene_->renderer());
+  layout->addWidget(widget_);
+  connect(doc_, &Document::workspaceChanged, this, &SceneView::onWorkspaceChanged);
+  connect(doc_, &Document::postureChanged, this, &SceneView::onPostureChanged);
+}
+
+SceneView::~SceneView() = default;
+
+void SceneView::onWorkspaceChanged()
+{
+  showWorkspace(*scene_, doc_->workspace());
+  scene_->setCamera(CameraPreset::Iso);
+  render();
+}
+
+void SceneView::onPostureChanged()
+{
+  showPosture(*scene_, doc_->workspace(), doc_->posture());
+  render();
+}
+
+void SceneView::setCamera(CameraPreset preset)
+{
+  scene_->setCamera(preset);
+  render();
+}
+
+void SceneView::setLayerVisible(Layer layer, bool visible)
+{
+  scene_->setLayerVisible(layer, visible);
+  render();
+}
+
+void SceneView::render()
+{
+  if (widget_->renderWindow())
+    widget_->renderWindow()->Render();
+  widget_->update();
+}
+
+bool SceneView::grab(const QString& file, QString* error)
+{
+  render();
+  auto grabber = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grabber->SetInput(widget_->renderWindow());
+  grabber->SetInputBufferTypeToRGB();
+  grabber->ReadFrontBufferOff();
+  grabber->Update();
+  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
+  writer->SetFileName(file.toLocal8Bit().constData());
+  writer->SetInputConnection(grabber->GetOutputPort());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    if (error)
+      *error = "cannot write " + file;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace graspbox::ui
