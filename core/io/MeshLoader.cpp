@@ -1,6 +1,9 @@
 // loadMesh: assimp import, node transforms baked, all sub-meshes merged and welded.
 #include "io/MeshLoader.h"
 
+#include "util/Error.h"
+#include "util/Log.h"
+
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/material.h>
@@ -17,14 +20,13 @@
 #include <fstream>
 #include <unordered_map>
 
-#include "util/Error.h"
-#include "util/Log.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 std::string lowerExtension(const std::string& file)
 {
@@ -74,16 +76,16 @@ std::string asciiStlFault(const std::string& file)
     std::uint32_t count = 0;
     std::memcpy(&count, head.data() + 80, 4);
     if (size == 84 + 50 * static_cast<std::uint64_t>(count))
-      return "";  // a consistent binary STL, whatever its header says
+      return ""; // a consistent binary STL, whatever its header says
   }
   std::size_t first = head.find_first_not_of(" \t\r\n");
   if (first == std::string::npos || head.compare(first, 5, "solid") != 0)
-    return "";  // binary
+    return ""; // binary
   in.clear();
   in.seekg(0);
   std::string token;
   std::size_t facet = 0;
-  int vertices = -1;  // -1: outside a loop
+  int vertices = -1; // -1: outside a loop
   while (in >> token)
   {
     if (token == "facet")
@@ -96,14 +98,15 @@ std::string asciiStlFault(const std::string& file)
     {
       if (vertices != 3)
         return "facet " + std::to_string(facet) + " has " + std::to_string(vertices) +
-               " vertices, an STL facet needs 3";
+          " vertices, an STL facet needs 3";
       vertices = -1;
     }
   }
   return "";
 }
 
-struct PositionHash {
+struct PositionHash
+{
   std::size_t operator()(const std::array<double, 3>& p) const
   {
     std::size_t h = 1469598103934665603ull;
@@ -118,15 +121,19 @@ struct PositionHash {
 };
 
 // Welds positions: exact (bitwise after turning -0 into +0) or within a tolerance on a grid.
-class Welder {
- public:
-  explicit Welder(double tolerance) : tol_(tolerance) {}
+class Welder
+{
+public:
+  explicit Welder(double tolerance)
+    : tol_(tolerance)
+  {
+  }
 
   int add(const Eigen::Vector3d& p, std::vector<Eigen::Vector3d>& out)
   {
     if (tol_ <= 0.0)
     {
-      const std::array<double, 3> key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
+      const std::array<double, 3> key{ p.x() + 0.0, p.y() + 0.0, p.z() + 0.0 };
       auto [it, inserted] = exact_.emplace(key, static_cast<int>(out.size()));
       if (inserted)
         out.push_back(p);
@@ -137,7 +144,7 @@ class Welder {
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz)
         {
-          const std::array<double, 3> c{cell[0] + dx, cell[1] + dy, cell[2] + dz};
+          const std::array<double, 3> c{ cell[0] + dx, cell[1] + dy, cell[2] + dz };
           auto found = grid_.find(c);
           if (found == grid_.end())
             continue;
@@ -151,11 +158,11 @@ class Welder {
     return index;
   }
 
- private:
+private:
   std::array<double, 3> cellOf(const Eigen::Vector3d& p) const
   {
-    return {std::floor(p.x() / tol_) + 0.0, std::floor(p.y() / tol_) + 0.0,
-      std::floor(p.z() / tol_) + 0.0};
+    return { std::floor(p.x() / tol_) + 0.0, std::floor(p.y() / tol_) + 0.0,
+      std::floor(p.z() / tol_) + 0.0 };
   }
 
   double tol_;
@@ -178,13 +185,12 @@ std::vector<std::string> absentTextures(const aiScene* scene, const fs::path& di
         if (mat->GetTexture(type, k, &path) != AI_SUCCESS || path.length == 0)
           continue;
         std::string p = path.C_Str();
-        if (p[0] == '*')  // embedded
+        if (p[0] == '*') // embedded
           continue;
         std::replace(p.begin(), p.end(), '\\', '/');
         std::error_code ec;
         const fs::path full = fs::path(p).is_absolute() ? fs::path(p) : dir / p;
-        if (!fs::exists(full, ec) &&
-            std::find(missing.begin(), missing.end(), p) == missing.end())
+        if (!fs::exists(full, ec) && std::find(missing.begin(), missing.end(), p) == missing.end())
           missing.push_back(p);
       }
     }
@@ -192,7 +198,7 @@ std::vector<std::string> absentTextures(const aiScene* scene, const fs::path& di
   return missing;
 }
 
-}  // namespace
+} // namespace
 
 EdgeReport checkEdges(const Mesh& mesh)
 {
@@ -223,8 +229,8 @@ EdgeReport checkEdges(const Mesh& mesh)
 
 bool isMeshFileName(const std::string& file)
 {
-  static const char* const known[] = {".stl", ".obj", ".ply", ".off", ".dae", ".gltf", ".glb",
-    ".fbx", ".3ds", ".x3d", ".wrl", ".ase", ".lwo", ".ms3d", ".blend", ".3mf", ".amf", ".smd"};
+  static const char* const known[] = { ".stl", ".obj", ".ply", ".off", ".dae", ".gltf", ".glb",
+    ".fbx", ".3ds", ".x3d", ".wrl", ".ase", ".lwo", ".ms3d", ".blend", ".3mf", ".amf", ".smd" };
   const std::string ext = lowerExtension(file);
   return std::any_of(std::begin(known), std::end(known), [&](const char* k) { return ext == k; });
 }
@@ -232,8 +238,8 @@ bool isMeshFileName(const std::string& file)
 Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadStats* stats)
 {
   if (!(std::isfinite(options.unitScale) && options.unitScale > 0.0))
-    throw InvalidArgument("mesh unit scale must be finite and > 0, got " +
-                          std::to_string(options.unitScale));
+    throw InvalidArgument(
+      "mesh unit scale must be finite and > 0, got " + std::to_string(options.unitScale));
   if (!(std::isfinite(options.weldTolerance) && options.weldTolerance >= 0.0))
     throw InvalidArgument("mesh weld tolerance must be finite and >= 0");
 
@@ -254,15 +260,15 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
     if (const std::string fault = asciiStlFault(file); !fault.empty())
       throw LoadError(file, "malformed ASCII STL: " + fault);
 
-  Assimp::Importer importer;  // no DefaultLogger is created: assimp stays silent
+  Assimp::Importer importer; // no DefaultLogger is created: assimp stays silent
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
     aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
       aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
       aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, !options.colladaUpAxis);
   const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate |
-                         aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                         aiProcess_ValidateDataStructure;
+    aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+    aiProcess_ValidateDataStructure;
   const aiScene* scene = nullptr;
   try
   {
@@ -277,10 +283,12 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
     const std::string reason = oneLine(importer.GetErrorString(), file);
     const std::string ext = lowerExtension(file);
     if (!ext.empty() && !importer.IsExtensionSupported(ext))
-      throw LoadError(file, "unsupported mesh format '" + ext + "'" +
-                              (reason.empty() ? std::string() : " (" + reason + ")"));
-    throw LoadError(file, "cannot be read as a mesh: " +
-                            (reason.empty() ? std::string("unknown assimp error") : reason));
+      throw LoadError(file,
+        "unsupported mesh format '" + ext + "'" +
+          (reason.empty() ? std::string() : " (" + reason + ")"));
+    throw LoadError(file,
+      "cannot be read as a mesh: " +
+        (reason.empty() ? std::string("unknown assimp error") : reason));
   }
 
   MeshLoadStats local;
@@ -302,9 +310,9 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
     }
   }
   if (nonFinite > 0)
-    throw LoadError(file, std::to_string(nonFinite) +
-                            (nonFinite == 1 ? " vertex has" : " vertices have") +
-                            " non-finite coordinates (NaN or inf)");
+    throw LoadError(file,
+      std::to_string(nonFinite) + (nonFinite == 1 ? " vertex has" : " vertices have") +
+        " non-finite coordinates (NaN or inf)");
 
   Mesh mesh;
   Welder welder(options.weldTolerance);
@@ -323,7 +331,7 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
     {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3)
-        continue;  // points and lines carry no surface
+        continue; // points and lines carry no surface
       ++st.inputTriangles;
       const Eigen::Vector3i t(map[face.mIndices[0]], map[face.mIndices[1]], map[face.mIndices[2]]);
       mesh.triangles.push_back(t);
@@ -385,14 +393,14 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
   if (mesh.triangles.empty())
   {
     if (st.inputTriangles > 0)
-      throw LoadError(file, "no triangles (all " + std::to_string(st.inputTriangles) +
-                              " are degenerate)");
+      throw LoadError(
+        file, "no triangles (all " + std::to_string(st.inputTriangles) + " are degenerate)");
     throw LoadError(file, "no triangles");
   }
   if (st.degenerateTriangles > 0)
     log::warn(file + ": dropped " + std::to_string(st.degenerateTriangles) +
-              " degenerate (zero-area) triangle" + (st.degenerateTriangles == 1 ? "" : "s"));
+      " degenerate (zero-area) triangle" + (st.degenerateTriangles == 1 ? "" : "s"));
   return mesh;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

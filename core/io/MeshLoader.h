@@ -1,15 +1,17 @@
 #pragma once
 // Triangle meshes from files (STL ASCII/binary, OBJ, PLY, OFF, Collada, glTF/GLB and the other
 // formats assimp reads), merged into one welded Mesh in metres.
+#include "geometry/Mesh.h"
+
 #include <cstddef>
 #include <string>
 #include <vector>
 
-#include "geometry/Mesh.h"
+namespace graspbox
+{
 
-namespace graspbox {
-
-struct MeshLoadOptions {
+struct MeshLoadOptions
+{
   /// File units -> metres (0.001 for a file in millimetres). Finite, > 0.
   double unitScale = 1.0;
   /// Vertices closer than this (metres, after scaling) become one; 0 welds exact duplicates only.
@@ -21,33 +23,38 @@ struct MeshLoadOptions {
 };
 
 /// What loadMesh did beyond the result, for callers and tests that care.
-struct MeshLoadStats {
-  std::size_t subMeshes = 0;            ///< meshes in the file's scene (after node transforms)
-  std::size_t inputTriangles = 0;       ///< triangles read, before dropping degenerate ones
-  std::size_t weldedVertices = 0;       ///< vertices removed by welding duplicate positions
-  std::size_t degenerateTriangles = 0;  ///< zero-area triangles dropped (a warning is logged)
-  std::vector<std::string> missingTextures;  ///< texture files the materials name but are absent
+struct MeshLoadStats
+{
+  std::size_t subMeshes = 0;                ///< meshes in the file's scene (after node transforms)
+  std::size_t inputTriangles = 0;           ///< triangles read, before dropping degenerate ones
+  std::size_t weldedVertices = 0;           ///< vertices removed by welding duplicate positions
+  std::size_t degenerateTriangles = 0;      ///< zero-area triangles dropped (a warning is logged)
+  std::vector<std::string> missingTextures; ///< texture files the materials name but are absent
 };
 
 /// Loads every triangle of `file` into one Mesh: node transforms are baked in, polygons are
 /// triangulated, points and lines ignored, vertices with equal positions (across sub-meshes too)
 /// welded so that closedness can be checked, coordinates multiplied by options.unitScale.
 /// Zero-area triangles are dropped with a warning through util/Log.h; textures named by the
-/// materials but absent are reported with a warning, never an error. Assimp's own logging stays off.
-/// Throws LoadError (what() = "FILE: FAULT", one line) for a missing or unreadable file, an
+/// materials but absent are reported with a warning, never an error. Assimp's own logging stays
+/// off. Throws LoadError (what() = "FILE: FAULT", one line) for a missing or unreadable file, an
 /// unsupported or malformed file (with assimp's reason), no triangles, or any non-finite
 /// coordinate (with the count). Throws InvalidArgument for a bad options.unitScale/weldTolerance.
-Mesh loadMesh(const std::string& file, const MeshLoadOptions& options = {},
-  MeshLoadStats* stats = nullptr);
+Mesh loadMesh(
+  const std::string& file, const MeshLoadOptions& options = {}, MeshLoadStats* stats = nullptr);
 
 /// How far a loaded surface is from a closed 2-manifold. A welded mesh can be boundary-free (its
 /// volume by the divergence theorem is exact) and still fail isClosed() where two sheets touch
 /// along an edge (several YCB scans have such pinch points).
-struct EdgeReport {
-  std::size_t edges = 0;             ///< undirected edges
-  std::size_t boundaryEdges = 0;     ///< edges whose uses a->b and b->a do not balance
-  std::size_t nonManifoldEdges = 0;  ///< edges used by more than two triangles
-  bool boundaryFree() const { return boundaryEdges == 0; }
+struct EdgeReport
+{
+  std::size_t edges = 0;            ///< undirected edges
+  std::size_t boundaryEdges = 0;    ///< edges whose uses a->b and b->a do not balance
+  std::size_t nonManifoldEdges = 0; ///< edges used by more than two triangles
+  bool boundaryFree() const
+  {
+    return boundaryEdges == 0;
+  }
 };
 EdgeReport checkEdges(const Mesh& mesh);
 
@@ -55,4 +62,4 @@ EdgeReport checkEdges(const Mesh& mesh);
 /// gltf, glb, fbx, 3ds, ...; case-insensitive). A cheap dispatch test, not a guarantee.
 bool isMeshFileName(const std::string& file);
 
-}  // namespace graspbox
+} // namespace graspbox

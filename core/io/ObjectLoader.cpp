@@ -1,7 +1,10 @@
 // loadObject: mesh files, *.object.yaml sidecars and one-link URDFs.
 #include "io/ObjectLoader.h"
 
-#include <yaml-cpp/yaml.h>
+#include "io/MeshLoader.h"
+#include "io/UrdfLoader.h"
+#include "util/Error.h"
+#include "util/Log.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,21 +12,20 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <yaml-cpp/yaml.h>
 
-#include "io/MeshLoader.h"
-#include "io/UrdfLoader.h"
-#include "util/Error.h"
-#include "util/Log.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 bool endsWith(const std::string& s, const std::string& suffix)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string lower(std::string s)
@@ -49,24 +51,29 @@ Eigen::Matrix3d rpyMatrix(const Eigen::Vector3d& rpy)
 {
   // URDF convention: fixed axes x (roll), y (pitch), z (yaw): R = Rz(yaw) Ry(pitch) Rx(roll).
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+    Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+    Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
     .toRotationMatrix();
 }
 
 // What a sidecar says; every field optional.
-struct Sidecar {
+struct Sidecar
+{
   std::optional<std::string> name;
-  std::optional<std::string> mesh;  // resolved against the sidecar's folder
+  std::optional<std::string> mesh; // resolved against the sidecar's folder
   std::optional<double> mass;
   std::optional<double> unitScale;
   std::optional<Eigen::Isometry3d> pose;
   std::vector<SplitPlane> splitPlanes;
 };
 
-class SidecarReader {
- public:
-  explicit SidecarReader(std::string file) : file_(std::move(file)) {}
+class SidecarReader
+{
+public:
+  explicit SidecarReader(std::string file)
+    : file_(std::move(file))
+  {
+  }
 
   Sidecar read()
   {
@@ -81,16 +88,17 @@ class SidecarReader {
     }
     catch (const YAML::ParserException& e)
     {
-      throw LoadError(file_, "malformed YAML: line " + std::to_string(e.mark.line + 1) + ": " +
-                               e.msg);
+      throw LoadError(
+        file_, "malformed YAML: line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
     }
     catch (const YAML::Exception& e)
     {
       throw LoadError(file_, std::string("malformed YAML: ") + e.what());
     }
     if (!root.IsMap())
-      throw LoadError(file_, "an object sidecar must be a YAML map of keys (graspbox_object: 1, "
-                             "mesh, mass, ...)");
+      throw LoadError(file_,
+        "an object sidecar must be a YAML map of keys (graspbox_object: 1, "
+        "mesh, mass, ...)");
     Sidecar out;
     bool versioned = false;
     for (const auto& kv : root)
@@ -102,8 +110,9 @@ class SidecarReader {
         versioned = true;
         const double version = number(v, key);
         if (version != 1.0)
-          throw LoadError(file_, "unsupported graspbox_object version " + numberText(version) +
-                                   " (this build reads version 1)");
+          throw LoadError(file_,
+            "unsupported graspbox_object version " + numberText(version) +
+              " (this build reads version 1)");
       }
       else if (key == "name")
         out.name = text(v, key);
@@ -125,7 +134,7 @@ class SidecarReader {
     return out;
   }
 
- private:
+private:
   [[noreturn]] void bad(const std::string& key, const std::string& expected) const
   {
     throw LoadError(file_, "key '" + key + "': expected " + expected);
@@ -219,9 +228,10 @@ class SidecarReader {
 };
 
 // The surface and what the surface file itself says.
-struct Surface {
+struct Surface
+{
   Mesh mesh;
-  std::string meshFile;  // the file the triangles came from, for errors
+  std::string meshFile; // the file the triangles came from, for errors
   std::optional<double> mass;
   std::string name;
 };
@@ -246,8 +256,9 @@ Surface readSurface(const std::string& file, double unitScale, const ObjectLoadO
     uo.packagePaths = options.packagePaths;
     const RobotModel robot = loadUrdf(file, uo);
     if (robot.links().size() != 1)
-      throw LoadError(file, "an object URDF must have exactly one link, this one has " +
-                              std::to_string(robot.links().size()));
+      throw LoadError(file,
+        "an object URDF must have exactly one link, this one has " +
+          std::to_string(robot.links().size()));
     const Link& link = robot.links().front();
     s.mesh = linkSurface(link);
     const std::vector<Geometry>& geoms = link.visuals.empty() ? link.collisions : link.visuals;
@@ -269,7 +280,7 @@ Surface readSurface(const std::string& file, double unitScale, const ObjectLoadO
   return s;
 }
 
-}  // namespace
+} // namespace
 
 bool isObjectSidecarName(const std::string& file)
 {
@@ -300,16 +311,16 @@ ObjectModel loadObject(const std::string& file, const ObjectLoadOptions& options
   else
   {
     const fs::path p(file);
-    for (const char* ext : {".object.yaml", ".object.yml"})
+    for (const char* ext : { ".object.yaml", ".object.yml" })
     {
       const fs::path beside = p.parent_path() / (p.stem().string() + ext);
       if (fs::is_regular_file(beside, ec))
       {
         side = SidecarReader(beside.string()).read();
         if (side.mesh && fs::path(*side.mesh).lexically_normal() != p.lexically_normal() &&
-            fs::weakly_canonical(*side.mesh, ec) != fs::weakly_canonical(p, ec))
+          fs::weakly_canonical(*side.mesh, ec) != fs::weakly_canonical(p, ec))
           log::warn(beside.string() + ": 'mesh:' names '" + *side.mesh + "', but '" + file +
-                    "' was given; using the given file");
+            "' was given; using the given file");
         break;
       }
     }
@@ -327,8 +338,9 @@ ObjectModel loadObject(const std::string& file, const ObjectLoadOptions& options
 
   std::optional<double> mass = options.mass ? options.mass : side.mass ? side.mass : surface.mass;
   if (!mass)
-    throw LoadError(file, "no mass given: pass --mass KG (or add 'mass:' to a sidecar " +
-                            fs::path(file).stem().string() + ".object.yaml)");
+    throw LoadError(file,
+      "no mass given: pass --mass KG (or add 'mass:' to a sidecar " +
+        fs::path(file).stem().string() + ".object.yaml)");
   if (!(std::isfinite(*mass) && *mass > 0.0))
     throw LoadError(file, "mass must be > 0 kg, got " + numberText(*mass));
   object.mass = *mass;
@@ -347,16 +359,17 @@ ObjectModel loadObject(const std::string& file, const ObjectLoadOptions& options
   }
   catch (const GeometryError& e)
   {
-    throw LoadError(surface.meshFile, std::string("cannot serve as an object surface: ") + e.what());
+    throw LoadError(
+      surface.meshFile, std::string("cannot serve as an object surface: ") + e.what());
   }
   if (const EdgeReport edges = checkEdges(surface.mesh); !edges.boundaryFree())
     log::warn(surface.meshFile + ": the surface is not closed (" +
-              std::to_string(edges.boundaryEdges) + " open edges); its volume is approximate");
+      std::to_string(edges.boundaryEdges) + " open edges); its volume is approximate");
   else if (edges.nonManifoldEdges > 0)
     log::info(surface.meshFile + ": the surface is closed but pinched along " +
-              std::to_string(edges.nonManifoldEdges) + " non-manifold edges");
+      std::to_string(edges.nonManifoldEdges) + " non-manifold edges");
   object.mesh = std::move(surface.mesh);
   return object;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,20 +1,22 @@
 #pragma once
 // Objects to grasp: a mesh file, a *.object.yaml sidecar, or a one-link URDF (e.g. the YCB models).
+#include "geometry/ObjectModel.h"
+
+#include <Eigen/Geometry>
+
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
-
-#include "geometry/ObjectModel.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 /// Values given on the command line; each one overrides the file's.
-struct ObjectLoadOptions {
-  std::optional<double> mass;       ///< kg, > 0
-  std::optional<double> unitScale;  ///< mesh units -> metres (0.001 for a mm file), > 0
-  std::optional<Eigen::Isometry3d> pose;  ///< object frame in the world
+struct ObjectLoadOptions
+{
+  std::optional<double> mass;            ///< kg, > 0
+  std::optional<double> unitScale;       ///< mesh units -> metres (0.001 for a mm file), > 0
+  std::optional<Eigen::Isometry3d> pose; ///< object frame in the world
   std::optional<std::string> name;
   /// package:// search folders for URDF objects (then $ROS_PACKAGE_PATH).
   std::vector<std::string> packagePaths;
@@ -40,4 +42,4 @@ ObjectModel loadObject(const std::string& file, const ObjectLoadOptions& options
 /// True when `file` names a sidecar (ends with .object.yaml, .object.yml, or .yaml/.yml).
 bool isObjectSidecarName(const std::string& file);
 
-}  // namespace graspbox
+} // namespace graspbox

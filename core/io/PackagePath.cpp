@@ -1,17 +1,19 @@
 // package:// and file:// resolution for URDF resources.
 #include "io/PackagePath.h"
 
+#include "util/Error.h"
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
-#include "util/Error.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 bool startsWith(const std::string& s, const std::string& prefix)
 {
@@ -59,14 +61,15 @@ std::string joinNormal(const fs::path& base, const fs::path& rel)
 std::string lastComponent(const std::string& dir)
 {
   fs::path p = fs::path(dir).lexically_normal();
-  if (p.filename().empty())  // trailing slash
+  if (p.filename().empty()) // trailing slash
     p = p.parent_path();
   return p.filename().string();
 }
 
-}  // namespace
+} // namespace
 
-std::vector<std::string> packageSearchPath(const std::vector<std::string>& extra, bool useEnvironment)
+std::vector<std::string> packageSearchPath(
+  const std::vector<std::string>& extra, bool useEnvironment)
 {
   std::vector<std::string> dirs;
   auto add = [&dirs](const std::string& d)
@@ -122,9 +125,9 @@ std::string resolveResourcePath(
     for (const std::string& dir : searchPath)
       searched += (searched.empty() ? "" : ":") + dir;
     throw InvalidArgument("package '" + name + "' of '" + uri + "' not found in " +
-                          (searched.empty() ? std::string("an empty package path") +
-                              " (pass --package-path or set ROS_PACKAGE_PATH)"
-                                            : "'" + searched + "'"));
+      (searched.empty()
+          ? std::string("an empty package path") + " (pass --package-path or set ROS_PACKAGE_PATH)"
+          : "'" + searched + "'"));
   }
 
   if (startsWith(uri, "file://"))
@@ -145,4 +148,4 @@ std::string resolveResourcePath(
   return joinNormal(base, p);
 }
 
-}  // namespace graspbox
+} // namespace graspbox

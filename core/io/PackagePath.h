@@ -4,7 +4,8 @@
 #include <string>
 #include <vector>
 
-namespace graspbox {
+namespace graspbox
+{
 
 /// The folders searched for package://NAME, in order: `extra` (e.g. the --package-path options),
 /// then, when useEnvironment is true, the entries of $ROS_PACKAGE_PATH (colon separated; empty
@@ -22,4 +23,4 @@ std::vector<std::string> packageSearchPath(
 std::string resolveResourcePath(
   const std::string& uri, const std::string& baseDir, const std::vector<std::string>& searchPath);
 
-}  // namespace graspbox
+} // namespace graspbox

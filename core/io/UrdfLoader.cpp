@@ -3,12 +3,14 @@
 // RobotModel with meshes loaded through MeshLoader.
 #include "io/UrdfLoader.h"
 
-#include <console_bridge/console.h>
-#include <tinyxml.h>
-#include <urdf_parser/urdf_parser.h>
+#include "io/MeshLoader.h"
+#include "io/PackagePath.h"
+#include "util/Error.h"
+#include "util/Log.h"
 
 #include <array>
 #include <cmath>
+#include <console_bridge/console.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,22 +18,22 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
 
-#include "io/MeshLoader.h"
-#include "io/PackagePath.h"
-#include "util/Error.h"
-#include "util/Log.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 // --- console_bridge capture ---------------------------------------------------------------------
 
-class CaptureHandler : public console_bridge::OutputHandler {
- public:
+class CaptureHandler : public console_bridge::OutputHandler
+{
+public:
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override
   {
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
@@ -58,14 +60,15 @@ std::string oneLine(std::string s)
   return s;
 }
 
-// --- XML pre-checks -------------------------------------------------------------------------------
+// --- XML pre-checks
+// -------------------------------------------------------------------------------
 
 const std::set<std::string>& numericAttributes()
 {
-  static const std::set<std::string> names{"xyz", "rpy", "value", "lower", "upper", "velocity",
+  static const std::set<std::string> names{ "xyz", "rpy", "value", "lower", "upper", "velocity",
     "effort", "size", "radius", "length", "scale", "rgba", "multiplier", "offset", "ixx", "ixy",
     "ixz", "iyy", "iyz", "izz", "damping", "friction", "soft_lower_limit", "soft_upper_limit",
-    "k_position", "k_velocity", "rising", "falling"};
+    "k_position", "k_velocity", "rising", "falling" };
   return names;
 }
 
@@ -108,14 +111,16 @@ void checkFinite(const TiXmlElement* e, const std::string& file)
       continue;
     const std::string bad = nonFiniteToken(a->ValueStr());
     if (!bad.empty())
-      throw LoadError(file, "non-finite number '" + bad + "' in attribute " + a->Name() + " of " +
-                              describe(e) + " (line " + std::to_string(e->Row()) + ")");
+      throw LoadError(file,
+        "non-finite number '" + bad + "' in attribute " + a->Name() + " of " + describe(e) +
+          " (line " + std::to_string(e->Row()) + ")");
   }
   for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
     checkFinite(c, file);
 }
 
-// --- mapping --------------------------------------------------------------------------------------
+// --- mapping
+// --------------------------------------------------------------------------------------
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& p)
 {
@@ -136,28 +141,30 @@ const char* jointTypeName(int type)
 {
   switch (type)
   {
-  case urdf::Joint::REVOLUTE:
-    return "revolute";
-  case urdf::Joint::CONTINUOUS:
-    return "continuous";
-  case urdf::Joint::PRISMATIC:
-    return "prismatic";
-  case urdf::Joint::FLOATING:
-    return "floating";
-  case urdf::Joint::PLANAR:
-    return "planar";
-  case urdf::Joint::FIXED:
-    return "fixed";
-  default:
-    return "unknown";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
-class Builder {
- public:
+class Builder
+{
+public:
   Builder(std::string file, std::string baseDir, const UrdfLoadOptions& options)
-      : file_(std::move(file)), baseDir_(std::move(baseDir)),
-        searchPath_(packageSearchPath(options.packagePaths, options.useRosPackagePath))
+    : file_(std::move(file))
+    , baseDir_(std::move(baseDir))
+    , searchPath_(packageSearchPath(options.packagePaths, options.useRosPackagePath))
   {
   }
 
@@ -171,47 +178,48 @@ class Builder {
     out.origin = toIsometry(origin);
     switch (g->type)
     {
-    case urdf::Geometry::BOX:
-    {
-      const auto& b = static_cast<const urdf::Box&>(*g);
-      out.kind = Geometry::Kind::Box;
-      out.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
-      break;
-    }
-    case urdf::Geometry::CYLINDER:
-    {
-      const auto& c = static_cast<const urdf::Cylinder&>(*g);
-      out.kind = Geometry::Kind::Cylinder;
-      out.radius = c.radius;
-      out.length = c.length;
-      break;
-    }
-    case urdf::Geometry::SPHERE:
-    {
-      out.kind = Geometry::Kind::Sphere;
-      out.radius = static_cast<const urdf::Sphere&>(*g).radius;
-      break;
-    }
-    case urdf::Geometry::MESH:
-    {
-      const auto& m = static_cast<const urdf::Mesh&>(*g);
-      out.kind = Geometry::Kind::Mesh;
-      const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
-      if (!scale.allFinite() || (scale.array() == 0.0).any())
-        throw LoadError(file_, where + "mesh '" + m.filename + "' has a zero or non-finite scale");
-      std::string path;
-      try
+      case urdf::Geometry::BOX:
       {
-        path = resolveResourcePath(m.filename, baseDir_, searchPath_);
+        const auto& b = static_cast<const urdf::Box&>(*g);
+        out.kind = Geometry::Kind::Box;
+        out.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+        break;
       }
-      catch (const InvalidArgument& e)
+      case urdf::Geometry::CYLINDER:
       {
-        throw LoadError(file_, where + "mesh '" + m.filename + "': " + e.what());
+        const auto& c = static_cast<const urdf::Cylinder&>(*g);
+        out.kind = Geometry::Kind::Cylinder;
+        out.radius = c.radius;
+        out.length = c.length;
+        break;
       }
-      out.meshFile = path;
-      out.mesh = mesh(path, scale, m.filename, where);
-      break;
-    }
+      case urdf::Geometry::SPHERE:
+      {
+        out.kind = Geometry::Kind::Sphere;
+        out.radius = static_cast<const urdf::Sphere&>(*g).radius;
+        break;
+      }
+      case urdf::Geometry::MESH:
+      {
+        const auto& m = static_cast<const urdf::Mesh&>(*g);
+        out.kind = Geometry::Kind::Mesh;
+        const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+        if (!scale.allFinite() || (scale.array() == 0.0).any())
+          throw LoadError(
+            file_, where + "mesh '" + m.filename + "' has a zero or non-finite scale");
+        std::string path;
+        try
+        {
+          path = resolveResourcePath(m.filename, baseDir_, searchPath_);
+        }
+        catch (const InvalidArgument& e)
+        {
+          throw LoadError(file_, where + "mesh '" + m.filename + "': " + e.what());
+        }
+        out.meshFile = path;
+        out.mesh = mesh(path, scale, m.filename, where);
+        break;
+      }
     }
     return out;
   }
@@ -222,8 +230,9 @@ class Builder {
   {
     std::error_code ec;
     if (!fs::is_regular_file(path, ec))
-      throw LoadError(file_, where + "mesh '" + written + "' not found (looked for '" + path + "')");
-    const auto key = std::make_pair(path, std::array<double, 3>{scale.x(), scale.y(), scale.z()});
+      throw LoadError(
+        file_, where + "mesh '" + written + "' not found (looked for '" + path + "')");
+    const auto key = std::make_pair(path, std::array<double, 3>{ scale.x(), scale.y(), scale.z() });
     if (auto it = scaled_.find(key); it != scaled_.end())
       return it->second;
     std::shared_ptr<const Mesh> raw;
@@ -274,7 +283,7 @@ class Builder {
       std::error_code ec;
       if (path.empty() || !fs::exists(path, ec))
         log::warn(file_ + ": link '" + link + "': material '" + m->name + "' names texture '" +
-                  m->texture_filename + "' which is absent (ignored)");
+          m->texture_filename + "' which is absent (ignored)");
     }
   }
 
@@ -283,7 +292,7 @@ class Builder {
     return raw_.size();
   }
 
- private:
+private:
   std::string file_;
   std::string baseDir_;
   std::vector<std::string> searchPath_;
@@ -312,8 +321,8 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, const std
   }
   if (!model)
   {
-    std::string reason = capture.errors.empty() ? std::string("urdfdom rejected it")
-                                                : oneLine(capture.errors.front());
+    std::string reason =
+      capture.errors.empty() ? std::string("urdfdom rejected it") : oneLine(capture.errors.front());
     throw LoadError(file, "malformed URDF: " + reason);
   }
   for (const std::string& w : capture.warnings)
@@ -321,7 +330,7 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, const std
   return model;
 }
 
-}  // namespace
+} // namespace
 
 RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
   const std::string& baseDir, const UrdfLoadOptions& options)
@@ -330,14 +339,14 @@ RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
-    throw LoadError(file, "malformed URDF: line " + std::to_string(doc.ErrorRow()) + ": " +
-                            oneLine(doc.ErrorDesc()));
+    throw LoadError(file,
+      "malformed URDF: line " + std::to_string(doc.ErrorRow()) + ": " + oneLine(doc.ErrorDesc()));
   const TiXmlElement* robot = doc.RootElement();
   if (!robot)
     throw LoadError(file, "malformed URDF: no root element");
   if (std::string(robot->Value()) != "robot")
-    throw LoadError(file, "malformed URDF: root element is <" + std::string(robot->Value()) +
-                            ">, expected <robot>");
+    throw LoadError(file,
+      "malformed URDF: root element is <" + std::string(robot->Value()) + ">, expected <robot>");
   // 2. NaN and inf anywhere (urdfdom would only say it cannot parse the number).
   checkFinite(robot, file);
   // 3. Document order of links and joints (urdfdom keeps them in maps sorted by name).
@@ -402,22 +411,22 @@ RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
     j.name = name;
     switch (uj->type)
     {
-    case urdf::Joint::REVOLUTE:
-      j.type = JointType::Revolute;
-      break;
-    case urdf::Joint::CONTINUOUS:
-      j.type = JointType::Continuous;
-      break;
-    case urdf::Joint::PRISMATIC:
-      j.type = JointType::Prismatic;
-      break;
-    case urdf::Joint::FIXED:
-      j.type = JointType::Fixed;
-      break;
-    default:
-      throw LoadError(file, where + "unsupported joint type '" +
-                              std::string(jointTypeName(uj->type)) +
-                              "' (revolute, continuous, prismatic and fixed are supported)");
+      case urdf::Joint::REVOLUTE:
+        j.type = JointType::Revolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        j.type = JointType::Continuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        j.type = JointType::Prismatic;
+        break;
+      case urdf::Joint::FIXED:
+        j.type = JointType::Fixed;
+        break;
+      default:
+        throw LoadError(file,
+          where + "unsupported joint type '" + std::string(jointTypeName(uj->type)) +
+            "' (revolute, continuous, prismatic and fixed are supported)");
     }
     const auto parent = linkIndex.find(uj->parent_link_name);
     const auto child = linkIndex.find(uj->child_link_name);
@@ -443,8 +452,9 @@ RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
         j.lower = uj->limits->lower;
         j.upper = uj->limits->upper;
         if (j.lower > j.upper)
-          throw LoadError(file, where + "lower limit " + std::to_string(j.lower) +
-                                  " above upper limit " + std::to_string(j.upper));
+          throw LoadError(file,
+            where + "lower limit " + std::to_string(j.lower) + " above upper limit " +
+              std::to_string(j.upper));
       }
     }
     if (j.type == JointType::Continuous)
@@ -489,4 +499,4 @@ RobotModel loadUrdf(const std::string& file, const UrdfLoadOptions& options)
   return loadUrdfFromString(text.str(), file, base.string(), options);
 }
 
-}  // namespace graspbox
+} // namespace graspbox

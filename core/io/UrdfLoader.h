@@ -1,13 +1,15 @@
 #pragma once
 // Robots (and one-link objects) from URDF files.
+#include "model/RobotModel.h"
+
 #include <string>
 #include <vector>
 
-#include "model/RobotModel.h"
+namespace graspbox
+{
 
-namespace graspbox {
-
-struct UrdfLoadOptions {
+struct UrdfLoadOptions
+{
   /// Folders searched for package://NAME/..., before $ROS_PACKAGE_PATH (see io/PackagePath.h).
   std::vector<std::string> packagePaths;
   /// Also search the colon-separated folders of $ROS_PACKAGE_PATH.
@@ -31,4 +33,4 @@ RobotModel loadUrdf(const std::string& file, const UrdfLoadOptions& options = {}
 RobotModel loadUrdfFromString(const std::string& xml, const std::string& sourceName,
   const std::string& baseDir, const UrdfLoadOptions& options = {});
 
-}  // namespace graspbox
+} // namespace graspbox

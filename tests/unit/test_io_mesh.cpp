@@ -1,36 +1,37 @@
 // MeshLoader: hand-written files in every main format, checked against analytic counts, areas and
 // volumes; welding across sub-meshes; unit scale; Collada unit/up-axis; bad input.
-#include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <mutex>
-#include <sstream>
-#include <string>
-#include <vector>
-
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
 #include "geometry/Mesh.h"
 #include "io/MeshLoader.h"
 #include "util/Error.h"
 #include "util/Log.h"
 
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
 namespace fs = std::filesystem;
 using namespace graspbox;
 
-namespace {
+namespace
+{
 
 // A fresh folder per test, removed afterwards.
-class TempDir {
- public:
+class TempDir
+{
+public:
   TempDir()
   {
     static int counter = 0;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = fs::temp_directory_path() /
-            ("graspbox_io_mesh_" + std::string(info->name()) + "_" + std::to_string(::getpid()) +
-              "_" + std::to_string(counter++));
+      ("graspbox_io_mesh_" + std::string(info->name()) + "_" + std::to_string(::getpid()) + "_" +
+        std::to_string(counter++));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -50,20 +51,23 @@ class TempDir {
     return (path_ / name).string();
   }
 
- private:
+private:
   fs::path path_;
 };
 
 // Collects warnings while alive.
-class LogCapture {
- public:
+class LogCapture
+{
+public:
   LogCapture()
   {
-    previous_ = log::setSink([this](log::Level l, const std::string& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (l >= log::Level::Warn)
-        messages_.push_back(m);
-    });
+    previous_ = log::setSink(
+      [this](log::Level l, const std::string& m)
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (l >= log::Level::Warn)
+          messages_.push_back(m);
+      });
   }
   ~LogCapture()
   {
@@ -82,17 +86,17 @@ class LogCapture {
     return false;
   }
 
- private:
+private:
   std::mutex mutex_;
   std::vector<std::string> messages_;
   log::Sink previous_;
 };
 
 // Unit cube [0,1]^3 corners and its 12 outward (counter-clockwise from outside) triangles.
-const double kCorner[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1},
-  {1, 1, 1}, {0, 1, 1}};
-const int kCubeTris[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-  {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+const double kCorner[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+  { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+const int kCubeTris[12][3] = { { 0, 2, 1 }, { 0, 3, 2 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5 },
+  { 0, 5, 4 }, { 1, 2, 6 }, { 1, 6, 5 }, { 2, 3, 7 }, { 2, 7, 6 }, { 3, 0, 4 }, { 3, 4, 7 } };
 
 std::string asciiStlCube(double side, const std::string& perturb = "")
 {
@@ -105,7 +109,7 @@ std::string asciiStlCube(double side, const std::string& perturb = "")
     {
       const int v = kCubeTris[t][k];
       s << "      vertex ";
-      if (v == 6 && !perturb.empty() && t == 2)  // one corner written differently, once
+      if (v == 6 && !perturb.empty() && t == 2) // one corner written differently, once
         s << perturb << "\n";
       else
         s << kCorner[v][0] * side << " " << kCorner[v][1] * side << " " << kCorner[v][2] * side
@@ -117,21 +121,20 @@ std::string asciiStlCube(double side, const std::string& perturb = "")
   return s.str();
 }
 
-const char* kObjTetra =
-  "# unit right tetrahedron\n"
-  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
-  "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+const char* kObjTetra = "# unit right tetrahedron\n"
+                        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                        "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
 
 const double kTetraArea = 1.5 + std::sqrt(3.0) / 2.0;
 const double kTetraVolume = 1.0 / 6.0;
 
-}  // namespace
+} // namespace
 
 TEST(MeshLoader, AsciiStlCubeHasAnalyticCountsAreaAndVolume)
 {
   TempDir dir;
   const Mesh m = loadMesh(dir.write("cube.stl", asciiStlCube(2.0)));
-  EXPECT_EQ(m.vertices.size(), 8u);  // 36 STL corners welded to 8
+  EXPECT_EQ(m.vertices.size(), 8u); // 36 STL corners welded to 8
   EXPECT_EQ(m.triangleCount(), 12u);
   const MassProperties mp = computeMassProperties(m);
   EXPECT_TRUE(mp.closed);
@@ -147,7 +150,7 @@ TEST(MeshLoader, UnitScaleTurnsMillimetresIntoMetres)
   o.unitScale = 0.001;
   const Mesh m = loadMesh(dir.write("cube_mm.stl", asciiStlCube(20.0)), o);
   const MassProperties mp = computeMassProperties(m);
-  EXPECT_NEAR(mp.volume, 8e-6, 1e-18);  // (0.02 m)^3
+  EXPECT_NEAR(mp.volume, 8e-6, 1e-18); // (0.02 m)^3
   EXPECT_NEAR(mp.area, 6 * 4e-4, 1e-15);
   EXPECT_TRUE(test::isApprox(m.bounds().max(), Eigen::Vector3d(0.02, 0.02, 0.02), 1e-15));
 }
@@ -160,7 +163,7 @@ TEST(MeshLoader, BinaryStlEqualsAscii)
   bin.append(reinterpret_cast<const char*>(&n), 4);
   for (int t = 0; t < 12; ++t)
   {
-    float rec[12] = {0, 0, 0};
+    float rec[12] = { 0, 0, 0 };
     for (int k = 0; k < 3; ++k)
       for (int c = 0; c < 3; ++c)
         rec[3 + 3 * k + c] = static_cast<float>(kCorner[kCubeTris[t][k]][c] * 2.0);
@@ -197,11 +200,11 @@ TEST(MeshLoader, ObjQuadsAreTriangulatedAndSubMeshesWelded)
   s << "mtllib two.mtl\no first\nusemtl red\n";
   for (const auto& c : kCorner)
     s << "v " << c[0] << " " << c[1] << " " << c[2] << "\n";
-  s << "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\n";  // bottom, top, front (quads)
+  s << "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\n"; // bottom, top, front (quads)
   s << "o second\nusemtl blue\n";
   for (const auto& c : kCorner)
     s << "v " << c[0] << " " << c[1] << " " << c[2] << "\n";
-  s << "f 10 11 15 14\nf 11 12 16 15\nf 12 9 13 16\n";  // right, back, left, on copies 9..16
+  s << "f 10 11 15 14\nf 11 12 16 15\nf 12 9 13 16\n"; // right, back, left, on copies 9..16
   MeshLoadStats st;
   const Mesh m = loadMesh(dir.write("cube2.obj", s.str()), {}, &st);
   EXPECT_EQ(st.subMeshes, 2u);
@@ -224,7 +227,7 @@ TEST(MeshLoader, PlyAsciiTetrahedron)
   EXPECT_EQ(m.vertices.size(), 4u);
   EXPECT_EQ(m.triangleCount(), 4u);
   const MassProperties mp = computeMassProperties(m);
-  EXPECT_NEAR(mp.area, kTetraArea, 1e-7);  // PLY floats
+  EXPECT_NEAR(mp.area, kTetraArea, 1e-7); // PLY floats
   EXPECT_NEAR(mp.volume, kTetraVolume, 1e-7);
 }
 
@@ -245,14 +248,15 @@ TEST(MeshLoader, OffCubeWithQuadFaces)
   EXPECT_NEAR(mp.volume, 27.0, 1e-9);
 }
 
-namespace {
+namespace
+{
 std::string colladaTetra(const std::string& unitMeter, const std::string& upAxis)
 {
   // The tetrahedron, placed by its node 5 units up z; <unit> and <up_axis> as given.
   return R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
   <asset><unit name="u" meter=")" +
-         unitMeter + R"("/><up_axis>)" + upAxis + R"(</up_axis></asset>
+    unitMeter + R"("/><up_axis>)" + upAxis + R"(</up_axis></asset>
   <library_geometries>
     <geometry id="tet" name="tet"><mesh>
       <source id="tet-pos">
@@ -273,7 +277,7 @@ std::string colladaTetra(const std::string& unitMeter, const std::string& upAxis
 </COLLADA>
 )";
 }
-}  // namespace
+} // namespace
 
 TEST(MeshLoader, ColladaUnitAppliedUpAxisKeptAndNodeTransformBaked)
 {
@@ -295,7 +299,8 @@ TEST(MeshLoader, ColladaUnitAppliedUpAxisKeptAndNodeTransformBaked)
   EXPECT_NEAR(r.min().y(), 0.05, 1e-7);
 }
 
-namespace {
+namespace
+{
 std::string base64(const std::string& bytes)
 {
   static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -304,35 +309,34 @@ std::string base64(const std::string& bytes)
   for (; i + 2 < bytes.size(); i += 3)
   {
     const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
-                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    out += {t[(v >> 18) & 63], t[(v >> 12) & 63], t[(v >> 6) & 63], t[v & 63]};
+      (static_cast<unsigned char>(bytes[i + 1]) << 8) | static_cast<unsigned char>(bytes[i + 2]);
+    out += { t[(v >> 18) & 63], t[(v >> 12) & 63], t[(v >> 6) & 63], t[v & 63] };
   }
   if (i + 1 == bytes.size())
   {
     const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    out += {t[(v >> 18) & 63], t[(v >> 12) & 63], '=', '='};
+    out += { t[(v >> 18) & 63], t[(v >> 12) & 63], '=', '=' };
   }
   else if (i + 2 == bytes.size())
   {
     const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
-                       (static_cast<unsigned char>(bytes[i + 1]) << 8);
-    out += {t[(v >> 18) & 63], t[(v >> 12) & 63], t[(v >> 6) & 63], '='};
+      (static_cast<unsigned char>(bytes[i + 1]) << 8);
+    out += { t[(v >> 18) & 63], t[(v >> 12) & 63], t[(v >> 6) & 63], '=' };
   }
   return out;
 }
-}  // namespace
+} // namespace
 
 TEST(MeshLoader, GltfWithEmbeddedBufferAndNodeTranslation)
 {
   TempDir dir;
-  const float pos[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
-  const std::uint16_t idx[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+  const float pos[12] = { 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1 };
+  const std::uint16_t idx[12] = { 0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3 };
   std::string buf(reinterpret_cast<const char*>(pos), sizeof pos);
   buf.append(reinterpret_cast<const char*>(idx), sizeof idx);
   const std::string gltf = R"({"asset": {"version": "2.0"},
  "buffers": [{"byteLength": 72, "uri": "data:application/octet-stream;base64,)" +
-                           base64(buf) + R"("}],
+    base64(buf) + R"("}],
  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48, "target": 34962},
                  {"buffer": 0, "byteOffset": 48, "byteLength": 24, "target": 34963}],
  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
@@ -375,7 +379,7 @@ TEST(MeshLoader, DropsZeroAreaTrianglesWithAWarning)
   MeshLoadStats st;
   const Mesh m = loadMesh(dir.write("tetra_degenerate.obj", obj), {}, &st);
   EXPECT_EQ(m.triangleCount(), 4u);
-  EXPECT_EQ(m.vertices.size(), 4u);  // the unused midpoint is compacted away
+  EXPECT_EQ(m.vertices.size(), 4u); // the unused midpoint is compacted away
   EXPECT_EQ(st.degenerateTriangles, 1u);
   EXPECT_EQ(st.inputTriangles, 5u);
   EXPECT_TRUE(logs.contains("degenerate"));
@@ -396,9 +400,11 @@ TEST(MeshLoader, AbsentTextureWarnsButLoads)
   EXPECT_TRUE(logs.contains("absent_texture.png"));
 }
 
-namespace {
+namespace
+{
 // Asserts a LoadError naming `file` and containing `fault`.
-void expectLoadError(const std::string& file, const std::string& fault, const MeshLoadOptions& o = {})
+void expectLoadError(
+  const std::string& file, const std::string& fault, const MeshLoadOptions& o = {})
 {
   try
   {
@@ -413,7 +419,7 @@ void expectLoadError(const std::string& file, const std::string& fault, const Me
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
   }
 }
-}  // namespace
+} // namespace
 
 TEST(MeshLoader, ErrorsNameTheFileAndTheFault)
 {
@@ -427,23 +433,23 @@ TEST(MeshLoader, ErrorsNameTheFileAndTheFault)
   expectLoadError(dir.write("nan.obj", std::string(kObjTetra) + "v nan 0 0\nf 5 2 3\n"),
     "1 vertex has non-finite");
   MeshLoadOptions huge;
-  huge.unitScale = 1e300;  // 1e30 * 1e300 overflows to inf
-  expectLoadError(
-    dir.write("big.obj", "v 0 0 0\nv 1e30 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"),
+  huge.unitScale = 1e300; // 1e30 * 1e300 overflows to inf
+  expectLoadError(dir.write("big.obj",
+                    "v 0 0 0\nv 1e30 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"),
     "1 vertex has non-finite", huge);
   // A facet with four vertices in an ASCII STL.
   std::string quad = asciiStlCube(1.0);
   quad.insert(quad.find("    endloop"), "      vertex 0 0 0\n");
   expectLoadError(dir.write("quad.stl", quad), "4 vertices");
-  EXPECT_THROW(loadMesh(dir.write("ok.obj", kObjTetra), MeshLoadOptions{0.0}), InvalidArgument);
+  EXPECT_THROW(loadMesh(dir.write("ok.obj", kObjTetra), MeshLoadOptions{ 0.0 }), InvalidArgument);
 }
 
 TEST(MeshLoader, EdgeReportFindsOpenAndPinchedEdges)
 {
   TempDir dir;
   // Tetrahedron without its slanted face: 3 open edges.
-  const Mesh open = loadMesh(dir.write("open.obj",
-    "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n"));
+  const Mesh open = loadMesh(
+    dir.write("open.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n"));
   const EdgeReport r = checkEdges(open);
   EXPECT_EQ(r.edges, 6u);
   EXPECT_EQ(r.boundaryEdges, 3u);

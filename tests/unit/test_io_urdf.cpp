@@ -1,35 +1,36 @@
 // UrdfLoader and package paths: small URDFs written into a temp folder, checked against the
 // values written; resolution rules; every error path names the file and the fault.
-#include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <mutex>
-#include <string>
-#include <vector>
-
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
 #include "io/PackagePath.h"
 #include "io/UrdfLoader.h"
 #include "util/Error.h"
 #include "util/Log.h"
 
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <mutex>
+#include <string>
+#include <vector>
+
 namespace fs = std::filesystem;
 using namespace graspbox;
 
-namespace {
+namespace
+{
 
-class TempDir {
- public:
+class TempDir
+{
+public:
   TempDir()
   {
     static int counter = 0;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = fs::temp_directory_path() /
-            ("graspbox_io_urdf_" + std::string(info->name()) + "_" + std::to_string(::getpid()) +
-              "_" + std::to_string(counter++));
+      ("graspbox_io_urdf_" + std::string(info->name()) + "_" + std::to_string(::getpid()) + "_" +
+        std::to_string(counter++));
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -50,14 +51,16 @@ class TempDir {
     return (path_ / name).lexically_normal().string();
   }
 
- private:
+private:
   fs::path path_;
 };
 
 // Sets an environment variable for the scope; restores the old value.
-class ScopedEnv {
- public:
-  ScopedEnv(const char* name, const std::string& value) : name_(name)
+class ScopedEnv
+{
+public:
+  ScopedEnv(const char* name, const std::string& value)
+    : name_(name)
   {
     if (const char* old = std::getenv(name))
       old_ = old, had_ = true;
@@ -71,21 +74,24 @@ class ScopedEnv {
       ::unsetenv(name_);
   }
 
- private:
+private:
   const char* name_;
   std::string old_;
   bool had_ = false;
 };
 
-class LogCapture {
- public:
+class LogCapture
+{
+public:
   LogCapture()
   {
-    previous_ = log::setSink([this](log::Level l, const std::string& m) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (l >= log::Level::Warn)
-        messages_.push_back(m);
-    });
+    previous_ = log::setSink(
+      [this](log::Level l, const std::string& m)
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (l >= log::Level::Warn)
+          messages_.push_back(m);
+      });
   }
   ~LogCapture()
   {
@@ -100,7 +106,7 @@ class LogCapture {
     return false;
   }
 
- private:
+private:
   std::mutex mutex_;
   std::vector<std::string> messages_;
   log::Sink previous_;
@@ -114,7 +120,7 @@ std::string robot(const std::string& body)
 }
 
 // Runs `f`, expects a LoadError for `file` whose fault contains every one of `parts`.
-template <typename F>
+template<typename F>
 void expectLoadError(F f, const std::string& file, const std::vector<std::string>& parts)
 {
   try
@@ -174,7 +180,7 @@ const char* kArm = R"(
   </joint>
 )";
 
-}  // namespace
+} // namespace
 
 TEST(UrdfLoader, JointsLimitsAxesOriginsAndMimicAsWritten)
 {
@@ -183,8 +189,8 @@ TEST(UrdfLoader, JointsLimitsAxesOriginsAndMimicAsWritten)
   EXPECT_EQ(r.name(), "test_robot");
   ASSERT_EQ(r.links().size(), 6u);
   ASSERT_EQ(r.joints().size(), 5u);
-  EXPECT_EQ(r.dof(), 4);                            // j1, j2, j3, j5
-  EXPECT_EQ(r.independentVariables().size(), 3u);  // j5 follows j1
+  EXPECT_EQ(r.dof(), 4);                          // j1, j2, j3, j5
+  EXPECT_EQ(r.independentVariables().size(), 3u); // j5 follows j1
   EXPECT_EQ(r.link(r.rootLink()).name, "base");
 
   const Joint& j1 = r.joint(r.jointIndex("j1"));
@@ -193,8 +199,9 @@ TEST(UrdfLoader, JointsLimitsAxesOriginsAndMimicAsWritten)
   EXPECT_EQ(r.link(j1.childLink).name, "l1");
   EXPECT_TRUE(test::isApprox(j1.origin.translation(), Eigen::Vector3d(0.1, 0.2, 0.3)));
   // yaw pi/2: x -> y
-  EXPECT_TRUE(test::isApprox(j1.origin.linear() * Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()));
-  EXPECT_TRUE(test::isApprox(j1.axis, Eigen::Vector3d::UnitZ()));  // normalised from (0,0,2)
+  EXPECT_TRUE(
+    test::isApprox(j1.origin.linear() * Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()));
+  EXPECT_TRUE(test::isApprox(j1.axis, Eigen::Vector3d::UnitZ())); // normalised from (0,0,2)
   EXPECT_DOUBLE_EQ(j1.lower, -1.0);
   EXPECT_DOUBLE_EQ(j1.upper, 2.0);
   EXPECT_DOUBLE_EQ(j1.velocity, 3.0);
@@ -213,7 +220,8 @@ TEST(UrdfLoader, JointsLimitsAxesOriginsAndMimicAsWritten)
   EXPECT_DOUBLE_EQ(j3.upper, M_PI);
   EXPECT_DOUBLE_EQ(j3.velocity, 6.0);
   // roll pi/2: y -> z
-  EXPECT_TRUE(test::isApprox(j3.origin.linear() * Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()));
+  EXPECT_TRUE(
+    test::isApprox(j3.origin.linear() * Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()));
 
   const Joint& j4 = r.joint(r.jointIndex("j4"));
   EXPECT_EQ(j4.type, JointType::Fixed);
@@ -244,7 +252,7 @@ TEST(UrdfLoader, LinkGeometryMaterialsAndMass)
   EXPECT_EQ(box.kind, Geometry::Kind::Box);
   EXPECT_TRUE(test::isApprox(box.size, Eigen::Vector3d(0.1, 0.2, 0.3)));
   EXPECT_TRUE(test::isApprox(box.origin.translation(), Eigen::Vector3d(0, 0, 0.05)));
-  EXPECT_TRUE(test::isApprox(box.rgba, Eigen::Vector4d(1, 0, 0, 1)));  // by name from <robot>
+  EXPECT_TRUE(test::isApprox(box.rgba, Eigen::Vector4d(1, 0, 0, 1))); // by name from <robot>
   const Geometry& sphere = base.visuals[1];
   EXPECT_EQ(sphere.kind, Geometry::Kind::Sphere);
   EXPECT_DOUBLE_EQ(sphere.radius, 0.04);
@@ -276,7 +284,7 @@ TEST(UrdfLoader, RelativeMeshPathsScaleAndOneLoadPerFile)
   ASSERT_TRUE(v.mesh);
   EXPECT_EQ(v.mesh->triangleCount(), 4u);
   EXPECT_TRUE(test::isApprox(v.mesh->bounds().max(), Eigen::Vector3d(2, 3, 4)));
-  EXPECT_NEAR(computeMassProperties(*v.mesh).volume, 24.0 / 6.0, 1e-12);  // det(scale) / 6
+  EXPECT_NEAR(computeMassProperties(*v.mesh).volume, 24.0 / 6.0, 1e-12); // det(scale) / 6
   // Same file and scale: the same mesh object; unscaled: another one, of the file's size.
   EXPECT_EQ(a.collisions[0].mesh.get(), v.mesh.get());
   EXPECT_NE(a.collisions[1].mesh.get(), v.mesh.get());
@@ -309,11 +317,11 @@ TEST(UrdfLoader, PackageUrisResolveThroughOptionsAndRosPackagePath)
   ScopedEnv clean("ROS_PACKAGE_PATH", "");
 
   UrdfLoadOptions viaParent;
-  viaParent.packagePaths = {dir.path("nothing_here"), dir.path("ws/src")};
+  viaParent.packagePaths = { dir.path("nothing_here"), dir.path("ws/src") };
   EXPECT_EQ(loadUrdf(urdf, viaParent).link(0).visuals[0].meshFile, expected);
 
-  UrdfLoadOptions viaPackageDir;  // a folder that is the package itself
-  viaPackageDir.packagePaths = {dir.path("ws/src/my_robot")};
+  UrdfLoadOptions viaPackageDir; // a folder that is the package itself
+  viaPackageDir.packagePaths = { dir.path("ws/src/my_robot") };
   EXPECT_EQ(loadUrdf(urdf, viaPackageDir).link(0).visuals[0].meshFile, expected);
 
   {
@@ -321,9 +329,10 @@ TEST(UrdfLoader, PackageUrisResolveThroughOptionsAndRosPackagePath)
     EXPECT_EQ(loadUrdf(urdf).link(0).visuals[0].meshFile, expected);
     UrdfLoadOptions noEnv;
     noEnv.useRosPackagePath = false;
-    expectLoadError([&] { loadUrdf(urdf, noEnv); }, urdf, {"package 'my_robot'", "--package-path"});
+    expectLoadError(
+      [&] { loadUrdf(urdf, noEnv); }, urdf, { "package 'my_robot'", "--package-path" });
   }
-  expectLoadError([&] { loadUrdf(urdf); }, urdf, {"my_robot", "not found"});
+  expectLoadError([&] { loadUrdf(urdf); }, urdf, { "my_robot", "not found" });
 }
 
 TEST(UrdfLoader, FileUrisAndAbsolutePaths)
@@ -332,9 +341,11 @@ TEST(UrdfLoader, FileUrisAndAbsolutePaths)
   const std::string mesh = dir.write("with space/tetra.obj", kTetraObj);
   std::string uri = "file://" + mesh;
   uri.replace(uri.find(' '), 1, "%20");
-  const RobotModel r = loadUrdf(dir.write("r.urdf", robot(
-    "<link name=\"a\"><visual><geometry><mesh filename=\"" + uri + "\"/></geometry></visual>"
-    "<collision><geometry><mesh filename=\"" + mesh + "\"/></geometry></collision></link>")));
+  const RobotModel r = loadUrdf(dir.write("r.urdf",
+    robot("<link name=\"a\"><visual><geometry><mesh filename=\"" + uri +
+      "\"/></geometry></visual>"
+      "<collision><geometry><mesh filename=\"" +
+      mesh + "\"/></geometry></collision></link>")));
   EXPECT_EQ(r.link(0).visuals[0].meshFile, mesh);
   EXPECT_EQ(r.link(0).collisions[0].meshFile, mesh);
 }
@@ -343,8 +354,9 @@ TEST(PackagePath, ResolutionRules)
 {
   TempDir dir;
   fs::create_directories(dir.path("share/pkg_a"));
-  const std::vector<std::string> sp{dir.path("share")};
-  EXPECT_EQ(resolveResourcePath("package://pkg_a/x/y.stl", "/base", sp), dir.path("share/pkg_a/x/y.stl"));
+  const std::vector<std::string> sp{ dir.path("share") };
+  EXPECT_EQ(
+    resolveResourcePath("package://pkg_a/x/y.stl", "/base", sp), dir.path("share/pkg_a/x/y.stl"));
   EXPECT_EQ(resolveResourcePath("m/a.stl", "/base/dir", sp), "/base/dir/m/a.stl");
   EXPECT_EQ(resolveResourcePath("../a.stl", "/base/dir", sp), "/base/a.stl");
   EXPECT_EQ(resolveResourcePath("/abs/a.stl", "/base", sp), "/abs/a.stl");
@@ -357,9 +369,9 @@ TEST(PackagePath, ResolutionRules)
 TEST(PackagePath, SearchPathIsOptionsThenEnvironmentWithoutDuplicates)
 {
   ScopedEnv env("ROS_PACKAGE_PATH", "/e1::/opt1:/e2");
-  EXPECT_EQ(packageSearchPath({"/opt1", "/opt2"}),
-    (std::vector<std::string>{"/opt1", "/opt2", "/e1", "/e2"}));
-  EXPECT_EQ(packageSearchPath({"/opt1"}, false), (std::vector<std::string>{"/opt1"}));
+  EXPECT_EQ(packageSearchPath({ "/opt1", "/opt2" }),
+    (std::vector<std::string>{ "/opt1", "/opt2", "/e1", "/e2" }));
+  EXPECT_EQ(packageSearchPath({ "/opt1" }, false), (std::vector<std::string>{ "/opt1" }));
 }
 
 TEST(UrdfLoader, MissingMeshNamesTheUrdfAndTheMesh)
@@ -367,7 +379,7 @@ TEST(UrdfLoader, MissingMeshNamesTheUrdfAndTheMesh)
   TempDir dir;
   const std::string urdf = dir.write("r.urdf", robot(R"(
   <link name="hand"><visual><geometry><mesh filename="meshes/absent_part.stl"/></geometry></visual></link>)"));
-  expectLoadError([&] { loadUrdf(urdf); }, urdf, {"meshes/absent_part.stl", "not found", "hand"});
+  expectLoadError([&] { loadUrdf(urdf); }, urdf, { "meshes/absent_part.stl", "not found", "hand" });
 }
 
 TEST(UrdfLoader, UnreadableMeshIsALoadErrorOfTheUrdf)
@@ -376,19 +388,20 @@ TEST(UrdfLoader, UnreadableMeshIsALoadErrorOfTheUrdf)
   dir.write("bad.obj", "v 0 0 0\n");
   const std::string urdf = dir.write("r.urdf", robot(R"(
   <link name="a"><collision><geometry><mesh filename="bad.obj"/></geometry></collision></link>)"));
-  expectLoadError([&] { loadUrdf(urdf); }, urdf, {"bad.obj"});
+  expectLoadError([&] { loadUrdf(urdf); }, urdf, { "bad.obj" });
 }
 
 TEST(UrdfLoader, MalformedXmlReportsTheLine)
 {
   TempDir dir;
   const std::string urdf = dir.write("bad.urdf",
-    "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\">\n  <link name=\"b\"/>\n</robot>\n");
-  expectLoadError([&] { loadUrdf(urdf); }, urdf, {"malformed URDF", "line "});
+    "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\">\n  <link "
+    "name=\"b\"/>\n</robot>\n");
+  expectLoadError([&] { loadUrdf(urdf); }, urdf, { "malformed URDF", "line " });
   const std::string notRobot = dir.write("other.urdf", "<?xml version=\"1.0\"?>\n<sdf/>\n");
-  expectLoadError([&] { loadUrdf(notRobot); }, notRobot, {"malformed URDF", "<robot>"});
+  expectLoadError([&] { loadUrdf(notRobot); }, notRobot, { "malformed URDF", "<robot>" });
   const std::string empty = dir.write("empty.urdf", "");
-  expectLoadError([&] { loadUrdf(empty); }, empty, {"malformed URDF"});
+  expectLoadError([&] { loadUrdf(empty); }, empty, { "malformed URDF" });
 }
 
 TEST(UrdfLoader, SemanticErrorsFromUrdfdomAreCapturedNotPrinted)
@@ -399,7 +412,7 @@ TEST(UrdfLoader, SemanticErrorsFromUrdfdomAreCapturedNotPrinted)
   <link name="a"/>
   <joint name="j" type="fixed"><parent link="a"/><child link="ghost"/></joint>)"));
   testing::internal::CaptureStderr();
-  expectLoadError([&] { loadUrdf(urdf); }, urdf, {"malformed URDF"});
+  expectLoadError([&] { loadUrdf(urdf); }, urdf, { "malformed URDF" });
   const std::string printed = testing::internal::GetCapturedStderr();
   EXPECT_EQ(printed.find("ghost"), std::string::npos) << printed;
 }
@@ -407,12 +420,12 @@ TEST(UrdfLoader, SemanticErrorsFromUrdfdomAreCapturedNotPrinted)
 TEST(UrdfLoader, FloatingAndPlanarJointsAreUnsupported)
 {
   TempDir dir;
-  for (const std::string type : {"floating", "planar"})
+  for (const std::string type : { "floating", "planar" })
   {
     const std::string urdf = dir.write(type + ".urdf", robot(R"(
   <link name="a"/><link name="b"/>
   <joint name="free" type=")" + type + R"("><parent link="a"/><child link="b"/></joint>)"));
-    expectLoadError([&] { loadUrdf(urdf); }, urdf, {"unsupported joint type", type, "free"});
+    expectLoadError([&] { loadUrdf(urdf); }, urdf, { "unsupported joint type", type, "free" });
   }
 }
 
@@ -422,15 +435,16 @@ TEST(UrdfLoader, NonFiniteNumbersAreRejected)
   const std::string nanOrigin = dir.write("nan.urdf", robot(R"(
   <link name="a"/><link name="b"/>
   <joint name="j" type="fixed"><parent link="a"/><child link="b"/><origin xyz="0 nan 0"/></joint>)"));
-  expectLoadError([&] { loadUrdf(nanOrigin); }, nanOrigin, {"non-finite", "nan", "joint 'j'", "xyz"});
+  expectLoadError(
+    [&] { loadUrdf(nanOrigin); }, nanOrigin, { "non-finite", "nan", "joint 'j'", "xyz" });
   const std::string infLimit = dir.write("inf.urdf", robot(R"(
   <link name="a"/><link name="b"/>
   <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
     <limit lower="-1" upper="inf" velocity="1" effort="1"/></joint>)"));
-  expectLoadError([&] { loadUrdf(infLimit); }, infLimit, {"non-finite", "upper"});
+  expectLoadError([&] { loadUrdf(infLimit); }, infLimit, { "non-finite", "upper" });
   const std::string nanMass = dir.write("mass.urdf", robot(R"(
   <link name="a"><inertial><mass value="NaN"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)"));
-  expectLoadError([&] { loadUrdf(nanMass); }, nanMass, {"non-finite", "link 'a'"});
+  expectLoadError([&] { loadUrdf(nanMass); }, nanMass, { "non-finite", "link 'a'" });
 }
 
 TEST(UrdfLoader, ZeroAxisAndInvertedLimitsAreRejected)
@@ -440,12 +454,12 @@ TEST(UrdfLoader, ZeroAxisAndInvertedLimitsAreRejected)
   <link name="a"/><link name="b"/>
   <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 0"/>
     <limit lower="-1" upper="1" velocity="1" effort="1"/></joint>)"));
-  expectLoadError([&] { loadUrdf(zero); }, zero, {"joint 'j'", "axis"});
+  expectLoadError([&] { loadUrdf(zero); }, zero, { "joint 'j'", "axis" });
   const std::string inverted = dir.write("inv.urdf", robot(R"(
   <link name="a"/><link name="b"/>
   <joint name="j" type="prismatic"><parent link="a"/><child link="b"/>
     <limit lower="1" upper="-1" velocity="1" effort="1"/></joint>)"));
-  expectLoadError([&] { loadUrdf(inverted); }, inverted, {"joint 'j'", "lower limit"});
+  expectLoadError([&] { loadUrdf(inverted); }, inverted, { "joint 'j'", "lower limit" });
 }
 
 TEST(UrdfLoader, MimicOfUnknownJointAndMissingFile)
@@ -455,9 +469,9 @@ TEST(UrdfLoader, MimicOfUnknownJointAndMissingFile)
   <link name="a"/><link name="b"/>
   <joint name="j" type="revolute"><parent link="a"/><child link="b"/>
     <limit lower="-1" upper="1" velocity="1" effort="1"/><mimic joint="nobody"/></joint>)"));
-  expectLoadError([&] { loadUrdf(urdf); }, urdf, {"nobody"});
+  expectLoadError([&] { loadUrdf(urdf); }, urdf, { "nobody" });
   const std::string absent = dir.path("absent.urdf");
-  expectLoadError([&] { loadUrdf(absent); }, absent, {"no such file"});
+  expectLoadError([&] { loadUrdf(absent); }, absent, { "no such file" });
 }
 
 TEST(UrdfLoader, AbsentTextureOnlyWarns)

@@ -1,14 +1,6 @@
 // The public models in ../shared/models: robots load with all their joints, the YCB objects with
 // their masses and a boundary-free surface whose volume agrees with the V-HACD collision mesh,
 // and every broken STL fixture gives a clear error or a correct mesh.
-#include <cmath>
-#include <filesystem>
-#include <map>
-#include <string>
-#include <vector>
-
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
 #include "io/MeshLoader.h"
 #include "io/ObjectLoader.h"
@@ -16,21 +8,33 @@
 #include "util/Error.h"
 #include "util/Log.h"
 
+#include <cmath>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <map>
+#include <string>
+#include <vector>
+
 namespace fs = std::filesystem;
 using namespace graspbox;
 
-namespace {
+namespace
+{
 
 // The YCB objects keep the loader's warnings (absent texture_map.jpg) out of the test output.
-class QuietLog {
- public:
-  QuietLog() : previous_(log::setSink([](log::Level, const std::string&) {})) {}
+class QuietLog
+{
+public:
+  QuietLog()
+    : previous_(log::setSink([](log::Level, const std::string&) {}))
+  {
+  }
   ~QuietLog()
   {
     log::setSink(previous_);
   }
 
- private:
+private:
   log::Sink previous_;
 };
 
@@ -46,7 +50,7 @@ int countJoints(const RobotModel& r, JointType type)
 void expectSaneRobot(const RobotModel& r)
 {
   for (const Link& l : r.links())
-    for (const auto* list : {&l.visuals, &l.collisions})
+    for (const auto* list : { &l.visuals, &l.collisions })
       for (const Geometry& g : *list)
         if (g.kind == Geometry::Kind::Mesh)
         {
@@ -63,14 +67,13 @@ void expectSaneRobot(const RobotModel& r)
     }
 }
 
-}  // namespace
+} // namespace
 
 TEST(SharedModels, Iiwa7HasSevenRevoluteJointsAndOneFixed)
 {
   GRASPBOX_REQUIRE_SHARED(shared);
   QuietLog quiet;
-  const RobotModel r =
-    loadUrdf(shared + "/models/robots/dex-urdf/robots/arms/iiwa7/iiwa7.urdf");
+  const RobotModel r = loadUrdf(shared + "/models/robots/dex-urdf/robots/arms/iiwa7/iiwa7.urdf");
   EXPECT_EQ(countJoints(r, JointType::Revolute), 7);
   EXPECT_EQ(countJoints(r, JointType::Fixed), 1);
   EXPECT_EQ(r.dof(), 7);
@@ -94,11 +97,11 @@ TEST(SharedModels, AllegroHasSixteenRevoluteJoints)
 {
   GRASPBOX_REQUIRE_SHARED(shared);
   QuietLog quiet;
-  const RobotModel r = loadUrdf(
-    shared + "/models/robots/dex-urdf/robots/hands/allegro_hand/allegro_hand_right.urdf");
+  const RobotModel r =
+    loadUrdf(shared + "/models/robots/dex-urdf/robots/hands/allegro_hand/allegro_hand_right.urdf");
   EXPECT_EQ(countJoints(r, JointType::Revolute), 16);
   EXPECT_EQ(r.dof(), 16);
-  for (int k = 12; k <= 15; ++k)  // the thumb
+  for (int k = 12; k <= 15; ++k) // the thumb
     EXPECT_GE(r.jointIndex("joint_" + std::to_string(k) + ".0"), 0) << k;
   expectSaneRobot(r);
 }
@@ -111,7 +114,7 @@ TEST(SharedModels, BarrettHasEightRevoluteJoints)
     loadUrdf(shared + "/models/robots/dex-urdf/robots/hands/barrett_hand/bhand_model.urdf");
   EXPECT_EQ(countJoints(r, JointType::Revolute), 8);
   EXPECT_EQ(r.dof(), 8);
-  EXPECT_EQ(r.independentVariables().size(), 8u);  // no <mimic> in this URDF
+  EXPECT_EQ(r.independentVariables().size(), 8u); // no <mimic> in this URDF
   expectSaneRobot(r);
 }
 
@@ -119,18 +122,21 @@ TEST(SharedModels, YcbObjectsLoadWithTheirMassesAndABoundaryFreeSurface)
 {
   GRASPBOX_REQUIRE_SHARED(shared);
   QuietLog quiet;
-  struct Ycb {
+  struct Ycb
+  {
     const char* name;
     const char* folder;
     double mass;
-    bool concave;  // V-HACD fills the cavity, so its volume is larger
+    bool concave; // V-HACD fills the cavity, so its volume is larger
   };
-  const std::vector<Ycb> objects{{"mustard_bottle", "006_mustard_bottle", 0.603, false},
-    {"cracker_box", "003_cracker_box", 0.411, false}, {"sugar_box", "004_sugar_box", 0.514, false},
-    {"gelatin_box", "009_gelatin_box", 0.097, false},
-    {"tomato_soup_can", "005_tomato_soup_can", 0.349, false}, {"banana", "011_banana", 0.066, false},
-    {"mug", "025_mug", 0.118, true}, {"power_drill", "035_power_drill", 0.895, false},
-    {"scissors", "037_scissors", 0.082, false}, {"bowl", "024_bowl", 0.147, true}};
+  const std::vector<Ycb> objects{ { "mustard_bottle", "006_mustard_bottle", 0.603, false },
+    { "cracker_box", "003_cracker_box", 0.411, false },
+    { "sugar_box", "004_sugar_box", 0.514, false },
+    { "gelatin_box", "009_gelatin_box", 0.097, false },
+    { "tomato_soup_can", "005_tomato_soup_can", 0.349, false },
+    { "banana", "011_banana", 0.066, false }, { "mug", "025_mug", 0.118, true },
+    { "power_drill", "035_power_drill", 0.895, false },
+    { "scissors", "037_scissors", 0.082, false }, { "bowl", "024_bowl", 0.147, true } };
   const std::string dir = shared + "/models/objects/ycb/ycb/";
   for (const Ycb& y : objects)
   {
@@ -183,23 +189,24 @@ TEST(SharedModels, BrokenStlFixturesGiveAClearErrorOrACorrectMesh)
   // Read from the files: the fixtures are variants of the unit right tetrahedron (area
   // 1.5 + sqrt(3)/2, volume 1/6), one face of it, or a 100-unit cube; -1 where an error is right.
   const double tetraArea = 1.5 + std::sqrt(3.0) / 2.0;
-  struct Expect {
-    int triangles;  // -1: must be a LoadError
+  struct Expect
+  {
+    int triangles; // -1: must be a LoadError
     double area;
-    double volume;  // NaN: not a solid
+    double volume; // NaN: not a solid
   };
   const double open = std::nan("");
-  const std::map<std::string, Expect> known{{"empty.stl", {-1, 0, 0}},
-    {"fourVertices.ascii.stl", {-1, 0, 0}}, {"quad.ascii.stl", {-1, 0, 0}},
-    {"twoVertices.ascii.stl", {-1, 0, 0}}, {"missingNormal.ascii.stl", {-1, 0, 0}},
-    {"incorrectFaceCounter.bin.stl", {-1, 0, 0}},
-    {"missingEndsolid.ascii.stl", {4, tetraArea, 1.0 / 6.0}},
-    {"notANumberNormal.ascii.stl", {4, tetraArea, 1.0 / 6.0}},
-    {"solidNameMismatch.ascii.stl", {4, tetraArea, 1.0 / 6.0}},
-    {"wrongNormal.ascii.stl", {4, tetraArea, 1.0 / 6.0}},
-    {"wrongNormals.ascii.stl", {4, tetraArea, 1.0 / 6.0}},
-    {"missingFace.ascii.stl", {3, 1.5, open}}, {"singleFace.ascii.stl", {1, 0.5, open}},
-    {"wrongHeader.bin.stl", {12, 60000.0, 1e6}}};
+  const std::map<std::string, Expect> known{ { "empty.stl", { -1, 0, 0 } },
+    { "fourVertices.ascii.stl", { -1, 0, 0 } }, { "quad.ascii.stl", { -1, 0, 0 } },
+    { "twoVertices.ascii.stl", { -1, 0, 0 } }, { "missingNormal.ascii.stl", { -1, 0, 0 } },
+    { "incorrectFaceCounter.bin.stl", { -1, 0, 0 } },
+    { "missingEndsolid.ascii.stl", { 4, tetraArea, 1.0 / 6.0 } },
+    { "notANumberNormal.ascii.stl", { 4, tetraArea, 1.0 / 6.0 } },
+    { "solidNameMismatch.ascii.stl", { 4, tetraArea, 1.0 / 6.0 } },
+    { "wrongNormal.ascii.stl", { 4, tetraArea, 1.0 / 6.0 } },
+    { "wrongNormals.ascii.stl", { 4, tetraArea, 1.0 / 6.0 } },
+    { "missingFace.ascii.stl", { 3, 1.5, open } }, { "singleFace.ascii.stl", { 1, 0.5, open } },
+    { "wrongHeader.bin.stl", { 12, 60000.0, 1e6 } } };
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir))
   {
