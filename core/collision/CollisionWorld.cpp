@@ -234,6 +234,8 @@ Raw pairDistance(
   {
     fcl::CollisionObjectd oa(a.native, Ta), ob(b.native, Tb);
     fcl::DistanceRequestd req(true, true);
+    // libccd's GJK stops early at the default 1e-6 (errors of ~1e-4 m on a 482-vertex hull).
+    req.distance_tolerance = 1e-9;
     fcl::DistanceResultd res;
     fcl::distance(&oa, &ob, req, res);
     r.d = res.min_distance;

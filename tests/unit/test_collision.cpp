@@ -180,26 +180,32 @@ TEST(CollisionWorld, BoxMeshObjectNormalIsTheFaceNormal)
 
 TEST(CollisionWorld, ConvexPieceDistanceEqualsMeshDistanceForAConvexObject)
 {
-  CollisionWorld w(probe(box(Eigen::Vector3d(0.03, 0.05, 0.02))));
-  const Mesh obj = makeBox(Eigen::Vector3d(0.3, 0.1, 0.2));
-  w.setObject(obj, { obj }, Eigen::Isometry3d::Identity());
-  Random rng(8);
-  int measured = 0;
-  for (int k = 0; k < 40; ++k)
+  // A box object (8 vertices) and a tessellated sphere (482 vertices, FCL's edge-walking support).
+  for (const Mesh& obj : { makeBox(Eigen::Vector3d(0.3, 0.1, 0.2)), makeSphere(0.1) })
   {
-    Eigen::Isometry3d T = at(rng.uniformInBox(Eigen::Vector3d(0.5, 0.5, 0.5)));
-    T.rotate(Eigen::AngleAxisd(rng.uniform(0, M_PI),
-      Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized()));
-    placeProbe(w, T);
-    DistanceRequest exact;
-    exact.useConvexPieces = false;
-    const double dm = w.linkObjectDistance(1, exact).distance;
-    if (dm <= 1e-3)
-      continue; // separated poses only: the mesh query measures no penetration
-    ++measured;
-    EXPECT_NEAR(w.linkObjectDistance(1).distance, dm, 1e-6) << "pose " << k;
+    CollisionWorld w(probe(box(Eigen::Vector3d(0.03, 0.05, 0.02))));
+    w.setObject(obj, { obj }, tilted(Eigen::Vector3d(0.1, 0, 0)));
+    Random rng(8);
+    int measured = 0;
+    for (int k = 0; k < 60; ++k)
+    {
+      Eigen::Isometry3d T =
+        at(Eigen::Vector3d(0.1, 0, 0) + rng.uniformInBox(Eigen::Vector3d(0.4, 0.4, 0.4)));
+      T.rotate(Eigen::AngleAxisd(rng.uniform(0, M_PI),
+        Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized()));
+      placeProbe(w, T);
+      DistanceRequest exact;
+      exact.useConvexPieces = false;
+      const DistanceResult m = w.linkObjectDistance(1, exact);
+      if (m.distance <= 1e-3)
+        continue; // separated poses only: the mesh query measures no penetration
+      ++measured;
+      const DistanceResult c = w.linkObjectDistance(1);
+      EXPECT_NEAR(c.distance, m.distance, 1e-6) << "pose " << k;
+      EXPECT_NEAR((c.pointOnLink - c.pointOnObject).norm(), c.distance, 1e-6);
+    }
+    EXPECT_GT(measured, 30);
   }
-  EXPECT_GT(measured, 20);
 }
 
 TEST(CollisionWorld, PenetrationAndContainmentOfTheObject)
