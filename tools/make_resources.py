@@ -699,35 +699,19 @@ def smoothstep(a, b, t):
 
 
 def vase_profile():
-    """Body r 0.06 (rounded bottom edge), transition in z 0.075..0.10, neck r 0.0335 exactly on
-    z in [0.10, 0.32], flare in 0.32..0.345, lip r 0.05 up to 0.38 (flat top cap)."""
-    p = []
-    rb = 0.012  # bottom edge rounding
-    for k in range(7):  # quarter circle from (z=0, r=0.06-rb) to (z=rb, r=0.06)
-        a = -PI / 2 + PI / 2 * k / 6
-        p.append((rb + rb * math.sin(a), 0.06 - rb + rb * math.cos(a)))
-    for z in (0.03, 0.05, 0.065):
-        p.append((z, 0.06))
-    for k in range(1, 11):
-        z = 0.075 + 0.025 * k / 10
-        p.append((z, smoothstep(0.06, 0.0335, (z - 0.075) / 0.025)))
-    for k in range(1, 23):
-        p.append((0.10 + 0.01 * k, 0.0335))
-    for k in range(1, 11):
-        z = 0.32 + 0.025 * k / 10
-        p.append((z, smoothstep(0.0335, 0.05, (z - 0.32) / 0.025)))
-    for z in (0.36, 0.375):
-        p.append((z, 0.05))
-    for k in range(1, 5):  # rounded top edge, radius 0.005
-        a = PI / 2 * k / 4
-        p.append((0.375 + 0.005 * math.sin(a), 0.045 + 0.005 * math.cos(a)))
+    """The profile of docs/geometry.md ("Sample vase"), shared with the geometry tests: body r 0.06
+    on z 0..0.10, neck (region B) r 0.0335 on z 0.10..0.32, lip r 0.05 on z 0.32..0.38, horizontal
+    steps between them (two samples at the same z), rings every 0.02 m; 48 segments."""
+    p = [(0.02 * k, 0.06) for k in range(6)]
+    p += [(0.10 + 0.02 * k, 0.0335) for k in range(12)]
+    p += [(0.32 + 0.02 * k, 0.05) for k in range(4)]
     return [(round(z, 9), r) for z, r in p]
 
 
 def make_objects():
     objs = []
     # vase: surface of revolution, 64 segments
-    objs.append(dict(name="vase", mesh=revolution(vase_profile(), 64), mass=0.5, pose=[0.45, -0.28, 0.75],
+    objs.append(dict(name="vase", mesh=revolution(vase_profile(), 48), mass=0.5, pose=[0.45, -0.28, 0.75],
                      split=[([0, 0, 1], 0.10), ([0, 0, 1], 0.32)],
                      note="closed surface of revolution; regions A (z < 0.10), B (neck, z 0.10..0.32), C (lip)"))
     # cellular phone: rounded box 0.105 x 0.045 x 0.015 lying flat, rounded top and bottom edges

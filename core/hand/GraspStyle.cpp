@@ -1,10 +1,10 @@
 #include "hand/GraspStyle.h"
 
+#include "util/Error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
-
-#include "util/Error.h"
 
 namespace graspbox
 {
@@ -17,8 +17,8 @@ const char* graspTypeName(GraspType type)
 Eigen::Matrix3d GraspRectangularConvex::rotation() const
 {
   return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+    Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+    Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
     .toRotationMatrix();
 }
 
@@ -85,7 +85,7 @@ bool GraspRectangularConvex::contains(const Eigen::Vector3d& pointInPalm, double
 void validateGrc(GraspRectangularConvex& grc, const std::string& what)
 {
   if (!grc.position.allFinite() || !grc.rpy.allFinite() || !grc.edges.allFinite() ||
-      !grc.approach.allFinite())
+    !grc.approach.allFinite())
     throw InvalidArgument(what + ": GRC values must be finite");
   for (int i = 0; i < 3; ++i)
     if (!(grc.edges[i] > 0.0))
@@ -115,19 +115,19 @@ const StyleFinger* GraspStyle::finger(const std::string& name) const
 bool operator==(const GraspRectangularConvex& a, const GraspRectangularConvex& b)
 {
   return a.position == b.position && a.rpy == b.rpy && a.edges == b.edges &&
-         a.approach == b.approach;
+    a.approach == b.approach;
 }
 
 bool operator==(const StyleFinger& a, const StyleFinger& b)
 {
   return a.finger == b.finger && a.contactLinks == b.contactLinks &&
-         a.closingJoint == b.closingJoint && a.closingSign == b.closingSign;
+    a.closingJoint == b.closingJoint && a.closingSign == b.closingSign;
 }
 
 bool operator==(const GraspStyle& a, const GraspStyle& b)
 {
   return a.id == b.id && a.name == b.name && a.type == b.type && a.m_max == b.m_max &&
-         a.grc == b.grc && a.fingers == b.fingers && a.referencePosture == b.referencePosture;
+    a.grc == b.grc && a.fingers == b.fingers && a.referencePosture == b.referencePosture;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,13 +1,13 @@
 #pragma once
-// A grasping style of the paper (Sec. III-A, Table I): a reference posture of the hand, its grasping
-// rectangular convex (GRC: pose p_r, R_r in the palm frame, edge lengths e_r, approach vector d_r)
-// and the maximum object mass m_max. File format and conventions: docs/hand-file.md.
+// A grasping style of the paper (Sec. III-A, Table I): a reference posture of the hand, its
+// grasping rectangular convex (GRC: pose p_r, R_r in the palm frame, edge lengths e_r, approach
+// vector d_r) and the maximum object mass m_max. File format and conventions: docs/hand-file.md.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
 #include <map>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 
 namespace graspbox
 {
@@ -26,10 +26,10 @@ const char* graspTypeName(GraspType type);
 /// The GRC of one style, in the palm frame.
 struct GraspRectangularConvex
 {
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< p_r: box centre in the palm frame, m
+  Eigen::Vector3d position = Eigen::Vector3d::Zero(); ///< p_r: box centre in the palm frame, m
   /// R_r as roll, pitch, yaw (rad), URDF convention: R_r = Rz(yaw) Ry(pitch) Rx(roll).
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();
-  Eigen::Vector3d edges = Eigen::Vector3d::Zero();  ///< e_r along the GRC's x, y, z, m, each > 0
+  Eigen::Vector3d edges = Eigen::Vector3d::Zero(); ///< e_r along the GRC's x, y, z, m, each > 0
   /// d_r in the GRC frame: the outer unit normal of the GRC face that meets the object first when
   /// the palm approaches it (the face opposite the palm for most styles); one of +-x, +-y, +-z.
   Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();
@@ -64,28 +64,28 @@ void validateGrc(GraspRectangularConvex& grc, const std::string& what);
 /// the finger onto it (paper Sec. IV-A). Indices are filled by resolveHandDescription.
 struct StyleFinger
 {
-  std::string finger;                     ///< a HandDescription finger name
-  std::vector<std::string> contactLinks;  ///< default: the finger's contact links
-  std::string closingJoint;               ///< default: the finger's closing joint; never a mimic joint
+  std::string finger;                    ///< a HandDescription finger name
+  std::vector<std::string> contactLinks; ///< default: the finger's contact links
+  std::string closingJoint; ///< default: the finger's closing joint; never a mimic joint
   /// +1: increasing the closing joint closes the finger onto the object; -1: decreasing it does.
   double closingSign = 1.0;
 
-  int fingerIndex = -1;               ///< into HandDescription::fingers
-  std::vector<int> contactLinkIndices;  ///< RobotModel link indices
-  int closingJointIndex = -1;         ///< RobotModel joint index
-  int closingVariable = -1;           ///< index into q
+  int fingerIndex = -1;                ///< into HandDescription::fingers
+  std::vector<int> contactLinkIndices; ///< RobotModel link indices
+  int closingJointIndex = -1;          ///< RobotModel joint index
+  int closingVariable = -1;            ///< index into q
 };
 
 struct GraspStyle
 {
-  int id = 0;          ///< Kapandji's number (213, 229, ...); unique within a hand
-  std::string name;    ///< e.g. "full palmar prehension"
+  int id = 0;       ///< Kapandji's number (213, 229, ...); unique within a hand
+  std::string name; ///< e.g. "full palmar prehension"
   GraspType type = GraspType::Enveloping;
-  double m_max = 0.0;  ///< kg, > 0: heavier objects do not select this style
+  double m_max = 0.0; ///< kg, > 0: heavier objects do not select this style
   GraspRectangularConvex grc;
-  std::vector<StyleFinger> fingers;  ///< fingers that take part, in file order
-  /// Joint name -> angle (rad or m): every hand joint's value in the reference posture (mimic joints
-  /// may be listed and must then agree with their leaders).
+  std::vector<StyleFinger> fingers; ///< fingers that take part, in file order
+  /// Joint name -> angle (rad or m): every hand joint's value in the reference posture (mimic
+  /// joints may be listed and must then agree with their leaders).
   std::map<std::string, double> referencePosture;
 
   /// The StyleFinger of finger `name`, nullptr when the style does not use it.
@@ -100,4 +100,4 @@ inline bool operator!=(const GraspStyle& a, const GraspStyle& b)
   return !(a == b);
 }
 
-}  // namespace graspbox
+} // namespace graspbox

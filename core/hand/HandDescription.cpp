@@ -1,10 +1,10 @@
 #include "hand/HandDescription.h"
 
+#include "util/Error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
-
-#include "util/Error.h"
 
 namespace graspbox
 {
@@ -44,7 +44,7 @@ bool sameArm(const ArmDescription& a, const ArmDescription& b)
 bool sameFinger(const FingerDescription& a, const FingerDescription& b)
 {
   return a.name == b.name && a.joints == b.joints && a.contactLinks == b.contactLinks &&
-         a.closingJoint == b.closingJoint;
+    a.closingJoint == b.closingJoint;
 }
 
 std::string quoted(const std::string& s)
@@ -95,23 +95,20 @@ void checkPosture(const RobotModel& robot, const std::map<std::string, double>& 
     const Joint& jt = robot.joint(robot.jointIndex(name));
     if (jt.isMimic() && std::abs(derived[jt.variable] - value) > 1e-6)
       throw InvalidArgument(what + ": mimic joint " + quoted(name) + " = " + std::to_string(value) +
-                            " disagrees with its leader (" + std::to_string(derived[jt.variable]) +
-                            ")");
-    if (jt.type != JointType::Continuous &&
-        (value < jt.lower - 1e-9 || value > jt.upper + 1e-9))
+        " disagrees with its leader (" + std::to_string(derived[jt.variable]) + ")");
+    if (jt.type != JointType::Continuous && (value < jt.lower - 1e-9 || value > jt.upper + 1e-9))
       throw InvalidArgument(what + ": joint " + quoted(name) + " = " + std::to_string(value) +
-                            " outside its limits [" + std::to_string(jt.lower) + ", " +
-                            std::to_string(jt.upper) + "]");
+        " outside its limits [" + std::to_string(jt.lower) + ", " + std::to_string(jt.upper) + "]");
   }
 }
 
-}  // namespace
+} // namespace
 
 bool operator==(const HandDescription& a, const HandDescription& b)
 {
   if (a.version != b.version || a.robotFile != b.robotFile || a.palmLink != b.palmLink ||
-      !sameArm(a.arm, b.arm) || a.fingers.size() != b.fingers.size() ||
-      a.openPosture != b.openPosture || a.styles != b.styles)
+    !sameArm(a.arm, b.arm) || a.fingers.size() != b.fingers.size() ||
+    a.openPosture != b.openPosture || a.styles != b.styles)
     return false;
   for (std::size_t i = 0; i < a.fingers.size(); ++i)
     if (!sameFinger(a.fingers[i], b.fingers[i]))
@@ -138,7 +135,7 @@ void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
     const int j = needMovableJoint(robot, name, "arm");
     if (std::find(chain.begin(), chain.end(), j) == chain.end())
       throw InvalidArgument("arm: joint " + quoted(name) + " is not between base link " +
-                            quoted(arm.baseLink) + " and palm link " + quoted(hand.palmLink));
+        quoted(arm.baseLink) + " and palm link " + quoted(hand.palmLink));
     if (!armJoints.insert(j).second)
       throw InvalidArgument("arm: joint " + quoted(name) + " listed twice");
     arm.jointIndices.push_back(j);
@@ -188,7 +185,8 @@ void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
       throw InvalidArgument(
         what + ": closing joint " + quoted(f.closingJoint) + " is not one of its joints");
     if (robot.joint(c).isMimic())
-      throw InvalidArgument(what + ": closing joint " + quoted(f.closingJoint) + " is a mimic joint");
+      throw InvalidArgument(
+        what + ": closing joint " + quoted(f.closingJoint) + " is a mimic joint");
     f.closingJointIndex = c;
     f.closingVariable = robot.joint(c).variable;
   }
@@ -229,13 +227,13 @@ void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
       const int c = needMovableJoint(robot, sf.closingJoint, what);
       if (std::find(f.jointIndices.begin(), f.jointIndices.end(), c) == f.jointIndices.end())
         throw InvalidArgument(what + ": closing joint " + quoted(sf.closingJoint) +
-                              " is not a joint of finger " + quoted(f.name));
+          " is not a joint of finger " + quoted(f.name));
       if (robot.joint(c).isMimic())
         throw InvalidArgument(
           what + ": closing joint " + quoted(sf.closingJoint) + " is a mimic joint");
       if (sf.closingSign != 1.0 && sf.closingSign != -1.0)
-        throw InvalidArgument(what + ": closing sign of finger " + quoted(sf.finger) +
-                              " must be 1 or -1");
+        throw InvalidArgument(
+          what + ": closing sign of finger " + quoted(sf.finger) + " must be 1 or -1");
       sf.closingJointIndex = c;
       sf.closingVariable = robot.joint(c).variable;
     }
@@ -243,12 +241,12 @@ void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
   }
 }
 
-Eigen::VectorXd applyPosture(const RobotModel& robot, const Eigen::VectorXd& q,
-  const std::map<std::string, double>& posture)
+Eigen::VectorXd applyPosture(
+  const RobotModel& robot, const Eigen::VectorXd& q, const std::map<std::string, double>& posture)
 {
   if (q.size() != robot.dof())
     throw InvalidArgument("applyPosture: q has " + std::to_string(q.size()) +
-                          " entries, the robot " + std::to_string(robot.dof()));
+      " entries, the robot " + std::to_string(robot.dof()));
   Eigen::VectorXd out = q;
   for (const auto& [name, value] : posture)
   {
@@ -261,4 +259,4 @@ Eigen::VectorXd applyPosture(const RobotModel& robot, const Eigen::VectorXd& q,
   return out;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

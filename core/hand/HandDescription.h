@@ -4,14 +4,14 @@
 // open posture used on the approach path, and the grasping styles. Names are kept alongside the
 // RobotModel indices they resolve to, so a description can be written back (io/HandFile.h).
 // File format: docs/hand-file.md.
-#include <map>
-#include <string>
-#include <vector>
+#include "hand/GraspStyle.h"
+#include "model/RobotModel.h"
 
 #include <Eigen/Core>
 
-#include "hand/GraspStyle.h"
-#include "model/RobotModel.h"
+#include <map>
+#include <string>
+#include <vector>
 
 namespace graspbox
 {
@@ -20,20 +20,20 @@ struct ArmDescription
 {
   std::string baseLink;                 ///< the arm's fixed base (e.g. the torso)
   std::vector<std::string> joints;      ///< the arm's joints from the base to the palm
-  std::vector<std::string> wristJoints;  ///< the subset that orients the palm (paper: wrist norm)
+  std::vector<std::string> wristJoints; ///< the subset that orients the palm (paper: wrist norm)
 
   int baseLinkIndex = -1;
-  std::vector<int> jointIndices;       ///< RobotModel joint indices of `joints`
-  std::vector<int> variables;          ///< q indices of `joints`
-  std::vector<int> wristVariables;     ///< q indices of `wristJoints`
+  std::vector<int> jointIndices;   ///< RobotModel joint indices of `joints`
+  std::vector<int> variables;      ///< q indices of `joints`
+  std::vector<int> wristVariables; ///< q indices of `wristJoints`
 };
 
 struct FingerDescription
 {
-  std::string name;                       ///< e.g. "thumb"
-  std::vector<std::string> joints;        ///< every joint of the finger, mimic ones included
-  std::vector<std::string> contactLinks;  ///< links meant to touch the object (default for styles)
-  std::string closingJoint;               ///< the joint closing the finger (default for styles)
+  std::string name;                      ///< e.g. "thumb"
+  std::vector<std::string> joints;       ///< every joint of the finger, mimic ones included
+  std::vector<std::string> contactLinks; ///< links meant to touch the object (default for styles)
+  std::string closingJoint;              ///< the joint closing the finger (default for styles)
 
   std::vector<int> jointIndices;
   std::vector<int> variables;
@@ -44,9 +44,9 @@ struct FingerDescription
 
 struct HandDescription
 {
-  int version = 1;          ///< format version the description was read with / is written as
-  std::string sourceFile;   ///< the file it was loaded from ("" when built in code)
-  std::string robotFile;    ///< the robot URDF as written in the file (relative to that file)
+  int version = 1;        ///< format version the description was read with / is written as
+  std::string sourceFile; ///< the file it was loaded from ("" when built in code)
+  std::string robotFile;  ///< the robot URDF as written in the file (relative to that file)
   std::string palmLink;
   ArmDescription arm;
   std::vector<FingerDescription> fingers;
@@ -86,7 +86,7 @@ void resolveHandDescription(HandDescription& hand, const RobotModel& robot);
 /// q with the joints named in `posture` set to the given values, then every mimic variable derived
 /// from its leader (RobotModel::applyMimic). Throws InvalidArgument when q.size() != robot.dof()
 /// or a name is not a movable joint of `robot`.
-Eigen::VectorXd applyPosture(const RobotModel& robot, const Eigen::VectorXd& q,
-  const std::map<std::string, double>& posture);
+Eigen::VectorXd applyPosture(
+  const RobotModel& robot, const Eigen::VectorXd& q, const std::map<std::string, double>& posture);
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,6 +1,9 @@
 // Hand description files: YAML in, YAML out (docs/hand-file.md). yaml-cpp stays in this file.
 #include "io/HandFile.h"
 
+#include "util/Error.h"
+#include "util/Log.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -11,11 +14,7 @@
 #include <set>
 #include <sys/stat.h>
 #include <unistd.h>
-
 #include <yaml-cpp/yaml.h>
-
-#include "util/Error.h"
-#include "util/Log.h"
 
 namespace graspbox
 {
@@ -38,8 +37,8 @@ struct Reader
     throw LoadError(file, fault);
   }
 
-  void warnUnknown(const YAML::Node& map, const std::set<std::string>& known,
-    const std::string& where) const
+  void warnUnknown(
+    const YAML::Node& map, const std::set<std::string>& known, const std::string& where) const
   {
     for (const auto& kv : map)
     {
@@ -139,21 +138,21 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
 {
   HandDescription hand;
   r.warnUnknown(root,
-    {"graspbox_hand", "robot", "palm_link", "arm", "fingers", "open_posture", "styles"}, "");
+    { "graspbox_hand", "robot", "palm_link", "arm", "fingers", "open_posture", "styles" }, "");
   const YAML::Node version = root["graspbox_hand"];
   if (!version.IsDefined())
     r.fail("missing 'graspbox_hand' (format version); not a hand file?");
   hand.version = r.integer(version, "graspbox_hand");
   if (hand.version < 1 || hand.version > kVersion)
     r.fail("unsupported graspbox_hand version " + std::to_string(hand.version) +
-           " (this build reads " + std::to_string(kVersion) + ")");
+      " (this build reads " + std::to_string(kVersion) + ")");
   hand.robotFile = r.str(r.need(root, "robot", ""), "robot");
   hand.palmLink = r.str(r.need(root, "palm_link", ""), "palm_link");
 
   const YAML::Node arm = r.need(root, "arm", "");
   if (!arm.IsMap())
     r.fail("arm must be a map");
-  r.warnUnknown(arm, {"base_link", "joints", "wrist_joints"}, "arm: ");
+  r.warnUnknown(arm, { "base_link", "joints", "wrist_joints" }, "arm: ");
   hand.arm.baseLink = r.str(r.need(arm, "base_link", "arm: "), "arm: base_link");
   hand.arm.joints = r.names(r.need(arm, "joints", "arm: "), "arm: joints");
   if (arm["wrist_joints"].IsDefined())
@@ -169,7 +168,7 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
     FingerDescription f;
     f.name = r.str(r.need(fn, "name", "fingers: "), "fingers: name");
     const std::string w = "finger '" + f.name + "': ";
-    r.warnUnknown(fn, {"name", "joints", "contact_links", "closing_joint"}, w);
+    r.warnUnknown(fn, { "name", "joints", "contact_links", "closing_joint" }, w);
     f.joints = r.names(r.need(fn, "joints", w), w + "joints");
     f.contactLinks = r.names(r.need(fn, "contact_links", w), w + "contact_links");
     f.closingJoint = r.str(r.need(fn, "closing_joint", w), w + "closing_joint");
@@ -189,8 +188,8 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
     s.id = r.integer(r.need(sn, "id", "styles: "), "styles: id");
     const std::string w = "style " + std::to_string(s.id) + ": ";
     r.warnUnknown(sn,
-      {"id", "name", "type", "m_max", "grc", "fingers", "contact_links", "closing_joints",
-        "closing_signs", "reference_posture"},
+      { "id", "name", "type", "m_max", "grc", "fingers", "contact_links", "closing_joints",
+        "closing_signs", "reference_posture" },
       w);
     s.name = r.str(r.need(sn, "name", w), w + "name");
     const std::string type = r.str(r.need(sn, "type", w), w + "type");
@@ -204,9 +203,10 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
     const YAML::Node grc = r.need(sn, "grc", w);
     if (!grc.IsMap())
       r.fail(w + "grc must be a map");
-    r.warnUnknown(grc, {"position", "rpy", "edges", "approach"}, w + "grc: ");
+    r.warnUnknown(grc, { "position", "rpy", "edges", "approach" }, w + "grc: ");
     s.grc.position = r.vec3(r.need(grc, "position", w + "grc: "), w + "grc position");
-    s.grc.rpy = grc["rpy"].IsDefined() ? r.vec3(grc["rpy"], w + "grc rpy") : Eigen::Vector3d::Zero();
+    s.grc.rpy =
+      grc["rpy"].IsDefined() ? r.vec3(grc["rpy"], w + "grc rpy") : Eigen::Vector3d::Zero();
     s.grc.edges = r.vec3(r.need(grc, "edges", w + "grc: "), w + "grc edges");
     s.grc.approach = r.vec3(r.need(grc, "approach", w + "grc: "), w + "grc approach");
     for (const auto& name : r.names(r.need(sn, "fingers", w), w + "fingers"))
@@ -216,7 +216,8 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
       s.fingers.push_back(sf);
     }
     // Optional per-finger overrides; keys must be fingers of this style.
-    auto perFinger = [&](const char* key) {
+    auto perFinger = [&](const char* key)
+    {
       const YAML::Node m = sn[key];
       if (!m.IsDefined() || m.IsNull())
         return std::map<std::string, YAML::Node>();
@@ -229,7 +230,8 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
         for (const auto& sf : s.fingers)
           found = found || sf.finger == kv.first.Scalar();
         if (!found)
-          r.fail(w + key + ": finger '" + kv.first.Scalar() + "' is not one of the style's fingers");
+          r.fail(
+            w + key + ": finger '" + kv.first.Scalar() + "' is not one of the style's fingers");
         out[kv.first.Scalar()] = kv.second;
       }
       return out;
@@ -389,7 +391,8 @@ void writeAtomically(const std::string& file, const std::string& text)
   if (fd < 0)
     fail(std::strerror(errno));
   const std::string tmp(name.data());
-  auto abandon = [&](const std::string& reason) {
+  auto abandon = [&](const std::string& reason)
+  {
     ::close(fd);
     ::unlink(tmp.c_str());
     fail(reason);
@@ -435,12 +438,12 @@ void writeAtomically(const std::string& file, const std::string& text)
   }
 }
 
-}  // namespace
+} // namespace
 
 std::string handFileRobotPath(const std::string& handFile)
 {
   const YAML::Node root = parseFile(handFile);
-  Reader r{handFile};
+  Reader r{ handFile };
   const std::string robot = r.str(r.need(root, "robot", ""), "robot");
   const fs::path p(robot);
   if (p.is_absolute())
@@ -451,7 +454,7 @@ std::string handFileRobotPath(const std::string& handFile)
 HandDescription loadHandFile(const std::string& file, const RobotModel& robot)
 {
   const YAML::Node root = parseFile(file);
-  const Reader r{file};
+  const Reader r{ file };
   HandDescription hand;
   try
   {
@@ -486,4 +489,4 @@ void saveHandFile(const HandDescription& hand, const std::string& file)
   writeAtomically(file, emitHand(hand, robotFile));
 }
 
-}  // namespace graspbox
+} // namespace graspbox

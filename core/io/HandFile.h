@@ -1,9 +1,9 @@
 #pragma once
 // Hand description files (*.yaml with the key graspbox_hand: 1). Format: docs/hand-file.md.
-#include <string>
-
 #include "hand/HandDescription.h"
 #include "model/RobotModel.h"
+
+#include <string>
 
 namespace graspbox
 {
@@ -31,4 +31,4 @@ HandDescription loadHandFile(const std::string& file, const RobotModel& robot);
 /// Throws Error ("FILE: cannot write: REASON") on failure.
 void saveHandFile(const HandDescription& hand, const std::string& file);
 
-}  // namespace graspbox
+} // namespace graspbox

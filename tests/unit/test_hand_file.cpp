@@ -1,17 +1,16 @@
 // Hand description files: loading, every validation error, exact round trips, atomic saving.
-#include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <unistd.h>
-
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
 #include "hand/HandDescription.h"
 #include "io/HandFile.h"
 #include "util/Error.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <unistd.h>
 
 using namespace graspbox;
 namespace fs = std::filesystem;
@@ -24,13 +23,14 @@ namespace
 RobotModel tinyRobot()
 {
   std::vector<Link> links;
-  for (const char* n : {"base", "upper", "palm", "fb", "fp", "ft", "g_link"})
+  for (const char* n : { "base", "upper", "palm", "fb", "fp", "ft", "g_link" })
   {
     Link l;
     l.name = n;
     links.push_back(l);
   }
-  auto joint = [](const char* name, int parent, int child, double lo, double hi) {
+  auto joint = [](const char* name, int parent, int child, double lo, double hi)
+  {
     Joint j;
     j.name = name;
     j.type = JointType::Revolute;
@@ -40,10 +40,10 @@ RobotModel tinyRobot()
     j.upper = hi;
     return j;
   };
-  std::vector<Joint> joints{joint("j1", 0, 1, -1, 1), joint("j2", 1, 2, -1, 1),
+  std::vector<Joint> joints{ joint("j1", 0, 1, -1, 1), joint("j2", 1, 2, -1, 1),
     joint("f_abd", 2, 3, -0.3, 0.3), joint("f_flex1", 3, 4, 0, 1.5), joint("f_flex2", 4, 5, 0, 1.5),
-    joint("g_flex", 2, 6, 0, 1)};
-  joints[4].mimicJoint = 3;  // f_flex2 follows f_flex1
+    joint("g_flex", 2, 6, 0, 1) };
+  joints[4].mimicJoint = 3; // f_flex2 follows f_flex1
   return RobotModel("tiny", links, joints);
 }
 
@@ -76,7 +76,7 @@ styles:
 
 class TempDir
 {
- public:
+public:
   TempDir()
   {
     std::string t = (fs::temp_directory_path() / "graspbox-hand-XXXXXX").string();
@@ -99,7 +99,7 @@ class TempDir
     return path_;
   }
 
- private:
+private:
   fs::path path_;
 };
 
@@ -134,7 +134,7 @@ int tempFilesIn(const fs::path& dir)
   return n;
 }
 
-}  // namespace
+} // namespace
 
 TEST(HandFile, LoadsNamesIndicesAndDefaults)
 {
@@ -151,7 +151,7 @@ TEST(HandFile, LoadsNamesIndicesAndDefaults)
   ASSERT_EQ(hand.arm.wristVariables.size(), 1u);
   EXPECT_EQ(hand.arm.wristVariables[0], hand.arm.variables[1]);
   ASSERT_EQ(hand.fingers.size(), 2u);
-  EXPECT_EQ(hand.fingers[1].contactLinks, std::vector<std::string>{"g_link"});  // scalar form
+  EXPECT_EQ(hand.fingers[1].contactLinks, std::vector<std::string>{ "g_link" }); // scalar form
   EXPECT_EQ(hand.fingers[0].closingVariable, robot.joint(robot.jointIndex("f_flex1")).variable);
   EXPECT_EQ(hand.handVariables().size(), 4u);
 
@@ -160,22 +160,22 @@ TEST(HandFile, LoadsNamesIndicesAndDefaults)
   EXPECT_EQ(pinch->type, GraspType::Fingertip);
   EXPECT_DOUBLE_EQ(pinch->m_max, 0.5);
   // overridden contact link, default closing joint, overridden sign
-  EXPECT_EQ(pinch->finger("f")->contactLinks, std::vector<std::string>{"fp"});
-  EXPECT_EQ(pinch->finger("f")->contactLinkIndices, std::vector<int>{robot.linkIndex("fp")});
+  EXPECT_EQ(pinch->finger("f")->contactLinks, std::vector<std::string>{ "fp" });
+  EXPECT_EQ(pinch->finger("f")->contactLinkIndices, std::vector<int>{ robot.linkIndex("fp") });
   EXPECT_EQ(pinch->finger("f")->closingJoint, "f_flex1");
   EXPECT_EQ(pinch->finger("f")->closingSign, 1.0);
   EXPECT_EQ(pinch->finger("g")->closingSign, -1.0);
-  EXPECT_EQ(pinch->finger("g")->contactLinks, std::vector<std::string>{"g_link"});
+  EXPECT_EQ(pinch->finger("g")->contactLinks, std::vector<std::string>{ "g_link" });
   EXPECT_EQ(pinch->finger("g")->fingerIndex, 1);
   // GRC: R_r = Rz(pi/2): the GRC's x is the palm's y; d_r = +z stays +z in the palm
-  EXPECT_TRUE(test::isApprox(pinch->grc.rotation() * Eigen::Vector3d::UnitX(),
-    Eigen::Vector3d::UnitY(), 1e-12));
+  EXPECT_TRUE(test::isApprox(
+    pinch->grc.rotation() * Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), 1e-12));
   EXPECT_TRUE(test::isApprox(pinch->grc.approachInPalm(), Eigen::Vector3d::UnitZ(), 1e-12));
   EXPECT_TRUE(test::isApprox(pinch->grc.approachFaceEdges(), Eigen::Vector2d(0.1, 0.06), 0.0));
 
   const GraspStyle* wrap = hand.style(8);
   ASSERT_NE(wrap, nullptr);
-  EXPECT_EQ(wrap->grc.rpy, Eigen::Vector3d::Zero());  // rpy defaults to 0
+  EXPECT_EQ(wrap->grc.rpy, Eigen::Vector3d::Zero()); // rpy defaults to 0
   EXPECT_EQ(wrap->grc.approachAxis(), 1);
   EXPECT_EQ(wrap->grc.approachSign(), -1.0);
   // d_r = -y: the face's edges are x and z, sorted
@@ -187,7 +187,8 @@ TEST(HandFile, RobotPathIsResolvedAgainstTheHandFile)
 {
   TempDir dir;
   fs::create_directories(dir.path() / "sub");
-  writeText(dir.file("sub/hand.yaml"), replaced(kTinyHand, "robot: tiny.urdf", "robot: ../r/tiny.urdf"));
+  writeText(
+    dir.file("sub/hand.yaml"), replaced(kTinyHand, "robot: tiny.urdf", "robot: ../r/tiny.urdf"));
   EXPECT_EQ(handFileRobotPath(dir.file("sub/hand.yaml")), (dir.path() / "r/tiny.urdf").string());
   writeText(dir.file("abs.yaml"), replaced(kTinyHand, "robot: tiny.urdf", "robot: /opt/x.urdf"));
   EXPECT_EQ(handFileRobotPath(dir.file("abs.yaml")), "/opt/x.urdf");
@@ -200,61 +201,66 @@ struct BadCase
 {
   const char* from;
   const char* to;
-  const char* fault;  // expected in what()
+  const char* fault; // expected in what()
 };
 
 TEST(HandFile, RejectsEveryInvalidInputWithAOneLineReason)
 {
   const BadCase cases[] = {
-    {"graspbox_hand: 1\n", "", "missing 'graspbox_hand'"},
-    {"graspbox_hand: 1", "graspbox_hand: 2", "unsupported graspbox_hand version 2"},
-    {"palm_link: palm", "palm_link: hand", "palm_link: unknown link 'hand'"},
-    {"base_link: base", "base_link: nowhere", "arm: unknown link 'nowhere'"},
-    {"joints: [j1, j2]", "joints: [j1, jx]", "arm: unknown joint 'jx'"},
-    {"joints: [j1, j2]", "joints: [j1, g_flex]", "arm: joint 'g_flex' is not between"},
-    {"wrist_joints: [j2]", "wrist_joints: [f_abd]", "wrist joint 'f_abd' is not an arm joint"},
-    {"joints: [f_abd, f_flex1, f_flex2]", "joints: [f_abd, f_flex1, f_flex2, j2]",
-      "finger 'f': joint 'j2' is an arm joint"},
-    {"joints: [g_flex]", "joints: [g_flex, f_abd]",
-      "finger 'g': joint 'f_abd' belongs to another finger"},
-    {"contact_links: [ft]", "contact_links: [fz]", "finger 'f': unknown link 'fz'"},
-    {"closing_joint: f_flex1", "closing_joint: f_flex2", "closing joint 'f_flex2' is a mimic joint"},
-    {"closing_joint: f_flex1", "closing_joint: g_flex", "is not one of its joints"},
-    {"name: g,", "name: f,", "finger 'f': defined twice"},
-    {"open_posture: {f_abd: 0, f_flex1: 0, f_flex2: 0, g_flex: 0}",
-      "open_posture: {f_abd: 0, f_flex1: 0, f_flex2: 0}", "open_posture: misses joint 'g_flex'"},
-    {"reference_posture: {f_abd: 0.1,", "reference_posture: {x: 0.1, f_abd: 0.1,",
-      "style 7: reference_posture: unknown joint 'x'"},
-    {"reference_posture: {f_abd: 0.1,", "reference_posture: {j1: 0.1, f_abd: 0.1,",
-      "style 7: reference_posture: joint 'j1' is not a finger joint"},
-    {"f_flex1: 0.5, f_flex2: 0.5", "f_flex1: 0.5, f_flex2: 0.4", "mimic joint 'f_flex2'"},
-    {"f_flex1: 0.5, f_flex2: 0.5", "f_flex1: 1.6, f_flex2: 1.6", "outside its limits"},
-    {"f_abd: 0.1, f_flex1: 0.5", "f_abd: -0.31, f_flex1: 0.5", "joint 'f_abd' = -0.31"},
-    {"{f_abd: 0, f_flex1: 1.2, g_flex: 0.9}", "{f_abd: 0, g_flex: 0.9}",
-      "style 8: reference_posture: misses joint 'f_flex1'"},
-    {"approach: [0, 0, 1]", "approach: [0.6, 0.8, 0]", "style 7: GRC approach must be an axis unit vector"},
-    {"approach: [0, 0, 1]", "approach: [0, 0, 2]", "GRC approach must be an axis unit vector"},
-    {"approach: [0, 0, 1]", "approach: [0, 0]", "grc approach must be a list of 3 numbers"},
-    {"edges: [0.1, 0.06, 0.03]", "edges: [0.1, 0, 0.03]", "style 7: GRC edges must be > 0 m"},
-    {"edges: [0.1, 0.06, 0.03]", "edges: [0.1, -0.06, 0.03]", "GRC edges must be > 0 m"},
-    {"m_max: 0.5", "m_max: 0", "style 7: m_max must be > 0 kg"},
-    {"m_max: 0.5", "m_max: -1", "m_max must be > 0 kg"},
-    {"m_max: 0.5", "m_max: heavy", "style 7: m_max must be a number"},
-    {"m_max: 0.5", "m_max: .nan", "m_max must be finite"},
-    {"id: 8", "id: 7", "style 7: duplicate style id"},
-    {"type: fingertip", "type: pinchy", "type must be 'fingertip' or 'enveloping'"},
-    {"fingers: [f]", "fingers: [h]", "style 8: unknown finger 'h'"},
-    {"fingers: [f]", "fingers: [f, f]", "style 8: finger 'f' listed twice"},
-    {"fingers: [f, g]", "fingers: [f]", "closing_signs: finger 'g' is not one of the style's fingers"},
-    {"contact_links: {f: fp}", "contact_links: {f: nolink}", "style 7: unknown link 'nolink'"},
-    {"contact_links: {f: fp}", "contact_links: {h: fp}", "finger 'h' is not one of the style's fingers"},
-    {"closing_signs: {g: -1}", "closing_signs: {g: 2}", "closing sign of finger 'g' must be 1 or -1"},
-    {"closing_signs: {g: -1}", "closing_joints: {g: f_abd}",
-      "closing joint 'f_abd' is not a joint of finger 'g'"},
-    {"    name: pinch\n", "", "style 7: missing 'name'"},
-    {"    grc: {position: [0.05, 0, 0.04], ", "    grc: {", "style 8: grc: missing 'position'"},
-    {"styles:", "stylez:", "missing 'styles'"},
-    {"arm: {", "arm: [", "malformed YAML"},
+    { "graspbox_hand: 1\n", "", "missing 'graspbox_hand'" },
+    { "graspbox_hand: 1", "graspbox_hand: 2", "unsupported graspbox_hand version 2" },
+    { "palm_link: palm", "palm_link: hand", "palm_link: unknown link 'hand'" },
+    { "base_link: base", "base_link: nowhere", "arm: unknown link 'nowhere'" },
+    { "joints: [j1, j2]", "joints: [j1, jx]", "arm: unknown joint 'jx'" },
+    { "joints: [j1, j2]", "joints: [j1, g_flex]", "arm: joint 'g_flex' is not between" },
+    { "wrist_joints: [j2]", "wrist_joints: [f_abd]", "wrist joint 'f_abd' is not an arm joint" },
+    { "joints: [f_abd, f_flex1, f_flex2]", "joints: [f_abd, f_flex1, f_flex2, j2]",
+      "finger 'f': joint 'j2' is an arm joint" },
+    { "joints: [g_flex]", "joints: [g_flex, f_abd]",
+      "finger 'g': joint 'f_abd' belongs to another finger" },
+    { "contact_links: [ft]", "contact_links: [fz]", "finger 'f': unknown link 'fz'" },
+    { "closing_joint: f_flex1", "closing_joint: f_flex2",
+      "closing joint 'f_flex2' is a mimic joint" },
+    { "closing_joint: f_flex1", "closing_joint: g_flex", "is not one of its joints" },
+    { "name: g,", "name: f,", "finger 'f': defined twice" },
+    { "open_posture: {f_abd: 0, f_flex1: 0, f_flex2: 0, g_flex: 0}",
+      "open_posture: {f_abd: 0, f_flex1: 0, f_flex2: 0}", "open_posture: misses joint 'g_flex'" },
+    { "reference_posture: {f_abd: 0.1,", "reference_posture: {x: 0.1, f_abd: 0.1,",
+      "style 7: reference_posture: unknown joint 'x'" },
+    { "reference_posture: {f_abd: 0.1,", "reference_posture: {j1: 0.1, f_abd: 0.1,",
+      "style 7: reference_posture: joint 'j1' is not a finger joint" },
+    { "f_flex1: 0.5, f_flex2: 0.5", "f_flex1: 0.5, f_flex2: 0.4", "mimic joint 'f_flex2'" },
+    { "f_flex1: 0.5, f_flex2: 0.5", "f_flex1: 1.6, f_flex2: 1.6", "outside its limits" },
+    { "f_abd: 0.1, f_flex1: 0.5", "f_abd: -0.31, f_flex1: 0.5", "joint 'f_abd' = -0.31" },
+    { "{f_abd: 0, f_flex1: 1.2, g_flex: 0.9}", "{f_abd: 0, g_flex: 0.9}",
+      "style 8: reference_posture: misses joint 'f_flex1'" },
+    { "approach: [0, 0, 1]", "approach: [0.6, 0.8, 0]",
+      "style 7: GRC approach must be an axis unit vector" },
+    { "approach: [0, 0, 1]", "approach: [0, 0, 2]", "GRC approach must be an axis unit vector" },
+    { "approach: [0, 0, 1]", "approach: [0, 0]", "grc approach must be a list of 3 numbers" },
+    { "edges: [0.1, 0.06, 0.03]", "edges: [0.1, 0, 0.03]", "style 7: GRC edges must be > 0 m" },
+    { "edges: [0.1, 0.06, 0.03]", "edges: [0.1, -0.06, 0.03]", "GRC edges must be > 0 m" },
+    { "m_max: 0.5", "m_max: 0", "style 7: m_max must be > 0 kg" },
+    { "m_max: 0.5", "m_max: -1", "m_max must be > 0 kg" },
+    { "m_max: 0.5", "m_max: heavy", "style 7: m_max must be a number" },
+    { "m_max: 0.5", "m_max: .nan", "m_max must be finite" },
+    { "id: 8", "id: 7", "style 7: duplicate style id" },
+    { "type: fingertip", "type: pinchy", "type must be 'fingertip' or 'enveloping'" },
+    { "fingers: [f]", "fingers: [h]", "style 8: unknown finger 'h'" },
+    { "fingers: [f]", "fingers: [f, f]", "style 8: finger 'f' listed twice" },
+    { "fingers: [f, g]", "fingers: [f]",
+      "closing_signs: finger 'g' is not one of the style's fingers" },
+    { "contact_links: {f: fp}", "contact_links: {f: nolink}", "style 7: unknown link 'nolink'" },
+    { "contact_links: {f: fp}", "contact_links: {h: fp}",
+      "finger 'h' is not one of the style's fingers" },
+    { "closing_signs: {g: -1}", "closing_signs: {g: 2}",
+      "closing sign of finger 'g' must be 1 or -1" },
+    { "closing_signs: {g: -1}", "closing_joints: {g: f_abd}",
+      "closing joint 'f_abd' is not a joint of finger 'g'" },
+    { "    name: pinch\n", "", "style 7: missing 'name'" },
+    { "    grc: {position: [0.05, 0, 0.04], ", "    grc: {", "style 8: grc: missing 'position'" },
+    { "styles:", "stylez:", "missing 'styles'" },
+    { "arm: {", "arm: [", "malformed YAML" },
   };
   TempDir dir;
   const RobotModel robot = tinyRobot();
@@ -271,7 +277,7 @@ TEST(HandFile, RejectsEveryInvalidInputWithAOneLineReason)
     {
       const std::string what = e.what();
       EXPECT_NE(what.find(c.fault), std::string::npos) << "got: " << what;
-      EXPECT_EQ(what.rfind(file + ": ", 0), 0u) << what;  // "FILE: FAULT"
+      EXPECT_EQ(what.rfind(file + ": ", 0), 0u) << what; // "FILE: FAULT"
       EXPECT_EQ(what.find('\n'), std::string::npos) << what;
     }
   }
@@ -306,7 +312,8 @@ TEST(HandFile, RoundTripsExactly)
   EXPECT_EQ(back.styles[1].name, hand.styles[1].name);
   EXPECT_EQ(back.styles[0].finger("g")->closingSign, -1.0);
   // resolved indices agree too
-  EXPECT_EQ(back.styles[0].fingers[0].contactLinkIndices, hand.styles[0].fingers[0].contactLinkIndices);
+  EXPECT_EQ(
+    back.styles[0].fingers[0].contactLinkIndices, hand.styles[0].fingers[0].contactLinkIndices);
   EXPECT_EQ(back.styles[1].fingers[0].closingVariable, hand.styles[1].fingers[0].closingVariable);
 
   // saving what was loaded gives the same text again
@@ -396,12 +403,12 @@ TEST(HandDescription, ApplyPostureSetsNamedJointsAndDerivesMimics)
   const RobotModel robot = tinyRobot();
   Eigen::VectorXd q = Eigen::VectorXd::Zero(robot.dof());
   q[robot.joint(robot.jointIndex("j1")).variable] = 0.3;
-  const Eigen::VectorXd out = applyPosture(robot, q, {{"f_flex1", 0.7}, {"g_flex", 0.2}});
-  EXPECT_EQ(out[robot.joint(robot.jointIndex("j1")).variable], 0.3);    // untouched
+  const Eigen::VectorXd out = applyPosture(robot, q, { { "f_flex1", 0.7 }, { "g_flex", 0.2 } });
+  EXPECT_EQ(out[robot.joint(robot.jointIndex("j1")).variable], 0.3); // untouched
   EXPECT_EQ(out[robot.joint(robot.jointIndex("f_flex1")).variable], 0.7);
-  EXPECT_EQ(out[robot.joint(robot.jointIndex("f_flex2")).variable], 0.7);  // mimic follows
+  EXPECT_EQ(out[robot.joint(robot.jointIndex("f_flex2")).variable], 0.7); // mimic follows
   EXPECT_EQ(out[robot.joint(robot.jointIndex("g_flex")).variable], 0.2);
-  EXPECT_THROW(applyPosture(robot, q, {{"nope", 1.0}}), InvalidArgument);
+  EXPECT_THROW(applyPosture(robot, q, { { "nope", 1.0 } }), InvalidArgument);
   EXPECT_THROW(applyPosture(robot, Eigen::VectorXd::Zero(2), {}), InvalidArgument);
 }
 
@@ -409,7 +416,7 @@ TEST(GraspRectangularConvex, DistanceAndContainmentInThePalmFrame)
 {
   GraspRectangularConvex grc;
   grc.position = Eigen::Vector3d(0.1, 0.0, 0.05);
-  grc.rpy = Eigen::Vector3d(0, 0, M_PI / 2);  // GRC x along palm y
+  grc.rpy = Eigen::Vector3d(0, 0, M_PI / 2); // GRC x along palm y
   grc.edges = Eigen::Vector3d(0.2, 0.04, 0.02);
   // palm y extent is +-0.1 (GRC x), palm x extent +-0.02 (GRC y), z +-0.01
   EXPECT_NEAR(grc.distance(Eigen::Vector3d(0.1, 0.099, 0.05)), 0.0, 1e-12);
@@ -422,7 +429,7 @@ TEST(GraspRectangularConvex, DistanceAndContainmentInThePalmFrame)
   grc.approach = Eigen::Vector3d(-1, 0, 0);
   EXPECT_TRUE(test::isApprox(grc.approachInPalm(), Eigen::Vector3d(0, -1, 0), 1e-12));
   EXPECT_TRUE(test::isApprox(grc.approachFaceEdges(), Eigen::Vector2d(0.04, 0.02), 0.0));
-  grc.approach = Eigen::Vector3d(0, 1e-12, 1.0 - 1e-12);  // snapped by validateGrc
+  grc.approach = Eigen::Vector3d(0, 1e-12, 1.0 - 1e-12); // snapped by validateGrc
   validateGrc(grc, "g");
   EXPECT_EQ(grc.approach, Eigen::Vector3d(0, 0, 1));
   grc.approach = Eigen::Vector3d(0, 0.1, 1.0);
