@@ -1,5 +1,9 @@
 #include "scene/WorkspaceScene.h"
 
+#include <algorithm>
+#include <string>
+
+#include "geometry/ObjectSplitter.h"
 #include "model/Kinematics.h"
 
 namespace graspbox::ui {
@@ -21,6 +25,64 @@ void showPosture(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& 
 {
   if (ws.robot)
     scene.setRobotPose(forwardKinematics(*ws.robot, q));
+}
+
+std::vector<ObjectConvexPolygon> workspaceOcps(const Workspace& ws)
+{
+  if (!ws.object)
+    return {};
+  if (!ws.object->splitPlanes.empty())
+    return splitByPlanes(ws.object->mesh, ws.object->splitPlanes);
+  return splitAutomatically(ws.object->mesh);
+}
+
+void showOcps(GraspScene& scene, const Workspace& ws, const std::vector<ObjectConvexPolygon>& ocps)
+{
+  std::vector<SceneBox> boxes;
+  const Eigen::Isometry3d T = ws.object ? ws.object->pose : Eigen::Isometry3d::Identity();
+  for (std::size_t i = 0; i < ocps.size(); ++i)
+  {
+    const ObjectConvexPolygon& o = ocps[i];
+    SceneBox b;
+    Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+    local.linear() = o.R_o;
+    local.translation() = o.p_o;
+    b.pose = T * local;
+    b.edges = o.e_o;
+    b.color = i % 3 == 0 ? Eigen::Vector3d(0.15, 0.45, 0.95)
+                         : (i % 3 == 1 ? Eigen::Vector3d(0.1, 0.7, 0.45) : Eigen::Vector3d(0.75, 0.3, 0.8));
+    b.label = std::string(1, static_cast<char>('A' + (i % 26)));
+    for (int f = 0; f < 6; ++f)
+      if (o.faceTouchesOther[f])
+        b.markedFaces.push_back(f);
+    boxes.push_back(b);
+  }
+  scene.setOcps(boxes);
+}
+
+void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
+  const std::vector<int>& styleIds)
+{
+  std::vector<SceneBox> boxes;
+  if (!ws.hand || !ws.robot || ws.hand->palmLinkIndex < 0)
+  {
+    scene.setGrcs(boxes);
+    return;
+  }
+  const Eigen::Isometry3d palm = linkPose(*ws.robot, q, ws.hand->palmLinkIndex);
+  for (const GraspStyle& s : ws.hand->styles)
+  {
+    if (!styleIds.empty() && std::find(styleIds.begin(), styleIds.end(), s.id) == styleIds.end())
+      continue;
+    SceneBox b;
+    b.pose = palm * s.grc.pose();
+    b.edges = s.grc.edges;
+    b.color = Eigen::Vector3d(0.95, 0.55, 0.05);
+    b.label = std::to_string(s.id);
+    b.arrow = b.pose.linear() * s.grc.approach * 0.06;
+    boxes.push_back(b);
+  }
+  scene.setGrcs(boxes);
 }
 
 }  // namespace graspbox::ui

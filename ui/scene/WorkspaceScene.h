@@ -2,6 +2,9 @@
 // Fills a GraspScene from core's Workspace: robot (at a posture), environment, object.
 #include <Eigen/Core>
 
+#include <vector>
+
+#include "geometry/ObjectConvexPolygon.h"
 #include "planner/Workspace.h"
 #include "scene/GraspScene.h"
 
@@ -11,5 +14,15 @@ namespace graspbox::ui {
 void showWorkspace(GraspScene& scene, const Workspace& ws);
 /// Moves the robot's actors to posture q (forward kinematics in core).
 void showPosture(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q);
+
+/// The object's OCPs as translucent labelled boxes ("A", "B", ...) in the world, faces that touch
+/// another OCP marked. `ocps` are in the object frame (core's convention).
+void showOcps(GraspScene& scene, const Workspace& ws, const std::vector<ObjectConvexPolygon>& ocps);
+/// The OCPs core computes for the workspace's object (hand-made split planes, else automatic).
+std::vector<ObjectConvexPolygon> workspaceOcps(const Workspace& ws);
+/// The GRC of each listed style (all styles when `styleIds` is empty) on the palm at posture q,
+/// as wireframe boxes with the approach vector d_r as an arrow.
+void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
+  const std::vector<int>& styleIds = {});
 
 }  // namespace graspbox::ui
