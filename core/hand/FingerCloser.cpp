@@ -1,0 +1,155 @@
+#include "hand/FingerCloser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "model/Kinematics.h"
+#include "util/Error.h"
+
+namespace graspbox {
+
+namespace {
+
+/// Upper bound on the distance of any point of the links' collision geometry from the axis of
+/// `joint` at the given link poses.
+double leverArm(const RobotModel& robot, const std::vector<Eigen::Isometry3d>& poses, int joint,
+  const std::vector<int>& links)
+{
+  const Joint& j = robot.joint(joint);
+  const Eigen::Isometry3d jointFrame = poses[j.parentLink] * j.origin;
+  const Eigen::Vector3d axisPoint = jointFrame.translation();
+  const Eigen::Vector3d axis = (jointFrame.linear() * j.axis).normalized();
+  double r = 0.0;
+  for (int l : links)
+    for (const Geometry& g : robot.link(l).collisions)
+    {
+      const Mesh m = g.toMesh();
+      for (const auto& v : m.vertices)
+      {
+        const Eigen::Vector3d p = poses[l] * (g.origin * v) - axisPoint;
+        r = std::max(r, (p - axis * axis.dot(p)).norm());
+      }
+    }
+  return r;
+}
+
+struct Nearest
+{
+  double distance = std::numeric_limits<double>::infinity();
+  int link = -1;
+  DistanceResult result;
+};
+
+Nearest nearest(const CollisionWorld& world, const std::vector<int>& links, bool convex, int& queries)
+{
+  Nearest n;
+  DistanceRequest req;
+  req.useConvexPieces = convex;
+  for (int l : links)
+  {
+    const DistanceResult r = world.linkObjectDistance(l, req);
+    ++queries;
+    if (r.valid() && r.distance < n.distance)
+    {
+      n.distance = r.distance;
+      n.link = l;
+      n.result = r;
+    }
+  }
+  return n;
+}
+
+}  // namespace
+
+CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Eigen::VectorXd& q0,
+  const CloseRequest& request)
+{
+  if (request.closingVariable < 0 || request.closingVariable >= robot.dof())
+    throw InvalidArgument("closeFinger: closing variable out of range");
+  for (int l : request.contactLinks)
+    if (l < 0 || l >= static_cast<int>(robot.links().size()))
+      throw InvalidArgument("closeFinger: contact link out of range");
+  CloseResult out;
+  out.q = q0;
+  if (request.contactLinks.empty())
+  {
+    out.reason = "no contact link";
+    return out;
+  }
+  const int joint = robot.variableJoint(request.closingVariable);
+  const Joint& J = robot.joint(joint);
+  const double sign = request.closingSign >= 0 ? 1.0 : -1.0;
+  const double limit = sign > 0 ? J.upper : J.lower;
+
+  Eigen::VectorXd q = q0;
+  world.setJointValues(q);
+  double rmax = leverArm(robot, world.linkPoses(), joint, request.contactLinks);
+  // Mimic joints that follow the closing joint move the tip faster than the lever arm alone says;
+  // a factor of (1 + sum |multiplier|) bounds it for a chain of followers.
+  double follow = 1.0;
+  for (int v = 0; v < robot.dof(); ++v)
+  {
+    const Joint& m = robot.joint(robot.variableJoint(v));
+    if (m.isMimic() && m.mimicJoint == joint)
+      follow += std::abs(m.mimicMultiplier);
+  }
+  rmax = std::max(rmax * follow, 1e-3);
+
+  bool exact = !request.useConvexPieces;
+  const double tol = request.contactTolerance;
+  Nearest n = nearest(world, request.contactLinks, !exact, out.queries);
+  if (!(n.distance > 0.0))
+  {
+    out.reason = "a contact link starts inside the object";
+    return out;
+  }
+  for (out.steps = 0; out.steps < request.maxSteps; ++out.steps)
+  {
+    if (n.distance <= tol)
+    {
+      if (!exact)
+      {
+        // The convex pieces are reached: measure on the real surface from here on.
+        exact = true;
+        n = nearest(world, request.contactLinks, false, out.queries);
+        if (!(n.distance > 0.0))
+        {
+          out.reason = "penetrates the exact mesh";
+          return out;
+        }
+        continue;
+      }
+      out.contact = true;
+      out.q = q;
+      out.link = n.link;
+      out.distance = n.result;
+      return out;
+    }
+    const double current = q[request.closingVariable];
+    const double remaining = sign * (limit - current);
+    if (remaining <= 1e-12)
+    {
+      out.reason = "joint limit reached without contact";
+      out.q = q;
+      return out;
+    }
+    // Conservative advancement: no point of the contact links moves more than rmax * step.
+    const double step = std::min(remaining, std::max(n.distance / rmax, 0.25 * tol / rmax));
+    q[request.closingVariable] = current + sign * step;
+    robot.applyMimic(q);
+    world.setJointValues(q);
+    n = nearest(world, request.contactLinks, !exact, out.queries);
+    if (!(n.distance > 0.0))
+    {
+      out.reason = "penetrated the object";  // only reachable through the minimum step
+      out.q = q;
+      return out;
+    }
+  }
+  out.reason = "no contact within " + std::to_string(request.maxSteps) + " steps";
+  out.q = q;
+  return out;
+}
+
+}  // namespace graspbox

@@ -1,0 +1,125 @@
+#include "hand/StyleSelection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "util/Error.h"
+
+namespace graspbox {
+
+namespace {
+std::string fmt(double v)
+{
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+StyleFit fitStyle(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex)
+{
+  StyleFit fit;
+  fit.ocp = ocpIndex;
+  Eigen::Vector3d eo = ocp.e_o;
+  std::sort(eo.data(), eo.data() + 3, std::greater<double>());
+  if (style.type == GraspType::Enveloping)
+  {
+    fit.b = style.grc.sortedEdges() - eo;
+  }
+  else
+  {
+    fit.b = style.grc.approachFaceEdges() - eo.head<2>();
+  }
+  fit.fits = (fit.b.array() > 0.0).all();
+  fit.score = fit.b.norm();
+  return fit;
+}
+
+StyleSelection selectStyle(const HandDescription& hand, const std::vector<ObjectConvexPolygon>& ocps,
+  double mass, std::optional<int> forcedStyle)
+{
+  if (!(mass > 0.0) || !std::isfinite(mass))
+    throw InvalidArgument("style selection: the object's mass must be > 0 kg");
+  if (forcedStyle && !hand.style(*forcedStyle))
+    throw InvalidArgument("style " + std::to_string(*forcedStyle) + " is not in the hand description");
+  StyleSelection sel;
+  for (const GraspStyle& style : hand.styles)
+  {
+    StyleVerdict v;
+    v.styleId = style.id;
+    v.name = style.name;
+    for (int j = 0; j < static_cast<int>(ocps.size()); ++j)
+      v.fits.push_back(fitStyle(style, ocps[j], j));
+    const StyleFit* best = nullptr;
+    for (const StyleFit& f : v.fits)
+      if (f.fits && (!best || f.score < best->score))
+        best = &f;
+    if (forcedStyle && *forcedStyle != style.id)
+    {
+      v.reason = "not the forced style " + std::to_string(*forcedStyle);
+    }
+    else if (style.m_max < mass)
+    {
+      v.reason = "object mass " + fmt(mass) + " kg exceeds m_max " + fmt(style.m_max) + " kg";
+    }
+    else if (!best)
+    {
+      // Name the OCP that came closest and its worst component.
+      const StyleFit* closest = nullptr;
+      for (const StyleFit& f : v.fits)
+        if (!closest || f.b.minCoeff() > closest->b.minCoeff())
+          closest = &f;
+      v.reason = std::string(style.type == GraspType::Enveloping ? "GRC" : "GRC approach face") +
+                 " does not contain any OCP";
+      if (closest)
+        v.reason += " (closest: OCP " + std::to_string(closest->ocp) + ", min b = " +
+                    fmt(closest->b.minCoeff()) + " m)";
+    }
+    else
+    {
+      v.kept = true;
+      v.score = best->score;
+      v.bestOcp = best->ocp;
+      v.reason = "fits OCP " + std::to_string(best->ocp) + " with ||b|| = " + fmt(best->score) + " m";
+    }
+    if (forcedStyle && *forcedStyle == style.id && !v.kept)
+    {
+      v.reason = "forced, although " + v.reason;
+      v.kept = true;
+      if (best)
+      {
+        v.score = best->score;
+        v.bestOcp = best->ocp;
+      }
+      else
+      {
+        // Use the OCP that comes closest to fitting.
+        for (const StyleFit& f : v.fits)
+          if (v.bestOcp < 0 || f.b.minCoeff() > v.fits[v.bestOcp].b.minCoeff())
+            v.bestOcp = f.ocp;
+        v.score = v.bestOcp >= 0 ? v.fits[v.bestOcp].score : 0.0;
+      }
+    }
+    sel.verdicts.push_back(std::move(v));
+  }
+  for (int i = 0; i < static_cast<int>(sel.verdicts.size()); ++i)
+    if (sel.verdicts[i].kept)
+      sel.ranking.push_back(i);
+  std::stable_sort(sel.ranking.begin(), sel.ranking.end(), [&](int a, int b) {
+    const auto& va = sel.verdicts[a];
+    const auto& vb = sel.verdicts[b];
+    if (va.score != vb.score)
+      return va.score < vb.score;
+    return va.styleId < vb.styleId;
+  });
+  if (!sel.ranking.empty())
+  {
+    sel.selected = sel.ranking.front();
+    sel.verdicts[sel.selected].reason = "selected: " + sel.verdicts[sel.selected].reason;
+  }
+  return sel;
+}
+
+}  // namespace graspbox

@@ -1,0 +1,148 @@
+#pragma once
+// The final grasping posture, paper Sec. III-B and IV: nominal palm poses from GRC/OCP face
+// contact with arm IK, then Algorithm 1 (random sampling of the palm offset Δp_p and fingertip
+// offsets Δp_i, fingers closed until they touch, the ellipsoid test with margin δ_f, then the final
+// test on the wrench hull). Everything random draws from one Random seeded by the request's seed.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "closure/ClosureTest.h"
+#include "closure/Contact.h"
+#include "closure/WrenchSpace.h"
+#include "geometry/ObjectConvexPolygon.h"
+#include "geometry/ObjectModel.h"
+#include "hand/HandDescription.h"
+#include "hand/StyleSelection.h"
+#include "model/RobotModel.h"
+#include "search/SearchTrace.h"
+#include "util/Random.h"
+
+namespace graspbox {
+
+class CollisionWorld;
+
+/// A nominal palm pose (Fig. 5): the GRC's approach face put on OCP face `face`, centre on centre,
+/// in one of four rotations about the approach axis.
+struct PalmCandidate
+{
+  int ocp = -1;
+  int face = -1;      ///< 0..5: +x, -x, +y, -y, +z, -z of the OCP
+  int rotation = 0;   ///< 0..3: quarter turns about the approach axis
+  bool contains = false;  ///< the GRC slid along d_r can contain the OCP
+  Eigen::Isometry3d grcPose = Eigen::Isometry3d::Identity();   ///< world, GRC centred on the OCP
+  Eigen::Isometry3d palmPose = Eigen::Isometry3d::Identity();  ///< world palm pose at grcPose
+  /// The intermediate goal of the approach (Sec. V): the GRC's approach face touching the OCP face.
+  Eigen::Isometry3d touchPalmPose = Eigen::Isometry3d::Identity();
+  bool ikSolved = false;
+  Eigen::VectorXd q;        ///< arm IK solution at palmPose (hand in the reference posture)
+  double wristNorm = 0.0;   ///< || wrist joints || of q: the paper's choice among candidates
+  std::string reason;       ///< why rejected, "" when usable
+};
+
+/// Per-stage rejection counts (what the CLI prints when nothing is found).
+struct Rejections
+{
+  int style = 0;      ///< styles rejected by eq. (1) or m_max
+  int palmPose = 0;   ///< nominal candidates rejected (containment, IK, collision)
+  int ik = 0;         ///< palm samples whose arm IK failed
+  int finger = 0;     ///< samples where a finger found no contact (IK or closing)
+  int collision = 0;  ///< samples where the robot hit itself, the table or the object
+  int ellipsoid = 0;  ///< samples rejected by n - f < δ_f
+  int qhull = 0;      ///< samples rejected by the final test
+};
+
+struct StageTimes
+{
+  double ocpMs = 0, styleMs = 0, palmPoseMs = 0, ikMs = 0, fingerMs = 0, collisionMs = 0,
+         ellipsoidMs = 0, finalMs = 0, totalMs = 0;
+};
+
+/// One grasp found.
+struct Grasp
+{
+  int styleId = 0;
+  int candidate = -1;  ///< index into SearchResult::palmCandidates
+  int ocp = -1, face = -1, rotation = 0;
+  int sample = -1;
+  Eigen::Vector3d deltaPalm = Eigen::Vector3d::Zero();  ///< Δp_p, GRC frame, m
+  std::vector<Eigen::Vector3d> deltaFingers;            ///< Δp_i per style finger, palm frame, m
+  Eigen::Isometry3d palmPose = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d touchPalmPose = Eigen::Isometry3d::Identity();  ///< the approach's intermediate goal
+  Eigen::VectorXd q;                 ///< the final grasping posture (every joint)
+  std::vector<Contact> contacts;     ///< on the real surface; normals inward
+  ClosureReport closure;             ///< ellipsoid value, force closure, holds, epsilon
+};
+
+struct SearchRequest
+{
+  std::uint64_t seed = 1;
+  std::optional<int> style;        ///< force a grasp style (Kapandji id)
+  int count = 1;                   ///< stop after this many grasps (distinct samples)
+  int maxSamples = 400;            ///< palm samples over all candidates
+  int samplesPerCandidate = 100;   ///< palm samples before moving to the next nominal candidate
+  int fingerTries = 5;             ///< Δp_i draws per finger (the inner loop's m)
+  double timeBudgetMs = 10000.0;   ///< wall-clock budget (ends the search early: then not deterministic)
+  double fingerOffsetRange = 0.01; ///< Δp_i uniform in [-r, r]^3, m
+  double minPalmRange = 0.005;     ///< lower bound of the half range of Δp_p per axis, m
+  double contactTolerance = 2e-3;  ///< finger closing: contact when within this distance, m
+  bool useConvexPieces = true;     ///< coarse distances on convex hulls of the OCP regions
+  bool finalTestEveryCandidate = false;  ///< skip the ellipsoid pre-filter (benchmark baseline)
+  ClosureParameters closure;       ///< mu, k, f_max, alpha, δ_f (mass, c and rho are set from the object)
+  SearchTrace* trace = nullptr;    ///< when set, every step is appended
+};
+
+enum class SearchStatus
+{
+  Found,
+  NoStyle,          ///< no style fits any OCP (or the mass is too large)
+  NoPalmPose,       ///< no nominal palm pose is reachable
+  BudgetExhausted,  ///< maxSamples drawn, fewer than `count` grasps
+  Timeout
+};
+const char* statusName(SearchStatus status);
+
+struct SearchResult
+{
+  SearchStatus status = SearchStatus::NoStyle;
+  bool found() const { return !grasps.empty(); }
+  std::vector<ObjectConvexPolygon> ocps;       ///< object frame
+  StyleSelection selection;
+  int styleId = 0;                             ///< the style searched
+  std::vector<PalmCandidate> palmCandidates;   ///< in the order tried (smallest wrist norm first)
+  std::vector<Grasp> grasps;                   ///< ranked by epsilon, best first
+  Rejections rejections;
+  int samples = 0;
+  StageTimes timing;
+  Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();  ///< world
+  double rho = 0.0;
+};
+
+/// What the search needs of the workspace. The collision world must hold the environment and the
+/// robot's allowed pairs; the search sets its object (with convex pieces) itself.
+struct SearchProblem
+{
+  std::shared_ptr<const RobotModel> robot;
+  std::shared_ptr<const HandDescription> hand;
+  const ObjectModel* object = nullptr;
+  Eigen::VectorXd start;  ///< seed posture for the arm IK
+  CollisionWorld* world = nullptr;
+  /// OCPs to use (object frame); empty: computed (split planes, else automatic splitting).
+  std::vector<ObjectConvexPolygon> ocps;
+};
+
+/// Throws InvalidArgument for a missing robot, hand, object or world, or bad request values.
+SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& request);
+
+/// The nominal palm candidates of `style` on `ocp` (all 6 faces x 4 rotations, with the reason
+/// for each rejection), IK solved for those that contain the OCP. Object frame OCP, world poses.
+std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const HandDescription& hand,
+  const GraspStyle& style, const ObjectModel& object, const ObjectConvexPolygon& ocp, int ocpIndex,
+  const Eigen::VectorXd& seed, Random& rng);
+
+}  // namespace graspbox
