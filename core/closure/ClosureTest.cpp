@@ -1,37 +1,46 @@
 #include "closure/ClosureTest.h"
 
-#include <chrono>
-
 #include "closure/HoldTest.h"
 #include "closure/WrenchHull.h"
 
-namespace graspbox {
-namespace {
+#include <chrono>
+
+namespace graspbox
+{
+namespace
+{
 using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0) {
+double msSince(Clock::time_point t0)
+{
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
-void addReason(std::string& all, const std::string& r) {
-  if (r.empty()) return;
-  if (!all.empty()) all += "; ";
+void addReason(std::string& all, const std::string& r)
+{
+  if (r.empty())
+    return;
+  if (!all.empty())
+    all += "; ";
   all += r;
 }
-}  // namespace
+} // namespace
 
-ClosureReport evaluateClosure(const std::vector<Contact>& contacts, const ClosureParameters& params) {
+ClosureReport evaluateClosure(const std::vector<Contact>& contacts, const ClosureParameters& params)
+{
   const auto t0 = Clock::now();
   validateClosureInput(contacts, params);
   ClosureReport report;
   report.finalTest = params.finalTest;
   report.rho = effectiveRho(contacts, params);
-  if (contacts.size() < 2) {
+  if (contacts.size() < 2)
+  {
     report.ellipsoid.value = -1.0;
     report.ellipsoid.reason = "ellipsoid: fewer than two contacts";
     report.reason = "fewer than two contacts";
     report.timing.totalMs = msSince(t0);
     return report;
   }
-  if (!(report.rho > 0.0)) {
+  if (!(report.rho > 0.0))
+  {
     report.ellipsoid.value = -1.0;
     report.ellipsoid.reason = "ellipsoid: all contacts at the centre of mass";
     report.reason = "all contacts at the centre of mass (rho = 0)";
@@ -39,7 +48,7 @@ ClosureReport evaluateClosure(const std::vector<Contact>& contacts, const Closur
     return report;
   }
   const Wrench wHold = holdingWrench(params);
-  const Wrench wHoldScaled = wHold;  // its torque part is 0, so dividing it by rho changes nothing
+  const Wrench wHoldScaled = wHold; // its torque part is 0, so dividing it by rho changes nothing
 
   auto t = Clock::now();
   report.ellipsoid = ellipsoidTest(contacts, params, wHoldScaled, report.rho);
@@ -55,14 +64,18 @@ ClosureReport evaluateClosure(const std::vector<Contact>& contacts, const Closur
 
   t = Clock::now();
   std::string holdReason;
-  if (params.finalTest == ClosureParameters::FinalTest::FastExact) {
-    const HoldResult h = holdTestFast(W, params.k, params.f_max, wHoldScaled, params.interiorTolerance);
+  if (params.finalTest == ClosureParameters::FinalTest::FastExact)
+  {
+    const HoldResult h =
+      holdTestFast(W, params.k, params.f_max, wHoldScaled, params.interiorTolerance);
     report.holds = h.holds;
     report.holdMargin = h.margin;
     holdReason = h.reason;
-  } else {
+  }
+  else
+  {
     const CombinationHullResult h = combinationHullTest(W, params.k, params.f_max, wHoldScaled,
-        params.maxCombinationPoints, params.interiorTolerance);
+      params.maxCombinationPoints, params.interiorTolerance);
     report.holds = h.holds;
     report.holdMargin = h.margin;
     report.combinationHullFacets = h.facets;
@@ -73,10 +86,12 @@ ClosureReport evaluateClosure(const std::vector<Contact>& contacts, const Closur
 
   addReason(report.reason, report.ellipsoid.reason);
   addReason(report.reason, u.reason);
-  if (!holdReason.empty()) addReason(report.reason, "does not hold: " + holdReason);
-  if (report.reason.empty()) report.reason = "closed";
+  if (!holdReason.empty())
+    addReason(report.reason, "does not hold: " + holdReason);
+  if (report.reason.empty())
+    report.reason = "closed";
   report.timing.totalMs = msSince(t0);
   return report;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

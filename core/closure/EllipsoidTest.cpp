@@ -1,34 +1,40 @@
 #include "closure/EllipsoidTest.h"
 
-#include <cmath>
-#include <sstream>
+#include "util/Error.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "util/Error.h"
+#include <cmath>
+#include <sstream>
 
-namespace graspbox {
-namespace {
-Eigen::Matrix3d skew(const Eigen::Vector3d& p) {
+namespace graspbox
+{
+namespace
+{
+Eigen::Matrix3d skew(const Eigen::Vector3d& p)
+{
   Eigen::Matrix3d m;
   m << 0.0, -p.z(), p.y(), p.z(), 0.0, -p.x(), -p.y(), p.x(), 0.0;
   return m;
 }
 
-std::string fmt(double v) {
+std::string fmt(double v)
+{
   std::ostringstream s;
   s.precision(6);
   s << v;
   return s.str();
 }
-}  // namespace
+} // namespace
 
-Eigen::MatrixXd graspMatrix(const std::vector<Contact>& contacts, const Eigen::Vector3d& c,
-                            double gamma) {
+Eigen::MatrixXd graspMatrix(
+  const std::vector<Contact>& contacts, const Eigen::Vector3d& c, double gamma)
+{
   const Eigen::Index n = static_cast<Eigen::Index>(contacts.size());
   Eigen::MatrixXd G(6, 3 * n);
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (Eigen::Index i = 0; i < n; ++i)
+  {
     G.block<3, 3>(0, 3 * i).setIdentity();
     G.block<3, 3>(3, 3 * i) = gamma * skew(contacts[static_cast<std::size_t>(i)].position - c);
   }
@@ -36,13 +42,17 @@ Eigen::MatrixXd graspMatrix(const std::vector<Contact>& contacts, const Eigen::V
 }
 
 EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const ClosureParameters& params,
-                              const Wrench& w, double rho) {
+  const Wrench& w, double rho)
+{
   validateClosureInput(contacts, params);
-  if (!(rho > 0.0) || !std::isfinite(rho)) throw InvalidArgument("closure: rho must be > 0");
-  if (!w.allFinite()) throw InvalidArgument("closure: wrench is not finite");
+  if (!(rho > 0.0) || !std::isfinite(rho))
+    throw InvalidArgument("closure: rho must be > 0");
+  if (!w.allFinite())
+    throw InvalidArgument("closure: wrench is not finite");
   EllipsoidResult r;
   const std::size_t n = contacts.size();
-  if (n < 2) {
+  if (n < 2)
+  {
     r.value = -1.0;
     r.reason = "ellipsoid: fewer than two contacts";
     return r;
@@ -50,11 +60,12 @@ EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const Closur
   const double fm = params.f_max;
   const Eigen::MatrixXd G = graspMatrix(contacts, params.centerOfMass, 1.0 / rho);
   // U^-1 = blockdiag(U_i S^-1 U_i^T); G U^-1 G^T accumulated block by block, as are G N.
-  const Eigen::Vector3d sInv(std::pow(params.mu * fm, 2), std::pow(params.mu * fm, 2),
-      std::pow(params.alpha * fm, 2));
+  const Eigen::Vector3d sInv(
+    std::pow(params.mu * fm, 2), std::pow(params.mu * fm, 2), std::pow(params.alpha * fm, 2));
   Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
   Wrench GN = Wrench::Zero();
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n; ++i)
+  {
     const Eigen::Matrix3d U = contactFrame(contacts[i].normal);
     const Eigen::Matrix3d Ai = U * sInv.asDiagonal() * U.transpose();
     const auto Gi = G.middleCols<3>(3 * static_cast<Eigen::Index>(i));
@@ -65,10 +76,11 @@ EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const Closur
   const double lmax = eig.eigenvalues().maxCoeff();
   const double lmin = eig.eigenvalues().minCoeff();
   r.rcond = lmax > 0.0 ? std::max(0.0, lmin) / lmax : 0.0;
-  if (!(r.rcond >= params.rcondThreshold)) {
+  if (!(r.rcond >= params.rcondThreshold))
+  {
     r.value = -1.0;
     r.reason = "ellipsoid: G U^-1 G^T is singular (reciprocal condition number " + fmt(r.rcond) +
-               " < " + fmt(params.rcondThreshold) + "; fewer than three non-collinear contacts?)";
+      " < " + fmt(params.rcondThreshold) + "; fewer than three non-collinear contacts?)";
     return r;
   }
   const Wrench res = w - fm * GN;
@@ -84,9 +96,9 @@ EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const Closur
   if (!ellipsoidOk)
     r.reason = "ellipsoid: n - f = " + fmt(r.value) + " < delta_f = " + fmt(params.delta_f);
   else if (!sphereOk)
-    r.reason = "ellipsoid: sphere n - f_s = " + fmt(r.sphereValue) + " < delta_f = " +
-               fmt(params.delta_f);
+    r.reason =
+      "ellipsoid: sphere n - f_s = " + fmt(r.sphereValue) + " < delta_f = " + fmt(params.delta_f);
   return r;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,30 +1,39 @@
 #include "closure/WrenchSpace.h"
 
-#include <cmath>
-#include <string>
+#include "util/Error.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
-#include "util/Error.h"
+#include <cmath>
+#include <string>
 
-namespace graspbox {
-namespace {
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
-
-void require(bool condition, const std::string& message) {
-  if (!condition) throw InvalidArgument("closure: " + message);
+namespace graspbox
+{
+namespace
+{
+bool finite(const Eigen::Vector3d& v)
+{
+  return v.allFinite();
 }
-}  // namespace
 
-Eigen::Matrix3d contactFrame(const Eigen::Vector3d& nIn) {
+void require(bool condition, const std::string& message)
+{
+  if (!condition)
+    throw InvalidArgument("closure: " + message);
+}
+} // namespace
+
+Eigen::Matrix3d contactFrame(const Eigen::Vector3d& nIn)
+{
   require(finite(nIn), "contact normal is not finite");
   const double len = nIn.norm();
   require(len > 1e-12, "contact normal is zero");
   const Eigen::Vector3d n = nIn / len;
   int axis = 0;
   for (int i = 1; i < 3; ++i)
-    if (std::abs(n[i]) < std::abs(n[axis])) axis = i;
+    if (std::abs(n[i]) < std::abs(n[axis]))
+      axis = i;
   const Eigen::Vector3d a = Eigen::Vector3d::Unit(axis);
   const Eigen::Vector3d t1 = (a - a.dot(n) * n).normalized();
   const Eigen::Vector3d t2 = n.cross(t1);
@@ -35,7 +44,8 @@ Eigen::Matrix3d contactFrame(const Eigen::Vector3d& nIn) {
   return U;
 }
 
-void validateClosureInput(const std::vector<Contact>& contacts, const ClosureParameters& p) {
+void validateClosureInput(const std::vector<Contact>& contacts, const ClosureParameters& p)
+{
   require(std::isfinite(p.mu) && p.mu > 0.0, "mu must be > 0 and finite");
   require(p.k >= 3 && p.k <= 64, "k must be in [3, 64]");
   require(std::isfinite(p.f_max) && p.f_max > 0.0, "f_max must be > 0 and finite");
@@ -45,10 +55,12 @@ void validateClosureInput(const std::vector<Contact>& contacts, const ClosurePar
   require(finite(p.centerOfMass), "center of mass is not finite");
   require(std::isfinite(p.mass) && p.mass >= 0.0, "mass must be >= 0 and finite");
   require(finite(p.gravity), "gravity is not finite");
-  require(std::isfinite(p.rcondThreshold) && p.rcondThreshold >= 0.0, "rcond threshold must be >= 0");
+  require(
+    std::isfinite(p.rcondThreshold) && p.rcondThreshold >= 0.0, "rcond threshold must be >= 0");
   require(std::isfinite(p.interiorTolerance) && p.interiorTolerance >= 0.0,
-      "interior tolerance must be >= 0");
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
+    "interior tolerance must be >= 0");
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+  {
     const std::string which = "contact " + std::to_string(i) + ": ";
     require(finite(contacts[i].position), which + "position is not finite");
     require(finite(contacts[i].normal), which + "normal is not finite");
@@ -56,57 +68,69 @@ void validateClosureInput(const std::vector<Contact>& contacts, const ClosurePar
   }
 }
 
-double effectiveRho(const std::vector<Contact>& contacts, const ClosureParameters& params) {
-  if (params.rho > 0.0) return params.rho;
+double effectiveRho(const std::vector<Contact>& contacts, const ClosureParameters& params)
+{
+  if (params.rho > 0.0)
+    return params.rho;
   double r = 0.0;
-  for (const Contact& c : contacts) r = std::max(r, (c.position - params.centerOfMass).norm());
+  for (const Contact& c : contacts)
+    r = std::max(r, (c.position - params.centerOfMass).norm());
   return r;
 }
 
-Wrench wrenchOf(const Eigen::Vector3d& p, const Eigen::Vector3d& f, const Eigen::Vector3d& c,
-                double rho) {
+Wrench wrenchOf(
+  const Eigen::Vector3d& p, const Eigen::Vector3d& f, const Eigen::Vector3d& c, double rho)
+{
   Wrench w;
   w.head<3>() = f;
   w.tail<3>() = (p - c).cross(f) / rho;
   return w;
 }
 
-WrenchMatrix primitiveWrenches(const std::vector<Contact>& contacts, const ClosureParameters& params,
-                               double rho) {
+WrenchMatrix primitiveWrenches(
+  const std::vector<Contact>& contacts, const ClosureParameters& params, double rho)
+{
   require(rho > 0.0 && std::isfinite(rho), "rho must be > 0");
   require(params.k >= 3, "k must be >= 3");
   const int k = params.k;
   WrenchMatrix W(6, static_cast<Eigen::Index>(contacts.size()) * k);
-  for (std::size_t i = 0; i < contacts.size(); ++i) {
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+  {
     const Eigen::Matrix3d U = contactFrame(contacts[i].normal);
-    for (int j = 0; j < k; ++j) {
+    for (int j = 0; j < k; ++j)
+    {
       const double theta = 2.0 * M_PI * j / k;
       const Eigen::Vector3d f =
-          U.col(2) + params.mu * (std::cos(theta) * U.col(0) + std::sin(theta) * U.col(1));
+        U.col(2) + params.mu * (std::cos(theta) * U.col(0) + std::sin(theta) * U.col(1));
       W.col(static_cast<Eigen::Index>(i) * k + j) =
-          wrenchOf(contacts[i].position, f, params.centerOfMass, rho);
+        wrenchOf(contacts[i].position, f, params.centerOfMass, rho);
     }
   }
   return W;
 }
 
-Wrench holdingWrench(const ClosureParameters& params) {
+Wrench holdingWrench(const ClosureParameters& params)
+{
   Wrench w = Wrench::Zero();
   w.head<3>() = -params.mass * params.gravity;
   return w;
 }
 
-int wrenchRank(const WrenchMatrix& W) {
-  if (W.cols() == 0) return 0;
+int wrenchRank(const WrenchMatrix& W)
+{
+  if (W.cols() == 0)
+    return 0;
   // The singular values of W are the square roots of the eigenvalues of the 6x6 W W^T; the SVD of
   // W itself is taken for accuracy (W has few columns).
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(W);
   const auto& s = svd.singularValues();
-  if (s.size() == 0 || s[0] <= 0.0) return 0;
+  if (s.size() == 0 || s[0] <= 0.0)
+    return 0;
   int r = 0;
   for (Eigen::Index i = 0; i < s.size(); ++i)
-    if (s[i] > 1e-9 * s[0]) ++r;
+    if (s[i] > 1e-9 * s[0])
+      ++r;
   return r;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

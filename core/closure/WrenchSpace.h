@@ -5,14 +5,15 @@
 //    (unit normal component; the cone edge scaled by f_max is the largest force along it);
 //  - wrench of a force f at p: [f; (p - c) x f / rho], c the centre of mass, rho the torque scale;
 //  - holding wrench w_hold = [-m g; 0]: what the fingers must apply to cancel gravity acting at c.
-#include <cstddef>
-#include <vector>
+#include "closure/Contact.h"
 
 #include <Eigen/Core>
 
-#include "closure/Contact.h"
+#include <cstddef>
+#include <vector>
 
-namespace graspbox {
+namespace graspbox
+{
 
 /// A 6-D wrench [force; torque / rho].
 using Wrench = Eigen::Matrix<double, 6, 1>;
@@ -20,19 +21,24 @@ using Wrench = Eigen::Matrix<double, 6, 1>;
 using WrenchMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 /// Parameters of the closure problem (SI units).
-struct ClosureParameters {
+struct ClosureParameters
+{
   double mu = 0.5;      ///< Coulomb friction coefficient, > 0
   int k = 8;            ///< edges of each polyhedral friction cone, >= 3
   double f_max = 10.0;  ///< largest normal force of one contact, N, > 0
   double alpha = 0.5;   ///< normal semi-axis of the ellipsoid (eq. 2) as a fraction of f_max, > 0
   double delta_f = 0.1; ///< δ_f: the ellipsoid test accepts when n - f >= δ_f
   double rho = 0.0;     ///< torque scale rho (m); 0: the largest distance from c to a contact
-  Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();  ///< c, metres
-  double mass = 0.5;                                       ///< kg, >= 0
-  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81);  ///< m/s^2
+  Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();     ///< c, metres
+  double mass = 0.5;                                          ///< kg, >= 0
+  Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81); ///< m/s^2
   /// Final test (eq. 4-5): FastExact = union hull (force closure, epsilon) + LP hold test;
   /// CombinationHull = the paper's hull of the (k+1)^n combinations (slow, same verdict).
-  enum class FinalTest { FastExact, CombinationHull } finalTest = FinalTest::FastExact;
+  enum class FinalTest
+  {
+    FastExact,
+    CombinationHull
+  } finalTest = FinalTest::FastExact;
   /// Also require the sphere aggregate (the "sphere" of Sec. IV-A-1) to pass the δ_f margin.
   bool sphereInEllipsoidTest = false;
   /// Reciprocal condition number of G U^-1 G^T below which the ellipsoid test says "singular".
@@ -58,13 +64,13 @@ void validateClosureInput(const std::vector<Contact>& contacts, const ClosurePar
 double effectiveRho(const std::vector<Contact>& contacts, const ClosureParameters& params);
 
 /// The wrench [f; (p - c) x f / rho] of force f applied at p.
-Wrench wrenchOf(const Eigen::Vector3d& p, const Eigen::Vector3d& f, const Eigen::Vector3d& c,
-                double rho);
+Wrench wrenchOf(
+  const Eigen::Vector3d& p, const Eigen::Vector3d& f, const Eigen::Vector3d& c, double rho);
 
 /// The n*k primitive wrenches w_ij of unit normal component (multiply by f_max for newtons);
 /// column i*k + j is contact i, edge j. rho > 0.
-WrenchMatrix primitiveWrenches(const std::vector<Contact>& contacts, const ClosureParameters& params,
-                               double rho);
+WrenchMatrix primitiveWrenches(
+  const std::vector<Contact>& contacts, const ClosureParameters& params, double rho);
 
 /// w_hold = [-mass * gravity; 0] (N; the torque part is 0 because gravity acts at c).
 Wrench holdingWrench(const ClosureParameters& params);
@@ -72,4 +78,4 @@ Wrench holdingWrench(const ClosureParameters& params);
 /// Rank of the columns of W (singular values above 1e-9 times the largest one; 0 for W = 0).
 int wrenchRank(const WrenchMatrix& W);
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,113 +1,173 @@
 #include "io/ContactsFile.h"
 
-#include <cmath>
-#include <fstream>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
-
 #include "util/Error.h"
 
-namespace graspbox {
-namespace {
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace graspbox
+{
+namespace
+{
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
 
-struct Reader {
+struct Reader
+{
   std::string source;
 
-  [[noreturn]] void fail(const std::string& fault) const { throw LoadError(source, fault); }
+  [[noreturn]] void fail(const std::string& fault) const
+  {
+    throw LoadError(source, fault);
+  }
 
-  double number(const Json& v, const std::string& what) const {
-    if (!v.is_number()) fail("\"" + what + "\" must be a number");
+  double number(const Json& v, const std::string& what) const
+  {
+    if (!v.is_number())
+      fail("\"" + what + "\" must be a number");
     const double d = v.get<double>();
-    if (!std::isfinite(d)) fail("\"" + what + "\" is not finite");
+    if (!std::isfinite(d))
+      fail("\"" + what + "\" is not finite");
     return d;
   }
-  int integer(const Json& v, const std::string& what) const {
-    if (!v.is_number_integer()) fail("\"" + what + "\" must be an integer");
+  int integer(const Json& v, const std::string& what) const
+  {
+    if (!v.is_number_integer())
+      fail("\"" + what + "\" must be an integer");
     const auto i = v.get<long long>();
-    if (i < -1000000 || i > 1000000) fail("\"" + what + "\" is out of range");
+    if (i < -1000000 || i > 1000000)
+      fail("\"" + what + "\" is out of range");
     return static_cast<int>(i);
   }
-  Eigen::Vector3d vec3(const Json& v, const std::string& what) const {
-    if (!v.is_array() || v.size() != 3) fail("\"" + what + "\" must be an array of 3 numbers");
+  Eigen::Vector3d vec3(const Json& v, const std::string& what) const
+  {
+    if (!v.is_array() || v.size() != 3)
+      fail("\"" + what + "\" must be an array of 3 numbers");
     Eigen::Vector3d out;
-    for (int i = 0; i < 3; ++i) out[i] = number(v[static_cast<std::size_t>(i)], what);
+    for (int i = 0; i < 3; ++i)
+      out[i] = number(v[static_cast<std::size_t>(i)], what);
     return out;
   }
 };
 
-const char* finalTestName(ClosureParameters::FinalTest t) {
+const char* finalTestName(ClosureParameters::FinalTest t)
+{
   return t == ClosureParameters::FinalTest::FastExact ? "fast" : "combination";
 }
 
-OrderedJson vecJson(const Eigen::Vector3d& v) { return OrderedJson::array({v.x(), v.y(), v.z()}); }
-}  // namespace
+OrderedJson vecJson(const Eigen::Vector3d& v)
+{
+  return OrderedJson::array({ v.x(), v.y(), v.z() });
+}
+} // namespace
 
-ContactsProblem parseContactsJson(const std::string& text, const std::string& source) {
-  const Reader rd{source};
+ContactsProblem parseContactsJson(const std::string& text, const std::string& source)
+{
+  const Reader rd{ source };
   Json root;
-  try {
+  try
+  {
     root = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  }
+  catch (const Json::exception& e)
+  { // parse_error, and out_of_range for overflowing numbers
     rd.fail(std::string("malformed JSON: ") + e.what());
   }
-  if (!root.is_object()) rd.fail("the top level must be an object");
+  if (!root.is_object())
+    rd.fail("the top level must be an object");
   ContactsProblem prob;
   ClosureParameters& p = prob.params;
   bool haveContacts = false;
-  for (auto it = root.begin(); it != root.end(); ++it) {
+  for (auto it = root.begin(); it != root.end(); ++it)
+  {
     const std::string& key = it.key();
     const Json& v = it.value();
-    if (key == "contacts") {
-      if (!v.is_array()) rd.fail("\"contacts\" must be an array");
+    if (key == "contacts")
+    {
+      if (!v.is_array())
+        rd.fail("\"contacts\" must be an array");
       haveContacts = true;
-      for (std::size_t i = 0; i < v.size(); ++i) {
+      for (std::size_t i = 0; i < v.size(); ++i)
+      {
         const std::string name = "contacts[" + std::to_string(i) + "]";
         const Json& c = v[i];
-        if (!c.is_object()) rd.fail(name + " must be an object");
+        if (!c.is_object())
+          rd.fail(name + " must be an object");
         Contact contact;
         bool havePosition = false, haveNormal = false;
-        for (auto ct = c.begin(); ct != c.end(); ++ct) {
-          if (ct.key() == "position") {
+        for (auto ct = c.begin(); ct != c.end(); ++ct)
+        {
+          if (ct.key() == "position")
+          {
             contact.position = rd.vec3(ct.value(), name + ".position");
             havePosition = true;
-          } else if (ct.key() == "normal") {
+          }
+          else if (ct.key() == "normal")
+          {
             contact.normal = rd.vec3(ct.value(), name + ".normal");
             haveNormal = true;
-          } else if (ct.key() == "link") {
+          }
+          else if (ct.key() == "link")
+          {
             contact.link = rd.integer(ct.value(), name + ".link");
-          } else {
+          }
+          else
+          {
             rd.fail("unknown key \"" + ct.key() + "\" in " + name);
           }
         }
-        if (!havePosition) rd.fail(name + " has no \"position\"");
-        if (!haveNormal) rd.fail(name + " has no \"normal\"");
-        if (!(contact.normal.norm() > 1e-12)) rd.fail(name + ".normal is zero");
+        if (!havePosition)
+          rd.fail(name + " has no \"position\"");
+        if (!haveNormal)
+          rd.fail(name + " has no \"normal\"");
+        if (!(contact.normal.norm() > 1e-12))
+          rd.fail(name + ".normal is zero");
         contact.normal.normalize();
         prob.contacts.push_back(contact);
       }
-    } else if (key == "mu") {
+    }
+    else if (key == "mu")
+    {
       p.mu = rd.number(v, key);
-    } else if (key == "k") {
+    }
+    else if (key == "k")
+    {
       p.k = rd.integer(v, key);
-    } else if (key == "f_max") {
+    }
+    else if (key == "f_max")
+    {
       p.f_max = rd.number(v, key);
-    } else if (key == "alpha") {
+    }
+    else if (key == "alpha")
+    {
       p.alpha = rd.number(v, key);
-    } else if (key == "delta_f") {
+    }
+    else if (key == "delta_f")
+    {
       p.delta_f = rd.number(v, key);
-    } else if (key == "rho") {
+    }
+    else if (key == "rho")
+    {
       p.rho = rd.number(v, key);
-    } else if (key == "center_of_mass") {
+    }
+    else if (key == "center_of_mass")
+    {
       p.centerOfMass = rd.vec3(v, key);
-    } else if (key == "mass") {
+    }
+    else if (key == "mass")
+    {
       p.mass = rd.number(v, key);
-    } else if (key == "gravity") {
+    }
+    else if (key == "gravity")
+    {
       p.gravity = rd.vec3(v, key);
-    } else if (key == "final_test") {
-      if (!v.is_string()) rd.fail("\"final_test\" must be \"fast\" or \"combination\"");
+    }
+    else if (key == "final_test")
+    {
+      if (!v.is_string())
+        rd.fail("\"final_test\" must be \"fast\" or \"combination\"");
       const std::string s = v.get<std::string>();
       if (s == "fast")
         p.finalTest = ClosureParameters::FinalTest::FastExact;
@@ -115,37 +175,50 @@ ContactsProblem parseContactsJson(const std::string& text, const std::string& so
         p.finalTest = ClosureParameters::FinalTest::CombinationHull;
       else
         rd.fail("\"final_test\" must be \"fast\" or \"combination\", not \"" + s + "\"");
-    } else {
+    }
+    else
+    {
       rd.fail("unknown key \"" + key + "\"");
     }
   }
-  if (!haveContacts) rd.fail("no \"contacts\"");
-  if (prob.contacts.empty()) rd.fail("\"contacts\" is empty");
-  try {
+  if (!haveContacts)
+    rd.fail("no \"contacts\"");
+  if (prob.contacts.empty())
+    rd.fail("\"contacts\" is empty");
+  try
+  {
     validateClosureInput(prob.contacts, p);
-  } catch (const InvalidArgument& e) {
+  }
+  catch (const InvalidArgument& e)
+  {
     rd.fail(e.what());
   }
   return prob;
 }
 
-ContactsProblem loadContactsFile(const std::string& path) {
+ContactsProblem loadContactsFile(const std::string& path)
+{
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw LoadError(path, "cannot open the file");
+  if (!in)
+    throw LoadError(path, "cannot open the file");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw LoadError(path, "cannot read the file");
+  if (in.bad())
+    throw LoadError(path, "cannot read the file");
   return parseContactsJson(text.str(), path);
 }
 
-std::string contactsProblemToJson(const ContactsProblem& prob) {
+std::string contactsProblemToJson(const ContactsProblem& prob)
+{
   OrderedJson root;
   OrderedJson contacts = OrderedJson::array();
-  for (const Contact& c : prob.contacts) {
+  for (const Contact& c : prob.contacts)
+  {
     OrderedJson jc;
     jc["position"] = vecJson(c.position);
     jc["normal"] = vecJson(c.normal);
-    if (c.link >= 0) jc["link"] = c.link;
+    if (c.link >= 0)
+      jc["link"] = c.link;
     contacts.push_back(jc);
   }
   const ClosureParameters& p = prob.params;
@@ -163,7 +236,8 @@ std::string contactsProblemToJson(const ContactsProblem& prob) {
   return root.dump(2) + "\n";
 }
 
-std::string closureReportToJson(const ClosureReport& r, bool withTiming) {
+std::string closureReportToJson(const ClosureReport& r, bool withTiming)
+{
   // Every number the tests produce is finite; guard anyway, as JSON has no NaN.
   auto num = [](double v) { return std::isfinite(v) ? v : 0.0; };
   OrderedJson root;
@@ -185,7 +259,8 @@ std::string closureReportToJson(const ClosureReport& r, bool withTiming) {
   e["sphere_value"] = num(r.ellipsoid.sphereValue);
   e["reason"] = r.ellipsoid.reason;
   root["ellipsoid"] = e;
-  if (withTiming) {
+  if (withTiming)
+  {
     OrderedJson t;
     t["ellipsoid"] = num(r.timing.ellipsoidMs);
     t["union_hull"] = num(r.timing.unionHullMs);
@@ -196,4 +271,4 @@ std::string closureReportToJson(const ClosureReport& r, bool withTiming) {
   return root.dump(2) + "\n";
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,16 +1,18 @@
 #pragma once
 // The contacts file: a closure problem (contacts + ClosureParameters) as JSON, and the closure
 // report as JSON. Format and defaults: docs/closure.md.
-#include <string>
-#include <vector>
-
 #include "closure/ClosureTest.h"
 #include "closure/Contact.h"
 #include "closure/WrenchSpace.h"
 
-namespace graspbox {
+#include <string>
+#include <vector>
 
-struct ContactsProblem {
+namespace graspbox
+{
+
+struct ContactsProblem
+{
   std::vector<Contact> contacts;
   ClosureParameters params;
 };
@@ -33,4 +35,4 @@ std::string contactsProblemToJson(const ContactsProblem& problem);
 /// order; the same report gives the same text.
 std::string closureReportToJson(const ClosureReport& report, bool withTiming);
 
-}  // namespace graspbox
+} // namespace graspbox

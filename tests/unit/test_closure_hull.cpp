@@ -1,26 +1,29 @@
 // Force closure and the Ferrari-Canny epsilon from the qhull hull of the primitive wrenches,
 // checked against hand-made grasps, an LP (no qhull) and a brute-force facet enumeration.
-#include <cmath>
-
-#include <Eigen/Dense>
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
 #include "closure/ClosureTest.h"
 #include "closure/SimplexSolver.h"
 #include "closure/WrenchHull.h"
 #include "util/Random.h"
 
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <gtest/gtest.h>
+
 using namespace graspbox;
 
-namespace {
-Contact contact(double x, double y, double z, double nx, double ny, double nz) {
-  return Contact{Eigen::Vector3d(x, y, z), Eigen::Vector3d(nx, ny, nz), -1};
+namespace
+{
+Contact contact(double x, double y, double z, double nx, double ny, double nz)
+{
+  return Contact{ Eigen::Vector3d(x, y, z), Eigen::Vector3d(nx, ny, nz), -1 };
 }
 
 // Origin strictly inside conv{columns}, decided by an LP instead of a hull: maximise t subject to
 // sum_j mu_j w_j = 0, sum_j mu_j = 1, mu_j >= t (t > 0 and rank 6 <=> interior).
-bool originInsideByLp(const WrenchMatrix& W) {
+bool originInsideByLp(const WrenchMatrix& W)
+{
   const Eigen::Index m = W.cols();
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(7, m + 1);
   A.topLeftCorner(6, m) = W;
@@ -36,48 +39,60 @@ bool originInsideByLp(const WrenchMatrix& W) {
 
 // Epsilon by brute force: every 6-subset spans a hyperplane u.x = 1 (the origin is inside, so no
 // facet passes through it); the supporting ones are the facets, at distance 1/|u|.
-double bruteForceEpsilon(const WrenchMatrix& W) {
+double bruteForceEpsilon(const WrenchMatrix& W)
+{
   const int m = static_cast<int>(W.cols());
   double best = 1e300;
-  std::vector<int> idx = {0, 1, 2, 3, 4, 5};
-  for (;;) {
+  std::vector<int> idx = { 0, 1, 2, 3, 4, 5 };
+  for (;;)
+  {
     Eigen::Matrix<double, 6, 6> X;
-    for (int a = 0; a < 6; ++a) X.col(a) = W.col(idx[static_cast<std::size_t>(a)]);
+    for (int a = 0; a < 6; ++a)
+      X.col(a) = W.col(idx[static_cast<std::size_t>(a)]);
     Eigen::FullPivLU<Eigen::Matrix<double, 6, 6>> lu(X.transpose());
-    if (lu.rank() == 6) {
+    if (lu.rank() == 6)
+    {
       const Wrench u = lu.solve(Wrench::Ones());
-      if ((W.transpose() * u).maxCoeff() <= 1 + 1e-9) best = std::min(best, 1 / u.norm());
+      if ((W.transpose() * u).maxCoeff() <= 1 + 1e-9)
+        best = std::min(best, 1 / u.norm());
     }
     int a = 5;
-    while (a >= 0 && idx[static_cast<std::size_t>(a)] == m - 6 + a) --a;
-    if (a < 0) break;
+    while (a >= 0 && idx[static_cast<std::size_t>(a)] == m - 6 + a)
+      --a;
+    if (a < 0)
+      break;
     ++idx[static_cast<std::size_t>(a)];
-    for (int b = a + 1; b < 6; ++b) idx[static_cast<std::size_t>(b)] = idx[static_cast<std::size_t>(b - 1)] + 1;
+    for (int b = a + 1; b < 6; ++b)
+      idx[static_cast<std::size_t>(b)] = idx[static_cast<std::size_t>(b - 1)] + 1;
   }
   return best;
 }
 
-std::vector<Contact> randomContacts(Random& rng, int n, double tilt) {
+std::vector<Contact> randomContacts(Random& rng, int n, double tilt)
+{
   std::vector<Contact> cs;
-  for (int i = 0; i < n; ++i) {
+  for (int i = 0; i < n; ++i)
+  {
     Eigen::Vector3d d(rng.normal(), rng.normal(), rng.normal());
     d.normalize();
     Contact c;
     c.position = Eigen::Vector3d(0.05, 0.04, 0.03).cwiseProduct(d);
     c.normal = -d.cwiseQuotient(Eigen::Vector3d(0.05, 0.04, 0.03)).normalized() +
-               tilt * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+      tilt * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
     cs.push_back(c);
   }
   return cs;
 }
 
-UnionHullResult unionOf(const std::vector<Contact>& cs, const ClosureParameters& p) {
+UnionHullResult unionOf(const std::vector<Contact>& cs, const ClosureParameters& p)
+{
   return unionHullTest(primitiveWrenches(cs, p, effectiveRho(cs, p)));
 }
-}  // namespace
+} // namespace
 
-TEST(UnionHull, TwoOppositeContactsCannotResistTorqueAboutTheirLine) {
-  const std::vector<Contact> cs = {contact(0.05, 0, 0, -1, 0, 0), contact(-0.05, 0, 0, 1, 0, 0)};
+TEST(UnionHull, TwoOppositeContactsCannotResistTorqueAboutTheirLine)
+{
+  const std::vector<Contact> cs = { contact(0.05, 0, 0, -1, 0, 0), contact(-0.05, 0, 0, 1, 0, 0) };
   ClosureParameters p;
   p.mu = 1.0;
   const UnionHullResult r = unionOf(cs, p);
@@ -90,14 +105,16 @@ TEST(UnionHull, TwoOppositeContactsCannotResistTorqueAboutTheirLine) {
   EXPECT_FALSE(rep.closed);
 }
 
-TEST(UnionHull, CubeGraspedByThreeOrFourContactsIsForceClosure) {
+TEST(UnionHull, CubeGraspedByThreeOrFourContactsIsForceClosure)
+{
   ClosureParameters p;
-  const std::vector<Contact> three = {contact(0.05, 0, 0, -1, 0, 0),
-      contact(-0.05, 0.02, 0, 1, 0, 0), contact(-0.05, -0.02, 0, 1, 0, 0)};
-  const std::vector<Contact> four = {contact(0.05, 0, 0.02, -1, 0, 0),
-      contact(-0.05, 0, 0.02, 1, 0, 0), contact(0, 0.05, -0.02, 0, -1, 0),
-      contact(0, -0.05, -0.02, 0, 1, 0)};
-  for (const auto& cs : {three, four}) {
+  const std::vector<Contact> three = { contact(0.05, 0, 0, -1, 0, 0),
+    contact(-0.05, 0.02, 0, 1, 0, 0), contact(-0.05, -0.02, 0, 1, 0, 0) };
+  const std::vector<Contact> four = { contact(0.05, 0, 0.02, -1, 0, 0),
+    contact(-0.05, 0, 0.02, 1, 0, 0), contact(0, 0.05, -0.02, 0, -1, 0),
+    contact(0, -0.05, -0.02, 0, 1, 0) };
+  for (const auto& cs : { three, four })
+  {
     const UnionHullResult r = unionOf(cs, p);
     EXPECT_TRUE(r.forceClosure) << r.reason;
     EXPECT_GT(r.epsilon, 0.0);
@@ -107,27 +124,31 @@ TEST(UnionHull, CubeGraspedByThreeOrFourContactsIsForceClosure) {
   }
 }
 
-TEST(UnionHull, ContactsOnOneFacePushingTheSameWayAreNotClosed) {
-  const std::vector<Contact> cs = {contact(0.03, 0.03, -0.05, 0, 0, 1),
-      contact(-0.03, 0.03, -0.05, 0, 0, 1), contact(-0.03, -0.03, -0.05, 0, 0, 1),
-      contact(0.03, -0.03, -0.05, 0, 0, 1)};
+TEST(UnionHull, ContactsOnOneFacePushingTheSameWayAreNotClosed)
+{
+  const std::vector<Contact> cs = { contact(0.03, 0.03, -0.05, 0, 0, 1),
+    contact(-0.03, 0.03, -0.05, 0, 0, 1), contact(-0.03, -0.03, -0.05, 0, 0, 1),
+    contact(0.03, -0.03, -0.05, 0, 0, 1) };
   const UnionHullResult r = unionOf(cs, ClosureParameters());
   EXPECT_FALSE(r.forceClosure);
   EXPECT_EQ(r.epsilon, 0.0);
   EXPECT_NE(r.reason.find("misses the origin"), std::string::npos) << r.reason;
   // Tilting the normals apart does not help: every force still has a positive z component.
   std::vector<Contact> tilted = cs;
-  for (auto& c : tilted) c.normal += Eigen::Vector3d(c.position.x(), c.position.y(), 0) * -5;
+  for (auto& c : tilted)
+    c.normal += Eigen::Vector3d(c.position.x(), c.position.y(), 0) * -5;
   const UnionHullResult t = unionOf(tilted, ClosureParameters());
   EXPECT_FALSE(t.forceClosure);
   EXPECT_NE(t.reason.find("not strictly inside"), std::string::npos) << t.reason;
   EXPECT_FALSE(originInsideByLp(primitiveWrenches(tilted, ClosureParameters(), 0.06)));
 }
 
-TEST(UnionHull, EpsilonMatchesBruteForceFacetEnumeration) {
+TEST(UnionHull, EpsilonMatchesBruteForceFacetEnumeration)
+{
   Random rng(31);
   int closed = 0;
-  for (int trial = 0; trial < 40 && closed < 12; ++trial) {
+  for (int trial = 0; trial < 40 && closed < 12; ++trial)
+  {
     const int n = 3 + static_cast<int>(rng.index(2));
     ClosureParameters p;
     p.k = n == 3 ? 4 + static_cast<int>(rng.index(2)) : 3 + static_cast<int>(rng.index(2));
@@ -136,21 +157,23 @@ TEST(UnionHull, EpsilonMatchesBruteForceFacetEnumeration) {
     const WrenchMatrix W = primitiveWrenches(cs, p, effectiveRho(cs, p));
     const UnionHullResult r = unionHullTest(W);
     EXPECT_EQ(r.forceClosure, originInsideByLp(W)) << "trial " << trial;
-    if (!r.forceClosure) continue;
+    if (!r.forceClosure)
+      continue;
     ++closed;
     EXPECT_NEAR(r.epsilon, bruteForceEpsilon(W), 1e-9) << "trial " << trial;
   }
   EXPECT_GE(closed, 5);
 }
 
-TEST(UnionHull, EpsilonIsTheMinimumOfTheSupportFunction) {
-  // k = 8, 4 contacts (too many points to enumerate facets): the ball of radius epsilon lies inside,
-  // so the support function h(u) = max_j u.w_j >= epsilon for every unit u, and the minimum over
-  // many random directions (then refined by random local search) comes down close to epsilon.
+TEST(UnionHull, EpsilonIsTheMinimumOfTheSupportFunction)
+{
+  // k = 8, 4 contacts (too many points to enumerate facets): the ball of radius epsilon lies
+  // inside, so the support function h(u) = max_j u.w_j >= epsilon for every unit u, and the minimum
+  // over many random directions (then refined by random local search) comes down close to epsilon.
   ClosureParameters p;
-  const std::vector<Contact> cs = {contact(0.05, 0, 0.02, -1, 0, 0),
-      contact(-0.05, 0, 0.02, 1, 0, 0), contact(0, 0.05, -0.02, 0, -1, 0),
-      contact(0, -0.05, -0.02, 0, 1, 0)};
+  const std::vector<Contact> cs = { contact(0.05, 0, 0.02, -1, 0, 0),
+    contact(-0.05, 0, 0.02, 1, 0, 0), contact(0, 0.05, -0.02, 0, -1, 0),
+    contact(0, -0.05, -0.02, 0, 1, 0) };
   const WrenchMatrix W = primitiveWrenches(cs, p, effectiveRho(cs, p));
   const UnionHullResult r = unionHullTest(W);
   ASSERT_TRUE(r.forceClosure);
@@ -158,23 +181,29 @@ TEST(UnionHull, EpsilonIsTheMinimumOfTheSupportFunction) {
   auto h = [&](const Wrench& u) { return (W.transpose() * u.normalized()).maxCoeff(); };
   double best = 1e300;
   Wrench bestU = Wrench::Zero();
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 20000; ++i)
+  {
     Wrench u;
-    for (int a = 0; a < 6; ++a) u[a] = rng.normal();
+    for (int a = 0; a < 6; ++a)
+      u[a] = rng.normal();
     const double v = h(u);
     EXPECT_GE(v, r.epsilon - 1e-12);
-    if (v < best) {
+    if (v < best)
+    {
       best = v;
       bestU = u.normalized();
     }
   }
   for (double step = 0.1; step > 1e-7; step *= 0.7)
-    for (int i = 0; i < 200; ++i) {
+    for (int i = 0; i < 200; ++i)
+    {
       Wrench u = bestU;
-      for (int a = 0; a < 6; ++a) u[a] += step * rng.normal();
+      for (int a = 0; a < 6; ++a)
+        u[a] += step * rng.normal();
       const double v = h(u);
       EXPECT_GE(v, r.epsilon - 1e-12);
-      if (v < best) {
+      if (v < best)
+      {
         best = v;
         bestU = u.normalized();
       }
@@ -187,12 +216,15 @@ TEST(UnionHull, EpsilonIsTheMinimumOfTheSupportFunction) {
     EXPECT_NEAR((W.transpose() * hull.normals.col(f)).maxCoeff(), -hull.offsets[f], 1e-9);
 }
 
-TEST(WrenchHull, QhullPrecisionErrorsAreAReasonNotAnAbortAndPrintNothing) {
+TEST(WrenchHull, QhullPrecisionErrorsAreAReasonNotAnAbortAndPrintNothing)
+{
   // Points in a 5-D subspace (last coordinate 0): qhull's "initial simplex is flat".
   Random rng(1);
   WrenchMatrix flat(6, 20);
-  for (int j = 0; j < 20; ++j) {
-    for (int a = 0; a < 5; ++a) flat(a, j) = rng.normal();
+  for (int j = 0; j < 20; ++j)
+  {
+    for (int a = 0; a < 5; ++a)
+      flat(a, j) = rng.normal();
     flat(5, j) = 0.0;
   }
   testing::internal::CaptureStderr();
