@@ -186,6 +186,9 @@ UPPER_ARM = 0.28
 FOREARM = 0.26          # elbow -> wrist centre, wrist yaw joint half way
 WRIST_TO_PALM = 0.07    # wrist centre -> palm centre (along the palm frame's x)
 PALM = (0.09, 0.085, 0.025)
+# Enveloping GRCs (228, 229) start this far above the palm surface: the planner only takes the
+# fingertips as contacts, so the palm must stay clear of the object by a little.
+GRC_CLEARANCE = 0.003
 KNUCKLE_X = 0.055       # finger base joints, palm frame
 FINGER_Y = {"index": -0.027, "middle": 0.0, "third": 0.027}
 FINGER_L = {"index": (0.045, 0.028, 0.024), "middle": (0.048, 0.030, 0.025), "third": (0.044, 0.027, 0.023)}
@@ -511,7 +514,7 @@ def style_defs():
 
     # 228: a flat object standing on the palm (0.3 across the palm, 0.03 thick along palm x, up to
     # 0.1 high along palm z), fingers on its far side, thumb on its near side; d_r = +z.
-    c = [0.030, 0.0, zp + 0.05]
+    c = [0.030, 0.0, zp + GRC_CLEARANCE + 0.05]
     S.append(dict(id=228, name="digito-palmar prehension", type="enveloping", m_max=1.0,
                   grc=(c, ROT_Z90, [0.3, 0.03, 0.1], [0, 0, 1]), fingers=["thumb", "index", "middle", "third"],
                   targets={"thumb": [c[0] - 0.015 - 0.0095, -0.01, 0.075],
@@ -524,7 +527,7 @@ def style_defs():
 
     # 229: a cylinder up to 0.07 in diameter lying in the palm across it (GRC x = palm y, 0.5),
     # fingers curled over it from the finger side, the thumb round it from the wrist side; d_r = +z.
-    c = [0.050, 0.0, zp + 0.035]
+    c = [0.050, 0.0, zp + GRC_CLEARANCE + 0.035]
     ring = 0.035 + 0.008
 
     def on_ring(deg, y):

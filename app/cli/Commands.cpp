@@ -3,7 +3,11 @@
 #include <iostream>
 
 #include "io/ContactsFile.h"
+#include <fstream>
+
+#include "planner/GraspPlanner.h"
 #include "planner/InfoReport.h"
+#include "util/Error.h"
 
 namespace graspbox::cli {
 
@@ -44,7 +48,31 @@ Commands::Commands(CLI::App& app) : app_(app)
   closure->add_option("--contacts", contactsFile_, "contacts file (JSON, docs/closure.md)")->required();
   closure->add_flag("--json", json_, "print one JSON object");
   handlers_.push_back({closure, [this] { return this->closure(); }});
+
+  CLI::App* plan = app.add_subcommand("plan", "plan a grasp (style selection, nominal palm pose, "
+                                              "sampling search, both force-closure tests)");
+  models_.add(plan);
+  plan->add_option("--style", plan_.style, "force a grasp style (Kapandji number, e.g. 229)");
+  plan->add_option("--seed", plan_.seed, "seed of every random choice (same seed, same result)");
+  plan->add_option("--count", plan_.count, "find up to N grasps, ranked by epsilon")->check(CLI::PositiveNumber);
+  plan->add_option("--samples", plan_.maxSamples, "palm sample budget")->check(CLI::PositiveNumber);
+  plan->add_option("--time", plan_.timeBudgetMs, "time budget in ms")->check(CLI::PositiveNumber);
+  plan->add_option("--final-test", plan_.finalTest, "final test: fast (LP, exact) or combination (paper's hull)")
+    ->check(CLI::IsMember({"fast", "combination"}));
+  plan->add_option("--trace", plan_.trace, "write every step of the search to this JSON file");
+  plan->add_flag("--json", json_, "print one JSON object (keys in docs/cli.md)");
+  handlers_.push_back({plan, [this] { return this->plan(); }});
 }
+
+namespace {
+void writeFileOrThrow(const std::string& file, const std::string& text)
+{
+  std::ofstream out(file, std::ios::binary);
+  out << text;
+  if (!out)
+    throw Error(file + ": cannot write");
+}
+}  // namespace
 
 int Commands::run()
 {
@@ -59,6 +87,31 @@ int Commands::info()
   const Workspace ws = loadWorkspace(models_.request());
   const InfoReport report = makeInfoReport(ws);
   std::cout << (json_ ? toJson(report) : toText(report));
+  return 0;
+}
+
+int Commands::plan()
+{
+  const Workspace ws = loadWorkspace(models_.request());
+  PlanRequest request;
+  request.search.seed = plan_.seed;
+  request.search.style = plan_.style;
+  request.search.count = plan_.count;
+  request.search.maxSamples = plan_.maxSamples;
+  request.search.timeBudgetMs = plan_.timeBudgetMs;
+  request.search.closure.finalTest = plan_.finalTest == "combination"
+                                       ? ClosureParameters::FinalTest::CombinationHull
+                                       : ClosureParameters::FinalTest::FastExact;
+  request.trace = !plan_.trace.empty();
+  const PlanResult result = planGrasp(ws, request);
+  if (!plan_.trace.empty())
+    writeFileOrThrow(plan_.trace, traceToJson(ws, result.trace, true));
+  std::cout << (json_ ? planResultToJson(ws, result, true) : planResultToText(ws, result));
+  if (!result.search.found())
+  {
+    std::cerr << "graspbox-cli: no grasp found (" << statusName(result.search.status) << ")\n";
+    return 3;
+  }
   return 0;
 }
 

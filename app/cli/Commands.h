@@ -1,5 +1,6 @@
 #pragma once
 // The subcommands of graspbox-cli, each a small function over core.
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -31,11 +32,22 @@ public:
 private:
   int info();
   int closure();
+  int plan();
 
   CLI::App& app_;
   ModelOptions models_;
   bool json_ = false;
   std::string contactsFile_;
+  struct PlanOptions
+  {
+    std::uint64_t seed = 1;
+    std::optional<int> style;
+    int count = 1;
+    int maxSamples = 400;
+    double timeBudgetMs = 10000;
+    std::string trace;
+    std::string finalTest = "fast";
+  } plan_;
   std::vector<std::pair<CLI::App*, std::function<int()>>> handlers_;
 };
 

@@ -233,11 +233,37 @@ Raw pairDistance(
   if (a.primitive && b.primitive)
   {
     fcl::CollisionObjectd oa(a.native, Ta), ob(b.native, Tb);
-    fcl::DistanceRequestd req(true, true);
+    // Unsigned GJK first: libccd's EPA (used for signed distances) can trip an assertion inside
+    // Debian's FCL 0.7 on penetrating convex pairs and abort the process. Only when the shapes
+    // overlap is the penetration depth asked for, from FCL's own GJK/EPA solver (GST_INDEP).
+    fcl::DistanceRequestd req(true, false);
     // libccd's GJK stops early at the default 1e-6 (errors of ~1e-4 m on a 482-vertex hull).
     req.distance_tolerance = 1e-9;
     fcl::DistanceResultd res;
     fcl::distance(&oa, &ob, req, res);
+    if (!(res.min_distance > 0.0))
+    {
+      // Overlapping: the depth and contact point from a collision query (libccd's MPR).
+      fcl::CollisionRequestd creq(1, true);
+      fcl::CollisionResultd cres;
+      fcl::collide(&oa, &ob, creq, cres);
+      if (cres.numContacts() > 0)
+      {
+        const fcl::Contactd& c = cres.getContact(0);
+        const double depth = std::max(c.penetration_depth, 1e-12);
+        r.d = -depth;
+        // FCL's contact normal points from a to b; the deepest points lie half a depth either side.
+        r.pa = c.pos + 0.5 * depth * c.normal;
+        r.pb = c.pos - 0.5 * depth * c.normal;
+      }
+      else
+      {
+        r.d = -1e-12;  // touching: never report a gap
+        r.pa = res.nearest_points[0];
+        r.pb = res.nearest_points[1];
+      }
+      return r;
+    }
     r.d = res.min_distance;
     r.pa = res.nearest_points[0];
     r.pb = res.nearest_points[1];

@@ -288,7 +288,9 @@ std::vector<ObjectConvexPolygon> splitByPlanes(
     unit.push_back({ planes[k].normal / n, planes[k].offset / n });
   }
   const double diag = meshDiagonalOf(mesh);
-  const double tol = 1e-9 * diag;
+  // A triangle lying in the plane (within float precision of files stored as 32-bit floats)
+  // goes to the side its normal points away from.
+  const double tol = 1e-6 * diag;
   const TriangleData d = triangleData(mesh);
   std::map<std::uint64_t, std::vector<int>> cells;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i)

@@ -99,9 +99,40 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
   bool exact = !request.useConvexPieces;
   const double tol = request.contactTolerance;
   Nearest n = nearest(world, request.contactLinks, !exact, out.queries);
+  // A start inside the object (a sampled offset pushed the finger in): open the finger in small
+  // steps until it is free, then close from there.
+  const double openLimit = sign > 0 ? J.lower : J.upper;
+  for (int k = 0; !(n.distance > 0.0) && k < 40; ++k)
+  {
+    const double room = sign * (q[request.closingVariable] - openLimit);
+    if (room <= 1e-12)
+      break;
+    q[request.closingVariable] -= sign * std::min(room, 0.05);
+    robot.applyMimic(q);
+    world.setJointValues(q);
+    n = nearest(world, request.contactLinks, !exact, out.queries);
+  }
+  auto othersTouch = [&] {
+    for (int l : request.fingerLinks)
+      if (world.linkCollidesObject(l))
+        return true;
+    return false;
+  };
+  if ((!(n.distance > 0.0) || othersTouch()) && request.openPosture.size() == q.size())
+  {
+    const Eigen::VectorXd start = q;
+    for (int k = 1; k <= 10 && (!(n.distance > 0.0) || othersTouch()); ++k)
+    {
+      for (int v : request.fingerVariables)
+        q[v] = start[v] + (request.openPosture[v] - start[v]) * (k / 10.0);
+      robot.applyMimic(q);
+      world.setJointValues(q);
+      n = nearest(world, request.contactLinks, !exact, out.queries);
+    }
+  }
   if (!(n.distance > 0.0))
   {
-    out.reason = "a contact link starts inside the object";
+    out.reason = "a contact link starts inside the object and opening does not free it";
     return out;
   }
   for (out.steps = 0; out.steps < request.maxSteps; ++out.steps)

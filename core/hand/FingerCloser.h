@@ -26,6 +26,14 @@ struct CloseRequest
   double contactTolerance = 2e-3; ///< m: contact when 0 < distance <= this
   int maxSteps = 200;
   bool useConvexPieces = true;    ///< coarse distances on the convex pieces (when the world has them)
+  /// When the closing joint alone cannot free a contact link that starts inside the object, the
+  /// finger's variables are blended towards these values (a whole posture; only `fingerVariables`
+  /// are used) in tenths until it is free. Empty: no such fallback.
+  Eigen::VectorXd openPosture;
+  std::vector<int> fingerVariables;
+  /// Other links of the finger: the start counts as free only when none of them touches the
+  /// object either (then the blend towards openPosture is used too).
+  std::vector<int> fingerLinks;
 };
 
 struct CloseResult
@@ -39,9 +47,9 @@ struct CloseResult
   std::string reason;            ///< why no contact ("" on contact)
 };
 
-/// Closes the finger from q. The world's robot state is left at the returned posture. The start
-/// posture must not have a contact link inside the object (then contact = false, "starts inside
-/// the object"). Throws InvalidArgument for an out-of-range variable or link.
+/// Closes the finger from q. The world's robot state is left at the returned posture. When a
+/// contact link starts inside the object the finger is first opened (0.05 rad steps, at most 40)
+/// until it is free. Throws InvalidArgument for an out-of-range variable or link.
 CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Eigen::VectorXd& q,
   const CloseRequest& request);
 

@@ -4,6 +4,7 @@
 // offsets Δp_i, fingers closed until they touch, the ellipsoid test with margin δ_f, then the final
 // test on the wrench hull). Everything random draws from one Random seeded by the request's seed.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -88,13 +89,15 @@ struct SearchRequest
   int samplesPerCandidate = 100;   ///< palm samples before moving to the next nominal candidate
   int fingerTries = 5;             ///< Δp_i draws per finger (the inner loop's m)
   double timeBudgetMs = 10000.0;   ///< wall-clock budget (ends the search early: then not deterministic)
-  double fingerOffsetRange = 0.01; ///< Δp_i uniform in [-r, r]^3, m
-  double minPalmRange = 0.005;     ///< lower bound of the half range of Δp_p per axis, m
+  double fingerOffsetRange = 0.005; ///< Δp_i uniform in [-r, r]^3, m
+  double minPalmRange = 0.001;     ///< lower bound of the half range of Δp_p per axis, m
   double contactTolerance = 2e-3;  ///< finger closing: contact when within this distance, m
   bool useConvexPieces = true;     ///< coarse distances on convex hulls of the OCP regions
   bool finalTestEveryCandidate = false;  ///< skip the ellipsoid pre-filter (benchmark baseline)
   ClosureParameters closure;       ///< mu, k, f_max, alpha, δ_f (mass, c and rho are set from the object)
   SearchTrace* trace = nullptr;    ///< when set, every step is appended
+  /// Polled before every palm sample; returning true ends the search (status Timeout).
+  std::function<bool()> cancelled;
 };
 
 enum class SearchStatus

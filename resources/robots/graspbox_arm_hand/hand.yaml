@@ -53,7 +53,7 @@ styles:
     name: digito-palmar prehension
     type: enveloping
     m_max: 1
-    grc: {position: [0.03, 0, 0.0625], rpy: [0, 0, 1.57079632679], edges: [0.3, 0.03, 0.1], approach: [0, 0, 1]}
+    grc: {position: [0.03, 0, 0.0655], rpy: [0, 0, 1.57079632679], edges: [0.3, 0.03, 0.1], approach: [0, 0, 1]}
     fingers: [thumb, index, middle, third]
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2, middle: middle_flex2, third: third_flex2}
@@ -62,8 +62,8 @@ styles:
     name: full palmar prehension
     type: enveloping
     m_max: 3
-    grc: {position: [0.05, 0, 0.0475], rpy: [0, 0, 1.57079632679], edges: [0.5, 0.07, 0.07], approach: [0, 0, 1]}
+    grc: {position: [0.05, 0, 0.0505], rpy: [0, 0, 1.57079632679], edges: [0.5, 0.07, 0.07], approach: [0, 0, 1]}
     fingers: [thumb, index, middle, third]
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2, middle: middle_flex2, third: third_flex2}
-    reference_posture: {thumb_rot: 0.9668, thumb_abd: -0.4, thumb_flex1: 1.1337, thumb_flex2: 0.6983, thumb_flex3: 0.6983, index_abd: 0, index_flex1: 1.3981, index_flex2: 0.4539, index_flex3: 0.4539, middle_abd: 0, middle_flex1: 1.3138, middle_flex2: 0.6281, middle_flex3: 0.6281, third_abd: 0, third_flex1: 1.4564, third_flex2: 0.3267, third_flex3: 0.3267}
+    reference_posture: {thumb_rot: 0.9337, thumb_abd: -0.4, thumb_flex1: 1.1892, thumb_flex2: 0.6256, thumb_flex3: 0.6256, index_abd: 0, index_flex1: 1.4839, index_flex2: 0.3342, index_flex3: 0.3342, middle_abd: 0, middle_flex1: 1.364, middle_flex2: 0.5499, middle_flex3: 0.5499, third_abd: 0, third_flex1: 1.6, third_flex2: 0.1196, third_flex3: 0.1196}

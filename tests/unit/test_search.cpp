@@ -1,0 +1,168 @@
+// The grasp search (Algorithm 1) on the built-in scene and on small cases built in code.
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "TestSupport.h"
+#include "collision/CollisionWorld.h"
+#include "geometry/ObjectSplitter.h"
+#include "hand/StyleSelection.h"
+#include "util/Error.h"
+#include "model/Kinematics.h"
+#include "planner/GraspPlanner.h"
+#include "planner/Workspace.h"
+
+using namespace graspbox;
+
+namespace {
+Workspace defaultWorkspace()
+{
+  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
+  return loadWorkspace({});
+}
+}  // namespace
+
+TEST(NominalPalmPose, PalmClearsTheObjectAtTheNominalPose)
+{
+  const Workspace ws = defaultWorkspace();
+  PlanRequest req;
+  req.search.maxSamples = 1;
+  const PlanResult r = planGrasp(ws, req);
+  ASSERT_FALSE(r.search.palmCandidates.empty());
+  auto world = makeCollisionWorld(ws);
+  for (const PalmCandidate& c : r.search.palmCandidates)
+  {
+    if (!c.ikSolved)
+      continue;
+    world->setJointValues(c.q);
+    DistanceRequest dr;
+    dr.useConvexPieces = false;
+    const DistanceResult d = world->linkObjectDistance(ws.hand->palmLinkIndex, dr);
+    std::cerr << "face " << c.face << " rot " << c.rotation << " palm-object " << d.distance << "\n";
+    EXPECT_GT(d.distance, 0.0);
+  }
+}
+
+TEST(StyleSelection, PaperObjectsSelectThePapersStyles)
+{
+  // Sec. VI: vase region B (0.22, 0.067, 0.067) -> 229, cellular phone -> 221, shaver -> 229.
+  const Workspace ws = defaultWorkspace();
+  const std::pair<const char*, int> cases[] = {
+    {"objects/vase.object.yaml", 229}, {"objects/cellular_phone.object.yaml", 221}, {"objects/shaver.object.yaml", 229}};
+  for (const auto& [file, id] : cases)
+  {
+    WorkspaceRequest wr;
+    wr.objectFile = test::resources() + "/" + file;
+    const Workspace w = loadWorkspace(wr);
+    const std::vector<ObjectConvexPolygon> ocps =
+      w.object->splitPlanes.empty() ? splitAutomatically(w.object->mesh) : splitByPlanes(w.object->mesh, w.object->splitPlanes);
+    const StyleSelection sel = selectStyle(*w.hand, ocps, w.object->mass);
+    ASSERT_GE(sel.selected, 0) << file;
+    EXPECT_EQ(sel.verdicts[sel.selected].styleId, id) << file;
+    EXPECT_EQ(sel.verdicts.size(), w.hand->styles.size());
+    for (const StyleVerdict& v : sel.verdicts)
+      EXPECT_FALSE(v.reason.empty()) << file << " style " << v.styleId;
+  }
+}
+
+TEST(StyleSelection, FingertipStyleComparesOnlyItsApproachFace)
+{
+  const Workspace ws = defaultWorkspace();
+  const GraspStyle& s221 = *ws.hand->style(221);  // e_r (0.3, 0.06, 0.03), d_r normal to (0.3, 0.06)
+  ObjectConvexPolygon thin;
+  thin.e_o = Eigen::Vector3d(0.2, 0.05, 0.04);  // thicker than the GRC's 0.03 depth: still fits
+  const StyleFit f = fitStyle(s221, thin, 0);
+  ASSERT_EQ(f.b.size(), 2);
+  EXPECT_NEAR(f.b[0], 0.1, 1e-12);
+  EXPECT_NEAR(f.b[1], 0.01, 1e-12);
+  EXPECT_TRUE(f.fits);
+  const GraspStyle& s228 = *ws.hand->style(228);  // enveloping: all three, (0.3, 0.1, 0.03)
+  const StyleFit g = fitStyle(s228, thin, 0);
+  ASSERT_EQ(g.b.size(), 3);
+  EXPECT_NEAR(g.b[2], 0.03 - 0.04, 1e-12);
+  EXPECT_FALSE(g.fits);
+}
+
+TEST(StyleSelection, HeavyObjectRejectsEveryStyleByMass)
+{
+  const Workspace ws = defaultWorkspace();
+  ObjectConvexPolygon small;
+  small.e_o = Eigen::Vector3d(0.05, 0.02, 0.01);
+  const StyleSelection sel = selectStyle(*ws.hand, {small}, 100.0);
+  EXPECT_EQ(sel.selected, -1);
+  for (const StyleVerdict& v : sel.verdicts)
+    EXPECT_NE(v.reason.find("m_max"), std::string::npos) << v.reason;
+  EXPECT_THROW(selectStyle(*ws.hand, {small}, 0.0), InvalidArgument);
+  EXPECT_THROW(selectStyle(*ws.hand, {small}, 0.1, 999), InvalidArgument);
+}
+
+TEST(GraspSearch, SameSeedGivesByteIdenticalJson)
+{
+  const Workspace ws = defaultWorkspace();
+  PlanRequest req;
+  req.search.seed = 7;
+  req.search.maxSamples = 20;
+  const std::string a = planResultToJson(ws, planGrasp(ws, req), false);
+  const std::string b = planResultToJson(ws, planGrasp(ws, req), false);
+  EXPECT_EQ(a, b);
+  req.search.seed = 8;
+  const std::string c = planResultToJson(ws, planGrasp(ws, req), false);
+  EXPECT_NE(a, c);  // the samples differ
+}
+
+TEST(GraspSearch, TracingDoesNotChangeTheResult)
+{
+  const Workspace ws = defaultWorkspace();
+  PlanRequest req;
+  req.search.maxSamples = 15;
+  const std::string plain = planResultToJson(ws, planGrasp(ws, req), false);
+  req.trace = true;
+  const PlanResult traced = planGrasp(ws, req);
+  EXPECT_EQ(plain, planResultToJson(ws, traced, false));
+  ASSERT_FALSE(traced.trace.empty());
+  EXPECT_EQ(traced.trace.front().stage, SearchStage::Style);
+  int samples = 0;
+  for (const SearchEvent& e : traced.trace)
+    if (e.stage == SearchStage::PalmSample)
+      ++samples;
+  EXPECT_EQ(samples, traced.search.samples);
+}
+
+TEST(GraspSearch, FingerContactsLieOnTheRealSurfaceWithinTolerance)
+{
+  const Workspace ws = defaultWorkspace();
+  PlanRequest req;
+  req.search.maxSamples = 30;
+  req.trace = true;
+  const PlanResult r = planGrasp(ws, req);
+  auto world = makeCollisionWorld(ws);
+  int checked = 0;
+  for (const SearchEvent& e : r.trace)
+  {
+    if (e.stage != SearchStage::Finger || !e.ok)
+      continue;
+    // value: the exact-mesh distance of the contact link at the contact.
+    EXPECT_GT(e.value, 0.0);
+    EXPECT_LE(e.value, req.search.contactTolerance + 1e-12);
+    // The contact point is on the object's mesh: its distance to the nearest triangle is ~0,
+    // checked independently by brute force over every triangle's plane and bounds.
+    const Eigen::Vector3d p = ws.object->pose.inverse() * e.contacts.back().position;
+    double best = 1e9;
+    for (const auto& t : ws.object->mesh.triangles)
+    {
+      const Eigen::Vector3d a = ws.object->mesh.vertices[t[0]], b = ws.object->mesh.vertices[t[1]],
+                            c = ws.object->mesh.vertices[t[2]];
+      const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+      const double dPlane = std::abs(n.dot(p - a));
+      const Eigen::Vector3d proj = p - n * n.dot(p - a);
+      const auto inside = [&](const Eigen::Vector3d& u, const Eigen::Vector3d& v) { return n.dot((v - u).cross(proj - u)) >= -1e-9; };
+      if (inside(a, b) && inside(b, c) && inside(c, a))
+        best = std::min(best, dPlane);
+      for (const auto* v : {&a, &b, &c})
+        best = std::min(best, (p - *v).norm());
+    }
+    EXPECT_LT(best, 1e-6);
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
