@@ -10,6 +10,7 @@
 #include <QSurfaceFormat>
 #include <QVTKOpenGLNativeWidget.h>
 
+#include "Headless.h"
 #include "util/Version.h"
 #include "widgets/MainWindow.h"
 
@@ -29,6 +30,9 @@ void usage(std::ostream& out)
 
 int main(int argc, char** argv)
 {
+  // The headless mode renders without Qt: handled before anything Qt is constructed.
+  if (argc > 1 && std::strcmp(argv[1], "--headless") == 0)
+    return runHeadless(argc, argv);
   std::string scene, object, screenshot;
   for (int i = 1; i < argc; ++i)
   {
