@@ -83,6 +83,25 @@ Outcome headless(const std::string& args, const std::string& env = "")
   return r;
 }
 
+bool inCi()
+{
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
+
+bool haveXvfb()
+{
+  return std::system("command -v Xvfb >/dev/null 2>&1") == 0;
+}
+
+/// Rendering is possible: a DISPLAY, or Xvfb on PATH for the headless mode's own server. Outside CI
+/// a machine without either skips the rendering tests; with CI=true they run (and fail).
+bool canRender()
+{
+  const char* display = std::getenv("DISPLAY");
+  return (display && *display) || inCi() || haveXvfb();
+}
+
 void writeText(const fs::path& file, const std::string& text)
 {
   std::ofstream(file) << text;
@@ -359,12 +378,11 @@ TEST(Headless, WithoutDisplayOrXvfbFailsClearlyOrSkipsOutsideCi)
 
 TEST(Headless, RunsWithItsOwnXvfbWhenDisplayIsUnset)
 {
+  if (!haveXvfb() && !inCi())
+    GTEST_SKIP() << "Xvfb is not installed";
   const fs::path dir = tempDir("ownxvfb");
   const Outcome r = headless(
     "'" + scenarioDir() + "/default_scene.yaml' --output '" + dir.string() + "'", "env -u DISPLAY");
-  if (r.code == 1 && r.output.find("Xvfb is not installed") != std::string::npos &&
-    !std::getenv("CI"))
-    GTEST_SKIP() << "Xvfb is not installed";
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("started Xvfb on display :"), std::string::npos) << r.output;
   RgbImage img;
@@ -377,6 +395,8 @@ TEST(Headless, RunsWithItsOwnXvfbWhenDisplayIsUnset)
 
 TEST(Headless, RenderingTwiceGivesTheSameImageAndBaselineFailuresLeaveActualAndDiff)
 {
+  if (!canRender())
+    GTEST_SKIP() << "no DISPLAY and no Xvfb";
   const fs::path dir = tempDir("twice");
   const std::string scenario = scenarioDir() + "/vase_ocps.yaml";
   const Outcome a = headless("'" + scenario + "' --output '" + (dir / "a").string() + "'");
@@ -435,6 +455,8 @@ TEST(Headless, RenderingTwiceGivesTheSameImageAndBaselineFailuresLeaveActualAndD
 
 TEST(Headless, StepErrorsNameTheStepLine)
 {
+  if (!canRender())
+    GTEST_SKIP() << "no DISPLAY and no Xvfb";
   const fs::path dir = tempDir("steps");
   writeText(dir / "s.yaml",
     "graspbox_scenario: 1\nsteps:\n  - screenshot: a.png\n  - style: 999\n    screenshot: b.png\n");
