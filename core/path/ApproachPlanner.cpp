@@ -1,0 +1,1035 @@
+#include "path/ApproachPlanner.h"
+
+#include "collision/CollisionWorld.h"
+#include "model/InverseKinematics.h"
+#include "model/Kinematics.h"
+#include "util/Error.h"
+#include "util/Log.h"
+#include "util/Random.h"
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <limits>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace graspbox
+{
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string fmt(double v, int digits = 3)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string pairsText(const CollisionReport& report)
+{
+  std::string out;
+  for (const auto& [a, b] : report.pairs)
+    out += (out.empty() ? "(" : ", (") + a + ", " + b + ")";
+  return out;
+}
+
+// ---- OMPL's log, forwarded to util/Log.h (and, during a plan, to its trace) ----
+
+thread_local std::vector<PathEvent>* tlTrace = nullptr;
+thread_local Clock::time_point tlStart;
+
+class OmplLogForwarder : public ompl::msg::OutputHandler
+{
+public:
+  void log(const std::string& text, ompl::msg::LogLevel level, const char*, int) override
+  {
+    // planApproach reseeds OMPL's global seed generator on purpose before every plan, so that a
+    // seed gives the same samples whatever ran before; OMPL reports that as an error.
+    const bool reseed = text.find("Random number generation already started") != std::string::npos;
+    log::Level out = log::Level::Debug;
+    if (!reseed)
+    {
+      if (level == ompl::msg::LOG_INFO)
+        out = log::Level::Info;
+      else if (level == ompl::msg::LOG_WARN)
+        out = log::Level::Warn;
+      else if (level == ompl::msg::LOG_ERROR)
+        out = log::Level::Error;
+    }
+    log::write(out, "ompl: " + text);
+    if (tlTrace && !reseed && level >= ompl::msg::LOG_INFO)
+      tlTrace->push_back({ msSince(tlStart), "approach", "ompl", text });
+  }
+};
+
+void installOmplLog()
+{
+  static OmplLogForwarder handler;
+  static std::once_flag once;
+  std::call_once(once,
+    []
+    {
+      ompl::msg::useOutputHandler(&handler);
+      ompl::msg::setLogLevel(ompl::msg::LOG_INFO);
+    });
+}
+
+// ---- the robot seen by the planner ----
+
+struct Sphere
+{
+  int link = -1;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero(); // link frame
+  double radius = 0.0;
+};
+
+// Bounding spheres of a link's collision geometries (link frame), a little inflated.
+std::vector<Sphere> linkSpheres(const RobotModel& robot, int link)
+{
+  std::vector<Sphere> out;
+  for (const Geometry& g : robot.link(link).collisions)
+  {
+    Sphere s;
+    s.link = link;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    double r = 0.0;
+    switch (g.kind)
+    {
+      case Geometry::Kind::Box:
+        r = 0.5 * g.size.norm();
+        break;
+      case Geometry::Kind::Cylinder:
+        r = std::hypot(g.radius, 0.5 * g.length);
+        break;
+      case Geometry::Kind::Sphere:
+        r = g.radius;
+        break;
+      case Geometry::Kind::Mesh:
+        if (g.mesh && !g.mesh->vertices.empty())
+        {
+          Eigen::Vector3d lo = g.mesh->vertices.front(), hi = lo;
+          for (const auto& v : g.mesh->vertices)
+            lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+          c = 0.5 * (lo + hi);
+          for (const auto& v : g.mesh->vertices)
+            r = std::max(r, (v - c).norm());
+        }
+        else
+          r = std::numeric_limits<double>::infinity();
+        break;
+    }
+    s.center = g.origin * c;
+    s.radius = r * 1.01 + 1e-3;
+    out.push_back(s);
+  }
+  return out;
+}
+
+// The robot seen by the planner: joint vectors of the planned variables, and a collision check
+// equal to CollisionWorld::checkRobot's verdict (self with the allowed pairs, environment, object
+// with exclusions), with link-link and link-object pairs whose bounding spheres are apart skipped.
+struct Context
+{
+  const RobotModel& robot;
+  CollisionWorld& world;
+  std::vector<int> planned; // q indices of the planned (independent arm and hand) variables
+  Eigen::VectorXd base;     // values of the variables that are not planned (the start's)
+  long checks = 0;
+  std::vector<std::vector<Sphere>> spheres; // per link
+  std::vector<std::pair<int, int>> selfPairs;
+  bool haveObjectBounds = false;
+  std::vector<Eigen::AlignedBox3d> objectBoxes; // object frame
+  Eigen::Isometry3d objectPoseInverse = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d objectCenter = Eigen::Vector3d::Zero(); // object frame, with objectRadius a bound
+  double objectRadius = 0.0;
+
+  Context(
+    const RobotModel& r, CollisionWorld& w, const Eigen::VectorXd& start, const ObjectModel* object)
+    : robot(r)
+    , world(w)
+    , base(start)
+  {
+    const int nl = static_cast<int>(robot.links().size());
+    for (int l = 0; l < nl; ++l)
+      spheres.push_back(world.linkHasGeometry(l) ? linkSpheres(robot, l) : std::vector<Sphere>{});
+    for (int a = 0; a < nl; ++a)
+      for (int b = a + 1; b < nl; ++b)
+        if (!spheres[a].empty() && !spheres[b].empty() && !world.isAllowed(a, b))
+          selfPairs.emplace_back(a, b);
+    if (object && !object->mesh.vertices.empty() && world.hasObject())
+    {
+      // Slabs across the longest extent of the object's box (object frame); each slab's box holds
+      // the vertices of every triangle reaching into it, so it holds the surface there and hence
+      // the solid's cross-section (a closed surface surrounds it).
+      const Mesh& mesh = object->mesh;
+      Eigen::AlignedBox3d all;
+      for (const auto& v : mesh.vertices)
+        all.extend(v);
+      int axis = 0;
+      all.sizes().maxCoeff(&axis);
+      const double lo = all.min()[axis], extent = std::max(all.sizes()[axis], 1e-9);
+      const int slabs = std::clamp(static_cast<int>(std::ceil(extent / 0.03)), 1, 32);
+      objectBoxes.assign(slabs, Eigen::AlignedBox3d());
+      for (const auto& t : mesh.triangles)
+      {
+        double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
+        for (int c = 0; c < 3; ++c)
+        {
+          tmin = std::min(tmin, mesh.vertices[t[c]][axis]);
+          tmax = std::max(tmax, mesh.vertices[t[c]][axis]);
+        }
+        const int a =
+          std::clamp(static_cast<int>(std::floor((tmin - lo) / extent * slabs)), 0, slabs - 1);
+        const int b =
+          std::clamp(static_cast<int>(std::floor((tmax - lo) / extent * slabs)), 0, slabs - 1);
+        for (int k = a; k <= b; ++k)
+          for (int c = 0; c < 3; ++c)
+            objectBoxes[k].extend(mesh.vertices[t[c]]);
+      }
+      for (auto& box : objectBoxes)
+        if (!box.isEmpty())
+          box = Eigen::AlignedBox3d(box.min().array() - 1e-3, box.max().array() + 1e-3);
+      objectPoseInverse = object->pose.inverse();
+      objectCenter = all.center();
+      objectRadius = 0.5 * all.sizes().norm() + 1e-3;
+      haveObjectBounds = true;
+    }
+  }
+
+  // Whether a sphere (world frame) can touch the object's solid.
+  bool nearObject(const Eigen::Vector3d& center, double radius) const
+  {
+    const Eigen::Vector3d c = objectPoseInverse * center;
+    if ((c - objectCenter).norm() > radius + objectRadius)
+      return false;
+    for (const auto& box : objectBoxes)
+      if (!box.isEmpty() && box.squaredExteriorDistance(c) <= radius * radius)
+        return true;
+    return false;
+  }
+
+  Eigen::VectorXd toFull(const double* x) const
+  {
+    Eigen::VectorXd q = base;
+    for (std::size_t i = 0; i < planned.size(); ++i)
+      q[planned[i]] = x[i];
+    robot.applyMimic(q);
+    return q;
+  }
+  void toState(const Eigen::VectorXd& q, ob::State* s) const
+  {
+    auto* x = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (std::size_t i = 0; i < planned.size(); ++i)
+      x[i] = q[planned[i]];
+  }
+  // True when q is in collision.
+  bool collides(const Eigen::VectorXd& q, const std::vector<int>& excluded = {})
+  {
+    ++checks;
+    const auto poses = forwardKinematics(robot, q);
+    world.setRobotState(poses);
+    std::vector<std::vector<Eigen::Vector3d>> centers(spheres.size());
+    for (std::size_t l = 0; l < spheres.size(); ++l)
+      for (const auto& s : spheres[l])
+        centers[l].push_back(poses[l] * s.center);
+    auto near = [&](int a, int b)
+    {
+      for (std::size_t i = 0; i < spheres[a].size(); ++i)
+        for (std::size_t j = 0; j < spheres[b].size(); ++j)
+          if ((centers[a][i] - centers[b][j]).norm() <= spheres[a][i].radius + spheres[b][j].radius)
+            return true;
+      return false;
+    };
+    CollisionCheckRequest env;
+    env.self = false;
+    env.object = false;
+    env.stopAtFirst = true;
+    if (world.checkRobot(env).inCollision)
+      return true;
+    for (const auto& [a, b] : selfPairs)
+      if (near(a, b) && world.linksCollide(a, b))
+        return true;
+    if (!world.hasObject())
+      return false;
+    if (!haveObjectBounds)
+    {
+      CollisionCheckRequest obj;
+      obj.self = false;
+      obj.environment = false;
+      obj.objectExcludedLinks = excluded;
+      obj.stopAtFirst = true;
+      return world.checkRobot(obj).inCollision;
+    }
+    for (std::size_t l = 0; l < spheres.size(); ++l)
+    {
+      if (spheres[l].empty() ||
+        std::find(excluded.begin(), excluded.end(), static_cast<int>(l)) != excluded.end())
+        continue;
+      bool close = false;
+      for (std::size_t i = 0; i < spheres[l].size() && !close; ++i)
+        close = nearObject(centers[l][i], spheres[l][i].radius);
+      if (close && world.linkCollidesObject(static_cast<int>(l)))
+        return true;
+    }
+    return false;
+  }
+  // Every colliding pair, for a reason text (CollisionWorld::checkRobot itself).
+  CollisionReport report(const Eigen::VectorXd& q, const std::vector<int>& excluded = {})
+  {
+    world.setJointValues(q);
+    CollisionCheckRequest request;
+    request.objectExcludedLinks = excluded;
+    return world.checkRobot(request);
+  }
+};
+
+class RobotValidityChecker : public ob::StateValidityChecker
+{
+public:
+  RobotValidityChecker(const ob::SpaceInformationPtr& si, Context* ctx)
+    : ob::StateValidityChecker(si)
+    , ctx_(ctx)
+  {
+  }
+  bool isValid(const ob::State* s) const override
+  {
+    return !ctx_->collides(ctx_->toFull(s->as<ob::RealVectorStateSpace::StateType>()->values));
+  }
+
+private:
+  Context* ctx_;
+};
+
+// Checks a motion at states no more than `resolution` apart in every planned joint (the L-infinity
+// norm, the quantity docs/path.md promises), the end state first, then the interior by bisection
+// (as OMPL's DiscreteMotionValidator does, so that a blocked motion is usually rejected early).
+class JointStepMotionValidator : public ob::MotionValidator
+{
+public:
+  JointStepMotionValidator(const ob::SpaceInformationPtr& si, double resolution, std::size_t dim)
+    : ob::MotionValidator(si)
+    , resolution_(resolution)
+    , dim_(dim)
+  {
+  }
+  int steps(const ob::State* a, const ob::State* b) const
+  {
+    const auto* x = a->as<ob::RealVectorStateSpace::StateType>()->values;
+    const auto* y = b->as<ob::RealVectorStateSpace::StateType>()->values;
+    double m = 0.0;
+    for (std::size_t i = 0; i < dim_; ++i)
+      m = std::max(m, std::abs(x[i] - y[i]));
+    return std::max(1, static_cast<int>(std::ceil(m / resolution_ - 1e-12)));
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override
+  {
+    if (!si_->isValid(s2))
+    {
+      ++invalid_;
+      return false;
+    }
+    const int n = steps(s1, s2);
+    bool ok = true;
+    if (n > 1)
+    {
+      ob::State* work = si_->allocState();
+      std::deque<std::pair<int, int>> q{ { 1, n - 1 } };
+      while (!q.empty() && ok)
+      {
+        const auto [lo, hi] = q.front();
+        q.pop_front();
+        if (lo > hi)
+          continue;
+        const int mid = (lo + hi) / 2;
+        si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(mid) / n, work);
+        if (!si_->isValid(work))
+          ok = false;
+        q.emplace_back(lo, mid - 1);
+        q.emplace_back(mid + 1, hi);
+      }
+      si_->freeState(work);
+    }
+    (ok ? valid_ : invalid_)++;
+    return ok;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+    std::pair<ob::State*, double>& lastValid) const override
+  {
+    const int n = steps(s1, s2);
+    ob::State* work = si_->allocState();
+    for (int k = 1; k <= n; ++k)
+    {
+      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(k) / n, work);
+      if (!si_->isValid(work))
+      {
+        lastValid.second = static_cast<double>(k - 1) / n;
+        if (lastValid.first)
+          si_->getStateSpace()->interpolate(s1, s2, lastValid.second, lastValid.first);
+        si_->freeState(work);
+        ++invalid_;
+        return false;
+      }
+    }
+    si_->freeState(work);
+    ++valid_;
+    return true;
+  }
+
+private:
+  double resolution_;
+  std::size_t dim_;
+};
+
+// OMPL 1.5's PRM::solve grows the roadmap in wall-clock slices while a second thread looks for a
+// start-goal connection, so its roadmap depends on timing. This variant runs the same steps (grow
+// twice, expand once, as PRM::constructRoadmap does) in slices counted in milestones, checking the
+// connection after every milestone, all in the calling thread: reproducible for a seed.
+class CountedPrm : public og::PRM
+{
+public:
+  CountedPrm(const ob::SpaceInformationPtr& si, unsigned long maxMilestones)
+    : og::PRM(si)
+    , maxMilestones_(maxMilestones)
+  {
+  }
+  bool reachedBound() const
+  {
+    return reachedBound_;
+  }
+
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override
+  {
+    checkValidity();
+    if (!dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get()))
+      return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    while (const ob::State* st = pis_.nextStart())
+      startM_.push_back(addMilestone(si_->cloneState(st)));
+    if (startM_.empty())
+      return ob::PlannerStatus::INVALID_START;
+    if (goalM_.empty())
+      if (const ob::State* st = pis_.nextGoal(ptc))
+        goalM_.push_back(addMilestone(si_->cloneState(st)));
+    if (goalM_.empty())
+      return ob::PlannerStatus::INVALID_GOAL;
+    if (!sampler_)
+      sampler_ = si_->allocValidStateSampler();
+    if (!simpleSampler_)
+      simpleSampler_ = si_->allocStateSampler();
+
+    auto connected = [this] { return sameComponent(startM_.front(), goalM_.front()); };
+    ob::State* work = si_->allocState();
+    std::vector<ob::State*> bounce(kBounceSteps);
+    si_->allocStates(bounce);
+    bool grow = true;
+    while (!ptc() && !connected())
+    {
+      if (milestoneCount() >= maxMilestones_)
+      {
+        reachedBound_ = true;
+        break;
+      }
+      const unsigned long target =
+        std::min(maxMilestones_, milestoneCount() + (grow ? 2 * kSlice : kSlice));
+      const ob::PlannerTerminationCondition slice(
+        [&] { return ptc() || milestoneCount() >= target || connected(); });
+      if (grow)
+        growRoadmap(slice, work);
+      else
+        expandRoadmap(slice, bounce);
+      grow = !grow;
+    }
+    si_->freeStates(bounce);
+    si_->freeState(work);
+    if (!connected())
+      return reachedBound_ ? ob::PlannerStatus::ABORT : ob::PlannerStatus::TIMEOUT;
+    pdef_->addSolutionPath(
+      constructSolution(startM_.front(), goalM_.front()), false, 0.0, getName());
+    return ob::PlannerStatus::EXACT_SOLUTION;
+  }
+
+private:
+  static constexpr unsigned long kSlice = 10;     // milestones per expansion slice (growth: 2x)
+  static constexpr unsigned int kBounceSteps = 5; // as OMPL's PRM (MAX_RANDOM_BOUNCE_STEPS)
+  unsigned long maxMilestones_;
+  bool reachedBound_ = false;
+};
+
+void checkRequest(const PathRequest& r)
+{
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(r.timeLimit))
+    throw InvalidArgument("path: timeLimit must be > 0 s");
+  if (!positive(r.resolution))
+    throw InvalidArgument("path: resolution must be > 0 rad");
+  if (!positive(r.translationStep))
+    throw InvalidArgument("path: translationStep must be > 0 m");
+  if (r.simplify && !positive(r.simplifyTimeLimit))
+    throw InvalidArgument("path: simplifyTimeLimit must be > 0 s");
+  if (r.maxRoadmapVertices < 2)
+    throw InvalidArgument("path: maxRoadmapVertices must be >= 2");
+  if (r.prmNeighbours < 1)
+    throw InvalidArgument("path: prmNeighbours must be >= 1");
+  if (!(r.rrtRange >= 0.0) || !std::isfinite(r.rrtRange))
+    throw InvalidArgument("path: rrtRange must be >= 0");
+  velocityLimits(RobotModel(), r.timing); // validates the timing options
+}
+
+// The first state of the straight motion a -> b (a excluded) that is in collision, at the
+// resolution; nullopt when free.
+std::optional<std::pair<double, CollisionReport>> firstCollision(Context& ctx,
+  const Eigen::VectorXd& a, const Eigen::VectorXd& b, double resolution,
+  const std::vector<int>& excluded = {})
+{
+  const auto states = interpolateJoints(a, b, resolution);
+  for (std::size_t k = 1; k < states.size(); ++k)
+    if (ctx.collides(states[k], excluded))
+      return std::make_pair(
+        static_cast<double>(k) / (states.size() - 1), ctx.report(states[k], excluded));
+  return std::nullopt;
+}
+
+} // namespace
+
+const char* plannerName(PathRequest::Planner planner)
+{
+  switch (planner)
+  {
+    case PathRequest::Planner::PRM:
+      return "PRM";
+    case PathRequest::Planner::LazyPRM:
+      return "LazyPRM";
+    case PathRequest::Planner::RRTConnect:
+      return "RRTConnect";
+  }
+  return "?";
+}
+
+PathRequest::Planner parsePlanner(const std::string& name)
+{
+  std::string lower;
+  for (char c : name)
+    lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (lower == "prm")
+    return PathRequest::Planner::PRM;
+  if (lower == "lazyprm")
+    return PathRequest::Planner::LazyPRM;
+  if (lower == "rrtconnect")
+    return PathRequest::Planner::RRTConnect;
+  throw InvalidArgument("unknown path planner '" + name + "' (PRM, LazyPRM, RRTConnect)");
+}
+
+const char* pathStatusName(PathStatus status)
+{
+  switch (status)
+  {
+    case PathStatus::Found:
+      return "found";
+    case PathStatus::InvalidStart:
+      return "invalid_start";
+    case PathStatus::InvalidGoal:
+      return "invalid_goal";
+    case PathStatus::Timeout:
+      return "timeout";
+    case PathStatus::Failed:
+      return "failed";
+  }
+  return "?";
+}
+
+std::vector<Eigen::VectorXd> interpolateJoints(
+  const Eigen::VectorXd& a, const Eigen::VectorXd& b, double step)
+{
+  if (a.size() != b.size())
+    throw InvalidArgument("interpolateJoints: sizes differ");
+  if (!(step > 0.0) || !std::isfinite(step))
+    throw InvalidArgument("interpolateJoints: step must be > 0");
+  const double m = a.size() ? (b - a).cwiseAbs().maxCoeff() : 0.0;
+  if (!std::isfinite(m))
+    throw InvalidArgument("interpolateJoints: non-finite joint values");
+  const int n = m > 0.0 ? std::max(1, static_cast<int>(std::ceil(m / step - 1e-12))) : 0;
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(n + 1);
+  out.push_back(a);
+  for (int k = 1; k < n; ++k)
+    out.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  if (n > 0)
+    out.push_back(b);
+  return out;
+}
+
+PathResult planApproach(const PathProblem& problem, const PathRequest& request)
+{
+  const auto t0 = Clock::now();
+  if (!problem.robot || !problem.hand || !problem.world)
+    throw InvalidArgument("path: the problem needs a robot, a hand and a collision world");
+  checkRequest(request);
+  const RobotModel& robot = *problem.robot;
+  const HandDescription& hand = *problem.hand;
+  const int dof = robot.dof();
+  if (problem.start.size() != dof || problem.finalPosture.size() != dof)
+    throw InvalidArgument("path: start and final posture need " + std::to_string(dof) + " values");
+  if (!problem.start.allFinite() || !problem.finalPosture.allFinite() ||
+    !problem.touchPalmPose.matrix().allFinite())
+    throw InvalidArgument("path: non-finite start, final posture or touch pose");
+  if (hand.palmLinkIndex < 0 || hand.palmLinkIndex >= static_cast<int>(robot.links().size()) ||
+    hand.arm.variables.empty())
+    throw InvalidArgument("path: the hand description is not resolved against the robot");
+  if (&problem.world->model() != &robot)
+    log::debug("path: the collision world's model is another RobotModel object");
+
+  installOmplLog();
+  PathResult result;
+  tlTrace = &result.trace;
+  tlStart = t0;
+  struct TraceGuard
+  {
+    ~TraceGuard()
+    {
+      tlTrace = nullptr;
+    }
+  } traceGuard;
+  auto event = [&](const std::string& segment, const std::string& kind, const std::string& msg)
+  {
+    result.trace.push_back({ msSince(t0), segment, kind, msg });
+    log::debug("path: [" + segment + "] " + kind + ": " + msg);
+  };
+  // OMPL's RNG instances draw their seeds from one global generator: reseed it before any OMPL
+  // object that samples exists, so that this plan's samples depend on the seed alone.
+  std::uint32_t seed32 = static_cast<std::uint32_t>(request.seed ^ (request.seed >> 32));
+  ompl::RNG::setSeed(seed32 == 0 ? 1u : seed32);
+  Random rng(request.seed);
+
+  // Which variables are planned: the independent arm and hand variables.
+  std::set<int> moving(hand.arm.variables.begin(), hand.arm.variables.end());
+  for (int v : hand.handVariables())
+    moving.insert(v);
+  Context ctx(robot, *problem.world, problem.start, problem.object);
+  for (int v : robot.independentVariables())
+    if (moving.count(v))
+      ctx.planned.push_back(v);
+  robot.applyMimic(ctx.base);
+  for (int v = 0; v < dof; ++v)
+    if (!moving.count(v) && std::abs(problem.finalPosture[v] - problem.start[v]) > 1e-9)
+      throw InvalidArgument("path: joint '" + robot.joint(robot.variableJoint(v)).name +
+        "' is neither an arm nor a hand joint and differs between start and final posture");
+
+  std::vector<int> contactLinks = problem.contactLinks;
+  if (contactLinks.empty())
+    for (const auto& f : hand.fingers)
+      contactLinks.insert(
+        contactLinks.end(), f.contactLinkIndices.begin(), f.contactLinkIndices.end());
+  for (int l : contactLinks)
+    if (l < 0 || l >= static_cast<int>(robot.links().size()))
+      throw InvalidArgument("path: contact link index " + std::to_string(l) + " out of range");
+
+  const std::vector<Eigen::Isometry3d> savedPoses = problem.world->linkPoses();
+  struct RestoreGuard
+  {
+    CollisionWorld& world;
+    const std::vector<Eigen::Isometry3d>& poses;
+    ~RestoreGuard()
+    {
+      try
+      {
+        world.setRobotState(poses);
+      }
+      catch (...)
+      {
+      }
+    }
+  } restore{ *problem.world, savedPoses };
+
+  auto finish = [&](PathStatus status, const std::string& reason)
+  {
+    result.status = status;
+    result.reason = reason;
+    result.stats.collisionChecks = ctx.checks;
+    result.stats.totalMs = msSince(t0);
+    event("", status == PathStatus::Found ? "done" : "failed",
+      std::string(pathStatusName(status)) + (reason.empty() ? "" : ": " + reason));
+    return result;
+  };
+
+  // ---- start ----
+  Eigen::VectorXd qStart = ctx.base;
+  Eigen::VectorXd qFinal = problem.finalPosture;
+  robot.applyMimic(qFinal);
+  event("", "start",
+    std::string("planner ") + plannerName(request.planner) + ", seed " +
+      std::to_string(request.seed) + ", resolution " + fmt(request.resolution, 4) + " rad, " +
+      std::to_string(ctx.planned.size()) + " planned joints");
+  for (int v = 0; v < dof; ++v)
+  {
+    const Joint& j = robot.joint(robot.variableJoint(v));
+    if (j.type != JointType::Continuous &&
+      (qStart[v] < j.lower - 1e-9 || qStart[v] > j.upper + 1e-9))
+      return finish(PathStatus::InvalidStart,
+        "start: joint '" + j.name + "' = " + fmt(qStart[v], 4) + " outside [" + fmt(j.lower, 4) +
+          ", " + fmt(j.upper, 4) + "]");
+  }
+  if (ctx.collides(qStart))
+    return finish(
+      PathStatus::InvalidStart, "start posture in collision: " + pairsText(ctx.report(qStart)));
+
+  // ---- segment 2 (computed first: it yields the intermediate goal) ----
+  const auto tGoal = Clock::now();
+  const Eigen::VectorXd qFinalOpen = applyPosture(robot, qFinal, hand.openPosture);
+  const int palm = hand.palmLinkIndex;
+  const Eigen::Isometry3d finalPalm = linkPose(robot, qFinalOpen, palm);
+  if (problem.finalPalmPose)
+  {
+    const double dp = (problem.finalPalmPose->translation() - finalPalm.translation()).norm();
+    const double dr =
+      Eigen::AngleAxisd(problem.finalPalmPose->linear().transpose() * finalPalm.linear()).angle();
+    if (dp > 1e-3 || dr > 1e-2)
+      throw InvalidArgument("path: finalPalmPose is " + fmt(dp * 1e3, 2) + " mm / " + fmt(dr, 4) +
+        " rad from the palm pose of the final posture");
+  }
+  Eigen::VectorXd qPreshape = qFinalOpen; // the hand during the translation
+  {
+    const std::string seg = "translate";
+    const Eigen::Vector3d p0 = problem.touchPalmPose.translation(), p1 = finalPalm.translation();
+    const Eigen::Quaterniond r0(problem.touchPalmPose.linear()), r1(finalPalm.linear());
+    const double length = (p1 - p0).norm();
+    const double angle = r0.angularDistance(r1);
+    const int n = std::max(static_cast<int>(std::ceil(length / request.translationStep - 1e-12)),
+      static_cast<int>(std::ceil(angle / request.resolution - 1e-12)));
+    event(seg, "segment",
+      "palm " + fmt(length * 1e3, 1) + " mm along the approach" +
+        (angle > 1e-9 ? ", turning " + fmt(angle, 4) + " rad" : "") + ", " + std::to_string(n + 1) +
+        " waypoints");
+    const std::vector<int> handVars = hand.handVariables();
+    const int preshapes = request.preshapeFallback ? 10 : 1;
+    std::string blocked;
+    bool done = false;
+    for (int step = 0; step < preshapes && !done; ++step)
+    {
+      // Hand posture open + λ (final - open), λ = step / 10.
+      const double lambda = step / 10.0;
+      Eigen::VectorXd qEnd = qFinalOpen;
+      for (int v : handVars)
+        qEnd[v] = qFinalOpen[v] + lambda * (qFinal[v] - qFinalOpen[v]);
+      robot.applyMimic(qEnd);
+      const std::string handText =
+        lambda == 0.0 ? "fingers open" : "hand pre-shaped at " + fmt(lambda, 1);
+      if (ctx.collides(qEnd))
+      {
+        blocked =
+          "final palm pose with the " + handText + " in collision: " + pairsText(ctx.report(qEnd));
+        event(seg, "blocked", blocked);
+        continue;
+      }
+      std::vector<Eigen::VectorXd> sweep(n + 1);
+      sweep[n] = qEnd;
+      IkRequest ik;
+      ik.tipLink = palm;
+      ik.variables = hand.arm.variables;
+      ik.restarts = 0;
+      const double maxJump = std::max(0.25, 10.0 * request.resolution);
+      bool ok = true;
+      for (int k = n - 1; k >= 0 && ok; --k)
+      {
+        const double s = static_cast<double>(k) / n;
+        ik.target = Eigen::Isometry3d::Identity();
+        ik.target.translation() = p0 + s * (p1 - p0);
+        ik.target.linear() = r0.slerp(s, r1).toRotationMatrix();
+        IkResult sol = solveIk(robot, sweep[k + 1], ik, rng);
+        const std::string where = fmt(s * length * 1e3, 1) + " mm from the touch pose";
+        if (!sol.success)
+          return finish(PathStatus::InvalidGoal,
+            (k == 0 ? "intermediate goal" : "translate") + std::string(": arm IK fails ") + where +
+              " (error " + fmt(sol.positionError * 1e3, 2) + " mm, " +
+              fmt(sol.orientationError, 4) + " rad)");
+        const double jump = (sol.q - sweep[k + 1]).cwiseAbs().maxCoeff();
+        if (jump > maxJump)
+          return finish(PathStatus::InvalidGoal,
+            "translate: arm IK jumps by " + fmt(jump, 3) + " rad " + where);
+        sweep[k] = sol.q;
+        if (ctx.collides(sweep[k]))
+        {
+          blocked = (k == 0 ? "intermediate goal" : "translate") + std::string(" with the ") +
+            handText + " in collision " + where + ": " + pairsText(ctx.report(sweep[k]));
+          ok = false;
+        }
+        else if (auto hit = firstCollision(ctx, sweep[k], sweep[k + 1], request.resolution))
+        {
+          blocked =
+            "translate with the " + handText + " blocked " + where + ": " + pairsText(hit->second);
+          ok = false;
+        }
+      }
+      if (!ok)
+      {
+        event(seg, "blocked", blocked);
+        continue;
+      }
+      done = true;
+      qPreshape = qEnd;
+      result.intermediateGoal = sweep[0];
+      event(seg, "goal",
+        "intermediate goal reached by arm IK with the " + handText + ", palm " +
+          fmt(length * 1e3, 1) + " mm before the final palm pose");
+      result.segments.push_back({ seg, sweep });
+    }
+    if (!done)
+      return finish(PathStatus::InvalidGoal, blocked);
+  }
+  result.stats.goalMs = msSince(tGoal);
+
+  // ---- segment 3: the fingers close ----
+  {
+    const std::string seg = "close";
+    const auto tClose = Clock::now();
+    event(seg, "segment",
+      "hand joints to the final posture, " + std::to_string(contactLinks.size()) +
+        " contact links may touch the object");
+    const auto states = interpolateJoints(qPreshape, qFinal, request.resolution);
+    bool reported = false;
+    for (std::size_t k = 1; k < states.size(); ++k)
+    {
+      const double s = static_cast<double>(k) / (states.size() - 1);
+      if (ctx.collides(states[k], contactLinks))
+        return finish(PathStatus::InvalidGoal,
+          "close: blocked at s = " + fmt(s, 3) + ": " +
+            pairsText(ctx.report(states[k], contactLinks)));
+      if (!reported && k + 1 < states.size())
+        for (int l : contactLinks)
+          if (problem.world->linkCollidesObject(l))
+          {
+            event(seg, "contact",
+              "contact link '" + robot.link(l).name +
+                "' touches the object before the final posture, at s = " + fmt(s, 3));
+            reported = true;
+            break;
+          }
+    }
+    result.segments.push_back({ seg, { qPreshape, qFinal } });
+    result.stats.closeMs = msSince(tClose);
+  }
+
+  // ---- segment 1: start to the intermediate goal ----
+  const Eigen::VectorXd qGoal = result.intermediateGoal;
+  const auto tPlan = Clock::now();
+  const std::string seg = "approach";
+  std::vector<Eigen::VectorXd> approach;
+  if (request.straightLineFirst)
+  {
+    if (auto hit = firstCollision(ctx, qStart, qGoal, request.resolution))
+      event(seg, "blocked",
+        "straight joint-space line blocked at s = " + fmt(hit->first, 3) + " by " +
+          pairsText(hit->second));
+    else
+    {
+      approach = { qStart, qGoal };
+      result.planner = "straight";
+      result.stats.straightLine = true;
+      event(seg, "straight_line", "straight joint-space line is collision free");
+    }
+  }
+  if (approach.empty())
+  {
+    const std::size_t dim = ctx.planned.size();
+    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(dim));
+    ob::RealVectorBounds bounds(static_cast<unsigned int>(dim));
+    for (std::size_t i = 0; i < dim; ++i)
+    {
+      const Joint& j = robot.joint(robot.variableJoint(ctx.planned[i]));
+      const bool continuous = j.type == JointType::Continuous;
+      bounds.setLow(i, continuous ? -M_PI : j.lower);
+      bounds.setHigh(i, continuous ? M_PI : j.upper);
+    }
+    space->setBounds(bounds);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<RobotValidityChecker>(si, &ctx));
+    si->setMotionValidator(std::make_shared<JointStepMotionValidator>(si, request.resolution, dim));
+    // The fraction OMPL uses where it needs a segment length itself (e.g.
+    // PathGeometric::interpolate).
+    si->setStateValidityCheckingResolution(
+      std::min(1.0, request.resolution / std::max(1e-12, space->getMaximumExtent())));
+    si->setup();
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<ob::RealVectorStateSpace> sStart(space), sGoal(space);
+    ctx.toState(qStart, sStart.get());
+    ctx.toState(qGoal, sGoal.get());
+    pdef->setStartAndGoalStates(sStart, sGoal, 1e-9);
+
+    ob::PlannerPtr planner;
+    CountedPrm* counted = nullptr;
+    og::LazyPRM* lazy = nullptr;
+    switch (request.planner)
+    {
+      case PathRequest::Planner::PRM:
+        if (request.deterministic)
+        {
+          auto p = std::make_shared<CountedPrm>(si, request.maxRoadmapVertices);
+          counted = p.get();
+          p->setMaxNearestNeighbors(request.prmNeighbours);
+          planner = p;
+        }
+        else
+        {
+          auto p = std::make_shared<og::PRM>(si);
+          p->setMaxNearestNeighbors(request.prmNeighbours);
+          planner = p;
+        }
+        break;
+      case PathRequest::Planner::LazyPRM:
+      {
+        auto p = std::make_shared<og::LazyPRM>(si);
+        // OMPL's default connection radius (0.2 x the space's extent) leaves a 20-joint roadmap
+        // nearly unconnected; the k nearest neighbours within the whole extent are tried instead.
+        p->setRange(space->getMaximumExtent());
+        lazy = p.get();
+        planner = p;
+        break;
+      }
+      case PathRequest::Planner::RRTConnect:
+      {
+        auto p = std::make_shared<og::RRTConnect>(si);
+        if (request.rrtRange > 0.0)
+          p->setRange(request.rrtRange);
+        planner = p;
+        break;
+      }
+    }
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    result.planner = plannerName(request.planner);
+    event(seg, "planner",
+      result.planner + " in " + std::to_string(dim) + " dimensions, time limit " +
+        fmt(request.timeLimit, 2) + " s" + (counted ? ", deterministic roadmap growth" : ""));
+    const auto deadline = ob::timedPlannerTerminationCondition(request.timeLimit);
+    bool lazyFull = false;
+    const unsigned long maxVertices = static_cast<unsigned long>(request.maxRoadmapVertices);
+    const ob::PlannerTerminationCondition ptc(
+      [&]
+      {
+        if (lazy && lazy->milestoneCount() >= maxVertices)
+          lazyFull = true;
+        return lazyFull || deadline();
+      });
+    const ob::PlannerStatus status = planner->solve(ptc);
+    result.stats.planningMs = msSince(tPlan);
+
+    ob::PlannerData data(si);
+    planner->getPlannerData(data);
+    {
+      std::set<std::pair<int, int>> edges;
+      std::vector<unsigned int> out;
+      for (unsigned int i = 0; i < data.numVertices(); ++i)
+      {
+        const Eigen::VectorXd q = ctx.toFull(
+          data.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>()->values);
+        result.roadmap.vertices.push_back(q);
+        result.roadmap.palmPositions.push_back(linkPose(robot, q, palm).translation());
+        out.clear();
+        data.getEdges(i, out);
+        for (unsigned int j : out)
+          if (j != i)
+            edges.insert({ std::min<int>(i, j), std::max<int>(i, j) });
+      }
+      result.roadmap.edges.assign(edges.begin(), edges.end());
+      result.stats.roadmapVertices = static_cast<int>(result.roadmap.vertices.size());
+      result.stats.roadmapEdges = static_cast<int>(result.roadmap.edges.size());
+    }
+    event(seg, "status",
+      std::string("OMPL status: ") + status.asString() + ", roadmap " +
+        std::to_string(result.stats.roadmapVertices) + " vertices, " +
+        std::to_string(result.stats.roadmapEdges) + " edges");
+    if (status != ob::PlannerStatus::EXACT_SOLUTION)
+    {
+      if ((counted && counted->reachedBound()) || lazyFull)
+        return finish(PathStatus::Failed,
+          "no path: the roadmap reached its bound of " +
+            std::to_string(request.maxRoadmapVertices) + " vertices");
+      if (status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+        return finish(PathStatus::Timeout,
+          std::string("no path within ") + fmt(request.timeLimit, 2) + " s (" + result.planner +
+            ", " + std::to_string(result.stats.roadmapVertices) + " vertices)");
+      return finish(PathStatus::Failed, std::string(result.planner) + ": " + status.asString());
+    }
+    auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    event(seg, "path",
+      std::to_string(path->getStateCount()) + " states, length " + fmt(path->length(), 3) + " rad");
+    if (request.simplify)
+    {
+      const auto tSimplify = Clock::now();
+      og::PathSimplifier simplifier(si);
+      simplifier.simplify(*path, ob::timedPlannerTerminationCondition(request.simplifyTimeLimit));
+      result.stats.simplifyMs = msSince(tSimplify);
+      event(seg, "simplify",
+        std::to_string(path->getStateCount()) + " states, length " + fmt(path->length(), 3) +
+          " rad");
+    }
+    for (std::size_t i = 0; i < path->getStateCount(); ++i)
+      approach.push_back(
+        ctx.toFull(path->getState(i)->as<ob::RealVectorStateSpace::StateType>()->values));
+    // The planner's ends are the exact start and goal (up to the state copy).
+    approach.front() = qStart;
+    approach.back() = qGoal;
+  }
+  else
+    result.stats.planningMs = msSince(tPlan);
+  result.segments.insert(result.segments.begin(), PathSegment{ seg, approach });
+
+  // ---- trajectory ----
+  const auto tTiming = Clock::now();
+  std::vector<std::vector<Eigen::VectorXd>> dense;
+  for (const auto& segment : result.segments)
+  {
+    std::vector<Eigen::VectorXd> pts;
+    for (std::size_t k = 0; k < segment.waypoints.size(); ++k)
+    {
+      if (k == 0 || !request.interpolate)
+      {
+        pts.push_back(segment.waypoints[k]);
+        continue;
+      }
+      auto piece =
+        interpolateJoints(segment.waypoints[k - 1], segment.waypoints[k], request.resolution);
+      pts.insert(pts.end(), piece.begin() + 1, piece.end());
+    }
+    dense.push_back(std::move(pts));
+  }
+  result.trajectory = timeParameterize(robot, dense, request.timing);
+  result.stats.timingMs = msSince(tTiming);
+  event("", "timing",
+    std::to_string(result.trajectory.size()) + " trajectory points, " +
+      fmt(result.trajectory.empty() ? 0.0 : result.trajectory.back().t, 3) + " s");
+  return finish(PathStatus::Found, "");
+}
+
+} // namespace graspbox

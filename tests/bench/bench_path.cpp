@@ -1,0 +1,152 @@
+// Benchmark of the approach path (docs/path.md, "Measured figures"): the table-edge scene (the
+// paper's Fig. 12), a fixed grasp-like goal on the vase neck, N seeds per planner. Prints, per
+// planner: success rate, median and p95 of the segment-1 planning time and of the whole call, and
+// the median roadmap size. Not a test: it asserts nothing.
+//
+//   graspbox_bench_path [--seeds N] [--planner PRM|LazyPRM|RRTConnect]... [--scene FILE]
+#include "collision/CollisionWorld.h"
+#include "model/InverseKinematics.h"
+#include "model/Kinematics.h"
+#include "path/ApproachPlanner.h"
+#include "planner/Workspace.h"
+#include "util/Paths.h"
+#include "util/Random.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <string>
+#include <vector>
+
+using namespace graspbox;
+
+namespace
+{
+
+// The goal of tests/unit/test_path_support.h: palm normal horizontal at 60° azimuth, the vase neck
+// 9 cm in front of the palm along its y axis, three fingers at 0.6 of style 229's reference
+// posture, the thumb open; touch pose 68.5 mm back along the palm normal.
+bool makeGoal(const Workspace& ws, PathProblem& p)
+{
+  const RobotModel& robot = *ws.robot;
+  const HandDescription& hand = *ws.hand;
+  const Eigen::Vector3d neck = ws.object->pose * Eigen::Vector3d(0, 0, 0.21);
+  const double phi = M_PI / 3;
+  Eigen::Matrix3d R;
+  R.col(1) = -Eigen::Vector3d::UnitZ();
+  R.col(2) = Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
+  R.col(0) = R.col(1).cross(R.col(2));
+  Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();
+  palm.linear() = R;
+  palm.translation() = neck - R * Eigen::Vector3d(0.05, 0, 0.09);
+  IkRequest ik;
+  ik.tipLink = hand.palmLinkIndex;
+  ik.target = palm;
+  ik.variables = hand.arm.variables;
+  ik.restarts = 30;
+  Random rng(3);
+  IkResult sol = solveIk(robot, applyPosture(robot, robot.neutral(), hand.openPosture), ik, rng);
+  if (!sol.success)
+    return false;
+  std::map<std::string, double> posture = hand.openPosture;
+  for (const auto& [joint, value] : hand.style(229)->referencePosture)
+    if (joint.rfind("thumb", 0) != 0)
+      posture[joint] = 0.6 * value;
+  p.finalPosture = applyPosture(robot, sol.q, posture);
+  const Eigen::Isometry3d finalPalm = linkPose(robot, p.finalPosture, hand.palmLinkIndex);
+  p.touchPalmPose = finalPalm;
+  p.touchPalmPose.translation() -= 0.0685 * R.col(2);
+  p.finalPalmPose = finalPalm;
+  return true;
+}
+
+double quantile(std::vector<double> v, double q)
+{
+  if (v.empty())
+    return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(pos));
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  int seeds = 50;
+  std::vector<PathRequest::Planner> planners;
+  std::string scene;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if (a == "--seeds" && i + 1 < argc)
+      seeds = std::atoi(argv[++i]);
+    else if (a == "--planner" && i + 1 < argc)
+      planners.push_back(parsePlanner(argv[++i]));
+    else if (a == "--scene" && i + 1 < argc)
+      scene = argv[++i];
+    else
+    {
+      std::fprintf(stderr, "usage: %s [--seeds N] [--planner NAME]... [--scene FILE]\n", argv[0]);
+      return 2;
+    }
+  }
+  if (planners.empty())
+    planners = { PathRequest::Planner::PRM, PathRequest::Planner::RRTConnect };
+  if (scene.empty())
+    scene = resourcePath("scenes/table_edge.scene.yaml");
+
+  WorkspaceRequest wr;
+  wr.sceneFile = scene;
+  const Workspace ws = loadWorkspace(wr);
+  auto world = makeCollisionWorld(ws);
+  PathProblem problem;
+  problem.robot = ws.robot;
+  problem.hand = ws.hand;
+  problem.world = world.get();
+  problem.start = ws.initialPosture;
+  problem.object = ws.object ? &*ws.object : nullptr;
+  if (!makeGoal(ws, problem))
+  {
+    std::fprintf(stderr, "no arm IK for the benchmark's goal\n");
+    return 1;
+  }
+  std::printf(
+    "scene %s, %d seeds, time limit 2 s, resolution 0.02 rad, one thread\n", scene.c_str(), seeds);
+  std::printf("%-11s %8s %10s %10s %10s %10s %9s %9s\n", "planner", "success", "plan med",
+    "plan p95", "total med", "total p95", "vertices", "straight");
+  for (auto planner : planners)
+  {
+    std::vector<double> plan, total, vertices;
+    int found = 0, straight = 0;
+    std::map<std::string, int> failures;
+    for (int seed = 1; seed <= seeds; ++seed)
+    {
+      PathRequest req;
+      req.planner = planner;
+      req.seed = static_cast<std::uint64_t>(seed);
+      const PathResult r = planApproach(problem, req);
+      if (r.found())
+      {
+        ++found;
+        plan.push_back(r.stats.planningMs);
+        total.push_back(r.stats.totalMs);
+        vertices.push_back(r.stats.roadmapVertices);
+        straight += r.stats.straightLine ? 1 : 0;
+      }
+      else
+        ++failures[pathStatusName(r.status)];
+    }
+    std::printf("%-11s %7.0f%% %8.0fms %8.0fms %8.0fms %8.0fms %9.0f %9d\n", plannerName(planner),
+      100.0 * found / seeds, quantile(plan, 0.5), quantile(plan, 0.95), quantile(total, 0.5),
+      quantile(total, 0.95), quantile(vertices, 0.5), straight);
+    for (const auto& [status, n] : failures)
+      std::printf("            %d x %s\n", n, status.c_str());
+  }
+  return 0;
+}
