@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(graspbox_bench_closure bench_closure.cpp)
 target_link_libraries(graspbox_bench_closure PRIVATE graspbox::core benchmark::benchmark)
+
+# Approach path (docs/path.md): a plain main with its own loop over seeds.
+add_executable(graspbox_bench_path bench_path.cpp)
+target_link_libraries(graspbox_bench_path PRIVATE graspbox::core)
