@@ -1,0 +1,37 @@
+# bash completion of graspbox-cli (installed as share/bash-completion/completions/graspbox-cli).
+# Written by hand from the commands' --help; keep it in step with app/cli/Commands.cpp.
+_graspbox_cli()
+{
+  local cur prev cmd i
+  COMPREPLY=()
+  cur=${COMP_WORDS[COMP_CWORD]}
+  prev=${COMP_WORDS[COMP_CWORD-1]}
+  cmd=
+  for ((i = 1; i < COMP_CWORD; i++)); do
+    case ${COMP_WORDS[i]} in
+      info | plan | closure) cmd=${COMP_WORDS[i]}; break ;;
+    esac
+  done
+
+  case $prev in
+    --scene) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
+    --robot) COMPREPLY=($(compgen -f -X '!*.urdf' -- "$cur") $(compgen -d -- "$cur")); return ;;
+    --hand) COMPREPLY=($(compgen -f -X '!*.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
+    --contacts) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")); return ;;
+    --object | --trace) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    --package-path) COMPREPLY=($(compgen -d -- "$cur")); return ;;
+    --final-test) COMPREPLY=($(compgen -W "fast combination" -- "$cur")); return ;;
+    --mass | --scale | --style | --seed | --count | --samples | --time) return ;;
+  esac
+
+  local model="--scene --robot --hand --object --mass --scale --package-path"
+  local words
+  case $cmd in
+    info) words="$model --json --help" ;;
+    plan) words="$model --style --seed --count --samples --time --final-test --trace --json --help" ;;
+    closure) words="--contacts --json --help" ;;
+    *) words="info plan closure --verbose --version --help" ;;
+  esac
+  COMPREPLY=($(compgen -W "$words" -- "$cur"))
+}
+complete -o filenames -F _graspbox_cli graspbox-cli
