@@ -14,6 +14,7 @@ endif()
 option(GRASPBOX_BUILD_UI "Build the Qt5/VTK application (graspbox_ui, graspbox)" ON)
 option(GRASPBOX_BUILD_TESTS "Build the tests" ON)
 option(GRASPBOX_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(GRASPBOX_CLI_TESTS "Build the end-to-end tests of graspbox-cli" ON)
 option(GRASPBOX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 find_program(CCACHE_PROGRAM ccache)

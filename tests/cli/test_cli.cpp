@@ -1,0 +1,328 @@
+// graspbox-cli end to end: exit codes, one-line errors naming the file, and the documented JSON keys.
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct CliRun
+{
+  int code = -1;
+  std::string out, err;
+};
+
+fs::path scratch()
+{
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("graspbox_cli_test_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+CliRun run(const std::string& args)
+{
+  const fs::path errFile = scratch() / "stderr.txt";
+  const std::string cmd = std::string("\"") + GRASPBOX_CLI + "\" " + args + " 2>\"" + errFile.string() + "\"";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p)
+    return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0)
+    r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(errFile);
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  return r;
+}
+
+std::string write(const std::string& name, const std::string& text)
+{
+  const fs::path p = scratch() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string resources()
+{
+  return std::string(GRASPBOX_SOURCE_DIR) + "/resources";
+}
+
+std::string shared()
+{
+  std::error_code ec;
+  return fs::is_directory(GRASPBOX_SHARED_DIR "/models", ec) ? GRASPBOX_SHARED_DIR : "";
+}
+
+/// The error is one line, names the file and says what is wrong.
+void expectOneLineError(const CliRun& r, const std::string& file, const std::string& fault)
+{
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(fault), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.find("nan"), std::string::npos) << r.err;
+}
+
+const char* kBoxUrdf = R"(<robot name="r"><link name="a"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+<link name="b"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+<limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>)";
+
+}  // namespace
+
+TEST(CliInfo, DefaultSceneReportsThe24DofArmHandAndTheVase)
+{
+  const CliRun r = run("info --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["dof"], 24);
+  EXPECT_EQ(j["independent_dof"], 20);
+  ASSERT_EQ(j["joints"].size(), 24u);
+  int mimic = 0;
+  for (const auto& jt : j["joints"])
+  {
+    for (const char* k : {"name", "type", "lower", "upper"})
+      EXPECT_TRUE(jt.contains(k)) << k;
+    EXPECT_LE(jt["lower"].get<double>(), jt["upper"].get<double>());
+    mimic += jt.contains("mimic");
+  }
+  EXPECT_EQ(mimic, 4);
+  EXPECT_GT(j["links"].size(), 20u);
+  const json& o = j["object"];
+  EXPECT_EQ(o["mass"], 0.5);
+  EXPECT_GT(o["triangles"].get<int>(), 100);
+  EXPECT_TRUE(o["closed"].get<bool>());
+  EXPECT_GT(o["volume"].get<double>(), 0.0);
+  EXPECT_EQ(o["center_of_mass"].size(), 3u);
+  // The vase stands on the table top (z = 0.75 m): its bounds start there.
+  EXPECT_NEAR(o["bounds"]["min"][2].get<double>(), 0.75, 1e-6);
+  EXPECT_TRUE(j["initial_posture_collision_free"].get<bool>());
+  EXPECT_EQ(j["styles"].size(), 6u);
+}
+
+TEST(CliInfo, TextFormAndVersion)
+{
+  const CliRun r = run("info");
+  ASSERT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("dof: 24"), std::string::npos);
+  const CliRun v = run("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_EQ(v.out.rfind("graspbox-cli ", 0), 0u) << v.out;
+}
+
+TEST(CliInfo, EveryObjectResourceLoadsWithItsMass)
+{
+  for (const auto& [name, mass] : std::vector<std::pair<std::string, double>>{
+         {"vase", 0.5}, {"cellular_phone", 0.1}, {"shaver", 0.2}, {"box", 0.3}})
+  {
+    const CliRun r = run("info --json --object " + resources() + "/objects/" + name + ".object.yaml");
+    ASSERT_EQ(r.code, 0) << name << r.err;
+    EXPECT_DOUBLE_EQ(json::parse(r.out)["object"]["mass"].get<double>(), mass) << name;
+  }
+}
+
+TEST(CliInfo, SharedRobotsLoadWithAllTheirJoints)
+{
+  if (shared().empty())
+    GTEST_SKIP() << "no ../shared on this machine";
+  const std::string robots = shared() + "/models/robots/dex-urdf/robots/";
+  for (const auto& [file, dof] : std::vector<std::pair<std::string, int>>{{"arms/iiwa7/iiwa7.urdf", 7},
+         {"hands/allegro_hand/allegro_hand_right.urdf", 16}, {"hands/barrett_hand/bhand_model.urdf", 8}})
+  {
+    const CliRun r = run("info --json --robot " + robots + file);
+    ASSERT_EQ(r.code, 0) << file << r.err;
+    EXPECT_EQ(json::parse(r.out)["dof"], dof) << file;
+  }
+}
+
+TEST(CliInfo, SharedObjectsLoadWithTheirMassesAndClosedSurfaces)
+{
+  if (shared().empty())
+    GTEST_SKIP() << "no ../shared on this machine";
+  const std::string dir = shared() + "/models/objects/ycb/ycb/";
+  for (const auto& [name, mass] : std::vector<std::pair<std::string, double>>{{"mustard_bottle", 0.603},
+         {"cracker_box", 0.411}, {"sugar_box", 0.514}, {"gelatin_box", 0.097}, {"tomato_soup_can", 0.349},
+         {"banana", 0.066}, {"mug", 0.118}, {"power_drill", 0.895}, {"scissors", 0.082}, {"bowl", 0.147}})
+  {
+    const CliRun r = run("info --json --object " + dir + name + ".urdf");
+    ASSERT_EQ(r.code, 0) << name << r.err;
+    const json o = json::parse(r.out)["object"];
+    EXPECT_DOUBLE_EQ(o["mass"].get<double>(), mass) << name;
+    EXPECT_GT(o["volume"].get<double>(), 0.0) << name;
+    EXPECT_GT(o["area"].get<double>(), 0.0) << name;
+  }
+}
+
+TEST(CliInfo, BrokenStlFixturesNeverCrash)
+{
+  if (shared().empty())
+    GTEST_SKIP() << "no ../shared on this machine";
+  for (const auto& e : fs::directory_iterator(shared() + "/models/meshes/stl-models/broken"))
+  {
+    const CliRun r = run("info --json --mass 0.1 --object \"" + e.path().string() + "\"");
+    EXPECT_TRUE(r.code == 0 || r.code == 1) << e.path() << " exit " << r.code;
+    if (r.code == 1)
+      EXPECT_NE(r.err.find(e.path().filename().string()), std::string::npos) << r.err;
+    else
+      EXPECT_EQ(r.out.find("nan"), std::string::npos) << e.path();
+  }
+}
+
+TEST(CliBadInput, MissingFile)
+{
+  expectOneLineError(run("info --robot /nonexistent/robot.urdf"), "/nonexistent/robot.urdf", "");
+  expectOneLineError(run("info --object /nonexistent/thing.stl --mass 1"), "/nonexistent/thing.stl", "");
+}
+
+TEST(CliBadInput, MalformedXml)
+{
+  const std::string f = write("malformed.urdf", "<robot name=\"x\"><link name=\"a\">");
+  expectOneLineError(run("info --robot " + f), f, "");
+}
+
+TEST(CliBadInput, UrdfNamingAMissingMesh)
+{
+  const std::string f = write("missing_mesh.urdf",
+    R"(<robot name="r"><link name="a"><visual><geometry><mesh filename="nothere.stl"/></geometry></visual></link></robot>)");
+  expectOneLineError(run("info --robot " + f), "nothere.stl", "");
+}
+
+TEST(CliBadInput, MeshAssimpCannotRead)
+{
+  const std::string f = write("garbage.stl", "this is not an STL file at all\n\x01\x02");
+  expectOneLineError(run("info --object " + f + " --mass 1"), f, "");
+}
+
+TEST(CliBadInput, EmptyMesh)
+{
+  const std::string f = write("empty.obj", "# nothing\n");
+  expectOneLineError(run("info --object " + f + " --mass 1"), f, "");
+}
+
+TEST(CliBadInput, FlatMeshWhereASolidIsNeeded)
+{
+  const std::string f = write("flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n");
+  const CliRun r = run("info --object " + f + " --mass 1");
+  expectOneLineError(r, "flat.obj", "");
+}
+
+TEST(CliBadInput, NanCoordinates)
+{
+  const std::string f = write("bad_coords.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n");
+  expectOneLineError(run("info --object " + f + " --mass 1"), f, "");
+}
+
+TEST(CliBadInput, HandFileNamingAJointTheUrdfLacks)
+{
+  const std::string urdf = write("one.urdf", kBoxUrdf);
+  const std::string hand = write("bad_hand.yaml",
+    "graspbox_hand: 1\nrobot: one.urdf\npalm_link: b\narm: {base_link: a, joints: [nojoint], wrist_joints: []}\n"
+    "fingers: []\nopen_posture: {}\nstyles: []\n");
+  const CliRun r = run("info --robot " + urdf + " --hand " + hand);
+  expectOneLineError(r, "bad_hand.yaml", "nojoint");
+}
+
+TEST(CliBadInput, ZeroAndNegativeMass)
+{
+  const std::string box = resources() + "/objects/box.stl";
+  for (const char* m : {"0", "-1"})
+  {
+    const CliRun r = run(std::string("info --object ") + box + " --mass " + m);
+    EXPECT_EQ(r.code, 1) << m;
+    EXPECT_NE(r.err.find("mass"), std::string::npos) << r.err;
+  }
+}
+
+TEST(CliBadInput, UnknownOptionIsAUsageError)
+{
+  EXPECT_EQ(run("info --frobnicate").code, 2);
+  EXPECT_EQ(run("").code, 2);
+}
+
+TEST(CliClosure, ContactsFileGivesTheDocumentedKeys)
+{
+  // Four contacts around a 0.1 m cube's vertical faces, pushing inwards, mu 0.5.
+  const std::string f = write("contacts.json", R"({"contacts": [
+    {"position": [0.05, 0, 0], "normal": [-1, 0, 0]}, {"position": [-0.05, 0, 0], "normal": [1, 0, 0]},
+    {"position": [0, 0.05, 0.02], "normal": [0, -1, 0]}, {"position": [0, -0.05, -0.02], "normal": [0, 1, 0]}],
+    "mass": 0.2})");
+  const CliRun r = run("closure --json --contacts " + f);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* k : {"ellipsoid", "force_closure", "holds", "epsilon", "timing_ms"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_TRUE(j["force_closure"].get<bool>());
+  EXPECT_TRUE(j["holds"].get<bool>());
+  EXPECT_GT(j["epsilon"].get<double>(), 0.0);
+  const std::string one = write("one_contact.json", R"({"contacts": [{"position": [0,0,0], "normal": [0,0,1]}]})");
+  const CliRun r1 = run("closure --json --contacts " + one);
+  ASSERT_EQ(r1.code, 0);
+  EXPECT_FALSE(json::parse(r1.out)["force_closure"].get<bool>());
+  expectOneLineError(run("closure --contacts " + write("bad.json", "{\"contacts\": [")), "bad.json", "");
+}
+
+namespace {
+void dropTiming(json& j)
+{
+  if (j.is_object())
+  {
+    j.erase("timing_ms");
+    for (auto& [k, v] : j.items())
+      dropTiming(v);
+  }
+  else if (j.is_array())
+    for (auto& v : j)
+      dropTiming(v);
+}
+}  // namespace
+
+TEST(CliPlan, JsonHasTheDocumentedKeysAndIsDeterministic)
+{
+  const CliRun a = run("plan --json --samples 20 --seed 3");
+  ASSERT_TRUE(a.code == 0 || a.code == 3) << a.err;
+  json ja = json::parse(a.out);
+  for (const char* k : {"found", "selected_style", "styles", "ocps", "contacts", "ellipsoid", "force_closure",
+         "holds", "epsilon", "rejections", "timing_ms"})
+    EXPECT_TRUE(ja.contains(k)) << k;
+  EXPECT_EQ(ja["selected_style"]["id"], 229);
+  EXPECT_EQ(ja["styles"].size(), 6u);
+  for (const char* k : {"style", "ik", "finger_contact", "collision", "ellipsoid", "qhull"})
+    EXPECT_TRUE(ja["rejections"].contains(k)) << k;
+  EXPECT_EQ(a.code == 0, ja["found"].get<bool>());
+  const CliRun b = run("plan --json --samples 20 --seed 3");
+  json jb = json::parse(b.out);
+  dropTiming(ja);
+  dropTiming(jb);
+  EXPECT_EQ(ja.dump(), jb.dump());
+}
+
+TEST(CliPlan, TraceFileIsWritten)
+{
+  const fs::path trace = scratch() / "trace.json";
+  const CliRun r = run("plan --samples 5 --trace " + trace.string());
+  ASSERT_TRUE(r.code == 0 || r.code == 3) << r.err;
+  std::ifstream in(trace);
+  const json t = json::parse(in);
+  ASSERT_TRUE(t["events"].is_array());
+  EXPECT_EQ(t["events"][0]["stage"], "style");
+}
+
+TEST(CliPlan, UnknownStyleIsAnError)
+{
+  const CliRun r = run("plan --style 999");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("999"), std::string::npos);
+}
