@@ -91,9 +91,11 @@ if command -v update-mime-database >/dev/null && command -v gio >/dev/null \
     [objects/vase.object.yaml]=application/x-graspbox-object
     [robots/graspbox_arm_hand/hand.yaml]=application/x-graspbox-hand
     [robots/graspbox_arm_hand/arm_hand.urdf]=model/x-urdf
-    [scenarios/default_scene.yaml]=application/x-yaml)
+    [$db/other.yaml]=application/x-yaml)
+  printf 'graspbox_scenario: 1\nname: other\n' >"$db/other.yaml"   # not a scene, object or hand
   for f in "${!want[@]}"; do
-    got=$(type_of "$data/$f")
+    [[ $f == /* ]] && path=$f || path=$data/$f
+    got=$(type_of "$path")
     [[ $got == "${want[$f]}" ]] || fail "$f has type '$got', want ${want[$f]}"
   done
   # A hand file under a name that says nothing is recognised by its content.

@@ -23,9 +23,10 @@ field() { dpkg-deb -f "$deb" "$1"; }
 [[ $(field Maintainer) == *"<"*"@"*">" ]] || fail "Maintainer is not 'Name <email>': $(field Maintainer)"
 [[ -n $(field Description) ]] || fail "no Description"
 depends=$(field Depends)
-# graspbox-cli links libc, libstdc++, assimp, yaml-cpp, urdfdom and OMPL dynamically: their
+# graspbox-cli's info and plan load meshes (assimp), scene and hand files (yaml-cpp) and URDF
+# (urdfdom), check collisions (FCL) and build hulls (qhull), all from shared libraries: their
 # packages must appear, with versions from the libraries' shlibs/symbols files.
-for lib in libc6 libstdc++6 libassimp libyaml-cpp liburdfdom-model libompl; do
+for lib in libc6 libstdc++6 libassimp libyaml-cpp liburdfdom-model libfcl libqhull-r; do
   [[ $depends == *"$lib"* ]] || fail "Depends lacks $lib: $depends"
 done
 if [[ $gui == ON ]]; then
