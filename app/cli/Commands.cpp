@@ -7,6 +7,7 @@
 
 #include "planner/GraspPlanner.h"
 #include "planner/InfoReport.h"
+#include "planner/MotionPlanner.h"
 #include "util/Error.h"
 
 namespace graspbox::cli {
@@ -62,6 +63,20 @@ Commands::Commands(CLI::App& app) : app_(app)
   plan->add_option("--trace", plan_.trace, "write every step of the search to this JSON file");
   plan->add_flag("--json", json_, "print one JSON object (keys in docs/cli.md)");
   handlers_.push_back({plan, [this] { return this->plan(); }});
+
+  CLI::App* path = app.add_subcommand("path", "plan a grasp (or read one) and the motion to it: intermediate "
+                                              "goal, OMPL planner around the table, approach, closing");
+  models_.add(path);
+  path->add_option("--grasp", path_.grasp, "a `plan --json` file to use instead of planning a grasp");
+  path->add_option("--start", path_.start, "start posture: a scene file whose initial_posture is used");
+  path->add_option("--planner", path_.planner, "prm, lazyprm or rrtconnect")
+    ->check(CLI::IsMember({"prm", "lazyprm", "rrtconnect"}));
+  path->add_option("--time", path_.time, "planning time limit in s")->check(CLI::PositiveNumber);
+  path->add_option("--seed", plan_.seed, "seed of the grasp search and the path planner");
+  path->add_option("--style", plan_.style, "force a grasp style");
+  path->add_option("--trajectory", path_.trajectory, "write the trajectory as CSV to this file");
+  path->add_flag("--json", json_, "print one JSON object (keys in docs/path.md)");
+  handlers_.push_back({path, [this] { return this->path(); }});
 }
 
 namespace {
@@ -111,6 +126,67 @@ int Commands::plan()
   {
     std::cerr << "graspbox-cli: no grasp found (" << statusName(result.search.status) << ")\n";
     return 3;
+  }
+  return 0;
+}
+
+int Commands::path()
+{
+  const Workspace ws = loadWorkspace(models_.request());
+  Eigen::VectorXd start = ws.initialPosture;
+  if (!path_.start.empty())
+  {
+    WorkspaceRequest sr;
+    sr.sceneFile = path_.start;
+    start = loadWorkspace(sr).initialPosture;
+    if (start.size() != ws.robot->dof())
+      throw Error(path_.start + ": its robot does not match");
+  }
+  Grasp grasp;
+  if (!path_.grasp.empty())
+  {
+    grasp = loadGraspJson(path_.grasp, ws);
+  }
+  else
+  {
+    PlanRequest request;
+    request.search.seed = plan_.seed;
+    request.search.style = plan_.style;
+    const PlanResult plan = planGrasp(ws, request);
+    if (!plan.search.found())
+    {
+      std::cerr << "graspbox-cli: no grasp found (" << statusName(plan.search.status) << "), so no path\n";
+      return 3;
+    }
+    grasp = plan.search.grasps.front();
+  }
+  PathRequest request;
+  request.planner = parsePlanner(path_.planner);
+  request.timeLimit = path_.time;
+  request.seed = plan_.seed;
+  const PathResult result = planGraspPath(ws, grasp, start, request);
+  if (!path_.trajectory.empty())
+    writeFileOrThrow(path_.trajectory, trajectoryToCsv(*ws.robot, result.trajectory));
+  if (json_)
+  {
+    std::cout << pathResultToJson(*ws.robot, result, true);
+  }
+  else
+  {
+    std::cout << "planner: " << path_.planner << "\nstatus: " << pathStatusName(result.status) << "\n";
+    if (!result.reason.empty())
+      std::cout << "reason: " << result.reason << "\n";
+    for (const PathSegment& s : result.segments)
+      std::cout << "segment " << s.name << ": " << s.waypoints.size() << " waypoints\n";
+    if (!result.trajectory.empty())
+      std::cout << "trajectory: " << result.trajectory.size() << " points, " << result.trajectory.back().t << " s\n";
+    std::cout << "roadmap: " << result.roadmap.vertices.size() << " vertices, " << result.roadmap.edges.size()
+              << " edges\n";
+  }
+  if (result.status != PathStatus::Found)
+  {
+    std::cerr << "graspbox-cli: no path (" << pathStatusName(result.status) << "): " << result.reason << "\n";
+    return result.status == PathStatus::InvalidStart || result.status == PathStatus::InvalidGoal ? 1 : 3;
   }
   return 0;
 }

@@ -33,6 +33,7 @@ private:
   int info();
   int closure();
   int plan();
+  int path();
 
   CLI::App& app_;
   ModelOptions models_;
@@ -48,6 +49,12 @@ private:
     std::string trace;
     std::string finalTest = "fast";
   } plan_;
+  struct PathOptions
+  {
+    std::string planner = "prm";
+    double time = 2.0;
+    std::string grasp, trajectory, start;
+  } path_;
   std::vector<std::pair<CLI::App*, std::function<int()>>> handlers_;
 };
 

@@ -1,0 +1,20 @@
+#pragma once
+// The approach path of a planned grasp (paper Sec. V) through the planner facade: the grasp comes
+// from planGrasp, or from a `plan --json` file.
+#include <string>
+
+#include "path/ApproachPlanner.h"
+#include "planner/Workspace.h"
+#include "search/GraspSearch.h"
+
+namespace graspbox {
+
+/// Plans from `start` to the grasp's final posture in the workspace (table, object).
+PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
+  const PathRequest& request);
+
+/// Reads the best grasp of a `graspbox-cli plan --json` document (keys `joints`, `palm_pose`,
+/// `intermediate_palm_pose`, `contacts`). Throws LoadError naming the file.
+Grasp loadGraspJson(const std::string& file, const Workspace& ws);
+
+}  // namespace graspbox
