@@ -294,7 +294,7 @@ def build_robot():
         Joint("thumb_rot", "revolute", "palm", "thumb_base", xyz=THUMB_BASE, axis=(-1, 0, 0),
               lower=0.0, upper=1.65, velocity=3.0, effort=2),
         Joint("thumb_abd", "revolute", "thumb_base", "thumb_metacarpal", rpy=(0, 0, -PI / 4), axis=(0, 0, 1),
-              lower=-0.4, upper=1.2, velocity=3.0, effort=2),
+              lower=-1.7, upper=1.2, velocity=3.0, effort=2),
         Joint("thumb_flex1", "revolute", "thumb_metacarpal", "thumb_proximal", xyz=(l0, 0, 0), axis=(0, -1, 0),
               lower=-0.2, upper=1.4, velocity=3.0, effort=2),
         Joint("thumb_flex2", "revolute", "thumb_proximal", "thumb_middle", xyz=(l1, 0, 0), axis=(0, -1, 0),
@@ -525,22 +525,23 @@ def style_defs():
                   free={"thumb": ["thumb_rot", "thumb_abd", "thumb_flex1", "thumb_flex2"], "index": ["index_flex1", "index_flex2"],
                         "middle": ["middle_flex1", "middle_flex2"], "third": ["third_flex1", "third_flex2"]}))
 
-    # 229: a cylinder up to 0.07 in diameter lying in the palm across it (GRC x = palm y, 0.5),
-    # fingers curled over it from the finger side, the thumb round it from the wrist side; d_r = +z.
-    c = [0.050, 0.0, zp + GRC_CLEARANCE + 0.035]
-    ring = 0.035 + 0.008
-
-    def on_ring(deg, y):
-        a = math.radians(deg)
-        return [c[0] + ring * math.cos(a), y, c[2] + ring * math.sin(a)]
-
+    # 229: a cylinder up to 0.07 in diameter lying across the palm (GRC x = palm y, 0.5), its axis
+    # 0.01 towards the fingers from the palm centre; d_r = +z. Only the fingertips are contacts, so
+    # the digits must surround the cylinder's cross-section for the contact normals to balance:
+    # the index tip on the far side below the axis (about -7 deg, 0 deg = palm +x, 90 deg = palm
+    # +z), the middle at about 15 deg, the third curled over to about 40 deg, and the thumb swung
+    # back (thumb_abd near its lower limit) onto the wrist side at about 166 deg, closing with
+    # thumb_flex1. The posture was chosen on a grid so that every link clears a cylinder of the
+    # GRC's size by >= 4 mm and each tip is 3-6 mm from it (check_enveloping_clearance reports it).
+    c = [0.010, 0.0, zp + GRC_CLEARANCE + 0.035]
     S.append(dict(id=229, name="full palmar prehension", type="enveloping", m_max=3.0,
                   grc=(c, ROT_Z90, [0.5, 0.07, 0.07], [0, 0, 1]), fingers=["thumb", "index", "middle", "third"],
-                  targets={"thumb": [c[0] - 0.035 - 0.0095, -0.012, c[2] + 0.015],
-                           "index": on_ring(105, -0.027), "middle": on_ring(110, 0.0), "third": on_ring(100, 0.027)},
-                  fixed={"thumb_rot": 1.55, "index_abd": 0.0, "middle_abd": 0.0, "third_abd": 0.0},
-                  free={"thumb": ["thumb_rot", "thumb_abd", "thumb_flex1", "thumb_flex2"], "index": ["index_flex1", "index_flex2"],
-                        "middle": ["middle_flex1", "middle_flex2"], "third": ["third_flex1", "third_flex2"]}))
+                  closing_joints={"thumb": "thumb_flex1"},
+                  fixed={"thumb_rot": 0.8, "thumb_abd": -1.6, "thumb_flex1": 0.6, "thumb_flex2": 1.05,
+                         "index_abd": -0.3, "index_flex1": 0.625, "index_flex2": 1.4,
+                         "middle_abd": -0.3, "middle_flex1": 0.725, "middle_flex2": 1.15,
+                         "third_abd": -0.3, "third_flex1": 1.4, "third_flex2": 0.425},
+                  free={}))
     return S
 
 

@@ -530,7 +530,7 @@
     <child link="thumb_metacarpal"/>
     <origin xyz="0 0 0" rpy="0 0 -0.785398163397"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-0.4" upper="1.2" velocity="3" effort="2"/>
+    <limit lower="-1.7" upper="1.2" velocity="3" effort="2"/>
   </joint>
   <joint name="thumb_flex1" type="revolute">
     <parent link="thumb_metacarpal"/>

@@ -57,13 +57,13 @@ styles:
     fingers: [thumb, index, middle, third]
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2, middle: middle_flex2, third: third_flex2}
-    reference_posture: {thumb_rot: 0.8897, thumb_abd: -0.4, thumb_flex1: 1.4, thumb_flex2: 0.3123, thumb_flex3: 0.3123, index_abd: 0, index_flex1: 1.118, index_flex2: 0.6204, index_flex3: 0.6204, middle_abd: 0, middle_flex1: 1.0797, middle_flex2: 0.6785, middle_flex3: 0.6785, third_abd: 0, third_flex1: 1.1155, third_flex2: 0.6314, third_flex3: 0.6314}
+    reference_posture: {thumb_rot: 1.0893, thumb_abd: -0.5547, thumb_flex1: 0.9657, thumb_flex2: 0.6101, thumb_flex3: 0.6101, index_abd: 0, index_flex1: 1.118, index_flex2: 0.6204, index_flex3: 0.6204, middle_abd: 0, middle_flex1: 1.0797, middle_flex2: 0.6785, middle_flex3: 0.6785, third_abd: 0, third_flex1: 1.1155, third_flex2: 0.6314, third_flex3: 0.6314}
   - id: 229
     name: full palmar prehension
     type: enveloping
     m_max: 3
-    grc: {position: [0.05, 0, 0.0505], rpy: [0, 0, 1.57079632679], edges: [0.5, 0.07, 0.07], approach: [0, 0, 1]}
+    grc: {position: [0.01, 0, 0.0505], rpy: [0, 0, 1.57079632679], edges: [0.5, 0.07, 0.07], approach: [0, 0, 1]}
     fingers: [thumb, index, middle, third]
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
-    closing_joints: {thumb: thumb_abd, index: index_flex2, middle: middle_flex2, third: third_flex2}
-    reference_posture: {thumb_rot: 0.9337, thumb_abd: -0.4, thumb_flex1: 1.1892, thumb_flex2: 0.6256, thumb_flex3: 0.6256, index_abd: 0, index_flex1: 1.4839, index_flex2: 0.3342, index_flex3: 0.3342, middle_abd: 0, middle_flex1: 1.364, middle_flex2: 0.5499, middle_flex3: 0.5499, third_abd: 0, third_flex1: 1.6, third_flex2: 0.1196, third_flex3: 0.1196}
+    closing_joints: {thumb: thumb_flex1, index: index_flex2, middle: middle_flex2, third: third_flex2}
+    reference_posture: {thumb_rot: 0.8, thumb_abd: -1.6, thumb_flex1: 0.6, thumb_flex2: 1.05, thumb_flex3: 1.05, index_abd: -0.3, index_flex1: 0.625, index_flex2: 1.4, index_flex3: 1.4, middle_abd: -0.3, middle_flex1: 0.725, middle_flex2: 1.15, middle_flex3: 1.15, third_abd: -0.3, third_flex1: 1.4, third_flex2: 0.425, third_flex3: 0.425}
