@@ -9,7 +9,7 @@ _graspbox_cli()
   cmd=
   for ((i = 1; i < COMP_CWORD; i++)); do
     case ${COMP_WORDS[i]} in
-      info | plan | closure) cmd=${COMP_WORDS[i]}; break ;;
+      info | plan | path | closure) cmd=${COMP_WORDS[i]}; break ;;
     esac
   done
 
@@ -17,10 +17,12 @@ _graspbox_cli()
     --scene) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --robot) COMPREPLY=($(compgen -f -X '!*.urdf' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --hand) COMPREPLY=($(compgen -f -X '!*.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
-    --contacts) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")); return ;;
-    --object | --trace) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    --contacts | --grasp) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")); return ;;
+    --start) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
+    --object | --trace | --trajectory) COMPREPLY=($(compgen -f -- "$cur")); return ;;
     --package-path) COMPREPLY=($(compgen -d -- "$cur")); return ;;
     --final-test) COMPREPLY=($(compgen -W "fast combination" -- "$cur")); return ;;
+    --planner) COMPREPLY=($(compgen -W "prm lazyprm rrtconnect" -- "$cur")); return ;;
     --mass | --scale | --style | --seed | --count | --samples | --time) return ;;
   esac
 
@@ -29,8 +31,9 @@ _graspbox_cli()
   case $cmd in
     info) words="$model --json --help" ;;
     plan) words="$model --style --seed --count --samples --time --final-test --trace --json --help" ;;
+    path) words="$model --grasp --start --planner --time --seed --style --trajectory --json --help" ;;
     closure) words="--contacts --json --help" ;;
-    *) words="info plan closure --verbose --version --help" ;;
+    *) words="info plan path closure --verbose --version --help" ;;
   esac
   COMPREPLY=($(compgen -W "$words" -- "$cur"))
 }

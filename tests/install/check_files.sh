@@ -39,20 +39,31 @@ grep -q "^\.TH GRASPBOX\\\\-CLI 1 .*\"Graspbox $version\"" "$share/man/man1/gras
   || fail "graspbox-cli.1 does not carry version $version"
 ok "man page version $version"
 
-# The completion offers exactly the options each command's --help lists.
+# The completion offers exactly the commands `graspbox-cli --help` lists, and for each command the
+# options its --help lists.
 completions() { # words typed so far -> the completions of an empty next word
   bash -c 'source "$1"; shift; COMP_WORDS=("$@" ""); COMP_CWORD=$#; _graspbox_cli; printf "%s\n" "${COMPREPLY[@]}"' \
     _ "$share/bash-completion/completions/graspbox-cli" graspbox-cli "$@" | sort -u
 }
 help_options() { "$prefix/bin/graspbox-cli" "$@" --help | grep -o -- '--[a-z][a-z-]*' | sort -u; }
-for c in info plan closure; do
+commands=$("$prefix/bin/graspbox-cli" --help | sed -n '/^Subcommands:/,$p' | sed -n 's/^  \([a-z][a-z-]*\) .*/\1/p' | sort -u)
+[[ -n $commands ]] || fail "graspbox-cli --help lists no commands"
+[[ $(completions | grep -v -- '^-') == "$commands" ]] \
+  || fail "completion offers the commands [$(completions | grep -v -- '^-' | tr '\n' ' ')], --help lists [$(echo $commands)]"
+for c in $commands; do
   want=$(help_options "$c")
   got=$(completions "$c" | grep -- '^--')
   [[ $got == "$want" ]] || fail "completion of '$c' offers [$(echo $got)], its --help lists [$(echo $want)]"
 done
-[[ $(completions | grep -v -- '^-' | tr '\n' ' ') == "closure info plan " ]] || fail "completion of the commands: $(completions)"
 [[ $(completions plan --final-test | tr '\n' ' ') == "combination fast " ]] || fail "completion of --final-test"
-ok "bash completion matches the --help of info, plan and closure"
+ok "bash completion matches --help: commands $(echo $commands), and each one's options"
+
+# The man page describes every command.
+section=$(sed -n '/^\.SH COMMANDS/,/^\.SH OPTIONS/p' "$share/man/man1/graspbox-cli.1")
+for c in $commands; do
+  grep -q "^\.B $c\$" <<<"$section" || fail "graspbox-cli.1 does not describe the command '$c' under COMMANDS"
+done
+ok "graspbox-cli.1 describes every command"
 
 # Validators: each runs where its tool is installed (Debian: desktop-file-utils, appstream, groff-base,
 # shared-mime-info, libglib2.0-bin); a missing tool is reported, not hidden.
