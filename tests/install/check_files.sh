@@ -65,6 +65,24 @@ for c in $commands; do
 done
 ok "graspbox-cli.1 describes every command"
 
+# Every option a --help lists is in the man page (troff spells "--a-b" as "\-\-a\-b").
+man_has_options() { # MAN_PAGE HELP_TEXT
+  local o
+  for o in $(grep -o -- '--[a-z][a-z-]*' <<<"$2" | sort -u); do
+    grep -qF -- "${o//-/\\-}" "$1" || fail "$(basename "$1") does not mention $o"
+  done
+}
+for c in "" $commands; do
+  man_has_options "$share/man/man1/graspbox-cli.1" "$("$prefix/bin/graspbox-cli" $c --help)"
+done
+if [[ $gui == ON ]]; then
+  man_has_options "$share/man/man1/graspbox.1" "$("$prefix/bin/graspbox" --help)"
+  if "$prefix/bin/graspbox" --help | grep -q -- --headless; then
+    man_has_options "$share/man/man1/graspbox.1" "$("$prefix/bin/graspbox" --headless --help)"
+  fi
+fi
+ok "the man pages mention every option of the --help texts"
+
 # Validators: each runs where its tool is installed (Debian: desktop-file-utils, appstream, groff-base,
 # shared-mime-info, libglib2.0-bin); a missing tool is reported, not hidden.
 missing=()
