@@ -401,3 +401,37 @@ TEST(BuiltinModel, VaseNeckRegionHasThePapersOcp)
   const ObjectConvexPolygon ocp = computeOcp(vase.mesh, b);
   EXPECT_TRUE(test::isApprox(ocp.e_o, Eigen::Vector3d(0.22, 0.067, 0.067), 1e-6));
 }
+
+TEST(BuiltinModel, FullPalmarPostureClearsACylinderOfItsGrcSizeWithTipsClose)
+{
+  // Style 229 grips a cylinder as wide as its GRC's cross-section (0.07) lying along the GRC's long
+  // edge. The reference posture must not put any link inside such a cylinder (else closing starts
+  // inside the object), and each fingertip must be within a few millimetres of it (else the
+  // posture does not wrap it). Distances by FCL on the exact mesh of a 64-sided cylinder, whose
+  // inscribed radius is within 0.05 mm of the nominal one.
+  const GraspStyle& s = *hand().style(229);
+  auto model = std::make_shared<const RobotModel>(robot());
+  CollisionWorld world(model);
+  const double radius = 0.5 * std::min(s.grc.edges[1], s.grc.edges[2]);
+  const Mesh cyl = makeCylinder(radius, s.grc.edges[0], 64);  // axis z
+  world.setJointValues(applyPosture(*model, model->neutral(), s.referencePosture));
+  const auto poses = world.linkPoses();
+  Eigen::Isometry3d axisToGrc = Eigen::Isometry3d::Identity();
+  axisToGrc.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // z -> GRC x
+  world.setObject(cyl, {}, poses[hand().palmLinkIndex] * s.grc.pose() * axisToGrc);
+  DistanceRequest dr;
+  dr.useConvexPieces = false;
+  for (const FingerDescription& f : hand().fingers)
+    for (int j : f.jointIndices)
+    {
+      const int link = model->joint(j).childLink;
+      const DistanceResult d = world.linkObjectDistance(link, dr);
+      ASSERT_TRUE(d.valid()) << model->link(link).name;
+      EXPECT_GT(d.distance, 0.003) << model->link(link).name;
+      const bool tip = model->link(link).name.find("_tip") != std::string::npos;
+      if (tip)
+        EXPECT_LT(d.distance, 0.008) << model->link(link).name;
+    }
+  const DistanceResult palm = world.linkObjectDistance(hand().palmLinkIndex, dr);
+  EXPECT_GT(palm.distance, 0.002);
+}
