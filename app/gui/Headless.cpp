@@ -60,14 +60,32 @@ void usage(std::ostream& out)
          "docs/headless.md\n";
 }
 
-bool displayWorks(const std::string& name)
+/// Opens an X connection. Connecting to Xvfb fails now and then on a loaded machine (EAGAIN or a
+/// reset, seen in about one attempt in ten here), so it is tried up to 50 times, 20 ms apart.
+Display* openDisplay(const std::string& name)
 {
-  Display* d = XOpenDisplay(name.c_str());
-  if (!d)
-    return false;
-  XCloseDisplay(d);
-  return true;
+  for (int attempt = 0; attempt < 50; ++attempt)
+  {
+    if (Display* d = XOpenDisplay(name.c_str()))
+      return d;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return nullptr;
 }
+
+/// The X connection of the run, closed at exit.
+struct DisplayConnection
+{
+  Display* display = nullptr;
+  DisplayConnection() = default;
+  DisplayConnection(const DisplayConnection&) = delete;
+  DisplayConnection& operator=(const DisplayConnection&) = delete;
+  ~DisplayConnection()
+  {
+    if (display)
+      XCloseDisplay(display);
+  }
+};
 
 std::string findOnPath(const std::string& program)
 {
@@ -398,11 +416,14 @@ int runHeadless(int argc, char** argv)
   }
 
   // An X server: the caller's, or a private Xvfb for this run.
+  // Declared before the connection, so the connection closes before the server stops.
   PrivateXvfb xvfb;
+  DisplayConnection connection;
   const char* display = std::getenv("DISPLAY");
   if (display && *display)
   {
-    if (!displayWorks(display))
+    connection.display = openDisplay(display);
+    if (!connection.display)
       return renderImpossible(opt,
         std::string("cannot open the X display '") + display +
           "' (unset DISPLAY to let graspbox start its own Xvfb)");
@@ -414,7 +435,8 @@ int runHeadless(int argc, char** argv)
     if (name.empty())
       return renderImpossible(opt, error);
     ::setenv("DISPLAY", name.c_str(), 1);
-    if (!displayWorks(name))
+    connection.display = openDisplay(name);
+    if (!connection.display)
       return renderImpossible(opt, "the private Xvfb on " + name + " accepts no connection");
     if (!opt.quiet)
       std::cout << "graspbox: started Xvfb on display " << name << " for this run\n";
@@ -426,6 +448,7 @@ int runHeadless(int argc, char** argv)
   {
     graspbox::ui::ScenarioRunOptions run;
     run.outputDir = opt.output;
+    run.displayId = connection.display;
     if (!opt.quiet)
       run.log = [&sc](const std::string& line) { std::cout << sc.name << ": " << line << "\n"; };
     graspbox::ui::ScenarioRunResult result;

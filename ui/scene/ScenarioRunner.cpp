@@ -7,9 +7,14 @@
 #include "scene/WorkspaceScene.h"
 
 #include <vtkCamera.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -65,6 +70,16 @@ public:
     : sc_(sc)
     , options_(options)
   {
+  }
+  Runner(const Runner&) = delete;
+  Runner& operator=(const Runner&) = delete;
+  ~Runner()
+  {
+    if (window_)
+    {
+      window_->RemoveRenderer(scene_.renderer());
+      window_->Finalize();
+    }
   }
 
   ScenarioRunResult run()
@@ -250,11 +265,42 @@ private:
     updateOverlays();
     applyCamera();
     const std::string file = (fs::path(options_.outputDir) / name).string();
-    std::string error;
-    if (!scene_.renderToPng(file, sc_.width, sc_.height, &error))
-      throw RenderError("render of " + name + " failed: " + error);
+    render(file);
     log("wrote " + file);
     return file;
+  }
+
+  /// One offscreen window for the whole scenario (one X connection), as GraspScene::renderToPng
+  /// draws: no multisampling, no FXAA, the back buffer read as RGB.
+  void render(const std::string& file)
+  {
+    if (!window_)
+    {
+      const char* display = std::getenv("DISPLAY");
+      if (!options_.displayId && (!display || !*display))
+        throw RenderError(
+          "no X display (DISPLAY is not set): offscreen rendering needs an X server such as Xvfb");
+      window_ = vtkSmartPointer<vtkRenderWindow>::New();
+      if (options_.displayId)
+        window_->SetDisplayId(options_.displayId);
+      window_->SetOffScreenRendering(1);
+      window_->SetMultiSamples(0);
+      window_->SetSize(sc_.width, sc_.height);
+      window_->AddRenderer(scene_.renderer());
+    }
+    scene_.renderer()->ResetCameraClippingRange();
+    window_->Render();
+    auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+    grab->SetInput(window_);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    auto writer = vtkSmartPointer<vtkPNGWriter>::New();
+    writer->SetFileName(file.c_str());
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->Write();
+    if (writer->GetErrorCode() != 0)
+      throw RenderError("cannot write " + file);
   }
 
   void step(const ScenarioStep& s)
@@ -500,7 +546,8 @@ private:
   std::optional<std::vector<std::string>> layers_;
   std::vector<ObjectConvexPolygon> ocps_;
   bool ocpsShown_ = false;
-  std::vector<int> grcStyles_; ///< GRCs shown: these styles; empty: every style
+  vtkSmartPointer<vtkRenderWindow> window_; ///< created at the first screenshot
+  std::vector<int> grcStyles_;              ///< GRCs shown: these styles; empty: every style
   double mu_ = 0.5;
   int coneEdges_ = 8;
   std::uint64_t planSeed_ = 1;

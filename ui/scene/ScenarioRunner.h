@@ -26,6 +26,11 @@ struct ScenarioRunOptions
   std::string outputDir = "."; ///< created when missing
   /// Progress lines ("plan: found style 229 after 12 samples", "wrote x.png"); may be empty.
   std::function<void(const std::string&)> log;
+  /// An open X connection (Xlib Display*) to render on, kept by the caller until runScenario
+  /// returns; one render window on it serves every screenshot. Null: VTK opens the display named
+  /// by $DISPLAY itself (which aborts when that fails). Opening a connection to Xvfb fails now and
+  /// then on a loaded machine (EAGAIN), so the headless mode opens it with retries and passes it.
+  void* displayId = nullptr;
 };
 
 struct ScenarioRunResult
