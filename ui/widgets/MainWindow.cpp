@@ -19,6 +19,7 @@
 #include "util/Log.h"
 #include "util/Version.h"
 #include "widgets/Document.h"
+#include "widgets/PlannerPanel.h"
 #include "widgets/PosturePanel.h"
 #include "widgets/SceneView.h"
 
@@ -36,6 +37,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   postureDock->setObjectName("postureDock");
   postureDock->setWidget(posture_);
   addDockWidget(Qt::RightDockWidgetArea, postureDock);
+
+  planner_ = new PlannerPanel(doc_, view_, this);
+  auto* plannerDock = new QDockWidget("Planner", this);
+  plannerDock->setObjectName("plannerDock");
+  plannerDock->setWidget(planner_);
+  addDockWidget(Qt::LeftDockWidgetArea, plannerDock);
 
   log_ = new QPlainTextEdit(this);
   log_->setReadOnly(true);
@@ -59,7 +66,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   if (!settings.contains("window/geometry"))
   {
     resize(1280, 860);
-    resizeDocks({postureDock}, {380}, Qt::Horizontal);
+    resizeDocks({postureDock, plannerDock}, {380, 360}, Qt::Horizontal);
     resizeDocks({logDock}, {140}, Qt::Vertical);
   }
   statusBar()->showMessage("Ready");

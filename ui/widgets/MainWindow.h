@@ -12,6 +12,7 @@ namespace graspbox::ui {
 
 class Document;
 class GraspScene;
+class PlannerPanel;
 class PosturePanel;
 class SceneView;
 
@@ -25,6 +26,7 @@ public:
   Document* document() const { return doc_; }
   SceneView* sceneView() const { return view_; }
   PosturePanel* posturePanel() const { return posture_; }
+  PlannerPanel* plannerPanel() const { return planner_; }
   /// Loads the built-in default scene, or a scene file; shows a dialog on failure.
   bool openScene(const QString& file = {});
   bool openRobot(const QString& urdf, const QString& handFile = {});
@@ -44,6 +46,7 @@ private:
   Document* doc_ = nullptr;
   SceneView* view_ = nullptr;
   PosturePanel* posture_ = nullptr;
+  PlannerPanel* planner_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QMenu* recentMenu_ = nullptr;
 };

@@ -32,6 +32,16 @@ SceneView::~SceneView() = default;
 void SceneView::onWorkspaceChanged()
 {
   showWorkspace(*scene_, doc_->workspace());
+  try
+  {
+    showOcps(*scene_, doc_->workspace(), workspaceOcps(doc_->workspace()));
+  }
+  catch (const std::exception&)
+  {
+    scene_->setOcps({});  // an object that cannot be split: no OCPs to show
+  }
+  scene_->setGrcs({});
+  scene_->setContacts({});
   scene_->setCamera(CameraPreset::Iso);
   render();
 }

@@ -1,0 +1,182 @@
+// The main window driven like a user would: open the default scene, move a joint slider, plan and
+// cancel, step through the search trace, export the view. Needs an X display (Xvfb in CI).
+#include <cstdlib>
+
+#include <QApplication>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QImage>
+#include <QLabel>
+#include <QSpinBox>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QVTKOpenGLNativeWidget.h>
+#include <QtTest>
+
+#include "model/Kinematics.h"
+#include "widgets/Document.h"
+#include "widgets/MainWindow.h"
+#include "widgets/PlannerPanel.h"
+#include "widgets/PosturePanel.h"
+#include "widgets/SceneView.h"
+
+using namespace graspbox;
+using namespace graspbox::ui;
+
+class GuiTest : public QObject
+{
+  Q_OBJECT
+  MainWindow* w = nullptr;
+
+  QString shot(const QString& name)
+  {
+    const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
+    QDir().mkpath(dir);
+    return dir + "/" + name;
+  }
+
+private slots:
+  void initTestCase()
+  {
+    w = new MainWindow;
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QVERIFY(w->openScene());
+    QTest::qWait(200);
+  }
+
+  void defaultSceneIsLoaded()
+  {
+    const Workspace& ws = w->document()->workspace();
+    QVERIFY(ws.robot);
+    QCOMPARE(ws.robot->dof(), 24);
+    QVERIFY(ws.object.has_value());
+    QCOMPARE(ws.environment.size(), std::size_t(1));
+  }
+
+  void movingAJointSliderMovesTheModel()
+  {
+    const RobotModel& robot = *w->document()->workspace().robot;
+    const int joint = robot.jointIndex("r_elbow_pitch");
+    QVERIFY(joint >= 0);
+    const int v = robot.joint(joint).variable;
+    QSlider* s = w->posturePanel()->slider(v);
+    QVERIFY(s);
+    const double lo = robot.joint(joint).lower, hi = robot.joint(joint).upper;
+    s->setValue(s->maximum() / 4);  // a quarter of the way from the lower limit
+    QCOMPARE(w->document()->posture()[v], lo + (hi - lo) * 0.25);
+    // The spin box follows, in degrees.
+    QDoubleSpinBox* spin = w->posturePanel()->spinBox(v);
+    QVERIFY(std::abs(spin->value() - (lo + (hi - lo) * 0.25) * 180.0 / M_PI) < 0.06);
+    // Typing into the spin box moves the model too; a mimic joint follows its leader.
+    const int lead = robot.jointIndex("index_flex2");
+    const int mim = robot.jointIndex("index_flex3");
+    w->posturePanel()->spinBox(robot.joint(lead).variable)->setValue(45.0);
+    QVERIFY(std::abs(w->document()->posture()[robot.joint(lead).variable] - M_PI / 4) < 1e-9);
+    QVERIFY(std::abs(w->document()->posture()[robot.joint(mim).variable] - M_PI / 4) < 1e-9);
+    QVERIFY(!w->posturePanel()->slider(robot.joint(mim).variable)->isEnabled());
+    QVERIFY(w->grab().save(shot("posture.png")));
+  }
+
+  void planRunsOnAWorkerAndCanBeCancelled()
+  {
+    PlannerPanel* p = w->plannerPanel();
+    QSignalSpy done(p, &PlannerPanel::planFinished);
+    p->findChild<QSpinBox*>("samples")->setValue(100000);
+    p->findChild<QPushButton*>("planButton")->click();
+    QVERIFY(p->running());
+    // The window stays responsive while the worker runs: events are processed.
+    QTest::qWait(50);
+    p->findChild<QPushButton*>("cancelButton")->click();
+    QVERIFY(done.wait(20000));
+    QVERIFY(!p->running());
+    QVERIFY(p->result());
+    // Cancelled long before 100000 samples.
+    QVERIFY(p->result()->search.samples < 100000);
+  }
+
+  void planShowsStyleTableAndStepsThroughTheTrace()
+  {
+    PlannerPanel* p = w->plannerPanel();
+    QSignalSpy done(p, &PlannerPanel::planFinished);
+    p->findChild<QSpinBox*>("samples")->setValue(10);
+    p->findChild<QPushButton*>("planButton")->click();
+    QVERIFY(done.wait(60000));
+    auto* table = p->findChild<QTableWidget*>("styleTable");
+    QCOMPARE(table->rowCount(), 6);
+    bool found229 = false;
+    for (int r = 0; r < table->rowCount(); ++r)
+      if (table->item(r, 0)->text() == "229")
+        found229 = table->item(r, 1)->text() == "yes";
+    QVERIFY(found229);
+    auto* stepper = p->findChild<QSlider*>("stepper");
+    QVERIFY(stepper->maximum() > 5);
+    // Step to a palm-sample event: the document takes that event's posture.
+    const SearchTrace& trace = p->result()->trace;
+    int k = -1;
+    for (int i = 0; i < static_cast<int>(trace.size()); ++i)
+      if (trace[i].stage == SearchStage::PalmSample && trace[i].ok)
+      {
+        k = i;
+        break;
+      }
+    QVERIFY(k >= 0);
+    stepper->setValue(k);
+    QCOMPARE(p->currentEvent(), k);
+    QVERIFY((w->document()->posture() - trace[k].q).norm() < 1e-12);
+    QVERIFY(p->findChild<QLabel*>("eventLabel")->text().contains("palm_sample"));
+    QVERIFY(w->grab().save(shot("stepper.png")));
+  }
+
+  void exportedViewShowsTheScene()
+  {
+    const QString file = shot("view.png");
+    QVERIFY(w->exportView(file));
+    QImage img(file);
+    QVERIFY(!img.isNull());
+    // Not a blank frame: the robot, table and vase give many distinct colours.
+    QSet<QRgb> colours;
+    for (int y = 0; y < img.height(); y += 4)
+      for (int x = 0; x < img.width(); x += 4)
+        colours.insert(img.pixel(x, y));
+    QVERIFY2(colours.size() > 50, qPrintable(QString::number(colours.size())));
+  }
+
+  void badObjectShowsAnErrorAndKeepsTheWork()
+  {
+    // A dialog would block: the error path is checked through the document, which must keep
+    // the loaded object when a load fails.
+    const std::string before = w->document()->workspace().object->name;
+    QVERIFY_EXCEPTION_THROWN(w->document()->loadObject("/nonexistent/object.stl"), std::exception);
+    QCOMPARE(w->document()->workspace().object->name, before);
+  }
+
+  void cleanupTestCase()
+  {
+    delete w;
+  }
+};
+
+int main(int argc, char** argv)
+{
+  if (qEnvironmentVariableIsEmpty("DISPLAY"))
+  {
+    if (qEnvironmentVariable("CI") == "true")
+    {
+      fprintf(stderr, "test_gui: no DISPLAY in CI: run under xvfb-run\n");
+      return 1;
+    }
+    fprintf(stderr, "test_gui: no DISPLAY, skipped\n");
+    return 77;
+  }
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("GraspboxTest");
+  GuiTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_gui.moc"

@@ -1,0 +1,264 @@
+#include "widgets/PlannerPanel.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QThread>
+#include <QVBoxLayout>
+
+#include "scene/GraspScene.h"
+#include "scene/WorkspaceScene.h"
+#include "widgets/Document.h"
+#include "widgets/SceneView.h"
+
+namespace graspbox::ui {
+
+namespace {
+std::vector<SceneContact> sceneContacts(const std::vector<Contact>& cs)
+{
+  std::vector<SceneContact> out;
+  for (const Contact& c : cs)
+    out.push_back({c.position, c.normal});
+  return out;
+}
+}  // namespace
+
+PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
+  : QWidget(parent), doc_(doc), view_(view)
+{
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  seed_ = new QSpinBox(this);
+  seed_->setObjectName("seed");
+  seed_->setRange(0, 1000000000);
+  seed_->setValue(1);
+  samples_ = new QSpinBox(this);
+  samples_->setObjectName("samples");
+  samples_->setRange(1, 100000);
+  samples_->setValue(400);
+  style_ = new QComboBox(this);
+  style_->setObjectName("style");
+  form->addRow("Seed", seed_);
+  form->addRow("Palm samples", samples_);
+  form->addRow("Style", style_);
+  layout->addLayout(form);
+  auto* buttons = new QHBoxLayout;
+  planButton_ = new QPushButton("Plan", this);
+  planButton_->setObjectName("planButton");
+  cancelButton_ = new QPushButton("Cancel", this);
+  cancelButton_->setObjectName("cancelButton");
+  cancelButton_->setEnabled(false);
+  buttons->addWidget(planButton_);
+  buttons->addWidget(cancelButton_);
+  layout->addLayout(buttons);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  progress_->setTextVisible(false);
+  layout->addWidget(progress_);
+
+  styles_ = new QTableWidget(0, 3, this);
+  styles_->setObjectName("styleTable");
+  styles_->setHorizontalHeaderLabels({"Style", "Kept", "Reason"});
+  styles_->horizontalHeader()->setStretchLastSection(true);
+  styles_->verticalHeader()->hide();
+  styles_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  layout->addWidget(new QLabel("Style selection (eq. 1)", this));
+  layout->addWidget(styles_, 2);
+
+  grasps_ = new QTableWidget(0, 4, this);
+  grasps_->setObjectName("graspTable");
+  grasps_->setHorizontalHeaderLabels({"Epsilon", "n - f", "Face", "Sample"});
+  grasps_->verticalHeader()->hide();
+  grasps_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  grasps_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  layout->addWidget(new QLabel("Grasps (ranked by epsilon)", this));
+  layout->addWidget(grasps_, 1);
+
+  layout->addWidget(new QLabel("Search stepper", this));
+  auto* step = new QHBoxLayout;
+  auto* first = new QPushButton("|<", this);
+  auto* prev = new QPushButton("<", this);
+  auto* next = new QPushButton(">", this);
+  auto* last = new QPushButton(">|", this);
+  stepper_ = new QSlider(Qt::Horizontal, this);
+  stepper_->setObjectName("stepper");
+  stepper_->setRange(0, 0);
+  step->addWidget(first);
+  step->addWidget(prev);
+  step->addWidget(next);
+  step->addWidget(last);
+  layout->addWidget(stepper_);
+  layout->addLayout(step);
+  eventLabel_ = new QLabel("no trace", this);
+  eventLabel_->setObjectName("eventLabel");
+  eventLabel_->setWordWrap(true);
+  layout->addWidget(eventLabel_);
+  summary_ = new QPlainTextEdit(this);
+  summary_->setReadOnly(true);
+  layout->addWidget(summary_, 2);
+
+  connect(planButton_, &QPushButton::clicked, this, &PlannerPanel::plan);
+  connect(cancelButton_, &QPushButton::clicked, this, &PlannerPanel::cancel);
+  connect(stepper_, &QSlider::valueChanged, this, &PlannerPanel::showEvent);
+  connect(first, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->minimum()); });
+  connect(prev, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() - 1); });
+  connect(next, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() + 1); });
+  connect(last, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->maximum()); });
+  connect(grasps_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) { showGrasp(row); });
+  connect(doc_, &Document::workspaceChanged, this, [this] {
+    style_->clear();
+    style_->addItem("automatic (eq. 1)", 0);
+    if (doc_->hasWorkspace() && doc_->workspace().hand)
+      for (const GraspStyle& s : doc_->workspace().hand->styles)
+        style_->addItem(QString("%1 %2").arg(s.id).arg(QString::fromStdString(s.name)), s.id);
+  });
+}
+
+PlannerPanel::~PlannerPanel()
+{
+  if (worker_)
+  {
+    cancel();
+    worker_->wait();
+  }
+}
+
+void PlannerPanel::plan()
+{
+  if (worker_ || !doc_->hasWorkspace())
+    return;
+  PlanRequest request;
+  request.search.seed = static_cast<std::uint64_t>(seed_->value());
+  request.search.maxSamples = samples_->value();
+  if (const int id = style_->currentData().toInt(); id > 0)
+    request.search.style = id;
+  request.trace = true;
+  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
+  auto flag = cancelFlag_;
+  request.cancelled = [flag] { return flag->load(); };
+  // The worker gets its own copy of the workspace, so edits in the window cannot race with it.
+  auto ws = std::make_shared<Workspace>(doc_->workspace());
+  planButton_->setEnabled(false);
+  cancelButton_->setEnabled(true);
+  progress_->setRange(0, 0);  // busy
+  worker_ = QThread::create([this, ws, request] {
+    std::shared_ptr<PlanResult> result;
+    QString error;
+    try
+    {
+      result = std::make_shared<PlanResult>(planGrasp(*ws, request));
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+    }
+    QMetaObject::invokeMethod(this, [this, result, error] { onFinished(result, error); }, Qt::QueuedConnection);
+  });
+  worker_->start();
+}
+
+void PlannerPanel::cancel()
+{
+  if (cancelFlag_)
+    cancelFlag_->store(true);
+}
+
+void PlannerPanel::onFinished(std::shared_ptr<PlanResult> result, QString error)
+{
+  if (worker_)
+  {
+    worker_->wait();
+    worker_->deleteLater();
+    worker_ = nullptr;
+  }
+  planButton_->setEnabled(true);
+  cancelButton_->setEnabled(false);
+  progress_->setRange(0, 1);
+  progress_->setValue(1);
+  if (!result)
+  {
+    summary_->setPlainText("Planning failed: " + error);
+    emit planFinished(false);
+    return;
+  }
+  result_ = result;
+  const Workspace& ws = doc_->workspace();
+  const SearchResult& s = result_->search;
+  styles_->setRowCount(0);
+  for (const StyleVerdict& v : s.selection.verdicts)
+  {
+    const int r = styles_->rowCount();
+    styles_->insertRow(r);
+    styles_->setItem(r, 0, new QTableWidgetItem(QString::number(v.styleId)));
+    styles_->setItem(r, 1, new QTableWidgetItem(v.kept ? "yes" : "no"));
+    styles_->setItem(r, 2, new QTableWidgetItem(QString::fromStdString(v.reason)));
+  }
+  grasps_->setRowCount(0);
+  for (const Grasp& g : s.grasps)
+  {
+    const int r = grasps_->rowCount();
+    grasps_->insertRow(r);
+    grasps_->setItem(r, 0, new QTableWidgetItem(QString::number(g.closure.epsilon, 'g', 4)));
+    grasps_->setItem(r, 1, new QTableWidgetItem(QString::number(g.closure.ellipsoid.value, 'g', 4)));
+    grasps_->setItem(r, 2, new QTableWidgetItem(QString("%1/%2").arg(g.face).arg(g.rotation)));
+    grasps_->setItem(r, 3, new QTableWidgetItem(QString::number(g.sample)));
+  }
+  summary_->setPlainText(QString::fromStdString(planResultToText(ws, *result_)));
+  showOcps(view_->scene(), ws, s.ocps);
+  stepper_->setRange(0, std::max(0, static_cast<int>(result_->trace.size()) - 1));
+  if (!s.grasps.empty())
+    grasps_->selectRow(0);
+  else if (!result_->trace.empty())
+    stepper_->setValue(stepper_->maximum());
+  view_->render();
+  emit planFinished(s.found());
+}
+
+void PlannerPanel::showGrasp(int index)
+{
+  if (!result_ || index < 0 || index >= static_cast<int>(result_->search.grasps.size()))
+    return;
+  const Grasp& g = result_->search.grasps[index];
+  doc_->setPosture(g.q);
+  view_->scene().setContacts(sceneContacts(g.contacts));
+  showGrcs(view_->scene(), doc_->workspace(), g.q, {g.styleId});
+  view_->render();
+}
+
+void PlannerPanel::showEvent(int index)
+{
+  if (!result_ || index < 0 || index >= static_cast<int>(result_->trace.size()))
+    return;
+  event_ = index;
+  const SearchEvent& e = result_->trace[index];
+  if (e.q.size() == doc_->workspace().robot->dof())
+    doc_->setPosture(e.q);
+  view_->scene().setContacts(sceneContacts(e.contacts));
+  QString text = QString("%1 / %2  [%3] %4: %5")
+                   .arg(index + 1)
+                   .arg(result_->trace.size())
+                   .arg(stageName(e.stage))
+                   .arg(e.ok ? "ok" : "rejected")
+                   .arg(QString::fromStdString(e.reason));
+  if (e.sample >= 0)
+    text += QString("\nsample %1, offset (%2, %3, %4) mm")
+              .arg(e.sample)
+              .arg(e.delta.x() * 1000, 0, 'f', 1)
+              .arg(e.delta.y() * 1000, 0, 'f', 1)
+              .arg(e.delta.z() * 1000, 0, 'f', 1);
+  if (e.stage == SearchStage::Ellipsoid)
+    text += QString("\nn - f = %1 (δ_f = %2)").arg(e.value, 0, 'g', 4).arg(0.1);
+  eventLabel_->setText(text);
+  view_->render();
+}
+
+}  // namespace graspbox::ui

@@ -1,0 +1,72 @@
+#pragma once
+// The planner panel: seed, sample budget and style override; Plan runs the grasp search of core
+// on a worker thread (the window stays responsive; Cancel stops it); the result shows the
+// style-selection table, the grasps found and their verdicts; the search stepper walks through the
+// traced events (first, previous, next, last, a slider), showing each event's posture, contacts
+// and test values in the 3-D view.
+#include <atomic>
+#include <memory>
+
+#include <QWidget>
+
+#include "planner/GraspPlanner.h"
+
+class QLabel;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+class QComboBox;
+class QTableWidget;
+class QPlainTextEdit;
+class QProgressBar;
+class QThread;
+
+namespace graspbox::ui {
+
+class Document;
+class SceneView;
+
+class PlannerPanel : public QWidget
+{
+  Q_OBJECT
+public:
+  PlannerPanel(Document* doc, SceneView* view, QWidget* parent = nullptr);
+  ~PlannerPanel() override;
+
+  bool running() const { return worker_ != nullptr; }
+  const PlanResult* result() const { return result_.get(); }
+  /// Index of the event shown by the stepper, -1 when none.
+  int currentEvent() const { return event_; }
+
+public slots:
+  void plan();
+  void cancel();
+  void showEvent(int index);
+
+signals:
+  void planFinished(bool found);
+
+private:
+  void onFinished(std::shared_ptr<PlanResult> result, QString error);
+  void showGrasp(int index);
+
+  Document* doc_;
+  SceneView* view_;
+  QSpinBox* seed_;
+  QSpinBox* samples_;
+  QComboBox* style_;
+  QPushButton* planButton_;
+  QPushButton* cancelButton_;
+  QProgressBar* progress_;
+  QTableWidget* styles_;
+  QTableWidget* grasps_;
+  QSlider* stepper_;
+  QLabel* eventLabel_;
+  QPlainTextEdit* summary_;
+  QThread* worker_ = nullptr;
+  std::shared_ptr<std::atomic<bool>> cancelFlag_;
+  std::shared_ptr<PlanResult> result_;
+  int event_ = -1;
+};
+
+}  // namespace graspbox::ui
