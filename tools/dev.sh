@@ -21,21 +21,23 @@ configure_and_build() {
 case "$cmd" in
   run)
     packaging/install-deps.sh
-    configure_and_build "$build"
+    configure_and_build "$build" -DCMAKE_BUILD_TYPE=Release
     shift
     exec "$build/bin/graspbox" "$@"
     ;;
   test)
     packaging/install-deps.sh
     start=$(date +%s)
-    configure_and_build "$build"
+    # Release: no debug info, so the ~40 test executables link fast against the static core.
+    configure_and_build "$build" -DCMAKE_BUILD_TYPE=Release
     # Render and GUI tests need an X server: run the whole suite under Xvfb (Mesa llvmpipe).
     status=0
     xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir "$build" --output-on-failure -j "$jobs" || status=$?
     if [[ ${GRASPBOX_SKIP_ASAN:-0} != 1 ]]; then
       # Core and its unit tests again, under AddressSanitizer + UndefinedBehaviorSanitizer.
       configure_and_build "$build-asan" -DGRASPBOX_SANITIZE=ON -DGRASPBOX_BUILD_UI=OFF \
-        -DGRASPBOX_BUILD_BENCHMARKS=OFF -DCMAKE_BUILD_TYPE=Debug -DGRASPBOX_CLI_TESTS=OFF
+        -DGRASPBOX_BUILD_BENCHMARKS=OFF -DGRASPBOX_CLI_TESTS=OFF \
+        -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1"
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
         ctest --test-dir "$build-asan" -L unit --output-on-failure -j "$jobs" || status=$?
     fi
