@@ -330,7 +330,10 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   }
 
   const std::vector<int> armVars = independentOf(robot, hand.arm.variables);
+  const bool usePalm = request.palmContact && style.type == GraspType::Enveloping;
   std::vector<int> excluded;
+  if (usePalm)
+    excluded.push_back(hand.palmLinkIndex);
   for (const StyleFinger& sf : style.fingers)
     excluded.insert(excluded.end(), sf.contactLinkIndices.begin(), sf.contactLinkIndices.end());
   const Eigen::Isometry3d grcToPalm = style.grc.pose().inverse();
@@ -374,7 +377,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       const Eigen::Vector3d dpp = rng.uniformInBox(half);
       Eigen::Isometry3d grcPose = cand.grcPose;
       grcPose.translation() -= grcPose.linear() * dpp;
-      const Eigen::Isometry3d palmPose = grcPose * grcToPalm;
+      Eigen::Isometry3d palmPose = grcPose * grcToPalm;
       Eigen::VectorXd q;
       {
         StageTimer timer{res.timing.ikMs};
@@ -393,7 +396,58 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
         }
         q = ik.q;
       }
-      emit(SearchStage::PalmSample, true, "arm IK solved", sample, ci, -1, dpp, &q, nullptr, 0.0);
+      // Enveloping styles: bring the palm onto the object along the approach (a palm contact).
+      std::optional<Contact> palmContact;
+      if (usePalm)
+      {
+        StageTimer timer{res.timing.ikMs};
+        const Eigen::Vector3d dWorld = (grcPose.linear() * style.grc.approach).normalized();
+        DistanceRequest exactReq;
+        exactReq.useConvexPieces = false;
+        bool ok = true;
+        for (int it = 0; it < 4 && ok; ++it)
+        {
+          world.setJointValues(q);
+          const DistanceResult d = world.linkObjectDistance(hand.palmLinkIndex, exactReq);
+          if (!d.valid() || !(d.distance > 0.0))
+          {
+            ok = false;
+            break;
+          }
+          if (d.distance <= request.contactTolerance)
+          {
+            Contact c;
+            c.position = d.pointOnObject;
+            c.normal = -d.objectNormal;
+            c.link = hand.palmLinkIndex;
+            palmContact = c;
+            break;
+          }
+          // Move by the gap along d_r, less half the tolerance (the gap is measured along the
+          // nearest direction, which is no longer than the gap along d_r).
+          palmPose.translation() += dWorld * (d.distance - 0.5 * request.contactTolerance);
+          IkRequest req;
+          req.tipLink = hand.palmLinkIndex;
+          req.target = palmPose;
+          req.variables = armVars;
+          req.maxIterations = 40;
+          req.restarts = 0;
+          const IkResult ik = solveIk(robot, q, req, rng);
+          if (!ik.success)
+            ok = false;
+          else
+            q = ik.q;
+        }
+        if (!palmContact)
+        {
+          ++res.rejections.ik;
+          emit(SearchStage::PalmSample, false, "palm could not be brought onto the object", sample, ci, -1, dpp,
+            &q, nullptr, 0.0);
+          continue;
+        }
+      }
+      emit(SearchStage::PalmSample, true, palmContact ? "arm IK solved, palm on the object" : "arm IK solved",
+        sample, ci, -1, dpp, &q, nullptr, 0.0);
 
       // Fingers: sample Δp_i, finger IK, close until contact.
       std::vector<Contact> contacts;
@@ -492,6 +546,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
         ++res.rejections.finger;
         continue;
       }
+      if (palmContact)
+        contacts.push_back(*palmContact);
 
       // Collision of the whole robot (contact links may touch the object).
       {

@@ -93,6 +93,11 @@ struct SearchRequest
   double minPalmRange = 0.001;     ///< lower bound of the half range of Δp_p per axis, m
   double contactTolerance = 2e-3;  ///< finger closing: contact when within this distance, m
   bool useConvexPieces = true;     ///< coarse distances on convex hulls of the OCP regions
+  /// Enveloping styles also take the palm as a contact (Sec. III-A: in the digito-palmar and full
+  /// palmar prehensions the hand touches the object at the palm): after the arm IK of a palm
+  /// sample, the palm is moved along the approach d_r until it is within contactTolerance of the
+  /// object (arm IK again), and that contact joins the fingertips'.
+  bool palmContact = true;
   bool finalTestEveryCandidate = false;  ///< skip the ellipsoid pre-filter (benchmark baseline)
   ClosureParameters closure;       ///< mu, k, f_max, alpha, δ_f (mass, c and rho are set from the object)
   SearchTrace* trace = nullptr;    ///< when set, every step is appended

@@ -5,6 +5,8 @@
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QImage>
 #include <QLabel>
 #include <QSpinBox>
@@ -86,6 +88,10 @@ private slots:
     PlannerPanel* p = w->plannerPanel();
     QSignalSpy done(p, &PlannerPanel::planFinished);
     p->findChild<QSpinBox*>("samples")->setValue(100000);
+    // Fingertips only: with the built-in hand the search then finds no grasp and runs on until
+    // it is cancelled (docs/search.md).
+    auto* palm = p->findChild<QCheckBox*>("palmContact");
+    palm->setChecked(false);
     p->findChild<QPushButton*>("planButton")->click();
     QVERIFY(p->running());
     // The window stays responsive while the worker runs: events are processed.
@@ -96,6 +102,8 @@ private slots:
     QVERIFY(p->result());
     // Cancelled long before 100000 samples.
     QVERIFY(p->result()->search.samples < 100000);
+    QCOMPARE(p->result()->search.status, SearchStatus::Timeout);
+    palm->setChecked(true);
   }
 
   void planShowsStyleTableAndStepsThroughTheTrace()
@@ -103,6 +111,7 @@ private slots:
     PlannerPanel* p = w->plannerPanel();
     QSignalSpy done(p, &PlannerPanel::planFinished);
     p->findChild<QSpinBox*>("samples")->setValue(10);
+    QCOMPARE(p->findChild<QComboBox*>("style")->currentIndex(), 0);
     p->findChild<QPushButton*>("planButton")->click();
     QVERIFY(done.wait(60000));
     auto* table = p->findChild<QTableWidget*>("styleTable");
@@ -129,6 +138,13 @@ private slots:
     QVERIFY((w->document()->posture() - trace[k].q).norm() < 1e-12);
     QVERIFY(p->findChild<QLabel*>("eventLabel")->text().contains("palm_sample"));
     QVERIFY(w->grab().save(shot("stepper.png")));
+    // The vase is grasped (style 229): the grasp list has it and selecting it shows its posture.
+    auto* grasps = p->findChild<QTableWidget*>("graspTable");
+    QVERIFY(grasps->rowCount() >= 1);
+    grasps->setCurrentCell(-1, -1);
+    grasps->selectRow(0);
+    QVERIFY((w->document()->posture() - p->result()->search.grasps.front().q).norm() < 1e-12);
+    QVERIFY(w->grab().save(shot("grasp.png")));
   }
 
   void exportedViewShowsTheScene()

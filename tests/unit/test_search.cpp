@@ -8,6 +8,7 @@
 #include "geometry/ObjectSplitter.h"
 #include "hand/StyleSelection.h"
 #include "util/Error.h"
+#include "closure/ClosureTest.h"
 #include "model/Kinematics.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
@@ -165,4 +166,67 @@ TEST(GraspSearch, FingerContactsLieOnTheRealSurfaceWithinTolerance)
     ++checked;
   }
   EXPECT_GT(checked, 0);
+}
+
+TEST(GraspSearch, VaseGraspWithStyle229PassesBothTestsCollisionFreeOnTheSurface)
+{
+  // The paper's numerical example: the 0.5 kg vase, style 229, final posture passing the ellipsoid
+  // test (eq. 3) and the final test (eq. 4-5).
+  const Workspace ws = defaultWorkspace();
+  PlanRequest req;
+  req.search.seed = 1;
+  const PlanResult r = planGrasp(ws, req);
+  ASSERT_TRUE(r.search.found()) << statusName(r.search.status);
+  EXPECT_EQ(r.search.styleId, 229);
+  const Grasp& g = r.search.grasps.front();
+  EXPECT_TRUE(g.closure.ellipsoid.ok);
+  EXPECT_GE(g.closure.ellipsoid.value, req.search.closure.delta_f);
+  EXPECT_TRUE(g.closure.forceClosure);
+  EXPECT_TRUE(g.closure.holds);
+  EXPECT_GT(g.closure.epsilon, 0.0);
+  // Independently re-evaluated from the reported contacts with the same parameters.
+  ClosureParameters p = req.search.closure;
+  p.mass = ws.object->mass;
+  p.centerOfMass = r.search.centerOfMass;
+  p.rho = r.search.rho;
+  const ClosureReport again = evaluateClosure(g.contacts, p);
+  EXPECT_TRUE(again.forceClosure && again.holds);
+  EXPECT_NEAR(again.epsilon, g.closure.epsilon, 1e-12);
+  // Collision free apart from the contact links touching the object, checked in a fresh world.
+  auto world = makeCollisionWorld(ws);
+  world->setJointValues(g.q);
+  CollisionCheckRequest creq;
+  for (const Contact& c : g.contacts)
+    creq.objectExcludedLinks.push_back(c.link);
+  const CollisionReport rep = world->checkRobot(creq);
+  EXPECT_FALSE(rep.inCollision) << (rep.pairs.empty() ? "" : rep.pairs[0].first + " - " + rep.pairs[0].second);
+  // Every contact link is within the contact tolerance of the real mesh, not inside it.
+  DistanceRequest exact;
+  exact.useConvexPieces = false;
+  for (const Contact& c : g.contacts)
+  {
+    const DistanceResult d = world->linkObjectDistance(c.link, exact);
+    EXPECT_GT(d.distance, 0.0) << ws.robot->link(c.link).name;
+    EXPECT_LE(d.distance, req.search.contactTolerance + 1e-9) << ws.robot->link(c.link).name;
+    EXPECT_LT((d.pointOnObject - c.position).norm(), 1e-9);
+  }
+  // The posture is within the joint limits and the palm contact is one of the contacts (229 is enveloping).
+  EXPECT_TRUE(ws.robot->withinLimits(g.q));
+  bool palm = false;
+  for (const Contact& c : g.contacts)
+    palm |= c.link == ws.hand->palmLinkIndex;
+  EXPECT_TRUE(palm);
+  EXPECT_EQ(g.contacts.size(), 5u);
+}
+
+TEST(GraspSearch, WithoutThePalmContactTheFingertipsAloneDoNotPassTheEllipsoidTest)
+{
+  // The reason the palm takes part in the enveloping styles (docs/search.md).
+  const Workspace ws = defaultWorkspace();
+  PlanRequest req;
+  req.search.palmContact = false;
+  req.search.maxSamples = 40;
+  const PlanResult r = planGrasp(ws, req);
+  EXPECT_FALSE(r.search.found());
+  EXPECT_GT(r.search.rejections.ellipsoid, 0);
 }

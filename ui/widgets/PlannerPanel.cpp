@@ -1,5 +1,6 @@
 #include "widgets/PlannerPanel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -49,6 +50,12 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   form->addRow("Seed", seed_);
   form->addRow("Palm samples", samples_);
   form->addRow("Style", style_);
+  palm_ = new QCheckBox("Palm contact in enveloping styles", this);
+  palm_->setObjectName("palmContact");
+  palm_->setChecked(true);
+  palm_->setToolTip("Take the palm as a contact in enveloping styles (227-229), as the paper describes; "
+                    "off: fingertips only, as in its numerical example");
+  form->addRow(palm_);
   layout->addLayout(form);
   auto* buttons = new QHBoxLayout;
   planButton_ = new QPushButton("Plan", this);
@@ -141,6 +148,7 @@ void PlannerPanel::plan()
   request.search.maxSamples = samples_->value();
   if (const int id = style_->currentData().toInt(); id > 0)
     request.search.style = id;
+  request.search.palmContact = palm_->isChecked();
   request.trace = true;
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   auto flag = cancelFlag_;

@@ -16,6 +16,7 @@ class QPushButton;
 class QSlider;
 class QSpinBox;
 class QComboBox;
+class QCheckBox;
 class QTableWidget;
 class QPlainTextEdit;
 class QProgressBar;
@@ -55,6 +56,7 @@ private:
   QSpinBox* seed_;
   QSpinBox* samples_;
   QComboBox* style_;
+  QCheckBox* palm_;
   QPushButton* planButton_;
   QPushButton* cancelButton_;
   QProgressBar* progress_;
