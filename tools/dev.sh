@@ -28,8 +28,9 @@ case "$cmd" in
   test)
     packaging/install-deps.sh
     start=$(date +%s)
-    # Release: no debug info, so the ~40 test executables link fast against the static core.
-    configure_and_build "$build" -DCMAKE_BUILD_TYPE=Release
+    # RelWithDebInfo's -O2 without the debug info: the ~40 test executables link fast against the
+    # static core, and the code is what the golden images were rendered with.
+    configure_and_build "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG"
     # Render and GUI tests need an X server: run the whole suite under Xvfb (Mesa llvmpipe).
     status=0
     xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir "$build" --output-on-failure -j "$jobs" || status=$?

@@ -1,14 +1,12 @@
 # A planned grasp of the vase in the built-in scene (seed 1): the final grasping posture with its
 # contacts and friction cones, then one step from the middle of the search (search_event).
-# Not yet under a golden-image test: move it up into resources/scenarios/ and run the
-# update-baselines target once the planner finds a grasp here (docs/headless.md).
 graspbox_scenario: 1
 image: {width: 400, height: 300}
-camera: {focal_point: object, offset: [0.7, -0.6, 0.4]}
+camera: {position: [0.80, -0.70, 1.15], focal_point: [0.45, -0.26, 0.96], up: [0, 0, 1], view_angle: 30}
 layers: [robot, object, environment, contacts, cones]
 steps:
   - plan: {seed: 1}
     screenshot: planned_grasp.png
-  - search_event: 60
+  - search_event: 30
     layers: [robot, object, environment, contacts, cones, grcs]
     screenshot: mid_search.png

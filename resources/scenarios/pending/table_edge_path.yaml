@@ -1,3 +1,5 @@
+# Not under a golden-image test yet: the approach path of the planned grasp ends in invalid_goal
+# (segment 3, the fingers closing from the open posture, meets the vase with the thumb links).
 # The approach path in the table-edge scene (paper, Fig. 12): the arm starts with the fingers under
 # the table's front edge; the frame at 0.5 s shows the hand on its way out from under the edge, the
 # roadmap's palm positions and the palm's path in orange.
