@@ -3,7 +3,10 @@
 // Eigen comparison that prints both sides on failure.
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
+
+#include <unistd.h>
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
@@ -24,6 +27,44 @@ inline std::string sharedDir() {
 #define GRASPBOX_REQUIRE_SHARED(var)                                        \
   const std::string var = ::graspbox::test::sharedDir();                    \
   if (var.empty()) GTEST_SKIP() << "no ../shared on this machine"
+
+/// A fresh folder per test (named after the test), removed with everything in it at the end.
+class TempDir
+{
+public:
+  TempDir()
+  {
+    static int counter = 0;
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("graspbox_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+              std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir()
+  {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  /// Writes text (bytes) to name inside the folder, creating sub-folders; returns the path.
+  std::string write(const std::string& name, const std::string& text) const
+  {
+    const std::filesystem::path p = path_ / name;
+    std::filesystem::create_directories(p.parent_path());
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
+  }
+  std::string path(const std::string& name = "") const
+  {
+    return (path_ / name).lexically_normal().string();
+  }
+
+private:
+  std::filesystem::path path_;
+};
 
 template <typename A, typename B>
 ::testing::AssertionResult isApprox(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b,

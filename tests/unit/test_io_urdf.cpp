@@ -21,39 +21,7 @@ using namespace graspbox;
 namespace
 {
 
-class TempDir
-{
-public:
-  TempDir()
-  {
-    static int counter = 0;
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-      ("graspbox_io_urdf_" + std::string(info->name()) + "_" + std::to_string(::getpid()) + "_" +
-        std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir()
-  {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string write(const std::string& name, const std::string& text) const
-  {
-    const fs::path p = path_ / name;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
-  }
-  std::string path(const std::string& name = "") const
-  {
-    return (path_ / name).lexically_normal().string();
-  }
-
-private:
-  fs::path path_;
-};
+using graspbox::test::TempDir;
 
 // Sets an environment variable for the scope; restores the old value.
 class ScopedEnv
