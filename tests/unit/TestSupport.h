@@ -4,12 +4,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>
+
+#include "util/Log.h"
 
 namespace graspbox::test {
 
@@ -64,6 +68,43 @@ public:
 
 private:
   std::filesystem::path path_;
+};
+
+/// Collects the warnings and errors logged through util/Log.h while it lives.
+class LogCapture
+{
+public:
+  LogCapture()
+  {
+    previous_ = graspbox::log::setSink(
+      [this](graspbox::log::Level l, const std::string& m)
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (l >= graspbox::log::Level::Warn)
+          messages_.push_back(m);
+      });
+  }
+  ~LogCapture()
+  {
+    graspbox::log::setSink(previous_);
+  }
+  std::vector<std::string> messages()
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return messages_;
+  }
+  bool contains(const std::string& s)
+  {
+    for (const std::string& m : messages())
+      if (m.find(s) != std::string::npos)
+        return true;
+    return false;
+  }
+
+private:
+  std::mutex mutex_;
+  std::vector<std::string> messages_;
+  graspbox::log::Sink previous_;
 };
 
 template <typename A, typename B>

@@ -25,41 +25,7 @@ namespace
 using graspbox::test::TempDir;
 
 // Collects warnings while alive.
-class LogCapture
-{
-public:
-  LogCapture()
-  {
-    previous_ = log::setSink(
-      [this](log::Level l, const std::string& m)
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (l >= log::Level::Warn)
-          messages_.push_back(m);
-      });
-  }
-  ~LogCapture()
-  {
-    log::setSink(previous_);
-  }
-  std::vector<std::string> messages()
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return messages_;
-  }
-  bool contains(const std::string& s)
-  {
-    for (const std::string& m : messages())
-      if (m.find(s) != std::string::npos)
-        return true;
-    return false;
-  }
-
-private:
-  std::mutex mutex_;
-  std::vector<std::string> messages_;
-  log::Sink previous_;
-};
+using graspbox::test::LogCapture;
 
 // Unit cube [0,1]^3 corners and its 12 outward (counter-clockwise from outside) triangles.
 const double kCorner[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 0, 0, 1 },

@@ -21,37 +21,7 @@ namespace
 
 using graspbox::test::TempDir;
 
-class LogCapture
-{
-public:
-  LogCapture()
-  {
-    previous_ = log::setSink(
-      [this](log::Level l, const std::string& m)
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (l >= log::Level::Warn)
-          messages_.push_back(m);
-      });
-  }
-  ~LogCapture()
-  {
-    log::setSink(previous_);
-  }
-  bool contains(const std::string& s)
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const std::string& m : messages_)
-      if (m.find(s) != std::string::npos)
-        return true;
-    return false;
-  }
-
-private:
-  std::mutex mutex_;
-  std::vector<std::string> messages_;
-  log::Sink previous_;
-};
+using graspbox::test::LogCapture;
 
 // Cube [0, s]^3 as an OBJ with quads.
 std::string objCube(double s)

@@ -48,37 +48,7 @@ private:
   bool had_ = false;
 };
 
-class LogCapture
-{
-public:
-  LogCapture()
-  {
-    previous_ = log::setSink(
-      [this](log::Level l, const std::string& m)
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (l >= log::Level::Warn)
-          messages_.push_back(m);
-      });
-  }
-  ~LogCapture()
-  {
-    log::setSink(previous_);
-  }
-  bool contains(const std::string& s)
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const std::string& m : messages_)
-      if (m.find(s) != std::string::npos)
-        return true;
-    return false;
-  }
-
-private:
-  std::mutex mutex_;
-  std::vector<std::string> messages_;
-  log::Sink previous_;
-};
+using graspbox::test::LogCapture;
 
 const char* kTetraObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
 

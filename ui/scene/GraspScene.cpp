@@ -29,6 +29,7 @@
 #include <vtkWindowToImageFilter.h>
 
 #include "scene/VtkMesh.h"
+#include "scene/WindowCapture.h"
 #include "util/Error.h"
 
 namespace graspbox::ui {
@@ -548,18 +549,8 @@ bool GraspScene::renderToPng(const std::string& file, int width, int height, std
   window->SetMultiSamples(0);
   window->AddRenderer(d_->renderer);
   d_->renderer->ResetCameraClippingRange();
-  window->Render();
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->SetFileName(file.c_str());
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->Write();
+  const bool ok = writeWindowPng(window, file);
   window->RemoveRenderer(d_->renderer);
-  const bool ok = writer->GetErrorCode() == 0;
   if (!ok && error)
     *error = "cannot write " + file;
   return ok;

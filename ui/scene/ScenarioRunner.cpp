@@ -1,5 +1,7 @@
 #include "scene/ScenarioRunner.h"
 
+#include "scene/WindowCapture.h"
+
 #include "hand/HandDescription.h"
 #include "model/Kinematics.h"
 #include "planner/Workspace.h"
@@ -289,17 +291,7 @@ private:
       window_->AddRenderer(scene_.renderer());
     }
     scene_.renderer()->ResetCameraClippingRange();
-    window_->Render();
-    auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-    grab->SetInput(window_);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-    writer->SetFileName(file.c_str());
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->Write();
-    if (writer->GetErrorCode() != 0)
+    if (!writeWindowPng(window_, file))
       throw RenderError("cannot write " + file);
   }
 

@@ -3,11 +3,10 @@
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkPNGWriter.h>
 #include <vtkRenderer.h>
-#include <vtkWindowToImageFilter.h>
 
 #include "scene/GraspScene.h"
+#include "scene/WindowCapture.h"
 #include "scene/WorkspaceScene.h"
 #include "widgets/Document.h"
 
@@ -74,16 +73,7 @@ void SceneView::render()
 bool SceneView::grab(const QString& file, QString* error)
 {
   render();
-  auto grabber = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grabber->SetInput(widget_->renderWindow());
-  grabber->SetInputBufferTypeToRGB();
-  grabber->ReadFrontBufferOff();
-  grabber->Update();
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->SetFileName(file.toLocal8Bit().constData());
-  writer->SetInputConnection(grabber->GetOutputPort());
-  writer->Write();
-  if (writer->GetErrorCode() != 0)
+  if (!writeWindowPng(widget_->renderWindow(), file.toLocal8Bit().constData()))
   {
     if (error)
       *error = "cannot write " + file;
