@@ -37,7 +37,7 @@ namespace graspbox::ui {
 namespace {
 
 const char* const kLayerNames[] = {"robot", "object", "environment", "ocps", "grcs", "contacts",
-  "cones", "ellipsoids", "collisions", "roadmap", "axes"};
+  "cones", "ellipsoids", "collisions", "roadmap", "axes", "wrench"};
 
 vtkSmartPointer<vtkActor> meshActor(const vtkSmartPointer<vtkPolyData>& poly)
 {
@@ -138,6 +138,8 @@ CameraPreset cameraPresetFromName(const std::string& name)
 struct GraspScene::Impl
 {
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<vtkRenderer> wrench = vtkSmartPointer<vtkRenderer>::New();
+  bool wrenchHasData = false;
   std::shared_ptr<const RobotModel> robot;
   struct LinkActor
   {
@@ -157,6 +159,10 @@ struct GraspScene::Impl
     visible.fill(true);
     visible[static_cast<size_t>(Layer::Ellipsoids)] = false;
     visible[static_cast<size_t>(Layer::Axes)] = false;
+    visible[static_cast<size_t>(Layer::Wrench)] = false;
+    wrench->SetViewport(0.66, 0.02, 0.98, 0.42);
+    wrench->SetBackground(0.16, 0.18, 0.22);
+    wrench->SetDraw(false);
     renderer->SetBackground(0.93, 0.94, 0.96);
     renderer->SetBackground2(0.70, 0.74, 0.80);
     renderer->GradientBackgroundOn();
@@ -469,12 +475,71 @@ void GraspScene::setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
   }
 }
 
+void GraspScene::attachTo(vtkRenderWindow* window) const
+{
+  window->AddRenderer(d_->renderer);
+  window->AddRenderer(d_->wrench);
+}
+
+void GraspScene::detachFrom(vtkRenderWindow* window) const
+{
+  window->RemoveRenderer(d_->wrench);
+  window->RemoveRenderer(d_->renderer);
+}
+
+void GraspScene::setWrenchView(const Mesh& hull, const Eigen::Vector3d& holding, const std::string& title)
+{
+  d_->wrench->RemoveAllViewProps();
+  d_->wrenchHasData = !hull.empty();
+  d_->wrench->SetDraw(d_->wrenchHasData && layerVisible(Layer::Wrench));
+  if (!d_->wrenchHasData)
+    return;
+  auto fill = meshActor(toPolyData(hull, false));
+  setColor(fill, Eigen::Vector3d(0.3, 0.7, 1.0), 0.45);
+  d_->wrench->AddViewProp(fill);
+  auto edges = meshActor(toPolyData(hull, false));
+  setColor(edges, Eigen::Vector3d(0.8, 0.9, 1.0));
+  edges->GetProperty()->SetRepresentationToWireframe();
+  edges->GetProperty()->LightingOff();
+  d_->wrench->AddViewProp(edges);
+  const Eigen::AlignedBox3d b = hull.bounds();
+  const double size = (b.max() - b.min()).norm();
+  auto dot = vtkSmartPointer<vtkSphereSource>::New();
+  dot->SetRadius(0.03 * size);
+  dot->SetCenter(holding.data());
+  dot->SetThetaResolution(16);
+  dot->SetPhiResolution(12);
+  dot->Update();
+  auto da = meshActor(dot->GetOutput());
+  setColor(da, Eigen::Vector3d(1.0, 0.15, 0.1));
+  d_->wrench->AddViewProp(da);
+  auto origin = vtkSmartPointer<vtkAxesActor>::New();
+  origin->SetTotalLength(0.25 * size, 0.25 * size, 0.25 * size);
+  origin->SetAxisLabels(false);
+  d_->wrench->AddViewProp(origin);
+  auto text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+  text->SetInput(title.c_str());
+  text->SetPosition(b.min().x(), b.min().y(), b.max().z());
+  text->GetTextProperty()->SetFontSize(12);
+  text->GetTextProperty()->SetColor(1, 1, 1);
+  d_->wrench->AddViewProp(text);
+  vtkCamera* cam = d_->wrench->GetActiveCamera();
+  const Eigen::Vector3d c = 0.5 * (b.min() + b.max());
+  const Eigen::Vector3d pos = c + Eigen::Vector3d(1.0, -0.8, 0.6).normalized() * size;
+  cam->SetFocalPoint(c.data());
+  cam->SetPosition(pos.data());
+  cam->SetViewUp(0, 0, 1);
+  d_->wrench->ResetCamera();
+}
+
 void GraspScene::setLayerVisible(Layer layer, bool visible)
 {
   const auto i = static_cast<size_t>(layer);
   if (i >= d_->visible.size())
     return;
   d_->visible[i] = visible;
+  if (layer == Layer::Wrench)
+    d_->wrench->SetDraw(visible && d_->wrenchHasData);
   for (auto& p : d_->props[i])
     p->SetVisibility(visible);
 }
@@ -547,10 +612,10 @@ bool GraspScene::renderToPng(const std::string& file, int width, int height, std
   window->SetOffScreenRendering(1);
   window->SetSize(width, height);
   window->SetMultiSamples(0);
-  window->AddRenderer(d_->renderer);
+  attachTo(window);
   d_->renderer->ResetCameraClippingRange();
   const bool ok = writeWindowPng(window, file);
-  window->RemoveRenderer(d_->renderer);
+  detachFrom(window);
   if (!ok && error)
     *error = "cannot write " + file;
   return ok;

@@ -13,6 +13,7 @@
 #include "model/RobotModel.h"
 
 class vtkRenderer;
+class vtkRenderWindow;
 
 namespace graspbox::ui {
 
@@ -29,6 +30,7 @@ enum class Layer
   Collisions,
   Roadmap,
   Axes,
+  Wrench,  ///< the wrench view (Fig. 10(d)), in an inset of the window
   Count
 };
 const char* layerName(Layer layer);
@@ -73,6 +75,10 @@ public:
   GraspScene& operator=(const GraspScene&) = delete;
 
   vtkRenderer* renderer() const;
+  /// Adds the scene's renderers (the 3-D view and the wrench-view inset) to a window, or takes them
+  /// out again.
+  void attachTo(vtkRenderWindow* window) const;
+  void detachFrom(vtkRenderWindow* window) const;
 
   /// Shows the robot's visual geometry; call setRobotPose after it.
   void setRobot(std::shared_ptr<const RobotModel> robot);
@@ -91,6 +97,11 @@ public:
   /// Roadmap: vertex points and edges (pairs of vertex indices), and a highlighted path.
   void setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
     const std::vector<std::pair<int, int>>& edges, const std::vector<Eigen::Vector3d>& path);
+
+  /// The wrench view: a convex set in 3-D (the force or torque part of the applicable wrench set)
+  /// with the holding wrench as a red point, in an inset at the lower right; shown with
+  /// Layer::Wrench. An empty hull clears it.
+  void setWrenchView(const Mesh& hull, const Eigen::Vector3d& holding, const std::string& title);
 
   void setLayerVisible(Layer layer, bool visible);
   bool layerVisible(Layer layer) const;

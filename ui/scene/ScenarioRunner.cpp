@@ -79,7 +79,7 @@ public:
   {
     if (window_)
     {
-      window_->RemoveRenderer(scene_.renderer());
+      scene_.detachFrom(window_);
       window_->Finalize();
     }
   }
@@ -288,7 +288,7 @@ private:
       window_->SetOffScreenRendering(1);
       window_->SetMultiSamples(0);
       window_->SetSize(sc_.width, sc_.height);
-      window_->AddRenderer(scene_.renderer());
+      scene_.attachTo(window_);
     }
     scene_.renderer()->ResetCameraClippingRange();
     if (!writeWindowPng(window_, file))
@@ -366,6 +366,7 @@ private:
     q_ = g.q;
     grcStyles_ = { g.styleId };
     showContacts(g.contacts);
+    showWrenchView(scene_, ws_, r, g, ClosureParameters{});
     std::ostringstream msg;
     msg << "plan (seed " << s.seed << "): style " << g.styleId << ", sample " << g.sample << ", "
         << g.contacts.size() << " contacts, " << plan_->trace.size() << " trace events";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "closure/WrenchProjection.h"
 #include "geometry/ObjectSplitter.h"
 #include "model/Kinematics.h"
 
@@ -83,6 +84,17 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
     boxes.push_back(b);
   }
   scene.setGrcs(boxes);
+}
+
+void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result, const Grasp& grasp,
+  const ClosureParameters& params)
+{
+  ClosureParameters p = params;
+  p.mass = ws.object ? ws.object->mass : p.mass;
+  p.centerOfMass = result.centerOfMass;
+  p.rho = result.rho;
+  const WrenchProjection w = projectWrenchSet(grasp.contacts, p, WrenchSubspace::Force);
+  scene.setWrenchView(w.valid ? w.hull : Mesh{}, w.holding, "force subspace (N), w_hold in red");
 }
 
 }  // namespace graspbox::ui

@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "geometry/ObjectConvexPolygon.h"
+#include "closure/WrenchSpace.h"
 #include "planner/Workspace.h"
+#include "search/GraspSearch.h"
 #include "scene/GraspScene.h"
 
 namespace graspbox::ui {
@@ -24,5 +26,10 @@ std::vector<ObjectConvexPolygon> workspaceOcps(const Workspace& ws);
 /// as wireframe boxes with the approach vector d_r as an arrow.
 void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
   const std::vector<int>& styleIds = {});
+
+/// The wrench view of a grasp (the force part of the set its contacts can apply, with the holding
+/// wrench), computed by core (closure/WrenchProjection) with the search's mass, c and rho.
+void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result, const Grasp& grasp,
+  const ClosureParameters& params);
 
 }  // namespace graspbox::ui

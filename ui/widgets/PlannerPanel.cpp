@@ -239,6 +239,7 @@ void PlannerPanel::showGrasp(int index)
   doc_->setPosture(g.q);
   view_->scene().setContacts(sceneContacts(g.contacts));
   showGrcs(view_->scene(), doc_->workspace(), g.q, {g.styleId});
+  showWrenchView(view_->scene(), doc_->workspace(), result_->search, g, ClosureParameters{});
   view_->render();
 }
 

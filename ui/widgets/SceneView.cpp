@@ -20,7 +20,7 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   widget_ = new QVTKOpenGLNativeWidget(this);
   auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   widget_->setRenderWindow(window);
-  window->AddRenderer(scene_->renderer());
+  scene_->attachTo(window);
   layout->addWidget(widget_);
   connect(doc_, &Document::workspaceChanged, this, &SceneView::onWorkspaceChanged);
   connect(doc_, &Document::postureChanged, this, &SceneView::onPostureChanged);
