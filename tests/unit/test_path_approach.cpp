@@ -12,6 +12,7 @@ using namespace graspbox;
 using graspbox::test::firstTrajectoryCollision;
 using graspbox::test::indexOf;
 using graspbox::test::makePathScene;
+using graspbox::test::testPathRequest;
 
 namespace
 {
@@ -33,9 +34,10 @@ void expectCollisionFreeTrajectory(test::PathScene& s, const PathResult& r, doub
 TEST(ApproachPath, DefaultSceneIsCollisionFreeAtAFinerResolution)
 {
   auto s = makePathScene("default.scene.yaml");
-  PathRequest req;
+  PathRequest req = testPathRequest();
   const PathResult r = planApproach(s->problem, req);
   expectCollisionFreeTrajectory(*s, r, req.resolution);
+  ASSERT_EQ(r.segments.size(), 3u) << r.reason;
   EXPECT_EQ(r.segments[0].name, "approach");
   EXPECT_EQ(r.segments[1].name, "translate");
   EXPECT_EQ(r.segments[2].name, "close");
@@ -44,7 +46,7 @@ TEST(ApproachPath, DefaultSceneIsCollisionFreeAtAFinerResolution)
 TEST(ApproachPath, StartsAtTheStartAndEndsAtTheFinalGrasp)
 {
   auto s = makePathScene("default.scene.yaml");
-  const PathResult r = planApproach(s->problem, PathRequest{});
+  const PathResult r = planApproach(s->problem, testPathRequest());
   ASSERT_TRUE(r.found()) << r.reason;
   EXPECT_TRUE(test::isApprox(r.trajectory.front().q, s->problem.start, 0.0));
   EXPECT_TRUE(test::isApprox(r.trajectory.back().q, s->problem.finalPosture, 1e-12));
@@ -59,7 +61,7 @@ TEST(ApproachPath, StartsAtTheStartAndEndsAtTheFinalGrasp)
 TEST(ApproachPath, TranslationMovesThePalmAlongTheApproach)
 {
   auto s = makePathScene("default.scene.yaml");
-  const PathResult r = planApproach(s->problem, PathRequest{});
+  const PathResult r = planApproach(s->problem, testPathRequest());
   ASSERT_TRUE(r.found()) << r.reason;
   const auto& wp = r.segments[1].waypoints;
   const RobotModel& robot = *s->ws.robot;
@@ -87,7 +89,7 @@ TEST(ApproachPath, TranslationMovesThePalmAlongTheApproach)
 TEST(ApproachPath, TableEdgeSceneGoesAroundTheTable)
 {
   auto s = makePathScene("table_edge.scene.yaml");
-  PathRequest req;
+  PathRequest req = testPathRequest();
   const PathResult r = planApproach(s->problem, req);
   expectCollisionFreeTrajectory(*s, r, req.resolution);
   EXPECT_FALSE(r.stats.straightLine);
@@ -116,7 +118,7 @@ TEST(ApproachPath, OtherPlannersFindTheTableEdgePathToo)
   for (auto planner : { PathRequest::Planner::LazyPRM, PathRequest::Planner::RRTConnect })
   {
     auto s = makePathScene("table_edge.scene.yaml");
-    PathRequest req;
+    PathRequest req = testPathRequest();
     req.planner = planner;
     const PathResult r = planApproach(s->problem, req);
     expectCollisionFreeTrajectory(*s, r, req.resolution);
@@ -136,7 +138,7 @@ TEST(ApproachPath, StartInCollisionIsReported)
   const CollisionReport report = s->world->checkRobot({});
   ASSERT_TRUE(report.inCollision);
   s->problem.start = q;
-  const PathResult r = planApproach(s->problem, PathRequest{});
+  const PathResult r = planApproach(s->problem, testPathRequest());
   EXPECT_EQ(r.status, PathStatus::InvalidStart);
   EXPECT_NE(r.reason.find("in collision"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find(report.pairs.front().first), std::string::npos) << r.reason;
@@ -147,7 +149,7 @@ TEST(ApproachPath, StartOutsideTheLimitsIsReported)
 {
   auto s = makePathScene("default.scene.yaml");
   s->problem.start[0] = 5.0; // r_shoulder_pitch: limits -3 .. 1
-  const PathResult r = planApproach(s->problem, PathRequest{});
+  const PathResult r = planApproach(s->problem, testPathRequest());
   EXPECT_EQ(r.status, PathStatus::InvalidStart);
   EXPECT_NE(r.reason.find("outside"), std::string::npos) << r.reason;
 }
@@ -157,7 +159,7 @@ TEST(ApproachPath, UnreachableIntermediateGoalIsReported)
   auto s = makePathScene("default.scene.yaml");
   // 2 m behind the final palm pose along the approach: far beyond the arm's 0.61 m reach.
   s->problem.touchPalmPose.translation() = s->finalPalm.translation() - 2.0 * s->approach;
-  const PathResult r = planApproach(s->problem, PathRequest{});
+  const PathResult r = planApproach(s->problem, testPathRequest());
   EXPECT_EQ(r.status, PathStatus::InvalidGoal);
   EXPECT_NE(r.reason.find("IK"), std::string::npos) << r.reason;
 }
@@ -169,7 +171,7 @@ TEST(ApproachPath, GoalBlockedByTheObjectIsReported)
   // would start inside the vase.
   PathProblem p = s->problem;
   p.touchPalmPose.translation() += 0.11 * s->approach;
-  const PathResult r = planApproach(p, PathRequest{});
+  const PathResult r = planApproach(p, testPathRequest());
   EXPECT_EQ(r.status, PathStatus::InvalidGoal);
   EXPECT_NE(r.reason.find("object"), std::string::npos) << r.reason;
 }
@@ -177,7 +179,7 @@ TEST(ApproachPath, GoalBlockedByTheObjectIsReported)
 TEST(ApproachPath, TimeLimitBoundsAHopelessSearch)
 {
   auto s = makePathScene("table_edge.scene.yaml");
-  PathRequest req;
+  PathRequest req = testPathRequest();
   req.planner = PathRequest::Planner::RRTConnect;
   req.timeLimit = 0.05;
   req.rrtRange = 1e-3; // steps of 1 mrad: no path can be built in 50 ms
@@ -189,7 +191,7 @@ TEST(ApproachPath, TimeLimitBoundsAHopelessSearch)
 TEST(ApproachPath, RoadmapBoundEndsTheSearchWithAReason)
 {
   auto s = makePathScene("table_edge.scene.yaml");
-  PathRequest req;
+  PathRequest req = testPathRequest();
   req.maxRoadmapVertices = 2; // start and goal only: they are not connected
   const PathResult r = planApproach(s->problem, req);
   EXPECT_EQ(r.status, PathStatus::Failed);
@@ -199,7 +201,7 @@ TEST(ApproachPath, RoadmapBoundEndsTheSearchWithAReason)
 TEST(ApproachPath, TrajectoryRespectsTheVelocityLimits)
 {
   auto s = makePathScene("table_edge.scene.yaml");
-  PathRequest req;
+  PathRequest req = testPathRequest();
   req.timing.velocityScale = 0.5;
   const PathResult r = planApproach(s->problem, req);
   ASSERT_TRUE(r.found()) << r.reason;
@@ -224,7 +226,7 @@ TEST(ApproachPath, TrajectoryRespectsTheVelocityLimits)
 TEST(ApproachPath, MimicJointsFollowTheirLeadersAlongThePath)
 {
   auto s = makePathScene("table_edge.scene.yaml");
-  const PathResult r = planApproach(s->problem, PathRequest{});
+  const PathResult r = planApproach(s->problem, testPathRequest());
   ASSERT_TRUE(r.found()) << r.reason;
   const RobotModel& robot = *s->ws.robot;
   int mimics = 0;
@@ -251,7 +253,7 @@ TEST(ApproachPath, SameSeedGivesTheSameResult)
 {
   for (auto planner : { PathRequest::Planner::PRM, PathRequest::Planner::RRTConnect })
   {
-    PathRequest req;
+    PathRequest req = testPathRequest();
     req.planner = planner;
     req.seed = 7;
     auto s1 = makePathScene("table_edge.scene.yaml");
@@ -271,7 +273,7 @@ TEST(ApproachPath, ObjectBoundsOnlySpeedUpTheChecks)
   auto s1 = makePathScene("default.scene.yaml");
   auto s2 = makePathScene("default.scene.yaml");
   s2->problem.object = nullptr;
-  PathRequest req;
+  PathRequest req = testPathRequest();
   req.planner = PathRequest::Planner::RRTConnect;
   req.timeLimit = 60.0;
   const PathResult r1 = planApproach(s1->problem, req);
@@ -284,7 +286,7 @@ TEST(ApproachPath, ObjectBoundsOnlySpeedUpTheChecks)
 TEST(ApproachPath, JsonAndCsvDescribeTheResult)
 {
   auto s = makePathScene("table_edge.scene.yaml");
-  const PathResult r = planApproach(s->problem, PathRequest{});
+  const PathResult r = planApproach(s->problem, testPathRequest());
   ASSERT_TRUE(r.found()) << r.reason;
   const RobotModel& robot = *s->ws.robot;
   const auto j = nlohmann::json::parse(pathResultToJson(robot, r, true));
@@ -322,13 +324,13 @@ TEST(ApproachPath, RejectsBadInput)
   auto s = makePathScene("default.scene.yaml");
   PathProblem p = s->problem;
   p.start = Eigen::VectorXd::Zero(3);
-  EXPECT_THROW(planApproach(p, PathRequest{}), InvalidArgument);
-  PathRequest req;
+  EXPECT_THROW(planApproach(p, testPathRequest()), InvalidArgument);
+  PathRequest req = testPathRequest();
   req.resolution = 0.0;
   EXPECT_THROW(planApproach(s->problem, req), InvalidArgument);
   p = s->problem;
   p.finalPalmPose->translation() += Eigen::Vector3d(0.01, 0, 0);
-  EXPECT_THROW(planApproach(p, PathRequest{}), InvalidArgument);
+  EXPECT_THROW(planApproach(p, testPathRequest()), InvalidArgument);
   EXPECT_THROW(parsePlanner("dijkstra"), InvalidArgument);
   EXPECT_EQ(parsePlanner("rrtconnect"), PathRequest::Planner::RRTConnect);
 }

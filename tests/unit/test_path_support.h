@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -36,6 +37,24 @@ struct PathScene
 /// horizontal at 60° azimuth, the neck axis along the palm's y, 9 cm in front of the palm; the
 /// index, middle and third fingers at 0.6 of style 229's reference posture, the thumb open. The
 /// touch pose is 68.5 mm back along the palm normal (GRC half depth 35 mm + neck radius 33.5 mm).
+/// The default request with its wall-clock limit scaled by $GRASPBOX_TEST_TIME_SCALE (the sanitizer
+/// run sets it: instrumented code runs several times slower, and a plan cut off by the clock is
+/// not what these tests are about).
+inline PathRequest testPathRequest()
+{
+  PathRequest r;
+  if (const char* s = std::getenv("GRASPBOX_TEST_TIME_SCALE"))
+  {
+    const double k = std::atof(s);
+    if (k > 1.0)
+    {
+      r.timeLimit *= k;
+      r.simplifyTimeLimit *= k;
+    }
+  }
+  return r;
+}
+
 inline std::unique_ptr<PathScene> makePathScene(const std::string& scene)
 {
   auto s = std::make_unique<PathScene>();
