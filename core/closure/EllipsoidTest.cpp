@@ -1,6 +1,7 @@
 #include "closure/EllipsoidTest.h"
 
 #include "util/Error.h"
+#include "util/Format.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -19,13 +20,6 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& p)
   return m;
 }
 
-std::string fmt(double v)
-{
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 } // namespace
 
 Eigen::MatrixXd graspMatrix(
@@ -79,8 +73,8 @@ EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const Closur
   if (!(r.rcond >= params.rcondThreshold))
   {
     r.value = -1.0;
-    r.reason = "ellipsoid: G U^-1 G^T is singular (reciprocal condition number " + fmt(r.rcond) +
-      " < " + fmt(params.rcondThreshold) + "; fewer than three non-collinear contacts?)";
+    r.reason = "ellipsoid: G U^-1 G^T is singular (reciprocal condition number " + formatNumber(r.rcond, 6) +
+      " < " + formatNumber(params.rcondThreshold, 6) + "; fewer than three non-collinear contacts?)";
     return r;
   }
   const Wrench res = w - fm * GN;
@@ -94,10 +88,10 @@ EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const Closur
   const bool sphereOk = !params.sphereInEllipsoidTest || r.sphereValue >= params.delta_f;
   r.ok = ellipsoidOk && sphereOk;
   if (!ellipsoidOk)
-    r.reason = "ellipsoid: n - f = " + fmt(r.value) + " < delta_f = " + fmt(params.delta_f);
+    r.reason = "ellipsoid: n - f = " + formatNumber(r.value, 6) + " < delta_f = " + formatNumber(params.delta_f, 6);
   else if (!sphereOk)
     r.reason =
-      "ellipsoid: sphere n - f_s = " + fmt(r.sphereValue) + " < delta_f = " + fmt(params.delta_f);
+      "ellipsoid: sphere n - f_s = " + formatNumber(r.sphereValue, 6) + " < delta_f = " + formatNumber(params.delta_f, 6);
   return r;
 }
 

@@ -1,6 +1,7 @@
 #include "closure/WrenchHull.h"
 
 #include "util/Error.h"
+#include "util/Format.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -59,14 +60,6 @@ private:
   char* data_ = nullptr;
   std::size_t size_ = 0;
 };
-
-std::string fmt(double v)
-{
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
 
 } // namespace
 
@@ -162,7 +155,7 @@ UnionHullResult unionHullTest(const WrenchMatrix& primitives, double tolerance)
   {
     r.reason = "not force closure: the origin is not strictly inside the hull of the primitive "
                "wrenches (signed distance " +
-      fmt(minDistance) + ")";
+      formatNumber(minDistance, 6) + ")";
   }
   return r;
 }
@@ -249,7 +242,7 @@ CombinationHullResult combinationHullTest(const WrenchMatrix& W, int k, double f
   else
   {
     r.reason = r.margin < -tolerance
-      ? "holding wrench outside the combination hull (distance " + fmt(-r.margin) + ")"
+      ? "holding wrench outside the combination hull (distance " + formatNumber(-r.margin, 6) + ")"
       : "holding wrench on the boundary of the combination hull";
   }
   return r;

@@ -5,18 +5,9 @@
 #include <sstream>
 
 #include "util/Error.h"
+#include "util/Format.h"
 
 namespace graspbox {
-
-namespace {
-std::string fmt(double v)
-{
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
-}  // namespace
 
 StyleFit fitStyle(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex)
 {
@@ -62,7 +53,7 @@ StyleSelection selectStyle(const HandDescription& hand, const std::vector<Object
     }
     else if (style.m_max < mass)
     {
-      v.reason = "object mass " + fmt(mass) + " kg exceeds m_max " + fmt(style.m_max) + " kg";
+      v.reason = "object mass " + formatNumber(mass) + " kg exceeds m_max " + formatNumber(style.m_max) + " kg";
     }
     else if (!best)
     {
@@ -75,14 +66,14 @@ StyleSelection selectStyle(const HandDescription& hand, const std::vector<Object
                  " does not contain any OCP";
       if (closest)
         v.reason += " (closest: OCP " + std::to_string(closest->ocp) + ", min b = " +
-                    fmt(closest->b.minCoeff()) + " m)";
+                    formatNumber(closest->b.minCoeff()) + " m)";
     }
     else
     {
       v.kept = true;
       v.score = best->score;
       v.bestOcp = best->ocp;
-      v.reason = "fits OCP " + std::to_string(best->ocp) + " with ||b|| = " + fmt(best->score) + " m";
+      v.reason = "fits OCP " + std::to_string(best->ocp) + " with ||b|| = " + formatNumber(best->score) + " m";
     }
     if (forcedStyle && *forcedStyle == style.id && !v.kept)
     {

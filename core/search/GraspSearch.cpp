@@ -13,6 +13,7 @@
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "util/Error.h"
+#include "util/Format.h"
 #include "util/Log.h"
 
 namespace graspbox {
@@ -34,14 +35,6 @@ struct StageTimer
   ~StageTimer() { acc += msBetween(start, Clock::now()); }
 };
 
-std::string num(double v)
-{
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
-
 std::vector<int> independentOf(const RobotModel& robot, const std::vector<int>& variables)
 {
   std::vector<int> out;
@@ -49,6 +42,19 @@ std::vector<int> independentOf(const RobotModel& robot, const std::vector<int>& 
     if (!robot.joint(robot.variableJoint(v)).isMimic())
       out.push_back(v);
   return out;
+}
+
+/// The arm IK request that puts the palm at `target`, moving the arm's independent joints.
+IkRequest palmIkRequest(const HandDescription& hand, const std::vector<int>& armVars,
+  const Eigen::Isometry3d& target, int maxIterations, int restarts)
+{
+  IkRequest req;
+  req.tipLink = hand.palmLinkIndex;
+  req.target = target;
+  req.variables = armVars;
+  req.maxIterations = maxIterations;
+  req.restarts = restarts;
+  return req;
 }
 
 /// Extent of an oriented box (axes R, edges e) along unit direction u.
@@ -103,6 +109,7 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const 
   const int gb = (ga + 1) % 3, gc = (ga + 2) % 3;
   const Eigen::Isometry3d palmToGrc = grc.pose();
   const Eigen::Isometry3d grcToPalm = palmToGrc.inverse();
+  const std::vector<int> armVars = independentOf(robot, hand.arm.variables);
 
   std::vector<PalmCandidate> out;
   for (int f = 0; f < 6; ++f)
@@ -148,20 +155,13 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const 
         out.push_back(c);
         continue;
       }
-      IkRequest req;
-      req.tipLink = hand.palmLinkIndex;
-      req.target = c.palmPose;
-      req.variables = independentOf(robot, hand.arm.variables);
-      req.maxIterations = 150;
-      req.restarts = 4;
-      req.positionTolerance = 1e-4;
-      req.orientationTolerance = 1e-3;
+      const IkRequest req = palmIkRequest(hand, armVars, c.palmPose, 150, 4);
       const IkResult ik = solveIk(robot, seed, req, rng);
       c.ikSolved = ik.success;
       c.q = ik.q;
       if (!ik.success)
       {
-        c.reason = "arm IK has no solution (position error " + num(ik.positionError) + " m)";
+        c.reason = "arm IK has no solution (position error " + formatNumber(ik.positionError) + " m)";
       }
       else
       {
@@ -319,7 +319,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       ++usable;
     else
       ++res.rejections.palmPose;
-    emit(SearchStage::PalmPose, c.ikSolved, c.ikSolved ? "wrist norm " + num(c.wristNorm) : c.reason, -1, i, -1,
+    emit(SearchStage::PalmPose, c.ikSolved, c.ikSolved ? "wrist norm " + formatNumber(c.wristNorm) : c.reason, -1, i, -1,
       Eigen::Vector3d::Zero(), c.ikSolved ? &c.q : nullptr, nullptr, c.wristNorm);
   }
   if (usable == 0)
@@ -381,13 +381,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       Eigen::VectorXd q;
       {
         StageTimer timer{res.timing.ikMs};
-        IkRequest req;
-        req.tipLink = hand.palmLinkIndex;
-        req.target = palmPose;
-        req.variables = armVars;
-        req.maxIterations = 60;
-        req.restarts = 1;
-        const IkResult ik = solveIk(robot, cand.q, req, rng);
+        const IkResult ik = solveIk(robot, cand.q, palmIkRequest(hand, armVars, palmPose, 60, 1), rng);
         if (!ik.success)
         {
           ++res.rejections.ik;
@@ -426,13 +420,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
           // Move by the gap along d_r, less half the tolerance (the gap is measured along the
           // nearest direction, which is no longer than the gap along d_r).
           palmPose.translation() += dWorld * (d.distance - 0.5 * request.contactTolerance);
-          IkRequest req;
-          req.tipLink = hand.palmLinkIndex;
-          req.target = palmPose;
-          req.variables = armVars;
-          req.maxIterations = 40;
-          req.restarts = 0;
-          const IkResult ik = solveIk(robot, q, req, rng);
+          const IkResult ik = solveIk(robot, q, palmIkRequest(hand, armVars, palmPose, 40, 0), rng);
           if (!ik.success)
             ok = false;
           else
