@@ -636,6 +636,9 @@ def write_hand_yaml(path, styles):
         if s.get("closing_signs"):
             o.append("    closing_signs: %s\n" % yaml_map(s["closing_signs"]))
         o.append("    reference_posture: %s\n" % yaml_map(s["posture"]))
+        # The style's open posture: its reference posture with every flexion joint straightened, so
+        # that the thumb stays in opposition and the fingers' spread is kept while the palm approaches.
+        o.append("    open_posture: %s\n" % yaml_map({n: 0.0 if "flex" in n else v for n, v in s["posture"].items()}))
     with open(path, "w") as f:
         f.write("".join(o))
 

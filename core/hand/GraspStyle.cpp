@@ -127,7 +127,8 @@ bool operator==(const StyleFinger& a, const StyleFinger& b)
 bool operator==(const GraspStyle& a, const GraspStyle& b)
 {
   return a.id == b.id && a.name == b.name && a.type == b.type && a.m_max == b.m_max &&
-    a.grc == b.grc && a.fingers == b.fingers && a.referencePosture == b.referencePosture;
+    a.grc == b.grc && a.fingers == b.fingers && a.referencePosture == b.referencePosture &&
+    a.openPosture == b.openPosture;
 }
 
 } // namespace graspbox

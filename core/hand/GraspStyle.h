@@ -87,6 +87,12 @@ struct GraspStyle
   /// Joint name -> angle (rad or m): every hand joint's value in the reference posture (mimic
   /// joints may be listed and must then agree with their leaders).
   std::map<std::string, double> referencePosture;
+  /// Joint name -> angle: the hand opened for this style, used for the approach path's
+  /// intermediate goal (Sec. V) and when a closing finger backs off. Joints not listed take the
+  /// hand's open_posture (HandDescription::openPostureOf merges the two). Typically the reference
+  /// posture with the flexion joints straightened, so that the thumb stays in opposition and the
+  /// closing motion is short; empty: the hand's open_posture as it is.
+  std::map<std::string, double> openPosture;
 
   /// The StyleFinger of finger `name`, nullptr when the style does not use it.
   const StyleFinger* finger(const std::string& name) const;

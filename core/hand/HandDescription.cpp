@@ -33,6 +33,19 @@ std::vector<int> HandDescription::handVariables() const
   return v;
 }
 
+std::map<std::string, double> HandDescription::openPostureOf(const GraspStyle& style) const
+{
+  std::map<std::string, double> posture = openPosture;
+  if (style.openPosture.empty())
+    return posture;
+  for (const auto& name : mimicJoints)
+    if (!style.openPosture.count(name))
+      posture.erase(name);
+  for (const auto& [joint, value] : style.openPosture)
+    posture[joint] = value;
+  return posture;
+}
+
 namespace
 {
 
@@ -192,6 +205,10 @@ void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
   }
 
   checkPosture(robot, hand.openPosture, handJoints, "open_posture");
+  hand.mimicJoints.clear();
+  for (int j : handJoints)
+    if (robot.joint(j).isMimic())
+      hand.mimicJoints.push_back(robot.joint(j).name);
 
   // styles
   std::set<int> ids;
@@ -238,6 +255,7 @@ void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
       sf.closingVariable = robot.joint(c).variable;
     }
     checkPosture(robot, s.referencePosture, handJoints, what + ": reference_posture");
+    checkPosture(robot, hand.openPostureOf(s), handJoints, what + ": open_posture");
   }
 }
 

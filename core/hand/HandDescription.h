@@ -55,6 +55,8 @@ struct HandDescription
   std::vector<GraspStyle> styles;
 
   int palmLinkIndex = -1;
+  /// Names of the hand's mimic joints (filled by resolveHandDescription).
+  std::vector<std::string> mimicJoints;
 
   /// Index into `fingers`, -1 when absent.
   int fingerIndex(const std::string& name) const;
@@ -62,6 +64,11 @@ struct HandDescription
   const GraspStyle* style(int id) const;
   /// q indices of every finger joint (mimic ones included), finger by finger.
   std::vector<int> handVariables() const;
+  /// The open posture of `style`: the hand's openPosture with the style's openPosture entries
+  /// replacing it joint by joint. When the style lists any joint, the hand's entries for mimic
+  /// joints (mimicJoints) the style does not list are left out: they follow their leaders
+  /// (applyPosture derives them).
+  std::map<std::string, double> openPostureOf(const GraspStyle& style) const;
 };
 
 /// Descriptions are equal when every named field is (sourceFile and the derived indices are not

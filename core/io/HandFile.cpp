@@ -189,7 +189,7 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
     const std::string w = "style " + std::to_string(s.id) + ": ";
     r.warnUnknown(sn,
       { "id", "name", "type", "m_max", "grc", "fingers", "contact_links", "closing_joints",
-        "closing_signs", "reference_posture" },
+        "closing_signs", "reference_posture", "open_posture" },
       w);
     s.name = r.str(r.need(sn, "name", w), w + "name");
     const std::string type = r.str(r.need(sn, "type", w), w + "type");
@@ -249,6 +249,8 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
         sf.closingSign = r.num(signs.at(sf.finger), w + "closing_signs");
     }
     s.referencePosture = r.posture(r.need(sn, "reference_posture", w), w + "reference_posture");
+    if (sn["open_posture"].IsDefined() && !sn["open_posture"].IsNull())
+      s.openPosture = r.posture(sn["open_posture"], w + "open_posture");
     hand.styles.push_back(std::move(s));
   }
   return hand;
@@ -372,6 +374,11 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
     }
     out << YAML::Key << "reference_posture" << YAML::Value;
     emitPosture(out, s.referencePosture);
+    if (!s.openPosture.empty())
+    {
+      out << YAML::Key << "open_posture" << YAML::Value;
+      emitPosture(out, s.openPosture);
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;

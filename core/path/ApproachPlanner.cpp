@@ -706,7 +706,8 @@ PathResult planApproach(const PathProblem& problem, const PathRequest& request)
 
   // ---- segment 2 (computed first: it yields the intermediate goal) ----
   const auto tGoal = Clock::now();
-  const Eigen::VectorXd qFinalOpen = applyPosture(robot, qFinal, hand.openPosture);
+  const Eigen::VectorXd qFinalOpen = applyPosture(
+    robot, qFinal, problem.openPosture.empty() ? hand.openPosture : problem.openPosture);
   const int palm = hand.palmLinkIndex;
   const Eigen::Isometry3d finalPalm = linkPose(robot, qFinalOpen, palm);
   if (problem.finalPalmPose)

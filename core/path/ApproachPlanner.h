@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -96,6 +97,9 @@ struct PathProblem
   /// Optional: the object the world holds (at object->pose). Its bounding sphere lets the checks
   /// skip the exact-mesh test of links far from it (same verdicts, faster).
   const ObjectModel* object = nullptr;
+  /// The hand opened for the grasp's style (HandDescription::openPostureOf), joint name -> value;
+  /// empty: the hand's open_posture.
+  std::map<std::string, double> openPosture;
   /// Links allowed to touch the object while the fingers close (Grasp::contacts[i].link). Empty:
   /// the default contact links of every finger of the hand description.
   std::vector<int> contactLinks;
@@ -169,8 +173,9 @@ struct PathResult
 };
 
 /// Plans the approach path of Sec. V (see the header comment and docs/path.md):
-/// - intermediate goal: finalPosture with the hand in the hand file's open_posture and the arm
-///   joints from the translation sweep (arm IK of the palm at touchPalmPose);
+/// - intermediate goal: finalPosture with the hand open (PathProblem::openPosture, the style's;
+///   else the hand file's open_posture) and the arm joints from the translation sweep (arm IK of
+///   the palm at touchPalmPose);
 /// - "translate": palm poses every translationStep on the line from touchPalmPose to the final palm
 ///   pose, orientation interpolated (constant when the two agree, as they do for a grasp), solved
 ///   by arm IK from the final end backwards, each seeded by its neighbour; every waypoint and the

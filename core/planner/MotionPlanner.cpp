@@ -9,25 +9,35 @@
 
 namespace graspbox {
 
+PathProblem pathProblemFor(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
+  CollisionWorld& world)
+{
+  if (!ws.hand)
+    throw InvalidArgument("path planning needs a hand description");
+  PathProblem problem;
+  problem.robot = ws.robot;
+  problem.hand = ws.hand;
+  problem.world = &world;
+  problem.start = start;
+  problem.finalPosture = grasp.q;
+  problem.touchPalmPose = grasp.touchPalmPose;
+  problem.finalPalmPose = grasp.palmPose;
+  problem.object = ws.object ? &*ws.object : nullptr;
+  if (const GraspStyle* style = ws.hand->style(grasp.styleId))
+    problem.openPosture = ws.hand->openPostureOf(*style);
+  for (const Contact& c : grasp.contacts)
+    if (c.link >= 0)
+      problem.contactLinks.push_back(c.link);
+  return problem;
+}
+
 PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
   const PathRequest& request)
 {
   if (!ws.hand)
     throw InvalidArgument("path planning needs a hand description");
   std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws, request.seed);
-  PathProblem problem;
-  problem.robot = ws.robot;
-  problem.hand = ws.hand;
-  problem.world = world.get();
-  problem.start = start;
-  problem.finalPosture = grasp.q;
-  problem.touchPalmPose = grasp.touchPalmPose;
-  problem.finalPalmPose = grasp.palmPose;
-  problem.object = ws.object ? &*ws.object : nullptr;
-  for (const Contact& c : grasp.contacts)
-    if (c.link >= 0)
-      problem.contactLinks.push_back(c.link);
-  return planApproach(problem, request);
+  return planApproach(pathProblemFor(ws, grasp, start, *world), request);
 }
 
 namespace {

@@ -9,6 +9,13 @@
 
 namespace graspbox {
 
+/// The path problem of a grasp: robot, hand and `world` (which must hold the workspace's table and
+/// object, as makeCollisionWorld builds it), the start, the final posture Grasp::q, the touch and
+/// final palm poses, the style's open posture (HandDescription::openPostureOf) and the grasp's
+/// contact links. Throws InvalidArgument when the workspace has no hand description.
+PathProblem pathProblemFor(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
+  CollisionWorld& world);
+
 /// Plans from `start` to the grasp's final posture in the workspace (table, object).
 PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
   const PathRequest& request);

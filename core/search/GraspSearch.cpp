@@ -337,7 +337,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   for (const StyleFinger& sf : style.fingers)
     excluded.insert(excluded.end(), sf.contactLinkIndices.begin(), sf.contactLinkIndices.end());
   const Eigen::Isometry3d grcToPalm = style.grc.pose().inverse();
-  const Eigen::VectorXd openQ = applyPosture(robot, problem.start, hand.openPosture);
+  const Eigen::VectorXd openQ = applyPosture(robot, problem.start, hand.openPostureOf(style));
   ClosureParameters params = request.closure;
   params.mass = object.mass;
   params.centerOfMass = res.centerOfMass;

@@ -1,5 +1,6 @@
 // Benchmark of the approach path (docs/path.md, "Measured figures"): the table-edge scene (the
-// paper's Fig. 12), a fixed grasp-like goal on the vase neck, N seeds per planner. Prints, per
+// paper's Fig. 12), the grasp the planner finds there for seed 1 (vase, style 229), N seeds per
+// planner. Prints, per
 // planner: success rate, median and p95 of the segment-1 planning time and of the whole call, and
 // the median roadmap size. Not a test: it asserts nothing.
 //
@@ -8,6 +9,8 @@
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "path/ApproachPlanner.h"
+#include "planner/GraspPlanner.h"
+#include "planner/MotionPlanner.h"
 #include "planner/Workspace.h"
 #include "util/Paths.h"
 #include "util/Random.h"
@@ -25,43 +28,6 @@ using namespace graspbox;
 
 namespace
 {
-
-// The goal of tests/unit/test_path_support.h: palm normal horizontal at 60° azimuth, the vase neck
-// 9 cm in front of the palm along its y axis, three fingers at 0.6 of style 229's reference
-// posture, the thumb open; touch pose 68.5 mm back along the palm normal.
-bool makeGoal(const Workspace& ws, PathProblem& p)
-{
-  const RobotModel& robot = *ws.robot;
-  const HandDescription& hand = *ws.hand;
-  const Eigen::Vector3d neck = ws.object->pose * Eigen::Vector3d(0, 0, 0.21);
-  const double phi = M_PI / 3;
-  Eigen::Matrix3d R;
-  R.col(1) = -Eigen::Vector3d::UnitZ();
-  R.col(2) = Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
-  R.col(0) = R.col(1).cross(R.col(2));
-  Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();
-  palm.linear() = R;
-  palm.translation() = neck - R * Eigen::Vector3d(0.05, 0, 0.09);
-  IkRequest ik;
-  ik.tipLink = hand.palmLinkIndex;
-  ik.target = palm;
-  ik.variables = hand.arm.variables;
-  ik.restarts = 30;
-  Random rng(3);
-  IkResult sol = solveIk(robot, applyPosture(robot, robot.neutral(), hand.openPosture), ik, rng);
-  if (!sol.success)
-    return false;
-  std::map<std::string, double> posture = hand.openPosture;
-  for (const auto& [joint, value] : hand.style(229)->referencePosture)
-    if (joint.rfind("thumb", 0) != 0)
-      posture[joint] = 0.6 * value;
-  p.finalPosture = applyPosture(robot, sol.q, posture);
-  const Eigen::Isometry3d finalPalm = linkPose(robot, p.finalPosture, hand.palmLinkIndex);
-  p.touchPalmPose = finalPalm;
-  p.touchPalmPose.translation() -= 0.0685 * R.col(2);
-  p.finalPalmPose = finalPalm;
-  return true;
-}
 
 double quantile(std::vector<double> v, double q)
 {
@@ -105,17 +71,16 @@ int main(int argc, char** argv)
   wr.sceneFile = scene;
   const Workspace ws = loadWorkspace(wr);
   auto world = makeCollisionWorld(ws);
-  PathProblem problem;
-  problem.robot = ws.robot;
-  problem.hand = ws.hand;
-  problem.world = world.get();
-  problem.start = ws.initialPosture;
-  problem.object = ws.object ? &*ws.object : nullptr;
-  if (!makeGoal(ws, problem))
+  PlanRequest plan;
+  plan.search.seed = 1;
+  const PlanResult planned = planGrasp(ws, plan);
+  if (!planned.search.found())
   {
-    std::fprintf(stderr, "no arm IK for the benchmark's goal\n");
+    std::fprintf(stderr, "no grasp for the benchmark (%s)\n", statusName(planned.search.status));
     return 1;
   }
+  const PathProblem problem =
+    pathProblemFor(ws, planned.search.grasps.front(), ws.initialPosture, *world);
   std::printf(
     "scene %s, %d seeds, time limit 2 s, resolution 0.02 rad, one thread\n", scene.c_str(), seeds);
   std::printf("%-11s %8s %10s %10s %10s %10s %9s %9s\n", "planner", "success", "plan med",

@@ -72,6 +72,7 @@ styles:
     grc: {position: [0.05, 0, 0.04], edges: [0.3, 0.07, 0.07], approach: [0, -1, 0]}
     fingers: [f]
     reference_posture: {f_abd: 0, f_flex1: 1.2, g_flex: 0.9}
+    open_posture: {f_abd: 0.25, f_flex1: 0.2}
 )";
 
 class TempDir
@@ -181,6 +182,16 @@ TEST(HandFile, LoadsNamesIndicesAndDefaults)
   // d_r = -y: the face's edges are x and z, sorted
   EXPECT_TRUE(test::isApprox(wrap->grc.approachFaceEdges(), Eigen::Vector2d(0.3, 0.07), 0.0));
   EXPECT_EQ(hand.style(9), nullptr);
+
+  // Open postures: style 8 replaces two joints of the hand's open posture, style 7 has none.
+  EXPECT_EQ(pinch->openPosture.size(), 0u);
+  EXPECT_EQ(hand.openPostureOf(*pinch), hand.openPosture);
+  // The hand's f_flex2: 0 is left out (it is f_flex1's mimic and follows it).
+  const std::map<std::string, double> wrapOpen{ { "f_abd", 0.25 }, { "f_flex1", 0.2 },
+    { "g_flex", 0.0 } };
+  EXPECT_EQ(hand.openPostureOf(*wrap), wrapOpen);
+  const Eigen::VectorXd q = applyPosture(robot, robot.neutral(), hand.openPostureOf(*wrap));
+  EXPECT_DOUBLE_EQ(q[robot.joint(robot.jointIndex("f_flex2")).variable], 0.2);
 }
 
 TEST(HandFile, RobotPathIsResolvedAgainstTheHandFile)
@@ -240,6 +251,14 @@ TEST(HandFile, RejectsEveryInvalidInputWithAOneLineReason)
     { "approach: [0, 0, 1]", "approach: [0, 0]", "grc approach must be a list of 3 numbers" },
     { "edges: [0.1, 0.06, 0.03]", "edges: [0.1, 0, 0.03]", "style 7: GRC edges must be > 0 m" },
     { "edges: [0.1, 0.06, 0.03]", "edges: [0.1, -0.06, 0.03]", "GRC edges must be > 0 m" },
+    { "open_posture: {f_abd: 0.25,", "open_posture: {f_abd: 0.35,",
+      "style 8: open_posture: joint 'f_abd' = 0.35" },
+    { "open_posture: {f_abd: 0.25,", "open_posture: {q: 0, f_abd: 0.25,",
+      "style 8: open_posture: unknown joint 'q'" },
+    { "open_posture: {f_abd: 0.25,", "open_posture: {f_flex2: 0.3, f_abd: 0.25,",
+      "style 8: open_posture: mimic joint 'f_flex2'" },
+    { "open_posture: {f_abd: 0.25,", "open_posture: {f_abd: x,",
+      "style 8: open_posture 'f_abd' must be a number" },
     { "m_max: 0.5", "m_max: 0", "style 7: m_max must be > 0 kg" },
     { "m_max: 0.5", "m_max: -1", "m_max must be > 0 kg" },
     { "m_max: 0.5", "m_max: heavy", "style 7: m_max must be a number" },

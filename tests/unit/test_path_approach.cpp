@@ -51,11 +51,18 @@ TEST(ApproachPath, StartsAtTheStartAndEndsAtTheFinalGrasp)
   EXPECT_TRUE(test::isApprox(r.trajectory.front().q, s->problem.start, 0.0));
   EXPECT_TRUE(test::isApprox(r.trajectory.back().q, s->problem.finalPosture, 1e-12));
   EXPECT_EQ(r.trajectory.front().t, 0.0);
-  // The hand is in the hand file's open posture at the intermediate goal.
+  // The hand is in the style's open posture at the intermediate goal: for the built-in style 229,
+  // its reference posture with every flexion joint straightened (the thumb kept in opposition).
   const RobotModel& robot = *s->ws.robot;
-  for (const auto& [joint, value] : s->ws.hand->openPosture)
-    EXPECT_NEAR(r.intermediateGoal[robot.joint(robot.jointIndex(joint)).variable], value, 1e-12)
+  const GraspStyle* style = s->ws.hand->style(s->grasp.styleId);
+  ASSERT_NE(style, nullptr);
+  EXPECT_EQ(style->id, 229);
+  for (const auto& [joint, reference] : style->referencePosture)
+  {
+    const double expected = joint.find("flex") != std::string::npos ? 0.0 : reference;
+    EXPECT_NEAR(r.intermediateGoal[robot.joint(robot.jointIndex(joint)).variable], expected, 1e-12)
       << joint;
+  }
 }
 
 TEST(ApproachPath, TranslationMovesThePalmAlongTheApproach)
@@ -68,8 +75,9 @@ TEST(ApproachPath, TranslationMovesThePalmAlongTheApproach)
   const int palm = s->ws.hand->palmLinkIndex;
   const Eigen::Vector3d p0 = s->problem.touchPalmPose.translation();
   const Eigen::Vector3d p1 = s->finalPalm.translation();
-  // 68.5 mm in steps of at most 2 mm: 35 steps, 36 waypoints.
-  ASSERT_EQ(wp.size(), 36u);
+  // The grasp's approach length in steps of at most 2 mm.
+  ASSERT_GT(s->approachLength, 0.01);
+  ASSERT_EQ(wp.size(), static_cast<std::size_t>(std::ceil(s->approachLength / 0.002)) + 1);
   double previous = -1.0;
   for (const auto& q : wp)
   {
@@ -83,7 +91,7 @@ TEST(ApproachPath, TranslationMovesThePalmAlongTheApproach)
   }
   EXPECT_LT((linkPose(robot, wp.front(), palm).translation() - p0).norm(), 2e-4);
   EXPECT_LT((linkPose(robot, wp.back(), palm).translation() - p1).norm(), 1e-9);
-  EXPECT_NEAR(previous, 0.0685, 2e-4);
+  EXPECT_NEAR(previous, s->approachLength, 2e-4);
 }
 
 TEST(ApproachPath, TableEdgeSceneGoesAroundTheTable)
@@ -167,10 +175,10 @@ TEST(ApproachPath, UnreachableIntermediateGoalIsReported)
 TEST(ApproachPath, GoalBlockedByTheObjectIsReported)
 {
   auto s = makePathScene("default.scene.yaml");
-  // A touch pose 2 cm beyond the neck axis (which is 9 cm in front of the final palm): the palm
-  // would start inside the vase.
+  // A touch pose 3 cm beyond the final palm pose, where the palm rests on the vase: the palm
+  // would start inside it.
   PathProblem p = s->problem;
-  p.touchPalmPose.translation() += 0.11 * s->approach;
+  p.touchPalmPose.translation() += (s->approachLength + 0.03) * s->approach;
   const PathResult r = planApproach(p, testPathRequest());
   EXPECT_EQ(r.status, PathStatus::InvalidGoal);
   EXPECT_NE(r.reason.find("object"), std::string::npos) << r.reason;

@@ -1,11 +1,13 @@
 #pragma once
-// Shared by the test_path_*.cpp tests: the built-in scenes, a hand-made collision-free grasp of the
-// vase neck (until the grasp search supplies one) and an independent re-check of a trajectory.
+// Shared by the test_path_*.cpp tests: the built-in scenes with the grasp the planner finds there,
+// and an independent re-check of a trajectory.
 #include "TestSupport.h"
 #include "collision/CollisionWorld.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "path/ApproachPlanner.h"
+#include "planner/GraspPlanner.h"
+#include "planner/MotionPlanner.h"
 #include "planner/Workspace.h"
 #include "util/Error.h"
 #include "util/Random.h"
@@ -27,16 +29,14 @@ struct PathScene
 {
   Workspace ws;
   std::unique_ptr<CollisionWorld> world;
+  Grasp grasp;
   PathProblem problem;
   Eigen::Isometry3d finalPalm = Eigen::Isometry3d::Identity();
   Eigen::Vector3d approach = Eigen::Vector3d::UnitX(); // world direction of the palm's motion
+  double approachLength = 0.0; // touch palm pose to final palm pose, m
   std::vector<int> contactLinks;
 };
 
-/// A grasp-like goal on the vase neck in `scene` (a file in resources/scenes): the palm normal
-/// horizontal at 60° azimuth, the neck axis along the palm's y, 9 cm in front of the palm; the
-/// index, middle and third fingers at 0.6 of style 229's reference posture, the thumb open. The
-/// touch pose is 68.5 mm back along the palm normal (GRC half depth 35 mm + neck radius 33.5 mm).
 /// The default request with its wall-clock limit scaled by $GRASPBOX_TEST_TIME_SCALE (the sanitizer
 /// run sets it: instrumented code runs several times slower, and a plan cut off by the clock is
 /// not what these tests are about).
@@ -55,6 +55,9 @@ inline PathRequest testPathRequest()
   return r;
 }
 
+/// `scene` (a file in resources/scenes) with the grasp the planner finds there for seed 1 (the
+/// vase, style 229) and its path problem (planner/MotionPlanner.h pathProblemFor): the paper's
+/// pipeline end to end. finalPalm, approach and contactLinks restate the grasp for the checks.
 inline std::unique_ptr<PathScene> makePathScene(const std::string& scene)
 {
   auto s = std::make_unique<PathScene>();
@@ -62,47 +65,20 @@ inline std::unique_ptr<PathScene> makePathScene(const std::string& scene)
   wr.sceneFile = resources() + "/scenes/" + scene;
   s->ws = loadWorkspace(wr);
   s->world = makeCollisionWorld(s->ws);
-  const RobotModel& robot = *s->ws.robot;
-  const HandDescription& hand = *s->ws.hand;
-  const Eigen::Vector3d neck = s->ws.object->pose * Eigen::Vector3d(0, 0, 0.21);
-  const double phi = M_PI / 3;
-  Eigen::Matrix3d R;
-  R.col(1) = -Eigen::Vector3d::UnitZ();
-  R.col(2) = Eigen::Vector3d(std::cos(phi), std::sin(phi), 0);
-  R.col(0) = R.col(1).cross(R.col(2));
-  Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();
-  palm.linear() = R;
-  palm.translation() = neck - R * Eigen::Vector3d(0.05, 0, 0.09);
-  IkRequest ik;
-  ik.tipLink = hand.palmLinkIndex;
-  ik.target = palm;
-  ik.variables = hand.arm.variables;
-  ik.restarts = 30;
-  Random rng(3);
-  const Eigen::VectorXd open = applyPosture(robot, robot.neutral(), hand.openPosture);
-  IkResult sol = solveIk(robot, open, ik, rng);
-  EXPECT_TRUE(sol.success);
-  std::map<std::string, double> posture = hand.openPosture;
-  for (const auto& [joint, value] : hand.style(229)->referencePosture)
-    if (joint.rfind("thumb", 0) != 0)
-      posture[joint] = 0.6 * value;
-  Eigen::VectorXd qFinal = applyPosture(robot, sol.q, posture);
-  for (const auto& f : hand.fingers)
-    s->contactLinks.insert(
-      s->contactLinks.end(), f.contactLinkIndices.begin(), f.contactLinkIndices.end());
-  s->finalPalm = linkPose(robot, qFinal, hand.palmLinkIndex);
-  s->approach = R.col(2);
-  PathProblem& p = s->problem;
-  p.robot = s->ws.robot;
-  p.hand = s->ws.hand;
-  p.world = s->world.get();
-  p.start = s->ws.initialPosture;
-  p.finalPosture = qFinal;
-  p.touchPalmPose = s->finalPalm;
-  p.touchPalmPose.translation() -= 0.0685 * s->approach;
-  p.finalPalmPose = s->finalPalm;
-  p.object = &*s->ws.object;
-  p.contactLinks = s->contactLinks;
+  PlanRequest plan;
+  plan.search.seed = 1;
+  const PlanResult planned = planGrasp(s->ws, plan);
+  EXPECT_TRUE(planned.search.found()) << statusName(planned.search.status);
+  if (!planned.search.found())
+    return s;
+  s->grasp = planned.search.grasps.front();
+  s->problem = pathProblemFor(s->ws, s->grasp, s->ws.initialPosture, *s->world);
+  // The palm pose of the final posture (the search's palmPose is its IK target, within 0.1 mm).
+  s->finalPalm = linkPose(*s->ws.robot, s->grasp.q, s->ws.hand->palmLinkIndex);
+  const Eigen::Vector3d d = s->finalPalm.translation() - s->grasp.touchPalmPose.translation();
+  s->approachLength = d.norm();
+  s->approach = d / d.norm();
+  s->contactLinks = s->problem.contactLinks;
   return s;
 }
 

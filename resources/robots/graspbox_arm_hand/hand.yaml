@@ -20,6 +20,7 @@ styles:
     contact_links: {thumb: thumb_tip, index: index_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2}
     reference_posture: {thumb_rot: 0.8299, thumb_abd: 0.0785, thumb_flex1: 0.7196, thumb_flex2: 1.0035, thumb_flex3: 1.0035, index_abd: 0, index_flex1: 0.2809, index_flex2: 0.8155, index_flex3: 0.8155, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
+    open_posture: {thumb_rot: 0.8299, thumb_abd: 0.0785, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: 0, index_flex1: 0, index_flex2: 0, index_flex3: 0, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
   - id: 214
     name: prehension by subtermino-lateral opposition
     type: fingertip
@@ -30,6 +31,7 @@ styles:
     closing_joints: {thumb: thumb_abd, index: index_abd}
     closing_signs: {index: -1}
     reference_posture: {thumb_rot: 0.35, thumb_abd: 0.5357, thumb_flex1: 0.0349, thumb_flex2: 0.9437, thumb_flex3: 0.9437, index_abd: 0, index_flex1: 1, index_flex2: 0.9, index_flex3: 0.9, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
+    open_posture: {thumb_rot: 0.35, thumb_abd: 0.5357, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: 0, index_flex1: 0, index_flex2: 0, index_flex3: 0, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
   - id: 217
     name: interdigital latero-lateral prehension
     type: fingertip
@@ -40,6 +42,7 @@ styles:
     closing_joints: {index: index_abd, middle: middle_abd}
     closing_signs: {middle: -1}
     reference_posture: {thumb_rot: 0, thumb_abd: 0, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: -0.1, index_flex1: 0.15, index_flex2: 0.15, index_flex3: 0.15, middle_abd: 0.08, middle_flex1: 0.15, middle_flex2: 0.15, middle_flex3: 0.15, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
+    open_posture: {thumb_rot: 0, thumb_abd: 0, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: -0.1, index_flex1: 0, index_flex2: 0, index_flex3: 0, middle_abd: 0.08, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
   - id: 221
     name: pollici-tridigital prehension
     type: fingertip
@@ -49,6 +52,7 @@ styles:
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2, middle: middle_flex2, third: third_flex2}
     reference_posture: {thumb_rot: 1.095, thumb_abd: -0.1413, thumb_flex1: 0.996, thumb_flex2: 0.6274, thumb_flex3: 0.6274, index_abd: 0, index_flex1: 0.3877, index_flex2: 0.7915, index_flex3: 0.7915, middle_abd: 0, middle_flex1: 0.3264, middle_flex2: 0.8917, middle_flex3: 0.8917, third_abd: 0, third_flex1: 0.4321, third_flex2: 0.7362, third_flex3: 0.7362}
+    open_posture: {thumb_rot: 1.095, thumb_abd: -0.1413, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: 0, index_flex1: 0, index_flex2: 0, index_flex3: 0, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
   - id: 228
     name: digito-palmar prehension
     type: enveloping
@@ -58,6 +62,7 @@ styles:
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
     closing_joints: {thumb: thumb_abd, index: index_flex2, middle: middle_flex2, third: third_flex2}
     reference_posture: {thumb_rot: 1.0893, thumb_abd: -0.5547, thumb_flex1: 0.9657, thumb_flex2: 0.6101, thumb_flex3: 0.6101, index_abd: 0, index_flex1: 1.118, index_flex2: 0.6204, index_flex3: 0.6204, middle_abd: 0, middle_flex1: 1.0797, middle_flex2: 0.6785, middle_flex3: 0.6785, third_abd: 0, third_flex1: 1.1155, third_flex2: 0.6314, third_flex3: 0.6314}
+    open_posture: {thumb_rot: 1.0893, thumb_abd: -0.5547, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: 0, index_flex1: 0, index_flex2: 0, index_flex3: 0, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
   - id: 229
     name: full palmar prehension
     type: enveloping
@@ -67,3 +72,4 @@ styles:
     contact_links: {thumb: thumb_tip, index: index_tip, middle: middle_tip, third: third_tip}
     closing_joints: {thumb: thumb_flex1, index: index_flex2, middle: middle_flex2, third: third_flex2}
     reference_posture: {thumb_rot: 0.8, thumb_abd: -1.6, thumb_flex1: 0.6, thumb_flex2: 1.05, thumb_flex3: 1.05, index_abd: -0.3, index_flex1: 0.625, index_flex2: 1.4, index_flex3: 1.4, middle_abd: -0.3, middle_flex1: 0.725, middle_flex2: 1.15, middle_flex3: 1.15, third_abd: -0.3, third_flex1: 1.4, third_flex2: 0.425, third_flex3: 0.425}
+    open_posture: {thumb_rot: 0.8, thumb_abd: -1.6, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: -0.3, index_flex1: 0, index_flex2: 0, index_flex3: 0, middle_abd: -0.3, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: -0.3, third_flex1: 0, third_flex2: 0, third_flex3: 0}
