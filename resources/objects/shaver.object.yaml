@@ -4,4 +4,4 @@ name: shaver
 mesh: shaver.stl              # relative to this file
 mass: 0.2                   # kg
 unit_scale: 1.0             # mesh units -> metres
-pose: {position: [0.45, -0.25, 0.75], rpy: [0, 0, 0]}   # object frame (bottom centre) on the table top
+pose: {position: [0.37, -0.3, 0.75], rpy: [0, 0, 1.57079632679]}   # object frame (bottom centre) on the table top

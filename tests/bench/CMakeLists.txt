@@ -7,3 +7,7 @@ target_link_libraries(graspbox_bench_closure PRIVATE graspbox::core benchmark::b
 # Approach path (docs/path.md): a plain main with its own loop over seeds.
 add_executable(graspbox_bench_path bench_path.cpp)
 target_link_libraries(graspbox_bench_path PRIVATE graspbox::core)
+
+# Grasp search over the paper's objects (docs/PERFORMANCE.md): a plain main with its own loop.
+add_executable(graspbox_bench_search bench_search.cpp)
+target_link_libraries(graspbox_bench_search PRIVATE graspbox::core)

@@ -372,12 +372,17 @@ TEST(BuiltinModel, SampleObjectsLoadClosedWithTheirMassesOnTheTable)
     EXPECT_NEAR(mp.volume, e.volume, e.volumeTol) << e.name;
     const Eigen::AlignedBox3d b = o.mesh.bounds();
     EXPECT_TRUE(test::isApprox(b.sizes(), e.extents, 1e-6)) << e.name;
-    // object frame at the bottom centre, standing on the table top
+    // mesh frame at the bottom centre; posed, the object rests on the table top (z = 0.75) inside
+    // its footprint (x 0.30 .. 0.95, y -0.60 .. 0.30), whatever its orientation (the phone stands)
     EXPECT_NEAR(b.min().z(), 0.0, 1e-9) << e.name;
     EXPECT_NEAR(0.5 * (b.min().x() + b.max().x()), 0.0, 1e-9) << e.name;
-    EXPECT_NEAR(o.pose.translation().z(), 0.75, 1e-12) << e.name;
-    const Eigen::Vector3d p = o.pose.translation();
-    EXPECT_TRUE(p.x() > 0.30 && p.x() < 0.95 && p.y() > -0.60 && p.y() < 0.30) << e.name;
+    Eigen::AlignedBox3d world;
+    for (const auto& v : o.mesh.vertices)
+      world.extend(o.pose * v);
+    EXPECT_NEAR(world.min().z(), 0.75, 1e-6) << e.name;
+    EXPECT_TRUE(world.min().x() > 0.30 && world.max().x() < 0.95 && world.min().y() > -0.60 &&
+      world.max().y() < 0.30)
+      << e.name;
   }
 }
 

@@ -168,17 +168,35 @@ TEST(GraspSearch, FingerContactsLieOnTheRealSurfaceWithinTolerance)
   EXPECT_GT(checked, 0);
 }
 
-TEST(GraspSearch, VaseGraspWithStyle229PassesBothTestsCollisionFreeOnTheSurface)
+// The paper's results (Sec. VI, Fig. 10-11): the 0.5 kg vase and the shaving machine get style 229,
+// the cellular phone 221; each final posture passes the ellipsoid test (eq. 3) and the final test
+// (eq. 4-5), is collision free apart from its contact links, and every contact lies on the real
+// mesh within the contact tolerance.
+struct PaperCase
 {
-  // The paper's numerical example: the 0.5 kg vase, style 229, final posture passing the ellipsoid
-  // test (eq. 3) and the final test (eq. 4-5).
-  const Workspace ws = defaultWorkspace();
+  const char* object; // file in resources/objects
+  int style;
+  bool palmContact; // enveloping styles take the palm as a contact
+};
+
+class PaperResult : public ::testing::TestWithParam<PaperCase>
+{
+};
+
+TEST_P(PaperResult, FinalPosturePassesBothTestsCollisionFreeOnTheSurface)
+{
+  const PaperCase pc = GetParam();
+  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
+  WorkspaceRequest wr;
+  wr.objectFile = test::resources() + "/objects/" + pc.object;
+  const Workspace ws = loadWorkspace(wr);
   PlanRequest req;
   req.search.seed = 1;
   const PlanResult r = planGrasp(ws, req);
   ASSERT_TRUE(r.search.found()) << statusName(r.search.status);
-  EXPECT_EQ(r.search.styleId, 229);
+  EXPECT_EQ(r.search.styleId, pc.style);
   const Grasp& g = r.search.grasps.front();
+  EXPECT_EQ(g.styleId, pc.style);
   EXPECT_TRUE(g.closure.ellipsoid.ok);
   EXPECT_GE(g.closure.ellipsoid.value, req.search.closure.delta_f);
   EXPECT_TRUE(g.closure.forceClosure);
@@ -210,14 +228,24 @@ TEST(GraspSearch, VaseGraspWithStyle229PassesBothTestsCollisionFreeOnTheSurface)
     EXPECT_LE(d.distance, req.search.contactTolerance + 1e-9) << ws.robot->link(c.link).name;
     EXPECT_LT((d.pointOnObject - c.position).norm(), 1e-9);
   }
-  // The posture is within the joint limits and the palm contact is one of the contacts (229 is enveloping).
+  // Within the joint limits; one contact per style finger, plus the palm for enveloping styles.
   EXPECT_TRUE(ws.robot->withinLimits(g.q));
   bool palm = false;
   for (const Contact& c : g.contacts)
     palm |= c.link == ws.hand->palmLinkIndex;
-  EXPECT_TRUE(palm);
-  EXPECT_EQ(g.contacts.size(), 5u);
+  EXPECT_EQ(palm, pc.palmContact);
+  EXPECT_EQ(g.contacts.size(), ws.hand->style(pc.style)->fingers.size() + (pc.palmContact ? 1u : 0u));
 }
+
+INSTANTIATE_TEST_SUITE_P(Paper, PaperResult,
+  ::testing::Values(PaperCase{ "vase.object.yaml", 229, true },
+    PaperCase{ "cellular_phone.object.yaml", 221, false }, PaperCase{ "shaver.object.yaml", 229, true }),
+  [](const ::testing::TestParamInfo<PaperCase>& info)
+  {
+    std::string name = info.param.object;
+    name = name.substr(0, name.find('.'));
+    return name;
+  });
 
 TEST(GraspSearch, WithoutThePalmContactTheFingertipsAloneDoNotPassTheEllipsoidTest)
 {
