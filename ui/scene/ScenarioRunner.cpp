@@ -21,23 +21,11 @@
 #include <optional>
 #include <sstream>
 
-// The grasp planner's implementation arrives after this file was first written; until its source
-// is in the tree the plan step reports that it is unavailable instead of failing to link.
-#if __has_include("planner/GraspPlanner.cpp") && __has_include("search/GraspSearch.cpp")
-#define GRASPBOX_SCENARIO_HAVE_PLANNER 1
-#include "planner/GraspPlanner.h"
-#else
-#define GRASPBOX_SCENARIO_HAVE_PLANNER 0
-#include "search/GraspSearch.h"
-#endif
-// Likewise the approach path planner (core/path).
-#if GRASPBOX_SCENARIO_HAVE_PLANNER && __has_include("path/ApproachPlanner.cpp")
-#define GRASPBOX_SCENARIO_HAVE_PATH 1
 #include "collision/CollisionWorld.h"
 #include "path/ApproachPlanner.h"
-#else
-#define GRASPBOX_SCENARIO_HAVE_PATH 0
-#endif
+#include "planner/GraspPlanner.h"
+#include "planner/MotionPlanner.h"
+#include "search/GraspSearch.h"
 
 namespace graspbox::ui
 {
@@ -321,7 +309,6 @@ private:
 
   void plan(const ScenarioStep& s)
   {
-#if GRASPBOX_SCENARIO_HAVE_PLANNER
     if (!ws_.hand || !ws_.object)
       fail(s.line, "plan: the scenario needs a hand description and an object");
     PlanRequest req;
@@ -341,10 +328,8 @@ private:
       fail(s.line, std::string("plan: ") + e.what());
     }
     planSeed_ = s.seed;
-#if GRASPBOX_SCENARIO_HAVE_PATH
     path_.reset();
     scene_.setRoadmap({}, {}, {});
-#endif
     mu_ = req.search.closure.mu;
     coneEdges_ = req.search.closure.k;
     const SearchResult& r = plan_->search;
@@ -371,14 +356,10 @@ private:
     msg << "plan (seed " << s.seed << "): style " << g.styleId << ", sample " << g.sample << ", "
         << g.contacts.size() << " contacts, " << plan_->trace.size() << " trace events";
     log(msg.str());
-#else
-    fail(s.line, "plan: this build has no grasp planner implementation yet");
-#endif
   }
 
   void searchEvent(const ScenarioStep& s)
   {
-#if GRASPBOX_SCENARIO_HAVE_PLANNER
     if (!plan_)
       fail(s.line, "search_event: needs a 'plan' step before it");
     const SearchTrace& trace = plan_->trace;
@@ -400,32 +381,17 @@ private:
     grcStyles_ = { plan_->search.styleId };
     log("search_event " + std::to_string(k) + ": " + stageName(ev.stage) +
       (ev.ok ? " ok" : " failed") + (ev.reason.empty() ? "" : " (" + ev.reason + ")"));
-#else
-    fail(s.line, "search_event: this build has no grasp planner implementation yet");
-#endif
   }
 
   void pathTime(const ScenarioStep& s)
   {
-#if GRASPBOX_SCENARIO_HAVE_PATH
     if (!plan_ || !plan_->search.found())
       fail(s.line, "path_time: needs a 'plan' step that found a grasp before it");
     if (!path_)
     {
       const Grasp& g = plan_->search.grasps.front();
       auto world = makeCollisionWorld(ws_, planSeed_);
-      PathProblem problem;
-      problem.robot = ws_.robot;
-      problem.hand = ws_.hand;
-      problem.world = world.get();
-      problem.start = ws_.initialPosture;
-      problem.finalPosture = g.q;
-      problem.touchPalmPose = g.touchPalmPose;
-      problem.finalPalmPose = g.palmPose;
-      problem.object = &*ws_.object;
-      for (const Contact& c : g.contacts)
-        if (c.link >= 0)
-          problem.contactLinks.push_back(c.link);
+      const PathProblem problem = pathProblemFor(ws_, g, ws_.initialPosture, *world);
       PathRequest req;
       req.seed = planSeed_;
       req.timeLimit = 60.0; // generous: a planner stopped by the clock is not reproducible
@@ -465,9 +431,6 @@ private:
     }
     showContacts(
       t >= traj.back().t ? plan_->search.grasps.front().contacts : std::vector<Contact>{});
-#else
-    fail(s.line, "path_time: this build has no approach path planner (core/path) yet");
-#endif
   }
 
   void showContacts(const std::vector<Contact>& contacts)
@@ -544,12 +507,8 @@ private:
   double mu_ = 0.5;
   int coneEdges_ = 8;
   std::uint64_t planSeed_ = 1;
-#if GRASPBOX_SCENARIO_HAVE_PLANNER
   std::optional<PlanResult> plan_;
-#endif
-#if GRASPBOX_SCENARIO_HAVE_PATH
   std::optional<PathResult> path_;
-#endif
 };
 
 } // namespace
