@@ -418,6 +418,17 @@ CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> model)
         links[l].collisions[g], "link '" + links[l].name + "' collision " + std::to_string(g)));
 }
 
+CollisionWorld CollisionWorld::clone() const
+{
+  CollisionWorld copy(*this, 0);
+  return copy;
+}
+
+CollisionWorld::CollisionWorld(const CollisionWorld& other, int)
+  : impl_(std::make_unique<Impl>(*other.impl_))
+{
+}
+
 CollisionWorld::~CollisionWorld() = default;
 CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
@@ -523,6 +534,11 @@ void CollisionWorld::setObjectPose(const Eigen::Isometry3d& pose)
 bool CollisionWorld::hasObject() const
 {
   return impl_->hasObject;
+}
+
+int CollisionWorld::objectPieceCount() const
+{
+  return impl_->hasObject ? static_cast<int>(impl_->objectPieces.size()) : 0;
 }
 
 void CollisionWorld::clearObject()

@@ -86,6 +86,10 @@ public:
   CollisionWorld& operator=(CollisionWorld&&) noexcept;
   CollisionWorld(const CollisionWorld&) = delete;
   CollisionWorld& operator=(const CollisionWorld&) = delete;
+  /// An independent copy (robot state, obstacles, object, allowed pairs) that shares the built,
+  /// immutable FCL geometry (BVHs, convex shapes) with this world: cheap, and changes to one
+  /// world's state do not affect the other.
+  CollisionWorld clone() const;
 
   const RobotModel& model() const;
   /// World pose of every link (as forwardKinematics returns them). Throws InvalidArgument on a
@@ -115,6 +119,8 @@ public:
     const Mesh& mesh, const std::vector<Mesh>& convexPieces, const Eigen::Isometry3d& pose);
   void setObjectPose(const Eigen::Isometry3d& pose);
   bool hasObject() const;
+  /// Number of the object's convex pieces (0 without an object).
+  int objectPieceCount() const;
   void clearObject();
 
   /// Smallest distance between the link's collision geometries and the object.
@@ -138,6 +144,7 @@ public:
   CollisionReport checkRobot(const CollisionCheckRequest& request = {}) const;
 
 private:
+  CollisionWorld(const CollisionWorld& other, int); // clone()
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

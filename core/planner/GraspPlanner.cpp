@@ -1,5 +1,7 @@
 #include "planner/GraspPlanner.h"
 
+#include <chrono>
+
 #include <iomanip>
 #include <sstream>
 
@@ -74,18 +76,27 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   if (!ws.object)
     throw InvalidArgument("planning needs an object (--object FILE)");
   PlanResult result;
-  std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws, request.search.seed);
+  // The world with the object and its convex pieces, and the OCPs: built once per object and
+  // cloned after that. Its time is the plan's too (under OCPs in timing_ms).
+  const auto t0 = std::chrono::steady_clock::now();
+  SearchWorld sw = makeSearchWorld(ws, request.search.useConvexPieces);
+  const double setupMs =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   SearchProblem problem;
   problem.robot = ws.robot;
   problem.hand = ws.hand;
   problem.object = &*ws.object;
   problem.start = ws.initialPosture;
-  problem.world = world.get();
+  problem.world = sw.world.get();
+  problem.ocps = std::move(sw.ocps);
+  problem.worldHasObject = true;
   SearchRequest search = request.search;
   search.trace = request.trace ? &result.trace : nullptr;
   if (request.cancelled)
     search.cancelled = request.cancelled;
   result.search = searchGrasp(problem, search);
+  result.search.timing.ocpMs += setupMs;
+  result.search.timing.totalMs += setupMs;
   return result;
 }
 

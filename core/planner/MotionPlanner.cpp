@@ -36,7 +36,7 @@ PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::V
 {
   if (!ws.hand)
     throw InvalidArgument("path planning needs a hand description");
-  std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws, request.seed);
+  std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws);
   return planApproach(pathProblemFor(ws, grasp, start, *world), request);
 }
 

@@ -1,14 +1,36 @@
 #include "planner/Workspace.h"
 
+#include <mutex>
+#include <optional>
+
+#include "collision/CollisionWorld.h"
+#include "collision/SelfCollisionFilter.h"
 #include "io/HandFile.h"
+#include "search/GraspSearch.h"
 #include "io/ObjectLoader.h"
 #include "io/SceneFile.h"
 #include "io/UrdfLoader.h"
 #include "model/Kinematics.h"
 #include "util/Error.h"
 #include "util/Paths.h"
+#include "util/Random.h"
 
 namespace graspbox {
+
+struct WorkspaceCache
+{
+  std::mutex mutex;
+  // The key of `robotWorld`: the robot and environment models it was built from (held, so that
+  // their addresses stay unique while cached).
+  std::shared_ptr<const RobotModel> robot;
+  std::vector<std::shared_ptr<const RobotModel>> environment;
+  std::unique_ptr<CollisionWorld> robotWorld; // robot, environment, allowed pairs; no object
+  // The last object prepared for the search, its key and its world (robotWorld + object).
+  std::optional<ObjectModel> object;
+  bool pieces = false;
+  std::vector<ObjectConvexPolygon> ocps;
+  std::unique_ptr<CollisionWorld> objectWorld;
+};
 
 std::string defaultSceneFile()
 {
@@ -84,18 +106,14 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
       throw LoadError(ws.sceneFile, "initial_posture is outside the joint limits");
   }
   ws.initialPosture = q;
+  ws.cache = std::make_shared<WorkspaceCache>();
   return ws;
 }
 
-}  // namespace graspbox
 
-#include "collision/CollisionWorld.h"
-#include "collision/SelfCollisionFilter.h"
-#include "util/Random.h"
+namespace {
 
-namespace graspbox {
-
-std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, std::uint64_t seed)
+std::unique_ptr<CollisionWorld> makeRobotWorld(const Workspace& ws)
 {
   auto world = std::make_unique<CollisionWorld>(ws.robot);
   for (const EnvironmentModel& env : ws.environment)
@@ -103,12 +121,96 @@ std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, std::uin
       for (const Geometry& g : env.model->link(l).collisions)
         world->addObstacle(env.model->name() + "/" + env.model->link(l).name, g,
           env.linkPoses[l]);
-  if (ws.object)
-    world->setObject(ws.object->mesh, {}, ws.object->pose);
-  Random rng(seed);
+  Random rng(kSelfCollisionSeed);
   world->setAllowedPairs(computeAlwaysIgnoredPairs(*ws.robot, rng));
+  return world;
+}
+
+}  // namespace
+
+namespace {
+
+// The cached robot world (rebuilt when robot or environment changed). Caller holds the mutex.
+const CollisionWorld& cachedRobotWorld(const Workspace& ws, WorkspaceCache& c)
+{
+  std::vector<std::shared_ptr<const RobotModel>> env;
+  for (const EnvironmentModel& e : ws.environment)
+    env.push_back(e.model);
+  if (!c.robotWorld || c.robot != ws.robot || c.environment != env)
+  {
+    c.robotWorld = makeRobotWorld(ws);
+    c.robot = ws.robot;
+    c.environment = env;
+    c.object.reset();
+    c.objectWorld.reset();
+  }
+  return *c.robotWorld;
+}
+
+bool sameObject(const ObjectModel& a, const ObjectModel& b)
+{
+  if (a.mesh.vertices != b.mesh.vertices || a.mesh.triangles != b.mesh.triangles ||
+    !a.pose.isApprox(b.pose, 0.0) || a.splitPlanes.size() != b.splitPlanes.size())
+    return false;
+  for (std::size_t i = 0; i < a.splitPlanes.size(); ++i)
+    if (a.splitPlanes[i].normal != b.splitPlanes[i].normal ||
+      a.splitPlanes[i].offset != b.splitPlanes[i].offset)
+      return false;
+  return true;
+}
+
+}  // namespace
+
+std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool withObject)
+{
+  if (!ws.robot)
+    throw InvalidArgument("makeCollisionWorld: the workspace has no robot");
+  std::unique_ptr<CollisionWorld> world;
+  if (ws.cache)
+  {
+    std::lock_guard<std::mutex> lock(ws.cache->mutex);
+    world = std::make_unique<CollisionWorld>(cachedRobotWorld(ws, *ws.cache).clone());
+  }
+  else
+    world = makeRobotWorld(ws);
+  if (ws.object && withObject)
+    world->setObject(ws.object->mesh, {}, ws.object->pose);
   world->setJointValues(ws.initialPosture);
   return world;
+}
+
+SearchWorld makeSearchWorld(const Workspace& ws, bool useConvexPieces)
+{
+  if (!ws.object)
+    throw InvalidArgument("makeSearchWorld: the workspace has no object");
+  const ObjectModel& object = *ws.object;
+  auto build = [&](std::unique_ptr<CollisionWorld> world)
+  {
+    SearchWorld sw;
+    sw.ocps = objectOcps(object);
+    world->setObject(object.mesh,
+      useConvexPieces ? objectConvexPieces(object, sw.ocps) : std::vector<Mesh>{}, object.pose);
+    sw.world = std::move(world);
+    return sw;
+  };
+  if (!ws.cache)
+    return build(makeCollisionWorld(ws, false));
+  std::lock_guard<std::mutex> lock(ws.cache->mutex);
+  WorkspaceCache& c = *ws.cache;
+  const CollisionWorld& robotWorld = cachedRobotWorld(ws, c);
+  if (!c.objectWorld || !c.object || c.pieces != useConvexPieces || !sameObject(*c.object, object))
+  {
+    SearchWorld sw = build(std::make_unique<CollisionWorld>(robotWorld.clone()));
+    c.object = object;
+    c.pieces = useConvexPieces;
+    c.ocps = sw.ocps;
+    c.objectWorld = std::move(sw.world);
+  }
+  SearchWorld sw;
+  sw.world = std::make_unique<CollisionWorld>(c.objectWorld->clone());
+  sw.world->setJointValues(ws.initialPosture);
+  sw.ocps = c.ocps;
+  return sw;
 }
 
 }  // namespace graspbox

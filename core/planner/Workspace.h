@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "geometry/ObjectConvexPolygon.h"
 #include "geometry/ObjectModel.h"
 #include "hand/HandDescription.h"
 #include "model/RobotModel.h"
@@ -25,6 +26,9 @@ struct EnvironmentModel
   std::vector<Eigen::Isometry3d> linkPoses;
 };
 
+/// Derived data of a workspace that no seed changes, computed on first use (Workspace.cpp).
+struct WorkspaceCache;
+
 struct Workspace
 {
   std::string sceneFile;   ///< "" when the parts were named one by one
@@ -36,6 +40,10 @@ struct Workspace
   std::vector<EnvironmentModel> environment;
   std::optional<ObjectModel> object;
   Eigen::VectorXd initialPosture;  ///< within limits, mimic joints derived
+  /// Shared by copies; makeCollisionWorld keeps the robot's and the environment's collision
+  /// geometry and the self-collision filter here (rebuilt when robot or environment change).
+  /// Null is fine (nothing cached); loadWorkspace sets one.
+  std::shared_ptr<WorkspaceCache> cache;
 };
 
 struct WorkspaceRequest
@@ -67,6 +75,25 @@ class CollisionWorld;
 
 /// A collision world for the workspace's robot: the environment's collision geometry as
 /// obstacles, the object (exact mesh, no convex pieces) at its pose, and the robot's always
-/// ignored link pairs (adjacent, or colliding in every sampled posture; seeded, deterministic).
-std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, std::uint64_t seed = 1);
+/// ignored link pairs (adjacent, or colliding in every one of 200 sampled postures; sampled with
+/// the fixed seed kSelfCollisionSeed: a property of the robot, the same for every plan). With a
+/// cache, the robot and environment part is built once per workspace and cloned
+/// (CollisionWorld::clone); the object is added to each world anew (withObject false: left out,
+/// for a caller that sets it itself, as the grasp search does with its convex pieces). Thread safe.
+std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool withObject = true);
+
+/// What the grasp search starts from (SearchProblem::worldHasObject): a world as makeCollisionWorld
+/// makes it, holding the object with its convex pieces (objectConvexPieces; none when
+/// useConvexPieces is false), and the object's OCPs (objectOcps). With a cache, OCPs and the object's
+/// collision geometry are built once per object (mesh, split planes, pose) and the world cloned:
+/// planning the same object again skips them. Throws InvalidArgument without an object.
+struct SearchWorld
+{
+  std::unique_ptr<CollisionWorld> world;
+  std::vector<ObjectConvexPolygon> ocps;
+};
+SearchWorld makeSearchWorld(const Workspace& ws, bool useConvexPieces);
+
+/// Seed of the self-collision filter's posture samples.
+constexpr std::uint64_t kSelfCollisionSeed = 1;
 }  // namespace graspbox

@@ -176,6 +176,34 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const 
   return out;
 }
 
+std::vector<ObjectConvexPolygon> objectOcps(const ObjectModel& object)
+{
+  return object.splitPlanes.empty() ? splitAutomatically(object.mesh)
+                                    : splitByPlanes(object.mesh, object.splitPlanes);
+}
+
+std::vector<Mesh> objectConvexPieces(
+  const ObjectModel& object, const std::vector<ObjectConvexPolygon>& ocps)
+{
+  std::vector<Mesh> pieces;
+  for (const ObjectConvexPolygon& o : ocps)
+  {
+    std::vector<Eigen::Vector3d> pts;
+    for (int t : o.triangles)
+      for (int i = 0; i < 3; ++i)
+        pts.push_back(object.mesh.vertices[object.mesh.triangles[t][i]]);
+    try
+    {
+      pieces.push_back(convexHull(pts));
+    }
+    catch (const Error& e)
+    {
+      log::info(std::string("convex piece skipped: ") + e.what());
+    }
+  }
+  return pieces;
+}
+
 SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& request)
 {
   const auto t0 = Clock::now();
@@ -222,12 +250,9 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   // OCPs, solid properties.
   {
     StageTimer timer{res.timing.ocpMs};
-    if (!problem.ocps.empty())
-      res.ocps = problem.ocps;
-    else if (!object.splitPlanes.empty())
-      res.ocps = splitByPlanes(object.mesh, object.splitPlanes);
-    else
-      res.ocps = splitAutomatically(object.mesh);
+    if (problem.worldHasObject && problem.ocps.empty())
+      throw InvalidArgument("grasp search: worldHasObject needs the OCPs it was prepared with");
+    res.ocps = problem.ocps.empty() ? objectOcps(object) : problem.ocps;
     const Mesh worldMesh = object.mesh.transformed(object.pose);
     res.centerOfMass = computeMassProperties(worldMesh).centerOfMass;
     for (const auto& v : worldMesh.vertices)
@@ -260,27 +285,13 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
 
   // The convex model of the object for the search's distance queries: the convex hull of each
   // OCP region's surface (the real mesh is used once a finger reaches a hull).
-  std::vector<Mesh> pieces;
-  if (request.useConvexPieces)
+  if (!problem.worldHasObject)
   {
     StageTimer timer{res.timing.ocpMs};
-    for (const ObjectConvexPolygon& o : res.ocps)
-    {
-      std::vector<Eigen::Vector3d> pts;
-      for (int t : o.triangles)
-        for (int i = 0; i < 3; ++i)
-          pts.push_back(object.mesh.vertices[object.mesh.triangles[t][i]]);
-      try
-      {
-        pieces.push_back(convexHull(pts));
-      }
-      catch (const Error& e)
-      {
-        log::info(std::string("convex piece skipped: ") + e.what());
-      }
-    }
+    world.setObject(object.mesh,
+      request.useConvexPieces ? objectConvexPieces(object, res.ocps) : std::vector<Mesh>{},
+      object.pose);
   }
-  world.setObject(object.mesh, pieces, object.pose);
 
   // Nominal palm poses (Fig. 5), smallest wrist norm first.
   Eigen::VectorXd seed = applyPosture(robot, problem.start, style.referencePosture);
@@ -478,7 +489,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
             close.closingSign = sf.closingSign;
             close.contactLinks = sf.contactLinkIndices;
             close.contactTolerance = request.contactTolerance;
-            close.useConvexPieces = request.useConvexPieces && !pieces.empty();
+            close.useConvexPieces = request.useConvexPieces && world.objectPieceCount() > 0;
             close.openPosture = openQ;
             close.fingerVariables = fingerVars;
             for (int j : fd.jointIndices)

@@ -140,9 +140,22 @@ struct SearchProblem
   const ObjectModel* object = nullptr;
   Eigen::VectorXd start;  ///< seed posture for the arm IK
   CollisionWorld* world = nullptr;
-  /// OCPs to use (object frame); empty: computed (split planes, else automatic splitting).
+  /// OCPs to use (object frame); empty: computed (objectOcps).
   std::vector<ObjectConvexPolygon> ocps;
+  /// true: `world` already holds `object` at its pose with the convex pieces
+  /// objectConvexPieces(object, ocps) (the planner facade's cache prepares such worlds, and
+  /// `ocps` must then be given too); the search does not set the object. false: it sets it.
+  bool worldHasObject = false;
 };
+
+/// The OCPs of an object, object frame: from its split planes, else by automatic splitting
+/// (geometry/ObjectSplitter.h).
+std::vector<ObjectConvexPolygon> objectOcps(const ObjectModel& object);
+
+/// The search's convex model of the object (object frame): the convex hull of each OCP region's
+/// surface, in OCP order; a region whose hull cannot be built (flat) is left out, with a log line.
+std::vector<Mesh> objectConvexPieces(const ObjectModel& object,
+  const std::vector<ObjectConvexPolygon>& ocps);
 
 /// Throws InvalidArgument for a missing robot, hand, object or world, or bad request values.
 SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& request);

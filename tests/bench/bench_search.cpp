@@ -2,7 +2,9 @@
 // three objects (vase, cellular phone, shaver) on the built-in scene, N seeds each, one confirmed
 // grasp per plan (count 1), with the ellipsoid pre-filter (the paper's pipeline) and without it
 // (SearchRequest::finalTestEveryCandidate: the final test on every candidate that reaches it).
-// Prints, per object and mode: success rate, median and p95 of the whole plan and the median of
+// The workspace's cache (planner/Workspace.h) keeps the robot's and the object's collision geometry
+// and the OCPs between plans; the "cold" row plans without it (the first plan after loading), on at
+// most 10 seeds. Prints, per object and mode: success rate, median and p95 of the whole plan and the median of
 // each stage, over the seeds that found a grasp; then the ratio of the two modes. Not a test: it
 // asserts nothing.
 //
@@ -110,7 +112,9 @@ int main(int argc, char** argv)
 
   std::printf("built-in scene, %d seeds per object and mode, one confirmed grasp per plan, one thread\n"
               "times in ms: median (p95) of the plan over the seeds that found one, wall = the whole\n"
-              "planGrasp call; stage medians; samples = palm samples, final = final-test calls\n\n",
+              "planGrasp call; stage medians; samples = palm samples, final = final-test calls;\n"
+              "cold = no workspace cache (at most 10 seeds), ellipsoid = the paper's pipeline,\n"
+              "qhull-all = the final test on every candidate (no ellipsoid pre-filter)\n\n",
     seeds);
   std::printf("%-15s %-9s %7s %8s %8s %8s | %6s %6s %6s %6s %6s %6s %6s | %5s %5s\n", "object", "mode",
     "found", "median", "p95", "wall", "OCP", "palm", "IK", "finger", "coll", "ellip", "final",
@@ -120,8 +124,14 @@ int main(int argc, char** argv)
     WorkspaceRequest wr;
     wr.objectFile = file;
     const Workspace ws = loadWorkspace(wr);
+    // Cold: no workspace cache, every plan builds the robot's and the object's collision geometry,
+    // the self-collision filter and the OCPs, as the first plan after loading does.
+    Workspace cold = ws;
+    cold.cache = nullptr;
+    const Figures first = run(cold, std::min(seeds, 10), false);
     const Figures with = run(ws, seeds, false);
     const Figures without = run(ws, seeds, true);
+    print(ws.object->name.c_str(), "cold", first);
     print(ws.object->name.c_str(), "ellipsoid", with);
     print(ws.object->name.c_str(), "qhull-all", without);
     const double a = quantile(with.total, 0.5), b = quantile(without.total, 0.5);

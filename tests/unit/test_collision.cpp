@@ -112,6 +112,28 @@ TEST(CollisionWorld, SphereLinkToBoxObstacleIsCentreDistanceMinusRadius)
   EXPECT_FALSE(w.checkRobot(noEnv).inCollision);
 }
 
+TEST(CollisionWorld, CloneIsAnIndependentCopyWithTheSameAnswers)
+{
+  CollisionWorld w(probe(sphere(0.05)));
+  const int obs = w.addObstacle("table", box(Eigen::Vector3d(0.4, 0.4, 0.4)), at({ 0, 0, 0 }));
+  placeProbe(w, at(Eigen::Vector3d(0.5, 0, 0))); // 0.3 from the +x face, minus the radius
+  CollisionWorld c = w.clone();
+  EXPECT_EQ(c.obstacleCount(), 1);
+  EXPECT_EQ(c.obstacleName(obs), "table");
+  EXPECT_NEAR(c.linkObstacleDistance(1, obs).distance, 0.25, 1e-6);
+  // Moving the clone's probe and obstacle leaves the original's state alone, and back.
+  placeProbe(c, at(Eigen::Vector3d(0.22, 0, 0)));
+  EXPECT_TRUE(c.checkRobot().inCollision);
+  EXPECT_FALSE(w.checkRobot().inCollision);
+  EXPECT_NEAR(w.linkObstacleDistance(1, obs).distance, 0.25, 1e-6);
+  w.setObstaclePose(obs, at(Eigen::Vector3d(0, 1, 0)));
+  EXPECT_NEAR(c.linkObstacleDistance(1, obs).distance, -0.03, 1e-5);
+  // An object added to the clone only.
+  c.setObject(makeBox(Eigen::Vector3d(0.1, 0.1, 0.1)), {}, at(Eigen::Vector3d(0.5, 0, 0.5)));
+  EXPECT_TRUE(c.hasObject());
+  EXPECT_FALSE(w.hasObject());
+}
+
 TEST(CollisionWorld, SphereLinkToMeshObstacleUsesTheTriangleNormal)
 {
   CollisionWorld w(probe(sphere(0.05)));

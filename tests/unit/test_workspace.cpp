@@ -1,0 +1,108 @@
+// The planning workspace: the built-in scene loads whole, and the collision worlds made from it
+// (cached robot and environment geometry, cloned) answer like freshly built ones and follow a
+// replaced object or robot.
+#include "TestSupport.h"
+#include "collision/CollisionWorld.h"
+#include "collision/SelfCollisionFilter.h"
+#include "io/ObjectLoader.h"
+#include "model/Kinematics.h"
+#include "planner/Workspace.h"
+#include "util/Random.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+using namespace graspbox;
+
+namespace
+{
+
+Workspace defaultWorkspace()
+{
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/default.scene.yaml";
+  return loadWorkspace(wr);
+}
+
+} // namespace
+
+TEST(Workspace, DefaultSceneHasRobotHandTableAndVase)
+{
+  const Workspace ws = defaultWorkspace();
+  ASSERT_TRUE(ws.robot && ws.hand && ws.object);
+  EXPECT_EQ(ws.robot->dof(), 24);
+  ASSERT_EQ(ws.environment.size(), 1u);
+  EXPECT_EQ(ws.object->name, "vase");
+  EXPECT_TRUE(ws.cache != nullptr);
+}
+
+TEST(Workspace, CachedWorldsAreIndependentAndMatchAFreshBuild)
+{
+  Workspace ws = defaultWorkspace();
+  auto a = makeCollisionWorld(ws);
+  auto b = makeCollisionWorld(ws); // from the cache
+  Workspace uncached = ws;
+  uncached.cache = nullptr;
+  auto fresh = makeCollisionWorld(uncached);
+
+  // The self-collision filter of the robot, sampled with the documented seed.
+  Random rng(kSelfCollisionSeed);
+  const auto pairs = computeAlwaysIgnoredPairs(*ws.robot, rng);
+  ASSERT_FALSE(pairs.empty());
+  for (const auto& [i, j] : pairs)
+  {
+    EXPECT_TRUE(b->isAllowed(i, j));
+    EXPECT_TRUE(fresh->isAllowed(i, j));
+  }
+  const int n = static_cast<int>(ws.robot->links().size());
+  int allowed = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+    {
+      EXPECT_EQ(b->isAllowed(i, j), fresh->isAllowed(i, j));
+      allowed += b->isAllowed(i, j) ? 1 : 0;
+    }
+  EXPECT_EQ(allowed, static_cast<int>(pairs.size()));
+
+  // Same distances from the palm to the vase, at the start posture and elsewhere.
+  const int palm = ws.hand->palmLinkIndex;
+  DistanceRequest exact;
+  exact.useConvexPieces = false;
+  EXPECT_DOUBLE_EQ(b->linkObjectDistance(palm, exact).distance,
+    fresh->linkObjectDistance(palm, exact).distance);
+  Eigen::VectorXd q = ws.initialPosture;
+  q[ws.robot->joint(ws.robot->jointIndex("r_shoulder_pitch")).variable] = -0.8;
+  b->setJointValues(q);
+  fresh->setJointValues(q);
+  EXPECT_DOUBLE_EQ(b->linkObjectDistance(palm, exact).distance,
+    fresh->linkObjectDistance(palm, exact).distance);
+  // ... while the other world kept the start posture.
+  EXPECT_TRUE(test::isApprox(a->linkPoses()[palm].translation(),
+    linkPose(*ws.robot, ws.initialPosture, palm).translation(), 1e-12));
+  EXPECT_NE(a->linkObjectDistance(palm, exact).distance, b->linkObjectDistance(palm, exact).distance);
+}
+
+TEST(Workspace, WorldsFollowAReplacedObjectAndRobot)
+{
+  Workspace ws = defaultWorkspace();
+  auto vaseWorld = makeCollisionWorld(ws);
+  const int palm = ws.hand->palmLinkIndex;
+  DistanceRequest exact;
+  exact.useConvexPieces = false;
+  const double toVase = vaseWorld->linkObjectDistance(palm, exact).distance;
+
+  // The object is not cached: a world made after replacing it holds the new one.
+  ws.object = loadObject(test::resources() + "/objects/box.object.yaml");
+  auto boxWorld = makeCollisionWorld(ws);
+  Workspace uncached = ws;
+  uncached.cache = nullptr;
+  const double toBox = makeCollisionWorld(uncached)->linkObjectDistance(palm, exact).distance;
+  EXPECT_DOUBLE_EQ(boxWorld->linkObjectDistance(palm, exact).distance, toBox);
+  EXPECT_NE(toBox, toVase);
+
+  // A new robot model (same file, a new instance) rebuilds the cached part for it.
+  ws.robot = std::make_shared<const RobotModel>(*ws.robot);
+  auto w = makeCollisionWorld(ws);
+  EXPECT_EQ(&w->model(), ws.robot.get());
+}
