@@ -390,7 +390,7 @@ private:
     if (!path_)
     {
       const Grasp& g = plan_->search.grasps.front();
-      auto world = makeCollisionWorld(ws_, planSeed_);
+      auto world = makeCollisionWorld(ws_);
       const PathProblem problem = pathProblemFor(ws_, g, ws_.initialPosture, *world);
       PathRequest req;
       req.seed = planSeed_;
