@@ -6,6 +6,7 @@
 #include "collision/SelfCollisionFilter.h"
 #include "io/ObjectLoader.h"
 #include "model/Kinematics.h"
+#include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
 #include "util/Random.h"
 
@@ -105,4 +106,42 @@ TEST(Workspace, WorldsFollowAReplacedObjectAndRobot)
   ws.robot = std::make_shared<const RobotModel>(*ws.robot);
   auto w = makeCollisionWorld(ws);
   EXPECT_EQ(&w->model(), ws.robot.get());
+}
+
+TEST(Workspace, CachedSearchWorldsGiveTheSamePlansAsFreshOnes)
+{
+  Workspace ws = defaultWorkspace();
+  Workspace uncached = ws;
+  uncached.cache = nullptr;
+  for (std::uint64_t seed : { 1u, 2u })
+  {
+    PlanRequest req;
+    req.search.seed = seed;
+    const std::string fresh = planResultToJson(uncached, planGrasp(uncached, req), false);
+    const std::string first = planResultToJson(ws, planGrasp(ws, req), false);
+    const std::string again = planResultToJson(ws, planGrasp(ws, req), false);
+    EXPECT_EQ(first, fresh);
+    EXPECT_EQ(again, fresh);
+  }
+}
+
+TEST(Workspace, SearchWorldFollowsTheObjectsPose)
+{
+  Workspace ws = defaultWorkspace();
+  const int palm = ws.hand->palmLinkIndex;
+  DistanceRequest exact;
+  exact.useConvexPieces = false;
+  SearchWorld a = makeSearchWorld(ws, true);
+  EXPECT_EQ(a.ocps.size(), 3u); // the vase's three regions
+  EXPECT_EQ(a.world->objectPieceCount(), 3);
+  const double before = a.world->linkObjectDistance(palm, exact).distance;
+  // Moving the object 10 cm away along the palm-object line: a world made after that has it there.
+  const Eigen::Vector3d palmAt = a.world->linkPoses()[palm].translation();
+  const Eigen::Vector3d dir = (ws.object->pose.translation() - palmAt).normalized();
+  ws.object->pose.translation() += 0.1 * Eigen::Vector3d(dir.x(), dir.y(), 0.0).normalized();
+  SearchWorld b = makeSearchWorld(ws, true);
+  EXPECT_GT(b.world->linkObjectDistance(palm, exact).distance, before + 0.05);
+  EXPECT_DOUBLE_EQ(a.world->linkObjectDistance(palm, exact).distance, before);
+  // Without convex pieces on request.
+  EXPECT_EQ(makeSearchWorld(ws, false).world->objectPieceCount(), 0);
 }
