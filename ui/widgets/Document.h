@@ -1,7 +1,10 @@
 #pragma once
-// The GUI's document: owns core's Workspace and the current posture, and tells views when they
-// change. Views subscribe to its signals; they never own models.
+// The GUI's document: owns core's Workspace, the current posture and the undo stack of the user's
+// edits (joint moves, grasp style edits), and tells views when they change. Views subscribe to its
+// signals; they never own models. Edits of the hand description are validated by core
+// (resolveHandDescription) before they reach the stack.
 #include <memory>
+#include <vector>
 
 #include <QObject>
 #include <QString>
@@ -10,7 +13,12 @@
 
 #include "planner/Workspace.h"
 
+class QUndoStack;
+
 namespace graspbox::ui {
+
+class PostureCommand;
+class StylesCommand;
 
 class Document : public QObject
 {
@@ -20,23 +28,78 @@ public:
 
   const Workspace& workspace() const { return ws_; }
   bool hasWorkspace() const { return static_cast<bool>(ws_.robot); }
+  /// The hand description, nullptr when the robot has none.
+  const HandDescription* hand() const { return ws_.hand.get(); }
   const Eigen::VectorXd& posture() const { return q_; }
+  /// The stack of the user's edits; cleared when another workspace is loaded.
+  QUndoStack* undoStack() const { return undo_; }
 
   /// Loads what the request names. On failure throws (graspbox::Error) and keeps the current
-  /// workspace untouched.
+  /// workspace untouched. Clears the undo stack on success.
   void load(const WorkspaceRequest& request);
+  /// Loads the last request again (with the object replaced by loadObject, if any), e.g. after a
+  /// file changed on disk. Throws like load().
+  void reload();
   /// Replaces only the object. Throws on failure, keeping the current one.
   void loadObject(const QString& file);
-  /// Sets the posture (clamped to the limits, mimic joints derived).
+
+  /// Shows posture q (clamped to the limits, mimic joints derived) without recording an edit: for
+  /// views of planner results (grasps, stepper events).
   void setPosture(const Eigen::VectorXd& q);
+  /// The user moves joint variable v to `value` (rad or m): clamped, mimic joints derived, pushed
+  /// on the undo stack; consecutive moves of the same joint merge into one command.
+  void moveJoint(int variable, double value);
+
+  /// The style the editors work on (index into hand()->styles), -1 when none.
+  int selectedStyle() const { return selected_; }
+  /// Selects a style (-1: none); out-of-range indices select none. Not an edit.
+  void setSelectedStyle(int index);
+  /// Replaces the hand's styles with `styles` as one undoable edit named `text`. Consecutive edits
+  /// with the same non-empty `mergeKey` (e.g. one field's spin box, one drag of the GRC widget)
+  /// merge into one command. Throws InvalidArgument with core's reason (resolveHandDescription)
+  /// when the styles are invalid; nothing changes then. No-op when the styles are unchanged.
+  void editStyles(std::vector<GraspStyle> styles, const QString& text, const QString& mergeKey = {});
+  /// Sets the reference posture of style `index` to the current posture's hand joints, as one
+  /// undoable edit. Throws InvalidArgument when there is no such style or core rejects it.
+  void applyPostureToStyle(int index);
+
+  /// The current posture's hand joints by name (every non-mimic finger joint): what a reference
+  /// posture taken from the posture editor holds. Empty without a hand.
+  std::map<std::string, double> handPosture() const;
+
+  /// The hand file the description was loaded from or last saved to ("" when none).
+  QString handFile() const { return QString::fromStdString(ws_.handFile); }
+  /// True when the styles differ from those last loaded or saved (undoing back to them makes the
+  /// document unmodified again). Joint moves alone do not modify it: the posture is not saved.
+  bool isModified() const;
+  /// Writes the hand description to `file` (core's atomic saveHandFile) and makes it the
+  /// document's hand file; then unmodified. Throws graspbox::Error on failure, changing nothing.
+  void saveHand(const QString& file);
 
 signals:
   void workspaceChanged();
   void postureChanged();
+  /// The hand description (its styles) changed: an edit, an undo or a redo.
+  void handChanged();
+  void selectedStyleChanged(int index);
+  void modifiedChanged(bool modified);
 
 private:
+  friend class PostureCommand;
+  friend class StylesCommand;
+  void applyPosture(const Eigen::VectorXd& q);
+  void applyStyles(const std::vector<GraspStyle>& styles);
+  /// The styles resolved against the robot (core's checks); throws InvalidArgument.
+  std::vector<GraspStyle> resolvedStyles(std::vector<GraspStyle> styles) const;
+  void updateModified();
+
   Workspace ws_;
+  WorkspaceRequest request_;
   Eigen::VectorXd q_;
+  QUndoStack* undo_;
+  std::vector<GraspStyle> savedStyles_;
+  bool modified_ = false;
+  int selected_ = -1;
 };
 
 }  // namespace graspbox::ui

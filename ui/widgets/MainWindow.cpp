@@ -13,6 +13,8 @@
 #include <QPlainTextEdit>
 #include <QSettings>
 #include <QStatusBar>
+#include <QUndoStack>
+#include <QUndoView>
 
 #include "scene/GraspScene.h"
 #include "util/Error.h"
@@ -22,6 +24,7 @@
 #include "widgets/PlannerPanel.h"
 #include "widgets/PosturePanel.h"
 #include "widgets/SceneView.h"
+#include "widgets/StylePanel.h"
 
 namespace graspbox::ui {
 
@@ -38,11 +41,29 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   postureDock->setWidget(posture_);
   addDockWidget(Qt::RightDockWidgetArea, postureDock);
 
+  styles_ = new StylePanel(doc_, this);
+  auto* styleDock = styleDock_ = new QDockWidget("Grasp styles", this);
+  styleDock->setObjectName("styleDock");
+  styleDock->setWidget(styles_);
+  addDockWidget(Qt::RightDockWidgetArea, styleDock);
+  tabifyDockWidget(postureDock, styleDock);
+  postureDock->raise();
+
+  auto* history = new QUndoView(doc_->undoStack(), this);
+  history->setObjectName("undoHistory");
+  history->setEmptyLabel("<loaded>");
+  auto* historyDock = new QDockWidget("Undo history", this);
+  historyDock->setObjectName("historyDock");
+  historyDock->setWidget(history);
+  addDockWidget(Qt::LeftDockWidgetArea, historyDock);
+
   planner_ = new PlannerPanel(doc_, view_, this);
   auto* plannerDock = new QDockWidget("Planner", this);
   plannerDock->setObjectName("plannerDock");
   plannerDock->setWidget(planner_);
   addDockWidget(Qt::LeftDockWidgetArea, plannerDock);
+  tabifyDockWidget(historyDock, plannerDock);
+  plannerDock->raise();
 
   log_ = new QPlainTextEdit(this);
   log_->setReadOnly(true);
@@ -59,7 +80,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   });
   log::setLevel(log::Level::Info);
 
+  connect(view_, &SceneView::message, this, [this](const QString& m) {
+    appendLog(static_cast<int>(log::Level::Warn), m);
+    statusBar()->showMessage(m, 10000);
+  });
+  connect(doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(doc_, &Document::workspaceChanged, this, &MainWindow::updateTitle);
+
   buildMenus();
+  updateTitle();
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
@@ -110,6 +139,18 @@ void MainWindow::buildMenus()
     if (!f.isEmpty())
       openObject(f);
   });
+  file->addSeparator();
+  QAction* save = file->addAction("&Save Hand File", this, [this] { saveHand(); });
+  save->setShortcut(QKeySequence::Save);
+  QAction* saveAs = file->addAction("Save Hand File &As...", this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, "Save hand file",
+      doc_->handFile().isEmpty() ? QSettings().value("lastFolder").toString() : doc_->handFile(),
+      "Hand files (*.yaml);;All files (*)");
+    if (!f.isEmpty())
+      saveHandAs(f);
+  });
+  saveAs->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
   recentMenu_ = file->addMenu("Recent Files");
   updateRecentMenu();
   file->addSeparator();
@@ -121,6 +162,16 @@ void MainWindow::buildMenus()
   file->addSeparator();
   QAction* quit = file->addAction("&Quit", qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = doc_->undoStack()->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setObjectName("undoAction");
+  QAction* redo = doc_->undoStack()->createRedoAction(this, "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  redo->setObjectName("redoAction");
+  edit->addAction(undo);
+  edit->addAction(redo);
 
   QMenu* view = menuBar()->addMenu("&View");
   const std::pair<const char*, CameraPreset> presets[] = {{"&Front", CameraPreset::Front},
@@ -161,6 +212,8 @@ void MainWindow::showError(const QString& title, const QString& message)
 
 bool MainWindow::openScene(const QString& file)
 {
+  if (!maybeSave())
+    return false;
   WorkspaceRequest request;
   request.sceneFile = file.toStdString();
   try
@@ -180,6 +233,8 @@ bool MainWindow::openScene(const QString& file)
 
 bool MainWindow::openRobot(const QString& urdf, const QString& handFile)
 {
+  if (!maybeSave())
+    return false;
   WorkspaceRequest request;
   request.robotFile = urdf.toStdString();
   request.handFile = handFile.toStdString();
@@ -221,6 +276,81 @@ bool MainWindow::exportView(const QString& file)
   }
   statusBar()->showMessage("Saved " + file, 5000);
   return true;
+}
+
+bool MainWindow::saveHand()
+{
+  if (doc_->handFile().isEmpty())
+  {
+    const QString f = QFileDialog::getSaveFileName(
+      this, "Save hand file", QSettings().value("lastFolder").toString(), "Hand files (*.yaml);;All files (*)");
+    return !f.isEmpty() && saveHandAs(f);
+  }
+  return saveHandAs(doc_->handFile());
+}
+
+bool MainWindow::saveHandAs(const QString& file)
+{
+  if (!doc_->hand())
+  {
+    showError("Cannot save", "The robot has no hand description to save.");
+    return false;
+  }
+  try
+  {
+    doc_->saveHand(file);
+  }
+  catch (const std::exception& e)
+  {
+    showError("Cannot save hand file", e.what());
+    return false;
+  }
+  rememberFile(file);
+  updateTitle();
+  statusBar()->showMessage("Saved " + file, 5000);
+  return true;
+}
+
+bool MainWindow::selectStyle(int id)
+{
+  if (!doc_->hand())
+    return false;
+  for (int i = 0; i < static_cast<int>(doc_->hand()->styles.size()); ++i)
+    if (doc_->hand()->styles[i].id == id)
+    {
+      doc_->setSelectedStyle(i);
+      styleDock_->show();
+      styleDock_->raise();
+      return true;
+    }
+  return false;
+}
+
+bool MainWindow::maybeSave()
+{
+  if (!doc_->isModified())
+    return true;
+  const auto answer = QMessageBox::warning(this, "Unsaved changes",
+    "The grasp styles have unsaved changes. Save them to the hand file?",
+    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Save)
+    return saveHand();
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+  if (maybeSave())
+    event->accept();
+  else
+    event->ignore();
+}
+
+void MainWindow::updateTitle()
+{
+  const QString hand = doc_->handFile();
+  setWindowTitle(QString("%1[*] - Graspbox").arg(hand.isEmpty() ? QString("untitled") : QFileInfo(hand).fileName()));
+  setWindowModified(doc_->isModified());
 }
 
 void MainWindow::rememberFile(const QString& file)

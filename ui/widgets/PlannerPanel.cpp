@@ -121,13 +121,17 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   connect(next, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() + 1); });
   connect(last, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->maximum()); });
   connect(grasps_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) { showGrasp(row); });
-  connect(doc_, &Document::workspaceChanged, this, [this] {
+  auto fillStyles = [this] {
+    const int current = style_->currentData().toInt();
     style_->clear();
     style_->addItem("automatic (eq. 1)", 0);
     if (doc_->hasWorkspace() && doc_->workspace().hand)
       for (const GraspStyle& s : doc_->workspace().hand->styles)
         style_->addItem(QString("%1 %2").arg(s.id).arg(QString::fromStdString(s.name)), s.id);
-  });
+    style_->setCurrentIndex(std::max(0, style_->findData(current)));
+  };
+  connect(doc_, &Document::workspaceChanged, this, fillStyles);
+  connect(doc_, &Document::handChanged, this, fillStyles);
 }
 
 PlannerPanel::~PlannerPanel()
@@ -236,9 +240,13 @@ void PlannerPanel::showGrasp(int index)
   if (!result_ || index < 0 || index >= static_cast<int>(result_->search.grasps.size()))
     return;
   const Grasp& g = result_->search.grasps[index];
+  // The grasp's style becomes the selected one: the view draws its GRC on the palm.
+  if (const HandDescription* hand = doc_->hand())
+    for (int i = 0; i < static_cast<int>(hand->styles.size()); ++i)
+      if (hand->styles[i].id == g.styleId)
+        doc_->setSelectedStyle(i);
   doc_->setPosture(g.q);
   view_->scene().setContacts(sceneContacts(g.contacts));
-  showGrcs(view_->scene(), doc_->workspace(), g.q, {g.styleId});
   showWrenchView(view_->scene(), doc_->workspace(), result_->search, g, ClosureParameters{});
   view_->render();
 }

@@ -5,6 +5,7 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSlider>
@@ -28,6 +29,36 @@ PosturePanel::PosturePanel(Document* doc, QWidget* parent) : QWidget(parent), do
   rows_ = new QVBoxLayout(content_);
   scroll->setWidget(content_);
   outer->addWidget(scroll);
+  applyButton_ = new QPushButton("Apply as reference posture of the selected style", this);
+  applyButton_->setObjectName("applyPostureButton");
+  applyButton_->setEnabled(false);
+  applyButton_->setToolTip("Sets the selected grasp style's reference posture to the hand joints shown (undoable)");
+  outer->addWidget(applyButton_);
+  error_ = new QLabel(this);
+  error_->setObjectName("postureError");
+  error_->setWordWrap(true);
+  error_->setStyleSheet("color: #b00020");
+  error_->hide();
+  outer->addWidget(error_);
+  connect(applyButton_, &QPushButton::clicked, this, [this] {
+    try
+    {
+      doc_->applyPostureToStyle(doc_->selectedStyle());
+      error_->hide();
+    }
+    catch (const std::exception& e)
+    {
+      error_->setText(e.what());
+      error_->show();
+    }
+  });
+  connect(doc_, &Document::selectedStyleChanged, this, [this](int index) {
+    applyButton_->setEnabled(index >= 0);
+    if (index >= 0 && doc_->hand())
+      applyButton_->setText(QString("Apply as reference posture of style %1").arg(doc_->hand()->styles[index].id));
+    else
+      applyButton_->setText("Apply as reference posture of the selected style");
+  });
   connect(doc_, &Document::workspaceChanged, this, &PosturePanel::rebuild);
   connect(doc_, &Document::postureChanged, this, &PosturePanel::refresh);
 }
@@ -119,11 +150,9 @@ void PosturePanel::refresh()
 
 void PosturePanel::setVariableFromUi(int v, double displayValue)
 {
-  Eigen::VectorXd q = doc_->posture();
-  if (v >= q.size())
+  if (v >= doc_->posture().size())
     return;
-  q[v] = displayValue / rowsByVariable_[v].scale;
-  doc_->setPosture(q);
+  doc_->moveJoint(v, displayValue / rowsByVariable_[v].scale);
 }
 
 }  // namespace graspbox::ui

@@ -1,7 +1,8 @@
 #pragma once
 // The posture editor: a slider and a spin box (degrees, or millimetres for prismatic joints) per
 // movable joint, within its limits. Mimic joints are shown, follow their leader, and cannot be
-// edited.
+// edited. Every move is an undoable edit of the Document (consecutive moves of one joint merge);
+// a button applies the hand joints as the reference posture of the selected grasp style.
 #include <vector>
 
 #include <QWidget>
@@ -9,6 +10,8 @@
 class QSlider;
 class QDoubleSpinBox;
 class QVBoxLayout;
+class QLabel;
+class QPushButton;
 
 namespace graspbox::ui {
 
@@ -31,6 +34,8 @@ private:
   Document* doc_;
   QVBoxLayout* rows_ = nullptr;
   QWidget* content_ = nullptr;
+  QPushButton* applyButton_ = nullptr;
+  QLabel* error_ = nullptr;
   struct Row
   {
     QSlider* slider;

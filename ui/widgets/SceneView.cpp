@@ -1,19 +1,36 @@
 #include "widgets/SceneView.h"
 
+#include <cmath>
+
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "model/Kinematics.h"
 #include "scene/GraspScene.h"
+#include "scene/GrcBoxWidget.h"
 #include "scene/WindowCapture.h"
 #include "scene/WorkspaceScene.h"
 #include "widgets/Document.h"
 
 namespace graspbox::ui {
 
+namespace {
+
+/// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (the URDF convention of GRC rpy).
+Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R)
+{
+  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
+  const double roll = std::atan2(R(2, 1), R(2, 2));
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  return {roll, pitch, yaw};
+}
+
+}  // namespace
+
 SceneView::SceneView(Document* doc, QWidget* parent)
-  : QWidget(parent), doc_(doc), scene_(std::make_unique<GraspScene>())
+  : QWidget(parent), doc_(doc), scene_(std::make_unique<GraspScene>()), box_(std::make_unique<GrcBoxWidget>())
 {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -22,8 +39,18 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   widget_->setRenderWindow(window);
   scene_->attachTo(window);
   layout->addWidget(widget_);
+  box_->attach(widget_->interactor(), scene_->renderer());
+  box_->setCallback([this](const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges) { onWidgetMoved(pose, edges); });
   connect(doc_, &Document::workspaceChanged, this, &SceneView::onWorkspaceChanged);
   connect(doc_, &Document::postureChanged, this, &SceneView::onPostureChanged);
+  connect(doc_, &Document::handChanged, this, [this] {
+    showSelectedGrc();
+    render();
+  });
+  connect(doc_, &Document::selectedStyleChanged, this, [this] {
+    showSelectedGrc();
+    render();
+  });
 }
 
 SceneView::~SceneView() = default;
@@ -39,8 +66,8 @@ void SceneView::onWorkspaceChanged()
   {
     scene_->setOcps({});  // an object that cannot be split: no OCPs to show
   }
-  scene_->setGrcs({});
   scene_->setContacts({});
+  showSelectedGrc();
   scene_->setCamera(CameraPreset::Iso);
   render();
 }
@@ -48,7 +75,56 @@ void SceneView::onWorkspaceChanged()
 void SceneView::onPostureChanged()
 {
   showPosture(*scene_, doc_->workspace(), doc_->posture());
+  showSelectedGrc();
   render();
+}
+
+void SceneView::showSelectedGrc()
+{
+  const HandDescription* hand = doc_->hand();
+  const int sel = doc_->selectedStyle();
+  if (!hand || sel < 0 || hand->palmLinkIndex < 0 || doc_->posture().size() != doc_->workspace().robot->dof())
+  {
+    scene_->setGrcs({});
+    box_->setEnabled(false);
+    return;
+  }
+  const GraspStyle& s = hand->styles[sel];
+  showGrcs(*scene_, doc_->workspace(), doc_->posture(), {s.id});
+  if (!box_->interacting())
+  {
+    const Eigen::Isometry3d palm = linkPose(*doc_->workspace().robot, doc_->posture(), hand->palmLinkIndex);
+    box_->setBox(palm * s.grc.pose(), s.grc.edges);
+  }
+  box_->setEnabled(scene_->layerVisible(Layer::Grcs));
+}
+
+void SceneView::onWidgetMoved(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)
+{
+  const HandDescription* hand = doc_->hand();
+  const int sel = doc_->selectedStyle();
+  if (!hand || sel < 0)
+    return;
+  const Eigen::Isometry3d palm = linkPose(*doc_->workspace().robot, doc_->posture(), hand->palmLinkIndex);
+  const Eigen::Isometry3d local = palm.inverse() * pose;  // the GRC in the palm frame
+  std::vector<GraspStyle> styles = hand->styles;
+  GraspRectangularConvex& grc = styles[sel].grc;
+  // Keep the values the widget did not change exactly as they were (no rounding noise).
+  if ((local.translation() - grc.position).norm() > 1e-9)
+    grc.position = local.translation();
+  if ((local.linear() - grc.rotation()).norm() > 1e-9)
+    grc.rpy = rpyFromRotation(local.linear());
+  if ((edges - grc.edges).norm() > 1e-9)
+    grc.edges = edges;
+  try
+  {
+    doc_->editStyles(std::move(styles), QString("Drag GRC (style %1)").arg(hand->styles[sel].id),
+      QString("style%1:widget").arg(sel));
+  }
+  catch (const std::exception& e)
+  {
+    emit message(QString("GRC not changed: %1").arg(e.what()));
+  }
 }
 
 void SceneView::setCamera(CameraPreset preset)
@@ -60,6 +136,8 @@ void SceneView::setCamera(CameraPreset preset)
 void SceneView::setLayerVisible(Layer layer, bool visible)
 {
   scene_->setLayerVisible(layer, visible);
+  if (layer == Layer::Grcs)
+    box_->setEnabled(visible && doc_->selectedStyle() >= 0);
   render();
 }
 

@@ -1,8 +1,14 @@
 #pragma once
-// The 3-D view: a QVTKOpenGLNativeWidget showing a GraspScene that follows the Document.
+// The 3-D view: a QVTKOpenGLNativeWidget showing a GraspScene that follows the Document. The
+// selected grasp style's GRC is drawn on the palm with a box widget that moves and resizes it; the
+// widget's changes go to the Document as undoable edits (palm frame), and the Document's changes
+// move the widget.
 #include <memory>
 
 #include <QWidget>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 class QVTKOpenGLNativeWidget;
 
@@ -10,6 +16,7 @@ namespace graspbox::ui {
 
 class Document;
 class GraspScene;
+class GrcBoxWidget;
 enum class CameraPreset;
 enum class Layer;
 
@@ -20,6 +27,8 @@ public:
   SceneView(Document* doc, QWidget* parent = nullptr);
   ~SceneView() override;
   GraspScene& scene() { return *scene_; }
+  /// The box widget over the selected style's GRC (world frame).
+  GrcBoxWidget& grcWidget() { return *box_; }
   void setCamera(CameraPreset preset);
   void setLayerVisible(Layer layer, bool visible);
   /// Renders the window's current frame into a PNG file.
@@ -27,12 +36,21 @@ public:
   /// Re-renders now.
   void render();
 
+signals:
+  /// A message for the status bar and the log (e.g. why a widget edit was rejected).
+  void message(const QString& text);
+
 private:
   void onWorkspaceChanged();
   void onPostureChanged();
+  /// Draws the selected style's GRC at the current posture and places the widget on it.
+  void showSelectedGrc();
+  /// The widget was dragged to world `pose` with `edges`: the GRC edit in the palm frame.
+  void onWidgetMoved(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges);
 
   Document* doc_;
   std::unique_ptr<GraspScene> scene_;
+  std::unique_ptr<GrcBoxWidget> box_;
   QVTKOpenGLNativeWidget* widget_ = nullptr;
 };
 
