@@ -3,6 +3,14 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileSystemWatcher>
+#include <QMimeData>
+#include <QTimer>
+#include <QUrl>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -11,16 +19,19 @@
 #include <QMessageBox>
 #include <QMetaObject>
 #include <QPlainTextEdit>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
 #include <QUndoView>
 
 #include "scene/GraspScene.h"
+#include "io/HandFile.h"
 #include "util/Error.h"
 #include "util/Log.h"
 #include "util/Version.h"
 #include "widgets/Document.h"
+#include "widgets/FileKind.h"
 #include "widgets/PlannerPanel.h"
 #include "widgets/PosturePanel.h"
 #include "widgets/SceneView.h"
@@ -84,6 +95,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     appendLog(static_cast<int>(log::Level::Warn), m);
     statusBar()->showMessage(m, 10000);
   });
+  watcher_ = new QFileSystemWatcher(this);
+  changeTimer_ = new QTimer(this);
+  changeTimer_->setSingleShot(true);
+  changeTimer_->setInterval(250);  // editors write in several steps: wait for the burst to end
+  connect(watcher_, &QFileSystemWatcher::fileChanged, this, [this](const QString& f) {
+    changed_.insert(f);
+    changeTimer_->start();
+  });
+  connect(changeTimer_, &QTimer::timeout, this, &MainWindow::onFilesChanged);
+  connect(doc_, &Document::workspaceChanged, this, &MainWindow::watchWorkspaceFiles);
+  setAcceptDrops(true);
   connect(doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
   connect(doc_, &Document::workspaceChanged, this, &MainWindow::updateTitle);
 
@@ -306,6 +328,7 @@ bool MainWindow::saveHandAs(const QString& file)
     return false;
   }
   rememberFile(file);
+  watchWorkspaceFiles();  // the hand file may be a new one; its new content is the window's own
   updateTitle();
   statusBar()->showMessage("Saved " + file, 5000);
   return true;
@@ -353,6 +376,161 @@ void MainWindow::updateTitle()
   setWindowModified(doc_->isModified());
 }
 
+namespace {
+QByteArray contentHash(const QString& file)
+{
+  QFile f(file);
+  if (!f.open(QIODevice::ReadOnly))
+    return {};
+  return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha1);
+}
+}  // namespace
+
+QStringList MainWindow::watchedFiles() const
+{
+  return watcher_->files();
+}
+
+void MainWindow::rememberContent(const QString& file)
+{
+  content_[file] = contentHash(file);
+}
+
+void MainWindow::watchWorkspaceFiles()
+{
+  if (!watcher_->files().isEmpty())
+    watcher_->removePaths(watcher_->files());
+  content_.clear();
+  const Workspace& ws = doc_->workspace();
+  for (const std::string& f : {ws.sceneFile, ws.robotFile, ws.handFile, ws.objectFile})
+  {
+    if (f.empty())
+      continue;
+    const QString file = QFileInfo(QString::fromStdString(f)).absoluteFilePath();
+    if (!QFileInfo::exists(file) || content_.count(file))
+      continue;
+    watcher_->addPath(file);
+    rememberContent(file);
+  }
+}
+
+void MainWindow::onFilesChanged()
+{
+  if (asking_)
+  {
+    changeTimer_->start();  // a question is open: look again when it is answered
+    return;
+  }
+  QStringList changed;
+  for (const QString& f : changed_)
+  {
+    // An atomic save replaces the file: watch the new one.
+    if (QFileInfo::exists(f) && !watcher_->files().contains(f))
+      watcher_->addPath(f);
+    if (QFileInfo::exists(f) && contentHash(f) != content_[f])
+      changed.append(f);
+  }
+  changed_.clear();
+  if (changed.isEmpty())
+    return;
+  const Workspace& ws = doc_->workspace();
+  const QString object = ws.objectFile.empty() ? QString()
+                                               : QFileInfo(QString::fromStdString(ws.objectFile)).absoluteFilePath();
+  const bool onlyObject = changed.size() == 1 && changed.front() == object;
+  for (const QString& f : changed)
+    rememberContent(f);
+  const QString names = QStringList(changed).replaceInStrings(QRegularExpression(".*/"), "").join(", ");
+  if (onlyObject)
+  {
+    // The hand edits are not affected: reload the object alone.
+    if (openObject(object))
+      statusBar()->showMessage(names + " changed on disk: reloaded", 10000);
+    return;
+  }
+  if (doc_->isModified())
+  {
+    asking_ = true;
+    const auto answer = QMessageBox::question(this, "File changed on disk",
+      QString("%1 changed on disk. Reload it? The unsaved changes of the grasp styles are then lost.").arg(names),
+      QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+    asking_ = false;
+    if (answer != QMessageBox::Yes)
+    {
+      statusBar()->showMessage(names + " changed on disk: not reloaded", 10000);
+      return;
+    }
+  }
+  try
+  {
+    doc_->reload();
+  }
+  catch (const std::exception& e)
+  {
+    showError("Cannot reload", e.what());
+    return;
+  }
+  appendLog(static_cast<int>(log::Level::Info), names + " changed on disk: reloaded");
+  statusBar()->showMessage(names + " changed on disk: reloaded", 10000);
+}
+
+bool MainWindow::openFile(const QString& file)
+{
+  switch (fileKind(file))
+  {
+    case FileKind::Scene: return openScene(file);
+    case FileKind::Robot: return openRobot(file);
+    case FileKind::Object: return openObject(file);
+    case FileKind::Hand:
+      try
+      {
+        return openRobot(QString::fromStdString(handFileRobotPath(file.toStdString())), file);
+      }
+      catch (const std::exception& e)
+      {
+        showError("Cannot open hand file", e.what());
+        return false;
+      }
+    case FileKind::Unknown: break;
+  }
+  showError("Cannot open file", QString("%1: not a scene, robot (URDF), hand file or object Graspbox opens").arg(file));
+  return false;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+  if (!event->mimeData()->hasUrls())
+    return;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile() && fileKind(url.toLocalFile()) != FileKind::Unknown)
+    {
+      event->acceptProposedAction();
+      return;
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+  // Workspaces first (a scene, robot or hand replaces everything), then objects.
+  QStringList first, objects;
+  for (const QUrl& url : event->mimeData()->urls())
+  {
+    if (!url.isLocalFile())
+      continue;
+    const FileKind kind = fileKind(url.toLocalFile());
+    if (kind == FileKind::Object)
+      objects.append(url.toLocalFile());
+    else if (kind != FileKind::Unknown)
+      first.append(url.toLocalFile());
+  }
+  if (first.isEmpty() && objects.isEmpty())
+    return;
+  event->acceptProposedAction();
+  if (!first.isEmpty() && !openFile(first.front()))
+    return;
+  if (!objects.isEmpty())
+    openObject(objects.front());
+}
+
 void MainWindow::rememberFile(const QString& file)
 {
   QSettings settings;
@@ -371,14 +549,7 @@ void MainWindow::updateRecentMenu()
 {
   recentMenu_->clear();
   for (const QString& f : QSettings().value("recentFiles").toStringList())
-    recentMenu_->addAction(f, this, [this, f] {
-      if (f.endsWith(".scene.yaml"))
-        openScene(f);
-      else if (f.endsWith(".urdf") && !f.contains("object"))
-        openRobot(f);
-      else
-        openObject(f);
-    });
+    recentMenu_->addAction(f, this, [this, f] { openFile(f); });
   recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
 

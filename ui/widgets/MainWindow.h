@@ -2,14 +2,22 @@
 // The Graspbox main window: a 3-D view of the document's scene, with docks for the posture
 // editor, the grasp style editor, the planner, the undo history and the log. Saves the hand file
 // (Save, Save As), marks the title with '*' while the styles are unsaved and asks before they are
-// lost (close, open).
+// lost (close, open). Notices when a loaded file changes on disk (reloads it, or asks first when
+// there are unsaved styles) and opens files dropped on it by their kind.
+#include <map>
 #include <memory>
 
+#include <QByteArray>
 #include <QMainWindow>
+#include <QSet>
 
 class QAction;
 class QCloseEvent;
 class QDockWidget;
+class QDragEnterEvent;
+class QDropEvent;
+class QFileSystemWatcher;
+class QTimer;
 class QMenu;
 class QPlainTextEdit;
 
@@ -38,6 +46,11 @@ public:
   bool openScene(const QString& file = {});
   bool openRobot(const QString& urdf, const QString& handFile = {});
   bool openObject(const QString& file);
+  /// Opens a file by its kind (fileKind): scene, robot URDF, hand file (with the robot it names)
+  /// or object. Shows a dialog and returns false for a file Graspbox does not open.
+  bool openFile(const QString& file);
+  /// The files watched for changes on disk (robot, hand, object, scene).
+  QStringList watchedFiles() const;
   /// Saves the 3-D view as PNG; returns false (and says why in the log) on failure.
   bool exportView(const QString& file);
   /// Saves the hand file where it was loaded from (Save As when there is none). On failure shows
@@ -56,10 +69,18 @@ public slots:
 
 protected:
   void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
 private:
   void buildMenus();
   void updateTitle();
+  /// Watches the workspace's files, remembering their contents to tell real changes from touches
+  /// and from the window's own saves.
+  void watchWorkspaceFiles();
+  void rememberContent(const QString& file);
+  /// Handles the files that changed on disk since the last call.
+  void onFilesChanged();
   void showError(const QString& title, const QString& message);
   void rememberFile(const QString& file);
   void updateRecentMenu();
@@ -72,6 +93,11 @@ private:
   QPlainTextEdit* log_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QDockWidget* styleDock_ = nullptr;
+  QFileSystemWatcher* watcher_ = nullptr;
+  QTimer* changeTimer_ = nullptr;  ///< collects a burst of change notifications
+  QSet<QString> changed_;
+  std::map<QString, QByteArray> content_;  ///< file -> content hash when loaded or saved
+  bool asking_ = false;
 };
 
 }  // namespace graspbox::ui
