@@ -11,6 +11,7 @@
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellPicker.h>
 #include <vtkCubeSource.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
@@ -152,6 +153,16 @@ struct GraspScene::Impl
   std::vector<Eigen::Isometry3d> robotPoses;
   std::vector<int> highlighted;
   std::array<std::vector<vtkSmartPointer<vtkProp>>, static_cast<size_t>(Layer::Count)> props;
+  /// What each pickable prop shows (props of labels, arrows and cones are not pickable).
+  struct Owner
+  {
+    PickResult::Kind kind;
+    int index;
+    std::string name;
+    Eigen::Isometry3d boxPose = Eigen::Isometry3d::Identity();
+    Eigen::Vector3d boxEdges = Eigen::Vector3d::Zero();
+  };
+  std::map<vtkProp*, Owner> owners;
   std::array<bool, static_cast<size_t>(Layer::Count)> visible{};
 
   Impl()
@@ -180,10 +191,20 @@ struct GraspScene::Impl
     renderer->AddViewProp(prop);
   }
 
+  /// Adds a prop that picking reports as `owner`.
+  void add(Layer layer, const vtkSmartPointer<vtkProp>& prop, Owner owner)
+  {
+    owners[prop.GetPointer()] = std::move(owner);
+    add(layer, prop);
+  }
+
   void clear(Layer layer)
   {
     for (auto& p : props[static_cast<size_t>(layer)])
+    {
+      owners.erase(p.GetPointer());
       renderer->RemoveViewProp(p);
+    }
     props[static_cast<size_t>(layer)].clear();
   }
 
@@ -214,7 +235,8 @@ struct GraspScene::Impl
         actor->GetProperty()->SetSpecularPower(20);
         if (l < static_cast<int>(poses.size()))
           setPose(actor, poses[l] * g.origin);
-        add(layer, actor);
+        add(layer, actor,
+          {layer == Layer::Robot ? PickResult::Kind::Link : PickResult::Kind::Environment, l, model.link(l).name});
         if (keep)
           keep->push_back({l, g.origin, color, actor});
       }
@@ -224,8 +246,11 @@ struct GraspScene::Impl
   void boxes(Layer layer, const std::vector<SceneBox>& list, bool solid)
   {
     clear(layer);
-    for (const SceneBox& b : list)
+    const PickResult::Kind kind = layer == Layer::Ocps ? PickResult::Kind::Ocp : PickResult::Kind::Grc;
+    for (std::size_t i = 0; i < list.size(); ++i)
     {
+      const SceneBox& b = list[i];
+      const Owner owner{kind, static_cast<int>(i), b.label, b.pose, b.edges};
       auto cube = vtkSmartPointer<vtkCubeSource>::New();
       cube->SetXLength(std::max(b.edges.x(), 1e-4));
       cube->SetYLength(std::max(b.edges.y(), 1e-4));
@@ -237,7 +262,7 @@ struct GraspScene::Impl
         auto fill = meshActor(poly);
         setColor(fill, b.color, 0.25);
         setPose(fill, b.pose);
-        add(layer, fill);
+        add(layer, fill, owner);
       }
       auto edges = meshActor(poly);
       setColor(edges, b.color, 1.0);
@@ -245,7 +270,7 @@ struct GraspScene::Impl
       edges->GetProperty()->SetLineWidth(2.0);
       edges->GetProperty()->LightingOff();
       setPose(edges, b.pose);
-      add(layer, edges);
+      add(layer, edges, owner);
       for (int f : b.markedFaces)
       {
         const int axis = f / 2;
@@ -345,7 +370,7 @@ void GraspScene::setObject(const ObjectModel& object)
   actor->GetProperty()->SetSpecular(0.4);
   actor->GetProperty()->SetSpecularPower(30);
   setPose(actor, object.pose);
-  d_->add(Layer::Object, actor);
+  d_->add(Layer::Object, actor, {PickResult::Kind::Object, 0, object.name});
 }
 
 void GraspScene::setOcps(const std::vector<SceneBox>& boxes)
@@ -548,6 +573,54 @@ bool GraspScene::layerVisible(Layer layer) const
 {
   const auto i = static_cast<size_t>(layer);
   return i < d_->visible.size() && d_->visible[i];
+}
+
+const char* pickKindName(PickResult::Kind kind)
+{
+  switch (kind)
+  {
+    case PickResult::Kind::None: return "none";
+    case PickResult::Kind::Link: return "link";
+    case PickResult::Kind::Object: return "object";
+    case PickResult::Kind::Ocp: return "ocp";
+    case PickResult::Kind::Grc: return "grc";
+    case PickResult::Kind::Environment: return "environment";
+  }
+  return "none";
+}
+
+PickResult GraspScene::pick(double x, double y) const
+{
+  PickResult r;
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(0.002);
+  picker->PickFromListOn();
+  for (const auto& [prop, owner] : d_->owners)
+    picker->AddPickList(prop);
+  if (!picker->Pick(x, y, 0.0, d_->renderer))
+    return r;
+  const auto it = d_->owners.find(picker->GetViewProp());
+  if (it == d_->owners.end())
+    return r;
+  const Impl::Owner& o = it->second;
+  r.kind = o.kind;
+  r.index = o.index;
+  r.name = o.name;
+  r.boxPose = o.boxPose;
+  r.boxEdges = o.boxEdges;
+  double p[3];
+  picker->GetPickPosition(p);
+  r.point = Eigen::Vector3d(p[0], p[1], p[2]);
+  return r;
+}
+
+Eigen::Vector2d GraspScene::worldToDisplay(const Eigen::Vector3d& p) const
+{
+  d_->renderer->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+  d_->renderer->WorldToDisplay();
+  double d[3];
+  d_->renderer->GetDisplayPoint(d);
+  return {d[0], d[1]};
 }
 
 std::array<double, 6> GraspScene::visibleBounds() const

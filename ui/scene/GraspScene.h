@@ -66,6 +66,29 @@ struct SceneContact
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< inward unit normal (into the object)
 };
 
+/// What a click in the view hit (GraspScene::pick).
+struct PickResult
+{
+  enum class Kind
+  {
+    None,
+    Link,         ///< a link of the robot: index is the RobotModel link index
+    Object,       ///< the object
+    Ocp,          ///< an OCP box: index into the boxes given to setOcps
+    Grc,          ///< a GRC box: index into the boxes given to setGrcs
+    Environment,  ///< a link of an environment model (e.g. the table)
+  };
+  Kind kind = Kind::None;
+  int index = -1;
+  std::string name;  ///< link name, object name, or the box's label
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the picked point, world frame (m)
+  /// For OCP and GRC boxes: the box's world pose and edges, as given to setOcps / setGrcs.
+  Eigen::Isometry3d boxPose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d boxEdges = Eigen::Vector3d::Zero();
+};
+/// "none", "link", "object", "ocp", "grc", "environment".
+const char* pickKindName(PickResult::Kind kind);
+
 class GraspScene
 {
 public:
@@ -109,6 +132,13 @@ public:
   void setCamera(CameraPreset preset);
   void setCamera(const Eigen::Vector3d& position, const Eigen::Vector3d& focalPoint,
     const Eigen::Vector3d& up, double viewAngleDeg);
+  /// The visible link, object, OCP or GRC under display point (x, y) of the 3-D view (pixels, VTK
+  /// display coordinates: origin at the lower left), nearest to the camera; Kind::None when the
+  /// point shows only the background. Needs the scene attached to a window that has rendered.
+  PickResult pick(double x, double y) const;
+  /// The display point (pixels, origin lower left) where world point p is drawn.
+  Eigen::Vector2d worldToDisplay(const Eigen::Vector3d& p) const;
+
   /// Bounds of everything visible: (xmin, xmax, ymin, ymax, zmin, zmax).
   std::array<double, 6> visibleBounds() const;
 

@@ -15,6 +15,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QKeySequence>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMetaObject>
@@ -32,6 +33,7 @@
 #include "util/Version.h"
 #include "widgets/Document.h"
 #include "widgets/FileKind.h"
+#include "widgets/PickInfo.h"
 #include "widgets/PlannerPanel.h"
 #include "widgets/PosturePanel.h"
 #include "widgets/SceneView.h"
@@ -76,6 +78,27 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   tabifyDockWidget(historyDock, plannerDock);
   plannerDock->raise();
 
+  auto* info = new QLabel("Click a link, the object, an OCP or a GRC in the view.", this);
+  info->setObjectName("pickInfo");
+  info->setWordWrap(true);
+  info->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  info->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  info->setMargin(4);
+  auto* infoDock = new QDockWidget("Selection", this);
+  infoDock->setObjectName("infoDock");
+  infoDock->setWidget(info);
+  addDockWidget(Qt::BottomDockWidgetArea, infoDock);
+  connect(view_, &SceneView::picked, this, [this, info](const PickResult& pick) {
+    if (pick.kind == PickResult::Kind::None)
+    {
+      info->setText("Nothing under the mouse.");
+      statusBar()->clearMessage();
+      return;
+    }
+    info->setText(pickDetails(pick, doc_->workspace(), doc_->posture()));
+    statusBar()->showMessage(pickSummary(pick), 10000);
+  });
+
   log_ = new QPlainTextEdit(this);
   log_->setReadOnly(true);
   log_->setMaximumBlockCount(5000);
@@ -83,6 +106,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   logDock->setObjectName("logDock");
   logDock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, logDock);
+  splitDockWidget(logDock, infoDock, Qt::Horizontal);
 
   // Core's log facade feeds the log panel, from any thread.
   log::setSink([this](log::Level level, const std::string& message) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <QMouseEvent>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -40,6 +41,7 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   scene_->attachTo(window);
   layout->addWidget(widget_);
   box_->attach(widget_->interactor(), scene_->renderer());
+  widget_->installEventFilter(this);
   box_->setCallback([this](const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges) { onWidgetMoved(pose, edges); });
   connect(doc_, &Document::workspaceChanged, this, &SceneView::onWorkspaceChanged);
   connect(doc_, &Document::postureChanged, this, &SceneView::onPostureChanged);
@@ -125,6 +127,36 @@ void SceneView::onWidgetMoved(const Eigen::Isometry3d& pose, const Eigen::Vector
   {
     emit message(QString("GRC not changed: %1").arg(e.what()));
   }
+}
+
+bool SceneView::eventFilter(QObject* watched, QEvent* event)
+{
+  if (watched == widget_)
+  {
+    if (event->type() == QEvent::MouseButtonPress)
+    {
+      auto* e = static_cast<QMouseEvent*>(event);
+      pressed_ = e->button() == Qt::LeftButton;
+      pressPos_ = e->pos();
+    }
+    else if (event->type() == QEvent::MouseButtonRelease && pressed_)
+    {
+      auto* e = static_cast<QMouseEvent*>(event);
+      pressed_ = false;
+      // A click, not the end of an orbit or a widget drag.
+      if (e->button() == Qt::LeftButton && (e->pos() - pressPos_).manhattanLength() <= 3 && !box_->interacting())
+        pickAt(e->pos());
+    }
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
+PickResult SceneView::pickAt(const QPoint& pos)
+{
+  const double ratio = widget_->devicePixelRatioF();
+  const PickResult r = scene_->pick(pos.x() * ratio, (widget_->height() - 1 - pos.y()) * ratio);
+  emit picked(r);
+  return r;
 }
 
 void SceneView::setCamera(CameraPreset preset)

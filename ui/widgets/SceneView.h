@@ -2,7 +2,7 @@
 // The 3-D view: a QVTKOpenGLNativeWidget showing a GraspScene that follows the Document. The
 // selected grasp style's GRC is drawn on the palm with a box widget that moves and resizes it; the
 // widget's changes go to the Document as undoable edits (palm frame), and the Document's changes
-// move the widget.
+// move the widget. A click (press and release without a drag) picks what is under the mouse.
 #include <memory>
 
 #include <QWidget>
@@ -16,6 +16,7 @@ namespace graspbox::ui {
 
 class Document;
 class GraspScene;
+struct PickResult;
 class GrcBoxWidget;
 enum class CameraPreset;
 enum class Layer;
@@ -35,10 +36,20 @@ public:
   bool grab(const QString& file, QString* error);
   /// Re-renders now.
   void render();
+  /// The VTK widget inside (for tests that click into the view).
+  QVTKOpenGLNativeWidget* vtkWidget() const { return widget_; }
+  /// Picks what is drawn at widget position `pos` (Qt coordinates, origin at the upper left) and
+  /// emits picked().
+  PickResult pickAt(const QPoint& pos);
 
 signals:
   /// A message for the status bar and the log (e.g. why a widget edit was rejected).
   void message(const QString& text);
+  /// A click picked `pick` (Kind::None on the background).
+  void picked(const PickResult& pick);
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
   void onWorkspaceChanged();
@@ -52,6 +63,8 @@ private:
   std::unique_ptr<GraspScene> scene_;
   std::unique_ptr<GrcBoxWidget> box_;
   QVTKOpenGLNativeWidget* widget_ = nullptr;
+  QPoint pressPos_;
+  bool pressed_ = false;
 };
 
 }  // namespace graspbox::ui
