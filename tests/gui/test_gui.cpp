@@ -18,7 +18,9 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QtTest>
 
+#include "closure/WrenchProjection.h"
 #include "model/Kinematics.h"
+#include "scene/GraspScene.h"
 #include "widgets/Document.h"
 #include "widgets/MainWindow.h"
 #include "widgets/PlannerPanel.h"
@@ -145,6 +147,42 @@ private slots:
     grasps->selectRow(0);
     QVERIFY((w->document()->posture() - p->result()->search.grasps.front().q).norm() < 1e-12);
     QVERIFY(w->grab().save(shot("grasp.png")));
+  }
+
+  void wrenchViewShowsTheSelectedSubspace()
+  {
+    // The grasp selected by the previous test; core's projection of its contacts is what the
+    // view must show, first the force part, then the torque part.
+    PlannerPanel* p = w->plannerPanel();
+    QVERIFY(p->result() && !p->result()->search.grasps.empty());
+    const SearchResult& s = p->result()->search;
+    const Grasp& g = s.grasps.front();
+    ClosureParameters params;
+    params.mass = w->document()->workspace().object->mass;
+    params.centerOfMass = s.centerOfMass;
+    params.rho = s.rho;
+    const WrenchProjection force = projectWrenchSet(g.contacts, params, WrenchSubspace::Force);
+    const WrenchProjection torque = projectWrenchSet(g.contacts, params, WrenchSubspace::Torque);
+    QVERIFY(force.valid && torque.valid);
+    auto* combo = p->findChild<QComboBox*>("wrenchSubspace");
+    QCOMPARE(combo->currentIndex(), 0);
+    GraspScene& scene = w->sceneView()->scene();
+    auto sameSet = [](const Mesh& a, const WrenchProjection& b) {
+      const Eigen::AlignedBox3d x = a.bounds(), y = b.hull.bounds();
+      return (x.min() - y.min()).norm() < 1e-9 && (x.max() - y.max()).norm() < 1e-9;
+    };
+    QVERIFY(sameSet(scene.wrenchHull(), force));
+    QVERIFY((scene.wrenchHolding() - force.holding).norm() < 1e-12);
+    combo->setCurrentIndex(1);
+    QVERIFY(sameSet(scene.wrenchHull(), torque));
+    QVERIFY((scene.wrenchHolding() - torque.holding).norm() < 1e-12);
+    QVERIFY(QString::fromStdString(scene.wrenchTitle()).startsWith("torque subspace"));
+    // The two projections differ (the check above could not pass with the force part).
+    QVERIFY(!sameSet(scene.wrenchHull(), force));
+    w->sceneView()->setLayerVisible(Layer::Wrench, true);
+    QVERIFY(w->grab().save(shot("wrench_torque.png")));
+    w->sceneView()->setLayerVisible(Layer::Wrench, false);
+    combo->setCurrentIndex(0);
   }
 
   void exportedViewShowsTheScene()

@@ -141,6 +141,9 @@ struct GraspScene::Impl
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
   vtkSmartPointer<vtkRenderer> wrench = vtkSmartPointer<vtkRenderer>::New();
   bool wrenchHasData = false;
+  Mesh wrenchHull;
+  Eigen::Vector3d wrenchHolding = Eigen::Vector3d::Zero();
+  std::string wrenchTitle;
   std::shared_ptr<const RobotModel> robot;
   struct LinkActor
   {
@@ -516,6 +519,9 @@ void GraspScene::setWrenchView(const Mesh& hull, const Eigen::Vector3d& holding,
 {
   d_->wrench->RemoveAllViewProps();
   d_->wrenchHasData = !hull.empty();
+  d_->wrenchHull = hull;
+  d_->wrenchHolding = holding;
+  d_->wrenchTitle = d_->wrenchHasData ? title : std::string();
   d_->wrench->SetDraw(d_->wrenchHasData && layerVisible(Layer::Wrench));
   if (!d_->wrenchHasData)
     return;
@@ -555,6 +561,21 @@ void GraspScene::setWrenchView(const Mesh& hull, const Eigen::Vector3d& holding,
   cam->SetPosition(pos.data());
   cam->SetViewUp(0, 0, 1);
   d_->wrench->ResetCamera();
+}
+
+const Mesh& GraspScene::wrenchHull() const
+{
+  return d_->wrenchHull;
+}
+
+const Eigen::Vector3d& GraspScene::wrenchHolding() const
+{
+  return d_->wrenchHolding;
+}
+
+const std::string& GraspScene::wrenchTitle() const
+{
+  return d_->wrenchTitle;
 }
 
 void GraspScene::setLayerVisible(Layer layer, bool visible)

@@ -125,6 +125,10 @@ public:
   /// with the holding wrench as a red point, in an inset at the lower right; shown with
   /// Layer::Wrench. An empty hull clears it.
   void setWrenchView(const Mesh& hull, const Eigen::Vector3d& holding, const std::string& title);
+  /// What the wrench view shows (empty hull when nothing), and its title.
+  const Mesh& wrenchHull() const;
+  const Eigen::Vector3d& wrenchHolding() const;
+  const std::string& wrenchTitle() const;
 
   void setLayerVisible(Layer layer, bool visible);
   bool layerVisible(Layer layer) const;

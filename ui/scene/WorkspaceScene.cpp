@@ -87,14 +87,16 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
 }
 
 void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result, const Grasp& grasp,
-  const ClosureParameters& params)
+  const ClosureParameters& params, WrenchSubspace subspace)
 {
   ClosureParameters p = params;
   p.mass = ws.object ? ws.object->mass : p.mass;
   p.centerOfMass = result.centerOfMass;
   p.rho = result.rho;
-  const WrenchProjection w = projectWrenchSet(grasp.contacts, p, WrenchSubspace::Force);
-  scene.setWrenchView(w.valid ? w.hull : Mesh{}, w.holding, "force subspace (N), w_hold in red");
+  const WrenchProjection w = projectWrenchSet(grasp.contacts, p, subspace);
+  scene.setWrenchView(w.valid ? w.hull : Mesh{}, w.holding,
+    subspace == WrenchSubspace::Force ? "force subspace (N), w_hold in red"
+                                      : "torque subspace (torque / rho, N), w_hold in red");
 }
 
 }  // namespace graspbox::ui

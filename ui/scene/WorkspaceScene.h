@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "geometry/ObjectConvexPolygon.h"
+#include "closure/WrenchProjection.h"
 #include "closure/WrenchSpace.h"
 #include "planner/Workspace.h"
 #include "search/GraspSearch.h"
@@ -27,9 +28,10 @@ std::vector<ObjectConvexPolygon> workspaceOcps(const Workspace& ws);
 void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
   const std::vector<int>& styleIds = {});
 
-/// The wrench view of a grasp (the force part of the set its contacts can apply, with the holding
-/// wrench), computed by core (closure/WrenchProjection) with the search's mass, c and rho.
+/// The wrench view of a grasp (the force or the torque part of the set its contacts can apply, with
+/// the holding wrench), computed by core (closure/WrenchProjection) with the search's mass, c and
+/// rho.
 void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result, const Grasp& grasp,
-  const ClosureParameters& params);
+  const ClosureParameters& params, WrenchSubspace subspace = WrenchSubspace::Force);
 
 }  // namespace graspbox::ui

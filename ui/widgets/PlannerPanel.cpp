@@ -89,6 +89,15 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   grasps_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   layout->addWidget(new QLabel("Grasps (ranked by epsilon)", this));
   layout->addWidget(grasps_, 1);
+  auto* wrenchRow = new QHBoxLayout;
+  wrenchRow->addWidget(new QLabel("Wrench view (Fig. 10(d)):", this));
+  wrench_ = new QComboBox(this);
+  wrench_->setObjectName("wrenchSubspace");
+  wrench_->addItem("force subspace", static_cast<int>(WrenchSubspace::Force));
+  wrench_->addItem("torque subspace", static_cast<int>(WrenchSubspace::Torque));
+  wrench_->setToolTip("Which three coordinates of the wrench space the view projects onto (View > Layers > wrench shows it)");
+  wrenchRow->addWidget(wrench_, 1);
+  layout->addLayout(wrenchRow);
 
   layout->addWidget(new QLabel("Search stepper", this));
   auto* step = new QHBoxLayout;
@@ -121,6 +130,7 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   connect(next, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() + 1); });
   connect(last, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->maximum()); });
   connect(grasps_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) { showGrasp(row); });
+  connect(wrench_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { showGrasp(grasps_->currentRow()); });
   auto fillStyles = [this] {
     const int current = style_->currentData().toInt();
     style_->clear();
@@ -247,7 +257,8 @@ void PlannerPanel::showGrasp(int index)
         doc_->setSelectedStyle(i);
   doc_->setPosture(g.q);
   view_->scene().setContacts(sceneContacts(g.contacts));
-  showWrenchView(view_->scene(), doc_->workspace(), result_->search, g, ClosureParameters{});
+  showWrenchView(view_->scene(), doc_->workspace(), result_->search, g, ClosureParameters{},
+    static_cast<WrenchSubspace>(wrench_->currentData().toInt()));
   view_->render();
 }
 

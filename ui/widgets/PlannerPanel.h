@@ -62,6 +62,7 @@ private:
   QProgressBar* progress_;
   QTableWidget* styles_;
   QTableWidget* grasps_;
+  QComboBox* wrench_;  ///< the wrench view's subspace: force or torque
   QSlider* stepper_;
   QLabel* eventLabel_;
   QPlainTextEdit* summary_;
