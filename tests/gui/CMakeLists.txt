@@ -11,5 +11,7 @@ add_test(NAME gui COMMAND test_gui)
 add_test(NAME gui_editing COMMAND test_gui_editing)
 add_test(NAME gui_files COMMAND test_gui_files)
 add_test(NAME gui_picking COMMAND test_gui_picking)
-set_tests_properties(gui gui_editing gui_files gui_picking PROPERTIES SKIP_RETURN_CODE 77 LABELS gui TIMEOUT 300
+# The window's performance figures (docs/PERFORMANCE.md, "GUI"): printed, never asserted.
+add_test(NAME gui_measure COMMAND graspbox --measure)
+set_tests_properties(gui gui_editing gui_files gui_picking gui_measure PROPERTIES SKIP_RETURN_CODE 77 LABELS gui TIMEOUT 300
   ENVIRONMENT "GRASPBOX_DATA_DIR=${CMAKE_SOURCE_DIR}/resources;GRASPBOX_GUI_SCREENSHOTS=${CMAKE_BINARY_DIR}/Testing/gui")

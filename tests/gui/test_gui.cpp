@@ -2,6 +2,7 @@
 // cancel, step through the search trace, export the view. Needs an X display (Xvfb in CI).
 #include <cstdlib>
 
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -183,6 +184,22 @@ private slots:
     QVERIFY(w->grab().save(shot("wrench_torque.png")));
     w->sceneView()->setLayerVisible(Layer::Wrench, false);
     combo->setCurrentIndex(0);
+  }
+
+  void antialiasingCanBeSwitchedOff()
+  {
+    auto* action = w->findChild<QAction*>("antialiasAction");
+    QVERIFY(action);
+    const bool was = action->isChecked();
+    // On: multisampling, as many samples as the OpenGL context gives up to 8 (llvmpipe: 4).
+    action->setChecked(false);
+    QCOMPARE(w->sceneView()->multiSamples(), 0);
+    action->setChecked(true);
+    QVERIFY(w->sceneView()->multiSamples() > 0);
+    QVERIFY(w->sceneView()->multiSamples() <= 8);
+    action->setChecked(false);
+    QCOMPARE(w->sceneView()->multiSamples(), 0);
+    action->setChecked(was);
   }
 
   void exportedViewShowsTheScene()

@@ -230,6 +230,16 @@ void MainWindow::buildMenus()
     a->setShortcut(QKeySequence(Qt::CTRL | (Qt::Key_0 + key++)));
   }
   view->addSeparator();
+  QAction* smooth = view->addAction("&Antialiasing (multisampling)");
+  smooth->setObjectName("antialiasAction");
+  smooth->setCheckable(true);
+  smooth->setToolTip("Smooth edges; off draws about twice as fast with software OpenGL (docs/PERFORMANCE.md)");
+  smooth->setChecked(QSettings().value("view/antialiasing", true).toBool());
+  view_->setMultiSamples(smooth->isChecked() ? 8 : 0);
+  connect(smooth, &QAction::toggled, this, [this](bool on) {
+    QSettings().setValue("view/antialiasing", on);
+    view_->setMultiSamples(on ? 8 : 0);
+  });
   QMenu* layers = view->addMenu("&Layers");
   for (int i = 0; i < static_cast<int>(Layer::Count); ++i)
   {

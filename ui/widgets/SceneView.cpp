@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <QMouseEvent>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -47,11 +48,11 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   connect(doc_, &Document::postureChanged, this, &SceneView::onPostureChanged);
   connect(doc_, &Document::handChanged, this, [this] {
     showSelectedGrc();
-    render();
+    requestRender();
   });
   connect(doc_, &Document::selectedStyleChanged, this, [this] {
     showSelectedGrc();
-    render();
+    requestRender();
   });
 }
 
@@ -78,7 +79,7 @@ void SceneView::onPostureChanged()
 {
   showPosture(*scene_, doc_->workspace(), doc_->posture());
   showSelectedGrc();
-  render();
+  requestRender();
 }
 
 void SceneView::showSelectedGrc()
@@ -173,8 +174,32 @@ void SceneView::setLayerVisible(Layer layer, bool visible)
   render();
 }
 
+void SceneView::requestRender()
+{
+  if (renderPending_)
+    return;
+  renderPending_ = true;
+  QTimer::singleShot(0, this, [this] {
+    if (renderPending_)
+      render();
+  });
+}
+
+void SceneView::setMultiSamples(int samples)
+{
+  if (widget_->renderWindow())
+    widget_->renderWindow()->SetMultiSamples(samples);
+  render();
+}
+
+int SceneView::multiSamples() const
+{
+  return widget_->renderWindow() ? widget_->renderWindow()->GetMultiSamples() : 0;
+}
+
 void SceneView::render()
 {
+  renderPending_ = false;
   if (widget_->renderWindow())
     widget_->renderWindow()->Render();
   widget_->update();

@@ -34,8 +34,16 @@ public:
   void setLayerVisible(Layer layer, bool visible);
   /// Renders the window's current frame into a PNG file.
   bool grab(const QString& file, QString* error);
-  /// Re-renders now.
+  /// Re-renders now (and drops a pending requestRender()).
   void render();
+  /// Re-renders once control returns to the event loop: several changes in one pass (a posture,
+  /// its GRC, the contacts) make one frame.
+  void requestRender();
+  /// Multisample antialiasing of the view: 0 (off) or the number of samples per pixel asked for;
+  /// VTK lowers it to what the OpenGL context supports (llvmpipe: 4) when it renders.
+  void setMultiSamples(int samples);
+  /// The samples per pixel in use (after a render: the context's limit applied).
+  int multiSamples() const;
   /// The VTK widget inside (for tests that click into the view).
   QVTKOpenGLNativeWidget* vtkWidget() const { return widget_; }
   /// Picks what is drawn at widget position `pos` (Qt coordinates, origin at the upper left) and
@@ -64,6 +72,7 @@ private:
   std::unique_ptr<GrcBoxWidget> box_;
   QVTKOpenGLNativeWidget* widget_ = nullptr;
   QPoint pressPos_;
+  bool renderPending_ = false;
   bool pressed_ = false;
 };
 
