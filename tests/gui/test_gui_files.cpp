@@ -156,11 +156,15 @@ private slots:
   {
     QVERIFY(!doc()->isModified());
     const double before = mMax(229);
+    // A posture set before the change is kept through the reload.
+    const int elbow = robot().joint(robot().jointIndex("r_elbow_pitch")).variable;
+    doc()->moveJoint(elbow, -0.4);
     QSignalSpy reloaded(doc(), &Document::workspaceChanged);
     writeElsewhere(hand, robot(), 229, before + 1.0);
     QTRY_VERIFY_WITH_TIMEOUT(reloaded.count() > 0, 10000);
     QCOMPARE(mMax(229), before + 1.0);
     QCOMPARE(doc()->handFile(), hand);
+    QCOMPARE(doc()->posture()[elbow], -0.4);
     // Still watched after the replacement (core's save renames a new file over the old one).
     QVERIFY(w->watchedFiles().contains(hand));
   }

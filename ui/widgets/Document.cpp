@@ -34,7 +34,17 @@ void Document::load(const WorkspaceRequest& request)
 
 void Document::reload()
 {
+  std::vector<std::string> joints;
+  if (ws_.robot)
+    for (int v = 0; v < ws_.robot->dof(); ++v)
+      joints.push_back(ws_.robot->joint(ws_.robot->variableJoint(v)).name);
+  const Eigen::VectorXd q = q_;
   load(request_);
+  bool same = static_cast<int>(joints.size()) == ws_.robot->dof();
+  for (int v = 0; same && v < ws_.robot->dof(); ++v)
+    same = ws_.robot->joint(ws_.robot->variableJoint(v)).name == joints[v];
+  if (same)
+    applyPosture(q);
 }
 
 void Document::loadObject(const QString& file)

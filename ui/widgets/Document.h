@@ -38,7 +38,8 @@ public:
   /// workspace untouched. Clears the undo stack on success.
   void load(const WorkspaceRequest& request);
   /// Loads the last request again (with the object replaced by loadObject, if any), e.g. after a
-  /// file changed on disk. Throws like load().
+  /// file changed on disk; the posture is kept when the robot has the same joints. Throws like
+  /// load().
   void reload();
   /// Replaces only the object. Throws on failure, keeping the current one.
   void loadObject(const QString& file);
