@@ -4,6 +4,7 @@
 // and kept when a save fails. Needs an X display (Xvfb in CI).
 #include "io/HandFile.h"
 #include "model/Kinematics.h"
+#include "scene/GraspScene.h"
 #include "scene/GrcBoxWidget.h"
 #include "widgets/Document.h"
 #include "widgets/MainWindow.h"
@@ -128,7 +129,13 @@ class GuiEditingTest : public QObject
       qFatal("no widget %s", name);
     return c;
   }
-  /// Reloads the default scene without asking (the previous test's edits are discarded).
+  QString shot(const QString& name) const
+  {
+    const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
+    QDir().mkpath(dir);
+    return dir + "/" + name;
+  }
+    /// Reloads the default scene without asking (the previous test's edits are discarded).
   void freshScene()
   {
     WorkspaceRequest r;
@@ -354,7 +361,12 @@ private slots:
     const Eigen::Matrix3d expected =
       Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix() * old.rotation();
     QVERIFY(maxAbs(doc()->hand()->styles[i].grc.rotation() - expected) < 1e-9);
-    QVERIFY(w->grab().save(QDir::temp().filePath("gui_grc_widget.png")));
+    // A close look at the palm for the screenshot.
+    const Eigen::Vector3d at = palm.translation();
+    w->sceneView()->scene().setCamera(at + Eigen::Vector3d(0.9, -0.7, 0.6), at, Eigen::Vector3d::UnitZ(), 30.0);
+    w->sceneView()->render();
+    QVERIFY(w->exportView(shot("grc_widget.png")));
+    w->sceneView()->setCamera(CameraPreset::Iso);
   }
 
   // --- 4. save, save as, guards -----------------------------------------------------------------

@@ -44,7 +44,7 @@ struct GrcBoxWidget::Impl
     rep->GetHandleProperty()->SetColor(0.95, 0.55, 0.05);
     rep->GetSelectedHandleProperty()->SetColor(1.0, 0.2, 0.1);
     rep->GetFaceProperty()->SetOpacity(0.0);
-    rep->SetHandleSize(4.0);
+    rep->SetHandleSize(12.0);
     widget->SetRepresentation(rep);
     observer->SetClientData(this);
     observer->SetCallback(
