@@ -21,7 +21,9 @@ public:
   /// Called with the box's world pose (centre, axes) and edge lengths (m) while the user drags it.
   using Callback = std::function<void(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)>;
 
+  /// A widget not attached to any window yet, disabled.
   GrcBoxWidget();
+  /// Disables the widget (removing it from its window).
   ~GrcBoxWidget();
   GrcBoxWidget(const GrcBoxWidget&) = delete;
   GrcBoxWidget& operator=(const GrcBoxWidget&) = delete;

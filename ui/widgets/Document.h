@@ -24,6 +24,7 @@ class Document : public QObject
 {
   Q_OBJECT
 public:
+  /// An empty document (no workspace) with an empty undo stack.
   explicit Document(QObject* parent = nullptr);
 
   const Workspace& workspace() const { return ws_; }

@@ -25,6 +25,7 @@ class SceneView : public QWidget
 {
   Q_OBJECT
 public:
+  /// A view of `doc`, redrawn when it changes.
   SceneView(Document* doc, QWidget* parent = nullptr);
   ~SceneView() override;
   GraspScene& scene() { return *scene_; }

@@ -32,6 +32,7 @@ class StylePanel : public QWidget
 {
   Q_OBJECT
 public:
+  /// The editor of `doc`'s styles; follows its hand and selected style.
   StylePanel(Document* doc, QWidget* parent = nullptr);
 
   /// The text of the last rejected edit ("" after an accepted one).
