@@ -3,25 +3,41 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileSystemWatcher>
+#include <QMimeData>
+#include <QTimer>
+#include <QUrl>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QKeySequence>
+#include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMetaObject>
 #include <QPlainTextEdit>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
+#include <QUndoStack>
+#include <QUndoView>
 
 #include "scene/GraspScene.h"
+#include "io/HandFile.h"
 #include "util/Error.h"
 #include "util/Log.h"
 #include "util/Version.h"
 #include "widgets/Document.h"
+#include "widgets/FileKind.h"
+#include "widgets/PickInfo.h"
 #include "widgets/PlannerPanel.h"
 #include "widgets/PosturePanel.h"
 #include "widgets/SceneView.h"
+#include "widgets/StylePanel.h"
 
 namespace graspbox::ui {
 
@@ -38,11 +54,50 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   postureDock->setWidget(posture_);
   addDockWidget(Qt::RightDockWidgetArea, postureDock);
 
+  styles_ = new StylePanel(doc_, this);
+  auto* styleDock = styleDock_ = new QDockWidget("Grasp styles", this);
+  styleDock->setObjectName("styleDock");
+  styleDock->setWidget(styles_);
+  addDockWidget(Qt::RightDockWidgetArea, styleDock);
+  tabifyDockWidget(postureDock, styleDock);
+  postureDock->raise();
+
+  auto* history = new QUndoView(doc_->undoStack(), this);
+  history->setObjectName("undoHistory");
+  history->setEmptyLabel("<loaded>");
+  auto* historyDock = new QDockWidget("Undo history", this);
+  historyDock->setObjectName("historyDock");
+  historyDock->setWidget(history);
+  addDockWidget(Qt::LeftDockWidgetArea, historyDock);
+
   planner_ = new PlannerPanel(doc_, view_, this);
   auto* plannerDock = new QDockWidget("Planner", this);
   plannerDock->setObjectName("plannerDock");
   plannerDock->setWidget(planner_);
   addDockWidget(Qt::LeftDockWidgetArea, plannerDock);
+  tabifyDockWidget(historyDock, plannerDock);
+  plannerDock->raise();
+
+  auto* info = new QLabel("Click a link, the object, an OCP or a GRC in the view.", this);
+  info->setObjectName("pickInfo");
+  info->setWordWrap(true);
+  info->setAlignment(Qt::AlignTop | Qt::AlignLeft);
+  info->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  info->setMargin(4);
+  auto* infoDock = new QDockWidget("Selection", this);
+  infoDock->setObjectName("infoDock");
+  infoDock->setWidget(info);
+  addDockWidget(Qt::BottomDockWidgetArea, infoDock);
+  connect(view_, &SceneView::picked, this, [this, info](const PickResult& pick) {
+    if (pick.kind == PickResult::Kind::None)
+    {
+      info->setText("Nothing under the mouse.");
+      statusBar()->clearMessage();
+      return;
+    }
+    info->setText(pickDetails(pick, doc_->workspace(), doc_->posture()));
+    statusBar()->showMessage(pickSummary(pick), 10000);
+  });
 
   log_ = new QPlainTextEdit(this);
   log_->setReadOnly(true);
@@ -51,6 +106,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   logDock->setObjectName("logDock");
   logDock->setWidget(log_);
   addDockWidget(Qt::BottomDockWidgetArea, logDock);
+  splitDockWidget(logDock, infoDock, Qt::Horizontal);
 
   // Core's log facade feeds the log panel, from any thread.
   log::setSink([this](log::Level level, const std::string& message) {
@@ -59,7 +115,26 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   });
   log::setLevel(log::Level::Info);
 
+  connect(view_, &SceneView::message, this, [this](const QString& m) {
+    appendLog(static_cast<int>(log::Level::Warn), m);
+    statusBar()->showMessage(m, 10000);
+  });
+  watcher_ = new QFileSystemWatcher(this);
+  changeTimer_ = new QTimer(this);
+  changeTimer_->setSingleShot(true);
+  changeTimer_->setInterval(250);  // editors write in several steps: wait for the burst to end
+  connect(watcher_, &QFileSystemWatcher::fileChanged, this, [this](const QString& f) {
+    changed_.insert(f);
+    changeTimer_->start();
+  });
+  connect(changeTimer_, &QTimer::timeout, this, &MainWindow::onFilesChanged);
+  connect(doc_, &Document::workspaceChanged, this, &MainWindow::watchWorkspaceFiles);
+  setAcceptDrops(true);
+  connect(doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(doc_, &Document::workspaceChanged, this, &MainWindow::updateTitle);
+
   buildMenus();
+  updateTitle();
   QSettings settings;
   restoreGeometry(settings.value("window/geometry").toByteArray());
   restoreState(settings.value("window/state").toByteArray());
@@ -110,6 +185,18 @@ void MainWindow::buildMenus()
     if (!f.isEmpty())
       openObject(f);
   });
+  file->addSeparator();
+  QAction* save = file->addAction("&Save Hand File", this, [this] { saveHand(); });
+  save->setShortcut(QKeySequence::Save);
+  QAction* saveAs = file->addAction("Save Hand File &As...", this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, "Save hand file",
+      doc_->handFile().isEmpty() ? QSettings().value("lastFolder").toString() : doc_->handFile(),
+      "Hand files (*.yaml);;All files (*)");
+    if (!f.isEmpty())
+      saveHandAs(f);
+  });
+  saveAs->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
   recentMenu_ = file->addMenu("Recent Files");
   updateRecentMenu();
   file->addSeparator();
@@ -122,6 +209,16 @@ void MainWindow::buildMenus()
   QAction* quit = file->addAction("&Quit", qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
 
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = doc_->undoStack()->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setObjectName("undoAction");
+  QAction* redo = doc_->undoStack()->createRedoAction(this, "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  redo->setObjectName("redoAction");
+  edit->addAction(undo);
+  edit->addAction(redo);
+
   QMenu* view = menuBar()->addMenu("&View");
   const std::pair<const char*, CameraPreset> presets[] = {{"&Front", CameraPreset::Front},
     {"&Top", CameraPreset::Top}, {"&Side", CameraPreset::Side}, {"&Iso", CameraPreset::Iso},
@@ -133,6 +230,16 @@ void MainWindow::buildMenus()
     a->setShortcut(QKeySequence(Qt::CTRL | (Qt::Key_0 + key++)));
   }
   view->addSeparator();
+  QAction* smooth = view->addAction("&Antialiasing (multisampling)");
+  smooth->setObjectName("antialiasAction");
+  smooth->setCheckable(true);
+  smooth->setToolTip("Smooth edges; off draws about twice as fast with software OpenGL (docs/PERFORMANCE.md)");
+  smooth->setChecked(QSettings().value("view/antialiasing", true).toBool());
+  view_->setMultiSamples(smooth->isChecked() ? 8 : 0);
+  connect(smooth, &QAction::toggled, this, [this](bool on) {
+    QSettings().setValue("view/antialiasing", on);
+    view_->setMultiSamples(on ? 8 : 0);
+  });
   QMenu* layers = view->addMenu("&Layers");
   for (int i = 0; i < static_cast<int>(Layer::Count); ++i)
   {
@@ -161,6 +268,8 @@ void MainWindow::showError(const QString& title, const QString& message)
 
 bool MainWindow::openScene(const QString& file)
 {
+  if (!maybeSave())
+    return false;
   WorkspaceRequest request;
   request.sceneFile = file.toStdString();
   try
@@ -180,6 +289,8 @@ bool MainWindow::openScene(const QString& file)
 
 bool MainWindow::openRobot(const QString& urdf, const QString& handFile)
 {
+  if (!maybeSave())
+    return false;
   WorkspaceRequest request;
   request.robotFile = urdf.toStdString();
   request.handFile = handFile.toStdString();
@@ -223,6 +334,237 @@ bool MainWindow::exportView(const QString& file)
   return true;
 }
 
+bool MainWindow::saveHand()
+{
+  if (doc_->handFile().isEmpty())
+  {
+    const QString f = QFileDialog::getSaveFileName(
+      this, "Save hand file", QSettings().value("lastFolder").toString(), "Hand files (*.yaml);;All files (*)");
+    return !f.isEmpty() && saveHandAs(f);
+  }
+  return saveHandAs(doc_->handFile());
+}
+
+bool MainWindow::saveHandAs(const QString& file)
+{
+  if (!doc_->hand())
+  {
+    showError("Cannot save", "The robot has no hand description to save.");
+    return false;
+  }
+  try
+  {
+    doc_->saveHand(file);
+  }
+  catch (const std::exception& e)
+  {
+    showError("Cannot save hand file", e.what());
+    return false;
+  }
+  rememberFile(file);
+  watchWorkspaceFiles();  // the hand file may be a new one; its new content is the window's own
+  updateTitle();
+  statusBar()->showMessage("Saved " + file, 5000);
+  return true;
+}
+
+bool MainWindow::selectStyle(int id)
+{
+  if (!doc_->hand())
+    return false;
+  for (int i = 0; i < static_cast<int>(doc_->hand()->styles.size()); ++i)
+    if (doc_->hand()->styles[i].id == id)
+    {
+      doc_->setSelectedStyle(i);
+      styleDock_->show();
+      styleDock_->raise();
+      return true;
+    }
+  return false;
+}
+
+bool MainWindow::maybeSave()
+{
+  if (!doc_->isModified())
+    return true;
+  const auto answer = QMessageBox::warning(this, "Unsaved changes",
+    "The grasp styles have unsaved changes. Save them to the hand file?",
+    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  if (answer == QMessageBox::Save)
+    return saveHand();
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+  if (maybeSave())
+    event->accept();
+  else
+    event->ignore();
+}
+
+void MainWindow::updateTitle()
+{
+  const QString hand = doc_->handFile();
+  setWindowTitle(QString("%1[*] - Graspbox").arg(hand.isEmpty() ? QString("untitled") : QFileInfo(hand).fileName()));
+  setWindowModified(doc_->isModified());
+}
+
+namespace {
+QByteArray contentHash(const QString& file)
+{
+  QFile f(file);
+  if (!f.open(QIODevice::ReadOnly))
+    return {};
+  return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha1);
+}
+}  // namespace
+
+QStringList MainWindow::watchedFiles() const
+{
+  return watcher_->files();
+}
+
+void MainWindow::rememberContent(const QString& file)
+{
+  content_[file] = contentHash(file);
+}
+
+void MainWindow::watchWorkspaceFiles()
+{
+  if (!watcher_->files().isEmpty())
+    watcher_->removePaths(watcher_->files());
+  content_.clear();
+  const Workspace& ws = doc_->workspace();
+  for (const std::string& f : {ws.sceneFile, ws.robotFile, ws.handFile, ws.objectFile})
+  {
+    if (f.empty())
+      continue;
+    const QString file = QFileInfo(QString::fromStdString(f)).absoluteFilePath();
+    if (!QFileInfo::exists(file) || content_.count(file))
+      continue;
+    watcher_->addPath(file);
+    rememberContent(file);
+  }
+}
+
+void MainWindow::onFilesChanged()
+{
+  if (asking_)
+  {
+    changeTimer_->start();  // a question is open: look again when it is answered
+    return;
+  }
+  QStringList changed;
+  for (const QString& f : changed_)
+  {
+    // An atomic save replaces the file: watch the new one.
+    if (QFileInfo::exists(f) && !watcher_->files().contains(f))
+      watcher_->addPath(f);
+    if (QFileInfo::exists(f) && contentHash(f) != content_[f])
+      changed.append(f);
+  }
+  changed_.clear();
+  if (changed.isEmpty())
+    return;
+  const Workspace& ws = doc_->workspace();
+  const QString object = ws.objectFile.empty() ? QString()
+                                               : QFileInfo(QString::fromStdString(ws.objectFile)).absoluteFilePath();
+  const bool onlyObject = changed.size() == 1 && changed.front() == object;
+  for (const QString& f : changed)
+    rememberContent(f);
+  const QString names = QStringList(changed).replaceInStrings(QRegularExpression(".*/"), "").join(", ");
+  if (onlyObject)
+  {
+    // The hand edits are not affected: reload the object alone.
+    if (openObject(object))
+      statusBar()->showMessage(names + " changed on disk: reloaded", 10000);
+    return;
+  }
+  if (doc_->isModified())
+  {
+    asking_ = true;
+    const auto answer = QMessageBox::question(this, "File changed on disk",
+      QString("%1 changed on disk. Reload it? The unsaved changes of the grasp styles are then lost.").arg(names),
+      QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+    asking_ = false;
+    if (answer != QMessageBox::Yes)
+    {
+      statusBar()->showMessage(names + " changed on disk: not reloaded", 10000);
+      return;
+    }
+  }
+  try
+  {
+    doc_->reload();
+  }
+  catch (const std::exception& e)
+  {
+    showError("Cannot reload", e.what());
+    return;
+  }
+  appendLog(static_cast<int>(log::Level::Info), names + " changed on disk: reloaded");
+  statusBar()->showMessage(names + " changed on disk: reloaded", 10000);
+}
+
+bool MainWindow::openFile(const QString& file)
+{
+  switch (fileKind(file))
+  {
+    case FileKind::Scene: return openScene(file);
+    case FileKind::Robot: return openRobot(file);
+    case FileKind::Object: return openObject(file);
+    case FileKind::Hand:
+      try
+      {
+        return openRobot(QString::fromStdString(handFileRobotPath(file.toStdString())), file);
+      }
+      catch (const std::exception& e)
+      {
+        showError("Cannot open hand file", e.what());
+        return false;
+      }
+    case FileKind::Unknown: break;
+  }
+  showError("Cannot open file", QString("%1: not a scene, robot (URDF), hand file or object Graspbox opens").arg(file));
+  return false;
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+  if (!event->mimeData()->hasUrls())
+    return;
+  for (const QUrl& url : event->mimeData()->urls())
+    if (url.isLocalFile() && fileKind(url.toLocalFile()) != FileKind::Unknown)
+    {
+      event->acceptProposedAction();
+      return;
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+  // Workspaces first (a scene, robot or hand replaces everything), then objects.
+  QStringList first, objects;
+  for (const QUrl& url : event->mimeData()->urls())
+  {
+    if (!url.isLocalFile())
+      continue;
+    const FileKind kind = fileKind(url.toLocalFile());
+    if (kind == FileKind::Object)
+      objects.append(url.toLocalFile());
+    else if (kind != FileKind::Unknown)
+      first.append(url.toLocalFile());
+  }
+  if (first.isEmpty() && objects.isEmpty())
+    return;
+  event->acceptProposedAction();
+  if (!first.isEmpty() && !openFile(first.front()))
+    return;
+  if (!objects.isEmpty())
+    openObject(objects.front());
+}
+
 void MainWindow::rememberFile(const QString& file)
 {
   QSettings settings;
@@ -241,14 +583,7 @@ void MainWindow::updateRecentMenu()
 {
   recentMenu_->clear();
   for (const QString& f : QSettings().value("recentFiles").toStringList())
-    recentMenu_->addAction(f, this, [this, f] {
-      if (f.endsWith(".scene.yaml"))
-        openScene(f);
-      else if (f.endsWith(".urdf") && !f.contains("object"))
-        openRobot(f);
-      else
-        openObject(f);
-    });
+    recentMenu_->addAction(f, this, [this, f] { openFile(f); });
   recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
 

@@ -1,8 +1,14 @@
 #pragma once
-// The 3-D view: a QVTKOpenGLNativeWidget showing a GraspScene that follows the Document.
+// The 3-D view: a QVTKOpenGLNativeWidget showing a GraspScene that follows the Document. The
+// selected grasp style's GRC is drawn on the palm with a box widget that moves and resizes it; the
+// widget's changes go to the Document as undoable edits (palm frame), and the Document's changes
+// move the widget. A click (press and release without a drag) picks what is under the mouse.
 #include <memory>
 
 #include <QWidget>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 class QVTKOpenGLNativeWidget;
 
@@ -10,6 +16,8 @@ namespace graspbox::ui {
 
 class Document;
 class GraspScene;
+struct PickResult;
+class GrcBoxWidget;
 enum class CameraPreset;
 enum class Layer;
 
@@ -17,23 +25,56 @@ class SceneView : public QWidget
 {
   Q_OBJECT
 public:
+  /// A view of `doc`, redrawn when it changes.
   SceneView(Document* doc, QWidget* parent = nullptr);
   ~SceneView() override;
   GraspScene& scene() { return *scene_; }
+  /// The box widget over the selected style's GRC (world frame).
+  GrcBoxWidget& grcWidget() { return *box_; }
   void setCamera(CameraPreset preset);
   void setLayerVisible(Layer layer, bool visible);
   /// Renders the window's current frame into a PNG file.
   bool grab(const QString& file, QString* error);
-  /// Re-renders now.
+  /// Re-renders now (and drops a pending requestRender()).
   void render();
+  /// Re-renders once control returns to the event loop: several changes in one pass (a posture,
+  /// its GRC, the contacts) make one frame.
+  void requestRender();
+  /// Multisample antialiasing of the view: 0 (off) or the number of samples per pixel asked for;
+  /// VTK lowers it to what the OpenGL context supports (llvmpipe: 4) when it renders.
+  void setMultiSamples(int samples);
+  /// The samples per pixel in use (after a render: the context's limit applied).
+  int multiSamples() const;
+  /// The VTK widget inside (for tests that click into the view).
+  QVTKOpenGLNativeWidget* vtkWidget() const { return widget_; }
+  /// Picks what is drawn at widget position `pos` (Qt coordinates, origin at the upper left) and
+  /// emits picked().
+  PickResult pickAt(const QPoint& pos);
+
+signals:
+  /// A message for the status bar and the log (e.g. why a widget edit was rejected).
+  void message(const QString& text);
+  /// A click picked `pick` (Kind::None on the background).
+  void picked(const PickResult& pick);
+
+protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
   void onWorkspaceChanged();
   void onPostureChanged();
+  /// Draws the selected style's GRC at the current posture and places the widget on it.
+  void showSelectedGrc();
+  /// The widget was dragged to world `pose` with `edges`: the GRC edit in the palm frame.
+  void onWidgetMoved(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges);
 
   Document* doc_;
   std::unique_ptr<GraspScene> scene_;
+  std::unique_ptr<GrcBoxWidget> box_;
   QVTKOpenGLNativeWidget* widget_ = nullptr;
+  QPoint pressPos_;
+  bool renderPending_ = false;
+  bool pressed_ = false;
 };
 
 }  // namespace graspbox::ui
