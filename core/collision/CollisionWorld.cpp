@@ -232,7 +232,10 @@ Raw pairDistance(
   Raw r;
   if (a.primitive && b.primitive)
   {
-    fcl::CollisionObjectd oa(a.native, Ta), ob(b.native, Tb);
+    // Geometry + transform queries, not fcl::CollisionObject: constructing one recomputes the
+    // geometry's local AABB every time (a third of a path plan's collision time).
+    const auto* ga = a.native.get();
+    const auto* gb = b.native.get();
     // Unsigned GJK first: libccd's EPA (used for signed distances) can trip an assertion inside
     // Debian's FCL 0.7 on penetrating convex pairs and abort the process. Only when the shapes
     // overlap is the penetration depth asked for, from FCL's own GJK/EPA solver (GST_INDEP).
@@ -240,13 +243,13 @@ Raw pairDistance(
     // libccd's GJK stops early at the default 1e-6 (errors of ~1e-4 m on a 482-vertex hull).
     req.distance_tolerance = 1e-9;
     fcl::DistanceResultd res;
-    fcl::distance(&oa, &ob, req, res);
+    fcl::distance(ga, Ta, gb, Tb, req, res);
     if (!(res.min_distance > 0.0))
     {
       // Overlapping: the depth and contact point from a collision query (libccd's MPR).
       fcl::CollisionRequestd creq(1, true);
       fcl::CollisionResultd cres;
-      fcl::collide(&oa, &ob, creq, cres);
+      fcl::collide(ga, Ta, gb, Tb, creq, cres);
       if (cres.numContacts() > 0)
       {
         const fcl::Contactd& c = cres.getContact(0);
@@ -269,10 +272,9 @@ Raw pairDistance(
     r.pb = res.nearest_points[1];
     return r;
   }
-  fcl::CollisionObjectd oa(a.bvh, Ta), ob(b.bvh, Tb);
   fcl::DistanceRequestd req(true, false);
   fcl::DistanceResultd res;
-  fcl::distance(&oa, &ob, req, res);
+  fcl::distance(a.bvh.get(), Ta, b.bvh.get(), Tb, req, res);
   r.d = std::max(0.0, res.min_distance);
   r.pa = res.nearest_points[0];
   r.pb = res.nearest_points[1];
@@ -285,10 +287,9 @@ Raw pairDistance(
 bool pairCollides(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b,
   const Eigen::Isometry3d& Tb, bool containment)
 {
-  fcl::CollisionObjectd oa(a.native, Ta), ob(b.native, Tb);
   fcl::CollisionRequestd req;
   fcl::CollisionResultd res;
-  fcl::collide(&oa, &ob, req, res);
+  fcl::collide(a.native.get(), Ta, b.native.get(), Tb, req, res);
   if (res.isCollision())
     return true;
   // Two convex shapes cannot contain one another without GJK seeing it; meshes can.
