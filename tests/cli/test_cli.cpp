@@ -326,3 +326,76 @@ TEST(CliPlan, UnknownStyleIsAnError)
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("999"), std::string::npos);
 }
+
+// ---- path ----
+
+TEST(CliPath, DefaultSceneGivesTheDocumentedJsonFromStartToTheGrasp)
+{
+  const CliRun r = run("path --json --seed 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* k : {"found", "planner", "segments", "trajectory", "roadmap", "timing_ms"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_TRUE(j["found"].get<bool>());
+  ASSERT_EQ(j["segments"].size(), 3u);
+  EXPECT_EQ(j["segments"][0]["name"], "approach");
+  EXPECT_EQ(j["segments"][1]["name"], "translate");
+  EXPECT_EQ(j["segments"][2]["name"], "close");
+  EXPECT_GT(j["segments"][1]["waypoints"].get<int>(), 1);
+  EXPECT_TRUE(j["roadmap"]["vertices"].is_array() && j["roadmap"]["edges"].is_array());
+  EXPECT_GT(j["timing_ms"]["total"].get<double>(), 0.0);
+  const json& traj = j["trajectory"];
+  ASSERT_GT(traj.size(), 2u);
+  EXPECT_EQ(traj[0]["t"].get<double>(), 0.0);
+  // Starts at the scene's initial posture (every joint 0 in the default scene) ...
+  for (const auto& [joint, value] : traj[0]["q"].items())
+    EXPECT_EQ(value.get<double>(), 0.0) << joint;
+  // ... ends at the final posture the grasp planner reports for the same seed ...
+  const CliRun p = run("plan --json --seed 1");
+  ASSERT_EQ(p.code, 0) << p.err;
+  const json plan = json::parse(p.out);
+  const json& last = traj.back()["q"];
+  for (const auto& [joint, value] : plan["joints"].items())
+    EXPECT_NEAR(last.at(joint).get<double>(), value.get<double>(), 1e-9) << joint;
+  // ... and time increases along it.
+  for (std::size_t k = 1; k < traj.size(); ++k)
+    EXPECT_GT(traj[k]["t"].get<double>(), traj[k - 1]["t"].get<double>());
+}
+
+TEST(CliPath, ReadsAGraspFileAndWritesTheTrajectoryCsv)
+{
+  const CliRun p = run("plan --json --seed 2");
+  ASSERT_EQ(p.code, 0) << p.err;
+  const std::string grasp = write("grasp2.json", p.out);
+  const fs::path csv = scratch() / "trajectory.csv";
+  const CliRun r = run("path --grasp " + grasp + " --planner rrtconnect --trajectory " + csv.string() +
+    " --scene " + resources() + "/scenes/table_edge.scene.yaml");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("segment close"), std::string::npos) << r.out;
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("t,", 0), 0u) << header;
+  // 24 movable joints after the time column.
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 24) << header;
+  int rows = 0;
+  while (std::getline(in, line))
+    ++rows;
+  EXPECT_GT(rows, 2);
+}
+
+TEST(CliPath, StartInCollisionAndBadOptionsAreClearErrors)
+{
+  // A start posture with the arm raised 0.8 rad forward, the hand in the table top.
+  const std::string scene = write("start_in_table.scene.yaml",
+    "graspbox_scene: 1\nrobot: " + resources() + "/robots/graspbox_arm_hand/arm_hand.urdf\nhand: " +
+      resources() + "/robots/graspbox_arm_hand/hand.yaml\nenvironment: [" + resources() +
+      "/scenes/table.urdf]\nobject: " + resources() +
+      "/objects/vase.object.yaml\ninitial_posture: {r_shoulder_pitch: -0.8}\n");
+  const CliRun r = run("path --start " + scene);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("invalid_start"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("table"), std::string::npos) << r.err;
+  EXPECT_EQ(run("path --planner bogus").code, 2);
+  EXPECT_EQ(run("path --time -1").code, 2);
+}
