@@ -11,3 +11,7 @@ target_link_libraries(graspbox_bench_path PRIVATE graspbox::core)
 # Grasp search over the paper's objects (docs/PERFORMANCE.md): a plain main with its own loop.
 add_executable(graspbox_bench_search bench_search.cpp)
 target_link_libraries(graspbox_bench_search PRIVATE graspbox::core)
+
+# Arm IK on the built-in arm (docs/PERFORMANCE.md): success rate and time per solve.
+add_executable(graspbox_bench_ik bench_ik.cpp)
+target_link_libraries(graspbox_bench_ik PRIVATE graspbox::core)

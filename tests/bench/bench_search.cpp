@@ -45,7 +45,7 @@ struct Figures
     finalCalls;
 };
 
-Figures run(const Workspace& ws, int seeds, bool everyCandidate)
+Figures run(const Workspace& ws, int seeds, bool everyCandidate, bool trace = false)
 {
   Figures f;
   for (int seed = 1; seed <= seeds; ++seed)
@@ -53,6 +53,7 @@ Figures run(const Workspace& ws, int seeds, bool everyCandidate)
     PlanRequest req;
     req.search.seed = static_cast<std::uint64_t>(seed);
     req.search.finalTestEveryCandidate = everyCandidate;
+    req.trace = trace;
     const auto t0 = std::chrono::steady_clock::now();
     const PlanResult r = planGrasp(ws, req);
     const double wall =
@@ -114,7 +115,8 @@ int main(int argc, char** argv)
               "times in ms: median (p95) of the plan over the seeds that found one, wall = the whole\n"
               "planGrasp call; stage medians; samples = palm samples, final = final-test calls;\n"
               "cold = no workspace cache (at most 10 seeds), ellipsoid = the paper's pipeline,\n"
-              "qhull-all = the final test on every candidate (no ellipsoid pre-filter)\n\n",
+              "qhull-all = the final test on every candidate (no ellipsoid pre-filter),\n"
+              "traced = the paper's pipeline recording every step (PlanRequest::trace)\n\n",
     seeds);
   std::printf("%-15s %-9s %7s %8s %8s %8s | %6s %6s %6s %6s %6s %6s %6s | %5s %5s\n", "object", "mode",
     "found", "median", "p95", "wall", "OCP", "palm", "IK", "finger", "coll", "ellip", "final",
@@ -131,9 +133,11 @@ int main(int argc, char** argv)
     const Figures first = run(cold, std::min(seeds, 10), false);
     const Figures with = run(ws, seeds, false);
     const Figures without = run(ws, seeds, true);
+    const Figures traced = run(ws, seeds, false, true);
     print(ws.object->name.c_str(), "cold", first);
     print(ws.object->name.c_str(), "ellipsoid", with);
     print(ws.object->name.c_str(), "qhull-all", without);
+    print(ws.object->name.c_str(), "traced", traced);
     const double a = quantile(with.total, 0.5), b = quantile(without.total, 0.5);
     std::printf("%-15s ratio of medians, with pre-filter / qhull on every candidate: %.2f\n\n",
       ws.object->name.c_str(), b > 0 ? a / b : 0.0);
