@@ -1,5 +1,6 @@
 // Inverse kinematics: success on reachable targets made by FK, limits, unreachable targets,
 // position-only mode with a mimic finger, determinism.
+#include "ModelBuilders.h"
 #include "TestSupport.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
@@ -11,31 +12,12 @@
 #include <gtest/gtest.h>
 
 using namespace graspbox;
+using test::makeJoint;
+using test::makeLink;
+using test::randomWithinLimits;
 
 namespace
 {
-
-Link makeLink(const std::string& name)
-{
-  Link l;
-  l.name = name;
-  return l;
-}
-
-Joint makeJoint(const std::string& name, JointType type, int parent, int child,
-  const Eigen::Vector3d& xyz, const Eigen::Vector3d& axis, double lo, double hi)
-{
-  Joint j;
-  j.name = name;
-  j.type = type;
-  j.parentLink = parent;
-  j.childLink = child;
-  j.origin.translation() = xyz;
-  j.axis = axis;
-  j.lower = lo;
-  j.upper = hi;
-  return j;
-}
 
 // A 7-dof arm: shoulder (z, y, x), elbow (y) 0.35 m below, wrist (z, y, x) 0.3 m further, a
 // fixed tool link 0.1 m on.
@@ -56,18 +38,6 @@ RobotModel sevenDofArm()
     makeJoint("wx", JointType::Revolute, 6, 7, O, X, -2.8, 2.8),
     makeJoint("toolj", JointType::Fixed, 7, 8, Eigen::Vector3d(0, 0, 0.1), Z, 0, 0) };
   return RobotModel("arm7", links, joints);
-}
-
-Eigen::VectorXd randomWithinLimits(const RobotModel& m, Random& rng)
-{
-  Eigen::VectorXd q(m.dof());
-  for (int v = 0; v < m.dof(); ++v)
-  {
-    const Joint& j = m.joint(m.variableJoint(v));
-    q[v] = rng.uniform(j.lower, j.upper);
-  }
-  m.applyMimic(q);
-  return q;
 }
 
 double rotationAngle(const Eigen::Matrix3d& A, const Eigen::Matrix3d& B)

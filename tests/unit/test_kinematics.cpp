@@ -1,4 +1,5 @@
 // Forward kinematics and Jacobians against hand-computed poses and finite differences.
+#include "ModelBuilders.h"
 #include "TestSupport.h"
 #include "model/Kinematics.h"
 #include "model/RobotModel.h"
@@ -9,32 +10,12 @@
 #include <gtest/gtest.h>
 
 using namespace graspbox;
+using test::makeJoint;
+using test::makeLink;
 using test::isApprox;
 
 namespace
 {
-
-Link makeLink(const std::string& name)
-{
-  Link l;
-  l.name = name;
-  return l;
-}
-
-Joint makeJoint(const std::string& name, JointType type, int parent, int child,
-  const Eigen::Vector3d& xyz, const Eigen::Vector3d& axis = Eigen::Vector3d::UnitZ())
-{
-  Joint j;
-  j.name = name;
-  j.type = type;
-  j.parentLink = parent;
-  j.childLink = child;
-  j.origin.translation() = xyz;
-  j.axis = axis;
-  j.lower = -3.0;
-  j.upper = 3.0;
-  return j;
-}
 
 constexpr double L1 = 0.7, L2 = 0.4;
 
