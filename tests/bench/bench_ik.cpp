@@ -5,6 +5,7 @@
 // the attempts without restarts. Not a test: it asserts nothing.
 //
 //   graspbox_bench_ik [--targets N]
+#include "Quantile.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "planner/Workspace.h"
@@ -18,19 +19,7 @@
 #include <vector>
 
 using namespace graspbox;
-
-namespace
-{
-
-double quantile(std::vector<double> v, double q)
-{
-  if (v.empty())
-    return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(q * (v.size() - 1))];
-}
-
-} // namespace
+using bench::quantile;
 
 int main(int argc, char** argv)
 {

@@ -5,6 +5,7 @@
 // the median roadmap size. Not a test: it asserts nothing.
 //
 //   graspbox_bench_path [--seeds N] [--planner PRM|LazyPRM|RRTConnect]... [--scene FILE]
+#include "Quantile.h"
 #include "collision/CollisionWorld.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
@@ -25,22 +26,7 @@
 #include <vector>
 
 using namespace graspbox;
-
-namespace
-{
-
-double quantile(std::vector<double> v, double q)
-{
-  if (v.empty())
-    return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(std::floor(pos));
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
-} // namespace
+using bench::quantile;
 
 int main(int argc, char** argv)
 {

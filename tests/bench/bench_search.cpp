@@ -9,6 +9,7 @@
 // asserts nothing.
 //
 //   graspbox_bench_search [--seeds N] [--object FILE]...
+#include "Quantile.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
 #include "util/Paths.h"
@@ -22,20 +23,10 @@
 #include <vector>
 
 using namespace graspbox;
+using bench::quantile;
 
 namespace
 {
-
-double quantile(std::vector<double> v, double q)
-{
-  if (v.empty())
-    return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(std::floor(pos));
-  const double f = pos - i;
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
 
 struct Figures
 {
