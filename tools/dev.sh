@@ -46,10 +46,7 @@ case "$cmd" in
       # Instrumented code runs several times slower: the path tests' wall-clock limits are scaled.
       GRASPBOX_TEST_TIME_SCALE=10 LSAN_OPTIONS=suppressions=$root/tools/lsan.supp \
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        ctest --test-dir "$build-asan" -L unit --output-on-failure -j "$jobs" \
-        -E "^WrenchHull.QhullPrecisionErrorsAreAReasonNotAnAbortAndPrintNothing$" || status=$?
-      # That one test (qhull's setjmp/longjmp error path on flat input) makes the instrumented
-      # process exit with code 41 inside qhull; it passes in the normal build above.
+        ctest --test-dir "$build-asan" -L unit --output-on-failure -j "$jobs" || status=$?
     fi
     echo "tools/dev.sh test: $(( $(date +%s) - start )) s after package install, status $status"
     exit $status
