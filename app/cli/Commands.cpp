@@ -1,16 +1,16 @@
 #include "Commands.h"
 
-#include <iostream>
-
 #include "io/ContactsFile.h"
-#include <fstream>
-
 #include "planner/GraspPlanner.h"
 #include "planner/InfoReport.h"
 #include "planner/MotionPlanner.h"
 #include "util/Error.h"
 
-namespace graspbox::cli {
+#include <fstream>
+#include <iostream>
+
+namespace graspbox::cli
+{
 
 void ModelOptions::add(CLI::App* cmd)
 {
@@ -20,7 +20,8 @@ void ModelOptions::add(CLI::App* cmd)
   cmd->add_option("--object", object, "object: mesh file, *.object.yaml sidecar, or one-link URDF");
   cmd->add_option("--mass", mass, "object mass in kg (overrides the file's)");
   cmd->add_option("--scale", scale, "object mesh units to metres, e.g. 0.001 for millimetres");
-  cmd->add_option("--package-path", packagePaths, "folder searched for package://NAME/... (repeatable)");
+  cmd->add_option(
+    "--package-path", packagePaths, "folder searched for package://NAME/... (repeatable)");
 }
 
 WorkspaceRequest ModelOptions::request() const
@@ -36,50 +37,62 @@ WorkspaceRequest ModelOptions::request() const
   return r;
 }
 
-Commands::Commands(CLI::App& app) : app_(app)
+Commands::Commands(CLI::App& app)
+  : app_(app)
 {
-  CLI::App* info = app.add_subcommand("info", "print the robot's joints and links, the object's "
-                                              "solid properties, and a collision check");
+  CLI::App* info = app.add_subcommand("info",
+    "print the robot's joints and links, the object's "
+    "solid properties, and a collision check");
   models_.add(info);
   info->add_flag("--json", json_, "print one JSON object (keys in docs/cli.md)");
-  handlers_.push_back({info, [this] { return this->info(); }});
+  handlers_.push_back({ info, [this] { return this->info(); } });
 
-  CLI::App* closure = app.add_subcommand("closure", "force-closure tests of a contact set "
-                                                    "(ellipsoid eq. 3, qhull wrench hull, holding test)");
-  closure->add_option("--contacts", contactsFile_, "contacts file (JSON, docs/closure.md)")->required();
+  CLI::App* closure = app.add_subcommand("closure",
+    "force-closure tests of a contact set "
+    "(ellipsoid eq. 3, qhull wrench hull, holding test)");
+  closure->add_option("--contacts", contactsFile_, "contacts file (JSON, docs/closure.md)")
+    ->required();
   closure->add_flag("--json", json_, "print one JSON object");
-  handlers_.push_back({closure, [this] { return this->closure(); }});
+  handlers_.push_back({ closure, [this] { return this->closure(); } });
 
-  CLI::App* plan = app.add_subcommand("plan", "plan a grasp (style selection, nominal palm pose, "
-                                              "sampling search, both force-closure tests)");
+  CLI::App* plan = app.add_subcommand("plan",
+    "plan a grasp (style selection, nominal palm pose, "
+    "sampling search, both force-closure tests)");
   models_.add(plan);
   plan->add_option("--style", plan_.style, "force a grasp style (Kapandji number, e.g. 229)");
   plan->add_option("--seed", plan_.seed, "seed of every random choice (same seed, same result)");
-  plan->add_option("--count", plan_.count, "find up to N grasps, ranked by epsilon")->check(CLI::PositiveNumber);
+  plan->add_option("--count", plan_.count, "find up to N grasps, ranked by epsilon")
+    ->check(CLI::PositiveNumber);
   plan->add_option("--samples", plan_.maxSamples, "palm sample budget")->check(CLI::PositiveNumber);
   plan->add_option("--time", plan_.timeBudgetMs, "time budget in ms")->check(CLI::PositiveNumber);
-  plan->add_option("--final-test", plan_.finalTest, "final test: fast (LP, exact) or combination (paper's hull)")
-    ->check(CLI::IsMember({"fast", "combination"}));
+  plan
+    ->add_option(
+      "--final-test", plan_.finalTest, "final test: fast (LP, exact) or combination (paper's hull)")
+    ->check(CLI::IsMember({ "fast", "combination" }));
   plan->add_option("--trace", plan_.trace, "write every step of the search to this JSON file");
   plan->add_flag("--json", json_, "print one JSON object (keys in docs/cli.md)");
-  handlers_.push_back({plan, [this] { return this->plan(); }});
+  handlers_.push_back({ plan, [this] { return this->plan(); } });
 
-  CLI::App* path = app.add_subcommand("path", "plan a grasp (or read one) and the motion to it: intermediate "
-                                              "goal, OMPL planner around the table, approach, closing");
+  CLI::App* path = app.add_subcommand("path",
+    "plan a grasp (or read one) and the motion to it: intermediate "
+    "goal, OMPL planner around the table, approach, closing");
   models_.add(path);
-  path->add_option("--grasp", path_.grasp, "a `plan --json` file to use instead of planning a grasp");
-  path->add_option("--start", path_.start, "start posture: a scene file whose initial_posture is used");
+  path->add_option(
+    "--grasp", path_.grasp, "a `plan --json` file to use instead of planning a grasp");
+  path->add_option(
+    "--start", path_.start, "start posture: a scene file whose initial_posture is used");
   path->add_option("--planner", path_.planner, "prm, lazyprm or rrtconnect")
-    ->check(CLI::IsMember({"prm", "lazyprm", "rrtconnect"}));
+    ->check(CLI::IsMember({ "prm", "lazyprm", "rrtconnect" }));
   path->add_option("--time", path_.time, "planning time limit in s")->check(CLI::PositiveNumber);
   path->add_option("--seed", plan_.seed, "seed of the grasp search and the path planner");
   path->add_option("--style", plan_.style, "force a grasp style");
   path->add_option("--trajectory", path_.trajectory, "write the trajectory as CSV to this file");
   path->add_flag("--json", json_, "print one JSON object (keys in docs/path.md)");
-  handlers_.push_back({path, [this] { return this->path(); }});
+  handlers_.push_back({ path, [this] { return this->path(); } });
 }
 
-namespace {
+namespace
+{
 void writeFileOrThrow(const std::string& file, const std::string& text)
 {
   std::ofstream out(file, std::ios::binary);
@@ -87,7 +100,7 @@ void writeFileOrThrow(const std::string& file, const std::string& text)
   if (!out)
     throw Error(file + ": cannot write");
 }
-}  // namespace
+} // namespace
 
 int Commands::run()
 {
@@ -115,8 +128,8 @@ int Commands::plan()
   request.search.maxSamples = plan_.maxSamples;
   request.search.timeBudgetMs = plan_.timeBudgetMs;
   request.search.closure.finalTest = plan_.finalTest == "combination"
-                                       ? ClosureParameters::FinalTest::CombinationHull
-                                       : ClosureParameters::FinalTest::FastExact;
+    ? ClosureParameters::FinalTest::CombinationHull
+    : ClosureParameters::FinalTest::FastExact;
   request.trace = !plan_.trace.empty();
   const PlanResult result = planGrasp(ws, request);
   if (!plan_.trace.empty())
@@ -155,7 +168,8 @@ int Commands::path()
     const PlanResult plan = planGrasp(ws, request);
     if (!plan.search.found())
     {
-      std::cerr << "graspbox-cli: no grasp found (" << statusName(plan.search.status) << "), so no path\n";
+      std::cerr << "graspbox-cli: no grasp found (" << statusName(plan.search.status)
+                << "), so no path\n";
       return 3;
     }
     grasp = plan.search.grasps.front();
@@ -173,20 +187,25 @@ int Commands::path()
   }
   else
   {
-    std::cout << "planner: " << path_.planner << "\nstatus: " << pathStatusName(result.status) << "\n";
+    std::cout << "planner: " << path_.planner << "\nstatus: " << pathStatusName(result.status)
+              << "\n";
     if (!result.reason.empty())
       std::cout << "reason: " << result.reason << "\n";
     for (const PathSegment& s : result.segments)
       std::cout << "segment " << s.name << ": " << s.waypoints.size() << " waypoints\n";
     if (!result.trajectory.empty())
-      std::cout << "trajectory: " << result.trajectory.size() << " points, " << result.trajectory.back().t << " s\n";
-    std::cout << "roadmap: " << result.roadmap.vertices.size() << " vertices, " << result.roadmap.edges.size()
-              << " edges\n";
+      std::cout << "trajectory: " << result.trajectory.size() << " points, "
+                << result.trajectory.back().t << " s\n";
+    std::cout << "roadmap: " << result.roadmap.vertices.size() << " vertices, "
+              << result.roadmap.edges.size() << " edges\n";
   }
   if (result.status != PathStatus::Found)
   {
-    std::cerr << "graspbox-cli: no path (" << pathStatusName(result.status) << "): " << result.reason << "\n";
-    return result.status == PathStatus::InvalidStart || result.status == PathStatus::InvalidGoal ? 1 : 3;
+    std::cerr << "graspbox-cli: no path (" << pathStatusName(result.status)
+              << "): " << result.reason << "\n";
+    return result.status == PathStatus::InvalidStart || result.status == PathStatus::InvalidGoal
+      ? 1
+      : 3;
   }
   return 0;
 }
@@ -211,4 +230,4 @@ int Commands::closure()
   return 0;
 }
 
-}  // namespace graspbox::cli
+} // namespace graspbox::cli

@@ -1,16 +1,16 @@
 #pragma once
 // The subcommands of graspbox-cli, each a small function over core.
+#include "planner/Workspace.h"
+
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
-#include "planner/Workspace.h"
-
-namespace graspbox::cli {
+namespace graspbox::cli
+{
 
 /// Options shared by every command that loads models.
 struct ModelOptions
@@ -58,4 +58,4 @@ private:
   std::vector<std::pair<CLI::App*, std::function<int()>>> handlers_;
 };
 
-}  // namespace graspbox::cli
+} // namespace graspbox::cli

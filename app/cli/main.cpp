@@ -1,19 +1,19 @@
 // graspbox-cli: the command-line face of Graspbox. Thin: every command parses its options, calls
 // core's planner facade and prints. Exit codes: 0 success, 1 bad input or failure (a one-line
 // message on stderr), 2 usage error, 3 no grasp / no path found (docs/cli.md).
-#include <exception>
-#include <iostream>
-
-#include <CLI/CLI.hpp>
-
 #include "Commands.h"
 #include "util/Error.h"
 #include "util/Log.h"
 #include "util/Version.h"
 
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
 int main(int argc, char** argv)
 {
-  CLI::App app{"Graspbox: fast grasp planning for hand/arm systems based on convex models", "graspbox-cli"};
+  CLI::App app{ "Graspbox: fast grasp planning for hand/arm systems based on convex models",
+    "graspbox-cli" };
   app.set_version_flag("--version", std::string("graspbox-cli ") + graspbox::kVersion);
   app.require_subcommand(1);
   bool verbose = false;

@@ -73,8 +73,9 @@ EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const Closur
   if (!(r.rcond >= params.rcondThreshold))
   {
     r.value = -1.0;
-    r.reason = "ellipsoid: G U^-1 G^T is singular (reciprocal condition number " + formatNumber(r.rcond, 6) +
-      " < " + formatNumber(params.rcondThreshold, 6) + "; fewer than three non-collinear contacts?)";
+    r.reason = "ellipsoid: G U^-1 G^T is singular (reciprocal condition number " +
+      formatNumber(r.rcond, 6) + " < " + formatNumber(params.rcondThreshold, 6) +
+      "; fewer than three non-collinear contacts?)";
     return r;
   }
   const Wrench res = w - fm * GN;
@@ -88,10 +89,11 @@ EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const Closur
   const bool sphereOk = !params.sphereInEllipsoidTest || r.sphereValue >= params.delta_f;
   r.ok = ellipsoidOk && sphereOk;
   if (!ellipsoidOk)
-    r.reason = "ellipsoid: n - f = " + formatNumber(r.value, 6) + " < delta_f = " + formatNumber(params.delta_f, 6);
+    r.reason = "ellipsoid: n - f = " + formatNumber(r.value, 6) +
+      " < delta_f = " + formatNumber(params.delta_f, 6);
   else if (!sphereOk)
-    r.reason =
-      "ellipsoid: sphere n - f_s = " + formatNumber(r.sphereValue, 6) + " < delta_f = " + formatNumber(params.delta_f, 6);
+    r.reason = "ellipsoid: sphere n - f_s = " + formatNumber(r.sphereValue, 6) +
+      " < delta_f = " + formatNumber(params.delta_f, 6);
   return r;
 }
 

@@ -3,10 +3,11 @@
 #include "geometry/ConvexHull.h"
 #include "util/Error.h"
 
-namespace graspbox {
+namespace graspbox
+{
 
-WrenchProjection projectWrenchSet(const std::vector<Contact>& contacts, const ClosureParameters& params,
-  WrenchSubspace subspace)
+WrenchProjection projectWrenchSet(
+  const std::vector<Contact>& contacts, const ClosureParameters& params, WrenchSubspace subspace)
 {
   validateClosureInput(contacts, params);
   WrenchProjection out;
@@ -24,7 +25,7 @@ WrenchProjection projectWrenchSet(const std::vector<Contact>& contacts, const Cl
     return out;
   }
   const WrenchMatrix W = primitiveWrenches(contacts, params, rho);
-  std::vector<Eigen::Vector3d> sum{Eigen::Vector3d::Zero()};
+  std::vector<Eigen::Vector3d> sum{ Eigen::Vector3d::Zero() };
   for (std::size_t i = 0; i < contacts.size(); ++i)
   {
     std::vector<Eigen::Vector3d> next;
@@ -43,7 +44,7 @@ WrenchProjection projectWrenchSet(const std::vector<Contact>& contacts, const Cl
     }
     catch (const Error&)
     {
-      sum = next;  // still flat (one or two contacts): carry every point on
+      sum = next; // still flat (one or two contacts): carry every point on
       out.hull = Mesh{};
     }
   }
@@ -56,4 +57,4 @@ WrenchProjection projectWrenchSet(const std::vector<Contact>& contacts, const Cl
   return out;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -261,7 +261,7 @@ Raw pairDistance(
       }
       else
       {
-        r.d = -1e-12;  // touching: never report a gap
+        r.d = -1e-12; // touching: never report a gap
         r.pa = res.nearest_points[0];
         r.pb = res.nearest_points[1];
       }

@@ -1,19 +1,28 @@
 #pragma once
 // A triangle mesh in metres, and the solid properties the planner needs of it.
-#include <array>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace graspbox {
+#include <array>
+#include <vector>
 
-struct Mesh {
+namespace graspbox
+{
+
+struct Mesh
+{
   std::vector<Eigen::Vector3d> vertices;
-  std::vector<Eigen::Vector3i> triangles;  ///< indices into vertices, counter-clockwise seen from outside
+  std::vector<Eigen::Vector3i>
+    triangles; ///< indices into vertices, counter-clockwise seen from outside
 
-  bool empty() const { return triangles.empty(); }
-  std::size_t triangleCount() const { return triangles.size(); }
+  bool empty() const
+  {
+    return triangles.empty();
+  }
+  std::size_t triangleCount() const
+  {
+    return triangles.size();
+  }
   /// Applies x -> T x to every vertex.
   void transform(const Eigen::Isometry3d& T);
   Mesh transformed(const Eigen::Isometry3d& T) const;
@@ -29,12 +38,13 @@ struct Mesh {
 
 /// Properties of a closed surface. Volume and centre of mass are those of the enclosed solid
 /// (divergence theorem over signed tetrahedra), not of the surface.
-struct MassProperties {
-  double area = 0.0;                                  ///< m^2
-  double volume = 0.0;                                ///< m^3, > 0 for an outward-wound closed mesh
-  Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();  ///< of the uniform solid
-  Eigen::Vector3d surfaceCentroid = Eigen::Vector3d::Zero();  ///< area-weighted
-  bool closed = false;                                ///< every edge shared by exactly two triangles
+struct MassProperties
+{
+  double area = 0.0;   ///< m^2
+  double volume = 0.0; ///< m^3, > 0 for an outward-wound closed mesh
+  Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();    ///< of the uniform solid
+  Eigen::Vector3d surfaceCentroid = Eigen::Vector3d::Zero(); ///< area-weighted
+  bool closed = false; ///< every edge shared by exactly two triangles
 };
 
 /// Area of the surface alone; never throws (0 for an empty mesh).
@@ -52,9 +62,10 @@ MassProperties computeMassProperties(const Mesh& mesh);
 
 /// Primitives, centred at the origin, outward wound, closed.
 Mesh makeBox(const Eigen::Vector3d& size);
-Mesh makeCylinder(double radius, double length, int segments = 32);  ///< axis z
+Mesh makeCylinder(double radius, double length, int segments = 32); ///< axis z
 Mesh makeSphere(double radius, int rings = 16, int segments = 32);
-/// Surface of revolution about z of a profile (r(z) > 0 samples, z increasing), capped at both ends.
+/// Surface of revolution about z of a profile (r(z) > 0 samples, z increasing), capped at both
+/// ends.
 Mesh makeRevolution(const std::vector<Eigen::Vector2d>& profileRZ, int segments = 48);
 
-}  // namespace graspbox
+} // namespace graspbox

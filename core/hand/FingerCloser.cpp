@@ -1,15 +1,17 @@
 #include "hand/FingerCloser.h"
 
+#include "model/Kinematics.h"
+#include "util/Error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "model/Kinematics.h"
-#include "util/Error.h"
+namespace graspbox
+{
 
-namespace graspbox {
-
-namespace {
+namespace
+{
 
 /// Upper bound on the distance of any point of the links' collision geometry from the axis of
 /// `joint` at the given link poses.
@@ -41,7 +43,8 @@ struct Nearest
   DistanceResult result;
 };
 
-Nearest nearest(const CollisionWorld& world, const std::vector<int>& links, bool convex, int& queries)
+Nearest nearest(
+  const CollisionWorld& world, const std::vector<int>& links, bool convex, int& queries)
 {
   Nearest n;
   DistanceRequest req;
@@ -60,7 +63,7 @@ Nearest nearest(const CollisionWorld& world, const std::vector<int>& links, bool
   return n;
 }
 
-}  // namespace
+} // namespace
 
 CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Eigen::VectorXd& q0,
   const CloseRequest& request)
@@ -112,7 +115,8 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
     world.setJointValues(q);
     n = nearest(world, request.contactLinks, !exact, out.queries);
   }
-  auto othersTouch = [&] {
+  auto othersTouch = [&]
+  {
     for (int l : request.fingerLinks)
       if (world.linkCollidesObject(l))
         return true;
@@ -173,7 +177,7 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
     n = nearest(world, request.contactLinks, !exact, out.queries);
     if (!(n.distance > 0.0))
     {
-      out.reason = "penetrated the object";  // only reachable through the minimum step
+      out.reason = "penetrated the object"; // only reachable through the minimum step
       out.q = q;
       return out;
     }
@@ -183,4 +187,4 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
   return out;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -8,15 +8,16 @@
 // is within the tolerance. Distances are measured on the object's convex pieces (a superset of the
 // real surface, so the steps stay safe and fast) and, once the pieces are reached, on the exact
 // mesh, from which the contact point and normal are taken.
-#include <string>
-#include <vector>
-
-#include <Eigen/Core>
-
 #include "collision/CollisionWorld.h"
 #include "model/RobotModel.h"
 
-namespace graspbox {
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace graspbox
+{
 
 struct CloseRequest
 {
@@ -25,7 +26,7 @@ struct CloseRequest
   std::vector<int> contactLinks;  ///< links that may touch the object
   double contactTolerance = 2e-3; ///< m: contact when 0 < distance <= this
   int maxSteps = 200;
-  bool useConvexPieces = true;    ///< coarse distances on the convex pieces (when the world has them)
+  bool useConvexPieces = true; ///< coarse distances on the convex pieces (when the world has them)
   /// When the closing joint alone cannot free a contact link that starts inside the object, the
   /// finger's variables are blended towards these values (a whole posture; only `fingerVariables`
   /// are used) in tenths until it is free. Empty: no such fallback.
@@ -39,12 +40,12 @@ struct CloseRequest
 struct CloseResult
 {
   bool contact = false;
-  Eigen::VectorXd q;             ///< the posture reached (the start when it never moved)
-  int link = -1;                 ///< the contact link that touches
-  DistanceResult distance;       ///< exact-mesh distance of that link at q
+  Eigen::VectorXd q;       ///< the posture reached (the start when it never moved)
+  int link = -1;           ///< the contact link that touches
+  DistanceResult distance; ///< exact-mesh distance of that link at q
   int steps = 0;
-  int queries = 0;               ///< distance queries made
-  std::string reason;            ///< why no contact ("" on contact)
+  int queries = 0;    ///< distance queries made
+  std::string reason; ///< why no contact ("" on contact)
 };
 
 /// Closes the finger from q. The world's robot state is left at the returned posture. When a
@@ -53,4 +54,4 @@ struct CloseResult
 CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Eigen::VectorXd& q,
   const CloseRequest& request);
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,13 +1,14 @@
 #include "hand/StyleSelection.h"
 
+#include "util/Error.h"
+#include "util/Format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "util/Error.h"
-#include "util/Format.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 StyleFit fitStyle(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex)
 {
@@ -28,13 +29,14 @@ StyleFit fitStyle(const GraspStyle& style, const ObjectConvexPolygon& ocp, int o
   return fit;
 }
 
-StyleSelection selectStyle(const HandDescription& hand, const std::vector<ObjectConvexPolygon>& ocps,
-  double mass, std::optional<int> forcedStyle)
+StyleSelection selectStyle(const HandDescription& hand,
+  const std::vector<ObjectConvexPolygon>& ocps, double mass, std::optional<int> forcedStyle)
 {
   if (!(mass > 0.0) || !std::isfinite(mass))
     throw InvalidArgument("style selection: the object's mass must be > 0 kg");
   if (forcedStyle && !hand.style(*forcedStyle))
-    throw InvalidArgument("style " + std::to_string(*forcedStyle) + " is not in the hand description");
+    throw InvalidArgument(
+      "style " + std::to_string(*forcedStyle) + " is not in the hand description");
   StyleSelection sel;
   for (const GraspStyle& style : hand.styles)
   {
@@ -53,7 +55,8 @@ StyleSelection selectStyle(const HandDescription& hand, const std::vector<Object
     }
     else if (style.m_max < mass)
     {
-      v.reason = "object mass " + formatNumber(mass) + " kg exceeds m_max " + formatNumber(style.m_max) + " kg";
+      v.reason = "object mass " + formatNumber(mass) + " kg exceeds m_max " +
+        formatNumber(style.m_max) + " kg";
     }
     else if (!best)
     {
@@ -63,17 +66,18 @@ StyleSelection selectStyle(const HandDescription& hand, const std::vector<Object
         if (!closest || f.b.minCoeff() > closest->b.minCoeff())
           closest = &f;
       v.reason = std::string(style.type == GraspType::Enveloping ? "GRC" : "GRC approach face") +
-                 " does not contain any OCP";
+        " does not contain any OCP";
       if (closest)
-        v.reason += " (closest: OCP " + std::to_string(closest->ocp) + ", min b = " +
-                    formatNumber(closest->b.minCoeff()) + " m)";
+        v.reason += " (closest: OCP " + std::to_string(closest->ocp) +
+          ", min b = " + formatNumber(closest->b.minCoeff()) + " m)";
     }
     else
     {
       v.kept = true;
       v.score = best->score;
       v.bestOcp = best->ocp;
-      v.reason = "fits OCP " + std::to_string(best->ocp) + " with ||b|| = " + formatNumber(best->score) + " m";
+      v.reason = "fits OCP " + std::to_string(best->ocp) +
+        " with ||b|| = " + formatNumber(best->score) + " m";
     }
     if (forcedStyle && *forcedStyle == style.id && !v.kept)
     {
@@ -98,13 +102,15 @@ StyleSelection selectStyle(const HandDescription& hand, const std::vector<Object
   for (int i = 0; i < static_cast<int>(sel.verdicts.size()); ++i)
     if (sel.verdicts[i].kept)
       sel.ranking.push_back(i);
-  std::stable_sort(sel.ranking.begin(), sel.ranking.end(), [&](int a, int b) {
-    const auto& va = sel.verdicts[a];
-    const auto& vb = sel.verdicts[b];
-    if (va.score != vb.score)
-      return va.score < vb.score;
-    return va.styleId < vb.styleId;
-  });
+  std::stable_sort(sel.ranking.begin(), sel.ranking.end(),
+    [&](int a, int b)
+    {
+      const auto& va = sel.verdicts[a];
+      const auto& vb = sel.verdicts[b];
+      if (va.score != vb.score)
+        return va.score < vb.score;
+      return va.styleId < vb.styleId;
+    });
   if (!sel.ranking.empty())
   {
     sel.selected = sel.ranking.front();
@@ -113,4 +119,4 @@ StyleSelection selectStyle(const HandDescription& hand, const std::vector<Object
   return sel;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

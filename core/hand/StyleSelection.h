@@ -9,41 +9,42 @@
 // the OCP over the compared edges, ||b_ij|| (the fingers of the reference posture wrap the GRC;
 // the more room around the OCP, the further they must close), as the authors' own implementation
 // does (score = ||sort(GRC) - sort(e_o)||, smallest wins). Ties go to the lower style id.
+#include "geometry/ObjectConvexPolygon.h"
+#include "hand/HandDescription.h"
+
+#include <Eigen/Core>
+
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "geometry/ObjectConvexPolygon.h"
-#include "hand/HandDescription.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 /// One style against one OCP.
 struct StyleFit
 {
   int ocp = -1;
-  Eigen::VectorXd b;   ///< b_ij over the compared edges (3 for enveloping, 2 for fingertip)
-  bool fits = false;   ///< every component > 0
-  double score = 0.0;  ///< ||b_ij||, m
+  Eigen::VectorXd b;  ///< b_ij over the compared edges (3 for enveloping, 2 for fingertip)
+  bool fits = false;  ///< every component > 0
+  double score = 0.0; ///< ||b_ij||, m
 };
 
 struct StyleVerdict
 {
   int styleId = 0;
   std::string name;
-  bool kept = false;        ///< fits at least one OCP and the mass is within m_max
-  std::string reason;       ///< why kept or rejected, one line
-  double score = 0.0;       ///< best (smallest) ||b_ij|| over the fitting OCPs
-  int bestOcp = -1;         ///< the OCP of that score
-  std::vector<StyleFit> fits;  ///< per OCP
+  bool kept = false;          ///< fits at least one OCP and the mass is within m_max
+  std::string reason;         ///< why kept or rejected, one line
+  double score = 0.0;         ///< best (smallest) ||b_ij|| over the fitting OCPs
+  int bestOcp = -1;           ///< the OCP of that score
+  std::vector<StyleFit> fits; ///< per OCP
 };
 
 struct StyleSelection
 {
-  std::vector<StyleVerdict> verdicts;  ///< every style of the hand, in file order
-  int selected = -1;                   ///< index into verdicts, -1 when no style is kept
+  std::vector<StyleVerdict> verdicts; ///< every style of the hand, in file order
+  int selected = -1;                  ///< index into verdicts, -1 when no style is kept
   /// The kept styles, best first (their indices into verdicts).
   std::vector<int> ranking;
 };
@@ -54,7 +55,8 @@ StyleFit fitStyle(const GraspStyle& style, const ObjectConvexPolygon& ocp, int o
 /// Runs eq. (1) for every style and OCP. With `forcedStyle`, only that style may be selected (it is
 /// still selected when its fit fails, with the reason recorded as "forced"); throws InvalidArgument
 /// when the hand has no style of that id. Throws InvalidArgument when mass <= 0.
-StyleSelection selectStyle(const HandDescription& hand, const std::vector<ObjectConvexPolygon>& ocps,
-  double mass, std::optional<int> forcedStyle = std::nullopt);
+StyleSelection selectStyle(const HandDescription& hand,
+  const std::vector<ObjectConvexPolygon>& ocps, double mass,
+  std::optional<int> forcedStyle = std::nullopt);
 
-}  // namespace graspbox
+} // namespace graspbox

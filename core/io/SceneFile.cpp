@@ -1,19 +1,20 @@
 #include "io/SceneFile.h"
 
-#include <cmath>
-#include <filesystem>
-
-#include <yaml-cpp/yaml.h>
-
 #include "util/Error.h"
 #include "util/Log.h"
 
-namespace graspbox {
+#include <cmath>
+#include <filesystem>
+#include <yaml-cpp/yaml.h>
+
+namespace graspbox
+{
 namespace fs = std::filesystem;
 
-namespace {
-std::string resolve(const std::string& file, const fs::path& dir, const std::string& value,
-  const char* key)
+namespace
+{
+std::string resolve(
+  const std::string& file, const fs::path& dir, const std::string& value, const char* key)
 {
   if (value.empty())
     throw LoadError(file, std::string("'") + key + "' is empty");
@@ -26,7 +27,7 @@ std::string resolve(const std::string& file, const fs::path& dir, const std::str
     throw LoadError(file, std::string("'") + key + "' names a missing file: " + p.string());
   return p.string();
 }
-}  // namespace
+} // namespace
 
 SceneDescription loadSceneFile(const std::string& file)
 {
@@ -52,7 +53,8 @@ SceneDescription loadSceneFile(const std::string& file)
     if (!root["graspbox_scene"])
       throw LoadError(file, "missing 'graspbox_scene: 1' (format version)");
     if (root["graspbox_scene"].as<int>() != 1)
-      throw LoadError(file, "unsupported graspbox_scene version " + root["graspbox_scene"].as<std::string>());
+      throw LoadError(
+        file, "unsupported graspbox_scene version " + root["graspbox_scene"].as<std::string>());
     if (!root["robot"])
       throw LoadError(file, "missing 'robot'");
     scene.robotFile = resolve(file, dir, root["robot"].as<std::string>(), "robot");
@@ -75,7 +77,8 @@ SceneDescription loadSceneFile(const std::string& file)
       {
         const double v = kv.second.as<double>();
         if (!std::isfinite(v))
-          throw LoadError(file, "initial_posture: joint '" + kv.first.as<std::string>() + "' is not finite");
+          throw LoadError(
+            file, "initial_posture: joint '" + kv.first.as<std::string>() + "' is not finite");
         scene.initialPosture[kv.first.as<std::string>()] = v;
       }
     }
@@ -83,7 +86,7 @@ SceneDescription loadSceneFile(const std::string& file)
     {
       const std::string key = kv.first.as<std::string>();
       if (key != "graspbox_scene" && key != "robot" && key != "hand" && key != "object" &&
-          key != "environment" && key != "initial_posture")
+        key != "environment" && key != "initial_posture")
         log::warn(file + ": unknown key '" + key + "' ignored");
     }
   }
@@ -94,4 +97,4 @@ SceneDescription loadSceneFile(const std::string& file)
   return scene;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

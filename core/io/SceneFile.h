@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-namespace graspbox {
+namespace graspbox
+{
 
 struct SceneDescription
 {
@@ -27,4 +28,4 @@ struct SceneDescription
 /// version, a missing `robot`, or a referenced file that does not exist.
 SceneDescription loadSceneFile(const std::string& file);
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,24 +1,24 @@
 #include "planner/GraspPlanner.h"
 
-#include <chrono>
-
-#include <iomanip>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
-
 #include "collision/CollisionWorld.h"
 #include "util/Error.h"
 
-namespace graspbox {
+#include <chrono>
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
-namespace {
+namespace graspbox
+{
+
+namespace
+{
 
 using nlohmann::json;
 
 json vec(const Eigen::Vector3d& v)
 {
-  return json::array({v.x(), v.y(), v.z()});
+  return json::array({ v.x(), v.y(), v.z() });
 }
 
 json pose(const Eigen::Isometry3d& T)
@@ -26,9 +26,9 @@ json pose(const Eigen::Isometry3d& T)
   const Eigen::Quaterniond qt(T.linear());
   json rows = json::array();
   for (int r = 0; r < 3; ++r)
-    rows.push_back(json::array({T.linear()(r, 0), T.linear()(r, 1), T.linear()(r, 2)}));
-  return {{"position", vec(T.translation())}, {"rotation", rows},
-    {"quaternion_wxyz", json::array({qt.w(), qt.x(), qt.y(), qt.z()})}};
+    rows.push_back(json::array({ T.linear()(r, 0), T.linear()(r, 1), T.linear()(r, 2) }));
+  return { { "position", vec(T.translation()) }, { "rotation", rows },
+    { "quaternion_wxyz", json::array({ qt.w(), qt.x(), qt.y(), qt.z() }) } };
 }
 
 json joints(const RobotModel& robot, const Eigen::VectorXd& q)
@@ -43,31 +43,31 @@ json contacts(const RobotModel& robot, const std::vector<Contact>& cs)
 {
   json a = json::array();
   for (const Contact& c : cs)
-    a.push_back({{"position", vec(c.position)}, {"normal", vec(c.normal)},
-      {"link", c.link >= 0 ? robot.link(c.link).name : std::string()}});
+    a.push_back({ { "position", vec(c.position) }, { "normal", vec(c.normal) },
+      { "link", c.link >= 0 ? robot.link(c.link).name : std::string() } });
   return a;
 }
 
 json graspJson(const RobotModel& robot, const Grasp& g, bool withTiming)
 {
-  json j = {{"style", g.styleId}, {"ocp", g.ocp}, {"face", g.face}, {"rotation", g.rotation},
-    {"sample", g.sample}, {"delta_p_p", vec(g.deltaPalm)}, {"palm_pose", pose(g.palmPose)},
-    {"intermediate_palm_pose", pose(g.touchPalmPose)}, {"joints", joints(robot, g.q)},
-    {"contacts", contacts(robot, g.contacts)},
-    {"ellipsoid", {{"value", g.closure.ellipsoid.value}, {"ok", g.closure.ellipsoid.ok}}},
-    {"force_closure", g.closure.forceClosure}, {"holds", g.closure.holds},
-    {"epsilon", g.closure.epsilon}, {"hull_facets", g.closure.hullFacets}};
+  json j = { { "style", g.styleId }, { "ocp", g.ocp }, { "face", g.face },
+    { "rotation", g.rotation }, { "sample", g.sample }, { "delta_p_p", vec(g.deltaPalm) },
+    { "palm_pose", pose(g.palmPose) }, { "intermediate_palm_pose", pose(g.touchPalmPose) },
+    { "joints", joints(robot, g.q) }, { "contacts", contacts(robot, g.contacts) },
+    { "ellipsoid", { { "value", g.closure.ellipsoid.value }, { "ok", g.closure.ellipsoid.ok } } },
+    { "force_closure", g.closure.forceClosure }, { "holds", g.closure.holds },
+    { "epsilon", g.closure.epsilon }, { "hull_facets", g.closure.hullFacets } };
   json dpi = json::array();
   for (const auto& d : g.deltaFingers)
     dpi.push_back(vec(d));
   j["delta_p_i"] = dpi;
   if (withTiming)
-    j["timing_ms"] = {{"ellipsoid", g.closure.timing.ellipsoidMs}, {"union_hull", g.closure.timing.unionHullMs},
-      {"hold", g.closure.timing.holdMs}};
+    j["timing_ms"] = { { "ellipsoid", g.closure.timing.ellipsoidMs },
+      { "union_hull", g.closure.timing.unionHullMs }, { "hold", g.closure.timing.holdMs } };
   return j;
 }
 
-}  // namespace
+} // namespace
 
 PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
 {
@@ -108,11 +108,12 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   j["found"] = s.found();
   j["status"] = statusName(s.status);
   const GraspStyle* style = ws.hand ? ws.hand->style(s.styleId) : nullptr;
-  j["selected_style"] = style ? json{{"id", style->id}, {"name", style->name}} : json(nullptr);
+  j["selected_style"] =
+    style ? json{ { "id", style->id }, { "name", style->name } } : json(nullptr);
   j["styles"] = json::array();
   for (const StyleVerdict& v : s.selection.verdicts)
-    j["styles"].push_back({{"id", v.styleId}, {"name", v.name}, {"kept", v.kept}, {"reason", v.reason},
-      {"score", v.score}, {"ocp", v.bestOcp}});
+    j["styles"].push_back({ { "id", v.styleId }, { "name", v.name }, { "kept", v.kept },
+      { "reason", v.reason }, { "score", v.score }, { "ocp", v.bestOcp } });
   j["ocps"] = json::array();
   const Eigen::Isometry3d T = ws.object ? ws.object->pose : Eigen::Isometry3d::Identity();
   for (const ObjectConvexPolygon& o : s.ocps)
@@ -124,25 +125,28 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
     for (int f = 0; f < 6; ++f)
       if (o.faceTouchesOther[f])
         touching.push_back(f);
-    j["ocps"].push_back({{"center", vec(T * o.p_o)}, {"axes", axes}, {"edges", vec(o.e_o)},
-      {"touching_faces", touching}});
+    j["ocps"].push_back({ { "center", vec(T * o.p_o) }, { "axes", axes }, { "edges", vec(o.e_o) },
+      { "touching_faces", touching } });
   }
   j["center_of_mass"] = vec(s.centerOfMass);
   j["rho"] = s.rho;
   j["palm_candidates"] = json::array();
   for (const PalmCandidate& c : s.palmCandidates)
-    j["palm_candidates"].push_back({{"ocp", c.ocp}, {"face", c.face}, {"rotation", c.rotation},
-      {"contains", c.contains}, {"ik", c.ikSolved}, {"wrist_norm", c.wristNorm}, {"reason", c.reason}});
+    j["palm_candidates"].push_back({ { "ocp", c.ocp }, { "face", c.face },
+      { "rotation", c.rotation }, { "contains", c.contains }, { "ik", c.ikSolved },
+      { "wrist_norm", c.wristNorm }, { "reason", c.reason } });
   j["samples"] = s.samples;
   const Rejections& r = s.rejections;
-  j["rejections"] = {{"style", r.style}, {"palm_pose", r.palmPose}, {"ik", r.ik}, {"finger_contact", r.finger},
-    {"collision", r.collision}, {"ellipsoid", r.ellipsoid}, {"qhull", r.qhull}};
+  j["rejections"] = { { "style", r.style }, { "palm_pose", r.palmPose }, { "ik", r.ik },
+    { "finger_contact", r.finger }, { "collision", r.collision }, { "ellipsoid", r.ellipsoid },
+    { "qhull", r.qhull } };
   if (s.found())
   {
     const Grasp& g = s.grasps.front();
     const json best = graspJson(robot, g, withTiming);
-    for (const char* key : {"ocp", "face", "rotation", "sample", "palm_pose", "intermediate_palm_pose", "joints",
-           "contacts", "ellipsoid", "force_closure", "holds", "epsilon", "delta_p_p", "delta_p_i"})
+    for (const char* key :
+      { "ocp", "face", "rotation", "sample", "palm_pose", "intermediate_palm_pose", "joints",
+        "contacts", "ellipsoid", "force_closure", "holds", "epsilon", "delta_p_p", "delta_p_i" })
       j[key] = best[key];
   }
   else
@@ -151,7 +155,7 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
     j["force_closure"] = false;
     j["holds"] = false;
     j["epsilon"] = 0.0;
-    j["ellipsoid"] = {{"value", 0.0}, {"ok", false}};
+    j["ellipsoid"] = { { "value", 0.0 }, { "ok", false } };
   }
   j["grasps"] = json::array();
   for (const Grasp& g : s.grasps)
@@ -159,9 +163,9 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   if (withTiming)
   {
     const StageTimes& t = s.timing;
-    j["timing_ms"] = {{"total", t.totalMs}, {"ocp", t.ocpMs}, {"style", t.styleMs}, {"palm_pose", t.palmPoseMs},
-      {"ik", t.ikMs}, {"finger", t.fingerMs}, {"collision", t.collisionMs}, {"ellipsoid", t.ellipsoidMs},
-      {"final_test", t.finalMs}};
+    j["timing_ms"] = { { "total", t.totalMs }, { "ocp", t.ocpMs }, { "style", t.styleMs },
+      { "palm_pose", t.palmPoseMs }, { "ik", t.ikMs }, { "finger", t.fingerMs },
+      { "collision", t.collisionMs }, { "ellipsoid", t.ellipsoidMs }, { "final_test", t.finalMs } };
   }
   return j.dump(2) + "\n";
 }
@@ -177,25 +181,26 @@ std::string planResultToText(const Workspace& ws, const PlanResult& result)
     o << "  " << i << ": edges " << s.ocps[i].e_o.transpose() << " m\n";
   o << "styles:\n";
   for (const StyleVerdict& v : s.selection.verdicts)
-    o << "  " << v.styleId << " " << std::left << std::setw(34) << v.name << (v.kept ? " kept     " : " rejected ")
-      << v.reason << "\n";
+    o << "  " << v.styleId << " " << std::left << std::setw(34) << v.name
+      << (v.kept ? " kept     " : " rejected ") << v.reason << "\n";
   o << "status: " << statusName(s.status) << " after " << s.samples << " palm samples\n";
   const Rejections& r = s.rejections;
-  o << "rejections: style " << r.style << ", palm pose " << r.palmPose << ", ik " << r.ik << ", finger contact "
-    << r.finger << ", collision " << r.collision << ", ellipsoid " << r.ellipsoid << ", qhull " << r.qhull << "\n";
+  o << "rejections: style " << r.style << ", palm pose " << r.palmPose << ", ik " << r.ik
+    << ", finger contact " << r.finger << ", collision " << r.collision << ", ellipsoid "
+    << r.ellipsoid << ", qhull " << r.qhull << "\n";
   if (s.found())
   {
     const Grasp& g = s.grasps.front();
-    o << "grasp: style " << g.styleId << " on OCP " << g.ocp << " face " << g.face << " rotation " << g.rotation
-      << " (sample " << g.sample << ")\n";
+    o << "grasp: style " << g.styleId << " on OCP " << g.ocp << " face " << g.face << " rotation "
+      << g.rotation << " (sample " << g.sample << ")\n";
     o << "  palm position: " << g.palmPose.translation().transpose() << " m\n";
     o << "  joints:";
     for (int v = 0; v < robot.dof(); ++v)
       o << " " << robot.joint(robot.variableJoint(v)).name << "=" << g.q[v];
     o << "\n  contacts:\n";
     for (const Contact& c : g.contacts)
-      o << "    " << (c.link >= 0 ? robot.link(c.link).name : "?") << " at " << c.position.transpose()
-        << " normal " << c.normal.transpose() << "\n";
+      o << "    " << (c.link >= 0 ? robot.link(c.link).name : "?") << " at "
+        << c.position.transpose() << " normal " << c.normal.transpose() << "\n";
     o << "  ellipsoid n - f = " << g.closure.ellipsoid.value << ", force closure "
       << (g.closure.forceClosure ? "yes" : "no") << ", holds " << (g.closure.holds ? "yes" : "no")
       << ", epsilon " << g.closure.epsilon << "\n";
@@ -203,9 +208,10 @@ std::string planResultToText(const Workspace& ws, const PlanResult& result)
       o << "  (" << s.grasps.size() << " grasps found, ranked by epsilon)\n";
   }
   const StageTimes& t = s.timing;
-  o << "time: total " << t.totalMs << " ms (OCP " << t.ocpMs << ", style " << t.styleMs << ", palm pose "
-    << t.palmPoseMs << ", IK " << t.ikMs << ", fingers " << t.fingerMs << ", collision " << t.collisionMs
-    << ", ellipsoid " << t.ellipsoidMs << ", final " << t.finalMs << ")\n";
+  o << "time: total " << t.totalMs << " ms (OCP " << t.ocpMs << ", style " << t.styleMs
+    << ", palm pose " << t.palmPoseMs << ", IK " << t.ikMs << ", fingers " << t.fingerMs
+    << ", collision " << t.collisionMs << ", ellipsoid " << t.ellipsoidMs << ", final " << t.finalMs
+    << ")\n";
   return o.str();
 }
 
@@ -215,8 +221,9 @@ std::string traceToJson(const Workspace& ws, const SearchTrace& trace, bool with
   json events = json::array();
   for (const SearchEvent& e : trace)
   {
-    json j = {{"stage", stageName(e.stage)}, {"ok", e.ok}, {"reason", e.reason}, {"sample", e.sample},
-      {"candidate", e.candidate}, {"finger", e.finger}, {"delta", vec(e.delta)}, {"value", e.value}};
+    json j = { { "stage", stageName(e.stage) }, { "ok", e.ok }, { "reason", e.reason },
+      { "sample", e.sample }, { "candidate", e.candidate }, { "finger", e.finger },
+      { "delta", vec(e.delta) }, { "value", e.value } };
     if (e.q.size() > 0)
       j["q"] = joints(robot, e.q);
     j["contacts"] = contacts(robot, e.contacts);
@@ -224,7 +231,7 @@ std::string traceToJson(const Workspace& ws, const SearchTrace& trace, bool with
       j["time_ms"] = e.timeMs;
     events.push_back(j);
   }
-  return json{{"events", events}}.dump(1) + "\n";
+  return json{ { "events", events } }.dump(1) + "\n";
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,18 +1,19 @@
 #pragma once
 // The one facade the CLI and the GUI plan through: a Workspace in, a grasp search result (and its
 // trace) out, and the JSON forms documented in docs/cli.md.
-#include <functional>
-#include <string>
-
 #include "planner/Workspace.h"
 #include "search/GraspSearch.h"
 
-namespace graspbox {
+#include <functional>
+#include <string>
+
+namespace graspbox
+{
 
 struct PlanRequest
 {
-  SearchRequest search;  ///< its trace pointer is ignored: set `trace` instead
-  bool trace = false;    ///< record every step into PlanResult::trace
+  SearchRequest search; ///< its trace pointer is ignored: set `trace` instead
+  bool trace = false;   ///< record every step into PlanResult::trace
   /// Polled during the search; returning true cancels it (status Timeout, reason "cancelled").
   std::function<bool()> cancelled;
 };
@@ -31,8 +32,8 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request);
 std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool withTiming);
 /// Human-readable summary of the plan.
 std::string planResultToText(const Workspace& ws, const PlanResult& result);
-/// The trace as JSON: {"events": [{stage, ok, reason, sample, candidate, finger, delta, q, contacts,
-/// value, time_ms}, ...]} (q as name to angle).
+/// The trace as JSON: {"events": [{stage, ok, reason, sample, candidate, finger, delta, q,
+/// contacts, value, time_ms}, ...]} (q as name to angle).
 std::string traceToJson(const Workspace& ws, const SearchTrace& trace, bool withTiming);
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -1,32 +1,37 @@
 #include "planner/InfoReport.h"
 
-#include <iomanip>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
-
 #include "collision/CollisionWorld.h"
 #include "geometry/Mesh.h"
 
-namespace graspbox {
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
-namespace {
+namespace graspbox
+{
+
+namespace
+{
 const char* jointTypeName(JointType t)
 {
   switch (t)
   {
-    case JointType::Revolute: return "revolute";
-    case JointType::Continuous: return "continuous";
-    case JointType::Prismatic: return "prismatic";
-    case JointType::Fixed: return "fixed";
+    case JointType::Revolute:
+      return "revolute";
+    case JointType::Continuous:
+      return "continuous";
+    case JointType::Prismatic:
+      return "prismatic";
+    case JointType::Fixed:
+      return "fixed";
   }
   return "?";
 }
 nlohmann::json vec(const Eigen::Vector3d& v)
 {
-  return nlohmann::json::array({v.x(), v.y(), v.z()});
+  return nlohmann::json::array({ v.x(), v.y(), v.z() });
 }
-}  // namespace
+} // namespace
 
 InfoReport makeInfoReport(const Workspace& ws)
 {
@@ -88,7 +93,7 @@ InfoReport makeInfoReport(const Workspace& ws)
 std::string toJson(const InfoReport& r)
 {
   nlohmann::json j;
-  j["robot"] = {{"name", r.robotName}, {"file", r.robotFile}};
+  j["robot"] = { { "name", r.robotName }, { "file", r.robotFile } };
   if (!r.handFile.empty())
     j["hand_file"] = r.handFile;
   if (!r.sceneFile.empty())
@@ -98,10 +103,11 @@ std::string toJson(const InfoReport& r)
   j["joints"] = nlohmann::json::array();
   for (const JointInfo& ji : r.joints)
   {
-    nlohmann::json o = {{"name", ji.name}, {"type", ji.type}, {"lower", ji.lower},
-      {"upper", ji.upper}, {"velocity", ji.velocity}};
+    nlohmann::json o = { { "name", ji.name }, { "type", ji.type }, { "lower", ji.lower },
+      { "upper", ji.upper }, { "velocity", ji.velocity } };
     if (!ji.mimic.empty())
-      o["mimic"] = {{"joint", ji.mimic}, {"multiplier", ji.multiplier}, {"offset", ji.offset}};
+      o["mimic"] = { { "joint", ji.mimic }, { "multiplier", ji.multiplier },
+        { "offset", ji.offset } };
     j["joints"].push_back(o);
   }
   j["links"] = r.links;
@@ -109,15 +115,15 @@ std::string toJson(const InfoReport& r)
   if (r.object)
   {
     const ObjectInfo& o = *r.object;
-    j["object"] = {{"name", o.name}, {"triangles", o.triangles}, {"area", o.area},
-      {"volume", o.volume}, {"mass", o.mass}, {"closed", o.closed},
-      {"center_of_mass", vec(o.centerOfMass)},
-      {"bounds", {{"min", vec(o.boundsMin)}, {"max", vec(o.boundsMax)}}}};
+    j["object"] = { { "name", o.name }, { "triangles", o.triangles }, { "area", o.area },
+      { "volume", o.volume }, { "mass", o.mass }, { "closed", o.closed },
+      { "center_of_mass", vec(o.centerOfMass) },
+      { "bounds", { { "min", vec(o.boundsMin) }, { "max", vec(o.boundsMax) } } } };
   }
   j["initial_posture_collision_free"] = r.initialPostureCollisionFree;
   j["collisions"] = nlohmann::json::array();
   for (const auto& [a, b] : r.collisions)
-    j["collisions"].push_back({a, b});
+    j["collisions"].push_back({ a, b });
   return j.dump(2) + "\n";
 }
 
@@ -155,8 +161,8 @@ std::string toText(const InfoReport& r)
     s << "object: " << o.name << "\n"
       << "  triangles: " << o.triangles << (o.closed ? " (closed)" : " (not closed)") << "\n"
       << "  area: " << o.area << " m^2\n  volume: " << o.volume << " m^3\n  mass: " << o.mass
-      << " kg\n  center of mass: " << o.centerOfMass.transpose() << " m\n  bounds: "
-      << o.boundsMin.transpose() << " .. " << o.boundsMax.transpose() << " m\n";
+      << " kg\n  center of mass: " << o.centerOfMass.transpose()
+      << " m\n  bounds: " << o.boundsMin.transpose() << " .. " << o.boundsMax.transpose() << " m\n";
   }
   s << "initial posture: " << (r.initialPostureCollisionFree ? "collision free" : "IN COLLISION");
   for (const auto& [a, b] : r.collisions)
@@ -165,4 +171,4 @@ std::string toText(const InfoReport& r)
   return s.str();
 }
 
-}  // namespace graspbox
+} // namespace graspbox

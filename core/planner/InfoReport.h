@@ -2,22 +2,23 @@
 // What `graspbox-cli info` reports of a workspace: the robot's joints and links, the object's
 // solid properties, and whether the initial posture is collision free. Keys of the JSON form are
 // documented in docs/cli.md and kept stable.
+#include "planner/Workspace.h"
+
+#include <Eigen/Core>
+
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-
-#include "planner/Workspace.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 struct JointInfo
 {
   std::string name;
-  std::string type;  ///< "revolute", "continuous", "prismatic"
+  std::string type; ///< "revolute", "continuous", "prismatic"
   double lower = 0.0, upper = 0.0, velocity = 0.0;
-  std::string mimic;  ///< leader's name, "" when not a mimic joint
+  std::string mimic; ///< leader's name, "" when not a mimic joint
   double multiplier = 1.0, offset = 0.0;
 };
 
@@ -27,8 +28,9 @@ struct ObjectInfo
   std::size_t triangles = 0;
   double area = 0.0, volume = 0.0, mass = 0.0;
   bool closed = false;
-  Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();  ///< world frame
-  Eigen::Vector3d boundsMin = Eigen::Vector3d::Zero(), boundsMax = Eigen::Vector3d::Zero();  ///< world
+  Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero(); ///< world frame
+  Eigen::Vector3d boundsMin = Eigen::Vector3d::Zero(),
+                  boundsMax = Eigen::Vector3d::Zero(); ///< world
 };
 
 struct InfoReport
@@ -36,9 +38,9 @@ struct InfoReport
   std::string robotName, robotFile, handFile, sceneFile;
   int dof = 0;
   int independentDof = 0;
-  std::vector<JointInfo> joints;  ///< movable joints, in joint-vector order
+  std::vector<JointInfo> joints; ///< movable joints, in joint-vector order
   std::vector<std::string> links;
-  std::vector<int> styles;  ///< grasp style ids of the hand description
+  std::vector<int> styles; ///< grasp style ids of the hand description
   std::optional<ObjectInfo> object;
   bool initialPostureCollisionFree = false;
   std::vector<std::pair<std::string, std::string>> collisions;
@@ -49,4 +51,4 @@ InfoReport makeInfoReport(const Workspace& ws);
 std::string toJson(const InfoReport& report);
 std::string toText(const InfoReport& report);
 
-}  // namespace graspbox
+} // namespace graspbox

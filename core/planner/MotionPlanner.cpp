@@ -1,16 +1,16 @@
 #include "planner/MotionPlanner.h"
 
-#include <fstream>
-
-#include <nlohmann/json.hpp>
-
 #include "collision/CollisionWorld.h"
 #include "util/Error.h"
 
-namespace graspbox {
+#include <fstream>
+#include <nlohmann/json.hpp>
 
-PathProblem pathProblemFor(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
-  CollisionWorld& world)
+namespace graspbox
+{
+
+PathProblem pathProblemFor(
+  const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start, CollisionWorld& world)
 {
   if (!ws.hand)
     throw InvalidArgument("path planning needs a hand description");
@@ -31,8 +31,8 @@ PathProblem pathProblemFor(const Workspace& ws, const Grasp& grasp, const Eigen:
   return problem;
 }
 
-PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
-  const PathRequest& request)
+PathResult planGraspPath(
+  const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start, const PathRequest& request)
 {
   if (!ws.hand)
     throw InvalidArgument("path planning needs a hand description");
@@ -40,18 +40,22 @@ PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::V
   return planApproach(pathProblemFor(ws, grasp, start, *world), request);
 }
 
-namespace {
+namespace
+{
 Eigen::Isometry3d readPose(const nlohmann::json& j)
 {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   const auto& p = j.at("position");
-  T.translation() = Eigen::Vector3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
+  T.translation() =
+    Eigen::Vector3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
   const auto& q = j.at("quaternion_wxyz");
-  T.linear() = Eigen::Quaterniond(q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(),
-    q.at(3).get<double>()).normalized().toRotationMatrix();
+  T.linear() = Eigen::Quaterniond(
+    q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>())
+                 .normalized()
+                 .toRotationMatrix();
   return T;
 }
-}  // namespace
+} // namespace
 
 Grasp loadGraspJson(const std::string& file, const Workspace& ws)
 {
@@ -93,8 +97,10 @@ Grasp loadGraspJson(const std::string& file, const Workspace& ws)
       Contact ct;
       const auto& p = c.at("position");
       const auto& n = c.at("normal");
-      ct.position = Eigen::Vector3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
-      ct.normal = Eigen::Vector3d(n.at(0).get<double>(), n.at(1).get<double>(), n.at(2).get<double>());
+      ct.position =
+        Eigen::Vector3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
+      ct.normal =
+        Eigen::Vector3d(n.at(0).get<double>(), n.at(1).get<double>(), n.at(2).get<double>());
       ct.link = robot.linkIndex(c.value("link", std::string()));
       g.contacts.push_back(ct);
     }
@@ -106,4 +112,4 @@ Grasp loadGraspJson(const std::string& file, const Workspace& ws)
   return g;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

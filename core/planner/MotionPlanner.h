@@ -1,20 +1,21 @@
 #pragma once
 // The approach path of a planned grasp (paper Sec. V) through the planner facade: the grasp comes
 // from planGrasp, or from a `plan --json` file.
-#include <string>
-
 #include "path/ApproachPlanner.h"
 #include "planner/Workspace.h"
 #include "search/GraspSearch.h"
 
-namespace graspbox {
+#include <string>
+
+namespace graspbox
+{
 
 /// The path problem of a grasp: robot, hand and `world` (which must hold the workspace's table and
 /// object, as makeCollisionWorld builds it), the start, the final posture Grasp::q, the touch and
 /// final palm poses, the style's open posture (HandDescription::openPostureOf) and the grasp's
 /// contact links. Throws InvalidArgument when the workspace has no hand description.
-PathProblem pathProblemFor(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
-  CollisionWorld& world);
+PathProblem pathProblemFor(
+  const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start, CollisionWorld& world);
 
 /// Plans from `start` to the grasp's final posture in the workspace (table, object).
 PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
@@ -24,4 +25,4 @@ PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::V
 /// `intermediate_palm_pose`, `contacts`). Throws LoadError naming the file.
 Grasp loadGraspJson(const std::string& file, const Workspace& ws);
 
-}  // namespace graspbox
+} // namespace graspbox

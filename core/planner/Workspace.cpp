@@ -1,21 +1,22 @@
 #include "planner/Workspace.h"
 
-#include <mutex>
-#include <optional>
-
 #include "collision/CollisionWorld.h"
 #include "collision/SelfCollisionFilter.h"
 #include "io/HandFile.h"
-#include "search/GraspSearch.h"
 #include "io/ObjectLoader.h"
 #include "io/SceneFile.h"
 #include "io/UrdfLoader.h"
 #include "model/Kinematics.h"
+#include "search/GraspSearch.h"
 #include "util/Error.h"
 #include "util/Paths.h"
 #include "util/Random.h"
 
-namespace graspbox {
+#include <mutex>
+#include <optional>
+
+namespace graspbox
+{
 
 struct WorkspaceCache
 {
@@ -81,7 +82,7 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   }
 
   ws.objectFile = !request.objectFile.empty() ? request.objectFile
-                  : (useSceneExtras ? scene.objectFile : std::string());
+                                              : (useSceneExtras ? scene.objectFile : std::string());
   if (!ws.objectFile.empty())
   {
     ObjectLoadOptions objectOptions;
@@ -110,8 +111,8 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   return ws;
 }
 
-
-namespace {
+namespace
+{
 
 std::unique_ptr<CollisionWorld> makeRobotWorld(const Workspace& ws)
 {
@@ -119,16 +120,16 @@ std::unique_ptr<CollisionWorld> makeRobotWorld(const Workspace& ws)
   for (const EnvironmentModel& env : ws.environment)
     for (int l = 0; l < static_cast<int>(env.model->links().size()); ++l)
       for (const Geometry& g : env.model->link(l).collisions)
-        world->addObstacle(env.model->name() + "/" + env.model->link(l).name, g,
-          env.linkPoses[l]);
+        world->addObstacle(env.model->name() + "/" + env.model->link(l).name, g, env.linkPoses[l]);
   Random rng(kSelfCollisionSeed);
   world->setAllowedPairs(computeAlwaysIgnoredPairs(*ws.robot, rng));
   return world;
 }
 
-}  // namespace
+} // namespace
 
-namespace {
+namespace
+{
 
 // The cached robot world (rebuilt when robot or environment changed). Caller holds the mutex.
 const CollisionWorld& cachedRobotWorld(const Workspace& ws, WorkspaceCache& c)
@@ -159,7 +160,7 @@ bool sameObject(const ObjectModel& a, const ObjectModel& b)
   return true;
 }
 
-}  // namespace
+} // namespace
 
 std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool withObject)
 {
@@ -213,4 +214,4 @@ SearchWorld makeSearchWorld(const Workspace& ws, bool useConvexPieces)
   return sw;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -2,21 +2,22 @@
 // Everything loaded for one planning session: the robot with its hand description, the fixed
 // environment (table), the object, and the current posture. The CLI and the GUI both load
 // through loadWorkspace, so they see the same models.
+#include "geometry/ObjectConvexPolygon.h"
+#include "geometry/ObjectModel.h"
+#include "hand/HandDescription.h"
+#include "model/RobotModel.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
-#include "geometry/ObjectConvexPolygon.h"
-#include "geometry/ObjectModel.h"
-#include "hand/HandDescription.h"
-#include "model/RobotModel.h"
-
-namespace graspbox {
+namespace graspbox
+{
 
 /// A fixed model of the environment (a URDF in world coordinates) and its link poses.
 struct EnvironmentModel
@@ -31,15 +32,15 @@ struct WorkspaceCache;
 
 struct Workspace
 {
-  std::string sceneFile;   ///< "" when the parts were named one by one
+  std::string sceneFile; ///< "" when the parts were named one by one
   std::string robotFile;
-  std::string handFile;    ///< "" when the robot has no hand description
-  std::string objectFile;  ///< "" when there is no object
+  std::string handFile;   ///< "" when the robot has no hand description
+  std::string objectFile; ///< "" when there is no object
   std::shared_ptr<const RobotModel> robot;
-  std::shared_ptr<const HandDescription> hand;  ///< may be null
+  std::shared_ptr<const HandDescription> hand; ///< may be null
   std::vector<EnvironmentModel> environment;
   std::optional<ObjectModel> object;
-  Eigen::VectorXd initialPosture;  ///< within limits, mimic joints derived
+  Eigen::VectorXd initialPosture; ///< within limits, mimic joints derived
   /// Shared by copies; makeCollisionWorld keeps the robot's and the environment's collision
   /// geometry and the self-collision filter here (rebuilt when robot or environment change).
   /// Null is fine (nothing cached); loadWorkspace sets one.
@@ -57,8 +58,8 @@ struct WorkspaceRequest
   std::string objectFile;
   /// Drop the scene's object/environment (e.g. `info --robot X` alone).
   bool noEnvironment = false;
-  std::optional<double> mass;       ///< overrides the object's mass (kg)
-  std::optional<double> unitScale;  ///< object mesh units -> metres
+  std::optional<double> mass;      ///< overrides the object's mass (kg)
+  std::optional<double> unitScale; ///< object mesh units -> metres
   std::vector<std::string> packagePaths;
 };
 
@@ -68,9 +69,10 @@ std::string defaultSceneFile();
 /// Loads what the request names. Throws LoadError naming the faulty file.
 Workspace loadWorkspace(const WorkspaceRequest& request);
 
-}  // namespace graspbox
+} // namespace graspbox
 
-namespace graspbox {
+namespace graspbox
+{
 class CollisionWorld;
 
 /// A collision world for the workspace's robot: the environment's collision geometry as
@@ -84,9 +86,9 @@ std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool wit
 
 /// What the grasp search starts from (SearchProblem::worldHasObject): a world as makeCollisionWorld
 /// makes it, holding the object with its convex pieces (objectConvexPieces; none when
-/// useConvexPieces is false), and the object's OCPs (objectOcps). With a cache, OCPs and the object's
-/// collision geometry are built once per object (mesh, split planes, pose) and the world cloned:
-/// planning the same object again skips them. Throws InvalidArgument without an object.
+/// useConvexPieces is false), and the object's OCPs (objectOcps). With a cache, OCPs and the
+/// object's collision geometry are built once per object (mesh, split planes, pose) and the world
+/// cloned: planning the same object again skips them. Throws InvalidArgument without an object.
 struct SearchWorld
 {
   std::unique_ptr<CollisionWorld> world;
@@ -96,4 +98,4 @@ SearchWorld makeSearchWorld(const Workspace& ws, bool useConvexPieces);
 
 /// Seed of the self-collision filter's posture samples.
 constexpr std::uint64_t kSelfCollisionSeed = 1;
-}  // namespace graspbox
+} // namespace graspbox

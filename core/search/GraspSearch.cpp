@@ -1,10 +1,5 @@
 #include "search/GraspSearch.h"
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <sstream>
-
 #include "closure/EllipsoidTest.h"
 #include "collision/CollisionWorld.h"
 #include "geometry/ConvexHull.h"
@@ -16,9 +11,16 @@
 #include "util/Format.h"
 #include "util/Log.h"
 
-namespace graspbox {
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
 
-namespace {
+namespace graspbox
+{
+
+namespace
+{
 
 using Clock = std::chrono::steady_clock;
 
@@ -32,7 +34,10 @@ struct StageTimer
 {
   double& acc;
   Clock::time_point start = Clock::now();
-  ~StageTimer() { acc += msBetween(start, Clock::now()); }
+  ~StageTimer()
+  {
+    acc += msBetween(start, Clock::now());
+  }
 };
 
 std::vector<int> independentOf(const RobotModel& robot, const std::vector<int>& variables)
@@ -66,20 +71,28 @@ double extentAlong(const Eigen::Matrix3d& R, const Eigen::Vector3d& e, const Eig
   return s;
 }
 
-}  // namespace
+} // namespace
 
 const char* stageName(SearchStage stage)
 {
   switch (stage)
   {
-    case SearchStage::Style: return "style";
-    case SearchStage::PalmPose: return "palm_pose";
-    case SearchStage::PalmSample: return "palm_sample";
-    case SearchStage::Finger: return "finger";
-    case SearchStage::Collision: return "collision";
-    case SearchStage::Ellipsoid: return "ellipsoid";
-    case SearchStage::FinalTest: return "final_test";
-    case SearchStage::Found: return "found";
+    case SearchStage::Style:
+      return "style";
+    case SearchStage::PalmPose:
+      return "palm_pose";
+    case SearchStage::PalmSample:
+      return "palm_sample";
+    case SearchStage::Finger:
+      return "finger";
+    case SearchStage::Collision:
+      return "collision";
+    case SearchStage::Ellipsoid:
+      return "ellipsoid";
+    case SearchStage::FinalTest:
+      return "final_test";
+    case SearchStage::Found:
+      return "found";
   }
   return "?";
 }
@@ -88,21 +101,26 @@ const char* statusName(SearchStatus status)
 {
   switch (status)
   {
-    case SearchStatus::Found: return "found";
-    case SearchStatus::NoStyle: return "no_style";
-    case SearchStatus::NoPalmPose: return "no_palm_pose";
-    case SearchStatus::BudgetExhausted: return "budget_exhausted";
-    case SearchStatus::Timeout: return "timeout";
+    case SearchStatus::Found:
+      return "found";
+    case SearchStatus::NoStyle:
+      return "no_style";
+    case SearchStatus::NoPalmPose:
+      return "no_palm_pose";
+    case SearchStatus::BudgetExhausted:
+      return "budget_exhausted";
+    case SearchStatus::Timeout:
+      return "timeout";
   }
   return "?";
 }
 
-std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const HandDescription& hand,
-  const GraspStyle& style, const ObjectModel& object, const ObjectConvexPolygon& ocp, int ocpIndex,
-  const Eigen::VectorXd& seed, Random& rng)
+std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
+  const HandDescription& hand, const GraspStyle& style, const ObjectModel& object,
+  const ObjectConvexPolygon& ocp, int ocpIndex, const Eigen::VectorXd& seed, Random& rng)
 {
-  const Eigen::Matrix3d Rw = object.pose.linear() * ocp.R_o;  // OCP axes in the world
-  const Eigen::Vector3d pw = object.pose * ocp.p_o;            // OCP centre in the world
+  const Eigen::Matrix3d Rw = object.pose.linear() * ocp.R_o; // OCP axes in the world
+  const Eigen::Vector3d pw = object.pose * ocp.p_o;          // OCP centre in the world
   const GraspRectangularConvex& grc = style.grc;
   const int ga = grc.approachAxis();
   const double gs = grc.approachSign();
@@ -116,7 +134,7 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const 
   {
     const int a = f / 2;
     const double s = (f % 2 == 0) ? 1.0 : -1.0;
-    const Eigen::Vector3d nf = s * Rw.col(a);  // outward normal of the OCP face
+    const Eigen::Vector3d nf = s * Rw.col(a); // outward normal of the OCP face
     const Eigen::Vector3d faceCenter = pw + nf * (0.5 * ocp.e_o[a]);
     const int ob = (a + 1) % 3, oc = (a + 2) % 3;
     for (int k = 0; k < 4; ++k)
@@ -134,7 +152,10 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const 
       // GRC axes in the world: d_r (approach, ga) goes into the face; gb turns in quarter steps
       // over the face's two axes.
       const Eigen::Vector3d axisB = Rw.col(ob), axisC = Rw.col(oc);
-      const Eigen::Vector3d dirB = k == 0 ? axisB : k == 1 ? axisC : k == 2 ? Eigen::Vector3d(-axisB) : Eigen::Vector3d(-axisC);
+      const Eigen::Vector3d dirB = k == 0 ? axisB
+        : k == 1                          ? axisC
+        : k == 2                          ? Eigen::Vector3d(-axisB)
+                                          : Eigen::Vector3d(-axisC);
       Eigen::Matrix3d R;
       R.col(ga) = -nf * gs;
       R.col(gb) = dirB;
@@ -142,7 +163,7 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const 
       const double eB = (k % 2 == 0) ? ocp.e_o[ob] : ocp.e_o[oc];
       const double eC = (k % 2 == 0) ? ocp.e_o[oc] : ocp.e_o[ob];
       c.contains = grc.edges[gb] > eB && grc.edges[gc] > eC &&
-                   (style.type == GraspType::Fingertip || grc.edges[ga] > ocp.e_o[a]);
+        (style.type == GraspType::Fingertip || grc.edges[ga] > ocp.e_o[a]);
       c.grcPose.linear() = R;
       c.grcPose.translation() = pw;
       c.palmPose = c.grcPose * grcToPalm;
@@ -161,7 +182,8 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const 
       c.q = ik.q;
       if (!ik.success)
       {
-        c.reason = "arm IK has no solution (position error " + formatNumber(ik.positionError) + " m)";
+        c.reason =
+          "arm IK has no solution (position error " + formatNumber(ik.positionError) + " m)";
       }
       else
       {
@@ -208,8 +230,10 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
 {
   const auto t0 = Clock::now();
   if (!problem.robot || !problem.hand || !problem.object || !problem.world)
-    throw InvalidArgument("grasp search: robot, hand description, object and collision world are required");
-  if (request.maxSamples < 1 || request.samplesPerCandidate < 1 || request.count < 1 || request.fingerTries < 1)
+    throw InvalidArgument(
+      "grasp search: robot, hand description, object and collision world are required");
+  if (request.maxSamples < 1 || request.samplesPerCandidate < 1 || request.count < 1 ||
+    request.fingerTries < 1)
     throw InvalidArgument("grasp search: sample budgets and count must be >= 1");
   if (!(request.contactTolerance > 0.0) || !(request.fingerOffsetRange >= 0.0))
     throw InvalidArgument("grasp search: contact tolerance must be > 0 and offset ranges >= 0");
@@ -225,9 +249,10 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   SearchResult res;
   SearchTrace* trace = request.trace;
   Random rng(request.seed);
-  auto emit = [&](SearchStage stage, bool ok, std::string reason, int sample, int candidate, int finger,
-                const Eigen::Vector3d& delta, const Eigen::VectorXd* q, const std::vector<Contact>* contacts,
-                double value) {
+  auto emit = [&](SearchStage stage, bool ok, std::string reason, int sample, int candidate,
+                int finger, const Eigen::Vector3d& delta, const Eigen::VectorXd* q,
+                const std::vector<Contact>* contacts, double value)
+  {
     if (!trace)
       return;
     SearchEvent e;
@@ -249,7 +274,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
 
   // OCPs, solid properties.
   {
-    StageTimer timer{res.timing.ocpMs};
+    StageTimer timer{ res.timing.ocpMs };
     if (problem.worldHasObject && problem.ocps.empty())
       throw InvalidArgument("grasp search: worldHasObject needs the OCPs it was prepared with");
     res.ocps = problem.ocps.empty() ? objectOcps(object) : problem.ocps;
@@ -261,7 +286,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
 
   // Style selection (eq. 1).
   {
-    StageTimer timer{res.timing.styleMs};
+    StageTimer timer{ res.timing.styleMs };
     res.selection = selectStyle(hand, res.ocps, object.mass, request.style);
     for (const StyleVerdict& v : res.selection.verdicts)
       if (!v.kept)
@@ -270,8 +295,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   if (res.selection.selected < 0)
   {
     res.status = SearchStatus::NoStyle;
-    emit(SearchStage::Style, false, "no grasp style fits the object", -1, -1, -1, Eigen::Vector3d::Zero(),
-      nullptr, nullptr, 0.0);
+    emit(SearchStage::Style, false, "no grasp style fits the object", -1, -1, -1,
+      Eigen::Vector3d::Zero(), nullptr, nullptr, 0.0);
     res.timing.totalMs = msBetween(t0, Clock::now());
     return res;
   }
@@ -280,14 +305,15 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   res.styleId = style.id;
   const int ocpIndex = chosen.bestOcp;
   const ObjectConvexPolygon& ocp = res.ocps[ocpIndex];
-  emit(SearchStage::Style, true, "style " + std::to_string(style.id) + " on OCP " + std::to_string(ocpIndex),
-    -1, -1, -1, Eigen::Vector3d::Zero(), nullptr, nullptr, chosen.score);
+  emit(SearchStage::Style, true,
+    "style " + std::to_string(style.id) + " on OCP " + std::to_string(ocpIndex), -1, -1, -1,
+    Eigen::Vector3d::Zero(), nullptr, nullptr, chosen.score);
 
   // The convex model of the object for the search's distance queries: the convex hull of each
   // OCP region's surface (the real mesh is used once a finger reaches a hull).
   if (!problem.worldHasObject)
   {
-    StageTimer timer{res.timing.ocpMs};
+    StageTimer timer{ res.timing.ocpMs };
     world.setObject(object.mesh,
       request.useConvexPieces ? objectConvexPieces(object, res.ocps) : std::vector<Mesh>{},
       object.pose);
@@ -296,8 +322,9 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   // Nominal palm poses (Fig. 5), smallest wrist norm first.
   Eigen::VectorXd seed = applyPosture(robot, problem.start, style.referencePosture);
   {
-    StageTimer timer{res.timing.palmPoseMs};
-    std::vector<PalmCandidate> cands = nominalPalmCandidates(robot, hand, style, object, ocp, ocpIndex, seed, rng);
+    StageTimer timer{ res.timing.palmPoseMs };
+    std::vector<PalmCandidate> cands =
+      nominalPalmCandidates(robot, hand, style, object, ocp, ocpIndex, seed, rng);
     CollisionCheckRequest envOnly;
     envOnly.object = false;
     envOnly.stopAtFirst = true;
@@ -310,16 +337,19 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       if (rep.inCollision)
       {
         c.ikSolved = false;
-        c.reason = "robot hits " + (rep.pairs.empty() ? std::string("the environment")
-                                                      : rep.pairs[0].first + " - " + rep.pairs[0].second) +
-                   " at the nominal pose";
+        c.reason = "robot hits " +
+          (rep.pairs.empty() ? std::string("the environment")
+                             : rep.pairs[0].first + " - " + rep.pairs[0].second) +
+          " at the nominal pose";
       }
     }
-    std::stable_sort(cands.begin(), cands.end(), [](const PalmCandidate& a, const PalmCandidate& b) {
-      if (a.ikSolved != b.ikSolved)
-        return a.ikSolved;
-      return a.ikSolved && a.wristNorm < b.wristNorm;
-    });
+    std::stable_sort(cands.begin(), cands.end(),
+      [](const PalmCandidate& a, const PalmCandidate& b)
+      {
+        if (a.ikSolved != b.ikSolved)
+          return a.ikSolved;
+        return a.ikSolved && a.wristNorm < b.wristNorm;
+      });
     res.palmCandidates = std::move(cands);
   }
   int usable = 0;
@@ -330,7 +360,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       ++usable;
     else
       ++res.rejections.palmPose;
-    emit(SearchStage::PalmPose, c.ikSolved, c.ikSolved ? "wrist norm " + formatNumber(c.wristNorm) : c.reason, -1, i, -1,
+    emit(SearchStage::PalmPose, c.ikSolved,
+      c.ikSolved ? "wrist norm " + formatNumber(c.wristNorm) : c.reason, -1, i, -1,
       Eigen::Vector3d::Zero(), c.ikSolved ? &c.q : nullptr, nullptr, c.wristNorm);
   }
   if (usable == 0)
@@ -368,7 +399,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
     for (int i = 0; i < 3; ++i)
     {
       const double extent = extentAlong(Rw, ocp.e_o, cand.grcPose.linear().col(i));
-      half[i] = std::max(request.minPalmRange, std::min(0.5 * (style.grc.edges[i] - extent), 0.25 * extent));
+      half[i] = std::max(
+        request.minPalmRange, std::min(0.5 * (style.grc.edges[i] - extent), 0.25 * extent));
     }
     for (int s = 0; s < request.samplesPerCandidate && !stop; ++s)
     {
@@ -377,7 +409,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
         stop = true;
         break;
       }
-      if (msBetween(t0, Clock::now()) > request.timeBudgetMs || (request.cancelled && request.cancelled()))
+      if (msBetween(t0, Clock::now()) > request.timeBudgetMs ||
+        (request.cancelled && request.cancelled()))
       {
         res.status = SearchStatus::Timeout;
         stop = true;
@@ -391,12 +424,14 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       Eigen::Isometry3d palmPose = grcPose * grcToPalm;
       Eigen::VectorXd q;
       {
-        StageTimer timer{res.timing.ikMs};
-        const IkResult ik = solveIk(robot, cand.q, palmIkRequest(hand, armVars, palmPose, 60, 1), rng);
+        StageTimer timer{ res.timing.ikMs };
+        const IkResult ik =
+          solveIk(robot, cand.q, palmIkRequest(hand, armVars, palmPose, 60, 1), rng);
         if (!ik.success)
         {
           ++res.rejections.ik;
-          emit(SearchStage::PalmSample, false, "arm IK failed", sample, ci, -1, dpp, nullptr, nullptr, 0.0);
+          emit(SearchStage::PalmSample, false, "arm IK failed", sample, ci, -1, dpp, nullptr,
+            nullptr, 0.0);
           continue;
         }
         q = ik.q;
@@ -405,7 +440,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       std::optional<Contact> palmContact;
       if (usePalm)
       {
-        StageTimer timer{res.timing.ikMs};
+        StageTimer timer{ res.timing.ikMs };
         const Eigen::Vector3d dWorld = (grcPose.linear() * style.grc.approach).normalized();
         DistanceRequest exactReq;
         exactReq.useConvexPieces = false;
@@ -440,20 +475,21 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
         if (!palmContact)
         {
           ++res.rejections.ik;
-          emit(SearchStage::PalmSample, false, "palm could not be brought onto the object", sample, ci, -1, dpp,
-            &q, nullptr, 0.0);
+          emit(SearchStage::PalmSample, false, "palm could not be brought onto the object", sample,
+            ci, -1, dpp, &q, nullptr, 0.0);
           continue;
         }
       }
-      emit(SearchStage::PalmSample, true, palmContact ? "arm IK solved, palm on the object" : "arm IK solved",
-        sample, ci, -1, dpp, &q, nullptr, 0.0);
+      emit(SearchStage::PalmSample, true,
+        palmContact ? "arm IK solved, palm on the object" : "arm IK solved", sample, ci, -1, dpp,
+        &q, nullptr, 0.0);
 
       // Fingers: sample Δp_i, finger IK, close until contact.
       std::vector<Contact> contacts;
       std::vector<Eigen::Vector3d> dpis;
       bool fingersOk = true;
       {
-        StageTimer timer{res.timing.fingerMs};
+        StageTimer timer{ res.timing.fingerMs };
         const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, q);
         const Eigen::Matrix3d palmR = poses[hand.palmLinkIndex].linear();
         for (int fi = 0; fi < static_cast<int>(style.fingers.size()) && fingersOk; ++fi)
@@ -467,7 +503,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
           std::string why = "no Δp_i gave a contact";
           for (int t = 0; t < request.fingerTries && !found; ++t)
           {
-            const Eigen::Vector3d dpi = rng.uniformInBox(Eigen::Vector3d::Constant(request.fingerOffsetRange));
+            const Eigen::Vector3d dpi =
+              rng.uniformInBox(Eigen::Vector3d::Constant(request.fingerOffsetRange));
             IkRequest req;
             req.tipLink = tip;
             req.target = Eigen::Isometry3d::Identity();
@@ -495,14 +532,16 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
             for (int j : fd.jointIndices)
             {
               const int l = robot.joint(j).childLink;
-              if (std::find(sf.contactLinkIndices.begin(), sf.contactLinkIndices.end(), l) == sf.contactLinkIndices.end())
+              if (std::find(sf.contactLinkIndices.begin(), sf.contactLinkIndices.end(), l) ==
+                sf.contactLinkIndices.end())
                 close.fingerLinks.push_back(l);
             }
             const CloseResult cr = closeFinger(robot, world, ik.q, close);
             if (!cr.contact)
             {
               why = cr.reason;
-              emit(SearchStage::Finger, false, cr.reason, sample, ci, fi, dpi, &cr.q, &contacts, 0.0);
+              emit(
+                SearchStage::Finger, false, cr.reason, sample, ci, fi, dpi, &cr.q, &contacts, 0.0);
               continue;
             }
             // The finger's other links must stay clear of the object (only the contact links
@@ -512,8 +551,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
             {
               const int l = robot.joint(j).childLink;
               if (std::find(sf.contactLinkIndices.begin(), sf.contactLinkIndices.end(), l) ==
-                    sf.contactLinkIndices.end() &&
-                  world.linkCollidesObject(l))
+                  sf.contactLinkIndices.end() &&
+                world.linkCollidesObject(l))
               {
                 hit = robot.link(l).name;
                 break;
@@ -533,8 +572,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
             contacts.push_back(c);
             dpis.push_back(dpi);
             found = true;
-            emit(SearchStage::Finger, true, "contact on " + robot.link(cr.link).name, sample, ci, fi, dpi, &q,
-              &contacts, cr.distance.distance);
+            emit(SearchStage::Finger, true, "contact on " + robot.link(cr.link).name, sample, ci,
+              fi, dpi, &q, &contacts, cr.distance.distance);
           }
           if (!found)
             fingersOk = false;
@@ -550,7 +589,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
 
       // Collision of the whole robot (contact links may touch the object).
       {
-        StageTimer timer{res.timing.collisionMs};
+        StageTimer timer{ res.timing.collisionMs };
         world.setJointValues(q);
         CollisionCheckRequest creq;
         creq.objectExcludedLinks = excluded;
@@ -560,8 +599,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
         {
           ++res.rejections.collision;
           emit(SearchStage::Collision, false,
-            rep.pairs.empty() ? "collision" : rep.pairs[0].first + " hits " + rep.pairs[0].second, sample, ci, -1,
-            dpp, &q, &contacts, 0.0);
+            rep.pairs.empty() ? "collision" : rep.pairs[0].first + " hits " + rep.pairs[0].second,
+            sample, ci, -1, dpp, &q, &contacts, 0.0);
           continue;
         }
       }
@@ -570,11 +609,11 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       // Quick test (eq. 3), then the final test (eq. 4-5).
       EllipsoidResult ell;
       {
-        StageTimer timer{res.timing.ellipsoidMs};
+        StageTimer timer{ res.timing.ellipsoidMs };
         ell = ellipsoidTest(contacts, params, wHold, res.rho);
       }
-      emit(SearchStage::Ellipsoid, ell.ok, ell.ok ? "n - f >= δ_f" : ell.reason, sample, ci, -1, dpp, &q, &contacts,
-        ell.value);
+      emit(SearchStage::Ellipsoid, ell.ok, ell.ok ? "n - f >= δ_f" : ell.reason, sample, ci, -1,
+        dpp, &q, &contacts, ell.value);
       if (!ell.ok && !request.finalTestEveryCandidate)
       {
         ++res.rejections.ellipsoid;
@@ -582,11 +621,12 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       }
       ClosureReport closure;
       {
-        StageTimer timer{res.timing.finalMs};
+        StageTimer timer{ res.timing.finalMs };
         closure = evaluateClosure(contacts, params);
       }
       const bool ok = closure.forceClosure && closure.holds;
-      emit(SearchStage::FinalTest, ok, closure.reason, sample, ci, -1, dpp, &q, &contacts, closure.epsilon);
+      emit(SearchStage::FinalTest, ok, closure.reason, sample, ci, -1, dpp, &q, &contacts,
+        closure.epsilon);
       if (!ok)
       {
         ++res.rejections.qhull;
@@ -610,8 +650,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       g.contacts = contacts;
       g.closure = closure;
       res.grasps.push_back(std::move(g));
-      emit(SearchStage::Found, true, "grasp " + std::to_string(res.grasps.size()), sample, ci, -1, dpp, &q,
-        &contacts, closure.epsilon);
+      emit(SearchStage::Found, true, "grasp " + std::to_string(res.grasps.size()), sample, ci, -1,
+        dpp, &q, &contacts, closure.epsilon);
       if (static_cast<int>(res.grasps.size()) >= request.count)
         stop = true;
     }
@@ -624,4 +664,4 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   return res;
 }
 
-}  // namespace graspbox
+} // namespace graspbox

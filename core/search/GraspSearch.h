@@ -3,16 +3,6 @@
 // contact with arm IK, then Algorithm 1 (random sampling of the palm offset Δp_p and fingertip
 // offsets Δp_i, fingers closed until they touch, the ellipsoid test with margin δ_f, then the final
 // test on the wrench hull). Everything random draws from one Random seeded by the request's seed.
-#include <cstdint>
-#include <functional>
-#include <memory>
-#include <optional>
-#include <string>
-#include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
 #include "closure/ClosureTest.h"
 #include "closure/Contact.h"
 #include "closure/WrenchSpace.h"
@@ -24,7 +14,18 @@
 #include "search/SearchTrace.h"
 #include "util/Random.h"
 
-namespace graspbox {
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace graspbox
+{
 
 class CollisionWorld;
 
@@ -33,29 +34,29 @@ class CollisionWorld;
 struct PalmCandidate
 {
   int ocp = -1;
-  int face = -1;      ///< 0..5: +x, -x, +y, -y, +z, -z of the OCP
-  int rotation = 0;   ///< 0..3: quarter turns about the approach axis
-  bool contains = false;  ///< the GRC slid along d_r can contain the OCP
-  Eigen::Isometry3d grcPose = Eigen::Isometry3d::Identity();   ///< world, GRC centred on the OCP
-  Eigen::Isometry3d palmPose = Eigen::Isometry3d::Identity();  ///< world palm pose at grcPose
+  int face = -1;         ///< 0..5: +x, -x, +y, -y, +z, -z of the OCP
+  int rotation = 0;      ///< 0..3: quarter turns about the approach axis
+  bool contains = false; ///< the GRC slid along d_r can contain the OCP
+  Eigen::Isometry3d grcPose = Eigen::Isometry3d::Identity();  ///< world, GRC centred on the OCP
+  Eigen::Isometry3d palmPose = Eigen::Isometry3d::Identity(); ///< world palm pose at grcPose
   /// The intermediate goal of the approach (Sec. V): the GRC's approach face touching the OCP face.
   Eigen::Isometry3d touchPalmPose = Eigen::Isometry3d::Identity();
   bool ikSolved = false;
-  Eigen::VectorXd q;        ///< arm IK solution at palmPose (hand in the reference posture)
-  double wristNorm = 0.0;   ///< || wrist joints || of q: the paper's choice among candidates
-  std::string reason;       ///< why rejected, "" when usable
+  Eigen::VectorXd q;      ///< arm IK solution at palmPose (hand in the reference posture)
+  double wristNorm = 0.0; ///< || wrist joints || of q: the paper's choice among candidates
+  std::string reason;     ///< why rejected, "" when usable
 };
 
 /// Per-stage rejection counts (what the CLI prints when nothing is found).
 struct Rejections
 {
-  int style = 0;      ///< styles rejected by eq. (1) or m_max
-  int palmPose = 0;   ///< nominal candidates rejected (containment, IK, collision)
-  int ik = 0;         ///< palm samples whose arm IK failed
-  int finger = 0;     ///< samples where a finger found no contact (IK or closing)
-  int collision = 0;  ///< samples where the robot hit itself, the table or the object
-  int ellipsoid = 0;  ///< samples rejected by n - f < δ_f
-  int qhull = 0;      ///< samples rejected by the final test
+  int style = 0;     ///< styles rejected by eq. (1) or m_max
+  int palmPose = 0;  ///< nominal candidates rejected (containment, IK, collision)
+  int ik = 0;        ///< palm samples whose arm IK failed
+  int finger = 0;    ///< samples where a finger found no contact (IK or closing)
+  int collision = 0; ///< samples where the robot hit itself, the table or the object
+  int ellipsoid = 0; ///< samples rejected by n - f < δ_f
+  int qhull = 0;     ///< samples rejected by the final test
 };
 
 struct StageTimes
@@ -68,39 +69,41 @@ struct StageTimes
 struct Grasp
 {
   int styleId = 0;
-  int candidate = -1;  ///< index into SearchResult::palmCandidates
+  int candidate = -1; ///< index into SearchResult::palmCandidates
   int ocp = -1, face = -1, rotation = 0;
   int sample = -1;
-  Eigen::Vector3d deltaPalm = Eigen::Vector3d::Zero();  ///< Δp_p, GRC frame, m
-  std::vector<Eigen::Vector3d> deltaFingers;            ///< Δp_i per style finger, palm frame, m
+  Eigen::Vector3d deltaPalm = Eigen::Vector3d::Zero(); ///< Δp_p, GRC frame, m
+  std::vector<Eigen::Vector3d> deltaFingers;           ///< Δp_i per style finger, palm frame, m
   Eigen::Isometry3d palmPose = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d touchPalmPose = Eigen::Isometry3d::Identity();  ///< the approach's intermediate goal
-  Eigen::VectorXd q;                 ///< the final grasping posture (every joint)
-  std::vector<Contact> contacts;     ///< on the real surface; normals inward
-  ClosureReport closure;             ///< ellipsoid value, force closure, holds, epsilon
+  Eigen::Isometry3d touchPalmPose =
+    Eigen::Isometry3d::Identity(); ///< the approach's intermediate goal
+  Eigen::VectorXd q;               ///< the final grasping posture (every joint)
+  std::vector<Contact> contacts;   ///< on the real surface; normals inward
+  ClosureReport closure;           ///< ellipsoid value, force closure, holds, epsilon
 };
 
 struct SearchRequest
 {
   std::uint64_t seed = 1;
-  std::optional<int> style;        ///< force a grasp style (Kapandji id)
-  int count = 1;                   ///< stop after this many grasps (distinct samples)
-  int maxSamples = 400;            ///< palm samples over all candidates
-  int samplesPerCandidate = 100;   ///< palm samples before moving to the next nominal candidate
-  int fingerTries = 5;             ///< Δp_i draws per finger (the inner loop's m)
-  double timeBudgetMs = 10000.0;   ///< wall-clock budget (ends the search early: then not deterministic)
+  std::optional<int> style;      ///< force a grasp style (Kapandji id)
+  int count = 1;                 ///< stop after this many grasps (distinct samples)
+  int maxSamples = 400;          ///< palm samples over all candidates
+  int samplesPerCandidate = 100; ///< palm samples before moving to the next nominal candidate
+  int fingerTries = 5;           ///< Δp_i draws per finger (the inner loop's m)
+  double timeBudgetMs =
+    10000.0; ///< wall-clock budget (ends the search early: then not deterministic)
   double fingerOffsetRange = 0.005; ///< Δp_i uniform in [-r, r]^3, m
-  double minPalmRange = 0.001;     ///< lower bound of the half range of Δp_p per axis, m
-  double contactTolerance = 2e-3;  ///< finger closing: contact when within this distance, m
-  bool useConvexPieces = true;     ///< coarse distances on convex hulls of the OCP regions
+  double minPalmRange = 0.001;      ///< lower bound of the half range of Δp_p per axis, m
+  double contactTolerance = 2e-3;   ///< finger closing: contact when within this distance, m
+  bool useConvexPieces = true;      ///< coarse distances on convex hulls of the OCP regions
   /// Enveloping styles also take the palm as a contact (Sec. III-A: in the digito-palmar and full
   /// palmar prehensions the hand touches the object at the palm): after the arm IK of a palm
   /// sample, the palm is moved along the approach d_r until it is within contactTolerance of the
   /// object (arm IK again), and that contact joins the fingertips'.
   bool palmContact = true;
-  bool finalTestEveryCandidate = false;  ///< skip the ellipsoid pre-filter (benchmark baseline)
-  ClosureParameters closure;       ///< mu, k, f_max, alpha, δ_f (mass, c and rho are set from the object)
-  SearchTrace* trace = nullptr;    ///< when set, every step is appended
+  bool finalTestEveryCandidate = false; ///< skip the ellipsoid pre-filter (benchmark baseline)
+  ClosureParameters closure; ///< mu, k, f_max, alpha, δ_f (mass, c and rho are set from the object)
+  SearchTrace* trace = nullptr; ///< when set, every step is appended
   /// Polled before every palm sample; returning true ends the search (status Timeout).
   std::function<bool()> cancelled;
 };
@@ -108,9 +111,9 @@ struct SearchRequest
 enum class SearchStatus
 {
   Found,
-  NoStyle,          ///< no style fits any OCP (or the mass is too large)
-  NoPalmPose,       ///< no nominal palm pose is reachable
-  BudgetExhausted,  ///< maxSamples drawn, fewer than `count` grasps
+  NoStyle,         ///< no style fits any OCP (or the mass is too large)
+  NoPalmPose,      ///< no nominal palm pose is reachable
+  BudgetExhausted, ///< maxSamples drawn, fewer than `count` grasps
   Timeout
 };
 const char* statusName(SearchStatus status);
@@ -118,16 +121,19 @@ const char* statusName(SearchStatus status);
 struct SearchResult
 {
   SearchStatus status = SearchStatus::NoStyle;
-  bool found() const { return !grasps.empty(); }
-  std::vector<ObjectConvexPolygon> ocps;       ///< object frame
+  bool found() const
+  {
+    return !grasps.empty();
+  }
+  std::vector<ObjectConvexPolygon> ocps; ///< object frame
   StyleSelection selection;
-  int styleId = 0;                             ///< the style searched
-  std::vector<PalmCandidate> palmCandidates;   ///< in the order tried (smallest wrist norm first)
-  std::vector<Grasp> grasps;                   ///< ranked by epsilon, best first
+  int styleId = 0;                           ///< the style searched
+  std::vector<PalmCandidate> palmCandidates; ///< in the order tried (smallest wrist norm first)
+  std::vector<Grasp> grasps;                 ///< ranked by epsilon, best first
   Rejections rejections;
   int samples = 0;
   StageTimes timing;
-  Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();  ///< world
+  Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero(); ///< world
   double rho = 0.0;
 };
 
@@ -138,7 +144,7 @@ struct SearchProblem
   std::shared_ptr<const RobotModel> robot;
   std::shared_ptr<const HandDescription> hand;
   const ObjectModel* object = nullptr;
-  Eigen::VectorXd start;  ///< seed posture for the arm IK
+  Eigen::VectorXd start; ///< seed posture for the arm IK
   CollisionWorld* world = nullptr;
   /// OCPs to use (object frame); empty: computed (objectOcps).
   std::vector<ObjectConvexPolygon> ocps;
@@ -154,16 +160,16 @@ std::vector<ObjectConvexPolygon> objectOcps(const ObjectModel& object);
 
 /// The search's convex model of the object (object frame): the convex hull of each OCP region's
 /// surface, in OCP order; a region whose hull cannot be built (flat) is left out, with a log line.
-std::vector<Mesh> objectConvexPieces(const ObjectModel& object,
-  const std::vector<ObjectConvexPolygon>& ocps);
+std::vector<Mesh> objectConvexPieces(
+  const ObjectModel& object, const std::vector<ObjectConvexPolygon>& ocps);
 
 /// Throws InvalidArgument for a missing robot, hand, object or world, or bad request values.
 SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& request);
 
 /// The nominal palm candidates of `style` on `ocp` (all 6 faces x 4 rotations, with the reason
 /// for each rejection), IK solved for those that contain the OCP. Object frame OCP, world poses.
-std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot, const HandDescription& hand,
-  const GraspStyle& style, const ObjectModel& object, const ObjectConvexPolygon& ocp, int ocpIndex,
-  const Eigen::VectorXd& seed, Random& rng);
+std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
+  const HandDescription& hand, const GraspStyle& style, const ObjectModel& object,
+  const ObjectConvexPolygon& ocp, int ocpIndex, const Eigen::VectorXd& seed, Random& rng);
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -2,7 +2,8 @@
 
 #include <sstream>
 
-namespace graspbox {
+namespace graspbox
+{
 
 std::string formatNumber(double v, int significantDigits)
 {
@@ -12,4 +13,4 @@ std::string formatNumber(double v, int significantDigits)
   return s.str();
 }
 
-}  // namespace graspbox
+} // namespace graspbox

@@ -4,9 +4,17 @@
 #include <functional>
 #include <string>
 
-namespace graspbox::log {
+namespace graspbox::log
+{
 
-enum class Level { Debug = 0, Info = 1, Warn = 2, Error = 3, Off = 4 };
+enum class Level
+{
+  Debug = 0,
+  Info = 1,
+  Warn = 2,
+  Error = 3,
+  Off = 4
+};
 
 using Sink = std::function<void(Level, const std::string&)>;
 
@@ -16,10 +24,22 @@ Sink setSink(Sink sink);
 void setLevel(Level level);
 Level level();
 void write(Level level, const std::string& message);
-inline void debug(const std::string& m) { write(Level::Debug, m); }
-inline void info(const std::string& m) { write(Level::Info, m); }
-inline void warn(const std::string& m) { write(Level::Warn, m); }
-inline void error(const std::string& m) { write(Level::Error, m); }
+inline void debug(const std::string& m)
+{
+  write(Level::Debug, m);
+}
+inline void info(const std::string& m)
+{
+  write(Level::Info, m);
+}
+inline void warn(const std::string& m)
+{
+  write(Level::Warn, m);
+}
+inline void error(const std::string& m)
+{
+  write(Level::Error, m);
+}
 const char* levelName(Level level);
 
-}  // namespace graspbox::log
+} // namespace graspbox::log

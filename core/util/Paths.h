@@ -2,7 +2,8 @@
 // Where Graspbox finds its resources (built-in hand/arm, styles, sample objects, scenarios).
 #include <string>
 
-namespace graspbox {
+namespace graspbox
+{
 
 /// The resource folder: $GRASPBOX_DATA_DIR when set, else <dir of the executable>/../share/graspbox
 /// (the build tree and the install tree both have that layout). Throws Error when neither exists.
@@ -12,4 +13,4 @@ std::string resourcePath(const std::string& relative);
 /// The running executable's absolute path (from /proc/self/exe).
 std::string executablePath();
 
-}  // namespace graspbox
+} // namespace graspbox

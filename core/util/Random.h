@@ -3,14 +3,16 @@
 // the user's one seed, so the same seed gives the same result, byte for byte. The generator
 // (xoshiro256**, seeded through splitmix64) and the distributions are implemented here rather
 // than taken from <random>, whose distributions differ between standard libraries.
-#include <cstdint>
-
 #include <Eigen/Core>
 
-namespace graspbox {
+#include <cstdint>
 
-class Random {
- public:
+namespace graspbox
+{
+
+class Random
+{
+public:
   explicit Random(std::uint64_t seed = 1);
   std::uint64_t next();
   /// Uniform in [0, 1).
@@ -26,10 +28,10 @@ class Random {
   /// A generator for a sub-task, derived deterministically from this one's stream.
   Random fork();
 
- private:
+private:
   std::uint64_t s_[4];
   bool haveSpare_ = false;
   double spare_ = 0.0;
 };
 
-}  // namespace graspbox
+} // namespace graspbox

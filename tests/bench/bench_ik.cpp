@@ -40,7 +40,8 @@ int main(int argc, char** argv)
   const HandDescription& hand = *ws.hand;
   const Eigen::VectorXd open = applyPosture(robot, robot.neutral(), hand.openPosture);
   Random solver(7);
-  std::printf("built-in arm, %d reachable palm poses, position 0.1 mm / orientation 1 mrad\n", targets);
+  std::printf(
+    "built-in arm, %d reachable palm poses, position 0.1 mm / orientation 1 mrad\n", targets);
   std::printf("%-12s %8s %10s %10s %10s\n", "restarts", "solved", "median", "p95", "max");
   for (int restarts : { 8, 0 })
   {

@@ -4,9 +4,9 @@
 // (SearchRequest::finalTestEveryCandidate: the final test on every candidate that reaches it).
 // The workspace's cache (planner/Workspace.h) keeps the robot's and the object's collision geometry
 // and the OCPs between plans; the "cold" row plans without it (the first plan after loading), on at
-// most 10 seeds. Prints, per object and mode: success rate, median and p95 of the whole plan and the median of
-// each stage, over the seeds that found a grasp; then the ratio of the two modes. Not a test: it
-// asserts nothing.
+// most 10 seeds. Prints, per object and mode: success rate, median and p95 of the whole plan and
+// the median of each stage, over the seeds that found a grasp; then the ratio of the two modes. Not
+// a test: it asserts nothing.
 //
 //   graspbox_bench_search [--seeds N] [--object FILE]...
 #include "Quantile.h"
@@ -73,7 +73,8 @@ Figures run(const Workspace& ws, int seeds, bool everyCandidate, bool trace = fa
 void print(const char* object, const char* mode, const Figures& f)
 {
   auto med = [](const std::vector<double>& v) { return quantile(v, 0.5); };
-  std::printf("%-15s %-9s %3d/%-3d %8.1f %8.1f %8.1f | %6.1f %6.1f %6.1f %6.1f %6.1f %6.2f %6.1f | %5.0f %5.0f\n",
+  std::printf("%-15s %-9s %3d/%-3d %8.1f %8.1f %8.1f | %6.1f %6.1f %6.1f %6.1f %6.1f %6.2f %6.1f | "
+              "%5.0f %5.0f\n",
     object, mode, f.found, f.runs, med(f.total), quantile(f.total, 0.95), med(f.wall), med(f.ocp),
     med(f.palmPose), med(f.ik), med(f.finger), med(f.collision), med(f.ellipsoid), med(f.final),
     med(f.samples), med(f.finalCalls));
@@ -102,16 +103,17 @@ int main(int argc, char** argv)
     for (const char* name : { "vase", "cellular_phone", "shaver" })
       objects.push_back(resourcePath(std::string("objects/") + name + ".object.yaml"));
 
-  std::printf("built-in scene, %d seeds per object and mode, one confirmed grasp per plan, one thread\n"
-              "times in ms: median (p95) of the plan over the seeds that found one, wall = the whole\n"
-              "planGrasp call; stage medians; samples = palm samples, final = final-test calls;\n"
-              "cold = no workspace cache (at most 10 seeds), ellipsoid = the paper's pipeline,\n"
-              "qhull-all = the final test on every candidate (no ellipsoid pre-filter),\n"
-              "traced = the paper's pipeline recording every step (PlanRequest::trace)\n\n",
+  std::printf(
+    "built-in scene, %d seeds per object and mode, one confirmed grasp per plan, one thread\n"
+    "times in ms: median (p95) of the plan over the seeds that found one, wall = the whole\n"
+    "planGrasp call; stage medians; samples = palm samples, final = final-test calls;\n"
+    "cold = no workspace cache (at most 10 seeds), ellipsoid = the paper's pipeline,\n"
+    "qhull-all = the final test on every candidate (no ellipsoid pre-filter),\n"
+    "traced = the paper's pipeline recording every step (PlanRequest::trace)\n\n",
     seeds);
-  std::printf("%-15s %-9s %7s %8s %8s %8s | %6s %6s %6s %6s %6s %6s %6s | %5s %5s\n", "object", "mode",
-    "found", "median", "p95", "wall", "OCP", "palm", "IK", "finger", "coll", "ellip", "final",
-    "smpl", "final");
+  std::printf("%-15s %-9s %7s %8s %8s %8s | %6s %6s %6s %6s %6s %6s %6s | %5s %5s\n", "object",
+    "mode", "found", "median", "p95", "wall", "OCP", "palm", "IK", "finger", "coll", "ellip",
+    "final", "smpl", "final");
   for (const std::string& file : objects)
   {
     WorkspaceRequest wr;

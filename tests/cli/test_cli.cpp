@@ -1,18 +1,19 @@
-// graspbox-cli end to end: exit codes, one-line errors naming the file, and the documented JSON keys.
+// graspbox-cli end to end: exit codes, one-line errors naming the file, and the documented JSON
+// keys.
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace {
+namespace
+{
 
 struct CliRun
 {
@@ -22,7 +23,8 @@ struct CliRun
 
 fs::path scratch()
 {
-  static const fs::path dir = [] {
+  static const fs::path dir = []
+  {
     fs::path d = fs::temp_directory_path() / ("graspbox_cli_test_" + std::to_string(::getpid()));
     fs::create_directories(d);
     return d;
@@ -33,7 +35,8 @@ fs::path scratch()
 CliRun run(const std::string& args)
 {
   const fs::path errFile = scratch() / "stderr.txt";
-  const std::string cmd = std::string("\"") + GRASPBOX_CLI + "\" " + args + " 2>\"" + errFile.string() + "\"";
+  const std::string cmd =
+    std::string("\"") + GRASPBOX_CLI + "\" " + args + " 2>\"" + errFile.string() + "\"";
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p)
@@ -77,11 +80,12 @@ void expectOneLineError(const CliRun& r, const std::string& file, const std::str
   EXPECT_EQ(r.err.find("nan"), std::string::npos) << r.err;
 }
 
-const char* kBoxUrdf = R"(<robot name="r"><link name="a"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+const char* kBoxUrdf =
+  R"(<robot name="r"><link name="a"><collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
 <link name="b"/><joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
 <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>)";
 
-}  // namespace
+} // namespace
 
 TEST(CliInfo, DefaultSceneReportsThe24DofArmHandAndTheVase)
 {
@@ -94,7 +98,7 @@ TEST(CliInfo, DefaultSceneReportsThe24DofArmHandAndTheVase)
   int mimic = 0;
   for (const auto& jt : j["joints"])
   {
-    for (const char* k : {"name", "type", "lower", "upper"})
+    for (const char* k : { "name", "type", "lower", "upper" })
       EXPECT_TRUE(jt.contains(k)) << k;
     EXPECT_LE(jt["lower"].get<double>(), jt["upper"].get<double>());
     mimic += jt.contains("mimic");
@@ -126,9 +130,10 @@ TEST(CliInfo, TextFormAndVersion)
 TEST(CliInfo, EveryObjectResourceLoadsWithItsMass)
 {
   for (const auto& [name, mass] : std::vector<std::pair<std::string, double>>{
-         {"vase", 0.5}, {"cellular_phone", 0.1}, {"shaver", 0.2}, {"box", 0.3}})
+         { "vase", 0.5 }, { "cellular_phone", 0.1 }, { "shaver", 0.2 }, { "box", 0.3 } })
   {
-    const CliRun r = run("info --json --object " + resources() + "/objects/" + name + ".object.yaml");
+    const CliRun r =
+      run("info --json --object " + resources() + "/objects/" + name + ".object.yaml");
     ASSERT_EQ(r.code, 0) << name << r.err;
     EXPECT_DOUBLE_EQ(json::parse(r.out)["object"]["mass"].get<double>(), mass) << name;
   }
@@ -139,8 +144,9 @@ TEST(CliInfo, SharedRobotsLoadWithAllTheirJoints)
   if (shared().empty())
     GTEST_SKIP() << "no ../shared on this machine";
   const std::string robots = shared() + "/models/robots/dex-urdf/robots/";
-  for (const auto& [file, dof] : std::vector<std::pair<std::string, int>>{{"arms/iiwa7/iiwa7.urdf", 7},
-         {"hands/allegro_hand/allegro_hand_right.urdf", 16}, {"hands/barrett_hand/bhand_model.urdf", 8}})
+  for (const auto& [file, dof] : std::vector<std::pair<std::string, int>>{
+         { "arms/iiwa7/iiwa7.urdf", 7 }, { "hands/allegro_hand/allegro_hand_right.urdf", 16 },
+         { "hands/barrett_hand/bhand_model.urdf", 8 } })
   {
     const CliRun r = run("info --json --robot " + robots + file);
     ASSERT_EQ(r.code, 0) << file << r.err;
@@ -153,9 +159,10 @@ TEST(CliInfo, SharedObjectsLoadWithTheirMassesAndClosedSurfaces)
   if (shared().empty())
     GTEST_SKIP() << "no ../shared on this machine";
   const std::string dir = shared() + "/models/objects/ycb/ycb/";
-  for (const auto& [name, mass] : std::vector<std::pair<std::string, double>>{{"mustard_bottle", 0.603},
-         {"cracker_box", 0.411}, {"sugar_box", 0.514}, {"gelatin_box", 0.097}, {"tomato_soup_can", 0.349},
-         {"banana", 0.066}, {"mug", 0.118}, {"power_drill", 0.895}, {"scissors", 0.082}, {"bowl", 0.147}})
+  for (const auto& [name, mass] : std::vector<std::pair<std::string, double>>{
+         { "mustard_bottle", 0.603 }, { "cracker_box", 0.411 }, { "sugar_box", 0.514 },
+         { "gelatin_box", 0.097 }, { "tomato_soup_can", 0.349 }, { "banana", 0.066 },
+         { "mug", 0.118 }, { "power_drill", 0.895 }, { "scissors", 0.082 }, { "bowl", 0.147 } })
   {
     const CliRun r = run("info --json --object " + dir + name + ".urdf");
     ASSERT_EQ(r.code, 0) << name << r.err;
@@ -184,7 +191,8 @@ TEST(CliInfo, BrokenStlFixturesNeverCrash)
 TEST(CliBadInput, MissingFile)
 {
   expectOneLineError(run("info --robot /nonexistent/robot.urdf"), "/nonexistent/robot.urdf", "");
-  expectOneLineError(run("info --object /nonexistent/thing.stl --mass 1"), "/nonexistent/thing.stl", "");
+  expectOneLineError(
+    run("info --object /nonexistent/thing.stl --mass 1"), "/nonexistent/thing.stl", "");
 }
 
 TEST(CliBadInput, MalformedXml)
@@ -221,7 +229,8 @@ TEST(CliBadInput, FlatMeshWhereASolidIsNeeded)
 
 TEST(CliBadInput, NanCoordinates)
 {
-  const std::string f = write("bad_coords.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n");
+  const std::string f = write(
+    "bad_coords.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\nf 1 4 2\nf 2 4 3\n");
   expectOneLineError(run("info --object " + f + " --mass 1"), f, "");
 }
 
@@ -229,7 +238,8 @@ TEST(CliBadInput, HandFileNamingAJointTheUrdfLacks)
 {
   const std::string urdf = write("one.urdf", kBoxUrdf);
   const std::string hand = write("bad_hand.yaml",
-    "graspbox_hand: 1\nrobot: one.urdf\npalm_link: b\narm: {base_link: a, joints: [nojoint], wrist_joints: []}\n"
+    "graspbox_hand: 1\nrobot: one.urdf\npalm_link: b\narm: {base_link: a, joints: [nojoint], "
+    "wrist_joints: []}\n"
     "fingers: []\nopen_posture: {}\nstyles: []\n");
   const CliRun r = run("info --robot " + urdf + " --hand " + hand);
   expectOneLineError(r, "bad_hand.yaml", "nojoint");
@@ -238,7 +248,7 @@ TEST(CliBadInput, HandFileNamingAJointTheUrdfLacks)
 TEST(CliBadInput, ZeroAndNegativeMass)
 {
   const std::string box = resources() + "/objects/box.stl";
-  for (const char* m : {"0", "-1"})
+  for (const char* m : { "0", "-1" })
   {
     const CliRun r = run(std::string("info --object ") + box + " --mass " + m);
     EXPECT_EQ(r.code, 1) << m;
@@ -262,19 +272,22 @@ TEST(CliClosure, ContactsFileGivesTheDocumentedKeys)
   const CliRun r = run("closure --json --contacts " + f);
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
-  for (const char* k : {"ellipsoid", "force_closure", "holds", "epsilon", "timing_ms"})
+  for (const char* k : { "ellipsoid", "force_closure", "holds", "epsilon", "timing_ms" })
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_TRUE(j["force_closure"].get<bool>());
   EXPECT_TRUE(j["holds"].get<bool>());
   EXPECT_GT(j["epsilon"].get<double>(), 0.0);
-  const std::string one = write("one_contact.json", R"({"contacts": [{"position": [0,0,0], "normal": [0,0,1]}]})");
+  const std::string one =
+    write("one_contact.json", R"({"contacts": [{"position": [0,0,0], "normal": [0,0,1]}]})");
   const CliRun r1 = run("closure --json --contacts " + one);
   ASSERT_EQ(r1.code, 0);
   EXPECT_FALSE(json::parse(r1.out)["force_closure"].get<bool>());
-  expectOneLineError(run("closure --contacts " + write("bad.json", "{\"contacts\": [")), "bad.json", "");
+  expectOneLineError(
+    run("closure --contacts " + write("bad.json", "{\"contacts\": [")), "bad.json", "");
 }
 
-namespace {
+namespace
+{
 void dropTiming(json& j)
 {
   if (j.is_object())
@@ -287,19 +300,19 @@ void dropTiming(json& j)
     for (auto& v : j)
       dropTiming(v);
 }
-}  // namespace
+} // namespace
 
 TEST(CliPlan, JsonHasTheDocumentedKeysAndIsDeterministic)
 {
   const CliRun a = run("plan --json --samples 20 --seed 3");
   ASSERT_TRUE(a.code == 0 || a.code == 3) << a.err;
   json ja = json::parse(a.out);
-  for (const char* k : {"found", "selected_style", "styles", "ocps", "contacts", "ellipsoid", "force_closure",
-         "holds", "epsilon", "rejections", "timing_ms"})
+  for (const char* k : { "found", "selected_style", "styles", "ocps", "contacts", "ellipsoid",
+         "force_closure", "holds", "epsilon", "rejections", "timing_ms" })
     EXPECT_TRUE(ja.contains(k)) << k;
   EXPECT_EQ(ja["selected_style"]["id"], 229);
   EXPECT_EQ(ja["styles"].size(), 6u);
-  for (const char* k : {"style", "ik", "finger_contact", "collision", "ellipsoid", "qhull"})
+  for (const char* k : { "style", "ik", "finger_contact", "collision", "ellipsoid", "qhull" })
     EXPECT_TRUE(ja["rejections"].contains(k)) << k;
   EXPECT_EQ(a.code == 0, ja["found"].get<bool>());
   const CliRun b = run("plan --json --samples 20 --seed 3");
@@ -334,7 +347,7 @@ TEST(CliPath, DefaultSceneGivesTheDocumentedJsonFromStartToTheGrasp)
   const CliRun r = run("path --json --seed 1");
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
-  for (const char* k : {"found", "planner", "segments", "trajectory", "roadmap", "timing_ms"})
+  for (const char* k : { "found", "planner", "segments", "trajectory", "roadmap", "timing_ms" })
     EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_TRUE(j["found"].get<bool>());
   ASSERT_EQ(j["segments"].size(), 3u);
@@ -368,8 +381,8 @@ TEST(CliPath, ReadsAGraspFileAndWritesTheTrajectoryCsv)
   ASSERT_EQ(p.code, 0) << p.err;
   const std::string grasp = write("grasp2.json", p.out);
   const fs::path csv = scratch() / "trajectory.csv";
-  const CliRun r = run("path --grasp " + grasp + " --planner rrtconnect --trajectory " + csv.string() +
-    " --scene " + resources() + "/scenes/table_edge.scene.yaml");
+  const CliRun r = run("path --grasp " + grasp + " --planner rrtconnect --trajectory " +
+    csv.string() + " --scene " + resources() + "/scenes/table_edge.scene.yaml");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("segment close"), std::string::npos) << r.out;
   std::ifstream in(csv);

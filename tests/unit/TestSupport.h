@@ -1,36 +1,46 @@
 #pragma once
 // Helpers shared by the unit tests: where the project's resources and ../shared models are, and an
 // Eigen comparison that prints both sides on failure.
+#include "util/Log.h"
+
+#include <Eigen/Core>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <mutex>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
-#include <unistd.h>
+namespace graspbox::test
+{
 
-#include <Eigen/Core>
-#include <gtest/gtest.h>
-
-#include "util/Log.h"
-
-namespace graspbox::test {
-
-inline std::string sourceDir() { return GRASPBOX_SOURCE_DIR; }
-inline std::string resources() { return sourceDir() + "/resources"; }
+inline std::string sourceDir()
+{
+  return GRASPBOX_SOURCE_DIR;
+}
+inline std::string resources()
+{
+  return sourceDir() + "/resources";
+}
 
 /// The shared models folder, or "" when this machine has none (tests then GTEST_SKIP()).
-inline std::string sharedDir() {
-  if (const char* env = std::getenv("GRASPBOX_SHARED_DIR"); env && *env) return env;
+inline std::string sharedDir()
+{
+  if (const char* env = std::getenv("GRASPBOX_SHARED_DIR"); env && *env)
+    return env;
   std::error_code ec;
-  if (std::filesystem::is_directory(GRASPBOX_SHARED_DIR "/models", ec)) return GRASPBOX_SHARED_DIR;
+  if (std::filesystem::is_directory(GRASPBOX_SHARED_DIR "/models", ec))
+    return GRASPBOX_SHARED_DIR;
   return "";
 }
 
-#define GRASPBOX_REQUIRE_SHARED(var)                                        \
-  const std::string var = ::graspbox::test::sharedDir();                    \
-  if (var.empty()) GTEST_SKIP() << "no ../shared on this machine"
+#define GRASPBOX_REQUIRE_SHARED(var)                                                               \
+  const std::string var = ::graspbox::test::sharedDir();                                           \
+  if (var.empty())                                                                                 \
+  GTEST_SKIP() << "no ../shared on this machine"
 
 /// A fresh folder per test (named after the test), removed with everything in it at the end.
 class TempDir
@@ -41,8 +51,8 @@ public:
     static int counter = 0;
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     path_ = std::filesystem::temp_directory_path() /
-            ("graspbox_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-              std::to_string(::getpid()) + "_" + std::to_string(counter++));
+      ("graspbox_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+        std::to_string(::getpid()) + "_" + std::to_string(counter++));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -107,17 +117,19 @@ private:
   graspbox::log::Sink previous_;
 };
 
-template <typename A, typename B>
-::testing::AssertionResult isApprox(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b,
-                                    double tol = 1e-9) {
+template<typename A, typename B>
+::testing::AssertionResult isApprox(
+  const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b, double tol = 1e-9)
+{
   if (a.rows() != b.rows() || a.cols() != b.cols())
-    return ::testing::AssertionFailure() << "size " << a.rows() << "x" << a.cols() << " vs " << b.rows()
-                                         << "x" << b.cols();
+    return ::testing::AssertionFailure()
+      << "size " << a.rows() << "x" << a.cols() << " vs " << b.rows() << "x" << b.cols();
   const double err = (a - b).cwiseAbs().maxCoeff();
-  if (err <= tol) return ::testing::AssertionSuccess();
+  if (err <= tol)
+    return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "max |a-b| = " << err << " > " << tol << "\na =\n"
                                        << a << "\nb =\n"
                                        << b;
 }
 
-}  // namespace graspbox::test
+} // namespace graspbox::test

@@ -1,30 +1,30 @@
 // The layering rules of docs/CONTRIBUTING.md, checked from the #include lines of core/.
+#include "TestSupport.h"
+
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <map>
 #include <regex>
 #include <set>
 #include <string>
 
-#include <gtest/gtest.h>
-
-#include "TestSupport.h"
-
 namespace fs = std::filesystem;
 
-namespace {
+namespace
+{
 
 const std::map<std::string, int>& layerRanks()
 {
-  static const std::map<std::string, int> ranks = {{"util", 0}, {"geometry", 1}, {"model", 2},
-    {"collision", 3}, {"hand", 4}, {"closure", 4}, {"search", 5}, {"path", 5}, {"io", 5},
-    {"planner", 6}};
+  static const std::map<std::string, int> ranks = { { "util", 0 }, { "geometry", 1 },
+    { "model", 2 }, { "collision", 3 }, { "hand", 4 }, { "closure", 4 }, { "search", 5 },
+    { "path", 5 }, { "io", 5 }, { "planner", 6 } };
   return ranks;
 }
 
 struct Include
 {
-  std::string file;  // relative to core/
+  std::string file; // relative to core/
   std::string target;
   bool quoted;
 };
@@ -45,7 +45,7 @@ std::vector<Include> coreIncludes()
     {
       std::smatch m;
       if (std::regex_search(line, m, inc))
-        out.push_back({fs::relative(entry.path(), core).string(), m[2], m[1] == "\""});
+        out.push_back({ fs::relative(entry.path(), core).string(), m[2], m[1] == "\"" });
     }
   }
   return out;
@@ -101,10 +101,11 @@ TEST(Architecture, CoreIncludesPointOnlyDownTheLayers)
 TEST(Architecture, ThirdPartyLibrariesStayInTheirModules)
 {
   // Which core folders may include which third-party headers (by include prefix).
-  const std::vector<std::pair<std::string, std::set<std::string>>> allowed = {
-    {"fcl/", {"collision"}}, {"libqhull", {"geometry", "closure"}}, {"assimp/", {"io"}},
-    {"urdf", {"io"}}, {"yaml-cpp/", {"io"}}, {"nlohmann/", {"io", "search", "path", "planner"}},
-    {"ompl/", {"path"}}, {"boost/", {"path"}}};
+  const std::vector<std::pair<std::string, std::set<std::string>>> allowed = { { "fcl/",
+                                                                                 { "collision" } },
+    { "libqhull", { "geometry", "closure" } }, { "assimp/", { "io" } }, { "urdf", { "io" } },
+    { "yaml-cpp/", { "io" } }, { "nlohmann/", { "io", "search", "path", "planner" } },
+    { "ompl/", { "path" } }, { "boost/", { "path" } } };
   for (const auto& inc : coreIncludes())
     for (const auto& [prefix, folders] : allowed)
       if (inc.target.rfind(prefix, 0) == 0)

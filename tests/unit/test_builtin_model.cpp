@@ -418,11 +418,12 @@ TEST(BuiltinModel, FullPalmarPostureClearsACylinderOfItsGrcSizeWithTipsClose)
   auto model = std::make_shared<const RobotModel>(robot());
   CollisionWorld world(model);
   const double radius = 0.5 * std::min(s.grc.edges[1], s.grc.edges[2]);
-  const Mesh cyl = makeCylinder(radius, s.grc.edges[0], 64);  // axis z
+  const Mesh cyl = makeCylinder(radius, s.grc.edges[0], 64); // axis z
   world.setJointValues(applyPosture(*model, model->neutral(), s.referencePosture));
   const auto poses = world.linkPoses();
   Eigen::Isometry3d axisToGrc = Eigen::Isometry3d::Identity();
-  axisToGrc.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // z -> GRC x
+  axisToGrc.linear() =
+    Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(); // z -> GRC x
   world.setObject(cyl, {}, poses[hand().palmLinkIndex] * s.grc.pose() * axisToGrc);
   DistanceRequest dr;
   dr.useConvexPieces = false;

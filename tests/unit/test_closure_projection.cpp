@@ -1,21 +1,22 @@
 // The 3-D projection of the applicable wrench set (the wrench view of Fig. 10(d)).
-#include <gtest/gtest.h>
-
 #include "closure/ClosureTest.h"
 #include "closure/WrenchProjection.h"
 #include "geometry/ObjectConvexPolygon.h"
 #include "util/Error.h"
 
+#include <gtest/gtest.h>
+
 using namespace graspbox;
 
-namespace {
+namespace
+{
 std::vector<Contact> sideGrasp()
 {
   // Two opposite contacts on a 0.1 m cube's sides and two more front and back, pushing inwards.
-  return {{{0.05, 0, 0}, {-1, 0, 0}, -1}, {{-0.05, 0, 0}, {1, 0, 0}, -1}, {{0, 0.05, 0.01}, {0, -1, 0}, -1},
-    {{0, -0.05, -0.01}, {0, 1, 0}, -1}};
+  return { { { 0.05, 0, 0 }, { -1, 0, 0 }, -1 }, { { -0.05, 0, 0 }, { 1, 0, 0 }, -1 },
+    { { 0, 0.05, 0.01 }, { 0, -1, 0 }, -1 }, { { 0, -0.05, -0.01 }, { 0, 1, 0 }, -1 } };
 }
-}  // namespace
+} // namespace
 
 TEST(WrenchProjection, ForceExtentsAreTheSumsOfEachContactsLargestComponent)
 {
@@ -43,7 +44,7 @@ TEST(WrenchProjection, IsANecessaryConditionOfTheHoldTest)
   // m g upwards, not the converse; above the lifting capacity 4 mu f_max neither holds.
   ClosureParameters p;
   int held = 0;
-  for (double mass : {0.5, 1.0, 1.5, 1.9, 2.1, 3.0})
+  for (double mass : { 0.5, 1.0, 1.5, 1.9, 2.1, 3.0 })
   {
     p.mass = mass;
     const WrenchProjection w = projectWrenchSet(sideGrasp(), p, WrenchSubspace::Force);
@@ -58,14 +59,16 @@ TEST(WrenchProjection, IsANecessaryConditionOfTheHoldTest)
       EXPECT_FALSE(holds) << mass;
     }
   }
-  EXPECT_GE(held, 2);  // the light masses are held
+  EXPECT_GE(held, 2); // the light masses are held
 }
 
 TEST(WrenchProjection, OneContactIsFlatInTorqueButNotAnError)
 {
   ClosureParameters p;
-  const WrenchProjection w = projectWrenchSet({{{0.05, 0, 0}, {-1, 0, 0}, -1}}, p, WrenchSubspace::Torque);
+  const WrenchProjection w =
+    projectWrenchSet({ { { 0.05, 0, 0 }, { -1, 0, 0 }, -1 } }, p, WrenchSubspace::Torque);
   EXPECT_FALSE(w.valid);
   EXPECT_FALSE(w.reason.empty());
-  EXPECT_THROW(projectWrenchSet({{{0, 0, 0}, {0, 0, 0}, -1}}, p, WrenchSubspace::Force), InvalidArgument);
+  EXPECT_THROW(projectWrenchSet({ { { 0, 0, 0 }, { 0, 0, 0 }, -1 } }, p, WrenchSubspace::Force),
+    InvalidArgument);
 }

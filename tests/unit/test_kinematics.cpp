@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 using namespace graspbox;
+using test::isApprox;
 using test::makeJoint;
 using test::makeLink;
-using test::isApprox;
 
 namespace
 {

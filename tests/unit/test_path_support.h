@@ -15,8 +15,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include <gtest/gtest.h>
 #include <cstdlib>
+#include <gtest/gtest.h>
 #include <map>
 #include <memory>
 #include <string>
@@ -33,7 +33,7 @@ struct PathScene
   PathProblem problem;
   Eigen::Isometry3d finalPalm = Eigen::Isometry3d::Identity();
   Eigen::Vector3d approach = Eigen::Vector3d::UnitX(); // world direction of the palm's motion
-  double approachLength = 0.0; // touch palm pose to final palm pose, m
+  double approachLength = 0.0;                         // touch palm pose to final palm pose, m
   std::vector<int> contactLinks;
 };
 

@@ -1,27 +1,27 @@
 // The grasp search (Algorithm 1) on the built-in scene and on small cases built in code.
-#include <cstdlib>
-
-#include <gtest/gtest.h>
-
 #include "TestSupport.h"
+#include "closure/ClosureTest.h"
 #include "collision/CollisionWorld.h"
 #include "geometry/ObjectSplitter.h"
 #include "hand/StyleSelection.h"
-#include "util/Error.h"
-#include "closure/ClosureTest.h"
 #include "model/Kinematics.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
+#include "util/Error.h"
+
+#include <cstdlib>
+#include <gtest/gtest.h>
 
 using namespace graspbox;
 
-namespace {
+namespace
+{
 Workspace defaultWorkspace()
 {
   setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
   return loadWorkspace({});
 }
-}  // namespace
+} // namespace
 
 TEST(NominalPalmPose, PalmClearsTheObjectAtTheNominalPose)
 {
@@ -39,7 +39,8 @@ TEST(NominalPalmPose, PalmClearsTheObjectAtTheNominalPose)
     DistanceRequest dr;
     dr.useConvexPieces = false;
     const DistanceResult d = world->linkObjectDistance(ws.hand->palmLinkIndex, dr);
-    std::cerr << "face " << c.face << " rot " << c.rotation << " palm-object " << d.distance << "\n";
+    std::cerr << "face " << c.face << " rot " << c.rotation << " palm-object " << d.distance
+              << "\n";
     EXPECT_GT(d.distance, 0.0);
   }
 }
@@ -48,15 +49,16 @@ TEST(StyleSelection, PaperObjectsSelectThePapersStyles)
 {
   // Sec. VI: vase region B (0.22, 0.067, 0.067) -> 229, cellular phone -> 221, shaver -> 229.
   const Workspace ws = defaultWorkspace();
-  const std::pair<const char*, int> cases[] = {
-    {"objects/vase.object.yaml", 229}, {"objects/cellular_phone.object.yaml", 221}, {"objects/shaver.object.yaml", 229}};
+  const std::pair<const char*, int> cases[] = { { "objects/vase.object.yaml", 229 },
+    { "objects/cellular_phone.object.yaml", 221 }, { "objects/shaver.object.yaml", 229 } };
   for (const auto& [file, id] : cases)
   {
     WorkspaceRequest wr;
     wr.objectFile = test::resources() + "/" + file;
     const Workspace w = loadWorkspace(wr);
-    const std::vector<ObjectConvexPolygon> ocps =
-      w.object->splitPlanes.empty() ? splitAutomatically(w.object->mesh) : splitByPlanes(w.object->mesh, w.object->splitPlanes);
+    const std::vector<ObjectConvexPolygon> ocps = w.object->splitPlanes.empty()
+      ? splitAutomatically(w.object->mesh)
+      : splitByPlanes(w.object->mesh, w.object->splitPlanes);
     const StyleSelection sel = selectStyle(*w.hand, ocps, w.object->mass);
     ASSERT_GE(sel.selected, 0) << file;
     EXPECT_EQ(sel.verdicts[sel.selected].styleId, id) << file;
@@ -69,15 +71,15 @@ TEST(StyleSelection, PaperObjectsSelectThePapersStyles)
 TEST(StyleSelection, FingertipStyleComparesOnlyItsApproachFace)
 {
   const Workspace ws = defaultWorkspace();
-  const GraspStyle& s221 = *ws.hand->style(221);  // e_r (0.3, 0.06, 0.03), d_r normal to (0.3, 0.06)
+  const GraspStyle& s221 = *ws.hand->style(221); // e_r (0.3, 0.06, 0.03), d_r normal to (0.3, 0.06)
   ObjectConvexPolygon thin;
-  thin.e_o = Eigen::Vector3d(0.2, 0.05, 0.04);  // thicker than the GRC's 0.03 depth: still fits
+  thin.e_o = Eigen::Vector3d(0.2, 0.05, 0.04); // thicker than the GRC's 0.03 depth: still fits
   const StyleFit f = fitStyle(s221, thin, 0);
   ASSERT_EQ(f.b.size(), 2);
   EXPECT_NEAR(f.b[0], 0.1, 1e-12);
   EXPECT_NEAR(f.b[1], 0.01, 1e-12);
   EXPECT_TRUE(f.fits);
-  const GraspStyle& s228 = *ws.hand->style(228);  // enveloping: all three, (0.3, 0.1, 0.03)
+  const GraspStyle& s228 = *ws.hand->style(228); // enveloping: all three, (0.3, 0.1, 0.03)
   const StyleFit g = fitStyle(s228, thin, 0);
   ASSERT_EQ(g.b.size(), 3);
   EXPECT_NEAR(g.b[2], 0.03 - 0.04, 1e-12);
@@ -89,12 +91,12 @@ TEST(StyleSelection, HeavyObjectRejectsEveryStyleByMass)
   const Workspace ws = defaultWorkspace();
   ObjectConvexPolygon small;
   small.e_o = Eigen::Vector3d(0.05, 0.02, 0.01);
-  const StyleSelection sel = selectStyle(*ws.hand, {small}, 100.0);
+  const StyleSelection sel = selectStyle(*ws.hand, { small }, 100.0);
   EXPECT_EQ(sel.selected, -1);
   for (const StyleVerdict& v : sel.verdicts)
     EXPECT_NE(v.reason.find("m_max"), std::string::npos) << v.reason;
-  EXPECT_THROW(selectStyle(*ws.hand, {small}, 0.0), InvalidArgument);
-  EXPECT_THROW(selectStyle(*ws.hand, {small}, 0.1, 999), InvalidArgument);
+  EXPECT_THROW(selectStyle(*ws.hand, { small }, 0.0), InvalidArgument);
+  EXPECT_THROW(selectStyle(*ws.hand, { small }, 0.1, 999), InvalidArgument);
 }
 
 TEST(GraspSearch, SameSeedGivesByteIdenticalJson)
@@ -108,7 +110,7 @@ TEST(GraspSearch, SameSeedGivesByteIdenticalJson)
   EXPECT_EQ(a, b);
   req.search.seed = 8;
   const std::string c = planResultToJson(ws, planGrasp(ws, req), false);
-  EXPECT_NE(a, c);  // the samples differ
+  EXPECT_NE(a, c); // the samples differ
 }
 
 TEST(GraspSearch, TracingDoesNotChangeTheResult)
@@ -156,10 +158,11 @@ TEST(GraspSearch, FingerContactsLieOnTheRealSurfaceWithinTolerance)
       const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
       const double dPlane = std::abs(n.dot(p - a));
       const Eigen::Vector3d proj = p - n * n.dot(p - a);
-      const auto inside = [&](const Eigen::Vector3d& u, const Eigen::Vector3d& v) { return n.dot((v - u).cross(proj - u)) >= -1e-9; };
+      const auto inside = [&](const Eigen::Vector3d& u, const Eigen::Vector3d& v)
+      { return n.dot((v - u).cross(proj - u)) >= -1e-9; };
       if (inside(a, b) && inside(b, c) && inside(c, a))
         best = std::min(best, dPlane);
-      for (const auto* v : {&a, &b, &c})
+      for (const auto* v : { &a, &b, &c })
         best = std::min(best, (p - *v).norm());
     }
     EXPECT_LT(best, 1e-6);
@@ -217,7 +220,9 @@ TEST_P(PaperResult, FinalPosturePassesBothTestsCollisionFreeOnTheSurface)
   for (const Contact& c : g.contacts)
     creq.objectExcludedLinks.push_back(c.link);
   const CollisionReport rep = world->checkRobot(creq);
-  EXPECT_FALSE(rep.inCollision) << (rep.pairs.empty() ? "" : rep.pairs[0].first + " - " + rep.pairs[0].second);
+  EXPECT_FALSE(rep.inCollision) << (rep.pairs.empty()
+      ? ""
+      : rep.pairs[0].first + " - " + rep.pairs[0].second);
   // Every contact link is within the contact tolerance of the real mesh, not inside it.
   DistanceRequest exact;
   exact.useConvexPieces = false;
@@ -234,12 +239,14 @@ TEST_P(PaperResult, FinalPosturePassesBothTestsCollisionFreeOnTheSurface)
   for (const Contact& c : g.contacts)
     palm |= c.link == ws.hand->palmLinkIndex;
   EXPECT_EQ(palm, pc.palmContact);
-  EXPECT_EQ(g.contacts.size(), ws.hand->style(pc.style)->fingers.size() + (pc.palmContact ? 1u : 0u));
+  EXPECT_EQ(
+    g.contacts.size(), ws.hand->style(pc.style)->fingers.size() + (pc.palmContact ? 1u : 0u));
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperResult,
   ::testing::Values(PaperCase{ "vase.object.yaml", 229, true },
-    PaperCase{ "cellular_phone.object.yaml", 221, false }, PaperCase{ "shaver.object.yaml", 229, true }),
+    PaperCase{ "cellular_phone.object.yaml", 221, false },
+    PaperCase{ "shaver.object.yaml", 229, true }),
   [](const ::testing::TestParamInfo<PaperCase>& info)
   {
     std::string name = info.param.object;

@@ -10,9 +10,8 @@
 #include "planner/Workspace.h"
 #include "util/Random.h"
 
-#include <gtest/gtest.h>
-
 #include <cstdlib>
+#include <gtest/gtest.h>
 
 using namespace graspbox;
 
@@ -70,18 +69,19 @@ TEST(Workspace, CachedWorldsAreIndependentAndMatchAFreshBuild)
   const int palm = ws.hand->palmLinkIndex;
   DistanceRequest exact;
   exact.useConvexPieces = false;
-  EXPECT_DOUBLE_EQ(b->linkObjectDistance(palm, exact).distance,
-    fresh->linkObjectDistance(palm, exact).distance);
+  EXPECT_DOUBLE_EQ(
+    b->linkObjectDistance(palm, exact).distance, fresh->linkObjectDistance(palm, exact).distance);
   Eigen::VectorXd q = ws.initialPosture;
   q[ws.robot->joint(ws.robot->jointIndex("r_shoulder_pitch")).variable] = -0.8;
   b->setJointValues(q);
   fresh->setJointValues(q);
-  EXPECT_DOUBLE_EQ(b->linkObjectDistance(palm, exact).distance,
-    fresh->linkObjectDistance(palm, exact).distance);
+  EXPECT_DOUBLE_EQ(
+    b->linkObjectDistance(palm, exact).distance, fresh->linkObjectDistance(palm, exact).distance);
   // ... while the other world kept the start posture.
   EXPECT_TRUE(test::isApprox(a->linkPoses()[palm].translation(),
     linkPose(*ws.robot, ws.initialPosture, palm).translation(), 1e-12));
-  EXPECT_NE(a->linkObjectDistance(palm, exact).distance, b->linkObjectDistance(palm, exact).distance);
+  EXPECT_NE(
+    a->linkObjectDistance(palm, exact).distance, b->linkObjectDistance(palm, exact).distance);
 }
 
 TEST(Workspace, WorldsFollowAReplacedObjectAndRobot)
