@@ -33,6 +33,7 @@
 #include "util/Version.h"
 #include "widgets/Document.h"
 #include "widgets/FileKind.h"
+#include "widgets/PathPlayer.h"
 #include "widgets/PickInfo.h"
 #include "widgets/PlannerPanel.h"
 #include "widgets/PosturePanel.h"
@@ -76,7 +77,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   plannerDock->setWidget(planner_);
   addDockWidget(Qt::LeftDockWidgetArea, plannerDock);
   tabifyDockWidget(historyDock, plannerDock);
+
+  path_ = new PathPlayer(doc_, view_, planner_, this);
+  auto* pathDock = new QDockWidget("Path", this);
+  pathDock->setObjectName("pathDock");
+  pathDock->setWidget(path_);
+  addDockWidget(Qt::LeftDockWidgetArea, pathDock);
+  tabifyDockWidget(plannerDock, pathDock);
   plannerDock->raise();
+  connect(path_, &PathPlayer::failed, this, &MainWindow::showError);
 
   auto* info = new QLabel("Click a link, the object, an OCP or a GRC in the view.", this);
   info->setObjectName("pickInfo");

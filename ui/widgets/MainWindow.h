@@ -25,6 +25,7 @@ namespace graspbox::ui {
 
 class Document;
 class GraspScene;
+class PathPlayer;
 class PlannerPanel;
 class PosturePanel;
 class SceneView;
@@ -42,6 +43,7 @@ public:
   PosturePanel* posturePanel() const { return posture_; }
   PlannerPanel* plannerPanel() const { return planner_; }
   StylePanel* stylePanel() const { return styles_; }
+  PathPlayer* pathPlayer() const { return path_; }
   /// Loads the built-in default scene, or a scene file; shows a dialog on failure.
   bool openScene(const QString& file = {});
   bool openRobot(const QString& urdf, const QString& handFile = {});
@@ -89,6 +91,7 @@ private:
   SceneView* view_ = nullptr;
   PosturePanel* posture_ = nullptr;
   PlannerPanel* planner_ = nullptr;
+  PathPlayer* path_ = nullptr;
   StylePanel* styles_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QMenu* recentMenu_ = nullptr;

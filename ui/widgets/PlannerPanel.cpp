@@ -18,6 +18,7 @@
 #include "scene/GraspScene.h"
 #include "scene/WorkspaceScene.h"
 #include "widgets/Document.h"
+#include "widgets/EllipsoidPlot.h"
 #include "widgets/SceneView.h"
 
 namespace graspbox::ui {
@@ -118,6 +119,9 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   eventLabel_->setObjectName("eventLabel");
   eventLabel_->setWordWrap(true);
   layout->addWidget(eventLabel_);
+  plot_ = new EllipsoidPlot(this);
+  plot_->setObjectName("ellipsoidPlot");
+  layout->addWidget(plot_, 1);
   summary_ = new QPlainTextEdit(this);
   summary_->setReadOnly(true);
   layout->addWidget(summary_, 2);
@@ -125,6 +129,7 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   connect(planButton_, &QPushButton::clicked, this, &PlannerPanel::plan);
   connect(cancelButton_, &QPushButton::clicked, this, &PlannerPanel::cancel);
   connect(stepper_, &QSlider::valueChanged, this, &PlannerPanel::showEvent);
+  connect(plot_, &EllipsoidPlot::eventClicked, this, [this](int e) { stepper_->setValue(e); });
   connect(first, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->minimum()); });
   connect(prev, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() - 1); });
   connect(next, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() + 1); });
@@ -164,6 +169,7 @@ void PlannerPanel::plan()
     request.search.style = id;
   request.search.palmContact = palm_->isChecked();
   request.trace = true;
+  deltaF_ = request.search.closure.delta_f;
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
   auto flag = cancelFlag_;
   request.cancelled = [flag] { return flag->load(); };
@@ -236,6 +242,7 @@ void PlannerPanel::onFinished(std::shared_ptr<PlanResult> result, QString error)
   }
   summary_->setPlainText(QString::fromStdString(planResultToText(ws, *result_)));
   showOcps(view_->scene(), ws, s.ocps);
+  plot_->setTrace(result_->trace, deltaF_);
   stepper_->setRange(0, std::max(0, static_cast<int>(result_->trace.size()) - 1));
   if (!s.grasps.empty())
     grasps_->selectRow(0);
@@ -243,6 +250,19 @@ void PlannerPanel::onFinished(std::shared_ptr<PlanResult> result, QString error)
     stepper_->setValue(stepper_->maximum());
   view_->render();
   emit planFinished(s.found());
+}
+
+const Grasp* PlannerPanel::selectedGrasp() const
+{
+  const int row = grasps_->currentRow();
+  if (!result_ || row < 0 || row >= static_cast<int>(result_->search.grasps.size()))
+    return nullptr;
+  return &result_->search.grasps[row];
+}
+
+std::uint64_t PlannerPanel::seed() const
+{
+  return static_cast<std::uint64_t>(seed_->value());
 }
 
 void PlannerPanel::showGrasp(int index)
@@ -260,6 +280,7 @@ void PlannerPanel::showGrasp(int index)
   showWrenchView(view_->scene(), doc_->workspace(), result_->search, g, ClosureParameters{},
     static_cast<WrenchSubspace>(wrench_->currentData().toInt()));
   view_->render();
+  emit graspSelected(index);
 }
 
 void PlannerPanel::showEvent(int index)
@@ -284,8 +305,9 @@ void PlannerPanel::showEvent(int index)
               .arg(e.delta.y() * 1000, 0, 'f', 1)
               .arg(e.delta.z() * 1000, 0, 'f', 1);
   if (e.stage == SearchStage::Ellipsoid)
-    text += QString("\nn - f = %1 (δ_f = %2)").arg(e.value, 0, 'g', 4).arg(0.1);
+    text += QString("\nn - f = %1 (δ_f = %2)").arg(e.value, 0, 'g', 4).arg(deltaF_);
   eventLabel_->setText(text);
+  plot_->setCurrentEvent(index);
   view_->render();
 }
 

@@ -3,7 +3,7 @@
 // on a worker thread (the window stays responsive; Cancel stops it); the result shows the
 // style-selection table, the grasps found and their verdicts; the search stepper walks through the
 // traced events (first, previous, next, last, a slider), showing each event's posture, contacts
-// and test values in the 3-D view.
+// and test values in the 3-D view, with a plot of the ellipsoid value n - f per test (EllipsoidPlot).
 #include <atomic>
 #include <memory>
 
@@ -25,6 +25,7 @@ class QThread;
 namespace graspbox::ui {
 
 class Document;
+class EllipsoidPlot;
 class SceneView;
 
 class PlannerPanel : public QWidget
@@ -38,6 +39,10 @@ public:
   const PlanResult* result() const { return result_.get(); }
   /// Index of the event shown by the stepper, -1 when none.
   int currentEvent() const { return event_; }
+  /// The grasp selected in the grasp table, nullptr when none.
+  const Grasp* selectedGrasp() const;
+  /// The seed of the last plan (or the seed box's value before one).
+  std::uint64_t seed() const;
 
 public slots:
   void plan();
@@ -46,6 +51,8 @@ public slots:
 
 signals:
   void planFinished(bool found);
+  /// A grasp of the result was selected (index into result()->search.grasps) and is shown.
+  void graspSelected(int index);
 
 private:
   void onFinished(std::shared_ptr<PlanResult> result, QString error);
@@ -65,6 +72,8 @@ private:
   QComboBox* wrench_;  ///< the wrench view's subspace: force or torque
   QSlider* stepper_;
   QLabel* eventLabel_;
+  EllipsoidPlot* plot_;  ///< n - f per ellipsoid test, δ_f marked
+  double deltaF_ = 0.0;  ///< δ_f of the last plan
   QPlainTextEdit* summary_;
   QThread* worker_ = nullptr;
   std::shared_ptr<std::atomic<bool>> cancelFlag_;

@@ -1,0 +1,246 @@
+// The planner's results as a user inspects them: the path player (plan the approach path of the
+// selected grasp, scrub and play its trajectory, roadmap and palm path in the view) and the plot of
+// the ellipsoid value n - f of the search stepper. Needs an X display (Xvfb in CI).
+#include <cstdlib>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QUndoStack>
+#include <QVTKOpenGLNativeWidget.h>
+#include <QtTest>
+
+#include "scene/GraspScene.h"
+#include "widgets/Document.h"
+#include "widgets/EllipsoidPlot.h"
+#include "widgets/MainWindow.h"
+#include "widgets/PathPlayer.h"
+#include "widgets/PlannerPanel.h"
+#include "widgets/SceneView.h"
+
+using namespace graspbox;
+using namespace graspbox::ui;
+
+class GuiPathTest : public QObject
+{
+  Q_OBJECT
+  MainWindow* w = nullptr;
+
+  QString shot(const QString& name)
+  {
+    const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
+    QDir().mkpath(dir);
+    return dir + "/" + name;
+  }
+
+  /// The trajectory index whose posture equals q (1e-9), -1 when none.
+  static int pointOf(const std::vector<TrajectoryPoint>& traj, const Eigen::VectorXd& q)
+  {
+    for (int i = 0; i < static_cast<int>(traj.size()); ++i)
+      if ((traj[i].q - q).cwiseAbs().maxCoeff() <= 1e-9)
+        return i;
+    return -1;
+  }
+
+private slots:
+  void initTestCase()
+  {
+    w = new MainWindow;
+    w->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w));
+    QVERIFY(w->openScene());
+    PlannerPanel* p = w->plannerPanel();
+    QSignalSpy done(p, &PlannerPanel::planFinished);
+    p->findChild<QPushButton*>("planButton")->click();
+    QVERIFY(done.wait(120000));
+    QVERIFY(p->result() && p->result()->search.found());
+    QVERIFY(p->selectedGrasp());
+  }
+
+  void trajectoryInterpolationIsLinearBetweenPoints()
+  {
+    std::vector<TrajectoryPoint> traj(3);
+    traj[0].t = 0.0;
+    traj[0].q = Eigen::Vector2d(0.0, 1.0);
+    traj[1].t = 1.0;
+    traj[1].q = Eigen::Vector2d(2.0, 1.0);
+    traj[2].t = 3.0;
+    traj[2].q = Eigen::Vector2d(2.0, -3.0);
+    QVERIFY((trajectoryPostureAt(traj, -1.0) - Eigen::Vector2d(0.0, 1.0)).norm() < 1e-12);
+    QVERIFY((trajectoryPostureAt(traj, 0.25) - Eigen::Vector2d(0.5, 1.0)).norm() < 1e-12);
+    QVERIFY((trajectoryPostureAt(traj, 1.0) - Eigen::Vector2d(2.0, 1.0)).norm() < 1e-12);
+    QVERIFY((trajectoryPostureAt(traj, 2.5) - Eigen::Vector2d(2.0, -2.0)).norm() < 1e-12);
+    QVERIFY((trajectoryPostureAt(traj, 9.0) - Eigen::Vector2d(2.0, -3.0)).norm() < 1e-12);
+    QCOMPARE(trajectoryPostureAt({}, 1.0).size(), Eigen::Index(0));
+  }
+
+  void planPathOfTheSelectedGraspAndScrub()
+  {
+    PathPlayer* player = w->pathPlayer();
+    auto* button = player->findChild<QPushButton*>("planPathButton");
+    QVERIFY(button->isEnabled());
+    auto* algorithm = player->findChild<QComboBox*>("pathPlanner");
+    QCOMPARE(algorithm->currentText(), QString("PRM"));
+    player->findChild<QDoubleSpinBox*>("pathTimeLimit")->setValue(20.0);
+    const int undoBefore = w->document()->undoStack()->count();
+    QSignalSpy done(player, &PathPlayer::pathFinished);
+    button->click();
+    QVERIFY(player->running());
+    QVERIFY(!button->isEnabled());
+    // The window stays responsive: the event loop runs while the worker plans.
+    QVERIFY(done.wait(120000));
+    QVERIFY(!player->running());
+    const PathResult* r = player->result();
+    QVERIFY(r);
+    QVERIFY2(r->found(), r->reason.c_str());
+    QCOMPARE(done.front().front().toBool(), true);
+    QVERIFY(player->findChild<QLabel*>("pathStatus")->text().startsWith("found"));
+    const std::vector<TrajectoryPoint>& traj = r->trajectory;
+    QVERIFY(traj.size() > 3);
+    QCOMPARE(player->duration(), traj.back().t);
+    // Scrub to the middle between two trajectory points: the robot shows their mean posture.
+    const std::size_t k = traj.size() / 2;
+    player->setTime(0.5 * (traj[k].t + traj[k + 1].t));
+    const Eigen::VectorXd mean = 0.5 * (traj[k].q + traj[k + 1].q);
+    QVERIFY((w->document()->posture() - mean).cwiseAbs().maxCoeff() < 1e-9);
+    // The slider scrubs in milliseconds.
+    auto* slider = player->findChild<QSlider*>("pathTime");
+    slider->setValue(slider->maximum() / 3);
+    QVERIFY(std::abs(player->time() - slider->value() / 1000.0) < 1e-12);
+    QVERIFY((w->document()->posture() - trajectoryPostureAt(traj, player->time())).cwiseAbs().maxCoeff() < 1e-9);
+    // Segment names: at a point inside each segment (its second waypoint) the label names it.
+    QCOMPARE(r->segments.size(), std::size_t(3));
+    QCOMPARE(r->segments[0].name, std::string("approach"));
+    player->setTime(0.0);
+    QCOMPARE(player->segment(), QString("approach"));
+    QVERIFY(player->findChild<QLabel*>("pathSegment")->text().contains("approach"));
+    for (int s : {1, 2})
+    {
+      const PathSegment& seg = r->segments[s];
+      QVERIFY(seg.waypoints.size() >= 2);
+      const int i = pointOf(traj, seg.waypoints[1]);
+      QVERIFY(i > 0);
+      player->setTime(traj[i].t);
+      QCOMPARE(player->segment(), QString::fromStdString(seg.name));
+      QVERIFY(player->findChild<QLabel*>("pathSegment")->text().contains(QString::fromStdString(seg.name)));
+    }
+    player->setTime(player->duration());
+    QCOMPARE(player->segment(), QString("close"));
+    // The end is the grasp's final posture.
+    QVERIFY((w->document()->posture() - w->plannerPanel()->selectedGrasp()->q).cwiseAbs().maxCoeff() < 1e-6);
+    // Showing the path is not an edit.
+    QCOMPARE(w->document()->undoStack()->count(), undoBefore);
+    QVERIFY(w->grab().save(shot("path_end.png")));
+  }
+
+  void playRunsToTheEnd()
+  {
+    PathPlayer* player = w->pathPlayer();
+    QVERIFY(player->result() && player->result()->found());
+    player->findChild<QComboBox*>("pathSpeed")->setCurrentIndex(4);  // 4x
+    player->setTime(0.0);
+    player->findChild<QPushButton*>("pathPlay")->click();
+    QVERIFY(player->playing());
+    QCOMPARE(player->findChild<QPushButton*>("pathPlay")->text(), QString("Pause"));
+    QTRY_VERIFY_WITH_TIMEOUT(!player->playing(), 120000);
+    QCOMPARE(player->time(), player->duration());
+    QVERIFY((w->document()->posture() - player->result()->trajectory.back().q).cwiseAbs().maxCoeff() < 1e-9);
+    // Pause in the middle stops there.
+    player->setTime(0.0);
+    player->play();
+    QTest::qWait(100);
+    player->pause();
+    const double t = player->time();
+    QTest::qWait(200);
+    QCOMPARE(player->time(), t);
+  }
+
+  void roadmapLayerShowsThePath()
+  {
+    PathPlayer* player = w->pathPlayer();
+    const PathResult* r = player->result();
+    QVERIFY(r);
+    // Vertex palm positions and edges are core's: one palm position per vertex.
+    QCOMPARE(r->roadmap.palmPositions.size(), r->roadmap.vertices.size());
+    w->sceneView()->setLayerVisible(Layer::Roadmap, true);
+    player->setTime(player->duration() / 2);
+    QVERIFY(w->grab().save(shot("path_roadmap.png")));
+    // A new grasp plan drops the path and its roadmap.
+    PlannerPanel* p = w->plannerPanel();
+    QSignalSpy done(p, &PlannerPanel::planFinished);
+    p->findChild<QSpinBox*>("samples")->setValue(20);
+    p->findChild<QPushButton*>("planButton")->click();
+    QVERIFY(done.wait(120000));
+    QVERIFY(!player->result());
+    QCOMPARE(player->duration(), 0.0);
+    p->findChild<QSpinBox*>("samples")->setValue(400);
+  }
+
+  void ellipsoidPlotHoldsOnePointPerEllipsoidEvent()
+  {
+    PlannerPanel* p = w->plannerPanel();
+    QVERIFY(p->result());
+    auto* plot = p->findChild<EllipsoidPlot*>("ellipsoidPlot");
+    QVERIFY(plot);
+    const SearchTrace& trace = p->result()->trace;
+    std::vector<int> events;
+    for (int i = 0; i < static_cast<int>(trace.size()); ++i)
+      if (trace[i].stage == SearchStage::Ellipsoid)
+        events.push_back(i);
+    QVERIFY(!events.empty());
+    QCOMPARE(plot->pointCount(), static_cast<int>(events.size()));
+    for (int j = 0; j < plot->pointCount(); ++j)
+    {
+      QCOMPARE(plot->eventOf(j), events[j]);
+      QCOMPARE(plot->valueOf(j), trace[events[j]].value);
+    }
+    QCOMPARE(plot->deltaF(), ClosureParameters{}.delta_f);
+    // Clicking a point goes to that event: the stepper, the panel and the plot's mark follow.
+    const int j = plot->pointCount() / 2;
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, plot->pointPosition(j));
+    QCOMPARE(p->currentEvent(), events[j]);
+    QCOMPARE(p->findChild<QSlider*>("stepper")->value(), events[j]);
+    QCOMPARE(plot->currentPoint(), j);
+    // An event that is not an ellipsoid test marks no point.
+    if (events[0] > 0)
+    {
+      p->showEvent(events[0] - 1);
+      QCOMPARE(plot->currentPoint(), -1);
+    }
+    QVERIFY(w->grab().save(shot("ellipsoid_plot.png")));
+  }
+
+  void cleanupTestCase()
+  {
+    delete w;
+  }
+};
+
+int main(int argc, char** argv)
+{
+  if (qEnvironmentVariableIsEmpty("DISPLAY"))
+  {
+    if (qEnvironmentVariable("CI") == "true")
+    {
+      fprintf(stderr, "test_gui_path: no DISPLAY in CI: run under xvfb-run\n");
+      return 1;
+    }
+    fprintf(stderr, "test_gui_path: no DISPLAY, skipped\n");
+    return 77;
+  }
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("GraspboxTest");
+  GuiPathTest t;
+  return QTest::qExec(&t, argc, argv);
+}
+
+#include "test_gui_path.moc"

@@ -1,0 +1,323 @@
+#include "widgets/PathPlayer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QThread>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "model/Kinematics.h"
+#include "planner/MotionPlanner.h"
+#include "scene/GraspScene.h"
+#include "widgets/Document.h"
+#include "widgets/PlannerPanel.h"
+#include "widgets/SceneView.h"
+
+namespace graspbox::ui {
+
+namespace {
+constexpr int kSliderStepsPerSecond = 1000;  ///< the time slider's resolution: 1 ms
+constexpr int kFrameMs = 33;                 ///< the player's frame interval while playing
+}  // namespace
+
+Eigen::VectorXd trajectoryPostureAt(const std::vector<TrajectoryPoint>& trajectory, double t)
+{
+  if (trajectory.empty())
+    return {};
+  if (!(t > trajectory.front().t))
+    return trajectory.front().q;
+  if (t >= trajectory.back().t)
+    return trajectory.back().q;
+  // The first point at or after t; t lies in (prev.t, next.t].
+  const auto next = std::lower_bound(trajectory.begin(), trajectory.end(), t,
+    [](const TrajectoryPoint& p, double value) { return p.t < value; });
+  const auto prev = next - 1;
+  const double span = next->t - prev->t;
+  const double a = span > 0 ? (t - prev->t) / span : 1.0;
+  return (1.0 - a) * prev->q + a * next->q;
+}
+
+std::vector<double> segmentEndTimes(const PathResult& result)
+{
+  std::vector<double> ends;
+  if (result.trajectory.empty())
+    return ends;
+  std::size_t from = 0;
+  for (const PathSegment& s : result.segments)
+  {
+    if (s.waypoints.empty())
+    {
+      ends.push_back(result.trajectory[from].t);
+      continue;
+    }
+    const Eigen::VectorXd& last = s.waypoints.back();
+    std::size_t k = from;
+    while (k < result.trajectory.size() &&
+           !(result.trajectory[k].q.size() == last.size() && (result.trajectory[k].q - last).cwiseAbs().maxCoeff() <= 1e-9))
+      ++k;
+    if (k == result.trajectory.size())
+      k = result.trajectory.size() - 1;  // not found (cannot happen for core's trajectories): to the end
+    ends.push_back(result.trajectory[k].t);
+    from = k;
+  }
+  return ends;
+}
+
+QString segmentAt(const PathResult& result, const std::vector<double>& endTimes, double t)
+{
+  for (std::size_t i = 0; i < endTimes.size() && i < result.segments.size(); ++i)
+    if (t <= endTimes[i])
+      return QString::fromStdString(result.segments[i].name);
+  return result.segments.empty() || endTimes.empty() ? QString() : QString::fromStdString(result.segments.back().name);
+}
+
+PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QWidget* parent)
+  : QWidget(parent), doc_(doc), view_(view), planner_(planner)
+{
+  auto* layout = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  algorithm_ = new QComboBox(this);
+  algorithm_->setObjectName("pathPlanner");
+  for (auto p : {PathRequest::Planner::PRM, PathRequest::Planner::LazyPRM, PathRequest::Planner::RRTConnect})
+    algorithm_->addItem(plannerName(p), static_cast<int>(p));
+  algorithm_->setToolTip("Planner of the approach segment when the straight line is blocked (the paper uses a PRM)");
+  timeLimit_ = new QDoubleSpinBox(this);
+  timeLimit_->setObjectName("pathTimeLimit");
+  timeLimit_->setRange(0.1, 600.0);
+  timeLimit_->setDecimals(1);
+  timeLimit_->setValue(5.0);
+  timeLimit_->setSuffix(" s");
+  form->addRow("Planner", algorithm_);
+  form->addRow("Time limit", timeLimit_);
+  layout->addLayout(form);
+  planButton_ = new QPushButton("Plan path", this);
+  planButton_->setObjectName("planPathButton");
+  planButton_->setToolTip("Plans the approach path (Sec. V) of the grasp selected in the planner panel, "
+                          "from the scene's initial posture");
+  layout->addWidget(planButton_);
+  status_ = new QLabel("Select a grasp in the planner panel, then plan its path.", this);
+  status_->setObjectName("pathStatus");
+  status_->setWordWrap(true);
+  layout->addWidget(status_);
+
+  slider_ = new QSlider(Qt::Horizontal, this);
+  slider_->setObjectName("pathTime");
+  slider_->setRange(0, 0);
+  layout->addWidget(slider_);
+  auto* controls = new QHBoxLayout;
+  playButton_ = new QPushButton("Play", this);
+  playButton_->setObjectName("pathPlay");
+  speed_ = new QComboBox(this);
+  speed_->setObjectName("pathSpeed");
+  for (double s : {0.25, 0.5, 1.0, 2.0, 4.0})
+    speed_->addItem(QString("%1x").arg(s), s);
+  speed_->setCurrentIndex(2);
+  timeLabel_ = new QLabel(this);
+  timeLabel_->setObjectName("pathTimeLabel");
+  controls->addWidget(playButton_);
+  controls->addWidget(new QLabel("Speed", this));
+  controls->addWidget(speed_);
+  controls->addWidget(timeLabel_, 1);
+  layout->addLayout(controls);
+  segmentLabel_ = new QLabel(this);
+  segmentLabel_->setObjectName("pathSegment");
+  layout->addWidget(segmentLabel_);
+  layout->addStretch(1);
+
+  timer_ = new QTimer(this);
+  timer_->setInterval(kFrameMs);
+  connect(timer_, &QTimer::timeout, this, &PathPlayer::tick);
+  connect(planButton_, &QPushButton::clicked, this, &PathPlayer::planPath);
+  connect(playButton_, &QPushButton::clicked, this, [this] { playing() ? pause() : play(); });
+  connect(slider_, &QSlider::valueChanged, this, [this](int v) {
+    if (!updating_)
+      setTime(static_cast<double>(v) / kSliderStepsPerSecond);
+  });
+  connect(planner_, &PlannerPanel::graspSelected, this, [this] { updateEnabled(); });
+  connect(planner_, &PlannerPanel::planFinished, this, [this] { clear(); });
+  connect(doc_, &Document::workspaceChanged, this, [this] { clear(); });
+  clear();
+}
+
+PathPlayer::~PathPlayer()
+{
+  if (worker_)
+    worker_->wait();  // the planner's time limit bounds this
+}
+
+double PathPlayer::duration() const
+{
+  return result_ && !result_->trajectory.empty() ? result_->trajectory.back().t : 0.0;
+}
+
+QString PathPlayer::segment() const
+{
+  return result_ ? segmentAt(*result_, ends_, t_) : QString();
+}
+
+bool PathPlayer::playing() const
+{
+  return timer_->isActive();
+}
+
+void PathPlayer::updateEnabled()
+{
+  planButton_->setEnabled(!worker_ && planner_->selectedGrasp() != nullptr);
+  const bool haveTrajectory = duration() > 0.0;
+  slider_->setEnabled(haveTrajectory && !worker_);
+  playButton_->setEnabled(haveTrajectory && !worker_);
+}
+
+void PathPlayer::clear()
+{
+  pause();
+  result_.reset();
+  ends_.clear();
+  t_ = 0.0;
+  {
+    QSignalBlocker block(slider_);
+    slider_->setRange(0, 0);
+  }
+  view_->scene().setRoadmap({}, {}, {});
+  segmentLabel_->clear();
+  timeLabel_->clear();
+  if (!worker_)
+    status_->setText("Select a grasp in the planner panel, then plan its path.");
+  updateEnabled();
+  view_->requestRender();
+}
+
+void PathPlayer::planPath()
+{
+  const Grasp* grasp = planner_->selectedGrasp();
+  if (worker_ || !grasp || !doc_->hasWorkspace())
+    return;
+  pause();
+  PathRequest request;
+  request.planner = static_cast<PathRequest::Planner>(algorithm_->currentData().toInt());
+  request.timeLimit = timeLimit_->value();
+  request.seed = planner_->seed();
+  // The worker gets its own copies, so edits in the window cannot race with it.
+  auto ws = std::make_shared<Workspace>(doc_->workspace());
+  auto g = std::make_shared<Grasp>(*grasp);
+  const Eigen::VectorXd start = ws->initialPosture;
+  status_->setText(QString("Planning the path (%1, at most %2 s)...").arg(algorithm_->currentText()).arg(request.timeLimit));
+  worker_ = QThread::create([this, ws, g, start, request] {
+    std::shared_ptr<PathResult> result;
+    QString error;
+    try
+    {
+      result = std::make_shared<PathResult>(planGraspPath(*ws, *g, start, request));
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+    }
+    QMetaObject::invokeMethod(this, [this, result, error] { onFinished(result, error); }, Qt::QueuedConnection);
+  });
+  updateEnabled();
+  worker_->start();
+}
+
+void PathPlayer::onFinished(std::shared_ptr<PathResult> result, QString error)
+{
+  if (worker_)
+  {
+    worker_->wait();
+    worker_->deleteLater();
+    worker_ = nullptr;
+  }
+  clear();
+  if (!result)
+  {
+    status_->setText("Path planning failed: " + error);
+    updateEnabled();
+    emit failed("Path planning failed", error);
+    emit pathFinished(false);
+    return;
+  }
+  result_ = result;
+  const Workspace& ws = doc_->workspace();
+  const PathStats& st = result_->stats;
+  QString text = QString("%1 (%2)").arg(pathStatusName(result_->status), QString::fromStdString(result_->planner));
+  if (!result_->found())
+    text += ": " + QString::fromStdString(result_->reason);
+  else
+    text += QString(": %1 trajectory points, %2 s").arg(result_->trajectory.size()).arg(duration(), 0, 'f', 2);
+  text += QString("\nroadmap %1 vertices, %2 edges; %3 ms").arg(st.roadmapVertices).arg(st.roadmapEdges).arg(st.totalMs, 0, 'f', 0);
+  status_->setText(text);
+
+  // The roadmap's palm positions and edges, and the palm's path along the trajectory.
+  std::vector<Eigen::Vector3d> palmPath;
+  if (ws.hand && ws.hand->palmLinkIndex >= 0)
+    for (const TrajectoryPoint& p : result_->trajectory)
+      palmPath.push_back(linkPose(*ws.robot, p.q, ws.hand->palmLinkIndex).translation());
+  view_->scene().setRoadmap(result_->roadmap.palmPositions, result_->roadmap.edges, palmPath);
+  ends_ = segmentEndTimes(*result_);
+  {
+    QSignalBlocker block(slider_);
+    slider_->setRange(0, static_cast<int>(std::ceil(duration() * kSliderStepsPerSecond)));
+  }
+  updateEnabled();
+  if (result_->found())
+    setTime(0.0);
+  view_->render();
+  emit pathFinished(result_->found());
+}
+
+void PathPlayer::setTime(double t)
+{
+  if (!result_ || result_->trajectory.empty())
+    return;
+  t_ = std::clamp(t, 0.0, duration());
+  {
+    updating_ = true;
+    slider_->setValue(static_cast<int>(std::lround(t_ * kSliderStepsPerSecond)));
+    updating_ = false;
+  }
+  doc_->setPosture(trajectoryPostureAt(result_->trajectory, t_));  // a view, not an edit
+  const QString seg = segment();
+  int index = 0;
+  for (std::size_t i = 0; i < result_->segments.size(); ++i)
+    if (QString::fromStdString(result_->segments[i].name) == seg)
+      index = static_cast<int>(i);
+  segmentLabel_->setText(QString("Segment %1 of %2: %3").arg(index + 1).arg(result_->segments.size()).arg(seg));
+  timeLabel_->setText(QString("%1 / %2 s").arg(t_, 0, 'f', 2).arg(duration(), 0, 'f', 2));
+}
+
+void PathPlayer::play()
+{
+  if (duration() <= 0.0)
+    return;
+  if (t_ >= duration())
+    setTime(0.0);
+  clock_.start();
+  timer_->start();
+  playButton_->setText("Pause");
+}
+
+void PathPlayer::pause()
+{
+  timer_->stop();
+  playButton_->setText("Play");
+}
+
+void PathPlayer::tick()
+{
+  // Real time times the speed, whatever the frame rate.
+  const double dt = clock_.restart() / 1000.0 * speed_->currentData().toDouble();
+  setTime(t_ + dt);
+  if (t_ >= duration())
+    pause();
+}
+
+}  // namespace graspbox::ui
