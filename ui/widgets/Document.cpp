@@ -47,12 +47,17 @@ void Document::reload()
     applyPosture(q);
 }
 
-void Document::loadObject(const QString& file)
+void Document::loadObject(const QString& file, std::optional<double> mass, std::optional<double> unitScale)
 {
-  ObjectModel object = graspbox::loadObject(file.toStdString());
+  ObjectLoadOptions options;
+  options.mass = mass;
+  options.unitScale = unitScale;
+  ObjectModel object = graspbox::loadObject(file.toStdString(), options);
   ws_.object = std::move(object);
   ws_.objectFile = file.toStdString();
   request_.objectFile = ws_.objectFile;
+  request_.mass = mass;
+  request_.unitScale = unitScale;
   emit workspaceChanged();
 }
 
@@ -83,6 +88,13 @@ void Document::moveJoint(int v, double value)
     return;
   const std::string name = ws_.robot->joint(ws_.robot->variableJoint(v)).name;
   undo_->push(new PostureCommand(this, q_, q, v, QString("Move %1").arg(QString::fromStdString(name))));
+}
+
+void Document::commitPosture(const Eigen::VectorXd& before, const QString& text)
+{
+  if (!ws_.robot || before.size() != q_.size() || before == q_)
+    return;
+  undo_->push(new PostureCommand(this, before, q_, -1, text));
 }
 
 void Document::setSelectedStyle(int index)

@@ -4,6 +4,7 @@
 // signals; they never own models. Edits of the hand description are validated by core
 // (resolveHandDescription) before they reach the stack.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <QObject>
@@ -42,8 +43,13 @@ public:
   /// file changed on disk; the posture is kept when the robot has the same joints. Throws like
   /// load().
   void reload();
-  /// Replaces only the object. Throws on failure, keeping the current one.
-  void loadObject(const QString& file);
+  /// Replaces only the object; `mass` (kg) and `unitScale` (mesh units -> m) override the file's
+  /// (WorkspaceRequest mass, unitScale) and are kept for reload(). Throws on failure, keeping the
+  /// current one.
+  void loadObject(const QString& file, std::optional<double> mass = {}, std::optional<double> unitScale = {});
+  /// The mass and unit scale the object was loaded with (none: the files').
+  std::optional<double> objectMass() const { return request_.mass; }
+  std::optional<double> objectUnitScale() const { return request_.unitScale; }
 
   /// Shows posture q (clamped to the limits, mimic joints derived) without recording an edit: for
   /// views of planner results (grasps, stepper events).
@@ -51,6 +57,10 @@ public:
   /// The user moves joint variable v to `value` (rad or m): clamped, mimic joints derived, pushed
   /// on the undo stack; consecutive moves of the same joint merge into one command.
   void moveJoint(int variable, double value);
+  /// Records the move from posture `before` to the current one (e.g. the end of a drag of the palm
+  /// target, shown with setPosture while it went on) as one undoable edit named `text`; it never
+  /// merges with another. No-op when the posture is `before`.
+  void commitPosture(const Eigen::VectorXd& before, const QString& text);
 
   /// The style the editors work on (index into hand()->styles), -1 when none.
   int selectedStyle() const { return selected_; }

@@ -33,6 +33,7 @@
 #include "util/Version.h"
 #include "widgets/Document.h"
 #include "widgets/FileKind.h"
+#include "widgets/ObjectUnitsDialog.h"
 #include "widgets/PathPlayer.h"
 #include "widgets/PickInfo.h"
 #include "widgets/PlannerPanel.h"
@@ -86,6 +87,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   tabifyDockWidget(plannerDock, pathDock);
   plannerDock->raise();
   connect(path_, &PathPlayer::failed, this, &MainWindow::showError);
+  connect(posture_, &PosturePanel::palmTargetToggled, view_, &SceneView::setPalmTargetEnabled);
 
   auto* info = new QLabel("Click a link, the object, an OCP or a GRC in the view.", this);
   info->setObjectName("pickInfo");
@@ -318,9 +320,22 @@ bool MainWindow::openRobot(const QString& urdf, const QString& handFile)
 
 bool MainWindow::openObject(const QString& file)
 {
+  if (!meshNeedsUnits(file))
+    return loadObjectFile(file, std::nullopt, std::nullopt);
+  ObjectUnitsDialog dialog(file, this);
+  if (dialog.exec() != QDialog::Accepted)
+  {
+    statusBar()->showMessage("Object not opened: " + file, 5000);
+    return false;
+  }
+  return loadObjectFile(file, dialog.mass(), dialog.unitScale());
+}
+
+bool MainWindow::loadObjectFile(const QString& file, std::optional<double> mass, std::optional<double> unitScale)
+{
   try
   {
-    doc_->loadObject(file);
+    doc_->loadObject(file, mass, unitScale);
   }
   catch (const std::exception& e)
   {
@@ -486,7 +501,7 @@ void MainWindow::onFilesChanged()
   if (onlyObject)
   {
     // The hand edits are not affected: reload the object alone.
-    if (openObject(object))
+    if (loadObjectFile(object, doc_->objectMass(), doc_->objectUnitScale()))
       statusBar()->showMessage(names + " changed on disk: reloaded", 10000);
     return;
   }

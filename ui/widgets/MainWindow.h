@@ -6,6 +6,7 @@
 // there are unsaved styles) and opens files dropped on it by their kind.
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <QByteArray>
 #include <QMainWindow>
@@ -47,6 +48,8 @@ public:
   /// Loads the built-in default scene, or a scene file; shows a dialog on failure.
   bool openScene(const QString& file = {});
   bool openRobot(const QString& urdf, const QString& handFile = {});
+  /// Opens an object file; for a plain mesh without a sidecar it first asks for the mass and the
+  /// unit (ObjectUnitsDialog), and Cancel keeps the current object (returns false).
   bool openObject(const QString& file);
   /// Opens a file by its kind (fileKind): scene, robot URDF, hand file (with the robot it names)
   /// or object. Shows a dialog and returns false for a file Graspbox does not open.
@@ -84,6 +87,8 @@ private:
   /// Handles the files that changed on disk since the last call.
   void onFilesChanged();
   void showError(const QString& title, const QString& message);
+  /// Loads the object with these overrides (shows a dialog on failure).
+  bool loadObjectFile(const QString& file, std::optional<double> mass, std::optional<double> unitScale);
   void rememberFile(const QString& file);
   void updateRecentMenu();
 

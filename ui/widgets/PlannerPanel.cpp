@@ -121,6 +121,7 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   layout->addWidget(eventLabel_);
   plot_ = new EllipsoidPlot(this);
   plot_->setObjectName("ellipsoidPlot");
+  plot_->setTrace({}, deltaF_);
   layout->addWidget(plot_, 1);
   summary_ = new QPlainTextEdit(this);
   summary_->setReadOnly(true);

@@ -73,7 +73,7 @@ private:
   QSlider* stepper_;
   QLabel* eventLabel_;
   EllipsoidPlot* plot_;  ///< n - f per ellipsoid test, δ_f marked
-  double deltaF_ = 0.0;  ///< δ_f of the last plan
+  double deltaF_ = ClosureParameters{}.delta_f;  ///< δ_f of the last plan
   QPlainTextEdit* summary_;
   QThread* worker_ = nullptr;
   std::shared_ptr<std::atomic<bool>> cancelFlag_;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
@@ -29,6 +30,12 @@ PosturePanel::PosturePanel(Document* doc, QWidget* parent) : QWidget(parent), do
   rows_ = new QVBoxLayout(content_);
   scroll->setWidget(content_);
   outer->addWidget(scroll);
+  auto* target = new QCheckBox("Palm target (drag it in the view: the arm follows by IK)", this);
+  target->setObjectName("palmTargetCheck");
+  target->setToolTip("A box at the palm: drag its centre handle (or anywhere with the middle button) to move it, "
+                     "a face to turn it; the arm joints follow through core's IK. Red: out of reach.");
+  outer->addWidget(target);
+  connect(target, &QCheckBox::toggled, this, &PosturePanel::palmTargetToggled);
   applyButton_ = new QPushButton("Apply as reference posture of the selected style", this);
   applyButton_->setObjectName("applyPostureButton");
   applyButton_->setEnabled(false);

@@ -12,6 +12,7 @@ class QDoubleSpinBox;
 class QVBoxLayout;
 class QLabel;
 class QPushButton;
+class QCheckBox;
 
 namespace graspbox::ui {
 
@@ -25,6 +26,10 @@ public:
   /// The slider of variable v (nullptr when out of range), for tests and shortcuts.
   QSlider* slider(int variable) const;
   QDoubleSpinBox* spinBox(int variable) const;
+
+signals:
+  /// The "Palm target" box was checked or unchecked: show or hide the IK target in the view.
+  void palmTargetToggled(bool on);
 
 private:
   void rebuild();

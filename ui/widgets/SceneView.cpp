@@ -9,9 +9,11 @@
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
+#include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
 #include "scene/GrcBoxWidget.h"
+#include "scene/PalmTargetWidget.h"
 #include "scene/WindowCapture.h"
 #include "scene/WorkspaceScene.h"
 #include "widgets/Document.h"
@@ -32,7 +34,8 @@ Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R)
 }  // namespace
 
 SceneView::SceneView(Document* doc, QWidget* parent)
-  : QWidget(parent), doc_(doc), scene_(std::make_unique<GraspScene>()), box_(std::make_unique<GrcBoxWidget>())
+  : QWidget(parent), doc_(doc), scene_(std::make_unique<GraspScene>()), box_(std::make_unique<GrcBoxWidget>()),
+    target_(std::make_unique<PalmTargetWidget>())
 {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -42,6 +45,10 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   scene_->attachTo(window);
   layout->addWidget(widget_);
   box_->attach(widget_->interactor(), scene_->renderer());
+  target_->attach(widget_->interactor(), scene_->renderer());
+  target_->setCallbacks([this](const Eigen::Isometry3d&) { dragStart_ = doc_->posture(); },
+    [this](const Eigen::Isometry3d& pose) { onPalmTargetMoved(pose); },
+    [this](const Eigen::Isometry3d& pose) { onPalmTargetEnded(pose); });
   widget_->installEventFilter(this);
   box_->setCallback([this](const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges) { onWidgetMoved(pose, edges); });
   connect(doc_, &Document::workspaceChanged, this, &SceneView::onWorkspaceChanged);
@@ -71,6 +78,7 @@ void SceneView::onWorkspaceChanged()
   }
   scene_->setContacts({});
   showSelectedGrc();
+  placePalmTarget();
   scene_->setCamera(CameraPreset::Iso);
   render();
 }
@@ -79,6 +87,7 @@ void SceneView::onPostureChanged()
 {
   showPosture(*scene_, doc_->workspace(), doc_->posture());
   showSelectedGrc();
+  placePalmTarget();
   requestRender();
 }
 
@@ -130,6 +139,77 @@ void SceneView::onWidgetMoved(const Eigen::Isometry3d& pose, const Eigen::Vector
   }
 }
 
+void SceneView::setPalmTargetEnabled(bool enabled)
+{
+  targetWanted_ = enabled;
+  placePalmTarget();
+  render();
+}
+
+void SceneView::placePalmTarget()
+{
+  const HandDescription* hand = doc_->hand();
+  const bool usable = targetWanted_ && hand && hand->palmLinkIndex >= 0 && doc_->hasWorkspace() &&
+                      doc_->posture().size() == doc_->workspace().robot->dof();
+  if (!usable)
+  {
+    target_->setEnabled(false);
+    return;
+  }
+  if (!target_->interacting())
+  {
+    target_->setPose(linkPose(*doc_->workspace().robot, doc_->posture(), hand->palmLinkIndex));
+    target_->setUnreachable(false);
+  }
+  target_->setEnabled(true);
+}
+
+void SceneView::onPalmTargetMoved(const Eigen::Isometry3d& pose)
+{
+  const HandDescription* hand = doc_->hand();
+  if (!hand || hand->palmLinkIndex < 0 || !doc_->hasWorkspace())
+    return;
+  const RobotModel& robot = *doc_->workspace().robot;
+  IkRequest request;
+  request.tipLink = hand->palmLinkIndex;
+  request.target = pose;
+  for (int v : hand->arm.variables)
+    if (!robot.joint(robot.variableJoint(v)).isMimic())
+      request.variables.push_back(v);
+  // From the posture shown, without random restarts: the arm follows the drag continuously.
+  request.restarts = 0;
+  request.maxIterations = 200;
+  Random rng(1);
+  const IkResult ik = solveIk(robot, doc_->posture(), request, rng);
+  const bool wasUnreachable = target_->unreachable();
+  target_->setUnreachable(!ik.success);
+  if (!ik.success)
+  {
+    if (!wasUnreachable)  // once per failure, not for every move of the mouse
+      emit message(QString("Palm target out of reach: the arm IK failed (%1 mm, %2 deg off); the posture stays")
+                   .arg(ik.positionError * 1000, 0, 'f', 1)
+                   .arg(ik.orientationError * 180 / M_PI, 0, 'f', 1));
+    requestRender();
+    return;
+  }
+  doc_->setPosture(ik.q);  // shown during the drag; recorded as one edit when it ends
+}
+
+void SceneView::onPalmTargetEnded(const Eigen::Isometry3d& pose)
+{
+  const bool failed = target_->unreachable();
+  doc_->commitPosture(dragStart_, "Move palm target (IK)");
+  if (failed)
+  {
+    // Leave the target where the user wanted it, in red, until the posture changes.
+    target_->setPose(pose);
+    target_->setUnreachable(true);
+  }
+  else
+    placePalmTarget();
+  requestRender();
+}
+
 bool SceneView::eventFilter(QObject* watched, QEvent* event)
 {
   if (watched == widget_)
@@ -145,7 +225,8 @@ bool SceneView::eventFilter(QObject* watched, QEvent* event)
       auto* e = static_cast<QMouseEvent*>(event);
       pressed_ = false;
       // A click, not the end of an orbit or a widget drag.
-      if (e->button() == Qt::LeftButton && (e->pos() - pressPos_).manhattanLength() <= 3 && !box_->interacting())
+      if (e->button() == Qt::LeftButton && (e->pos() - pressPos_).manhattanLength() <= 3 && !box_->interacting() &&
+          !target_->interacting())
         pickAt(e->pos());
     }
   }

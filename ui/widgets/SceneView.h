@@ -2,7 +2,7 @@
 // The 3-D view: a QVTKOpenGLNativeWidget showing a GraspScene that follows the Document. The
 // selected grasp style's GRC is drawn on the palm with a box widget that moves and resizes it; the
 // widget's changes go to the Document as undoable edits (palm frame), and the Document's changes
-// move the widget. A click (press and release without a drag) picks what is under the mouse.
+// move the widget. A palm target (PalmTargetWidget) moves the arm through core's IK. A click (press and release without a drag) picks what is under the mouse.
 #include <memory>
 
 #include <QWidget>
@@ -18,6 +18,7 @@ class Document;
 class GraspScene;
 struct PickResult;
 class GrcBoxWidget;
+class PalmTargetWidget;
 enum class CameraPreset;
 enum class Layer;
 
@@ -31,6 +32,13 @@ public:
   GraspScene& scene() { return *scene_; }
   /// The box widget over the selected style's GRC (world frame).
   GrcBoxWidget& grcWidget() { return *box_; }
+  /// The palm target (world frame): dragging it moves the arm through core's IK (solveIk with the
+  /// hand's arm joints, seeded from the current posture); one drag is one undoable edit. When the
+  /// IK fails the target turns red, message() says so and the posture stays.
+  PalmTargetWidget& palmTarget() { return *target_; }
+  /// Shows the palm target at the palm (needs a hand description), or hides it.
+  void setPalmTargetEnabled(bool enabled);
+  bool palmTargetEnabled() const { return targetWanted_; }
   void setCamera(CameraPreset preset);
   void setLayerVisible(Layer layer, bool visible);
   /// Renders the window's current frame into a PNG file.
@@ -67,10 +75,18 @@ private:
   void showSelectedGrc();
   /// The widget was dragged to world `pose` with `edges`: the GRC edit in the palm frame.
   void onWidgetMoved(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges);
+  /// Puts the palm target on the palm at the current posture (not during its drag).
+  void placePalmTarget();
+  /// The palm target was dragged to world `pose`: the arm IK, the posture shown when it succeeds.
+  void onPalmTargetMoved(const Eigen::Isometry3d& pose);
+  void onPalmTargetEnded(const Eigen::Isometry3d& pose);
 
   Document* doc_;
   std::unique_ptr<GraspScene> scene_;
   std::unique_ptr<GrcBoxWidget> box_;
+  std::unique_ptr<PalmTargetWidget> target_;
+  bool targetWanted_ = false;
+  Eigen::VectorXd dragStart_;  ///< the posture when the palm-target drag began
   QVTKOpenGLNativeWidget* widget_ = nullptr;
   QPoint pressPos_;
   bool renderPending_ = false;

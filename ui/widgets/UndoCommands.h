@@ -16,7 +16,7 @@ namespace graspbox::ui
 class Document;
 
 /// Moves the robot from posture `before` to `after`; merges with the next move of the same joint
-/// variable.
+/// variable. A negative variable (a move of several joints, e.g. a palm-target drag) never merges.
 class PostureCommand : public QUndoCommand
 {
 public:
