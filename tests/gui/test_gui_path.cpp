@@ -6,6 +6,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPushButton>
@@ -138,6 +139,8 @@ private slots:
     QVERIFY((w->document()->posture() - w->plannerPanel()->selectedGrasp()->q).cwiseAbs().maxCoeff() < 1e-6);
     // Showing the path is not an edit.
     QCOMPARE(w->document()->undoStack()->count(), undoBefore);
+    w->findChild<QDockWidget*>("pathDock")->raise();
+    QTest::qWait(50);
     QVERIFY(w->grab().save(shot("path_end.png")));
   }
 
@@ -172,6 +175,7 @@ private slots:
     QCOMPARE(r->roadmap.palmPositions.size(), r->roadmap.vertices.size());
     w->sceneView()->setLayerVisible(Layer::Roadmap, true);
     player->setTime(player->duration() / 2);
+    QTest::qWait(50);
     QVERIFY(w->grab().save(shot("path_roadmap.png")));
     // A new grasp plan drops the path and its roadmap.
     PlannerPanel* p = w->plannerPanel();

@@ -143,15 +143,18 @@ PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QW
       setTime(static_cast<double>(v) / kSliderStepsPerSecond);
   });
   connect(planner_, &PlannerPanel::graspSelected, this, [this] { updateEnabled(); });
-  connect(planner_, &PlannerPanel::planFinished, this, [this] { clear(); });
-  connect(doc_, &Document::workspaceChanged, this, [this] { clear(); });
+  connect(planner_, &PlannerPanel::planFinished, this, &PathPlayer::invalidate);
+  connect(doc_, &Document::workspaceChanged, this, &PathPlayer::invalidate);
   clear();
 }
 
 PathPlayer::~PathPlayer()
 {
   if (worker_)
+  {
     worker_->wait();  // the planner's time limit bounds this
+    delete worker_;
+  }
 }
 
 double PathPlayer::duration() const
@@ -196,6 +199,12 @@ void PathPlayer::clear()
   view_->requestRender();
 }
 
+void PathPlayer::invalidate()
+{
+  ++generation_;
+  clear();
+}
+
 void PathPlayer::planPath()
 {
   const Grasp* grasp = planner_->selectedGrasp();
@@ -211,7 +220,8 @@ void PathPlayer::planPath()
   auto g = std::make_shared<Grasp>(*grasp);
   const Eigen::VectorXd start = ws->initialPosture;
   status_->setText(QString("Planning the path (%1, at most %2 s)...").arg(algorithm_->currentText()).arg(request.timeLimit));
-  worker_ = QThread::create([this, ws, g, start, request] {
+  const int generation = generation_;
+  worker_ = QThread::create([this, ws, g, start, request, generation] {
     std::shared_ptr<PathResult> result;
     QString error;
     try
@@ -222,13 +232,14 @@ void PathPlayer::planPath()
     {
       error = e.what();
     }
-    QMetaObject::invokeMethod(this, [this, result, error] { onFinished(result, error); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+      this, [this, result, error, generation] { onFinished(result, error, generation); }, Qt::QueuedConnection);
   });
   updateEnabled();
   worker_->start();
 }
 
-void PathPlayer::onFinished(std::shared_ptr<PathResult> result, QString error)
+void PathPlayer::onFinished(std::shared_ptr<PathResult> result, QString error, int generation)
 {
   if (worker_)
   {
@@ -237,6 +248,13 @@ void PathPlayer::onFinished(std::shared_ptr<PathResult> result, QString error)
     worker_ = nullptr;
   }
   clear();
+  if (generation != generation_)
+  {
+    // Planned for a grasp (or workspace) that is no longer shown.
+    status_->setText("The path planned was for a grasp no longer shown: dropped.");
+    emit pathFinished(false);
+    return;
+  }
   if (!result)
   {
     status_->setText("Path planning failed: " + error);
@@ -285,12 +303,21 @@ void PathPlayer::setTime(double t)
     updating_ = false;
   }
   doc_->setPosture(trajectoryPostureAt(result_->trajectory, t_));  // a view, not an edit
-  const QString seg = segment();
-  int index = 0;
-  for (std::size_t i = 0; i < result_->segments.size(); ++i)
-    if (QString::fromStdString(result_->segments[i].name) == seg)
-      index = static_cast<int>(i);
-  segmentLabel_->setText(QString("Segment %1 of %2: %3").arg(index + 1).arg(result_->segments.size()).arg(seg));
+  // The segment shown: the first whose end is at or after t (segmentAt).
+  int index = static_cast<int>(ends_.size()) - 1;
+  for (int i = 0; i < static_cast<int>(ends_.size()); ++i)
+    if (t_ <= ends_[i])
+    {
+      index = i;
+      break;
+    }
+  if (index >= 0 && index < static_cast<int>(result_->segments.size()))
+    segmentLabel_->setText(QString("Segment %1 of %2: %3 (%4 - %5 s)")
+                             .arg(index + 1)
+                             .arg(result_->segments.size())
+                             .arg(QString::fromStdString(result_->segments[index].name))
+                             .arg(index > 0 ? ends_[index - 1] : 0.0, 0, 'f', 2)
+                             .arg(ends_[index], 0, 'f', 2));
   timeLabel_->setText(QString("%1 / %2 s").arg(t_, 0, 'f', 2).arg(duration(), 0, 'f', 2));
 }
 

@@ -77,8 +77,11 @@ signals:
   void failed(const QString& title, const QString& message);
 
 private:
-  void onFinished(std::shared_ptr<PathResult> result, QString error);
+  void onFinished(std::shared_ptr<PathResult> result, QString error, int generation);
+  /// Drops the path shown (roadmap, slider, labels).
   void clear();
+  /// clear(), and a path still being planned will be dropped when it arrives (its grasp is gone).
+  void invalidate();
   void updateEnabled();
   void tick();
 
@@ -101,6 +104,7 @@ private:
   std::vector<double> ends_;
   double t_ = 0.0;
   bool updating_ = false;
+  int generation_ = 0;  ///< counts invalidate(): a worker's result of an older one is dropped
 };
 
 }  // namespace graspbox::ui
