@@ -11,6 +11,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QMouseEvent>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -20,6 +21,7 @@
 #include <QtTest>
 
 #include "model/Kinematics.h"
+#include "scene/GraspScene.h"
 #include "scene/PalmTargetWidget.h"
 #include "widgets/Document.h"
 #include "widgets/MainWindow.h"
@@ -187,6 +189,48 @@ private slots:
     QVERIFY((palm().translation() - start.translation()).norm() < 1e-4);
     QTest::qWait(50);  // the deferred redraw
     QVERIFY(w->grab().save(shot("palm_target.png")));
+  }
+
+  void aMouseDragOfTheCentreHandleMovesThePalm()
+  {
+    // The path a user takes: press on the target's centre handle in the view, move, release.
+    Document* d = w->document();
+    const int count = d->undoStack()->count();
+    const Eigen::Isometry3d start = palm();
+    GraspScene& scene = w->sceneView()->scene();
+    // A close view of the palm, from the front left and above.
+    scene.setCamera(start.translation() + Eigen::Vector3d(0.5, 0.3, 0.3), start.translation(), Eigen::Vector3d::UnitZ(), 30.0);
+    w->sceneView()->render();
+    QTest::qWait(50);
+    QWidget* vtk = w->sceneView()->vtkWidget();
+    const double ratio = vtk->devicePixelRatioF();
+    auto toQt = [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector2d dpt = scene.worldToDisplay(p);
+      return QPoint(static_cast<int>(std::lround(dpt.x() / ratio)), static_cast<int>(std::lround(vtk->height() - 1 - dpt.y() / ratio)));
+    };
+    const QPoint from = toQt(start.translation());
+    auto send = [&](QEvent::Type type, const QPoint& pos, Qt::MouseButtons buttons) {
+      QMouseEvent e(type, pos, vtk->mapToGlobal(pos), Qt::LeftButton, buttons, Qt::NoModifier);
+      QApplication::sendEvent(vtk, &e);
+    };
+    send(QEvent::MouseButtonPress, from, Qt::LeftButton);
+    for (int i = 1; i <= 10; ++i)
+      send(QEvent::MouseMove, from + QPoint(0, -2 * i), Qt::LeftButton);  // 20 px up
+    send(QEvent::MouseButtonRelease, from + QPoint(0, -20), Qt::NoButton);
+    QTest::qWait(20);
+    const Eigen::Isometry3d reached = palm();
+    PalmTargetWidget& target = w->sceneView()->palmTarget();
+    QVERIFY(!target.unreachable());
+    // The palm went up with the target (20 px is some millimetres here), kept its orientation, and
+    // sits on the target within the IK tolerance.
+    QVERIFY2(reached.translation().z() - start.translation().z() > 0.002,
+      qPrintable(QString::number(reached.translation().z() - start.translation().z())));
+    QVERIFY(angleBetween(reached.linear(), start.linear()) < 2e-3);
+    QVERIFY((target.pose().translation() - reached.translation()).norm() < 1e-4);
+    QCOMPARE(d->undoStack()->count(), count + 1);
+    QVERIFY(w->grab().save(shot("palm_target_drag.png")));
+    d->undoStack()->undo();
+    w->sceneView()->setCamera(CameraPreset::Iso);
   }
 
   void anUnreachableTargetTurnsRedAndThePostureStays()

@@ -23,7 +23,7 @@ public:
   using Callback = std::function<void(const Eigen::Isometry3d& pose)>;
 
   /// A widget not attached to any window yet, disabled; `size` is the box's edge (m).
-  explicit PalmTargetWidget(double size = 0.04);
+  explicit PalmTargetWidget(double size = 0.07);
   /// Disables the widget (removing it from its window).
   ~PalmTargetWidget();
   PalmTargetWidget(const PalmTargetWidget&) = delete;
