@@ -1,7 +1,13 @@
 // The planner's results as a user inspects them: the path player (plan the approach path of the
 // selected grasp, scrub and play its trajectory, roadmap and palm path in the view) and the plot of
 // the ellipsoid value n - f of the search stepper. Needs an X display (Xvfb in CI).
-#include <cstdlib>
+#include "scene/GraspScene.h"
+#include "widgets/Document.h"
+#include "widgets/EllipsoidPlot.h"
+#include "widgets/MainWindow.h"
+#include "widgets/PathPlayer.h"
+#include "widgets/PlannerPanel.h"
+#include "widgets/SceneView.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -19,13 +25,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QtTest>
 
-#include "scene/GraspScene.h"
-#include "widgets/Document.h"
-#include "widgets/EllipsoidPlot.h"
-#include "widgets/MainWindow.h"
-#include "widgets/PathPlayer.h"
-#include "widgets/PlannerPanel.h"
-#include "widgets/SceneView.h"
+#include <cstdlib>
 
 using namespace graspbox;
 using namespace graspbox::ui;
@@ -116,14 +116,16 @@ private slots:
     auto* slider = player->findChild<QSlider*>("pathTime");
     slider->setValue(slider->maximum() / 3);
     QVERIFY(std::abs(player->time() - slider->value() / 1000.0) < 1e-12);
-    QVERIFY((w->document()->posture() - trajectoryPostureAt(traj, player->time())).cwiseAbs().maxCoeff() < 1e-9);
+    QVERIFY(
+      (w->document()->posture() - trajectoryPostureAt(traj, player->time())).cwiseAbs().maxCoeff() <
+      1e-9);
     // Segment names: at a point inside each segment (its second waypoint) the label names it.
     QCOMPARE(r->segments.size(), std::size_t(3));
     QCOMPARE(r->segments[0].name, std::string("approach"));
     player->setTime(0.0);
     QCOMPARE(player->segment(), QString("approach"));
     QVERIFY(player->findChild<QLabel*>("pathSegment")->text().contains("approach"));
-    for (int s : {1, 2})
+    for (int s : { 1, 2 })
     {
       const PathSegment& seg = r->segments[s];
       QVERIFY(seg.waypoints.size() >= 2);
@@ -131,12 +133,16 @@ private slots:
       QVERIFY(i > 0);
       player->setTime(traj[i].t);
       QCOMPARE(player->segment(), QString::fromStdString(seg.name));
-      QVERIFY(player->findChild<QLabel*>("pathSegment")->text().contains(QString::fromStdString(seg.name)));
+      QVERIFY(player->findChild<QLabel*>("pathSegment")
+                ->text()
+                .contains(QString::fromStdString(seg.name)));
     }
     player->setTime(player->duration());
     QCOMPARE(player->segment(), QString("close"));
     // The end is the grasp's final posture.
-    QVERIFY((w->document()->posture() - w->plannerPanel()->selectedGrasp()->q).cwiseAbs().maxCoeff() < 1e-6);
+    QVERIFY(
+      (w->document()->posture() - w->plannerPanel()->selectedGrasp()->q).cwiseAbs().maxCoeff() <
+      1e-6);
     // Showing the path is not an edit.
     QCOMPARE(w->document()->undoStack()->count(), undoBefore);
     w->findChild<QDockWidget*>("pathDock")->raise();
@@ -148,14 +154,16 @@ private slots:
   {
     PathPlayer* player = w->pathPlayer();
     QVERIFY(player->result() && player->result()->found());
-    player->findChild<QComboBox*>("pathSpeed")->setCurrentIndex(4);  // 4x
+    player->findChild<QComboBox*>("pathSpeed")->setCurrentIndex(4); // 4x
     player->setTime(0.0);
     player->findChild<QPushButton*>("pathPlay")->click();
     QVERIFY(player->playing());
     QCOMPARE(player->findChild<QPushButton*>("pathPlay")->text(), QString("Pause"));
     QTRY_VERIFY_WITH_TIMEOUT(!player->playing(), 120000);
     QCOMPARE(player->time(), player->duration());
-    QVERIFY((w->document()->posture() - player->result()->trajectory.back().q).cwiseAbs().maxCoeff() < 1e-9);
+    QVERIFY(
+      (w->document()->posture() - player->result()->trajectory.back().q).cwiseAbs().maxCoeff() <
+      1e-9);
     // Pause in the middle stops there.
     player->setTime(0.0);
     player->play();

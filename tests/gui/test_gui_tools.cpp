@@ -1,8 +1,14 @@
 // The editing tools of the posture editor and the File menu: the palm target (a VTK widget that
 // moves the arm through core's IK, one undo step per drag, red when out of reach) and the mass and
 // unit asked for a plain mesh without a sidecar. Needs an X display (Xvfb in CI).
-#include <cstdlib>
-#include <memory>
+#include "model/Kinematics.h"
+#include "scene/GraspScene.h"
+#include "scene/PalmTargetWidget.h"
+#include "widgets/Document.h"
+#include "widgets/MainWindow.h"
+#include "widgets/ObjectUnitsDialog.h"
+#include "widgets/PosturePanel.h"
+#include "widgets/SceneView.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -20,19 +26,14 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QtTest>
 
-#include "model/Kinematics.h"
-#include "scene/GraspScene.h"
-#include "scene/PalmTargetWidget.h"
-#include "widgets/Document.h"
-#include "widgets/MainWindow.h"
-#include "widgets/ObjectUnitsDialog.h"
-#include "widgets/PosturePanel.h"
-#include "widgets/SceneView.h"
+#include <cstdlib>
+#include <memory>
 
 using namespace graspbox;
 using namespace graspbox::ui;
 
-namespace {
+namespace
+{
 
 /// Angle (rad) of the rotation between two orientations.
 double angleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
@@ -46,10 +47,10 @@ void writeCube(const QString& file, double edge)
   QFile f(file);
   QVERIFY(f.open(QIODevice::WriteOnly));
   const double h = edge / 2;
-  const double v[8][3] = {{-h, -h, -h}, {h, -h, -h}, {h, h, -h}, {-h, h, -h}, {-h, -h, h}, {h, -h, h}, {h, h, h},
-    {-h, h, h}};
-  const int tri[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4}, {2, 3, 7}, {2, 7, 6},
-    {1, 2, 6}, {1, 6, 5}, {0, 4, 7}, {0, 7, 3}};
+  const double v[8][3] = { { -h, -h, -h }, { h, -h, -h }, { h, h, -h }, { -h, h, -h },
+    { -h, -h, h }, { h, -h, h }, { h, h, h }, { -h, h, h } };
+  const int tri[12][3] = { { 0, 2, 1 }, { 0, 3, 2 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5 },
+    { 0, 5, 4 }, { 2, 3, 7 }, { 2, 7, 6 }, { 1, 2, 6 }, { 1, 6, 5 }, { 0, 4, 7 }, { 0, 7, 3 } };
   QString s = "solid cube\n";
   for (const auto& t : tri)
   {
@@ -70,26 +71,28 @@ std::shared_ptr<bool> answerUnits(double mass, const QString& unit, bool ok)
   auto ticks = std::make_shared<int>(0);
   auto* timer = new QTimer(qApp);
   timer->setInterval(20);
-  QObject::connect(timer, &QTimer::timeout, [=] {
-    auto* d = qobject_cast<ObjectUnitsDialog*>(QApplication::activeModalWidget());
-    if (!d)
+  QObject::connect(timer, &QTimer::timeout,
+    [=]
     {
-      if (++*ticks > 250)
-        timer->deleteLater();
-      return;
-    }
-    *shown = true;
-    d->findChild<QDoubleSpinBox*>("objectMass")->setValue(mass);
-    auto* combo = d->findChild<QComboBox*>("objectUnit");
-    combo->setCurrentIndex(combo->findText(unit));
-    ok ? d->accept() : d->reject();
-    timer->deleteLater();
-  });
+      auto* d = qobject_cast<ObjectUnitsDialog*>(QApplication::activeModalWidget());
+      if (!d)
+      {
+        if (++*ticks > 250)
+          timer->deleteLater();
+        return;
+      }
+      *shown = true;
+      d->findChild<QDoubleSpinBox*>("objectMass")->setValue(mass);
+      auto* combo = d->findChild<QComboBox*>("objectUnit");
+      combo->setCurrentIndex(combo->findText(unit));
+      ok ? d->accept() : d->reject();
+      timer->deleteLater();
+    });
   timer->start();
   return shown;
 }
 
-}  // namespace
+} // namespace
 
 class GuiToolsTest : public QObject
 {
@@ -150,7 +153,7 @@ private slots:
     }
     const Eigen::Isometry3d goal = linkPose(robot, moved, d->hand()->palmLinkIndex);
     const Eigen::Isometry3d start = palm();
-    QVERIFY((goal.translation() - start.translation()).norm() > 0.01);  // a drag worth the name
+    QVERIFY((goal.translation() - start.translation()).norm() > 0.01); // a drag worth the name
     // The drag in small steps from the palm to the goal (position linear, orientation slerp).
     std::vector<Eigen::Isometry3d> steps;
     const int n = 10;
@@ -180,14 +183,15 @@ private slots:
     undo->undo();
     QVERIFY((d->posture() - before).cwiseAbs().maxCoeff() < 1e-12);
     // The target follows the palm back.
-    QVERIFY((w->sceneView()->palmTarget().pose().translation() - start.translation()).norm() < 1e-9);
+    QVERIFY(
+      (w->sceneView()->palmTarget().pose().translation() - start.translation()).norm() < 1e-9);
     undo->redo();
     QVERIFY((d->posture() - after).cwiseAbs().maxCoeff() < 1e-12);
     // A second drag is a second entry (drags do not merge).
-    target.interact({start});
+    target.interact({ start });
     QCOMPARE(undo->count(), count + 2);
     QVERIFY((palm().translation() - start.translation()).norm() < 1e-4);
-    QTest::qWait(50);  // the deferred redraw
+    QTest::qWait(50); // the deferred redraw
     QVERIFY(w->grab().save(shot("palm_target.png")));
   }
 
@@ -199,23 +203,27 @@ private slots:
     const Eigen::Isometry3d start = palm();
     GraspScene& scene = w->sceneView()->scene();
     // A close view of the palm, from the front left and above.
-    scene.setCamera(start.translation() + Eigen::Vector3d(0.5, 0.3, 0.3), start.translation(), Eigen::Vector3d::UnitZ(), 30.0);
+    scene.setCamera(start.translation() + Eigen::Vector3d(0.5, 0.3, 0.3), start.translation(),
+      Eigen::Vector3d::UnitZ(), 30.0);
     w->sceneView()->render();
     QTest::qWait(50);
     QWidget* vtk = w->sceneView()->vtkWidget();
     const double ratio = vtk->devicePixelRatioF();
-    auto toQt = [&](const Eigen::Vector3d& p) {
+    auto toQt = [&](const Eigen::Vector3d& p)
+    {
       const Eigen::Vector2d dpt = scene.worldToDisplay(p);
-      return QPoint(static_cast<int>(std::lround(dpt.x() / ratio)), static_cast<int>(std::lround(vtk->height() - 1 - dpt.y() / ratio)));
+      return QPoint(static_cast<int>(std::lround(dpt.x() / ratio)),
+        static_cast<int>(std::lround(vtk->height() - 1 - dpt.y() / ratio)));
     };
     const QPoint from = toQt(start.translation());
-    auto send = [&](QEvent::Type type, const QPoint& pos, Qt::MouseButtons buttons) {
+    auto send = [&](QEvent::Type type, const QPoint& pos, Qt::MouseButtons buttons)
+    {
       QMouseEvent e(type, pos, vtk->mapToGlobal(pos), Qt::LeftButton, buttons, Qt::NoModifier);
       QApplication::sendEvent(vtk, &e);
     };
     send(QEvent::MouseButtonPress, from, Qt::LeftButton);
     for (int i = 1; i <= 10; ++i)
-      send(QEvent::MouseMove, from + QPoint(0, -2 * i), Qt::LeftButton);  // 20 px up
+      send(QEvent::MouseMove, from + QPoint(0, -2 * i), Qt::LeftButton); // 20 px up
     send(QEvent::MouseButtonRelease, from + QPoint(0, -20), Qt::NoButton);
     QTest::qWait(20);
     const Eigen::Isometry3d reached = palm();
@@ -243,7 +251,7 @@ private slots:
     // Straight below the palm of the hanging, stretched arm: farther from the shoulder than the
     // arm is long.
     far.translation() += Eigen::Vector3d(0.0, 0.0, -0.3);
-    target.interact({far});
+    target.interact({ far });
     QVERIFY(target.unreachable());
     QVERIFY((d->posture() - before).cwiseAbs().maxCoeff() < 1e-12);
     QCOMPARE(d->undoStack()->count(), count);
@@ -263,7 +271,7 @@ private slots:
   {
     QTemporaryDir dir;
     const QString mesh = dir.filePath("cube.stl");
-    writeCube(mesh, 60.0);  // 60 mm
+    writeCube(mesh, 60.0); // 60 mm
     QVERIFY(meshNeedsUnits(mesh));
     auto shown = answerUnits(0.25, "mm", true);
     QVERIFY(w->openObject(mesh));
@@ -271,14 +279,17 @@ private slots:
     const ObjectModel& o = *w->document()->workspace().object;
     QCOMPARE(o.mass, 0.25);
     const Eigen::Vector3d size = o.mesh.bounds().sizes();
-    QVERIFY2((size - Eigen::Vector3d::Constant(0.06)).norm() < 1e-6, qPrintable(QString::number(size.x())));
+    QVERIFY2((size - Eigen::Vector3d::Constant(0.06)).norm() < 1e-6,
+      qPrintable(QString::number(size.x())));
     QCOMPARE(w->document()->objectMass().value_or(0.0), 0.25);
     QCOMPARE(w->document()->objectUnitScale().value_or(0.0), 0.001);
     // Inches.
     shown = answerUnits(1.5, "inch", true);
     QVERIFY(w->openObject(mesh));
     QVERIFY(*shown);
-    QVERIFY((w->document()->workspace().object->mesh.bounds().sizes() - Eigen::Vector3d::Constant(60 * 0.0254)).norm() < 1e-6);
+    QVERIFY((w->document()->workspace().object->mesh.bounds().sizes() -
+              Eigen::Vector3d::Constant(60 * 0.0254))
+              .norm() < 1e-6);
     QCOMPARE(w->document()->workspace().object->mass, 1.5);
   }
 
@@ -310,14 +321,15 @@ private slots:
     side.close();
     QVERIFY(!meshNeedsUnits(mesh));
     QVERIFY(!meshNeedsUnits(dir.filePath("box.object.yaml")));
-    auto shown = answerUnits(9.0, "cm", true);  // would change mass and size if a dialog came
+    auto shown = answerUnits(9.0, "cm", true); // would change mass and size if a dialog came
     QVERIFY(w->openObject(mesh));
     QVERIFY(!*shown);
     QCOMPARE(w->document()->workspace().object->mass, 0.2);
-    QVERIFY((w->document()->workspace().object->mesh.bounds().sizes() - Eigen::Vector3d::Constant(0.05)).norm() < 1e-6);
+    QVERIFY(
+      (w->document()->workspace().object->mesh.bounds().sizes() - Eigen::Vector3d::Constant(0.05))
+        .norm() < 1e-6);
     QVERIFY(!w->document()->objectMass());
   }
-
 
   void cleanupTestCase()
   {

@@ -1,5 +1,6 @@
 #include "scene/PalmTargetWidget.h"
 
+#include <Eigen/SVD>
 #include <vtkBoxRepresentation.h>
 #include <vtkBoxWidget2.h>
 #include <vtkCallbackCommand.h>
@@ -12,8 +13,6 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkTransform.h>
-
-#include <Eigen/SVD>
 
 namespace graspbox::ui
 {

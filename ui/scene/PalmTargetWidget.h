@@ -1,8 +1,9 @@
 #pragma once
 // The interactive palm target of the posture editor: a small box at the palm frame
 // (vtkBoxWidget2 with scaling and face moves off) that the user drags to move (the centre handle,
-// or anywhere with the middle button) and turns (drag a face). VTK only, no Qt: the window's glue solves the arm's IK
-// for the dragged pose. Drawn in orange, in red while the IK cannot reach the target.
+// or anywhere with the middle button) and turns (drag a face). VTK only, no Qt: the window's glue
+// solves the arm's IK for the dragged pose. Drawn in orange, in red while the IK cannot reach the
+// target.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 

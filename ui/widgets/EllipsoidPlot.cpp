@@ -1,23 +1,27 @@
 #include "widgets/EllipsoidPlot.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
 
-namespace graspbox::ui {
+#include <algorithm>
+#include <cmath>
 
-namespace {
+namespace graspbox::ui
+{
+
+namespace
+{
 constexpr int kLeft = 52, kRight = 8, kTop = 18, kBottom = 8;
-constexpr double kPickRadius = 8.0;  ///< px: a click this close to a point selects it
-}  // namespace
+constexpr double kPickRadius = 8.0; ///< px: a click this close to a point selects it
+} // namespace
 
-EllipsoidPlot::EllipsoidPlot(QWidget* parent) : QWidget(parent)
+EllipsoidPlot::EllipsoidPlot(QWidget* parent)
+  : QWidget(parent)
 {
   setMinimumHeight(90);
-  setToolTip("Ellipsoid value n - f per traced test (eq. 3); the dashed line is δ_f. Click a point to go to it.");
+  setToolTip("Ellipsoid value n - f per traced test (eq. 3); the dashed line is δ_f. Click a point "
+             "to go to it.");
 }
 
 void EllipsoidPlot::setTrace(const SearchTrace& trace, double deltaF)
@@ -58,7 +62,8 @@ void EllipsoidPlot::setCurrentEvent(int event)
 
 QRectF EllipsoidPlot::plotArea() const
 {
-  return QRectF(kLeft, kTop, std::max(1, width() - kLeft - kRight), std::max(1, height() - kTop - kBottom));
+  return QRectF(
+    kLeft, kTop, std::max(1, width() - kLeft - kRight), std::max(1, height() - kTop - kBottom));
 }
 
 double EllipsoidPlot::yOf(double value) const
@@ -163,4 +168,4 @@ void EllipsoidPlot::mousePressEvent(QMouseEvent* event)
     emit eventClicked(events_[best]);
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -2,13 +2,14 @@
 // The search stepper's plot: the ellipsoid value n - f (eq. 3) of every traced ellipsoid test, in
 // the order of the trace, with the margin δ_f drawn as a line (points below it were rejected), the
 // event shown by the stepper marked. A click on a point asks to go to that event. QPainter only.
-#include <vector>
+#include "search/SearchTrace.h"
 
 #include <QWidget>
 
-#include "search/SearchTrace.h"
+#include <vector>
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 class EllipsoidPlot : public QWidget
 {
@@ -22,16 +23,34 @@ public:
   /// Marks the point of trace event `event`; an event that is no ellipsoid test marks none.
   void setCurrentEvent(int event);
 
-  int pointCount() const { return static_cast<int>(events_.size()); }
+  int pointCount() const
+  {
+    return static_cast<int>(events_.size());
+  }
   /// The trace index of point i, and its value n - f.
-  int eventOf(int i) const { return events_.at(i); }
-  double valueOf(int i) const { return values_.at(i); }
-  double deltaF() const { return deltaF_; }
+  int eventOf(int i) const
+  {
+    return events_.at(i);
+  }
+  double valueOf(int i) const
+  {
+    return values_.at(i);
+  }
+  double deltaF() const
+  {
+    return deltaF_;
+  }
   /// The marked point, -1 when none.
-  int currentPoint() const { return current_; }
+  int currentPoint() const
+  {
+    return current_;
+  }
   /// Where point i is drawn (widget coordinates), for clicks.
   QPoint pointPosition(int i) const;
-  QSize sizeHint() const override { return {240, 110}; }
+  QSize sizeHint() const override
+  {
+    return { 240, 110 };
+  }
 
 signals:
   /// A point was clicked: go to this trace event.
@@ -54,4 +73,4 @@ private:
   int current_ = -1;
 };
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -9,31 +9,34 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 bool meshNeedsUnits(const QString& file)
 {
   const QFileInfo info(file);
-  static const QStringList meshes = {"stl", "obj", "ply", "off", "dae", "gltf", "glb"};
+  static const QStringList meshes = { "stl", "obj", "ply", "off", "dae", "gltf", "glb" };
   if (!meshes.contains(info.suffix().toLower()))
     return false;
   const QDir dir = info.absoluteDir();
-  for (const char* ext : {".object.yaml", ".object.yml"})
+  for (const char* ext : { ".object.yaml", ".object.yml" })
     if (QFileInfo(dir.filePath(info.completeBaseName() + ext)).isFile())
       return false;
   return true;
 }
 
-ObjectUnitsDialog::ObjectUnitsDialog(const QString& file, QWidget* parent) : QDialog(parent)
+ObjectUnitsDialog::ObjectUnitsDialog(const QString& file, QWidget* parent)
+  : QDialog(parent)
 {
   setWindowTitle("Object mass and units");
   setObjectName("objectUnitsDialog");
   auto* layout = new QVBoxLayout(this);
-  auto* text = new QLabel(QString("<b>%1</b> is a plain mesh: there is no %2.object.yaml beside it to give "
-                                  "the object's mass and the unit of its coordinates.")
-                            .arg(QFileInfo(file).fileName().toHtmlEscaped(),
-                              QFileInfo(file).completeBaseName().toHtmlEscaped()),
-    this);
+  auto* text =
+    new QLabel(QString("<b>%1</b> is a plain mesh: there is no %2.object.yaml beside it to give "
+                       "the object's mass and the unit of its coordinates.")
+                 .arg(QFileInfo(file).fileName().toHtmlEscaped(),
+                   QFileInfo(file).completeBaseName().toHtmlEscaped()),
+      this);
   text->setWordWrap(true);
   layout->addWidget(text);
   auto* form = new QFormLayout;
@@ -68,4 +71,4 @@ double ObjectUnitsDialog::unitScale() const
   return unit_->currentData().toDouble();
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

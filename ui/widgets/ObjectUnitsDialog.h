@@ -8,7 +8,8 @@
 class QComboBox;
 class QDoubleSpinBox;
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 /// True when `file` is a mesh core loads (stl, obj, ply, off, dae, gltf, glb) with no sidecar
 /// <stem>.object.yaml (or .object.yml) beside it, so that core knows neither its mass nor its unit.
@@ -30,4 +31,4 @@ private:
   QComboBox* unit_;
 };
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -1,7 +1,11 @@
 #include "widgets/PathPlayer.h"
 
-#include <algorithm>
-#include <cmath>
+#include "model/Kinematics.h"
+#include "planner/MotionPlanner.h"
+#include "scene/GraspScene.h"
+#include "widgets/Document.h"
+#include "widgets/PlannerPanel.h"
+#include "widgets/SceneView.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -15,19 +19,17 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "model/Kinematics.h"
-#include "planner/MotionPlanner.h"
-#include "scene/GraspScene.h"
-#include "widgets/Document.h"
-#include "widgets/PlannerPanel.h"
-#include "widgets/SceneView.h"
+#include <algorithm>
+#include <cmath>
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
-namespace {
-constexpr int kSliderStepsPerSecond = 1000;  ///< the time slider's resolution: 1 ms
-constexpr int kFrameMs = 33;                 ///< the player's frame interval while playing
-}  // namespace
+namespace
+{
+constexpr int kSliderStepsPerSecond = 1000; ///< the time slider's resolution: 1 ms
+constexpr int kFrameMs = 33;                ///< the player's frame interval while playing
+} // namespace
 
 Eigen::VectorXd trajectoryPostureAt(const std::vector<TrajectoryPoint>& trajectory, double t)
 {
@@ -62,10 +64,12 @@ std::vector<double> segmentEndTimes(const PathResult& result)
     const Eigen::VectorXd& last = s.waypoints.back();
     std::size_t k = from;
     while (k < result.trajectory.size() &&
-           !(result.trajectory[k].q.size() == last.size() && (result.trajectory[k].q - last).cwiseAbs().maxCoeff() <= 1e-9))
+      !(result.trajectory[k].q.size() == last.size() &&
+        (result.trajectory[k].q - last).cwiseAbs().maxCoeff() <= 1e-9))
       ++k;
     if (k == result.trajectory.size())
-      k = result.trajectory.size() - 1;  // not found (cannot happen for core's trajectories): to the end
+      k = result.trajectory.size() -
+        1; // not found (cannot happen for core's trajectories): to the end
     ends.push_back(result.trajectory[k].t);
     from = k;
   }
@@ -77,19 +81,26 @@ QString segmentAt(const PathResult& result, const std::vector<double>& endTimes,
   for (std::size_t i = 0; i < endTimes.size() && i < result.segments.size(); ++i)
     if (t <= endTimes[i])
       return QString::fromStdString(result.segments[i].name);
-  return result.segments.empty() || endTimes.empty() ? QString() : QString::fromStdString(result.segments.back().name);
+  return result.segments.empty() || endTimes.empty()
+    ? QString()
+    : QString::fromStdString(result.segments.back().name);
 }
 
 PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QWidget* parent)
-  : QWidget(parent), doc_(doc), view_(view), planner_(planner)
+  : QWidget(parent)
+  , doc_(doc)
+  , view_(view)
+  , planner_(planner)
 {
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout;
   algorithm_ = new QComboBox(this);
   algorithm_->setObjectName("pathPlanner");
-  for (auto p : {PathRequest::Planner::PRM, PathRequest::Planner::LazyPRM, PathRequest::Planner::RRTConnect})
+  for (auto p :
+    { PathRequest::Planner::PRM, PathRequest::Planner::LazyPRM, PathRequest::Planner::RRTConnect })
     algorithm_->addItem(plannerName(p), static_cast<int>(p));
-  algorithm_->setToolTip("Planner of the approach segment when the straight line is blocked (the paper uses a PRM)");
+  algorithm_->setToolTip(
+    "Planner of the approach segment when the straight line is blocked (the paper uses a PRM)");
   timeLimit_ = new QDoubleSpinBox(this);
   timeLimit_->setObjectName("pathTimeLimit");
   timeLimit_->setRange(0.1, 600.0);
@@ -101,8 +112,9 @@ PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QW
   layout->addLayout(form);
   planButton_ = new QPushButton("Plan path", this);
   planButton_->setObjectName("planPathButton");
-  planButton_->setToolTip("Plans the approach path (Sec. V) of the grasp selected in the planner panel, "
-                          "from the scene's initial posture");
+  planButton_->setToolTip(
+    "Plans the approach path (Sec. V) of the grasp selected in the planner panel, "
+    "from the scene's initial posture");
   layout->addWidget(planButton_);
   status_ = new QLabel("Select a grasp in the planner panel, then plan its path.", this);
   status_->setObjectName("pathStatus");
@@ -118,7 +130,7 @@ PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QW
   playButton_->setObjectName("pathPlay");
   speed_ = new QComboBox(this);
   speed_->setObjectName("pathSpeed");
-  for (double s : {0.25, 0.5, 1.0, 2.0, 4.0})
+  for (double s : { 0.25, 0.5, 1.0, 2.0, 4.0 })
     speed_->addItem(QString("%1x").arg(s), s);
   speed_->setCurrentIndex(2);
   timeLabel_ = new QLabel(this);
@@ -138,10 +150,12 @@ PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QW
   connect(timer_, &QTimer::timeout, this, &PathPlayer::tick);
   connect(planButton_, &QPushButton::clicked, this, &PathPlayer::planPath);
   connect(playButton_, &QPushButton::clicked, this, [this] { playing() ? pause() : play(); });
-  connect(slider_, &QSlider::valueChanged, this, [this](int v) {
-    if (!updating_)
-      setTime(static_cast<double>(v) / kSliderStepsPerSecond);
-  });
+  connect(slider_, &QSlider::valueChanged, this,
+    [this](int v)
+    {
+      if (!updating_)
+        setTime(static_cast<double>(v) / kSliderStepsPerSecond);
+    });
   connect(planner_, &PlannerPanel::graspSelected, this, [this] { updateEnabled(); });
   connect(planner_, &PlannerPanel::planFinished, this, &PathPlayer::invalidate);
   connect(doc_, &Document::workspaceChanged, this, &PathPlayer::invalidate);
@@ -152,7 +166,7 @@ PathPlayer::~PathPlayer()
 {
   if (worker_)
   {
-    worker_->wait();  // the planner's time limit bounds this
+    worker_->wait(); // the planner's time limit bounds this
     delete worker_;
   }
 }
@@ -219,22 +233,27 @@ void PathPlayer::planPath()
   auto ws = std::make_shared<Workspace>(doc_->workspace());
   auto g = std::make_shared<Grasp>(*grasp);
   const Eigen::VectorXd start = ws->initialPosture;
-  status_->setText(QString("Planning the path (%1, at most %2 s)...").arg(algorithm_->currentText()).arg(request.timeLimit));
+  status_->setText(QString("Planning the path (%1, at most %2 s)...")
+                     .arg(algorithm_->currentText())
+                     .arg(request.timeLimit));
   const int generation = generation_;
-  worker_ = QThread::create([this, ws, g, start, request, generation] {
-    std::shared_ptr<PathResult> result;
-    QString error;
-    try
+  worker_ = QThread::create(
+    [this, ws, g, start, request, generation]
     {
-      result = std::make_shared<PathResult>(planGraspPath(*ws, *g, start, request));
-    }
-    catch (const std::exception& e)
-    {
-      error = e.what();
-    }
-    QMetaObject::invokeMethod(
-      this, [this, result, error, generation] { onFinished(result, error, generation); }, Qt::QueuedConnection);
-  });
+      std::shared_ptr<PathResult> result;
+      QString error;
+      try
+      {
+        result = std::make_shared<PathResult>(planGraspPath(*ws, *g, start, request));
+      }
+      catch (const std::exception& e)
+      {
+        error = e.what();
+      }
+      QMetaObject::invokeMethod(
+        this, [this, result, error, generation] { onFinished(result, error, generation); },
+        Qt::QueuedConnection);
+    });
   updateEnabled();
   worker_->start();
 }
@@ -266,12 +285,18 @@ void PathPlayer::onFinished(std::shared_ptr<PathResult> result, QString error, i
   result_ = result;
   const Workspace& ws = doc_->workspace();
   const PathStats& st = result_->stats;
-  QString text = QString("%1 (%2)").arg(pathStatusName(result_->status), QString::fromStdString(result_->planner));
+  QString text = QString("%1 (%2)").arg(
+    pathStatusName(result_->status), QString::fromStdString(result_->planner));
   if (!result_->found())
     text += ": " + QString::fromStdString(result_->reason);
   else
-    text += QString(": %1 trajectory points, %2 s").arg(result_->trajectory.size()).arg(duration(), 0, 'f', 2);
-  text += QString("\nroadmap %1 vertices, %2 edges; %3 ms").arg(st.roadmapVertices).arg(st.roadmapEdges).arg(st.totalMs, 0, 'f', 0);
+    text += QString(": %1 trajectory points, %2 s")
+              .arg(result_->trajectory.size())
+              .arg(duration(), 0, 'f', 2);
+  text += QString("\nroadmap %1 vertices, %2 edges; %3 ms")
+            .arg(st.roadmapVertices)
+            .arg(st.roadmapEdges)
+            .arg(st.totalMs, 0, 'f', 0);
   status_->setText(text);
 
   // The roadmap's palm positions and edges, and the palm's path along the trajectory.
@@ -302,7 +327,7 @@ void PathPlayer::setTime(double t)
     slider_->setValue(static_cast<int>(std::lround(t_ * kSliderStepsPerSecond)));
     updating_ = false;
   }
-  doc_->setPosture(trajectoryPostureAt(result_->trajectory, t_));  // a view, not an edit
+  doc_->setPosture(trajectoryPostureAt(result_->trajectory, t_)); // a view, not an edit
   // The segment shown: the first whose end is at or after t (segmentAt).
   int index = static_cast<int>(ends_.size()) - 1;
   for (int i = 0; i < static_cast<int>(ends_.size()); ++i)
@@ -347,4 +372,4 @@ void PathPlayer::tick()
     pause();
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -4,16 +4,15 @@
 // vertices, its edges) and the palm's path in the 3-D view, and plays or scrubs the trajectory on a
 // time slider, naming the segment shown (approach, translate, close). Showing the path moves the
 // robot but is not an edit (no undo entry).
-#include <memory>
-#include <vector>
+#include "path/ApproachPlanner.h"
 
+#include <Eigen/Core>
 #include <QElapsedTimer>
 #include <QString>
 #include <QWidget>
 
-#include <Eigen/Core>
-
-#include "path/ApproachPlanner.h"
+#include <memory>
+#include <vector>
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -23,7 +22,8 @@ class QSlider;
 class QThread;
 class QTimer;
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 class Document;
 class PlannerPanel;
@@ -51,11 +51,20 @@ public:
   ~PathPlayer() override;
 
   /// True while the worker plans.
-  bool running() const { return worker_ != nullptr; }
+  bool running() const
+  {
+    return worker_ != nullptr;
+  }
   /// The last path result (found or not), nullptr before the first one or after a new grasp plan.
-  const PathResult* result() const { return result_.get(); }
+  const PathResult* result() const
+  {
+    return result_.get();
+  }
   /// The time shown (s).
-  double time() const { return t_; }
+  double time() const
+  {
+    return t_;
+  }
   /// Duration of the trajectory (s), 0 without one.
   double duration() const;
   /// The name of the segment shown, "" when none.
@@ -104,7 +113,7 @@ private:
   std::vector<double> ends_;
   double t_ = 0.0;
   bool updating_ = false;
-  int generation_ = 0;  ///< counts invalidate(): a worker's result of an older one is dropped
+  int generation_ = 0; ///< counts invalidate(): a worker's result of an older one is dropped
 };
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui
