@@ -196,6 +196,25 @@ private slots:
     p->findChild<QSpinBox*>("samples")->setValue(400);
   }
 
+  void aPathPlannedForAGraspNoLongerShownIsDropped()
+  {
+    PathPlayer* player = w->pathPlayer();
+    PlannerPanel* p = w->plannerPanel();
+    QVERIFY(p->selectedGrasp());
+    QSignalSpy pathDone(player, &PathPlayer::pathFinished);
+    QSignalSpy planDone(p, &PlannerPanel::planFinished);
+    player->planPath();
+    QVERIFY(player->running());
+    // A new grasp plan while the path is planned: whichever ends first, no path is shown after.
+    p->findChild<QSpinBox*>("samples")->setValue(20);
+    p->plan();
+    QVERIFY(planDone.wait(120000) || planDone.count() == 1);
+    QTRY_VERIFY_WITH_TIMEOUT(pathDone.count() == 1, 120000);
+    QVERIFY(!player->result());
+    QCOMPARE(player->findChild<QSlider*>("pathTime")->maximum(), 0);
+    p->findChild<QSpinBox*>("samples")->setValue(400);
+  }
+
   void ellipsoidPlotHoldsOnePointPerEllipsoidEvent()
   {
     PlannerPanel* p = w->plannerPanel();

@@ -156,7 +156,8 @@ PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QW
       if (!updating_)
         setTime(static_cast<double>(v) / kSliderStepsPerSecond);
     });
-  connect(planner_, &PlannerPanel::graspSelected, this, [this] { updateEnabled(); });
+  // Another grasp selected: the path shown (or being planned) is not its path.
+  connect(planner_, &PlannerPanel::graspSelected, this, &PathPlayer::invalidate);
   connect(planner_, &PlannerPanel::planFinished, this, &PathPlayer::invalidate);
   connect(doc_, &Document::workspaceChanged, this, &PathPlayer::invalidate);
   clear();

@@ -3,7 +3,8 @@
 // planGraspPath, paper Sec. V) on a worker thread, shows the roadmap (palm positions of its
 // vertices, its edges) and the palm's path in the 3-D view, and plays or scrubs the trajectory on a
 // time slider, naming the segment shown (approach, translate, close). Showing the path moves the
-// robot but is not an edit (no undo entry).
+// robot but is not an edit (no undo entry). Selecting another grasp, a new grasp plan or another
+// workspace drops the path (and one still being planned when it arrives).
 #include "path/ApproachPlanner.h"
 
 #include <Eigen/Core>
