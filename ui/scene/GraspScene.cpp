@@ -13,9 +13,11 @@
 #include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkCubeSource.h>
+#include <vtkFloatArray.h>
 #include <vtkLight.h>
 #include <vtkMatrix4x4.h>
 #include <vtkPNGWriter.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
@@ -480,13 +482,50 @@ void GraspScene::setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
     ea->GetProperty()->LightingOff();
     d_->add(Layer::Roadmap, ea);
   }
-  for (const auto& v : vertices)
+  if (!vertices.empty())
   {
+    // One sphere per vertex, all in one actor: a roadmap of thousands of vertices stays one draw.
     auto s = vtkSmartPointer<vtkSphereSource>::New();
     s->SetRadius(0.004);
-    s->SetCenter(v.data());
     s->Update();
-    auto a = meshActor(s->GetOutput());
+    vtkPolyData* sphere = s->GetOutput();
+    vtkDataArray* sphereNormals = sphere->GetPointData()->GetNormals();
+    const vtkIdType n = sphere->GetNumberOfPoints();
+    auto pts = vtkSmartPointer<vtkPoints>::New();
+    auto normals = vtkSmartPointer<vtkFloatArray>::New();
+    normals->SetNumberOfComponents(3);
+    normals->SetName("Normals");
+    auto polys = vtkSmartPointer<vtkCellArray>::New();
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+    {
+      const vtkIdType offset = static_cast<vtkIdType>(k) * n;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        double p[3];
+        sphere->GetPoint(i, p);
+        pts->InsertNextPoint(p[0] + vertices[k].x(), p[1] + vertices[k].y(), p[2] + vertices[k].z());
+        if (sphereNormals)
+          normals->InsertNextTuple(sphereNormals->GetTuple(i));
+      }
+      vtkCellArray* cells = sphere->GetPolys();
+      cells->InitTraversal();
+      vtkIdType count;
+      const vtkIdType* ids;
+      std::vector<vtkIdType> shifted;
+      while (cells->GetNextCell(count, ids))
+      {
+        shifted.assign(ids, ids + count);
+        for (vtkIdType& id : shifted)
+          id += offset;
+        polys->InsertNextCell(count, shifted.data());
+      }
+    }
+    auto merged = vtkSmartPointer<vtkPolyData>::New();
+    merged->SetPoints(pts);
+    merged->SetPolys(polys);
+    if (sphereNormals)
+      merged->GetPointData()->SetNormals(normals);
+    auto a = meshActor(merged);
     setColor(a, Eigen::Vector3d(0.2, 0.2, 0.3));
     d_->add(Layer::Roadmap, a);
   }
