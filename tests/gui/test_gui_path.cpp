@@ -10,6 +10,7 @@
 #include "widgets/SceneView.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -247,6 +248,39 @@ private slots:
       QCOMPARE(plot->currentPoint(), -1);
     }
     QVERIFY(w->grab().save(shot("ellipsoid_plot.png")));
+  }
+
+  void ellipsoidPlotOfALongerSearch()
+  {
+    // Fingertips only: the search runs through its budget with many ellipsoid tests.
+    PlannerPanel* p = w->plannerPanel();
+    QSignalSpy done(p, &PlannerPanel::planFinished);
+    auto* palm = p->findChild<QCheckBox*>("palmContact");
+    palm->setChecked(false);
+    p->findChild<QSpinBox*>("samples")->setValue(60);
+    p->plan();
+    QVERIFY(done.wait(120000));
+    auto* plot = p->findChild<EllipsoidPlot*>("ellipsoidPlot");
+    const SearchTrace& trace = p->result()->trace;
+    std::vector<int> events;
+    for (int i = 0; i < static_cast<int>(trace.size()); ++i)
+      if (trace[i].stage == SearchStage::Ellipsoid)
+        events.push_back(i);
+    QVERIFY2(events.size() >= 3, qPrintable(QString::number(events.size())));
+    QCOMPARE(plot->pointCount(), static_cast<int>(events.size()));
+    // Each point's click goes to its own event.
+    for (int j : { 0, plot->pointCount() / 2, plot->pointCount() - 1 })
+    {
+      QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, plot->pointPosition(j));
+      QCOMPARE(p->currentEvent(), events[j]);
+      QCOMPARE(plot->currentPoint(), j);
+      QCOMPARE(plot->valueOf(j), trace[events[j]].value);
+    }
+    w->findChild<QDockWidget*>("plannerDock")->raise();
+    QTest::qWait(50);
+    QVERIFY(w->grab().save(shot("ellipsoid_plot_long.png")));
+    palm->setChecked(true);
+    p->findChild<QSpinBox*>("samples")->setValue(400);
   }
 
   void cleanupTestCase()

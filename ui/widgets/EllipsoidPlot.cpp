@@ -107,7 +107,10 @@ void EllipsoidPlot::paintEvent(QPaintEvent*)
   p.setPen(dashed);
   const double yd = yOf(deltaF_);
   p.drawLine(QPointF(a.left(), yd), QPointF(a.right(), yd));
-  p.drawText(QRectF(a.left() + 2, yd - 14, 80, 14), Qt::AlignLeft | Qt::AlignBottom,
+  // The label above the line, or below it when the line is near the top.
+  const bool above = yd - 14 >= a.top();
+  p.drawText(QRectF(a.left() + 2, above ? yd - 14 : yd, 80, 14),
+    Qt::AlignLeft | (above ? Qt::AlignBottom : Qt::AlignTop),
     QString("δ_f = %1").arg(deltaF_, 0, 'g', 3));
   if (events_.empty())
   {
