@@ -175,6 +175,26 @@ private slots:
     QCOMPARE(player->time(), t);
   }
 
+  void thePlannerChosenPlansTheApproach()
+  {
+    // The default scene's approach is blocked on the straight line (the PRM above was needed), so
+    // the planner chosen is the one core runs.
+    PathPlayer* player = w->pathPlayer();
+    QVERIFY(player->result() && player->result()->planner == "PRM");
+    auto* algorithm = player->findChild<QComboBox*>("pathPlanner");
+    algorithm->setCurrentIndex(algorithm->findText("RRTConnect"));
+    QSignalSpy done(player, &PathPlayer::pathFinished);
+    player->planPath();
+    QVERIFY(done.wait(120000));
+    QVERIFY(player->result());
+    QCOMPARE(player->result()->planner, std::string("RRTConnect"));
+    QVERIFY(player->findChild<QLabel*>("pathStatus")->text().contains("RRTConnect"));
+    algorithm->setCurrentIndex(algorithm->findText("PRM"));
+    player->planPath();
+    QVERIFY(done.wait(120000));
+    QVERIFY(player->result() && player->result()->found());
+  }
+
   void roadmapLayerShowsThePath()
   {
     PathPlayer* player = w->pathPlayer();
