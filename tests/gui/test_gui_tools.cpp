@@ -1,6 +1,7 @@
 // The editing tools of the posture editor and the File menu: the palm target (a VTK widget that
 // moves the arm through core's IK, one undo step per drag, red when out of reach) and the mass and
 // unit asked for a plain mesh without a sidecar. Needs an X display (Xvfb in CI).
+#include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
 #include "scene/PalmTargetWidget.h"
@@ -195,11 +196,43 @@ private slots:
     QVERIFY(w->grab().save(shot("palm_target.png")));
   }
 
+  void aDragFromTheStretchedArmReachesTheTarget()
+  {
+    // The initial posture's arm hangs stretched (the elbow at its limit, a singularity): the IK
+    // from it alone gets stuck, core's restarts find the arm for the target.
+    Document* d = w->document();
+    d->setPosture(d->workspace().initialPosture);
+    const Eigen::VectorXd before = d->posture();
+    const int index = d->undoStack()->index();
+    const Eigen::Isometry3d start = palm();
+    Eigen::Isometry3d T = start;
+    T.translation() += Eigen::Vector3d(0.02, 0.01, 0.02);
+    // Without restarts core's IK does not get there from this posture: the fallback is needed.
+    const RobotModel& robot = *d->workspace().robot;
+    IkRequest alone;
+    alone.tipLink = d->hand()->palmLinkIndex;
+    alone.target = T;
+    for (int v : d->hand()->arm.variables)
+      if (!robot.joint(robot.variableJoint(v)).isMimic())
+        alone.variables.push_back(v);
+    alone.restarts = 0;
+    alone.maxIterations = 200;
+    Random rng(1);
+    QVERIFY(!solveIk(robot, before, alone, rng).success);
+    w->sceneView()->palmTarget().interact({ T });
+    QVERIFY(!w->sceneView()->palmTarget().unreachable());
+    QVERIFY((palm().translation() - T.translation()).norm() < 1e-4);
+    QVERIFY(angleBetween(palm().linear(), T.linear()) < 1e-3);
+    QCOMPARE(d->undoStack()->index(), index + 1);
+    d->undoStack()->undo();
+    QVERIFY((d->posture() - before).cwiseAbs().maxCoeff() < 1e-12);
+  }
+
   void aMouseDragOfTheCentreHandleMovesThePalm()
   {
     // The path a user takes: press on the target's centre handle in the view, move, release.
     Document* d = w->document();
-    const int count = d->undoStack()->count();
+    const int index = d->undoStack()->index();
     const Eigen::Isometry3d start = palm();
     GraspScene& scene = w->sceneView()->scene();
     // A close view of the palm, from the front left and above.
@@ -235,7 +268,7 @@ private slots:
       qPrintable(QString::number(reached.translation().z() - start.translation().z())));
     QVERIFY(angleBetween(reached.linear(), start.linear()) < 2e-3);
     QVERIFY((target.pose().translation() - reached.translation()).norm() < 1e-4);
-    QCOMPARE(d->undoStack()->count(), count + 1);
+    QCOMPARE(d->undoStack()->index(), index + 1);
     QVERIFY(w->grab().save(shot("palm_target_drag.png")));
     d->undoStack()->undo();
     w->sceneView()->setCamera(CameraPreset::Iso);

@@ -180,7 +180,14 @@ void SceneView::onPalmTargetMoved(const Eigen::Isometry3d& pose)
   request.restarts = 0;
   request.maxIterations = 200;
   Random rng(1);
-  const IkResult ik = solveIk(robot, doc_->posture(), request, rng);
+  IkResult ik = solveIk(robot, doc_->posture(), request, rng);
+  if (!ik.success)
+  {
+    // Stuck (e.g. the stretched arm, a singularity): core's random restarts, which may change the
+    // arm's configuration.
+    request.restarts = 8;
+    ik = solveIk(robot, doc_->posture(), request, rng);
+  }
   const bool wasUnreachable = target_->unreachable();
   target_->setUnreachable(!ik.success);
   if (!ik.success)
