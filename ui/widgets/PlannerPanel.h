@@ -41,7 +41,7 @@ public:
   int currentEvent() const { return event_; }
   /// The grasp selected in the grasp table, nullptr when none.
   const Grasp* selectedGrasp() const;
-  /// The seed of the last plan (or the seed box's value before one).
+  /// The value of the seed box (the user's one seed, also used for the path planner).
   std::uint64_t seed() const;
 
 public slots:
