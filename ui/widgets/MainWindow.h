@@ -6,6 +6,7 @@
 // there are unsaved styles) and opens files dropped on it by their kind.
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <QByteArray>
 #include <QMainWindow>
@@ -25,6 +26,7 @@ namespace graspbox::ui {
 
 class Document;
 class GraspScene;
+class PathPlayer;
 class PlannerPanel;
 class PosturePanel;
 class SceneView;
@@ -42,9 +44,12 @@ public:
   PosturePanel* posturePanel() const { return posture_; }
   PlannerPanel* plannerPanel() const { return planner_; }
   StylePanel* stylePanel() const { return styles_; }
+  PathPlayer* pathPlayer() const { return path_; }
   /// Loads the built-in default scene, or a scene file; shows a dialog on failure.
   bool openScene(const QString& file = {});
   bool openRobot(const QString& urdf, const QString& handFile = {});
+  /// Opens an object file; for a plain mesh without a sidecar it first asks for the mass and the
+  /// unit (ObjectUnitsDialog), and Cancel keeps the current object (returns false).
   bool openObject(const QString& file);
   /// Opens a file by its kind (fileKind): scene, robot URDF, hand file (with the robot it names)
   /// or object. Shows a dialog and returns false for a file Graspbox does not open.
@@ -82,6 +87,8 @@ private:
   /// Handles the files that changed on disk since the last call.
   void onFilesChanged();
   void showError(const QString& title, const QString& message);
+  /// Loads the object with these overrides (shows a dialog on failure).
+  bool loadObjectFile(const QString& file, std::optional<double> mass, std::optional<double> unitScale);
   void rememberFile(const QString& file);
   void updateRecentMenu();
 
@@ -89,6 +96,7 @@ private:
   SceneView* view_ = nullptr;
   PosturePanel* posture_ = nullptr;
   PlannerPanel* planner_ = nullptr;
+  PathPlayer* path_ = nullptr;
   StylePanel* styles_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QMenu* recentMenu_ = nullptr;
