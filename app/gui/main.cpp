@@ -1,33 +1,33 @@
 // graspbox: the desktop application; `graspbox --headless SCENARIO` renders screenshots offscreen.
-#include <cstdlib>
-#include <cstring>
-#include <iostream>
-#include <string>
-
-#include <algorithm>
-#include <sstream>
-#include <vector>
+#include "Headless.h"
+#include "scene/GraspScene.h"
+#include "util/Version.h"
+#include "widgets/MainWindow.h"
+#include "widgets/PlannerPanel.h"
+#include "widgets/SceneView.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QPixmap>
-#include <QWindow>
-#include <QTimer>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
+#include <QWindow>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkRenderer.h>
 
-#include "Headless.h"
-#include "util/Version.h"
-#include "scene/GraspScene.h"
-#include "widgets/MainWindow.h"
-#include "widgets/PlannerPanel.h"
-#include "widgets/SceneView.h"
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
 
-namespace {
+namespace
+{
 
 void usage(std::ostream& out)
 {
@@ -35,10 +35,13 @@ void usage(std::ostream& out)
          "       graspbox --headless SCENARIO [--output DIR]\n"
          "       graspbox --version | --help\n"
          "--screenshot PNG saves the window once it is shown, then exits.\n"
-         "--grasp-style ID selects that grasp style in the style editor (its GRC and box widget are shown);\n"
+         "--grasp-style ID selects that grasp style in the style editor (its GRC and box widget "
+         "are shown);\n"
          "--camera front|top|side|iso|fit sets the view.\n"
-         "--measure prints the window's opening time, orbit frame rate and stepper redraw time, then exits.\n"
-         "Opens the Graspbox window on the built-in scene (or FILE). --headless renders the scenario's\n"
+         "--measure prints the window's opening time, orbit frame rate and stepper redraw time, "
+         "then exits.\n"
+         "Opens the Graspbox window on the built-in scene (or FILE). --headless renders the "
+         "scenario's\n"
          "screenshots without a window and exits (docs/headless.md).\n";
 }
 
@@ -64,23 +67,25 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
   while ((!window.windowHandle() || !window.windowHandle()->isExposed()) && wait.elapsed() < 10000)
     QApplication::processEvents(QEventLoop::AllEvents, 20);
   SceneView* view = window.sceneView();
-  vtkGenericOpenGLRenderWindow* rw = vtkGenericOpenGLRenderWindow::SafeDownCast(view->vtkWidget()->renderWindow());
+  vtkGenericOpenGLRenderWindow* rw =
+    vtkGenericOpenGLRenderWindow::SafeDownCast(view->vtkWidget()->renderWindow());
   view->render();
   rw->WaitForCompletion();
   QApplication::processEvents();
   const double openMs = sinceMain.nsecsElapsed() / 1e6;
-  std::cout << "graspbox --measure: OpenGL renderer" << glRenderer(rw) << ", 3-D view " << view->vtkWidget()->width()
-            << " x " << view->vtkWidget()->height() << " px\n";
-  std::cout << "window open with its scene: " << openMs << " ms (from main() to the first frame of the 3-D view)\n";
+  std::cout << "graspbox --measure: OpenGL renderer" << glRenderer(rw) << ", 3-D view "
+            << view->vtkWidget()->width() << " x " << view->vtkWidget()->height() << " px\n";
+  std::cout << "window open with its scene: " << openMs
+            << " ms (from main() to the first frame of the 3-D view)\n";
 
   // Orbit: the camera turns 3 degrees per frame, one full turn; each frame rendered and finished;
   // with 8x multisampling (the default) and without.
   vtkCamera* camera = view->scene().renderer()->GetActiveCamera();
   const int frames = 120;
   const int saved = view->multiSamples();
-  for (int samples : {8, 0})
+  for (int samples : { 8, 0 })
   {
-    view->setMultiSamples(samples);  // renders, which applies the context's limit
+    view->setMultiSamples(samples); // renders, which applies the context's limit
     rw->WaitForCompletion();
     const int used = view->multiSamples();
     QElapsedTimer orbit;
@@ -94,9 +99,9 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
       QApplication::processEvents();
     }
     const double frameMs = orbit.nsecsElapsed() / 1e6 / frames;
-    std::cout << "orbit, " << (used ? std::to_string(used) + "x multisampling" : "no multisampling") << ": " << frames
-              << " frames, "
-              << frameMs << " ms per frame, " << 1000.0 / frameMs << " frames/s\n";
+    std::cout << "orbit, " << (used ? std::to_string(used) + "x multisampling" : "no multisampling")
+              << ": " << frames << " frames, " << frameMs << " ms per frame, " << 1000.0 / frameMs
+              << " frames/s\n";
   }
   view->setMultiSamples(saved);
 
@@ -113,7 +118,7 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
     return 1;
   }
   const int events = static_cast<int>(planner->result()->trace.size());
-  for (int samples : {8, 0})
+  for (int samples : { 8, 0 })
   {
     view->setMultiSamples(samples);
     std::vector<double> ms;
@@ -121,22 +126,23 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
     {
       QElapsedTimer t;
       t.start();
-      planner->showEvent(i);  // posture, contacts, label, render
-      QApplication::processEvents();  // the deferred redraws of the posture change, if any
+      planner->showEvent(i);         // posture, contacts, label, render
+      QApplication::processEvents(); // the deferred redraws of the posture change, if any
       rw->WaitForCompletion();
       ms.push_back(t.nsecsElapsed() / 1e6);
     }
     std::sort(ms.begin(), ms.end());
     const int used = view->multiSamples();
-    std::cout << "stepper, " << (used ? std::to_string(used) + "x multisampling" : "no multisampling") << ": " << events
-              << " events, median " << ms[ms.size() / 2] << " ms, max " << ms.back()
+    std::cout << "stepper, "
+              << (used ? std::to_string(used) + "x multisampling" : "no multisampling") << ": "
+              << events << " events, median " << ms[ms.size() / 2] << " ms, max " << ms.back()
               << " ms per event (posture, contacts and label set, frame rendered and finished)\n";
   }
   view->setMultiSamples(saved);
   return 0;
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -194,9 +200,10 @@ int main(int argc, char** argv)
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland))
   {
-    std::cerr << "graspbox: no display available (DISPLAY is not set), so the window cannot open.\n"
-                 "  For screenshots without a window use the headless mode: graspbox --headless SCENARIO\n"
-                 "  (see docs/headless.md), or run under a virtual X server: xvfb-run -a graspbox\n";
+    std::cerr
+      << "graspbox: no display available (DISPLAY is not set), so the window cannot open.\n"
+         "  For screenshots without a window use the headless mode: graspbox --headless SCENARIO\n"
+         "  (see docs/headless.md), or run under a virtual X server: xvfb-run -a graspbox\n";
     return 1;
   }
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
@@ -206,7 +213,7 @@ int main(int argc, char** argv)
   QApplication::setApplicationVersion(graspbox::kVersion);
   graspbox::ui::MainWindow window;
   if (measuring)
-    window.resize(1280, 860);  // the same size on every run, whatever the saved layout
+    window.resize(1280, 860); // the same size on every run, whatever the saved layout
   window.show();
   window.openScene(QString::fromStdString(scene));
   if (!object.empty())
@@ -230,12 +237,14 @@ int main(int argc, char** argv)
   if (!screenshot.empty())
   {
     // Grab the whole window (the 3-D view included) once it has been painted, then quit.
-    QTimer::singleShot(1500, &window, [&window, screenshot] {
-      const bool ok = window.grab().save(QString::fromStdString(screenshot));
-      if (!ok)
-        std::cerr << "graspbox: cannot write " << screenshot << "\n";
-      QApplication::exit(ok ? 0 : 1);
-    });
+    QTimer::singleShot(1500, &window,
+      [&window, screenshot]
+      {
+        const bool ok = window.grab().save(QString::fromStdString(screenshot));
+        if (!ok)
+          std::cerr << "graspbox: cannot write " << screenshot << "\n";
+        QApplication::exit(ok ? 0 : 1);
+      });
   }
   return app.exec();
 }

@@ -1,24 +1,5 @@
 // The main window driven like a user would: open the default scene, move a joint slider, plan and
 // cancel, step through the search trace, export the view. Needs an X display (Xvfb in CI).
-#include <cstdlib>
-
-#include <QAction>
-#include <QApplication>
-#include <QDir>
-#include <QDoubleSpinBox>
-#include <QCheckBox>
-#include <QComboBox>
-#include <QImage>
-#include <QLabel>
-#include <QSpinBox>
-#include <QPushButton>
-#include <QSignalSpy>
-#include <QSlider>
-#include <QSurfaceFormat>
-#include <QTableWidget>
-#include <QVTKOpenGLNativeWidget.h>
-#include <QtTest>
-
 #include "closure/WrenchProjection.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
@@ -27,6 +8,25 @@
 #include "widgets/PlannerPanel.h"
 #include "widgets/PosturePanel.h"
 #include "widgets/SceneView.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QImage>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QVTKOpenGLNativeWidget.h>
+#include <QtTest>
+
+#include <cstdlib>
 
 using namespace graspbox;
 using namespace graspbox::ui;
@@ -71,7 +71,7 @@ private slots:
     QSlider* s = w->posturePanel()->slider(v);
     QVERIFY(s);
     const double lo = robot.joint(joint).lower, hi = robot.joint(joint).upper;
-    s->setValue(s->maximum() / 4);  // a quarter of the way from the lower limit
+    s->setValue(s->maximum() / 4); // a quarter of the way from the lower limit
     QCOMPARE(w->document()->posture()[v], lo + (hi - lo) * 0.25);
     // The spin box follows, in degrees.
     QDoubleSpinBox* spin = w->posturePanel()->spinBox(v);
@@ -168,7 +168,8 @@ private slots:
     auto* combo = p->findChild<QComboBox*>("wrenchSubspace");
     QCOMPARE(combo->currentIndex(), 0);
     GraspScene& scene = w->sceneView()->scene();
-    auto sameSet = [](const Mesh& a, const WrenchProjection& b) {
+    auto sameSet = [](const Mesh& a, const WrenchProjection& b)
+    {
       const Eigen::AlignedBox3d x = a.bounds(), y = b.hull.bounds();
       return (x.min() - y.min()).norm() < 1e-9 && (x.max() - y.max()).norm() < 1e-9;
     };

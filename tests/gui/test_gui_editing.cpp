@@ -135,7 +135,7 @@ class GuiEditingTest : public QObject
     QDir().mkpath(dir);
     return dir + "/" + name;
   }
-    /// Reloads the default scene without asking (the previous test's edits are discarded).
+  /// Reloads the default scene without asking (the previous test's edits are discarded).
   void freshScene()
   {
     WorkspaceRequest r;
@@ -363,7 +363,8 @@ private slots:
     QVERIFY(maxAbs(doc()->hand()->styles[i].grc.rotation() - expected) < 1e-9);
     // A close look at the palm for the screenshot.
     const Eigen::Vector3d at = palm.translation();
-    w->sceneView()->scene().setCamera(at + Eigen::Vector3d(0.9, -0.7, 0.6), at, Eigen::Vector3d::UnitZ(), 30.0);
+    w->sceneView()->scene().setCamera(
+      at + Eigen::Vector3d(0.9, -0.7, 0.6), at, Eigen::Vector3d::UnitZ(), 30.0);
     w->sceneView()->render();
     QVERIFY(w->exportView(shot("grc_widget.png")));
     w->sceneView()->setCamera(CameraPreset::Iso);

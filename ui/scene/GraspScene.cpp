@@ -1,9 +1,8 @@
 #include "scene/GraspScene.h"
 
-#include <array>
-#include <cmath>
-#include <cstdlib>
-#include <map>
+#include "scene/VtkMesh.h"
+#include "scene/WindowCapture.h"
+#include "util/Error.h"
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
@@ -31,16 +30,19 @@
 #include <vtkTransform.h>
 #include <vtkWindowToImageFilter.h>
 
-#include "scene/VtkMesh.h"
-#include "scene/WindowCapture.h"
-#include "util/Error.h"
+#include <array>
+#include <cmath>
+#include <cstdlib>
+#include <map>
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
-namespace {
+namespace
+{
 
-const char* const kLayerNames[] = {"robot", "object", "environment", "ocps", "grcs", "contacts",
-  "cones", "ellipsoids", "collisions", "roadmap", "axes", "wrench"};
+const char* const kLayerNames[] = { "robot", "object", "environment", "ocps", "grcs", "contacts",
+  "cones", "ellipsoids", "collisions", "roadmap", "axes", "wrench" };
 
 vtkSmartPointer<vtkActor> meshActor(const vtkSmartPointer<vtkPolyData>& poly)
 {
@@ -67,7 +69,8 @@ void setColor(vtkActor* actor, const Eigen::Vector3d& c, double opacity = 1.0)
 }
 
 /// Lines from pairs of points.
-vtkSmartPointer<vtkPolyData> lines(const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& segs)
+vtkSmartPointer<vtkPolyData> lines(
+  const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& segs)
 {
   auto pts = vtkSmartPointer<vtkPoints>::New();
   auto cells = vtkSmartPointer<vtkCellArray>::New();
@@ -75,7 +78,7 @@ vtkSmartPointer<vtkPolyData> lines(const std::vector<std::pair<Eigen::Vector3d, 
   {
     const vtkIdType ia = pts->InsertNextPoint(a.data());
     const vtkIdType ib = pts->InsertNextPoint(b.data());
-    const vtkIdType ids[2] = {ia, ib};
+    const vtkIdType ids[2] = { ia, ib };
     cells->InsertNextCell(2, ids);
   }
   auto poly = vtkSmartPointer<vtkPolyData>::New();
@@ -87,7 +90,8 @@ vtkSmartPointer<vtkPolyData> lines(const std::vector<std::pair<Eigen::Vector3d, 
 /// Any unit vector perpendicular to n.
 Eigen::Vector3d perpendicular(const Eigen::Vector3d& n)
 {
-  const Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d a =
+    std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   return n.cross(a).normalized();
 }
 
@@ -111,7 +115,7 @@ void setAffine(vtkActor* actor, const Eigen::Isometry3d& T)
   setPose(actor, T);
 }
 
-}  // namespace
+} // namespace
 
 const char* layerName(Layer layer)
 {
@@ -129,9 +133,9 @@ Layer layerFromName(const std::string& name)
 
 CameraPreset cameraPresetFromName(const std::string& name)
 {
-  static const std::map<std::string, CameraPreset> names = {{"front", CameraPreset::Front},
-    {"top", CameraPreset::Top}, {"side", CameraPreset::Side}, {"iso", CameraPreset::Iso},
-    {"fit", CameraPreset::FitAll}};
+  static const std::map<std::string, CameraPreset> names = { { "front", CameraPreset::Front },
+    { "top", CameraPreset::Top }, { "side", CameraPreset::Side }, { "iso", CameraPreset::Iso },
+    { "fit", CameraPreset::FitAll } };
   const auto it = names.find(name);
   if (it == names.end())
     throw InvalidArgument("unknown camera preset '" + name + "' (front, top, side, iso, fit)");
@@ -241,9 +245,10 @@ struct GraspScene::Impl
         if (l < static_cast<int>(poses.size()))
           setPose(actor, poses[l] * g.origin);
         add(layer, actor,
-          {layer == Layer::Robot ? PickResult::Kind::Link : PickResult::Kind::Environment, l, model.link(l).name});
+          { layer == Layer::Robot ? PickResult::Kind::Link : PickResult::Kind::Environment, l,
+            model.link(l).name });
         if (keep)
-          keep->push_back({l, g.origin, color, actor});
+          keep->push_back({ l, g.origin, color, actor });
       }
     }
   }
@@ -251,11 +256,12 @@ struct GraspScene::Impl
   void boxes(Layer layer, const std::vector<SceneBox>& list, bool solid)
   {
     clear(layer);
-    const PickResult::Kind kind = layer == Layer::Ocps ? PickResult::Kind::Ocp : PickResult::Kind::Grc;
+    const PickResult::Kind kind =
+      layer == Layer::Ocps ? PickResult::Kind::Ocp : PickResult::Kind::Grc;
     for (std::size_t i = 0; i < list.size(); ++i)
     {
       const SceneBox& b = list[i];
-      const Owner owner{kind, static_cast<int>(i), b.label, b.pose, b.edges};
+      const Owner owner{ kind, static_cast<int>(i), b.label, b.pose, b.edges };
       auto cube = vtkSmartPointer<vtkCubeSource>::New();
       cube->SetXLength(std::max(b.edges.x(), 1e-4));
       cube->SetYLength(std::max(b.edges.y(), 1e-4));
@@ -326,13 +332,17 @@ struct GraspScene::Impl
     {
       if (la.link < static_cast<int>(robotPoses.size()))
         setPose(la.actor, robotPoses[la.link] * la.origin);
-      const bool red = std::find(highlighted.begin(), highlighted.end(), la.link) != highlighted.end();
+      const bool red =
+        std::find(highlighted.begin(), highlighted.end(), la.link) != highlighted.end();
       setColor(la.actor, red ? Eigen::Vector3d(0.9, 0.1, 0.1) : la.color);
     }
   }
 };
 
-GraspScene::GraspScene() : d_(std::make_unique<Impl>()) {}
+GraspScene::GraspScene()
+  : d_(std::make_unique<Impl>())
+{
+}
 GraspScene::~GraspScene() = default;
 
 vtkRenderer* GraspScene::renderer() const
@@ -355,7 +365,8 @@ void GraspScene::setRobotPose(const std::vector<Eigen::Isometry3d>& linkPoses)
   d_->applyRobotPose();
 }
 
-void GraspScene::addEnvironment(const RobotModel& model, const std::vector<Eigen::Isometry3d>& linkPoses)
+void GraspScene::addEnvironment(
+  const RobotModel& model, const std::vector<Eigen::Isometry3d>& linkPoses)
 {
   d_->addModel(Layer::Environment, model, linkPoses, nullptr);
 }
@@ -375,7 +386,7 @@ void GraspScene::setObject(const ObjectModel& object)
   actor->GetProperty()->SetSpecular(0.4);
   actor->GetProperty()->SetSpecularPower(30);
   setPose(actor, object.pose);
-  d_->add(Layer::Object, actor, {PickResult::Kind::Object, 0, object.name});
+  d_->add(Layer::Object, actor, { PickResult::Kind::Object, 0, object.name });
 }
 
 void GraspScene::setOcps(const std::vector<SceneBox>& boxes)
@@ -407,7 +418,7 @@ void GraspScene::setContacts(const std::vector<SceneContact>& contacts, double m
     setColor(dot, Eigen::Vector3d(0.9, 0.1, 0.1));
     d_->add(Layer::Contacts, dot);
     const Eigen::Vector3d n = c.normal.normalized();
-    normals.push_back({c.position, c.position - n * coneLength * 1.2});
+    normals.push_back({ c.position, c.position - n * coneLength * 1.2 });
 
     // Polyhedral friction cone: apex at the contact, opening outward (against the inward normal:
     // the finger pushes along n, the cone of admissible forces is drawn on the finger's side).
@@ -425,7 +436,7 @@ void GraspScene::setContacts(const std::vector<SceneContact>& contacts, double m
     }
     for (int j = 0; j < k; ++j)
     {
-      const vtkIdType ids[3] = {0, 1 + j, 1 + (j + 1) % k};
+      const vtkIdType ids[3] = { 0, 1 + j, 1 + (j + 1) % k };
       tris->InsertNextCell(3, ids);
     }
     auto cone = vtkSmartPointer<vtkPolyData>::New();
@@ -435,8 +446,9 @@ void GraspScene::setContacts(const std::vector<SceneContact>& contacts, double m
     setColor(ca, Eigen::Vector3d(0.1, 0.7, 0.3), 0.35);
     d_->add(Layer::FrictionCones, ca);
 
-    // Ellipsoid approximation (eq. 2) drawn in the same scale: centre at f_max n, semi-axes mu f_max
-    // (tangential) and alpha f_max (normal), with f_max mapped to the cone length and alpha = 0.5.
+    // Ellipsoid approximation (eq. 2) drawn in the same scale: centre at f_max n, semi-axes mu
+    // f_max (tangential) and alpha f_max (normal), with f_max mapped to the cone length and alpha =
+    // 0.5.
     auto ell = vtkSmartPointer<vtkSphereSource>::New();
     ell->SetThetaResolution(24);
     ell->SetPhiResolution(16);
@@ -473,8 +485,9 @@ void GraspScene::setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
   d_->clear(Layer::Roadmap);
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> segs;
   for (const auto& [a, b] : edges)
-    if (a >= 0 && b >= 0 && a < static_cast<int>(vertices.size()) && b < static_cast<int>(vertices.size()))
-      segs.push_back({vertices[a], vertices[b]});
+    if (a >= 0 && b >= 0 && a < static_cast<int>(vertices.size()) &&
+      b < static_cast<int>(vertices.size()))
+      segs.push_back({ vertices[a], vertices[b] });
   if (!segs.empty())
   {
     auto ea = meshActor(lines(segs));
@@ -503,7 +516,8 @@ void GraspScene::setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
       {
         double p[3];
         sphere->GetPoint(i, p);
-        pts->InsertNextPoint(p[0] + vertices[k].x(), p[1] + vertices[k].y(), p[2] + vertices[k].z());
+        pts->InsertNextPoint(
+          p[0] + vertices[k].x(), p[1] + vertices[k].y(), p[2] + vertices[k].z());
         if (sphereNormals)
           normals->InsertNextTuple(sphereNormals->GetTuple(i));
       }
@@ -531,7 +545,7 @@ void GraspScene::setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
   }
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> psegs;
   for (std::size_t i = 1; i < path.size(); ++i)
-    psegs.push_back({path[i - 1], path[i]});
+    psegs.push_back({ path[i - 1], path[i] });
   if (!psegs.empty())
   {
     auto pa = meshActor(lines(psegs));
@@ -554,7 +568,8 @@ void GraspScene::detachFrom(vtkRenderWindow* window) const
   window->RemoveRenderer(d_->renderer);
 }
 
-void GraspScene::setWrenchView(const Mesh& hull, const Eigen::Vector3d& holding, const std::string& title)
+void GraspScene::setWrenchView(
+  const Mesh& hull, const Eigen::Vector3d& holding, const std::string& title)
 {
   d_->wrench->RemoveAllViewProps();
   d_->wrenchHasData = !hull.empty();
@@ -639,12 +654,18 @@ const char* pickKindName(PickResult::Kind kind)
 {
   switch (kind)
   {
-    case PickResult::Kind::None: return "none";
-    case PickResult::Kind::Link: return "link";
-    case PickResult::Kind::Object: return "object";
-    case PickResult::Kind::Ocp: return "ocp";
-    case PickResult::Kind::Grc: return "grc";
-    case PickResult::Kind::Environment: return "environment";
+    case PickResult::Kind::None:
+      return "none";
+    case PickResult::Kind::Link:
+      return "link";
+    case PickResult::Kind::Object:
+      return "object";
+    case PickResult::Kind::Ocp:
+      return "ocp";
+    case PickResult::Kind::Grc:
+      return "grc";
+    case PickResult::Kind::Environment:
+      return "environment";
   }
   return "none";
 }
@@ -680,7 +701,7 @@ Eigen::Vector2d GraspScene::worldToDisplay(const Eigen::Vector3d& p) const
   d_->renderer->WorldToDisplay();
   double d[3];
   d_->renderer->GetDisplayPoint(d);
-  return {d[0], d[1]};
+  return { d[0], d[1] };
 }
 
 std::array<double, 6> GraspScene::visibleBounds() const
@@ -695,16 +716,26 @@ void GraspScene::setCamera(CameraPreset preset)
   vtkCamera* cam = d_->renderer->GetActiveCamera();
   const auto b = visibleBounds();
   const bool valid = b[0] <= b[1];
-  const Eigen::Vector3d c = valid ? Eigen::Vector3d((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2)
-                                  : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d c = valid
+    ? Eigen::Vector3d((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2)
+    : Eigen::Vector3d::Zero();
   Eigen::Vector3d dir(1, 0, 0), up(0, 0, 1);
   switch (preset)
   {
-    case CameraPreset::Front: dir = {1, 0, 0}; break;
-    case CameraPreset::Top: dir = {0, 0, 1}; up = {1, 0, 0}; break;
-    case CameraPreset::Side: dir = {0, -1, 0}; break;
+    case CameraPreset::Front:
+      dir = { 1, 0, 0 };
+      break;
+    case CameraPreset::Top:
+      dir = { 0, 0, 1 };
+      up = { 1, 0, 0 };
+      break;
+    case CameraPreset::Side:
+      dir = { 0, -1, 0 };
+      break;
     case CameraPreset::Iso:
-    case CameraPreset::FitAll: dir = Eigen::Vector3d(1.0, -0.8, 0.6).normalized(); break;
+    case CameraPreset::FitAll:
+      dir = Eigen::Vector3d(1.0, -0.8, 0.6).normalized();
+      break;
   }
   cam->SetFocalPoint(c.data());
   const Eigen::Vector3d pos = c + dir;
@@ -726,13 +757,15 @@ void GraspScene::setCamera(const Eigen::Vector3d& position, const Eigen::Vector3
   d_->renderer->ResetCameraClippingRange();
 }
 
-bool GraspScene::renderToPng(const std::string& file, int width, int height, std::string* error) const
+bool GraspScene::renderToPng(
+  const std::string& file, int width, int height, std::string* error) const
 {
   const char* display = std::getenv("DISPLAY");
   if (!display || !*display)
   {
     if (error)
-      *error = "no X display (DISPLAY is not set): offscreen rendering needs an X server such as Xvfb";
+      *error =
+        "no X display (DISPLAY is not set): offscreen rendering needs an X server such as Xvfb";
     return false;
   }
   if (width <= 0 || height <= 0 || width > 8192 || height > 8192)
@@ -754,4 +787,4 @@ bool GraspScene::renderToPng(const std::string& file, int width, int height, std
   return ok;
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

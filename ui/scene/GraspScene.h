@@ -2,20 +2,21 @@
 // The 3-D scene of Graspbox, in VTK and without Qt: actors for the robot's links, the object, the
 // environment (table), and the planner's overlays. The window (ui/widgets) and the headless mode
 // (offscreen screenshots) both show this same scene.
-#include <memory>
-#include <string>
-#include <vector>
+#include "geometry/ObjectModel.h"
+#include "model/RobotModel.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "geometry/ObjectModel.h"
-#include "model/RobotModel.h"
+#include <memory>
+#include <string>
+#include <vector>
 
 class vtkRenderer;
 class vtkRenderWindow;
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 enum class Layer
 {
@@ -30,7 +31,7 @@ enum class Layer
   Collisions,
   Roadmap,
   Axes,
-  Wrench,  ///< the wrench view (Fig. 10(d)), in an inset of the window
+  Wrench, ///< the wrench view (Fig. 10(d)), in an inset of the window
   Count
 };
 const char* layerName(Layer layer);
@@ -53,17 +54,17 @@ struct SceneBox
 {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d edges = Eigen::Vector3d::Zero();
-  Eigen::Vector3d color{0.2, 0.6, 1.0};
+  Eigen::Vector3d color{ 0.2, 0.6, 1.0 };
   std::string label;
-  std::vector<int> markedFaces;  ///< faces (+x,-x,+y,-y,+z,-z) drawn in a warning colour
-  Eigen::Vector3d arrow = Eigen::Vector3d::Zero();  ///< world direction from the centre; 0: none
+  std::vector<int> markedFaces; ///< faces (+x,-x,+y,-y,+z,-z) drawn in a warning colour
+  Eigen::Vector3d arrow = Eigen::Vector3d::Zero(); ///< world direction from the centre; 0: none
 };
 
 /// A contact point with its inward normal; with a friction cone (mu, k) and ellipsoid when asked.
 struct SceneContact
 {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< inward unit normal (into the object)
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< inward unit normal (into the object)
 };
 
 /// What a click in the view hit (GraspScene::pick).
@@ -72,16 +73,16 @@ struct PickResult
   enum class Kind
   {
     None,
-    Link,         ///< a link of the robot: index is the RobotModel link index
-    Object,       ///< the object
-    Ocp,          ///< an OCP box: index into the boxes given to setOcps
-    Grc,          ///< a GRC box: index into the boxes given to setGrcs
-    Environment,  ///< a link of an environment model (e.g. the table)
+    Link,        ///< a link of the robot: index is the RobotModel link index
+    Object,      ///< the object
+    Ocp,         ///< an OCP box: index into the boxes given to setOcps
+    Grc,         ///< a GRC box: index into the boxes given to setGrcs
+    Environment, ///< a link of an environment model (e.g. the table)
   };
   Kind kind = Kind::None;
   int index = -1;
-  std::string name;  ///< link name, object name, or the box's label
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< the picked point, world frame (m)
+  std::string name;                                ///< link name, object name, or the box's label
+  Eigen::Vector3d point = Eigen::Vector3d::Zero(); ///< the picked point, world frame (m)
   /// For OCP and GRC boxes: the box's world pose and edges, as given to setOcps / setGrcs.
   Eigen::Isometry3d boxPose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d boxEdges = Eigen::Vector3d::Zero();
@@ -155,4 +156,4 @@ private:
   std::unique_ptr<Impl> d_;
 };
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

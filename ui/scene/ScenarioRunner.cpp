@@ -1,12 +1,16 @@
 #include "scene/ScenarioRunner.h"
 
-#include "scene/WindowCapture.h"
-
+#include "collision/CollisionWorld.h"
 #include "hand/HandDescription.h"
 #include "model/Kinematics.h"
+#include "path/ApproachPlanner.h"
+#include "planner/GraspPlanner.h"
+#include "planner/MotionPlanner.h"
 #include "planner/Workspace.h"
 #include "scene/GraspScene.h"
+#include "scene/WindowCapture.h"
 #include "scene/WorkspaceScene.h"
+#include "search/GraspSearch.h"
 
 #include <vtkCamera.h>
 #include <vtkPNGWriter.h>
@@ -20,12 +24,6 @@
 #include <filesystem>
 #include <optional>
 #include <sstream>
-
-#include "collision/CollisionWorld.h"
-#include "path/ApproachPlanner.h"
-#include "planner/GraspPlanner.h"
-#include "planner/MotionPlanner.h"
-#include "search/GraspSearch.h"
 
 namespace graspbox::ui
 {

@@ -5,7 +5,8 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataNormals.h>
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 vtkSmartPointer<vtkPolyData> toPolyData(const Mesh& mesh, bool smoothNormals)
 {
@@ -17,7 +18,7 @@ vtkSmartPointer<vtkPolyData> toPolyData(const Mesh& mesh, bool smoothNormals)
   auto cells = vtkSmartPointer<vtkCellArray>::New();
   for (const auto& t : mesh.triangles)
   {
-    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    const vtkIdType ids[3] = { t[0], t[1], t[2] };
     cells->InsertNextCell(3, ids);
   }
   auto poly = vtkSmartPointer<vtkPolyData>::New();
@@ -44,4 +45,4 @@ void toVtkMatrix(const Eigen::Isometry3d& T, double out[16])
       out[4 * r + c] = m(r, c);
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -5,7 +5,8 @@
 #include <vtkSmartPointer.h>
 #include <vtkWindowToImageFilter.h>
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 bool writeWindowPng(vtkRenderWindow* window, const std::string& file)
 {
@@ -22,4 +23,4 @@ bool writeWindowPng(vtkRenderWindow* window, const std::string& file)
   return writer->GetErrorCode() == 0;
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

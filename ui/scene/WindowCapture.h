@@ -5,9 +5,10 @@
 
 class vtkRenderWindow;
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 /// Renders the window once and writes its back buffer (RGB) to `file`. False when it cannot write.
 bool writeWindowPng(vtkRenderWindow* window, const std::string& file);
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

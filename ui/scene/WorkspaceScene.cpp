@@ -1,13 +1,14 @@
 #include "scene/WorkspaceScene.h"
 
-#include <algorithm>
-#include <string>
-
 #include "closure/WrenchProjection.h"
 #include "geometry/ObjectSplitter.h"
 #include "model/Kinematics.h"
 
-namespace graspbox::ui {
+#include <algorithm>
+#include <string>
+
+namespace graspbox::ui
+{
 
 void showWorkspace(GraspScene& scene, const Workspace& ws)
 {
@@ -50,8 +51,9 @@ void showOcps(GraspScene& scene, const Workspace& ws, const std::vector<ObjectCo
     local.translation() = o.p_o;
     b.pose = T * local;
     b.edges = o.e_o;
-    b.color = i % 3 == 0 ? Eigen::Vector3d(0.15, 0.45, 0.95)
-                         : (i % 3 == 1 ? Eigen::Vector3d(0.1, 0.7, 0.45) : Eigen::Vector3d(0.75, 0.3, 0.8));
+    b.color = i % 3 == 0
+      ? Eigen::Vector3d(0.15, 0.45, 0.95)
+      : (i % 3 == 1 ? Eigen::Vector3d(0.1, 0.7, 0.45) : Eigen::Vector3d(0.75, 0.3, 0.8));
     b.label = std::string(1, static_cast<char>('A' + (i % 26)));
     for (int f = 0; f < 6; ++f)
       if (o.faceTouchesOther[f])
@@ -86,8 +88,8 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
   scene.setGrcs(boxes);
 }
 
-void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result, const Grasp& grasp,
-  const ClosureParameters& params, WrenchSubspace subspace)
+void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result,
+  const Grasp& grasp, const ClosureParameters& params, WrenchSubspace subspace)
 {
   ClosureParameters p = params;
   p.mass = ws.object ? ws.object->mass : p.mass;
@@ -99,4 +101,4 @@ void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& 
                                       : "torque subspace (torque / rho, N), w_hold in red");
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -1,17 +1,18 @@
 #pragma once
 // Fills a GraspScene from core's Workspace: robot (at a posture), environment, object.
+#include "closure/WrenchProjection.h"
+#include "closure/WrenchSpace.h"
+#include "geometry/ObjectConvexPolygon.h"
+#include "planner/Workspace.h"
+#include "scene/GraspScene.h"
+#include "search/GraspSearch.h"
+
 #include <Eigen/Core>
 
 #include <vector>
 
-#include "geometry/ObjectConvexPolygon.h"
-#include "closure/WrenchProjection.h"
-#include "closure/WrenchSpace.h"
-#include "planner/Workspace.h"
-#include "search/GraspSearch.h"
-#include "scene/GraspScene.h"
-
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 /// Replaces the scene's robot, environment and object with the workspace's.
 void showWorkspace(GraspScene& scene, const Workspace& ws);
@@ -31,7 +32,8 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
 /// The wrench view of a grasp (the force or the torque part of the set its contacts can apply, with
 /// the holding wrench), computed by core (closure/WrenchProjection) with the search's mass, c and
 /// rho.
-void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result, const Grasp& grasp,
-  const ClosureParameters& params, WrenchSubspace subspace = WrenchSubspace::Force);
+void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result,
+  const Grasp& grasp, const ClosureParameters& params,
+  WrenchSubspace subspace = WrenchSubspace::Force);
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -1,24 +1,27 @@
 #include "widgets/Document.h"
 
-#include <set>
-
-#include <QUndoStack>
-
 #include "io/HandFile.h"
 #include "io/ObjectLoader.h"
 #include "util/Error.h"
 #include "widgets/UndoCommands.h"
 
-namespace graspbox::ui {
+#include <QUndoStack>
 
-Document::Document(QObject* parent) : QObject(parent), undo_(new QUndoStack(this))
+#include <set>
+
+namespace graspbox::ui
+{
+
+Document::Document(QObject* parent)
+  : QObject(parent)
+  , undo_(new QUndoStack(this))
 {
   connect(undo_, &QUndoStack::indexChanged, this, [this] { updateModified(); });
 }
 
 void Document::load(const WorkspaceRequest& request)
 {
-  Workspace ws = loadWorkspace(request);  // throws before anything changes
+  Workspace ws = loadWorkspace(request); // throws before anything changes
   ws_ = std::move(ws);
   request_ = request;
   q_ = ws_.initialPosture;
@@ -47,7 +50,8 @@ void Document::reload()
     applyPosture(q);
 }
 
-void Document::loadObject(const QString& file, std::optional<double> mass, std::optional<double> unitScale)
+void Document::loadObject(
+  const QString& file, std::optional<double> mass, std::optional<double> unitScale)
 {
   ObjectLoadOptions options;
   options.mass = mass;
@@ -87,7 +91,8 @@ void Document::moveJoint(int v, double value)
   if (q == q_)
     return;
   const std::string name = ws_.robot->joint(ws_.robot->variableJoint(v)).name;
-  undo_->push(new PostureCommand(this, q_, q, v, QString("Move %1").arg(QString::fromStdString(name))));
+  undo_->push(
+    new PostureCommand(this, q_, q, v, QString("Move %1").arg(QString::fromStdString(name))));
 }
 
 void Document::commitPosture(const Eigen::VectorXd& before, const QString& text)
@@ -114,11 +119,12 @@ std::vector<GraspStyle> Document::resolvedStyles(std::vector<GraspStyle> styles)
     throw InvalidArgument("no hand description loaded");
   HandDescription h = *ws_.hand;
   h.styles = std::move(styles);
-  resolveHandDescription(h, *ws_.robot);  // throws with core's one-line reason
+  resolveHandDescription(h, *ws_.robot); // throws with core's one-line reason
   return std::move(h.styles);
 }
 
-void Document::editStyles(std::vector<GraspStyle> styles, const QString& text, const QString& mergeKey)
+void Document::editStyles(
+  std::vector<GraspStyle> styles, const QString& text, const QString& mergeKey)
 {
   std::vector<GraspStyle> resolved = resolvedStyles(std::move(styles));
   if (resolved == ws_.hand->styles)
@@ -194,7 +200,7 @@ void Document::saveHand(const QString& file)
   if (!ws_.hand || !ws_.robot)
     throw InvalidArgument("no hand description to save");
   const std::string f = file.toStdString();
-  saveHandFile(*ws_.hand, f);  // atomic; throws, leaving the file as it was
+  saveHandFile(*ws_.hand, f); // atomic; throws, leaving the file as it was
   // Read back what was written: the robot path is now relative to the new file's folder.
   HandDescription h = loadHandFile(f, *ws_.robot);
   h.styles = ws_.hand->styles;
@@ -206,4 +212,4 @@ void Document::saveHand(const QString& file)
   updateModified();
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

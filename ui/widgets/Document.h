@@ -3,20 +3,20 @@
 // edits (joint moves, grasp style edits), and tells views when they change. Views subscribe to its
 // signals; they never own models. Edits of the hand description are validated by core
 // (resolveHandDescription) before they reach the stack.
+#include "planner/Workspace.h"
+
+#include <Eigen/Core>
+#include <QObject>
+#include <QString>
+
 #include <memory>
 #include <optional>
 #include <vector>
 
-#include <QObject>
-#include <QString>
-
-#include <Eigen/Core>
-
-#include "planner/Workspace.h"
-
 class QUndoStack;
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 class PostureCommand;
 class StylesCommand;
@@ -28,13 +28,28 @@ public:
   /// An empty document (no workspace) with an empty undo stack.
   explicit Document(QObject* parent = nullptr);
 
-  const Workspace& workspace() const { return ws_; }
-  bool hasWorkspace() const { return static_cast<bool>(ws_.robot); }
+  const Workspace& workspace() const
+  {
+    return ws_;
+  }
+  bool hasWorkspace() const
+  {
+    return static_cast<bool>(ws_.robot);
+  }
   /// The hand description, nullptr when the robot has none.
-  const HandDescription* hand() const { return ws_.hand.get(); }
-  const Eigen::VectorXd& posture() const { return q_; }
+  const HandDescription* hand() const
+  {
+    return ws_.hand.get();
+  }
+  const Eigen::VectorXd& posture() const
+  {
+    return q_;
+  }
   /// The stack of the user's edits; cleared when another workspace is loaded.
-  QUndoStack* undoStack() const { return undo_; }
+  QUndoStack* undoStack() const
+  {
+    return undo_;
+  }
 
   /// Loads what the request names. On failure throws (graspbox::Error) and keeps the current
   /// workspace untouched. Clears the undo stack on success.
@@ -46,10 +61,17 @@ public:
   /// Replaces only the object; `mass` (kg) and `unitScale` (mesh units -> m) override the file's
   /// (WorkspaceRequest mass, unitScale) and are kept for reload(). Throws on failure, keeping the
   /// current one.
-  void loadObject(const QString& file, std::optional<double> mass = {}, std::optional<double> unitScale = {});
+  void loadObject(
+    const QString& file, std::optional<double> mass = {}, std::optional<double> unitScale = {});
   /// The mass and unit scale the object was loaded with (none: the files').
-  std::optional<double> objectMass() const { return request_.mass; }
-  std::optional<double> objectUnitScale() const { return request_.unitScale; }
+  std::optional<double> objectMass() const
+  {
+    return request_.mass;
+  }
+  std::optional<double> objectUnitScale() const
+  {
+    return request_.unitScale;
+  }
 
   /// Shows posture q (clamped to the limits, mimic joints derived) without recording an edit: for
   /// views of planner results (grasps, stepper events).
@@ -63,14 +85,18 @@ public:
   void commitPosture(const Eigen::VectorXd& before, const QString& text);
 
   /// The style the editors work on (index into hand()->styles), -1 when none.
-  int selectedStyle() const { return selected_; }
+  int selectedStyle() const
+  {
+    return selected_;
+  }
   /// Selects a style (-1: none); out-of-range indices select none. Not an edit.
   void setSelectedStyle(int index);
   /// Replaces the hand's styles with `styles` as one undoable edit named `text`. Consecutive edits
   /// with the same non-empty `mergeKey` (e.g. one field's spin box, one drag of the GRC widget)
   /// merge into one command. Throws InvalidArgument with core's reason (resolveHandDescription)
   /// when the styles are invalid; nothing changes then. No-op when the styles are unchanged.
-  void editStyles(std::vector<GraspStyle> styles, const QString& text, const QString& mergeKey = {});
+  void editStyles(
+    std::vector<GraspStyle> styles, const QString& text, const QString& mergeKey = {});
   /// Sets the reference posture of style `index` to the current posture's hand joints, as one
   /// undoable edit. Throws InvalidArgument when there is no such style or core rejects it.
   void applyPostureToStyle(int index);
@@ -80,7 +106,10 @@ public:
   std::map<std::string, double> handPosture() const;
 
   /// The hand file the description was loaded from or last saved to ("" when none).
-  QString handFile() const { return QString::fromStdString(ws_.handFile); }
+  QString handFile() const
+  {
+    return QString::fromStdString(ws_.handFile);
+  }
   /// True when the styles differ from those last loaded or saved (undoing back to them makes the
   /// document unmodified again). Joint moves alone do not modify it: the posture is not saved.
   bool isModified() const;
@@ -114,4 +143,4 @@ private:
   int selected_ = -1;
 };
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -1,33 +1,7 @@
 #include "widgets/MainWindow.h"
 
-#include <QAction>
-#include <QApplication>
-#include <QCloseEvent>
-#include <QCryptographicHash>
-#include <QDragEnterEvent>
-#include <QDropEvent>
-#include <QFile>
-#include <QFileSystemWatcher>
-#include <QMimeData>
-#include <QTimer>
-#include <QUrl>
-#include <QDockWidget>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QKeySequence>
-#include <QLabel>
-#include <QMenuBar>
-#include <QMessageBox>
-#include <QMetaObject>
-#include <QPlainTextEdit>
-#include <QRegularExpression>
-#include <QSettings>
-#include <QStatusBar>
-#include <QUndoStack>
-#include <QUndoView>
-
-#include "scene/GraspScene.h"
 #include "io/HandFile.h"
+#include "scene/GraspScene.h"
 #include "util/Error.h"
 #include "util/Log.h"
 #include "util/Version.h"
@@ -41,9 +15,37 @@
 #include "widgets/SceneView.h"
 #include "widgets/StylePanel.h"
 
-namespace graspbox::ui {
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFileSystemWatcher>
+#include <QKeySequence>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMetaObject>
+#include <QMimeData>
+#include <QPlainTextEdit>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QUndoStack>
+#include <QUndoView>
+#include <QUrl>
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
+namespace graspbox::ui
+{
+
+MainWindow::MainWindow(QWidget* parent)
+  : QMainWindow(parent)
 {
   setWindowTitle("Graspbox");
   doc_ = new Document(this);
@@ -99,16 +101,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   infoDock->setObjectName("infoDock");
   infoDock->setWidget(info);
   addDockWidget(Qt::BottomDockWidgetArea, infoDock);
-  connect(view_, &SceneView::picked, this, [this, info](const PickResult& pick) {
-    if (pick.kind == PickResult::Kind::None)
+  connect(view_, &SceneView::picked, this,
+    [this, info](const PickResult& pick)
     {
-      info->setText("Nothing under the mouse.");
-      statusBar()->clearMessage();
-      return;
-    }
-    info->setText(pickDetails(pick, doc_->workspace(), doc_->posture()));
-    statusBar()->showMessage(pickSummary(pick), 10000);
-  });
+      if (pick.kind == PickResult::Kind::None)
+      {
+        info->setText("Nothing under the mouse.");
+        statusBar()->clearMessage();
+        return;
+      }
+      info->setText(pickDetails(pick, doc_->workspace(), doc_->posture()));
+      statusBar()->showMessage(pickSummary(pick), 10000);
+    });
 
   log_ = new QPlainTextEdit(this);
   log_->setReadOnly(true);
@@ -120,24 +124,30 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   splitDockWidget(logDock, infoDock, Qt::Horizontal);
 
   // Core's log facade feeds the log panel, from any thread.
-  log::setSink([this](log::Level level, const std::string& message) {
-    QMetaObject::invokeMethod(this, "appendLog", Qt::QueuedConnection, Q_ARG(int, static_cast<int>(level)),
-      Q_ARG(QString, QString::fromStdString(message)));
-  });
+  log::setSink(
+    [this](log::Level level, const std::string& message)
+    {
+      QMetaObject::invokeMethod(this, "appendLog", Qt::QueuedConnection,
+        Q_ARG(int, static_cast<int>(level)), Q_ARG(QString, QString::fromStdString(message)));
+    });
   log::setLevel(log::Level::Info);
 
-  connect(view_, &SceneView::message, this, [this](const QString& m) {
-    appendLog(static_cast<int>(log::Level::Warn), m);
-    statusBar()->showMessage(m, 10000);
-  });
+  connect(view_, &SceneView::message, this,
+    [this](const QString& m)
+    {
+      appendLog(static_cast<int>(log::Level::Warn), m);
+      statusBar()->showMessage(m, 10000);
+    });
   watcher_ = new QFileSystemWatcher(this);
   changeTimer_ = new QTimer(this);
   changeTimer_->setSingleShot(true);
-  changeTimer_->setInterval(250);  // editors write in several steps: wait for the burst to end
-  connect(watcher_, &QFileSystemWatcher::fileChanged, this, [this](const QString& f) {
-    changed_.insert(f);
-    changeTimer_->start();
-  });
+  changeTimer_->setInterval(250); // editors write in several steps: wait for the burst to end
+  connect(watcher_, &QFileSystemWatcher::fileChanged, this,
+    [this](const QString& f)
+    {
+      changed_.insert(f);
+      changeTimer_->start();
+    });
   connect(changeTimer_, &QTimer::timeout, this, &MainWindow::onFilesChanged);
   connect(doc_, &Document::workspaceChanged, this, &MainWindow::watchWorkspaceFiles);
   setAcceptDrops(true);
@@ -152,8 +162,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
   if (!settings.contains("window/geometry"))
   {
     resize(1280, 860);
-    resizeDocks({postureDock, plannerDock}, {380, 360}, Qt::Horizontal);
-    resizeDocks({logDock}, {140}, Qt::Vertical);
+    resizeDocks({ postureDock, plannerDock }, { 380, 360 }, Qt::Horizontal);
+    resizeDocks({ logDock }, { 140 }, Qt::Vertical);
   }
   statusBar()->showMessage("Ready");
 }
@@ -168,54 +178,67 @@ MainWindow::~MainWindow()
 
 void MainWindow::appendLog(int level, const QString& message)
 {
-  log_->appendPlainText(QString("[%1] %2").arg(log::levelName(static_cast<log::Level>(level)), message));
+  log_->appendPlainText(
+    QString("[%1] %2").arg(log::levelName(static_cast<log::Level>(level)), message));
 }
 
 void MainWindow::buildMenus()
 {
   QMenu* file = menuBar()->addMenu("&File");
-  QAction* openScene = file->addAction("Open &Scene...", this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, "Open scene", QSettings().value("lastFolder").toString(),
-      "Scene files (*.scene.yaml);;All files (*)");
-    if (!f.isEmpty())
-      this->openScene(f);
-  });
+  QAction* openScene = file->addAction("Open &Scene...", this,
+    [this]
+    {
+      const QString f = QFileDialog::getOpenFileName(this, "Open scene",
+        QSettings().value("lastFolder").toString(), "Scene files (*.scene.yaml);;All files (*)");
+      if (!f.isEmpty())
+        this->openScene(f);
+    });
   openScene->setShortcut(QKeySequence::Open);
-  file->addAction("Open &Robot (URDF)...", this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, "Open robot", QSettings().value("lastFolder").toString(),
-      "URDF (*.urdf);;All files (*)");
-    if (f.isEmpty())
-      return;
-    const QString hand = QFileDialog::getOpenFileName(this, "Hand description (optional)",
-      QFileInfo(f).absolutePath(), "Hand files (*.yaml);;All files (*)");
-    openRobot(f, hand);
-  });
-  file->addAction("Open &Object...", this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, "Open object", QSettings().value("lastFolder").toString(),
-      "Objects (*.object.yaml *.stl *.obj *.ply *.off *.dae *.gltf *.glb *.urdf);;All files (*)");
-    if (!f.isEmpty())
-      openObject(f);
-  });
+  file->addAction("Open &Robot (URDF)...", this,
+    [this]
+    {
+      const QString f = QFileDialog::getOpenFileName(this, "Open robot",
+        QSettings().value("lastFolder").toString(), "URDF (*.urdf);;All files (*)");
+      if (f.isEmpty())
+        return;
+      const QString hand = QFileDialog::getOpenFileName(this, "Hand description (optional)",
+        QFileInfo(f).absolutePath(), "Hand files (*.yaml);;All files (*)");
+      openRobot(f, hand);
+    });
+  file->addAction("Open &Object...", this,
+    [this]
+    {
+      const QString f = QFileDialog::getOpenFileName(this, "Open object",
+        QSettings().value("lastFolder").toString(),
+        "Objects (*.object.yaml *.stl *.obj *.ply *.off *.dae *.gltf *.glb *.urdf);;All files (*)");
+      if (!f.isEmpty())
+        openObject(f);
+    });
   file->addSeparator();
   QAction* save = file->addAction("&Save Hand File", this, [this] { saveHand(); });
   save->setShortcut(QKeySequence::Save);
-  QAction* saveAs = file->addAction("Save Hand File &As...", this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, "Save hand file",
-      doc_->handFile().isEmpty() ? QSettings().value("lastFolder").toString() : doc_->handFile(),
-      "Hand files (*.yaml);;All files (*)");
-    if (!f.isEmpty())
-      saveHandAs(f);
-  });
+  QAction* saveAs = file->addAction("Save Hand File &As...", this,
+    [this]
+    {
+      const QString f = QFileDialog::getSaveFileName(this, "Save hand file",
+        doc_->handFile().isEmpty() ? QSettings().value("lastFolder").toString() : doc_->handFile(),
+        "Hand files (*.yaml);;All files (*)");
+      if (!f.isEmpty())
+        saveHandAs(f);
+    });
   saveAs->setShortcut(QKeySequence::SaveAs);
   file->addSeparator();
   recentMenu_ = file->addMenu("Recent Files");
   updateRecentMenu();
   file->addSeparator();
-  file->addAction("&Export View as PNG...", this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, "Export view", "graspbox.png", "PNG (*.png)");
-    if (!f.isEmpty())
-      exportView(f);
-  });
+  file->addAction("&Export View as PNG...", this,
+    [this]
+    {
+      const QString f =
+        QFileDialog::getSaveFileName(this, "Export view", "graspbox.png", "PNG (*.png)");
+      if (!f.isEmpty())
+        exportView(f);
+    });
   file->addSeparator();
   QAction* quit = file->addAction("&Quit", qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
@@ -231,9 +254,9 @@ void MainWindow::buildMenus()
   edit->addAction(redo);
 
   QMenu* view = menuBar()->addMenu("&View");
-  const std::pair<const char*, CameraPreset> presets[] = {{"&Front", CameraPreset::Front},
-    {"&Top", CameraPreset::Top}, {"&Side", CameraPreset::Side}, {"&Iso", CameraPreset::Iso},
-    {"Fit &All", CameraPreset::FitAll}};
+  const std::pair<const char*, CameraPreset> presets[] = { { "&Front", CameraPreset::Front },
+    { "&Top", CameraPreset::Top }, { "&Side", CameraPreset::Side }, { "&Iso", CameraPreset::Iso },
+    { "Fit &All", CameraPreset::FitAll } };
   int key = 1;
   for (const auto& [name, preset] : presets)
   {
@@ -244,13 +267,16 @@ void MainWindow::buildMenus()
   QAction* smooth = view->addAction("&Antialiasing (multisampling)");
   smooth->setObjectName("antialiasAction");
   smooth->setCheckable(true);
-  smooth->setToolTip("Smooth edges; off draws about twice as fast with software OpenGL (docs/PERFORMANCE.md)");
+  smooth->setToolTip(
+    "Smooth edges; off draws about twice as fast with software OpenGL (docs/PERFORMANCE.md)");
   smooth->setChecked(QSettings().value("view/antialiasing", true).toBool());
   view_->setMultiSamples(smooth->isChecked() ? 8 : 0);
-  connect(smooth, &QAction::toggled, this, [this](bool on) {
-    QSettings().setValue("view/antialiasing", on);
-    view_->setMultiSamples(on ? 8 : 0);
-  });
+  connect(smooth, &QAction::toggled, this,
+    [this](bool on)
+    {
+      QSettings().setValue("view/antialiasing", on);
+      view_->setMultiSamples(on ? 8 : 0);
+    });
   QMenu* layers = view->addMenu("&Layers");
   for (int i = 0; i < static_cast<int>(Layer::Count); ++i)
   {
@@ -258,16 +284,20 @@ void MainWindow::buildMenus()
     QAction* a = layers->addAction(layerName(layer));
     a->setCheckable(true);
     a->setChecked(view_->scene().layerVisible(layer));
-    connect(a, &QAction::toggled, this, [this, layer](bool on) { view_->setLayerVisible(layer, on); });
+    connect(
+      a, &QAction::toggled, this, [this, layer](bool on) { view_->setLayerVisible(layer, on); });
   }
 
   QMenu* help = menuBar()->addMenu("&Help");
-  help->addAction("&About Graspbox", this, [this] {
-    QMessageBox::about(this, "About Graspbox",
-      QString("<b>Graspbox %1</b><p>Fast grasp planning for hand/arm systems based on convex models "
-              "(Harada, Kaneko &amp; Kanehiro, ICRA 2008).</p>")
-        .arg(kVersion));
-  });
+  help->addAction("&About Graspbox", this,
+    [this]
+    {
+      QMessageBox::about(this, "About Graspbox",
+        QString(
+          "<b>Graspbox %1</b><p>Fast grasp planning for hand/arm systems based on convex models "
+          "(Harada, Kaneko &amp; Kanehiro, ICRA 2008).</p>")
+          .arg(kVersion));
+    });
 }
 
 void MainWindow::showError(const QString& title, const QString& message)
@@ -331,7 +361,8 @@ bool MainWindow::openObject(const QString& file)
   return loadObjectFile(file, dialog.mass(), dialog.unitScale());
 }
 
-bool MainWindow::loadObjectFile(const QString& file, std::optional<double> mass, std::optional<double> unitScale)
+bool MainWindow::loadObjectFile(
+  const QString& file, std::optional<double> mass, std::optional<double> unitScale)
 {
   try
   {
@@ -362,8 +393,8 @@ bool MainWindow::saveHand()
 {
   if (doc_->handFile().isEmpty())
   {
-    const QString f = QFileDialog::getSaveFileName(
-      this, "Save hand file", QSettings().value("lastFolder").toString(), "Hand files (*.yaml);;All files (*)");
+    const QString f = QFileDialog::getSaveFileName(this, "Save hand file",
+      QSettings().value("lastFolder").toString(), "Hand files (*.yaml);;All files (*)");
     return !f.isEmpty() && saveHandAs(f);
   }
   return saveHandAs(doc_->handFile());
@@ -386,7 +417,7 @@ bool MainWindow::saveHandAs(const QString& file)
     return false;
   }
   rememberFile(file);
-  watchWorkspaceFiles();  // the hand file may be a new one; its new content is the window's own
+  watchWorkspaceFiles(); // the hand file may be a new one; its new content is the window's own
   updateTitle();
   statusBar()->showMessage("Saved " + file, 5000);
   return true;
@@ -430,11 +461,13 @@ void MainWindow::closeEvent(QCloseEvent* event)
 void MainWindow::updateTitle()
 {
   const QString hand = doc_->handFile();
-  setWindowTitle(QString("%1[*] - Graspbox").arg(hand.isEmpty() ? QString("untitled") : QFileInfo(hand).fileName()));
+  setWindowTitle(QString("%1[*] - Graspbox")
+                   .arg(hand.isEmpty() ? QString("untitled") : QFileInfo(hand).fileName()));
   setWindowModified(doc_->isModified());
 }
 
-namespace {
+namespace
+{
 QByteArray contentHash(const QString& file)
 {
   QFile f(file);
@@ -442,7 +475,7 @@ QByteArray contentHash(const QString& file)
     return {};
   return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha1);
 }
-}  // namespace
+} // namespace
 
 QStringList MainWindow::watchedFiles() const
 {
@@ -460,7 +493,7 @@ void MainWindow::watchWorkspaceFiles()
     watcher_->removePaths(watcher_->files());
   content_.clear();
   const Workspace& ws = doc_->workspace();
-  for (const std::string& f : {ws.sceneFile, ws.robotFile, ws.handFile, ws.objectFile})
+  for (const std::string& f : { ws.sceneFile, ws.robotFile, ws.handFile, ws.objectFile })
   {
     if (f.empty())
       continue;
@@ -476,7 +509,7 @@ void MainWindow::onFilesChanged()
 {
   if (asking_)
   {
-    changeTimer_->start();  // a question is open: look again when it is answered
+    changeTimer_->start(); // a question is open: look again when it is answered
     return;
   }
   QStringList changed;
@@ -492,12 +525,14 @@ void MainWindow::onFilesChanged()
   if (changed.isEmpty())
     return;
   const Workspace& ws = doc_->workspace();
-  const QString object = ws.objectFile.empty() ? QString()
-                                               : QFileInfo(QString::fromStdString(ws.objectFile)).absoluteFilePath();
+  const QString object = ws.objectFile.empty()
+    ? QString()
+    : QFileInfo(QString::fromStdString(ws.objectFile)).absoluteFilePath();
   const bool onlyObject = changed.size() == 1 && changed.front() == object;
   for (const QString& f : changed)
     rememberContent(f);
-  const QString names = QStringList(changed).replaceInStrings(QRegularExpression(".*/"), "").join(", ");
+  const QString names =
+    QStringList(changed).replaceInStrings(QRegularExpression(".*/"), "").join(", ");
   if (onlyObject)
   {
     // The hand edits are not affected: reload the object alone.
@@ -509,7 +544,9 @@ void MainWindow::onFilesChanged()
   {
     asking_ = true;
     const auto answer = QMessageBox::question(this, "File changed on disk",
-      QString("%1 changed on disk. Reload it? The unsaved changes of the grasp styles are then lost.").arg(names),
+      QString(
+        "%1 changed on disk. Reload it? The unsaved changes of the grasp styles are then lost.")
+        .arg(names),
       QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
     asking_ = false;
     if (answer != QMessageBox::Yes)
@@ -535,9 +572,12 @@ bool MainWindow::openFile(const QString& file)
 {
   switch (fileKind(file))
   {
-    case FileKind::Scene: return openScene(file);
-    case FileKind::Robot: return openRobot(file);
-    case FileKind::Object: return openObject(file);
+    case FileKind::Scene:
+      return openScene(file);
+    case FileKind::Robot:
+      return openRobot(file);
+    case FileKind::Object:
+      return openObject(file);
     case FileKind::Hand:
       try
       {
@@ -548,9 +588,11 @@ bool MainWindow::openFile(const QString& file)
         showError("Cannot open hand file", e.what());
         return false;
       }
-    case FileKind::Unknown: break;
+    case FileKind::Unknown:
+      break;
   }
-  showError("Cannot open file", QString("%1: not a scene, robot (URDF), hand file or object Graspbox opens").arg(file));
+  showError("Cannot open file",
+    QString("%1: not a scene, robot (URDF), hand file or object Graspbox opens").arg(file));
   return false;
 }
 
@@ -611,4 +653,4 @@ void MainWindow::updateRecentMenu()
   recentMenu_->setEnabled(!recentMenu_->isEmpty());
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -4,13 +4,13 @@
 // (Save, Save As), marks the title with '*' while the styles are unsaved and asks before they are
 // lost (close, open). Notices when a loaded file changes on disk (reloads it, or asks first when
 // there are unsaved styles) and opens files dropped on it by their kind.
-#include <map>
-#include <memory>
-#include <optional>
-
 #include <QByteArray>
 #include <QMainWindow>
 #include <QSet>
+
+#include <map>
+#include <memory>
+#include <optional>
 
 class QAction;
 class QCloseEvent;
@@ -22,7 +22,8 @@ class QTimer;
 class QMenu;
 class QPlainTextEdit;
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 class Document;
 class GraspScene;
@@ -39,12 +40,30 @@ public:
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  Document* document() const { return doc_; }
-  SceneView* sceneView() const { return view_; }
-  PosturePanel* posturePanel() const { return posture_; }
-  PlannerPanel* plannerPanel() const { return planner_; }
-  StylePanel* stylePanel() const { return styles_; }
-  PathPlayer* pathPlayer() const { return path_; }
+  Document* document() const
+  {
+    return doc_;
+  }
+  SceneView* sceneView() const
+  {
+    return view_;
+  }
+  PosturePanel* posturePanel() const
+  {
+    return posture_;
+  }
+  PlannerPanel* plannerPanel() const
+  {
+    return planner_;
+  }
+  StylePanel* stylePanel() const
+  {
+    return styles_;
+  }
+  PathPlayer* pathPlayer() const
+  {
+    return path_;
+  }
   /// Loads the built-in default scene, or a scene file; shows a dialog on failure.
   bool openScene(const QString& file = {});
   bool openRobot(const QString& urdf, const QString& handFile = {});
@@ -88,7 +107,8 @@ private:
   void onFilesChanged();
   void showError(const QString& title, const QString& message);
   /// Loads the object with these overrides (shows a dialog on failure).
-  bool loadObjectFile(const QString& file, std::optional<double> mass, std::optional<double> unitScale);
+  bool loadObjectFile(
+    const QString& file, std::optional<double> mass, std::optional<double> unitScale);
   void rememberFile(const QString& file);
   void updateRecentMenu();
 
@@ -102,10 +122,10 @@ private:
   QMenu* recentMenu_ = nullptr;
   QDockWidget* styleDock_ = nullptr;
   QFileSystemWatcher* watcher_ = nullptr;
-  QTimer* changeTimer_ = nullptr;  ///< collects a burst of change notifications
+  QTimer* changeTimer_ = nullptr; ///< collects a burst of change notifications
   QSet<QString> changed_;
-  std::map<QString, QByteArray> content_;  ///< file -> content hash when loaded or saved
+  std::map<QString, QByteArray> content_; ///< file -> content hash when loaded or saved
   bool asking_ = false;
 };
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

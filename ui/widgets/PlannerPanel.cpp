@@ -1,5 +1,11 @@
 #include "widgets/PlannerPanel.h"
 
+#include "scene/GraspScene.h"
+#include "scene/WorkspaceScene.h"
+#include "widgets/Document.h"
+#include "widgets/EllipsoidPlot.h"
+#include "widgets/SceneView.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
@@ -15,26 +21,24 @@
 #include <QThread>
 #include <QVBoxLayout>
 
-#include "scene/GraspScene.h"
-#include "scene/WorkspaceScene.h"
-#include "widgets/Document.h"
-#include "widgets/EllipsoidPlot.h"
-#include "widgets/SceneView.h"
+namespace graspbox::ui
+{
 
-namespace graspbox::ui {
-
-namespace {
+namespace
+{
 std::vector<SceneContact> sceneContacts(const std::vector<Contact>& cs)
 {
   std::vector<SceneContact> out;
   for (const Contact& c : cs)
-    out.push_back({c.position, c.normal});
+    out.push_back({ c.position, c.normal });
   return out;
 }
-}  // namespace
+} // namespace
 
 PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
-  : QWidget(parent), doc_(doc), view_(view)
+  : QWidget(parent)
+  , doc_(doc)
+  , view_(view)
 {
   auto* layout = new QVBoxLayout(this);
   auto* form = new QFormLayout;
@@ -54,8 +58,9 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   palm_ = new QCheckBox("Palm contact in enveloping styles", this);
   palm_->setObjectName("palmContact");
   palm_->setChecked(true);
-  palm_->setToolTip("Take the palm as a contact in enveloping styles (227-229), as the paper describes; "
-                    "off: fingertips only, as in its numerical example");
+  palm_->setToolTip(
+    "Take the palm as a contact in enveloping styles (227-229), as the paper describes; "
+    "off: fingertips only, as in its numerical example");
   form->addRow(palm_);
   layout->addLayout(form);
   auto* buttons = new QHBoxLayout;
@@ -75,7 +80,7 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
 
   styles_ = new QTableWidget(0, 3, this);
   styles_->setObjectName("styleTable");
-  styles_->setHorizontalHeaderLabels({"Style", "Kept", "Reason"});
+  styles_->setHorizontalHeaderLabels({ "Style", "Kept", "Reason" });
   styles_->horizontalHeader()->setStretchLastSection(true);
   styles_->verticalHeader()->hide();
   styles_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -84,7 +89,7 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
 
   grasps_ = new QTableWidget(0, 4, this);
   grasps_->setObjectName("graspTable");
-  grasps_->setHorizontalHeaderLabels({"Epsilon", "n - f", "Face", "Sample"});
+  grasps_->setHorizontalHeaderLabels({ "Epsilon", "n - f", "Face", "Sample" });
   grasps_->verticalHeader()->hide();
   grasps_->setSelectionBehavior(QAbstractItemView::SelectRows);
   grasps_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -96,7 +101,8 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   wrench_->setObjectName("wrenchSubspace");
   wrench_->addItem("force subspace", static_cast<int>(WrenchSubspace::Force));
   wrench_->addItem("torque subspace", static_cast<int>(WrenchSubspace::Torque));
-  wrench_->setToolTip("Which three coordinates of the wrench space the view projects onto (View > Layers > wrench shows it)");
+  wrench_->setToolTip("Which three coordinates of the wrench space the view projects onto (View > "
+                      "Layers > wrench shows it)");
   wrenchRow->addWidget(wrench_, 1);
   layout->addLayout(wrenchRow);
 
@@ -135,9 +141,12 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   connect(prev, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() - 1); });
   connect(next, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() + 1); });
   connect(last, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->maximum()); });
-  connect(grasps_, &QTableWidget::currentCellChanged, this, [this](int row, int, int, int) { showGrasp(row); });
-  connect(wrench_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { showGrasp(grasps_->currentRow()); });
-  auto fillStyles = [this] {
+  connect(grasps_, &QTableWidget::currentCellChanged, this,
+    [this](int row, int, int, int) { showGrasp(row); });
+  connect(wrench_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+    [this] { showGrasp(grasps_->currentRow()); });
+  auto fillStyles = [this]
+  {
     const int current = style_->currentData().toInt();
     style_->clear();
     style_->addItem("automatic (eq. 1)", 0);
@@ -178,20 +187,23 @@ void PlannerPanel::plan()
   auto ws = std::make_shared<Workspace>(doc_->workspace());
   planButton_->setEnabled(false);
   cancelButton_->setEnabled(true);
-  progress_->setRange(0, 0);  // busy
-  worker_ = QThread::create([this, ws, request] {
-    std::shared_ptr<PlanResult> result;
-    QString error;
-    try
+  progress_->setRange(0, 0); // busy
+  worker_ = QThread::create(
+    [this, ws, request]
     {
-      result = std::make_shared<PlanResult>(planGrasp(*ws, request));
-    }
-    catch (const std::exception& e)
-    {
-      error = e.what();
-    }
-    QMetaObject::invokeMethod(this, [this, result, error] { onFinished(result, error); }, Qt::QueuedConnection);
-  });
+      std::shared_ptr<PlanResult> result;
+      QString error;
+      try
+      {
+        result = std::make_shared<PlanResult>(planGrasp(*ws, request));
+      }
+      catch (const std::exception& e)
+      {
+        error = e.what();
+      }
+      QMetaObject::invokeMethod(
+        this, [this, result, error] { onFinished(result, error); }, Qt::QueuedConnection);
+    });
   worker_->start();
 }
 
@@ -237,7 +249,8 @@ void PlannerPanel::onFinished(std::shared_ptr<PlanResult> result, QString error)
     const int r = grasps_->rowCount();
     grasps_->insertRow(r);
     grasps_->setItem(r, 0, new QTableWidgetItem(QString::number(g.closure.epsilon, 'g', 4)));
-    grasps_->setItem(r, 1, new QTableWidgetItem(QString::number(g.closure.ellipsoid.value, 'g', 4)));
+    grasps_->setItem(
+      r, 1, new QTableWidgetItem(QString::number(g.closure.ellipsoid.value, 'g', 4)));
     grasps_->setItem(r, 2, new QTableWidgetItem(QString("%1/%2").arg(g.face).arg(g.rotation)));
     grasps_->setItem(r, 3, new QTableWidgetItem(QString::number(g.sample)));
   }
@@ -312,4 +325,4 @@ void PlannerPanel::showEvent(int index)
   view_->render();
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

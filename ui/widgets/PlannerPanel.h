@@ -3,13 +3,14 @@
 // on a worker thread (the window stays responsive; Cancel stops it); the result shows the
 // style-selection table, the grasps found and their verdicts; the search stepper walks through the
 // traced events (first, previous, next, last, a slider), showing each event's posture, contacts
-// and test values in the 3-D view, with a plot of the ellipsoid value n - f per test (EllipsoidPlot).
-#include <atomic>
-#include <memory>
+// and test values in the 3-D view, with a plot of the ellipsoid value n - f per test
+// (EllipsoidPlot).
+#include "planner/GraspPlanner.h"
 
 #include <QWidget>
 
-#include "planner/GraspPlanner.h"
+#include <atomic>
+#include <memory>
 
 class QLabel;
 class QPushButton;
@@ -22,7 +23,8 @@ class QPlainTextEdit;
 class QProgressBar;
 class QThread;
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 class Document;
 class EllipsoidPlot;
@@ -35,10 +37,19 @@ public:
   PlannerPanel(Document* doc, SceneView* view, QWidget* parent = nullptr);
   ~PlannerPanel() override;
 
-  bool running() const { return worker_ != nullptr; }
-  const PlanResult* result() const { return result_.get(); }
+  bool running() const
+  {
+    return worker_ != nullptr;
+  }
+  const PlanResult* result() const
+  {
+    return result_.get();
+  }
   /// Index of the event shown by the stepper, -1 when none.
-  int currentEvent() const { return event_; }
+  int currentEvent() const
+  {
+    return event_;
+  }
   /// The grasp selected in the grasp table, nullptr when none.
   const Grasp* selectedGrasp() const;
   /// The value of the seed box (the user's one seed, also used for the path planner).
@@ -69,11 +80,11 @@ private:
   QProgressBar* progress_;
   QTableWidget* styles_;
   QTableWidget* grasps_;
-  QComboBox* wrench_;  ///< the wrench view's subspace: force or torque
+  QComboBox* wrench_; ///< the wrench view's subspace: force or torque
   QSlider* stepper_;
   QLabel* eventLabel_;
-  EllipsoidPlot* plot_;  ///< n - f per ellipsoid test, δ_f marked
-  double deltaF_ = ClosureParameters{}.delta_f;  ///< δ_f of the last plan
+  EllipsoidPlot* plot_;                         ///< n - f per ellipsoid test, δ_f marked
+  double deltaF_ = ClosureParameters{}.delta_f; ///< δ_f of the last plan
   QPlainTextEdit* summary_;
   QThread* worker_ = nullptr;
   std::shared_ptr<std::atomic<bool>> cancelFlag_;
@@ -81,4 +92,4 @@ private:
   int event_ = -1;
 };
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -1,6 +1,6 @@
 #include "widgets/PosturePanel.h"
 
-#include <cmath>
+#include "widgets/Document.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -12,15 +12,19 @@
 #include <QSlider>
 #include <QVBoxLayout>
 
-#include "widgets/Document.h"
+#include <cmath>
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
-namespace {
+namespace
+{
 constexpr int kSliderSteps = 1000;
 }
 
-PosturePanel::PosturePanel(Document* doc, QWidget* parent) : QWidget(parent), doc_(doc)
+PosturePanel::PosturePanel(Document* doc, QWidget* parent)
+  : QWidget(parent)
+  , doc_(doc)
 {
   auto* outer = new QVBoxLayout(this);
   outer->setContentsMargins(2, 2, 2, 2);
@@ -32,14 +36,16 @@ PosturePanel::PosturePanel(Document* doc, QWidget* parent) : QWidget(parent), do
   outer->addWidget(scroll);
   auto* target = new QCheckBox("Palm target (drag it in the view: the arm follows by IK)", this);
   target->setObjectName("palmTargetCheck");
-  target->setToolTip("A box at the palm: drag its centre handle (or anywhere with the middle button) to move it, "
-                     "a face to turn it; the arm joints follow through core's IK. Red: out of reach.");
+  target->setToolTip(
+    "A box at the palm: drag its centre handle (or anywhere with the middle button) to move it, "
+    "a face to turn it; the arm joints follow through core's IK. Red: out of reach.");
   outer->addWidget(target);
   connect(target, &QCheckBox::toggled, this, &PosturePanel::palmTargetToggled);
   applyButton_ = new QPushButton("Apply as reference posture of the selected style", this);
   applyButton_->setObjectName("applyPostureButton");
   applyButton_->setEnabled(false);
-  applyButton_->setToolTip("Sets the selected grasp style's reference posture to the hand joints shown (undoable)");
+  applyButton_->setToolTip(
+    "Sets the selected grasp style's reference posture to the hand joints shown (undoable)");
   outer->addWidget(applyButton_);
   error_ = new QLabel(this);
   error_->setObjectName("postureError");
@@ -47,32 +53,38 @@ PosturePanel::PosturePanel(Document* doc, QWidget* parent) : QWidget(parent), do
   error_->setStyleSheet("color: #b00020");
   error_->hide();
   outer->addWidget(error_);
-  connect(applyButton_, &QPushButton::clicked, this, [this] {
-    try
+  connect(applyButton_, &QPushButton::clicked, this,
+    [this]
     {
-      doc_->applyPostureToStyle(doc_->selectedStyle());
-      error_->hide();
-    }
-    catch (const std::exception& e)
+      try
+      {
+        doc_->applyPostureToStyle(doc_->selectedStyle());
+        error_->hide();
+      }
+      catch (const std::exception& e)
+      {
+        error_->setText(e.what());
+        error_->show();
+      }
+    });
+  connect(doc_, &Document::selectedStyleChanged, this,
+    [this](int index)
     {
-      error_->setText(e.what());
-      error_->show();
-    }
-  });
-  connect(doc_, &Document::selectedStyleChanged, this, [this](int index) {
-    applyButton_->setEnabled(index >= 0);
-    if (index >= 0 && doc_->hand())
-      applyButton_->setText(QString("Apply as reference posture of style %1").arg(doc_->hand()->styles[index].id));
-    else
-      applyButton_->setText("Apply as reference posture of the selected style");
-  });
+      applyButton_->setEnabled(index >= 0);
+      if (index >= 0 && doc_->hand())
+        applyButton_->setText(
+          QString("Apply as reference posture of style %1").arg(doc_->hand()->styles[index].id));
+      else
+        applyButton_->setText("Apply as reference posture of the selected style");
+    });
   connect(doc_, &Document::workspaceChanged, this, &PosturePanel::rebuild);
   connect(doc_, &Document::postureChanged, this, &PosturePanel::refresh);
 }
 
 QSlider* PosturePanel::slider(int v) const
 {
-  return v >= 0 && v < static_cast<int>(rowsByVariable_.size()) ? rowsByVariable_[v].slider : nullptr;
+  return v >= 0 && v < static_cast<int>(rowsByVariable_.size()) ? rowsByVariable_[v].slider
+                                                                : nullptr;
 }
 
 QDoubleSpinBox* PosturePanel::spinBox(int v) const
@@ -117,20 +129,25 @@ void PosturePanel::rebuild()
     {
       slider->setEnabled(false);
       spin->setEnabled(false);
-      label->setToolTip(QString("follows %1").arg(QString::fromStdString(robot.joint(j.mimicJoint).name)));
+      label->setToolTip(
+        QString("follows %1").arg(QString::fromStdString(robot.joint(j.mimicJoint).name)));
     }
     g->addWidget(label, v, 0);
     g->addWidget(slider, v, 1);
     g->addWidget(spin, v, 2);
-    rowsByVariable_.push_back({slider, spin, scale});
-    connect(slider, &QSlider::valueChanged, this, [this, v, lo, hi, scale](int s) {
-      if (!updating_)
-        setVariableFromUi(v, (lo + (hi - lo) * s / kSliderSteps) * scale);
-    });
-    connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this, v](double d) {
-      if (!updating_)
-        setVariableFromUi(v, d);
-    });
+    rowsByVariable_.push_back({ slider, spin, scale });
+    connect(slider, &QSlider::valueChanged, this,
+      [this, v, lo, hi, scale](int s)
+      {
+        if (!updating_)
+          setVariableFromUi(v, (lo + (hi - lo) * s / kSliderSteps) * scale);
+      });
+    connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+      [this, v](double d)
+      {
+        if (!updating_)
+          setVariableFromUi(v, d);
+      });
   }
   refresh();
 }
@@ -162,4 +179,4 @@ void PosturePanel::setVariableFromUi(int v, double displayValue)
   doc_->moveJoint(v, displayValue / rowsByVariable_[v].scale);
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -3,9 +3,9 @@
 // movable joint, within its limits. Mimic joints are shown, follow their leader, and cannot be
 // edited. Every move is an undoable edit of the Document (consecutive moves of one joint merge);
 // a button applies the hand joints as the reference posture of the selected grasp style.
-#include <vector>
-
 #include <QWidget>
+
+#include <vector>
 
 class QSlider;
 class QDoubleSpinBox;
@@ -14,7 +14,8 @@ class QLabel;
 class QPushButton;
 class QCheckBox;
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 class Document;
 
@@ -45,10 +46,10 @@ private:
   {
     QSlider* slider;
     QDoubleSpinBox* spin;
-    double scale;  ///< display units per joint unit
+    double scale; ///< display units per joint unit
   };
   std::vector<Row> rowsByVariable_;
   bool updating_ = false;
 };
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -1,14 +1,5 @@
 #include "widgets/SceneView.h"
 
-#include <cmath>
-
-#include <QMouseEvent>
-#include <QTimer>
-#include <QVBoxLayout>
-#include <QVTKOpenGLNativeWidget.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkRenderer.h>
-
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
@@ -18,9 +9,20 @@
 #include "scene/WorkspaceScene.h"
 #include "widgets/Document.h"
 
-namespace graspbox::ui {
+#include <QMouseEvent>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
 
-namespace {
+#include <cmath>
+
+namespace graspbox::ui
+{
+
+namespace
+{
 
 /// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (the URDF convention of GRC rpy).
 Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R)
@@ -28,14 +30,17 @@ Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R)
   const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
   const double roll = std::atan2(R(2, 1), R(2, 2));
   const double yaw = std::atan2(R(1, 0), R(0, 0));
-  return {roll, pitch, yaw};
+  return { roll, pitch, yaw };
 }
 
-}  // namespace
+} // namespace
 
 SceneView::SceneView(Document* doc, QWidget* parent)
-  : QWidget(parent), doc_(doc), scene_(std::make_unique<GraspScene>()), box_(std::make_unique<GrcBoxWidget>()),
-    target_(std::make_unique<PalmTargetWidget>())
+  : QWidget(parent)
+  , doc_(doc)
+  , scene_(std::make_unique<GraspScene>())
+  , box_(std::make_unique<GrcBoxWidget>())
+  , target_(std::make_unique<PalmTargetWidget>())
 {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -50,17 +55,22 @@ SceneView::SceneView(Document* doc, QWidget* parent)
     [this](const Eigen::Isometry3d& pose) { onPalmTargetMoved(pose); },
     [this](const Eigen::Isometry3d& pose) { onPalmTargetEnded(pose); });
   widget_->installEventFilter(this);
-  box_->setCallback([this](const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges) { onWidgetMoved(pose, edges); });
+  box_->setCallback([this](const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)
+    { onWidgetMoved(pose, edges); });
   connect(doc_, &Document::workspaceChanged, this, &SceneView::onWorkspaceChanged);
   connect(doc_, &Document::postureChanged, this, &SceneView::onPostureChanged);
-  connect(doc_, &Document::handChanged, this, [this] {
-    showSelectedGrc();
-    requestRender();
-  });
-  connect(doc_, &Document::selectedStyleChanged, this, [this] {
-    showSelectedGrc();
-    requestRender();
-  });
+  connect(doc_, &Document::handChanged, this,
+    [this]
+    {
+      showSelectedGrc();
+      requestRender();
+    });
+  connect(doc_, &Document::selectedStyleChanged, this,
+    [this]
+    {
+      showSelectedGrc();
+      requestRender();
+    });
 }
 
 SceneView::~SceneView() = default;
@@ -74,7 +84,7 @@ void SceneView::onWorkspaceChanged()
   }
   catch (const std::exception&)
   {
-    scene_->setOcps({});  // an object that cannot be split: no OCPs to show
+    scene_->setOcps({}); // an object that cannot be split: no OCPs to show
   }
   scene_->setContacts({});
   showSelectedGrc();
@@ -95,17 +105,19 @@ void SceneView::showSelectedGrc()
 {
   const HandDescription* hand = doc_->hand();
   const int sel = doc_->selectedStyle();
-  if (!hand || sel < 0 || hand->palmLinkIndex < 0 || doc_->posture().size() != doc_->workspace().robot->dof())
+  if (!hand || sel < 0 || hand->palmLinkIndex < 0 ||
+    doc_->posture().size() != doc_->workspace().robot->dof())
   {
     scene_->setGrcs({});
     box_->setEnabled(false);
     return;
   }
   const GraspStyle& s = hand->styles[sel];
-  showGrcs(*scene_, doc_->workspace(), doc_->posture(), {s.id});
+  showGrcs(*scene_, doc_->workspace(), doc_->posture(), { s.id });
   if (!box_->interacting())
   {
-    const Eigen::Isometry3d palm = linkPose(*doc_->workspace().robot, doc_->posture(), hand->palmLinkIndex);
+    const Eigen::Isometry3d palm =
+      linkPose(*doc_->workspace().robot, doc_->posture(), hand->palmLinkIndex);
     box_->setBox(palm * s.grc.pose(), s.grc.edges);
   }
   box_->setEnabled(scene_->layerVisible(Layer::Grcs));
@@ -117,8 +129,9 @@ void SceneView::onWidgetMoved(const Eigen::Isometry3d& pose, const Eigen::Vector
   const int sel = doc_->selectedStyle();
   if (!hand || sel < 0)
     return;
-  const Eigen::Isometry3d palm = linkPose(*doc_->workspace().robot, doc_->posture(), hand->palmLinkIndex);
-  const Eigen::Isometry3d local = palm.inverse() * pose;  // the GRC in the palm frame
+  const Eigen::Isometry3d palm =
+    linkPose(*doc_->workspace().robot, doc_->posture(), hand->palmLinkIndex);
+  const Eigen::Isometry3d local = palm.inverse() * pose; // the GRC in the palm frame
   std::vector<GraspStyle> styles = hand->styles;
   GraspRectangularConvex& grc = styles[sel].grc;
   // Keep the values the widget did not change exactly as they were (no rounding noise).
@@ -150,7 +163,7 @@ void SceneView::placePalmTarget()
 {
   const HandDescription* hand = doc_->hand();
   const bool usable = targetWanted_ && hand && hand->palmLinkIndex >= 0 && doc_->hasWorkspace() &&
-                      doc_->posture().size() == doc_->workspace().robot->dof();
+    doc_->posture().size() == doc_->workspace().robot->dof();
   if (!usable)
   {
     target_->setEnabled(false);
@@ -192,14 +205,15 @@ void SceneView::onPalmTargetMoved(const Eigen::Isometry3d& pose)
   target_->setUnreachable(!ik.success);
   if (!ik.success)
   {
-    if (!wasUnreachable)  // once per failure, not for every move of the mouse
-      emit message(QString("Palm target out of reach: the arm IK failed (%1 mm, %2 deg off); the posture stays")
-                   .arg(ik.positionError * 1000, 0, 'f', 1)
-                   .arg(ik.orientationError * 180 / M_PI, 0, 'f', 1));
+    if (!wasUnreachable) // once per failure, not for every move of the mouse
+      emit message(QString(
+        "Palm target out of reach: the arm IK failed (%1 mm, %2 deg off); the posture stays")
+                     .arg(ik.positionError * 1000, 0, 'f', 1)
+                     .arg(ik.orientationError * 180 / M_PI, 0, 'f', 1));
     requestRender();
     return;
   }
-  doc_->setPosture(ik.q);  // shown during the drag; recorded as one edit when it ends
+  doc_->setPosture(ik.q); // shown during the drag; recorded as one edit when it ends
 }
 
 void SceneView::onPalmTargetEnded(const Eigen::Isometry3d& pose)
@@ -232,8 +246,8 @@ bool SceneView::eventFilter(QObject* watched, QEvent* event)
       auto* e = static_cast<QMouseEvent*>(event);
       pressed_ = false;
       // A click, not the end of an orbit or a widget drag.
-      if (e->button() == Qt::LeftButton && (e->pos() - pressPos_).manhattanLength() <= 3 && !box_->interacting() &&
-          !target_->interacting())
+      if (e->button() == Qt::LeftButton && (e->pos() - pressPos_).manhattanLength() <= 3 &&
+        !box_->interacting() && !target_->interacting())
         pickAt(e->pos());
     }
   }
@@ -267,10 +281,12 @@ void SceneView::requestRender()
   if (renderPending_)
     return;
   renderPending_ = true;
-  QTimer::singleShot(0, this, [this] {
-    if (renderPending_)
-      render();
-  });
+  QTimer::singleShot(0, this,
+    [this]
+    {
+      if (renderPending_)
+        render();
+    });
 }
 
 void SceneView::setMultiSamples(int samples)
@@ -305,4 +321,4 @@ bool SceneView::grab(const QString& file, QString* error)
   return true;
 }
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

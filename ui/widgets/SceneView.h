@@ -2,17 +2,18 @@
 // The 3-D view: a QVTKOpenGLNativeWidget showing a GraspScene that follows the Document. The
 // selected grasp style's GRC is drawn on the palm with a box widget that moves and resizes it; the
 // widget's changes go to the Document as undoable edits (palm frame), and the Document's changes
-// move the widget. A palm target (PalmTargetWidget) moves the arm through core's IK. A click (press and release without a drag) picks what is under the mouse.
-#include <memory>
-
-#include <QWidget>
-
+// move the widget. A palm target (PalmTargetWidget) moves the arm through core's IK. A click (press
+// and release without a drag) picks what is under the mouse.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <QWidget>
+
+#include <memory>
 
 class QVTKOpenGLNativeWidget;
 
-namespace graspbox::ui {
+namespace graspbox::ui
+{
 
 class Document;
 class GraspScene;
@@ -29,16 +30,28 @@ public:
   /// A view of `doc`, redrawn when it changes.
   SceneView(Document* doc, QWidget* parent = nullptr);
   ~SceneView() override;
-  GraspScene& scene() { return *scene_; }
+  GraspScene& scene()
+  {
+    return *scene_;
+  }
   /// The box widget over the selected style's GRC (world frame).
-  GrcBoxWidget& grcWidget() { return *box_; }
+  GrcBoxWidget& grcWidget()
+  {
+    return *box_;
+  }
   /// The palm target (world frame): dragging it moves the arm through core's IK (solveIk with the
   /// hand's arm joints, seeded from the current posture); one drag is one undoable edit. When the
   /// IK fails the target turns red, message() says so and the posture stays.
-  PalmTargetWidget& palmTarget() { return *target_; }
+  PalmTargetWidget& palmTarget()
+  {
+    return *target_;
+  }
   /// Shows the palm target at the palm (needs a hand description), or hides it.
   void setPalmTargetEnabled(bool enabled);
-  bool palmTargetEnabled() const { return targetWanted_; }
+  bool palmTargetEnabled() const
+  {
+    return targetWanted_;
+  }
   void setCamera(CameraPreset preset);
   void setLayerVisible(Layer layer, bool visible);
   /// Renders the window's current frame into a PNG file.
@@ -54,7 +67,10 @@ public:
   /// The samples per pixel in use (after a render: the context's limit applied).
   int multiSamples() const;
   /// The VTK widget inside (for tests that click into the view).
-  QVTKOpenGLNativeWidget* vtkWidget() const { return widget_; }
+  QVTKOpenGLNativeWidget* vtkWidget() const
+  {
+    return widget_;
+  }
   /// Picks what is drawn at widget position `pos` (Qt coordinates, origin at the upper left) and
   /// emits picked().
   PickResult pickAt(const QPoint& pos);
@@ -86,11 +102,11 @@ private:
   std::unique_ptr<GrcBoxWidget> box_;
   std::unique_ptr<PalmTargetWidget> target_;
   bool targetWanted_ = false;
-  Eigen::VectorXd dragStart_;  ///< the posture when the palm-target drag began
+  Eigen::VectorXd dragStart_; ///< the posture when the palm-target drag began
   QVTKOpenGLNativeWidget* widget_ = nullptr;
   QPoint pressPos_;
   bool renderPending_ = false;
   bool pressed_ = false;
 };
 
-}  // namespace graspbox::ui
+} // namespace graspbox::ui

@@ -28,7 +28,8 @@ void PostureCommand::redo()
 bool PostureCommand::mergeWith(const QUndoCommand* other)
 {
   const auto* o = dynamic_cast<const PostureCommand*>(other);
-  if (!o || variable_ < 0 || o->variable_ != variable_ || o->before_.size() != after_.size() || o->before_ != after_)
+  if (!o || variable_ < 0 || o->variable_ != variable_ || o->before_.size() != after_.size() ||
+    o->before_ != after_)
     return false;
   after_ = o->after_;
   return true;
