@@ -141,6 +141,23 @@ private slots:
     QVERIFY((w->document()->posture() - trace[k].q).norm() < 1e-12);
     QVERIFY(p->findChild<QLabel*>("eventLabel")->text().contains("palm_sample"));
     QVERIFY(w->grab().save(shot("stepper.png")));
+    // Play from the first event at 100 events/s: it visits every event in order, ends on the last
+    // one with its posture shown, and stops there.
+    stepper->setValue(0);
+    p->findChild<QDoubleSpinBox*>("stepperSpeed")->setValue(100.0);
+    std::vector<int> visited;
+    QObject::connect(stepper, &QSlider::valueChanged, p, [&](int v) { visited.push_back(v); });
+    p->findChild<QPushButton*>("stepperPlay")->click();
+    QVERIFY(p->playing());
+    QTRY_VERIFY_WITH_TIMEOUT(!p->playing(), 30000);
+    QCOMPARE(p->currentEvent(), stepper->maximum());
+    QCOMPARE(static_cast<int>(visited.size()), stepper->maximum());
+    for (int i = 0; i < static_cast<int>(visited.size()); ++i)
+      QCOMPARE(visited[i], i + 1);
+    const SearchEvent& lastEvent = trace.back();
+    if (lastEvent.q.size() > 0)
+      QVERIFY((w->document()->posture() - lastEvent.q).norm() < 1e-12);
+    QObject::disconnect(stepper, &QSlider::valueChanged, p, nullptr);
     // The vase is grasped (style 229): the grasp list has it and selecting it shows its posture.
     auto* grasps = p->findChild<QTableWidget*>("graspTable");
     QVERIFY(grasps->rowCount() >= 1);

@@ -13,7 +13,10 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPlainTextEdit>
+#include <QDoubleSpinBox>
+#include <cmath>
 #include <QProgressBar>
+#include <QTimer>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -119,8 +122,22 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   step->addWidget(prev);
   step->addWidget(next);
   step->addWidget(last);
+  playButton_ = new QPushButton("Play", this);
+  playButton_->setObjectName("stepperPlay");
+  playButton_->setToolTip("Play the search's events from the current one (again: pause)");
+  speed_ = new QDoubleSpinBox(this);
+  speed_->setObjectName("stepperSpeed");
+  speed_->setRange(0.5, 100.0);
+  speed_->setValue(10.0);
+  speed_->setSuffix(" events/s");
+  speed_->setToolTip("Playing speed of the stepper");
+  playTimer_ = new QTimer(this);
+  auto* play = new QHBoxLayout;
+  play->addWidget(playButton_);
+  play->addWidget(speed_, 1);
   layout->addWidget(stepper_);
   layout->addLayout(step);
+  layout->addLayout(play);
   eventLabel_ = new QLabel("no trace", this);
   eventLabel_->setObjectName("eventLabel");
   eventLabel_->setWordWrap(true);
@@ -141,6 +158,19 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   connect(prev, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() - 1); });
   connect(next, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() + 1); });
   connect(last, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->maximum()); });
+  connect(playButton_, &QPushButton::clicked, this, &PlannerPanel::togglePlay);
+  connect(speed_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+    [this](double v) { playTimer_->setInterval(static_cast<int>(std::lround(1000.0 / v))); });
+  connect(playTimer_, &QTimer::timeout, this,
+    [this]
+    {
+      if (stepper_->value() >= stepper_->maximum())
+      {
+        togglePlay(); // reached the last event: stop
+        return;
+      }
+      stepper_->setValue(stepper_->value() + 1);
+    });
   connect(grasps_, &QTableWidget::currentCellChanged, this,
     [this](int row, int, int, int) { showGrasp(row); });
   connect(wrench_, qOverload<int>(&QComboBox::currentIndexChanged), this,
@@ -170,6 +200,8 @@ PlannerPanel::~PlannerPanel()
 
 void PlannerPanel::plan()
 {
+  if (playTimer_->isActive())
+    togglePlay();
   if (worker_ || !doc_->hasWorkspace())
     return;
   PlanRequest request;
@@ -295,6 +327,27 @@ void PlannerPanel::showGrasp(int index)
     static_cast<WrenchSubspace>(wrench_->currentData().toInt()));
   view_->render();
   emit graspSelected(index);
+}
+
+bool PlannerPanel::playing() const
+{
+  return playTimer_->isActive();
+}
+
+void PlannerPanel::togglePlay()
+{
+  if (playTimer_->isActive())
+  {
+    playTimer_->stop();
+    playButton_->setText("Play");
+    return;
+  }
+  if (!result_ || result_->trace.empty())
+    return;
+  if (stepper_->value() >= stepper_->maximum())
+    stepper_->setValue(stepper_->minimum()); // at the end: play from the start
+  playTimer_->start(static_cast<int>(std::lround(1000.0 / speed_->value())));
+  playButton_->setText("Pause");
 }
 
 void PlannerPanel::showEvent(int index)

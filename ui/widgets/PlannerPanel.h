@@ -22,6 +22,8 @@ class QTableWidget;
 class QPlainTextEdit;
 class QProgressBar;
 class QThread;
+class QTimer;
+class QDoubleSpinBox;
 
 namespace graspbox::ui
 {
@@ -45,6 +47,8 @@ public:
   {
     return result_.get();
   }
+  /// Whether the stepper is playing (advancing one event per 1 / speed seconds).
+  bool playing() const;
   /// Index of the event shown by the stepper, -1 when none.
   int currentEvent() const
   {
@@ -59,6 +63,9 @@ public slots:
   void plan();
   void cancel();
   void showEvent(int index);
+  /// Play the traced events from the current one at playSpeed() events per second, stopping at
+  /// the last; pause when playing.
+  void togglePlay();
 
 signals:
   void planFinished(bool found);
@@ -82,6 +89,9 @@ private:
   QTableWidget* grasps_;
   QComboBox* wrench_; ///< the wrench view's subspace: force or torque
   QSlider* stepper_;
+  QPushButton* playButton_;
+  QDoubleSpinBox* speed_; ///< events per second while playing
+  QTimer* playTimer_;
   QLabel* eventLabel_;
   EllipsoidPlot* plot_;                         ///< n - f per ellipsoid test, δ_f marked
   double deltaF_ = ClosureParameters{}.delta_f; ///< δ_f of the last plan
