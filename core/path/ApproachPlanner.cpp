@@ -934,13 +934,16 @@ PathResult planApproach(const PathProblem& problem, const PathRequest& request)
         fmt(request.timeLimit, 2) + " s" + (counted ? ", deterministic roadmap growth" : ""));
     const auto deadline = ob::timedPlannerTerminationCondition(request.timeLimit);
     bool lazyFull = false;
+    bool cancelled = false;
     const unsigned long maxVertices = static_cast<unsigned long>(request.maxRoadmapVertices);
     const ob::PlannerTerminationCondition ptc(
       [&]
       {
         if (lazy && lazy->milestoneCount() >= maxVertices)
           lazyFull = true;
-        return lazyFull || deadline();
+        if (request.cancelled && request.cancelled())
+          cancelled = true;
+        return lazyFull || cancelled || deadline();
       });
     const ob::PlannerStatus status = planner->solve(ptc);
     result.stats.planningMs = msSince(tPlan);
@@ -972,6 +975,8 @@ PathResult planApproach(const PathProblem& problem, const PathRequest& request)
         std::to_string(result.stats.roadmapEdges) + " edges");
     if (status != ob::PlannerStatus::EXACT_SOLUTION)
     {
+      if (cancelled)
+        return finish(PathStatus::Timeout, "cancelled");
       if ((counted && counted->reachedBound()) || lazyFull)
         return finish(PathStatus::Failed,
           "no path: the roadmap reached its bound of " +

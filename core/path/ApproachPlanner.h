@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -70,6 +71,9 @@ struct PathRequest
   /// RRTConnect step (rad, Euclidean over the planned joints); 0: OMPL's default (0.2 x extent).
   double rrtRange = 0.0;
   TimingOptions timing;
+  /// Polled while the segment-1 planner runs (from the calling thread); returning true stops it:
+  /// PathStatus::Timeout with the reason "cancelled".
+  std::function<bool()> cancelled;
 };
 
 /// Name of a planner as used in JSON and on the command line: "PRM", "LazyPRM", "RRTConnect".

@@ -1,5 +1,6 @@
 // The main window driven like a user would: open the default scene, move a joint slider, plan and
 // cancel, step through the search trace, export the view. Needs an X display (Xvfb in CI).
+#include "GuiTestSupport.h"
 #include "closure/WrenchProjection.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
@@ -36,11 +37,9 @@ class GuiTest : public QObject
   Q_OBJECT
   MainWindow* w = nullptr;
 
-  QString shot(const QString& name)
+  QString shot(const QString& name) const
   {
-    const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
-    QDir().mkpath(dir);
-    return dir + "/" + name;
+    return graspbox::test::screenshotPath(name);
   }
 
 private slots:
@@ -251,21 +250,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-  if (qEnvironmentVariableIsEmpty("DISPLAY"))
-  {
-    if (qEnvironmentVariable("CI") == "true")
-    {
-      fprintf(stderr, "test_gui: no DISPLAY in CI: run under xvfb-run\n");
-      return 1;
-    }
-    fprintf(stderr, "test_gui: no DISPLAY, skipped\n");
-    return 77;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("GraspboxTest");
-  GuiTest t;
-  return QTest::qExec(&t, argc, argv);
+  return graspbox::test::runGuiTest<GuiTest>("test_gui", argc, argv);
 }
 
 #include "test_gui.moc"

@@ -2,6 +2,7 @@
 // undo stack (Edit > Undo / Redo), the grasp style editor's fields and the GRC box widget stay in
 // sync with the document, and the hand file is saved (Save As), guarded against loss (close, open)
 // and kept when a save fails. Needs an X display (Xvfb in CI).
+#include "GuiTestSupport.h"
 #include "io/HandFile.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
@@ -131,9 +132,7 @@ class GuiEditingTest : public QObject
   }
   QString shot(const QString& name) const
   {
-    const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
-    QDir().mkpath(dir);
-    return dir + "/" + name;
+    return graspbox::test::screenshotPath(name);
   }
   /// Reloads the default scene without asking (the previous test's edits are discarded).
   void freshScene()
@@ -478,21 +477,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-  if (qEnvironmentVariableIsEmpty("DISPLAY"))
-  {
-    if (qEnvironmentVariable("CI") == "true")
-    {
-      fprintf(stderr, "test_gui_editing: no DISPLAY in CI: run under xvfb-run\n");
-      return 1;
-    }
-    fprintf(stderr, "test_gui_editing: no DISPLAY, skipped\n");
-    return 77;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("GraspboxTest");
-  GuiEditingTest t;
-  return QTest::qExec(&t, argc, argv);
+  return graspbox::test::runGuiTest<GuiEditingTest>("test_gui_editing", argc, argv);
 }
 
 #include "test_gui_editing.moc"

@@ -1,6 +1,7 @@
 // Files and the window: a loaded file changed on disk is noticed (reloaded when nothing is unsaved,
 // asked first otherwise, the window's own saves ignored), and files dropped on the window open as
 // their kind. Needs an X display (Xvfb in CI).
+#include "GuiTestSupport.h"
 #include "io/HandFile.h"
 #include "util/Paths.h"
 #include "widgets/Document.h"
@@ -239,21 +240,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-  if (qEnvironmentVariableIsEmpty("DISPLAY"))
-  {
-    if (qEnvironmentVariable("CI") == "true")
-    {
-      fprintf(stderr, "test_gui_files: no DISPLAY in CI: run under xvfb-run\n");
-      return 1;
-    }
-    fprintf(stderr, "test_gui_files: no DISPLAY, skipped\n");
-    return 77;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("GraspboxTest");
-  GuiFilesTest t;
-  return QTest::qExec(&t, argc, argv);
+  return graspbox::test::runGuiTest<GuiFilesTest>("test_gui_files", argc, argv);
 }
 
 #include "test_gui_files.moc"

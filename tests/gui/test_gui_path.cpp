@@ -1,6 +1,7 @@
 // The planner's results as a user inspects them: the path player (plan the approach path of the
 // selected grasp, scrub and play its trajectory, roadmap and palm path in the view) and the plot of
 // the ellipsoid value n - f of the search stepper. Needs an X display (Xvfb in CI).
+#include "GuiTestSupport.h"
 #include "scene/GraspScene.h"
 #include "widgets/Document.h"
 #include "widgets/EllipsoidPlot.h"
@@ -36,11 +37,9 @@ class GuiPathTest : public QObject
   Q_OBJECT
   MainWindow* w = nullptr;
 
-  QString shot(const QString& name)
+  QString shot(const QString& name) const
   {
-    const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
-    QDir().mkpath(dir);
-    return dir + "/" + name;
+    return graspbox::test::screenshotPath(name);
   }
 
   /// The trajectory index whose posture equals q (1e-9), -1 when none.
@@ -217,6 +216,31 @@ private slots:
     p->findChild<QSpinBox*>("samples")->setValue(400);
   }
 
+  void cancelStopsThePathPlanner()
+  {
+    // The default scene's straight line to the grasp is blocked, so the planner runs after the
+    // goal side (tens of ms of arm IK); the cancel, requested right after the start, is seen at its
+    // first poll.
+    PathPlayer* player = w->pathPlayer();
+    QVERIFY(w->plannerPanel()->selectedGrasp());
+    auto* cancelButton = player->findChild<QPushButton*>("cancelPathButton");
+    QVERIFY(!cancelButton->isEnabled());
+    QSignalSpy pathDone(player, &PathPlayer::pathFinished);
+    player->findChild<QDoubleSpinBox*>("pathTimeLimit")->setValue(600.0);
+    player->planPath();
+    QVERIFY(player->running());
+    QVERIFY(cancelButton->isEnabled());
+    cancelButton->click();
+    QTRY_VERIFY_WITH_TIMEOUT(pathDone.count() == 1, 60000);
+    QCOMPARE(pathDone.front().front().toBool(), false);
+    QVERIFY(player->result());
+    QCOMPARE(player->result()->status, PathStatus::Timeout);
+    QCOMPARE(QString::fromStdString(player->result()->reason), QString("cancelled"));
+    QVERIFY(player->findChild<QLabel*>("pathStatus")->text().contains("cancelled"));
+    QVERIFY(!cancelButton->isEnabled());
+    player->findChild<QDoubleSpinBox*>("pathTimeLimit")->setValue(5.0);
+  }
+
   void aPathPlannedForAGraspNoLongerShownIsDropped()
   {
     PathPlayer* player = w->pathPlayer();
@@ -311,21 +335,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-  if (qEnvironmentVariableIsEmpty("DISPLAY"))
-  {
-    if (qEnvironmentVariable("CI") == "true")
-    {
-      fprintf(stderr, "test_gui_path: no DISPLAY in CI: run under xvfb-run\n");
-      return 1;
-    }
-    fprintf(stderr, "test_gui_path: no DISPLAY, skipped\n");
-    return 77;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("GraspboxTest");
-  GuiPathTest t;
-  return QTest::qExec(&t, argc, argv);
+  return graspbox::test::runGuiTest<GuiPathTest>("test_gui_path", argc, argv);
 }
 
 #include "test_gui_path.moc"

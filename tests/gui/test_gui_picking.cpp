@@ -2,6 +2,7 @@
 // properties in the Selection panel and the status bar. The points clicked are computed from the
 // models (object pose, forward kinematics), projected through the view's camera. Needs an X
 // display (Xvfb in CI).
+#include "GuiTestSupport.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
 #include "widgets/Document.h"
@@ -34,9 +35,7 @@ class GuiPickingTest : public QObject
   }
   QString shot(const QString& name) const
   {
-    const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
-    QDir().mkpath(dir);
-    return dir + "/" + name;
+    return graspbox::test::screenshotPath(name);
   }
   /// Widget (Qt) position where world point p is drawn.
   QPoint widgetPos(const Eigen::Vector3d& p) const
@@ -160,21 +159,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-  if (qEnvironmentVariableIsEmpty("DISPLAY"))
-  {
-    if (qEnvironmentVariable("CI") == "true")
-    {
-      fprintf(stderr, "test_gui_picking: no DISPLAY in CI: run under xvfb-run\n");
-      return 1;
-    }
-    fprintf(stderr, "test_gui_picking: no DISPLAY, skipped\n");
-    return 77;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("GraspboxTest");
-  GuiPickingTest t;
-  return QTest::qExec(&t, argc, argv);
+  return graspbox::test::runGuiTest<GuiPickingTest>("test_gui_picking", argc, argv);
 }
 
 #include "test_gui_picking.moc"

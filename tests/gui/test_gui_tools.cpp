@@ -1,6 +1,7 @@
 // The editing tools of the posture editor and the File menu: the palm target (a VTK widget that
 // moves the arm through core's IK, one undo step per drag, red when out of reach) and the mass and
 // unit asked for a plain mesh without a sidecar. Needs an X display (Xvfb in CI).
+#include "GuiTestSupport.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
@@ -100,11 +101,9 @@ class GuiToolsTest : public QObject
   Q_OBJECT
   MainWindow* w = nullptr;
 
-  QString shot(const QString& name)
+  QString shot(const QString& name) const
   {
-    const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
-    QDir().mkpath(dir);
-    return dir + "/" + name;
+    return graspbox::test::screenshotPath(name);
   }
 
   Eigen::Isometry3d palm() const
@@ -372,21 +371,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-  if (qEnvironmentVariableIsEmpty("DISPLAY"))
-  {
-    if (qEnvironmentVariable("CI") == "true")
-    {
-      fprintf(stderr, "test_gui_tools: no DISPLAY in CI: run under xvfb-run\n");
-      return 1;
-    }
-    fprintf(stderr, "test_gui_tools: no DISPLAY, skipped\n");
-    return 77;
-  }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-  QApplication app(argc, argv);
-  QApplication::setOrganizationName("GraspboxTest");
-  GuiToolsTest t;
-  return QTest::qExec(&t, argc, argv);
+  return graspbox::test::runGuiTest<GuiToolsTest>("test_gui_tools", argc, argv);
 }
 
 #include "test_gui_tools.moc"

@@ -196,6 +196,32 @@ TEST(ApproachPath, TimeLimitBoundsAHopelessSearch)
   EXPECT_NE(r.reason.find("0.05 s"), std::string::npos) << r.reason;
 }
 
+TEST(ApproachPath, CancelStopsThePlannerWithAReason)
+{
+  // The table-edge scene needs the planner (its straight line is blocked, so start and goal are
+  // not connected at once). A cancel flag that is set from the start stops each planner at its
+  // first poll, long before its time limit.
+  for (auto planner : { PathRequest::Planner::PRM, PathRequest::Planner::LazyPRM,
+         PathRequest::Planner::RRTConnect })
+  {
+    auto s = makePathScene("table_edge.scene.yaml");
+    PathRequest req = testPathRequest();
+    req.planner = planner;
+    req.timeLimit = 600.0;
+    int polls = 0;
+    req.cancelled = [&polls]
+    {
+      ++polls;
+      return true;
+    };
+    const PathResult r = planApproach(s->problem, req);
+    EXPECT_EQ(r.status, PathStatus::Timeout) << plannerName(planner) << ": " << r.reason;
+    EXPECT_EQ(r.reason, "cancelled") << plannerName(planner);
+    EXPECT_GE(polls, 1);
+    EXPECT_TRUE(r.trajectory.empty());
+  }
+}
+
 TEST(ApproachPath, RoadmapBoundEndsTheSearchWithAReason)
 {
   auto s = makePathScene("table_edge.scene.yaml");

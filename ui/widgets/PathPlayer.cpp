@@ -115,7 +115,13 @@ PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QW
   planButton_->setToolTip(
     "Plans the approach path (Sec. V) of the grasp selected in the planner panel, "
     "from the scene's initial posture");
-  layout->addWidget(planButton_);
+  cancelButton_ = new QPushButton("Cancel", this);
+  cancelButton_->setObjectName("cancelPathButton");
+  cancelButton_->setToolTip("Stops the path planner (the result then reads \"cancelled\")");
+  auto* planRow = new QHBoxLayout;
+  planRow->addWidget(planButton_, 1);
+  planRow->addWidget(cancelButton_);
+  layout->addLayout(planRow);
   status_ = new QLabel("Select a grasp in the planner panel, then plan its path.", this);
   status_->setObjectName("pathStatus");
   status_->setWordWrap(true);
@@ -149,6 +155,7 @@ PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QW
   timer_->setInterval(kFrameMs);
   connect(timer_, &QTimer::timeout, this, &PathPlayer::tick);
   connect(planButton_, &QPushButton::clicked, this, &PathPlayer::planPath);
+  connect(cancelButton_, &QPushButton::clicked, this, &PathPlayer::cancel);
   connect(playButton_, &QPushButton::clicked, this, [this] { playing() ? pause() : play(); });
   connect(slider_, &QSlider::valueChanged, this,
     [this](int v)
@@ -167,9 +174,16 @@ PathPlayer::~PathPlayer()
 {
   if (worker_)
   {
-    worker_->wait(); // the planner's time limit bounds this
+    cancel();
+    worker_->wait();
     delete worker_;
   }
+}
+
+void PathPlayer::cancel()
+{
+  if (cancelFlag_)
+    *cancelFlag_ = true;
 }
 
 double PathPlayer::duration() const
@@ -190,6 +204,7 @@ bool PathPlayer::playing() const
 void PathPlayer::updateEnabled()
 {
   planButton_->setEnabled(!worker_ && planner_->selectedGrasp() != nullptr);
+  cancelButton_->setEnabled(worker_ != nullptr);
   const bool haveTrajectory = duration() > 0.0;
   slider_->setEnabled(haveTrajectory && !worker_);
   playButton_->setEnabled(haveTrajectory && !worker_);
@@ -217,6 +232,7 @@ void PathPlayer::clear()
 void PathPlayer::invalidate()
 {
   ++generation_;
+  cancel(); // a path still being planned is for a grasp no longer shown
   clear();
 }
 
@@ -230,6 +246,8 @@ void PathPlayer::planPath()
   request.planner = static_cast<PathRequest::Planner>(algorithm_->currentData().toInt());
   request.timeLimit = timeLimit_->value();
   request.seed = planner_->seed();
+  cancelFlag_ = std::make_shared<std::atomic<bool>>(false);
+  request.cancelled = [flag = cancelFlag_] { return flag->load(); };
   // The worker gets its own copies, so edits in the window cannot race with it.
   auto ws = std::make_shared<Workspace>(doc_->workspace());
   auto g = std::make_shared<Grasp>(*grasp);
@@ -267,6 +285,7 @@ void PathPlayer::onFinished(std::shared_ptr<PathResult> result, QString error, i
     worker_->deleteLater();
     worker_ = nullptr;
   }
+  cancelFlag_.reset();
   clear();
   if (generation != generation_)
   {

@@ -12,6 +12,7 @@
 #include <QString>
 #include <QWidget>
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -75,6 +76,8 @@ public:
 public slots:
   /// Plans the path of the selected grasp from the workspace's initial posture, on a worker.
   void planPath();
+  /// Stops the path planner on the worker (PathRequest::cancelled): its result reads "cancelled".
+  void cancel();
   /// Shows the trajectory at time t (s), clamped to [0, duration()].
   void setTime(double t);
   void play();
@@ -101,6 +104,7 @@ private:
   QComboBox* algorithm_;
   QDoubleSpinBox* timeLimit_;
   QPushButton* planButton_;
+  QPushButton* cancelButton_;
   QLabel* status_;
   QSlider* slider_;
   QPushButton* playButton_;
@@ -110,6 +114,7 @@ private:
   QTimer* timer_;
   QElapsedTimer clock_;
   QThread* worker_ = nullptr;
+  std::shared_ptr<std::atomic<bool>> cancelFlag_; ///< the running worker's cancel request
   std::shared_ptr<PathResult> result_;
   std::vector<double> ends_;
   double t_ = 0.0;
