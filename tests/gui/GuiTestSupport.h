@@ -1,19 +1,25 @@
 #pragma once
-// Shared by the QTest executables in tests/gui: where screenshots go and the main() that runs a test
-// object under a display (Xvfb in CI).
+// Shared by the QTest executables in tests/gui: where screenshots go and the main() that runs a
+// test object under a display (Xvfb in CI).
+#include <QAbstractButton>
 #include <QApplication>
 #include <QDir>
+#include <QMessageBox>
+#include <QPointer>
 #include <QString>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <cstdio>
+#include <memory>
 
 namespace graspbox::test
 {
 
-/// Path for a screenshot named `name`: in $GRASPBOX_GUI_SCREENSHOTS (created), else the temp folder.
+/// Path for a screenshot named `name`: in $GRASPBOX_GUI_SCREENSHOTS (created), else the temp
+/// folder.
 inline QString screenshotPath(const QString& name)
 {
   const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
@@ -21,9 +27,60 @@ inline QString screenshotPath(const QString& name)
   return dir + "/" + name;
 }
 
+/// What a message box said, and that one was shown (answerNextDialog).
+struct Dialog
+{
+  bool shown = false;
+  QString text;
+  QPointer<QTimer> timer;
+  /// Stops waiting for a message box.
+  void stop()
+  {
+    if (timer)
+      timer->deleteLater();
+  }
+};
+
+/// Answers the next modal message box that appears within `timeoutMs` with `button` (or closes it
+/// when it has no such button); the result says whether one was shown and its text.
+inline std::shared_ptr<Dialog> answerNextDialog(
+  QMessageBox::StandardButton button, int timeoutMs = 10000)
+{
+  auto seen = std::make_shared<Dialog>();
+  auto* timer = new QTimer(qApp);
+  timer->setInterval(20);
+  seen->timer = timer;
+  auto ticks = std::make_shared<int>(0);
+  const int maxTicks = timeoutMs / 20;
+  QObject::connect(timer, &QTimer::timeout,
+    [timer, button, seen, ticks, maxTicks]
+    {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box)
+      {
+        if (++*ticks > maxTicks)
+        {
+          timer->stop();
+          timer->deleteLater();
+        }
+        return;
+      }
+      seen->shown = true;
+      seen->text = box->text();
+      if (QAbstractButton* b = box->button(button))
+        b->click();
+      else
+        box->close();
+      timer->stop();
+      timer->deleteLater();
+    });
+  timer->start();
+  return seen;
+}
+
 /// Runs the QTest object T (constructed after the QApplication). Without a display: exit 77 (a skip
 /// for ctest), or 1 with CI=true, where a GUI test must not skip.
-template <class T>
+template<class T>
 int runGuiTest(const char* name, int argc, char** argv)
 {
   if (qEnvironmentVariableIsEmpty("DISPLAY"))

@@ -40,58 +40,10 @@
 
 using namespace graspbox;
 using namespace graspbox::ui;
+using graspbox::test::answerNextDialog;
 
 namespace
 {
-
-/// What a message box said, and that one was shown.
-struct Dialog
-{
-  bool shown = false;
-  QString text;
-  QPointer<QTimer> timer;
-  /// Stops waiting for a message box.
-  void stop()
-  {
-    if (timer)
-      timer->deleteLater();
-  }
-};
-
-/// Answers the next modal message box within 5 s with `button` (or closes it); the result says
-/// whether one was shown and its text.
-std::shared_ptr<Dialog> answerNextDialog(QMessageBox::StandardButton button)
-{
-  auto seen = std::make_shared<Dialog>();
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(20);
-  seen->timer = timer;
-  auto ticks = std::make_shared<int>(0);
-  QObject::connect(timer, &QTimer::timeout,
-    [timer, button, seen, ticks]
-    {
-      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      if (!box)
-      {
-        if (++*ticks > 250)
-        {
-          timer->stop();
-          timer->deleteLater();
-        }
-        return;
-      }
-      seen->shown = true;
-      seen->text = box->text();
-      if (QAbstractButton* b = box->button(button))
-        b->click();
-      else
-        box->close();
-      timer->stop();
-      timer->deleteLater();
-    });
-  timer->start();
-  return seen;
-}
 
 double maxAbs(const Eigen::MatrixXd& m)
 {
@@ -407,7 +359,7 @@ private slots:
     const int i = styleIndex(213);
     doc()->setSelectedStyle(i);
     find<QDoubleSpinBox>("styleMass")->setValue(0.42);
-    auto d = answerNextDialog(QMessageBox::Ok);
+    auto d = answerNextDialog(QMessageBox::Ok, 5000);
     QVERIFY(!w->saveHandAs(tmp.filePath("no/such/folder/hand.yaml")));
     QVERIFY(d->shown);
     QVERIFY2(d->text.contains("cannot write"), qPrintable(d->text));
@@ -422,24 +374,24 @@ private slots:
     doc()->setSelectedStyle(0);
     find<QDoubleSpinBox>("styleMass")->setValue(0.11);
     // Open with unsaved edits, Cancel: nothing is loaded, the edit stays.
-    auto d = answerNextDialog(QMessageBox::Cancel);
+    auto d = answerNextDialog(QMessageBox::Cancel, 5000);
     QVERIFY(!w->openScene());
     QVERIFY(d->shown);
     QVERIFY(d->text.contains("unsaved"));
     QCOMPARE(doc()->hand()->styles[0].m_max, 0.11);
     // Close, Cancel: the window stays open.
-    auto c = answerNextDialog(QMessageBox::Cancel);
+    auto c = answerNextDialog(QMessageBox::Cancel, 5000);
     QVERIFY(!w->close());
     QVERIFY(c->shown);
     QVERIFY(w->isVisible());
     // Open, Discard: the scene is loaded again, the edit is gone.
-    auto e = answerNextDialog(QMessageBox::Discard);
+    auto e = answerNextDialog(QMessageBox::Discard, 5000);
     QVERIFY(w->openScene());
     QVERIFY(e->shown);
     QVERIFY(doc()->hand()->styles[0].m_max != 0.11);
     QVERIFY(!doc()->isModified());
     // Unmodified: no question.
-    auto f = answerNextDialog(QMessageBox::Cancel);
+    auto f = answerNextDialog(QMessageBox::Cancel, 5000);
     QVERIFY(w->openScene());
     QTest::qWait(60);
     QVERIFY(!f->shown);
@@ -457,7 +409,7 @@ private slots:
     QVERIFY(other->saveHandAs(file));
     other->document()->setSelectedStyle(1);
     other->findChild<QDoubleSpinBox*>("styleMass")->setValue(0.33);
-    auto d = answerNextDialog(QMessageBox::Save);
+    auto d = answerNextDialog(QMessageBox::Save, 5000);
     QVERIFY(other->close());
     QVERIFY(d->shown);
     const int id = other->document()->hand()->styles[1].id;

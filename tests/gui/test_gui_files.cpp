@@ -28,51 +28,10 @@
 
 using namespace graspbox;
 using namespace graspbox::ui;
+using graspbox::test::answerNextDialog;
 
 namespace
 {
-
-struct Dialog
-{
-  bool shown = false;
-  QString text;
-  QPointer<QTimer> timer;
-  void stop()
-  {
-    if (timer)
-      timer->deleteLater();
-  }
-};
-
-/// Answers the next modal message box within 10 s with `button`, recording its text.
-std::shared_ptr<Dialog> answerNextDialog(QMessageBox::StandardButton button)
-{
-  auto seen = std::make_shared<Dialog>();
-  auto* timer = new QTimer(qApp);
-  timer->setInterval(20);
-  seen->timer = timer;
-  auto ticks = std::make_shared<int>(0);
-  QObject::connect(timer, &QTimer::timeout,
-    [timer, button, seen, ticks]
-    {
-      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      if (!box)
-      {
-        if (++*ticks > 500)
-          timer->deleteLater();
-        return;
-      }
-      seen->shown = true;
-      seen->text = box->text();
-      if (QAbstractButton* b = box->button(button))
-        b->click();
-      else
-        box->close();
-      timer->deleteLater();
-    });
-  timer->start();
-  return seen;
-}
 
 /// Rewrites a hand file the way another program would: core's writer with style `id`'s m_max set.
 void writeElsewhere(const QString& file, const RobotModel& robot, int id, double mMax)

@@ -201,8 +201,8 @@ TEST(ApproachPath, CancelStopsThePlannerWithAReason)
   // The table-edge scene needs the planner (its straight line is blocked, so start and goal are
   // not connected at once). A cancel flag that is set from the start stops each planner at its
   // first poll, long before its time limit.
-  for (auto planner : { PathRequest::Planner::PRM, PathRequest::Planner::LazyPRM,
-         PathRequest::Planner::RRTConnect })
+  for (auto planner :
+    { PathRequest::Planner::PRM, PathRequest::Planner::LazyPRM, PathRequest::Planner::RRTConnect })
   {
     auto s = makePathScene("table_edge.scene.yaml");
     PathRequest req = testPathRequest();
