@@ -1,17 +1,15 @@
 #include "scene/GrcBoxWidget.h"
 
+#include "scene/BoxFrame.h"
+
 #include <vtkBoxRepresentation.h>
 #include <vtkBoxWidget2.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
-#include <vtkMatrix4x4.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
-#include <vtkTransform.h>
 
 namespace graspbox::ui
 {
@@ -63,62 +61,19 @@ struct GrcBoxWidget::Impl
     widget->AddObserver(vtkCommand::EndInteractionEvent, observer);
   }
 
-  /// Corner 0 (-x,-y,-z), 1 (+x), 3 (+y), 4 (+z) and the centre (point 14) of the hexahedron.
-  void corners(Eigen::Vector3d& p0, Eigen::Vector3d& ex, Eigen::Vector3d& ey, Eigen::Vector3d& ez,
-    Eigen::Vector3d& centre) const
-  {
-    auto poly = vtkSmartPointer<vtkPolyData>::New();
-    rep->GetPolyData(poly);
-    vtkPoints* pts = poly->GetPoints();
-    double a[3];
-    auto at = [&](int i)
-    {
-      pts->GetPoint(i, a);
-      return Eigen::Vector3d(a[0], a[1], a[2]);
-    };
-    p0 = at(0);
-    ex = at(1) - p0;
-    ey = at(3) - p0;
-    ez = at(4) - p0;
-    centre = at(14);
-  }
-
   Eigen::Isometry3d pose() const
   {
-    Eigen::Vector3d p0, ex, ey, ez, c;
-    corners(p0, ex, ey, ez, c);
-    Eigen::Matrix3d R;
-    R.col(0) = ex.normalized();
-    R.col(1) = ey.normalized();
-    R.col(2) = ez.normalized();
-    // The widget keeps the box rectangular; orthonormalise what rounding leaves.
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    R = svd.matrixU() * svd.matrixV().transpose();
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = R;
-    T.translation() = c;
-    return T;
+    return boxFrame(*rep).pose;
   }
 
   Eigen::Vector3d edges() const
   {
-    Eigen::Vector3d p0, ex, ey, ez, c;
-    corners(p0, ex, ey, ez, c);
-    return Eigen::Vector3d(ex.norm(), ey.norm(), ez.norm());
+    return boxFrame(*rep).edges;
   }
 
   void setBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)
   {
-    Eigen::Matrix4d M = Eigen::Matrix4d::Identity();
-    M.block<3, 3>(0, 0) = pose.linear() * (edges / kUnit).asDiagonal();
-    M.block<3, 1>(0, 3) = pose.translation();
-    auto m = vtkSmartPointer<vtkMatrix4x4>::New();
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c)
-        m->SetElement(r, c, M(r, c));
-    auto t = vtkSmartPointer<vtkTransform>::New();
-    t->SetMatrix(m);
-    rep->SetTransform(t);
+    setBoxFrame(*rep, pose, edges / kUnit);
   }
 };
 

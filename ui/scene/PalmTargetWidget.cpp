@@ -1,18 +1,15 @@
 #include "scene/PalmTargetWidget.h"
 
-#include <Eigen/SVD>
+#include "scene/BoxFrame.h"
+
 #include <vtkBoxRepresentation.h>
 #include <vtkBoxWidget2.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
-#include <vtkMatrix4x4.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
-#include <vtkTransform.h>
 
 namespace graspbox::ui
 {
@@ -84,37 +81,12 @@ struct PalmTargetWidget::Impl
 
   Eigen::Isometry3d pose() const
   {
-    // The hexahedron's corner 0 (-x,-y,-z), 1 (+x), 3 (+y), 4 (+z) and its centre (point 14).
-    auto poly = vtkSmartPointer<vtkPolyData>::New();
-    rep->GetPolyData(poly);
-    vtkPoints* pts = poly->GetPoints();
-    double a[3];
-    auto at = [&](int i)
-    {
-      pts->GetPoint(i, a);
-      return Eigen::Vector3d(a[0], a[1], a[2]);
-    };
-    const Eigen::Vector3d p0 = at(0);
-    Eigen::Matrix3d R;
-    R.col(0) = (at(1) - p0).normalized();
-    R.col(1) = (at(3) - p0).normalized();
-    R.col(2) = (at(4) - p0).normalized();
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = svd.matrixU() * svd.matrixV().transpose();
-    T.translation() = at(14);
-    return T;
+    return boxFrame(*rep).pose;
   }
 
   void setPose(const Eigen::Isometry3d& pose)
   {
-    auto m = vtkSmartPointer<vtkMatrix4x4>::New();
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c)
-        m->SetElement(r, c, pose.matrix()(r, c));
-    auto t = vtkSmartPointer<vtkTransform>::New();
-    t->SetMatrix(m);
-    rep->SetTransform(t);
+    setBoxFrame(*rep, pose);
   }
 };
 
