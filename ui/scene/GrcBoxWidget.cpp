@@ -1,15 +1,9 @@
 #include "scene/GrcBoxWidget.h"
 
-#include "scene/BoxFrame.h"
+#include "scene/InteractiveBox.h"
 
 #include <vtkBoxRepresentation.h>
-#include <vtkBoxWidget2.h>
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkProperty.h>
-#include <vtkRenderWindowInteractor.h>
-#include <vtkRenderer.h>
-#include <vtkSmartPointer.h>
 
 namespace graspbox::ui
 {
@@ -23,57 +17,25 @@ constexpr double kUnit = 0.1;
 
 struct GrcBoxWidget::Impl
 {
-  vtkSmartPointer<vtkBoxWidget2> widget = vtkSmartPointer<vtkBoxWidget2>::New();
-  vtkSmartPointer<vtkBoxRepresentation> rep = vtkSmartPointer<vtkBoxRepresentation>::New();
-  vtkSmartPointer<vtkCallbackCommand> observer = vtkSmartPointer<vtkCallbackCommand>::New();
+  InteractiveBox box{ kUnit };
   Callback callback;
-  bool attached = false;
-  bool enabled = false;
-  bool interacting = false;
 
   Impl()
   {
-    rep->SetPlaceFactor(1.0);
-    const double b[6] = { -kUnit / 2, kUnit / 2, -kUnit / 2, kUnit / 2, -kUnit / 2, kUnit / 2 };
-    rep->PlaceWidget(const_cast<double*>(b));
-    rep->GetOutlineProperty()->SetColor(0.95, 0.55, 0.05);
-    rep->GetOutlineProperty()->SetLineWidth(1.5);
-    rep->GetSelectedOutlineProperty()->SetColor(1.0, 0.8, 0.2);
-    rep->GetHandleProperty()->SetColor(0.95, 0.55, 0.05);
-    rep->GetSelectedHandleProperty()->SetColor(1.0, 0.2, 0.1);
-    rep->GetFaceProperty()->SetOpacity(0.0);
-    rep->SetHandleSize(12.0);
-    widget->SetRepresentation(rep);
-    observer->SetClientData(this);
-    observer->SetCallback(
-      [](vtkObject*, unsigned long event, void* client, void*)
+    vtkBoxRepresentation& rep = box.representation();
+    rep.GetOutlineProperty()->SetColor(0.95, 0.55, 0.05);
+    rep.GetOutlineProperty()->SetLineWidth(1.5);
+    rep.GetSelectedOutlineProperty()->SetColor(1.0, 0.8, 0.2);
+    rep.GetHandleProperty()->SetColor(0.95, 0.55, 0.05);
+    rep.GetSelectedHandleProperty()->SetColor(1.0, 0.2, 0.1);
+    rep.GetFaceProperty()->SetOpacity(0.0);
+    rep.SetHandleSize(12.0);
+    box.setListener(
+      [this](InteractiveBox::Phase phase)
       {
-        auto* self = static_cast<Impl*>(client);
-        if (event == vtkCommand::StartInteractionEvent)
-          self->interacting = true;
-        else if (event == vtkCommand::EndInteractionEvent)
-          self->interacting = false;
-        if (event == vtkCommand::InteractionEvent && self->callback)
-          self->callback(self->pose(), self->edges());
+        if (phase == InteractiveBox::Phase::Move && callback)
+          callback(box.pose(), box.edges());
       });
-    widget->AddObserver(vtkCommand::StartInteractionEvent, observer);
-    widget->AddObserver(vtkCommand::InteractionEvent, observer);
-    widget->AddObserver(vtkCommand::EndInteractionEvent, observer);
-  }
-
-  Eigen::Isometry3d pose() const
-  {
-    return boxFrame(*rep).pose;
-  }
-
-  Eigen::Vector3d edges() const
-  {
-    return boxFrame(*rep).edges;
-  }
-
-  void setBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)
-  {
-    setBoxFrame(*rep, pose, edges / kUnit);
   }
 };
 
@@ -82,48 +44,36 @@ GrcBoxWidget::GrcBoxWidget()
 {
 }
 
-GrcBoxWidget::~GrcBoxWidget()
-{
-  if (d_->attached)
-    d_->widget->SetEnabled(0);
-}
+GrcBoxWidget::~GrcBoxWidget() = default;
 
 void GrcBoxWidget::attach(vtkRenderWindowInteractor* interactor, vtkRenderer* renderer)
 {
-  d_->widget->SetInteractor(interactor);
-  d_->widget->SetCurrentRenderer(renderer);
-  d_->widget->SetDefaultRenderer(renderer);
-  d_->rep->SetRenderer(renderer);
-  d_->attached = interactor != nullptr;
-  if (d_->enabled && d_->attached)
-    d_->widget->SetEnabled(1);
+  d_->box.attach(interactor, renderer);
 }
 
 void GrcBoxWidget::setEnabled(bool enabled)
 {
-  d_->enabled = enabled;
-  if (d_->attached)
-    d_->widget->SetEnabled(enabled ? 1 : 0);
+  d_->box.setEnabled(enabled);
 }
 
 bool GrcBoxWidget::enabled() const
 {
-  return d_->enabled;
+  return d_->box.enabled();
 }
 
 void GrcBoxWidget::setBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)
 {
-  d_->setBox(pose, edges);
+  d_->box.place(pose, edges / kUnit);
 }
 
 Eigen::Isometry3d GrcBoxWidget::pose() const
 {
-  return d_->pose();
+  return d_->box.pose();
 }
 
 Eigen::Vector3d GrcBoxWidget::edges() const
 {
-  return d_->edges();
+  return d_->box.edges();
 }
 
 void GrcBoxWidget::setCallback(Callback callback)
@@ -133,15 +83,15 @@ void GrcBoxWidget::setCallback(Callback callback)
 
 bool GrcBoxWidget::interacting() const
 {
-  return d_->interacting;
+  return d_->box.interacting();
 }
 
 void GrcBoxWidget::interact(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)
 {
-  d_->widget->InvokeEvent(vtkCommand::StartInteractionEvent, nullptr);
-  d_->setBox(pose, edges);
-  d_->widget->InvokeEvent(vtkCommand::InteractionEvent, nullptr);
-  d_->widget->InvokeEvent(vtkCommand::EndInteractionEvent, nullptr);
+  d_->box.raise(InteractiveBox::Phase::Start);
+  setBox(pose, edges);
+  d_->box.raise(InteractiveBox::Phase::Move);
+  d_->box.raise(InteractiveBox::Phase::End);
 }
 
 } // namespace graspbox::ui
