@@ -9,14 +9,14 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QMouseEvent>
+#include <QOpenGLWindow>
 #include <QPixmap>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLWindow.h>
 #include <QWindow>
-#include <vtkCamera.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkRenderer.h>
+#include <vtkRenderWindow.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -55,57 +55,112 @@ std::string glRenderer(vtkRenderWindow* window)
   return "unknown";
 }
 
-/// --measure: prints how long the window took to open with its scene, the frame time of an orbit
-/// around it and the redraw time of the search stepper's events (docs/PERFORMANCE.md, "GUI").
-/// Figures only; nothing is asserted.
+/// Counts the frames the 3-D view's window puts on screen and waits for the next one.
+class FrameCounter
+{
+public:
+  explicit FrameCounter(QOpenGLWindow* window)
+  {
+    QObject::connect(window, &QOpenGLWindow::frameSwapped, [this] { ++swapped_; });
+  }
+  int swapped() const
+  {
+    return swapped_;
+  }
+  /// Processes events until a frame after `before` has been swapped (at most `timeoutMs`).
+  bool waitPast(int before, int timeoutMs = 5000) const
+  {
+    QElapsedTimer t;
+    t.start();
+    while (swapped_ <= before && t.elapsed() < timeoutMs)
+      QApplication::processEvents(QEventLoop::AllEvents);
+    return swapped_ > before;
+  }
+
+private:
+  int swapped_ = 0;
+};
+
+/// Median and maximum of a list of times (ms).
+std::string medianMax(std::vector<double> ms)
+{
+  std::sort(ms.begin(), ms.end());
+  std::ostringstream out;
+  out << "median " << ms[ms.size() / 2] << " ms, max " << ms.back() << " ms";
+  return out.str();
+}
+
+/// --measure: prints how long the window took to open with its scene, the frame times of an orbit
+/// with the mouse and the redraw time of the search stepper's events (docs/PERFORMANCE.md, "GUI").
+/// Every time runs until the frame is on screen (the view's window swapped its buffers). Figures
+/// only; nothing is asserted.
 int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
 {
   using graspbox::ui::SceneView;
-  // Until the window is on screen and its 3-D view has drawn one frame.
-  QElapsedTimer wait;
-  wait.start();
-  while ((!window.windowHandle() || !window.windowHandle()->isExposed()) && wait.elapsed() < 10000)
-    QApplication::processEvents(QEventLoop::AllEvents, 20);
   SceneView* view = window.sceneView();
-  vtkGenericOpenGLRenderWindow* rw =
-    vtkGenericOpenGLRenderWindow::SafeDownCast(view->vtkWidget()->renderWindow());
-  view->render();
-  rw->WaitForCompletion();
-  QApplication::processEvents();
+  QVTKOpenGLWindow* gl = view->vtkWindow();
+  FrameCounter frames(gl);
+  // Until the 3-D view has put its first frame on screen.
+  frames.waitPast(0, 10000);
   const double openMs = sinceMain.nsecsElapsed() / 1e6;
+  vtkRenderWindow* rw = gl->renderWindow();
   std::cout << "graspbox --measure: OpenGL renderer" << glRenderer(rw) << ", 3-D view "
-            << view->vtkWidget()->width() << " x " << view->vtkWidget()->height() << " px\n";
+            << gl->width() << " x " << gl->height() << " px\n";
   std::cout << "window open with its scene: " << openMs
-            << " ms (from main() to the first frame of the 3-D view)\n";
+            << " ms (from main() to the first frame of the 3-D view on screen)\n";
 
-  // Orbit: the camera turns 3 degrees per frame, one full turn; each frame rendered and finished;
-  // with 8x multisampling (the default) and without.
-  vtkCamera* camera = view->scene().renderer()->GetActiveCamera();
-  const int frames = 120;
-  const int saved = view->multiSamples();
-  for (int samples : { 8, 0 })
+  // Orbit: the left button held at the view's centre and the mouse moved 4 px at a time, 120
+  // moves, as a user drags; each move is timed until its frame is on screen. The view draws these
+  // frames without multisampling (SceneView::setSmoothWhileMoving), then the still frame with it;
+  // a second orbit keeps multisampling on while moving.
+  const QPointF centre(gl->width() / 2.0, gl->height() / 2.0);
+  auto mouse = [gl](QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons)
   {
-    view->setMultiSamples(samples); // renders, which applies the context's limit
-    rw->WaitForCompletion();
-    const int used = view->multiSamples();
-    QElapsedTimer orbit;
-    orbit.start();
-    for (int i = 0; i < frames; ++i)
+    QMouseEvent e(
+      type, pos, gl->mapToGlobal(pos.toPoint()), Qt::LeftButton, buttons, Qt::NoModifier);
+    QApplication::sendEvent(gl, &e);
+  };
+  const int saved = view->multiSamples();
+  view->setMultiSamples(8);
+  for (bool smooth : { false, true })
+  {
+    view->setSmoothWhileMoving(smooth);
+    mouse(QEvent::MouseButtonPress, centre, Qt::LeftButton);
+    std::vector<double> ms;
+    QPointF pos = centre;
+    for (int i = 0; i < 120; ++i)
     {
-      camera->Azimuth(3.0);
-      view->scene().renderer()->ResetCameraClippingRange();
-      rw->Render();
-      rw->WaitForCompletion();
-      QApplication::processEvents();
+      pos.rx() += (i / 30) % 2 == 0 ? 4 : -4; // right, left, right, left: stays in the view
+      const int before = frames.swapped();
+      QElapsedTimer t;
+      t.start();
+      mouse(QEvent::MouseMove, pos, Qt::LeftButton);
+      frames.waitPast(before);
+      ms.push_back(t.nsecsElapsed() / 1e6);
     }
-    const double frameMs = orbit.nsecsElapsed() / 1e6 / frames;
-    std::cout << "orbit, " << (used ? std::to_string(used) + "x multisampling" : "no multisampling")
-              << ": " << frames << " frames, " << frameMs << " ms per frame, " << 1000.0 / frameMs
-              << " frames/s\n";
+    const int samplesMoving = rw->GetMultiSamples();
+    mouse(QEvent::MouseButtonRelease, pos, Qt::NoButton);
+    // The still frame, drawn when the move has ended (SceneView's timer).
+    const int before = frames.swapped();
+    QElapsedTimer still;
+    still.start();
+    while (view->cameraMoving() && still.elapsed() < 5000)
+      QApplication::processEvents(QEventLoop::AllEvents);
+    frames.waitPast(before);
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    double sum = 0;
+    for (double m : ms)
+      sum += m;
+    std::cout << "orbit, " << (samplesMoving ? std::to_string(samplesMoving) + "x" : "no")
+              << " multisampling while moving: 120 mouse moves, " << sum / ms.size()
+              << " ms per frame (" << 1000.0 * ms.size() / sum << " frames/s), " << medianMax(ms)
+              << "; then the still frame with " << rw->GetMultiSamples() << "x\n";
   }
-  view->setMultiSamples(saved);
+  view->setSmoothWhileMoving(false);
 
-  // Stepper: plan (seed 1, the panel's defaults), then show every traced event once.
+  // Stepper: plan (seed 1, the panel's defaults), then show every traced event once, with the
+  // view's multisampling and without.
   graspbox::ui::PlannerPanel* planner = window.plannerPanel();
   QEventLoop loop;
   QObject::connect(planner, &graspbox::ui::PlannerPanel::planFinished, &loop, &QEventLoop::quit);
@@ -121,22 +176,22 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
   for (int samples : { 8, 0 })
   {
     view->setMultiSamples(samples);
+    frames.waitPast(frames.swapped() - 1);
     std::vector<double> ms;
     for (int i = 0; i < events; ++i)
     {
+      const int before = frames.swapped();
       QElapsedTimer t;
       t.start();
-      planner->showEvent(i);         // posture, contacts, label, render
-      QApplication::processEvents(); // the deferred redraws of the posture change, if any
-      rw->WaitForCompletion();
+      planner->showEvent(i); // posture, contacts, label, render
+      frames.waitPast(before);
       ms.push_back(t.nsecsElapsed() / 1e6);
     }
-    std::sort(ms.begin(), ms.end());
     const int used = view->multiSamples();
     std::cout << "stepper, "
               << (used ? std::to_string(used) + "x multisampling" : "no multisampling") << ": "
-              << events << " events, median " << ms[ms.size() / 2] << " ms, max " << ms.back()
-              << " ms per event (posture, contacts and label set, frame rendered and finished)\n";
+              << events << " events, " << medianMax(ms)
+              << " per event (posture, contacts and label set, frame on screen)\n";
   }
   view->setMultiSamples(saved);
   return 0;
@@ -206,7 +261,12 @@ int main(int argc, char** argv)
          "  (see docs/headless.md), or run under a virtual X server: xvfb-run -a graspbox\n";
     return 1;
   }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLWindow::defaultFormat());
+  // The 3-D view's window asks Qt for each repaint; Qt's default waits 5 ms before it paints
+  // (to merge requests), which on a software renderer is a third of a frame. Graspbox merges its
+  // own redraws (SceneView::requestRender), so the paint follows at once unless set otherwise.
+  if (!qEnvironmentVariableIsSet("QT_QPA_UPDATE_IDLE_TIME"))
+    qputenv("QT_QPA_UPDATE_IDLE_TIME", "0");
   QApplication app(argc, argv);
   QApplication::setApplicationName("Graspbox");
   QApplication::setOrganizationName("Graspbox");
@@ -240,7 +300,7 @@ int main(int argc, char** argv)
     QTimer::singleShot(1500, &window,
       [&window, screenshot]
       {
-        const bool ok = window.grab().save(QString::fromStdString(screenshot));
+        const bool ok = window.screenshot().save(QString::fromStdString(screenshot));
         if (!ok)
           std::cerr << "graspbox: cannot write " << screenshot << "\n";
         QApplication::exit(ok ? 0 : 1);

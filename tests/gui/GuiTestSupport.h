@@ -10,7 +10,7 @@
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLWindow.h>
 
 #include <cstdio>
 #include <memory>
@@ -93,7 +93,7 @@ int runGuiTest(const char* name, int argc, char** argv)
     std::fprintf(stderr, "%s: no DISPLAY, skipped\n", name);
     return 77;
   }
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLWindow::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setOrganizationName("GraspboxTest");
   T test;

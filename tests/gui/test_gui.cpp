@@ -24,7 +24,7 @@
 #include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTableWidget>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLWindow.h>
 #include <QtTest>
 
 #include <cstdlib>
@@ -82,7 +82,7 @@ private slots:
     QVERIFY(std::abs(w->document()->posture()[robot.joint(lead).variable] - M_PI / 4) < 1e-9);
     QVERIFY(std::abs(w->document()->posture()[robot.joint(mim).variable] - M_PI / 4) < 1e-9);
     QVERIFY(!w->posturePanel()->slider(robot.joint(mim).variable)->isEnabled());
-    QVERIFY(w->grab().save(shot("posture.png")));
+    QVERIFY(w->screenshot().save(shot("posture.png")));
   }
 
   void planRunsOnAWorkerAndCanBeCancelled()
@@ -139,7 +139,7 @@ private slots:
     QCOMPARE(p->currentEvent(), k);
     QVERIFY((w->document()->posture() - trace[k].q).norm() < 1e-12);
     QVERIFY(p->findChild<QLabel*>("eventLabel")->text().contains("palm_sample"));
-    QVERIFY(w->grab().save(shot("stepper.png")));
+    QVERIFY(w->screenshot().save(shot("stepper.png")));
     // Play from the first event at 100 events/s: it visits every event in order, ends on the last
     // one with its posture shown, and stops there.
     stepper->setValue(0);
@@ -163,7 +163,7 @@ private slots:
     grasps->setCurrentCell(-1, -1);
     grasps->selectRow(0);
     QVERIFY((w->document()->posture() - p->result()->search.grasps.front().q).norm() < 1e-12);
-    QVERIFY(w->grab().save(shot("grasp.png")));
+    QVERIFY(w->screenshot().save(shot("grasp.png")));
   }
 
   void wrenchViewShowsTheSelectedSubspace()
@@ -198,7 +198,7 @@ private slots:
     // The two projections differ (the check above could not pass with the force part).
     QVERIFY(!sameSet(scene.wrenchHull(), force));
     w->sceneView()->setLayerVisible(Layer::Wrench, true);
-    QVERIFY(w->grab().save(shot("wrench_torque.png")));
+    QVERIFY(w->screenshot().save(shot("wrench_torque.png")));
     w->sceneView()->setLayerVisible(Layer::Wrench, false);
     combo->setCurrentIndex(0);
   }

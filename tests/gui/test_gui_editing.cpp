@@ -31,7 +31,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLWindow.h>
 #include <QtTest>
 
 #include <cmath>

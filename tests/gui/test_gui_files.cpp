@@ -21,7 +21,7 @@
 #include <QTimer>
 #include <QUndoStack>
 #include <QUrl>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLWindow.h>
 #include <QtTest>
 
 #include <memory>

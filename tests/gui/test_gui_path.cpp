@@ -24,7 +24,7 @@
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QUndoStack>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLWindow.h>
 #include <QtTest>
 
 #include <cstdlib>
@@ -147,7 +147,7 @@ private slots:
     QCOMPARE(w->document()->undoStack()->count(), undoBefore);
     w->findChild<QDockWidget*>("pathDock")->raise();
     QTest::qWait(50);
-    QVERIFY(w->grab().save(shot("path_end.png")));
+    QVERIFY(w->screenshot().save(shot("path_end.png")));
   }
 
   void playRunsToTheEnd()
@@ -204,7 +204,7 @@ private slots:
     w->sceneView()->setLayerVisible(Layer::Roadmap, true);
     player->setTime(player->duration() / 2);
     QTest::qWait(50);
-    QVERIFY(w->grab().save(shot("path_roadmap.png")));
+    QVERIFY(w->screenshot().save(shot("path_roadmap.png")));
     // A new grasp plan drops the path and its roadmap.
     PlannerPanel* p = w->plannerPanel();
     QSignalSpy done(p, &PlannerPanel::planFinished);
@@ -291,7 +291,7 @@ private slots:
       p->showEvent(events[0] - 1);
       QCOMPARE(plot->currentPoint(), -1);
     }
-    QVERIFY(w->grab().save(shot("ellipsoid_plot.png")));
+    QVERIFY(w->screenshot().save(shot("ellipsoid_plot.png")));
   }
 
   void ellipsoidPlotOfALongerSearch()
@@ -322,7 +322,7 @@ private slots:
     }
     w->findChild<QDockWidget*>("plannerDock")->raise();
     QTest::qWait(50);
-    QVERIFY(w->grab().save(shot("ellipsoid_plot_long.png")));
+    QVERIFY(w->screenshot().save(shot("ellipsoid_plot_long.png")));
     palm->setChecked(true);
     p->findChild<QSpinBox*>("samples")->setValue(400);
   }

@@ -14,7 +14,7 @@
 #include <QLabel>
 #include <QStatusBar>
 #include <QSurfaceFormat>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLWindow.h>
 #include <QtTest>
 
 using namespace graspbox;
@@ -41,9 +41,9 @@ class GuiPickingTest : public QObject
   QPoint widgetPos(const Eigen::Vector3d& p) const
   {
     const Eigen::Vector2d d = scene().worldToDisplay(p);
-    const double ratio = w->sceneView()->vtkWidget()->devicePixelRatioF();
+    const double ratio = w->sceneView()->vtkWindow()->devicePixelRatio();
     return QPoint(static_cast<int>(std::lround(d.x() / ratio)),
-      w->sceneView()->vtkWidget()->height() - 1 - static_cast<int>(std::lround(d.y() / ratio)));
+      w->sceneView()->vtkWindow()->height() - 1 - static_cast<int>(std::lround(d.y() / ratio)));
   }
   /// The vase's neck (OCP B: 0.10 < z < 0.32 in the object frame), on its axis.
   Eigen::Vector3d neck() const
@@ -88,7 +88,7 @@ private slots:
     QVERIFY(local.head<2>().norm() > 0.005 && local.head<2>().norm() < 0.08);
     // The same click with the mouse: the Selection panel and the status bar tell.
     QTest::mouseClick(
-      w->sceneView()->vtkWidget(), Qt::LeftButton, Qt::NoModifier, widgetPos(neck()));
+      w->sceneView()->vtkWindow(), Qt::LeftButton, Qt::NoModifier, widgetPos(neck()));
     auto* info = w->findChild<QLabel*>("pickInfo");
     QVERIFY2(info->text().startsWith("object " + QString::fromStdString(ws().object->name)),
       qPrintable(info->text()));
@@ -113,18 +113,18 @@ private slots:
     QVERIFY2(r.kind == PickResult::Kind::Link && r.name == "torso",
       qPrintable(QString("%1 %2").arg(pickKindName(r.kind)).arg(QString::fromStdString(r.name))));
     QCOMPARE(r.index, torso);
-    QTest::mouseClick(w->sceneView()->vtkWidget(), Qt::LeftButton, Qt::NoModifier, widgetPos(p));
+    QTest::mouseClick(w->sceneView()->vtkWindow(), Qt::LeftButton, Qt::NoModifier, widgetPos(p));
     const QString text = w->findChild<QLabel*>("pickInfo")->text();
     QVERIFY2(text.startsWith("link torso"), qPrintable(text));
     QVERIFY(text.contains(QString("mass %1 kg").arg(link.mass, 0, 'g', 4)));
-    QVERIFY(w->grab().save(shot("picked_link.png")));
+    QVERIFY(w->screenshot().save(shot("picked_link.png")));
   }
 
   void backgroundPicksNothing()
   {
     // The view's upper left corner shows the sky in the iso view.
-    const auto* v = w->sceneView()->vtkWidget();
-    const PickResult r = scene().pick(3, v->height() * v->devicePixelRatioF() - 3);
+    const auto* v = w->sceneView()->vtkWindow();
+    const PickResult r = scene().pick(3, v->height() * v->devicePixelRatio() - 3);
     QCOMPARE(r.kind, PickResult::Kind::None);
   }
 

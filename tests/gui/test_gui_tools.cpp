@@ -25,7 +25,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QUndoStack>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLWindow.h>
 #include <QtTest>
 
 #include <cstdlib>
@@ -192,7 +192,7 @@ private slots:
     QCOMPARE(undo->count(), count + 2);
     QVERIFY((palm().translation() - start.translation()).norm() < 1e-4);
     QTest::qWait(50); // the deferred redraw
-    QVERIFY(w->grab().save(shot("palm_target.png")));
+    QVERIFY(w->screenshot().save(shot("palm_target.png")));
   }
 
   void aDragFromTheStretchedArmReachesTheTarget()
@@ -239,8 +239,8 @@ private slots:
       Eigen::Vector3d::UnitZ(), 30.0);
     w->sceneView()->render();
     QTest::qWait(50);
-    QWidget* vtk = w->sceneView()->vtkWidget();
-    const double ratio = vtk->devicePixelRatioF();
+    QWindow* vtk = w->sceneView()->vtkWindow();
+    const double ratio = vtk->devicePixelRatio();
     auto toQt = [&](const Eigen::Vector3d& p)
     {
       const Eigen::Vector2d dpt = scene.worldToDisplay(p);
@@ -268,7 +268,7 @@ private slots:
     QVERIFY(angleBetween(reached.linear(), start.linear()) < 2e-3);
     QVERIFY((target.pose().translation() - reached.translation()).norm() < 1e-4);
     QCOMPARE(d->undoStack()->index(), index + 1);
-    QVERIFY(w->grab().save(shot("palm_target_drag.png")));
+    QVERIFY(w->screenshot().save(shot("palm_target_drag.png")));
     d->undoStack()->undo();
     w->sceneView()->setCamera(CameraPreset::Iso);
   }
@@ -291,7 +291,7 @@ private slots:
     // It stays where it was dragged, in red, until the posture changes.
     QVERIFY((target.pose().translation() - far.translation()).norm() < 1e-9);
     w->sceneView()->render();
-    QVERIFY(w->grab().save(shot("palm_target_unreachable.png")));
+    QVERIFY(w->screenshot().save(shot("palm_target_unreachable.png")));
     d->undoStack()->undo();
     QVERIFY(!target.unreachable());
     QVERIFY((target.pose().translation() - palm().translation()).norm() < 1e-9);

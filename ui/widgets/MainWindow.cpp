@@ -32,6 +32,8 @@
 #include <QMessageBox>
 #include <QMetaObject>
 #include <QMimeData>
+#include <QPainter>
+#include <QPixmap>
 #include <QPlainTextEdit>
 #include <QRegularExpression>
 #include <QSettings>
@@ -375,6 +377,19 @@ bool MainWindow::loadObjectFile(
   }
   rememberFile(file);
   return true;
+}
+
+QPixmap MainWindow::screenshot()
+{
+  QPixmap shot = grab();
+  const QImage frame = view_->frameImage();
+  QWidget* area = view_->viewWidget();
+  if (!frame.isNull() && area->isVisible())
+  {
+    QPainter painter(&shot);
+    painter.drawImage(QRect(area->mapTo(this, QPoint(0, 0)), area->size()), frame);
+  }
+  return shot;
 }
 
 bool MainWindow::exportView(const QString& file)

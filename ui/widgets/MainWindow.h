@@ -20,6 +20,7 @@ class QDropEvent;
 class QFileSystemWatcher;
 class QTimer;
 class QMenu;
+class QPixmap;
 class QPlainTextEdit;
 
 namespace graspbox::ui
@@ -75,6 +76,9 @@ public:
   bool openFile(const QString& file);
   /// The files watched for changes on disk (robot, hand, object, scene).
   QStringList watchedFiles() const;
+  /// The whole window as it looks, the 3-D view included (QWidget::grab alone leaves the view's
+  /// native window blank).
+  QPixmap screenshot();
   /// Saves the 3-D view as PNG; returns false (and says why in the log) on failure.
   bool exportView(const QString& file);
   /// Saves the hand file where it was loaded from (Save As when there is none). On failure shows

@@ -9,14 +9,25 @@
 #include "scene/WorkspaceScene.h"
 #include "widgets/Document.h"
 
+#include <QApplication>
 #include <QMouseEvent>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKInteractor.h>
+#include <QVTKOpenGLWindow.h>
+#include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkPointData.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace graspbox::ui
 {
@@ -44,17 +55,40 @@ SceneView::SceneView(Document* doc, QWidget* parent)
 {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  widget_ = new QVTKOpenGLNativeWidget(this);
-  auto window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
-  widget_->setRenderWindow(window);
-  scene_->attachTo(window);
-  layout->addWidget(widget_);
-  box_->attach(widget_->interactor(), scene_->renderer());
-  target_->attach(widget_->interactor(), scene_->renderer());
+  window_ = new QVTKOpenGLWindow();
+  container_ = QWidget::createWindowContainer(window_, this); // owns window_
+  container_->setFocusPolicy(Qt::StrongFocus);
+  auto renderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  renderWindow->SetMultiSamples(multiSamples_);
+  window_->setRenderWindow(renderWindow);
+  scene_->attachTo(renderWindow);
+  layout->addWidget(container_);
+  // Left drag orbits, middle drag (or shift + left) pans, the wheel zooms. Its start and end of a
+  // camera move switch multisampling off and on (onCameraMotion).
+  auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+  window_->interactor()->SetInteractorStyle(style);
+  auto motion = vtkSmartPointer<vtkCallbackCommand>::New();
+  motion->SetClientData(this);
+  motion->SetCallback([](vtkObject*, unsigned long event, void* self, void*)
+    { static_cast<SceneView*>(self)->onCameraMotion(event == vtkCommand::StartInteractionEvent); });
+  style->AddObserver(vtkCommand::StartInteractionEvent, motion);
+  style->AddObserver(vtkCommand::EndInteractionEvent, motion);
+  stillTimer_ = new QTimer(this);
+  stillTimer_->setSingleShot(true);
+  stillTimer_->setInterval(120);
+  connect(stillTimer_, &QTimer::timeout, this,
+    [this]
+    {
+      cameraMoving_ = false;
+      window_->renderWindow()->SetMultiSamples(multiSamples_);
+      render();
+    });
+  box_->attach(window_->interactor(), scene_->renderer());
+  target_->attach(window_->interactor(), scene_->renderer());
   target_->setCallbacks([this](const Eigen::Isometry3d&) { dragStart_ = doc_->posture(); },
     [this](const Eigen::Isometry3d& pose) { onPalmTargetMoved(pose); },
     [this](const Eigen::Isometry3d& pose) { onPalmTargetEnded(pose); });
-  widget_->installEventFilter(this);
+  window_->installEventFilter(this);
   box_->setCallback([this](const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)
     { onWidgetMoved(pose, edges); });
   connect(doc_, &Document::workspaceChanged, this, &SceneView::onWorkspaceChanged);
@@ -233,8 +267,17 @@ void SceneView::onPalmTargetEnded(const Eigen::Isometry3d& pose)
 
 bool SceneView::eventFilter(QObject* watched, QEvent* event)
 {
-  if (watched == widget_)
+  if (watched == window_)
   {
+    const QEvent::Type type = event->type();
+    if (type == QEvent::DragEnter || type == QEvent::DragMove || type == QEvent::DragLeave ||
+      type == QEvent::Drop)
+    {
+      // Files dropped on the view: to the widgets around it (the main window opens them). The
+      // container covers the native window exactly, so the positions carry over.
+      QApplication::sendEvent(container_, event);
+      return true;
+    }
     if (event->type() == QEvent::MouseButtonPress)
     {
       auto* e = static_cast<QMouseEvent*>(event);
@@ -256,8 +299,8 @@ bool SceneView::eventFilter(QObject* watched, QEvent* event)
 
 PickResult SceneView::pickAt(const QPoint& pos)
 {
-  const double ratio = widget_->devicePixelRatioF();
-  const PickResult r = scene_->pick(pos.x() * ratio, (widget_->height() - 1 - pos.y()) * ratio);
+  const double ratio = window_->devicePixelRatio();
+  const PickResult r = scene_->pick(pos.x() * ratio, (window_->height() - 1 - pos.y()) * ratio);
   emit picked(r);
   return r;
 }
@@ -291,28 +334,71 @@ void SceneView::requestRender()
 
 void SceneView::setMultiSamples(int samples)
 {
-  if (widget_->renderWindow())
-    widget_->renderWindow()->SetMultiSamples(samples);
+  multiSamples_ = std::max(samples, 0);
+  if (!cameraMoving_ || smoothWhileMoving_)
+    window_->renderWindow()->SetMultiSamples(multiSamples_);
   render();
 }
 
 int SceneView::multiSamples() const
 {
-  return widget_->renderWindow() ? widget_->renderWindow()->GetMultiSamples() : 0;
+  // After a render VTK has lowered the window's value to the context's limit.
+  if (cameraMoving_ && !smoothWhileMoving_)
+    return multiSamples_;
+  return window_->renderWindow()->GetMultiSamples();
+}
+
+void SceneView::setSmoothWhileMoving(bool on)
+{
+  smoothWhileMoving_ = on;
+}
+
+void SceneView::onCameraMotion(bool moving)
+{
+  if (moving)
+  {
+    stillTimer_->stop();
+    cameraMoving_ = true;
+    if (!smoothWhileMoving_)
+      window_->renderWindow()->SetMultiSamples(0);
+  }
+  else
+    stillTimer_->start(); // the still frame, unless another move starts first
 }
 
 void SceneView::render()
 {
   renderPending_ = false;
-  if (widget_->renderWindow())
-    widget_->renderWindow()->Render();
-  widget_->update();
+  window_->renderWindow()->Render();
+  window_->update();
+}
+
+QImage SceneView::frameImage()
+{
+  render();
+  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  grab->SetInput(window_->renderWindow());
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* image = grab->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  if (!rgb || dims[0] <= 0 || dims[1] <= 0)
+    return {};
+  // VTK's rows run bottom to top.
+  QImage out(dims[0], dims[1], QImage::Format_RGB888);
+  for (int y = 0; y < dims[1]; ++y)
+    std::memcpy(out.scanLine(dims[1] - 1 - y), rgb->GetPointer(3 * y * dims[0]),
+      static_cast<std::size_t>(3 * dims[0]));
+  return out;
 }
 
 bool SceneView::grab(const QString& file, QString* error)
 {
   render();
-  if (!writeWindowPng(widget_->renderWindow(), file.toLocal8Bit().constData()))
+  if (!writeWindowPng(window_->renderWindow(), file.toLocal8Bit().constData()))
   {
     if (error)
       *error = "cannot write " + file;

@@ -1,16 +1,21 @@
 #pragma once
-// The 3-D view: a QVTKOpenGLNativeWidget showing a GraspScene that follows the Document. The
+// The 3-D view: a QVTKOpenGLWindow (in a window container) showing a GraspScene that follows the
+// Document. A native child window rather than a QVTKOpenGLNativeWidget: the frame goes straight to
+// the screen instead of through Qt's composition of the whole main window, which on software
+// OpenGL cost more than drawing the scene (docs/PERFORMANCE.md, "GUI"). The
 // selected grasp style's GRC is drawn on the palm with a box widget that moves and resizes it; the
 // widget's changes go to the Document as undoable edits (palm frame), and the Document's changes
 // move the widget. A palm target (PalmTargetWidget) moves the arm through core's IK. A click (press
 // and release without a drag) picks what is under the mouse.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <QImage>
 #include <QWidget>
 
 #include <memory>
 
-class QVTKOpenGLNativeWidget;
+class QVTKOpenGLWindow;
+class QTimer;
 
 namespace graspbox::ui
 {
@@ -62,15 +67,38 @@ public:
   /// its GRC, the contacts) make one frame.
   void requestRender();
   /// Multisample antialiasing of the view: 0 (off) or the number of samples per pixel asked for;
-  /// VTK lowers it to what the OpenGL context supports (llvmpipe: 4) when it renders.
+  /// VTK lowers it to what the OpenGL context supports (llvmpipe: 4) when it renders. Frames drawn
+  /// while the camera moves (an orbit, pan or zoom with the mouse) are drawn without it unless
+  /// setSmoothWhileMoving(true); the still frame at the end of the move has it again.
   void setMultiSamples(int samples);
-  /// The samples per pixel in use (after a render: the context's limit applied).
+  /// The samples per pixel asked for (after a render: the context's limit applied), whether or not
+  /// the camera is moving.
   int multiSamples() const;
-  /// The VTK widget inside (for tests that click into the view).
-  QVTKOpenGLNativeWidget* vtkWidget() const
+  /// Keeps multisampling on while the camera moves (off by default: it doubles the frame time on
+  /// software OpenGL).
+  void setSmoothWhileMoving(bool on);
+  bool smoothWhileMoving() const
   {
-    return widget_;
+    return smoothWhileMoving_;
   }
+  /// A camera move with the mouse is in progress.
+  bool cameraMoving() const
+  {
+    return cameraMoving_;
+  }
+  /// The native window VTK draws into (for tests that click into the view, and --measure).
+  QVTKOpenGLWindow* vtkWindow() const
+  {
+    return window_;
+  }
+  /// The widget that holds it in the layout (its geometry is the view's).
+  QWidget* viewWidget() const
+  {
+    return container_;
+  }
+  /// The frame the view shows, read back from VTK (a QWidget::grab of the main window leaves the
+  /// native view blank; MainWindow::screenshot puts this in its place).
+  QImage frameImage();
   /// Picks what is drawn at widget position `pos` (Qt coordinates, origin at the upper left) and
   /// emits picked().
   PickResult pickAt(const QPoint& pos);
@@ -96,6 +124,9 @@ private:
   /// The palm target was dragged to world `pose`: the arm IK, the posture shown when it succeeds.
   void onPalmTargetMoved(const Eigen::Isometry3d& pose);
   void onPalmTargetEnded(const Eigen::Isometry3d& pose);
+  /// The interactor style began or ended a camera move: multisampling off during it, unless
+  /// smoothWhileMoving.
+  void onCameraMotion(bool moving);
 
   Document* doc_;
   std::unique_ptr<GraspScene> scene_;
@@ -103,7 +134,12 @@ private:
   std::unique_ptr<PalmTargetWidget> target_;
   bool targetWanted_ = false;
   Eigen::VectorXd dragStart_; ///< the posture when the palm-target drag began
-  QVTKOpenGLNativeWidget* widget_ = nullptr;
+  QVTKOpenGLWindow* window_ = nullptr;
+  QWidget* container_ = nullptr;
+  int multiSamples_ = 8; ///< asked for still frames
+  bool smoothWhileMoving_ = false;
+  bool cameraMoving_ = false;
+  QTimer* stillTimer_ = nullptr; ///< the still frame after a camera move
   QPoint pressPos_;
   bool renderPending_ = false;
   bool pressed_ = false;
