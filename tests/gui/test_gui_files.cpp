@@ -7,6 +7,7 @@
 #include "widgets/Document.h"
 #include "widgets/FileKind.h"
 #include "widgets/MainWindow.h"
+#include "widgets/SceneView.h"
 
 #include <QAbstractButton>
 #include <QApplication>
@@ -43,7 +44,7 @@ void writeElsewhere(const QString& file, const RobotModel& robot, int id, double
   saveHandFile(h, file.toStdString());
 }
 
-void drop(QWidget* target, const QStringList& files, bool* accepted)
+void drop(QObject* target, const QStringList& files, bool* accepted)
 {
   QMimeData mime;
   QList<QUrl> urls;
@@ -187,6 +188,20 @@ private slots:
     QVERIFY(QString::fromStdString(doc()->workspace().sceneFile).endsWith("default.scene.yaml"));
     // Files Graspbox does not open are refused when they are dragged in.
     drop(w, { tmp.filePath("readme.txt") }, &accepted);
+    QVERIFY(!accepted);
+  }
+
+  void filesDroppedOnTheViewOpenToo()
+  {
+    // The 3-D view is a native window of its own: what is dropped on it reaches the main window.
+    const QString res = QString::fromStdString(resourceDir());
+    QWindow* view = w->sceneView()->vtkWindow();
+    bool accepted = false;
+    drop(view, { res + "/objects/cylinder.object.yaml" }, &accepted);
+    QVERIFY(accepted);
+    QCOMPARE(
+      QString::fromStdString(doc()->workspace().objectFile), res + "/objects/cylinder.object.yaml");
+    drop(view, { tmp.filePath("readme.txt") }, &accepted);
     QVERIFY(!accepted);
   }
 

@@ -1,7 +1,8 @@
-// Picking in the 3-D view: a click on the object, an OCP, a link or a GRC shows its name and
-// properties in the Selection panel and the status bar. The points clicked are computed from the
-// models (object pose, forward kinematics), projected through the view's camera. Needs an X
-// display (Xvfb in CI).
+// The mouse in the 3-D view. Picking: a click on the object, an OCP, a link or a GRC shows its name
+// and properties in the Selection panel and the status bar; the points clicked are computed from
+// the models (object pose, forward kinematics), projected through the view's camera. Orbiting: a
+// left drag turns the camera about its focal point, drawn without multisampling while it moves and
+// with it once it stops. Needs an X display (Xvfb in CI).
 #include "GuiTestSupport.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
@@ -14,11 +15,40 @@
 #include <QLabel>
 #include <QStatusBar>
 #include <QSurfaceFormat>
+#include <QUndoStack>
 #include <QVTKOpenGLWindow.h>
 #include <QtTest>
+#include <vtkCamera.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+
+#include <functional>
 
 using namespace graspbox;
 using namespace graspbox::ui;
+
+namespace
+{
+
+/// A left drag from the sky in the upper left corner, `steps` moves of 5 px to the right; checks
+/// during the drag what `whileMoving` says, then releases.
+void dragInTheSky(MainWindow* w, int steps, const std::function<void()>& whileMoving)
+{
+  QWindow* gl = w->sceneView()->vtkWindow();
+  auto send = [gl](QEvent::Type type, const QPoint& pos, Qt::MouseButtons buttons)
+  {
+    QMouseEvent e(type, pos, gl->mapToGlobal(pos), Qt::LeftButton, buttons, Qt::NoModifier);
+    QApplication::sendEvent(gl, &e);
+  };
+  const QPoint from(20, 20);
+  send(QEvent::MouseButtonPress, from, Qt::LeftButton);
+  for (int i = 1; i <= steps; ++i)
+    send(QEvent::MouseMove, from + QPoint(5 * i, 0), Qt::LeftButton);
+  whileMoving();
+  send(QEvent::MouseButtonRelease, from + QPoint(5 * steps, 0), Qt::NoButton);
+}
+
+} // namespace
 
 class GuiPickingTest : public QObject
 {
@@ -149,6 +179,76 @@ private slots:
     QCOMPARE(r.name, std::string("229"));
     QVERIFY((r.boxEdges - s.grc.edges).norm() < 1e-12);
     doc->setSelectedStyle(-1);
+  }
+
+  void aLeftDragOrbitsWithoutMultisamplingUntilItStops()
+  {
+    SceneView* view = w->sceneView();
+    // A click is a (short) camera move too: the clicks of the tests before end first.
+    QTRY_VERIFY_WITH_TIMEOUT(!view->cameraMoving(), 2000);
+    view->setCamera(CameraPreset::Iso);
+    view->setMultiSamples(8);
+    vtkRenderWindow* rw = view->vtkWindow()->renderWindow();
+    const int still = rw->GetMultiSamples(); // the context's limit, after the render
+    QVERIFY(still > 0);
+    vtkCamera* camera = scene().renderer()->GetActiveCamera();
+    camera->OrthogonalizeViewUp(); // as the style does after each step: one axis for every step
+    const Eigen::Vector3d focal(camera->GetFocalPoint());
+    const Eigen::Vector3d start(camera->GetPosition());
+    const Eigen::Vector3d up(camera->GetViewUp());
+    const int steps = 10;
+    dragInTheSky(w, steps,
+      [&]
+      {
+        QVERIFY(view->cameraMoving());
+        QCOMPARE(rw->GetMultiSamples(), 0);
+        QCOMPARE(view->multiSamples(), 8); // what the view asks for when still
+      });
+    QTRY_VERIFY_WITH_TIMEOUT(!view->cameraMoving(), 2000);
+    QCOMPARE(rw->GetMultiSamples(), still);
+    // An orbit about the focal point: same focal point and distance, turned about the view-up
+    // axis by MotionFactor (10) * 20 / width degrees per pixel (VTK's trackball camera, Rotate).
+    const Eigen::Vector3d end(camera->GetPosition());
+    QVERIFY((Eigen::Vector3d(camera->GetFocalPoint()) - focal).norm() < 1e-9);
+    QVERIFY(std::abs((end - focal).norm() - (start - focal).norm()) < 1e-9);
+    const int width = rw->GetSize()[0];
+    const double expected = 5.0 * steps * 20.0 / width * 10.0 * M_PI / 180.0;
+    const Eigen::Vector3d a = (start - focal) - (start - focal).dot(up) * up;
+    const Eigen::Vector3d b = (end - focal) - (end - focal).dot(up) * up;
+    const double turned = std::atan2(a.cross(b).norm(), a.dot(b));
+    QVERIFY2(
+      std::abs(turned - expected) < 1e-6, qPrintable(QString("%1 %2").arg(turned).arg(expected)));
+    // Kept while moving when asked.
+    view->setSmoothWhileMoving(true);
+    dragInTheSky(w, 3, [&] { QCOMPARE(rw->GetMultiSamples(), still); });
+    QTRY_VERIFY_WITH_TIMEOUT(!view->cameraMoving(), 2000);
+    view->setSmoothWhileMoving(false);
+    view->setCamera(CameraPreset::Iso);
+  }
+
+  void shortcutsWorkWithTheFocusInTheView()
+  {
+    QWindow* gl = w->sceneView()->vtkWindow();
+    QUndoStack* undo = w->document()->undoStack();
+    const int at = undo->index();
+    Eigen::VectorXd q = w->document()->posture();
+    const Eigen::VectorXd before = q;
+    q[0] += 0.1;
+    w->document()->setPosture(q);
+    w->document()->commitPosture(before, "test move");
+    QCOMPARE(undo->index(), at + 1);
+    // The keyboard focus in the 3-D view (a native window of its own): the window's shortcuts
+    // still work, Ctrl+Z undoes and Ctrl+Shift+Z redoes.
+    w->activateWindow();
+    gl->requestActivate();
+    QTRY_COMPARE_WITH_TIMEOUT(QGuiApplication::focusWindow(), gl, 2000);
+    QTest::keyClick(gl, Qt::Key_Z, Qt::ControlModifier);
+    QCOMPARE(undo->index(), at);
+    QVERIFY((w->document()->posture() - before).norm() < 1e-12);
+    QTest::keyClick(gl, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(undo->index(), at + 1);
+    QVERIFY((w->document()->posture() - q).norm() < 1e-12);
+    undo->undo();
   }
 
   void cleanupTestCase()

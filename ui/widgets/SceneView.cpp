@@ -273,9 +273,10 @@ bool SceneView::eventFilter(QObject* watched, QEvent* event)
     if (type == QEvent::DragEnter || type == QEvent::DragMove || type == QEvent::DragLeave ||
       type == QEvent::Drop)
     {
-      // Files dropped on the view: to the widgets around it (the main window opens them). The
-      // container covers the native window exactly, so the positions carry over.
-      QApplication::sendEvent(container_, event);
+      // Files dropped on the view: to the widgets around it (the main window opens them). Not to
+      // the container, which hands drag events back to its window. The container fills this
+      // widget, so the positions carry over.
+      QApplication::sendEvent(this, event);
       return true;
     }
     if (event->type() == QEvent::MouseButtonPress)
