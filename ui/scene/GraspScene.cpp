@@ -22,12 +22,14 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProp3DCollection.h>
 #include <vtkProperty.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
+#include <vtkTranslucentPass.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <array>
@@ -187,6 +189,12 @@ struct GraspScene::Impl
     renderer->SetBackground2(0.70, 0.74, 0.80);
     renderer->GradientBackgroundOn();
     // FXAA off: llvmpipe renders it, but it blurs thin lines and labels.
+    // Translucent overlays (OCP boxes, marked faces) by plain alpha blending in VTK's standard
+    // steps: the default order-independent translucency adds full-window passes that cost about
+    // 4 ms a frame on software OpenGL, and a few convex boxes at 25% opacity need no sorting.
+    auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+    steps->SetTranslucentPass(vtkSmartPointer<vtkTranslucentPass>::New());
+    renderer->SetPass(steps);
     auto axes = vtkSmartPointer<vtkAxesActor>::New();
     axes->SetTotalLength(0.2, 0.2, 0.2);
     axes->SetAxisLabels(false);
