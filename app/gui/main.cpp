@@ -12,7 +12,9 @@
 #include <QMouseEvent>
 #include <QOpenGLWindow>
 #include <QPixmap>
+#include <QSettings>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <QVTKOpenGLWindow.h>
 #include <QWindow>
@@ -144,7 +146,7 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
     const int before = frames.swapped();
     QElapsedTimer still;
     still.start();
-    while (view->cameraMoving() && still.elapsed() < 5000)
+    while (view->moving() && still.elapsed() < 5000)
       QApplication::processEvents(QEventLoop::AllEvents);
     frames.waitPast(before);
     std::vector<double> sorted = ms;
@@ -159,8 +161,9 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
   }
   view->setSmoothWhileMoving(false);
 
-  // Stepper: plan (seed 1, the panel's defaults), then show every traced event once, with the
-  // view's multisampling and without.
+  // Stepper: plan (seed 1, the panel's defaults), then show every traced event once: as Play or a
+  // drag of the stepper's slider shows them (a moving sequence: no multisampling), as single steps
+  // (each a still frame, with the view's multisampling), and as single steps with antialiasing off.
   graspbox::ui::PlannerPanel* planner = window.plannerPanel();
   QEventLoop loop;
   QObject::connect(planner, &graspbox::ui::PlannerPanel::planFinished, &loop, &QEventLoop::quit);
@@ -173,10 +176,8 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
     return 1;
   }
   const int events = static_cast<int>(planner->result()->trace.size());
-  for (int samples : { 8, 0 })
+  auto stepThrough = [&]
   {
-    view->setMultiSamples(samples);
-    frames.waitPast(frames.swapped() - 1);
     std::vector<double> ms;
     for (int i = 0; i < events; ++i)
     {
@@ -187,12 +188,19 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
       frames.waitPast(before);
       ms.push_back(t.nsecsElapsed() / 1e6);
     }
-    const int used = view->multiSamples();
-    std::cout << "stepper, "
-              << (used ? std::to_string(used) + "x multisampling" : "no multisampling") << ": "
-              << events << " events, " << medianMax(ms)
-              << " per event (posture, contacts and label set, frame on screen)\n";
-  }
+    return medianMax(ms);
+  };
+  view->setMultiSamples(8);
+  view->setMoving(SceneView::Motion::Stepper, true);
+  std::cout << "stepper, playing (no multisampling while moving): " << events << " events, "
+            << stepThrough() << " per event (posture, contacts and label set, frame on screen)\n";
+  view->setMoving(SceneView::Motion::Stepper, false);
+  while (view->moving())
+    QApplication::processEvents(QEventLoop::AllEvents);
+  std::cout << "stepper, single steps (still frames, " << view->multiSamples()
+            << "x multisampling): " << stepThrough() << " per event\n";
+  view->setMultiSamples(0);
+  std::cout << "stepper, single steps, antialiasing off: " << stepThrough() << " per event\n";
   view->setMultiSamples(saved);
   return 0;
 }
@@ -271,6 +279,13 @@ int main(int argc, char** argv)
   QApplication::setApplicationName("Graspbox");
   QApplication::setOrganizationName("Graspbox");
   QApplication::setApplicationVersion(graspbox::kVersion);
+  // --measure: the default layout on every machine, whatever layout the user saved.
+  QTemporaryDir freshSettings;
+  if (measuring)
+  {
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, freshSettings.path());
+  }
   graspbox::ui::MainWindow window;
   if (measuring)
     window.resize(1280, 860); // the same size on every run, whatever the saved layout

@@ -26,6 +26,7 @@
 #include <QTableWidget>
 #include <QVTKOpenGLWindow.h>
 #include <QtTest>
+#include <vtkRenderWindow.h>
 
 #include <cstdlib>
 
@@ -146,9 +147,19 @@ private slots:
     p->findChild<QDoubleSpinBox*>("stepperSpeed")->setValue(100.0);
     std::vector<int> visited;
     QObject::connect(stepper, &QSlider::valueChanged, p, [&](int v) { visited.push_back(v); });
+    SceneView* view = w->sceneView();
+    view->setMultiSamples(8);
+    vtkRenderWindow* rw = view->vtkWindow()->renderWindow();
+    const int still = rw->GetMultiSamples();
     p->findChild<QPushButton*>("stepperPlay")->click();
     QVERIFY(p->playing());
+    // Playing is a moving sequence: its frames go without multisampling.
+    QVERIFY(view->moving());
+    QCOMPARE(rw->GetMultiSamples(), 0);
     QTRY_VERIFY_WITH_TIMEOUT(!p->playing(), 30000);
+    // Stopped on the last event: the still frame is drawn with multisampling again.
+    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
+    QCOMPARE(rw->GetMultiSamples(), still);
     QCOMPARE(p->currentEvent(), stepper->maximum());
     QCOMPARE(static_cast<int>(visited.size()), stepper->maximum());
     for (int i = 0; i < static_cast<int>(visited.size()); ++i)

@@ -26,6 +26,7 @@
 #include <QUndoStack>
 #include <QVTKOpenGLWindow.h>
 #include <QtTest>
+#include <vtkRenderWindow.h>
 
 #include <cstdlib>
 
@@ -156,10 +157,17 @@ private slots:
     QVERIFY(player->result() && player->result()->found());
     player->findChild<QComboBox*>("pathSpeed")->setCurrentIndex(4); // 4x
     player->setTime(0.0);
+    SceneView* view = w->sceneView();
+    view->setMultiSamples(8);
     player->findChild<QPushButton*>("pathPlay")->click();
     QVERIFY(player->playing());
     QCOMPARE(player->findChild<QPushButton*>("pathPlay")->text(), QString("Pause"));
+    // Frames of the playing path go without multisampling, the still frame at the end with it.
+    QVERIFY(view->moving());
+    QCOMPARE(view->vtkWindow()->renderWindow()->GetMultiSamples(), 0);
     QTRY_VERIFY_WITH_TIMEOUT(!player->playing(), 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
+    QVERIFY(view->vtkWindow()->renderWindow()->GetMultiSamples() > 0);
     QCOMPARE(player->time(), player->duration());
     QVERIFY(
       (w->document()->posture() - player->result()->trajectory.back().q).cwiseAbs().maxCoeff() <

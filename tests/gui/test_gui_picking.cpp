@@ -185,7 +185,7 @@ private slots:
   {
     SceneView* view = w->sceneView();
     // A click is a (short) camera move too: the clicks of the tests before end first.
-    QTRY_VERIFY_WITH_TIMEOUT(!view->cameraMoving(), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
     view->setCamera(CameraPreset::Iso);
     view->setMultiSamples(8);
     vtkRenderWindow* rw = view->vtkWindow()->renderWindow();
@@ -200,11 +200,11 @@ private slots:
     dragInTheSky(w, steps,
       [&]
       {
-        QVERIFY(view->cameraMoving());
+        QVERIFY(view->moving());
         QCOMPARE(rw->GetMultiSamples(), 0);
         QCOMPARE(view->multiSamples(), 8); // what the view asks for when still
       });
-    QTRY_VERIFY_WITH_TIMEOUT(!view->cameraMoving(), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
     QCOMPARE(rw->GetMultiSamples(), still);
     // An orbit about the focal point: same focal point and distance, turned about the view-up
     // axis by MotionFactor (10) * 20 / width degrees per pixel (VTK's trackball camera, Rotate).
@@ -221,7 +221,7 @@ private slots:
     // Kept while moving when asked.
     view->setSmoothWhileMoving(true);
     dragInTheSky(w, 3, [&] { QCOMPARE(rw->GetMultiSamples(), still); });
-    QTRY_VERIFY_WITH_TIMEOUT(!view->cameraMoving(), 2000);
+    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
     view->setSmoothWhileMoving(false);
     view->setCamera(CameraPreset::Iso);
   }

@@ -19,6 +19,7 @@ struct GrcBoxWidget::Impl
 {
   InteractiveBox box{ kUnit };
   Callback callback;
+  std::function<void(bool)> dragCallback;
 
   Impl()
   {
@@ -35,6 +36,8 @@ struct GrcBoxWidget::Impl
       {
         if (phase == InteractiveBox::Phase::Move && callback)
           callback(box.pose(), box.edges());
+        else if (phase != InteractiveBox::Phase::Move && dragCallback)
+          dragCallback(phase == InteractiveBox::Phase::Start);
       });
   }
 };
@@ -45,6 +48,11 @@ GrcBoxWidget::GrcBoxWidget()
 }
 
 GrcBoxWidget::~GrcBoxWidget() = default;
+
+void GrcBoxWidget::setDragCallback(std::function<void(bool dragging)> callback)
+{
+  d_->dragCallback = std::move(callback);
+}
 
 void GrcBoxWidget::attach(vtkRenderWindowInteractor* interactor, vtkRenderer* renderer)
 {

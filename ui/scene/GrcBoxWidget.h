@@ -42,6 +42,8 @@ public:
   void setCallback(Callback callback);
   /// True while the user drags the widget.
   bool interacting() const;
+  /// Told when a drag starts (true) and ends (false).
+  void setDragCallback(std::function<void(bool dragging)> callback);
   /// Moves the box as a user's drag would: places it and reports it through the widget's own
   /// interaction events (start, interaction, end), so the same path as a mouse drag runs.
   void interact(const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges);

@@ -163,6 +163,11 @@ PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QW
       if (!updating_)
         setTime(static_cast<double>(v) / kSliderStepsPerSecond);
     });
+  // Scrubbing is a moving sequence of frames, like playing.
+  connect(slider_, &QSlider::sliderPressed, this,
+    [this] { view_->setMoving(SceneView::Motion::Path, true); });
+  connect(slider_, &QSlider::sliderReleased, this,
+    [this] { view_->setMoving(SceneView::Motion::Path, playing()); });
   // Another grasp selected: the path shown (or being planned) is not its path.
   connect(planner_, &PlannerPanel::graspSelected, this, &PathPlayer::invalidate);
   connect(planner_, &PlannerPanel::planFinished, this, &PathPlayer::invalidate);
@@ -374,12 +379,14 @@ void PathPlayer::play()
     setTime(0.0);
   clock_.start();
   timer_->start();
+  view_->setMoving(SceneView::Motion::Path, true);
   playButton_->setText("Pause");
 }
 
 void PathPlayer::pause()
 {
   timer_->stop();
+  view_->setMoving(SceneView::Motion::Path, false);
   playButton_->setText("Play");
 }
 

@@ -154,6 +154,11 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   connect(planButton_, &QPushButton::clicked, this, &PlannerPanel::plan);
   connect(cancelButton_, &QPushButton::clicked, this, &PlannerPanel::cancel);
   connect(stepper_, &QSlider::valueChanged, this, &PlannerPanel::showEvent);
+  // Dragging the slider over the events is a moving sequence of frames, like playing.
+  connect(stepper_, &QSlider::sliderPressed, this,
+    [this] { view_->setMoving(SceneView::Motion::Stepper, true); });
+  connect(stepper_, &QSlider::sliderReleased, this,
+    [this] { view_->setMoving(SceneView::Motion::Stepper, playing()); });
   connect(plot_, &EllipsoidPlot::eventClicked, this, [this](int e) { stepper_->setValue(e); });
   connect(first, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->minimum()); });
   connect(prev, &QPushButton::clicked, this, [this] { stepper_->setValue(stepper_->value() - 1); });
@@ -340,6 +345,7 @@ void PlannerPanel::togglePlay()
   if (playTimer_->isActive())
   {
     playTimer_->stop();
+    view_->setMoving(SceneView::Motion::Stepper, false);
     playButton_->setText("Play");
     return;
   }
@@ -348,6 +354,7 @@ void PlannerPanel::togglePlay()
   if (stepper_->value() >= stepper_->maximum())
     stepper_->setValue(stepper_->minimum()); // at the end: play from the start
   playTimer_->start(static_cast<int>(std::lround(1000.0 / speed_->value())));
+  view_->setMoving(SceneView::Motion::Stepper, true);
   playButton_->setText("Pause");
 }
 

@@ -64,13 +64,17 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   scene_->attachTo(renderWindow);
   layout->addWidget(container_);
   // Left drag orbits, middle drag (or shift + left) pans, the wheel zooms. Its start and end of a
-  // camera move switch multisampling off and on (onCameraMotion).
+  // camera move switch multisampling off and on (setMoving).
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   window_->interactor()->SetInteractorStyle(style);
   auto motion = vtkSmartPointer<vtkCallbackCommand>::New();
   motion->SetClientData(this);
-  motion->SetCallback([](vtkObject*, unsigned long event, void* self, void*)
-    { static_cast<SceneView*>(self)->onCameraMotion(event == vtkCommand::StartInteractionEvent); });
+  motion->SetCallback(
+    [](vtkObject*, unsigned long event, void* self, void*)
+    {
+      static_cast<SceneView*>(self)->setMoving(
+        Motion::Camera, event == vtkCommand::StartInteractionEvent);
+    });
   style->AddObserver(vtkCommand::StartInteractionEvent, motion);
   style->AddObserver(vtkCommand::EndInteractionEvent, motion);
   stillTimer_ = new QTimer(this);
@@ -79,15 +83,25 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   connect(stillTimer_, &QTimer::timeout, this,
     [this]
     {
-      cameraMoving_ = false;
+      moving_ = false;
       window_->renderWindow()->SetMultiSamples(multiSamples_);
       render();
     });
   box_->attach(window_->interactor(), scene_->renderer());
   target_->attach(window_->interactor(), scene_->renderer());
-  target_->setCallbacks([this](const Eigen::Isometry3d&) { dragStart_ = doc_->posture(); },
+  target_->setCallbacks(
+    [this](const Eigen::Isometry3d&)
+    {
+      dragStart_ = doc_->posture();
+      setMoving(Motion::Widget, true);
+    },
     [this](const Eigen::Isometry3d& pose) { onPalmTargetMoved(pose); },
-    [this](const Eigen::Isometry3d& pose) { onPalmTargetEnded(pose); });
+    [this](const Eigen::Isometry3d& pose)
+    {
+      onPalmTargetEnded(pose);
+      setMoving(Motion::Widget, false);
+    });
+  box_->setDragCallback([this](bool dragging) { setMoving(Motion::Widget, dragging); });
   window_->installEventFilter(this);
   box_->setCallback([this](const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)
     { onWidgetMoved(pose, edges); });
@@ -336,7 +350,7 @@ void SceneView::requestRender()
 void SceneView::setMultiSamples(int samples)
 {
   multiSamples_ = std::max(samples, 0);
-  if (!cameraMoving_ || smoothWhileMoving_)
+  if (!moving_ || smoothWhileMoving_)
     window_->renderWindow()->SetMultiSamples(multiSamples_);
   render();
 }
@@ -344,7 +358,7 @@ void SceneView::setMultiSamples(int samples)
 int SceneView::multiSamples() const
 {
   // After a render VTK has lowered the window's value to the context's limit.
-  if (cameraMoving_ && !smoothWhileMoving_)
+  if (moving_ && !smoothWhileMoving_)
     return multiSamples_;
   return window_->renderWindow()->GetMultiSamples();
 }
@@ -354,17 +368,19 @@ void SceneView::setSmoothWhileMoving(bool on)
   smoothWhileMoving_ = on;
 }
 
-void SceneView::onCameraMotion(bool moving)
+void SceneView::setMoving(Motion what, bool moving)
 {
-  if (moving)
+  const int bit = static_cast<int>(what);
+  motions_ = moving ? (motions_ | bit) : (motions_ & ~bit);
+  if (motions_ != 0)
   {
     stillTimer_->stop();
-    cameraMoving_ = true;
+    moving_ = true;
     if (!smoothWhileMoving_)
       window_->renderWindow()->SetMultiSamples(0);
   }
-  else
-    stillTimer_->start(); // the still frame, unless another move starts first
+  else if (moving_)
+    stillTimer_->start(); // the still frame, unless something moves again first
 }
 
 void SceneView::render()

@@ -68,23 +68,34 @@ public:
   void requestRender();
   /// Multisample antialiasing of the view: 0 (off) or the number of samples per pixel asked for;
   /// VTK lowers it to what the OpenGL context supports (llvmpipe: 4) when it renders. Frames drawn
-  /// while the camera moves (an orbit, pan or zoom with the mouse) are drawn without it unless
-  /// setSmoothWhileMoving(true); the still frame at the end of the move has it again.
+  /// while something moves (see Motion) are drawn without it unless setSmoothWhileMoving(true);
+  /// the still frame once everything has stopped has it again.
   void setMultiSamples(int samples);
   /// The samples per pixel asked for (after a render: the context's limit applied), whether or not
-  /// the camera is moving.
+  /// something moves.
   int multiSamples() const;
-  /// Keeps multisampling on while the camera moves (off by default: it doubles the frame time on
-  /// software OpenGL).
+  /// Keeps multisampling on while something moves (off by default: on software OpenGL it more
+  /// than doubles the frame time).
   void setSmoothWhileMoving(bool on);
   bool smoothWhileMoving() const
   {
     return smoothWhileMoving_;
   }
-  /// A camera move with the mouse is in progress.
-  bool cameraMoving() const
+  /// What can make the view's frames a moving sequence.
+  enum class Motion
   {
-    return cameraMoving_;
+    Camera = 1,  ///< an orbit, pan or zoom with the mouse (the interactor style says so)
+    Stepper = 2, ///< the search stepper playing, or its slider dragged
+    Path = 4,    ///< the path player playing, or its time slider dragged
+    Widget = 8,  ///< a drag of the GRC box or the palm target
+  };
+  /// `what` started or stopped moving. While anything moves, frames go without multisampling
+  /// (unless smoothWhileMoving); 120 ms after the last stops, the still frame is drawn with it.
+  void setMoving(Motion what, bool moving);
+  /// Something moves, or has stopped less than 120 ms ago (the still frame is not drawn yet).
+  bool moving() const
+  {
+    return moving_;
   }
   /// The native window VTK draws into (for tests that click into the view, and --measure).
   QVTKOpenGLWindow* vtkWindow() const
@@ -124,9 +135,6 @@ private:
   /// The palm target was dragged to world `pose`: the arm IK, the posture shown when it succeeds.
   void onPalmTargetMoved(const Eigen::Isometry3d& pose);
   void onPalmTargetEnded(const Eigen::Isometry3d& pose);
-  /// The interactor style began or ended a camera move: multisampling off during it, unless
-  /// smoothWhileMoving.
-  void onCameraMotion(bool moving);
 
   Document* doc_;
   std::unique_ptr<GraspScene> scene_;
@@ -138,8 +146,9 @@ private:
   QWidget* container_ = nullptr;
   int multiSamples_ = 8; ///< asked for still frames
   bool smoothWhileMoving_ = false;
-  bool cameraMoving_ = false;
-  QTimer* stillTimer_ = nullptr; ///< the still frame after a camera move
+  int motions_ = 0;              ///< the Motion bits now moving
+  bool moving_ = false;          ///< motions_ != 0, or the still frame is due
+  QTimer* stillTimer_ = nullptr; ///< the still frame once nothing moves
   QPoint pressPos_;
   bool renderPending_ = false;
   bool pressed_ = false;
