@@ -24,6 +24,7 @@
 #include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTableWidget>
+#include <QSettings>
 #include <QVTKOpenGLWindow.h>
 #include <QtTest>
 #include <vtkRenderWindow.h>
@@ -228,6 +229,15 @@ private slots:
     action->setChecked(false);
     QCOMPARE(w->sceneView()->multiSamples(), 0);
     action->setChecked(was);
+    // Antialiasing while moving: off by default, remembered.
+    auto* moving = w->findChild<QAction*>("antialiasMovingAction");
+    QVERIFY(moving);
+    QVERIFY(!w->sceneView()->smoothWhileMoving());
+    moving->setChecked(true);
+    QVERIFY(w->sceneView()->smoothWhileMoving());
+    QCOMPARE(QSettings().value("view/antialiasingWhileMoving").toBool(), true);
+    moving->setChecked(false);
+    QVERIFY(!w->sceneView()->smoothWhileMoving());
   }
 
   void exportedViewShowsTheScene()

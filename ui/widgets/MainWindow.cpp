@@ -279,6 +279,20 @@ void MainWindow::buildMenus()
       QSettings().setValue("view/antialiasing", on);
       view_->setMultiSamples(on ? 8 : 0);
     });
+  QAction* smoothMoving = view->addAction("Antialiasing while &moving");
+  smoothMoving->setObjectName("antialiasMovingAction");
+  smoothMoving->setCheckable(true);
+  smoothMoving->setToolTip("Keep antialiasing in the frames of an orbit, a drag or a player; "
+                           "off (the default) they draw about twice as fast with software OpenGL "
+                           "and the still frame after them is smooth");
+  smoothMoving->setChecked(QSettings().value("view/antialiasingWhileMoving", false).toBool());
+  view_->setSmoothWhileMoving(smoothMoving->isChecked());
+  connect(smoothMoving, &QAction::toggled, this,
+    [this](bool on)
+    {
+      QSettings().setValue("view/antialiasingWhileMoving", on);
+      view_->setSmoothWhileMoving(on);
+    });
   QMenu* layers = view->addMenu("&Layers");
   for (int i = 0; i < static_cast<int>(Layer::Count); ++i)
   {
