@@ -151,6 +151,32 @@ private slots:
     QVERIFY(w->screenshot().save(shot("path_end.png")));
   }
 
+  void planFromTheCurrentPosture()
+  {
+    PathPlayer* player = w->pathPlayer();
+    const Workspace& ws = w->document()->workspace();
+    const RobotModel& robot = *ws.robot;
+    // The initial posture with the elbow a tenth of the way to its lower limit: a start of the
+    // user's choosing, set in the window.
+    Eigen::VectorXd start = ws.initialPosture;
+    const Joint& elbow = robot.joint(robot.jointIndex("r_elbow_pitch"));
+    start[elbow.variable] += 0.1 * (elbow.lower - start[elbow.variable]);
+    w->document()->setPosture(start);
+    auto* from = player->findChild<QComboBox*>("pathFrom");
+    QCOMPARE(from->currentText(), QString("initial posture"));
+    from->setCurrentIndex(1);
+    QSignalSpy done(player, &PathPlayer::pathFinished);
+    player->findChild<QPushButton*>("planPathButton")->click();
+    QVERIFY(done.wait(120000));
+    const PathResult* r = player->result();
+    QVERIFY(r);
+    QVERIFY2(r->found(), r->reason.c_str());
+    QVERIFY((r->trajectory.front().q - start).cwiseAbs().maxCoeff() < 1e-9);
+    QVERIFY((r->trajectory.back().q - w->plannerPanel()->selectedGrasp()->q).cwiseAbs().maxCoeff() <
+      1e-6);
+    from->setCurrentIndex(0);
+  }
+
   void playRunsToTheEnd()
   {
     PathPlayer* player = w->pathPlayer();

@@ -107,14 +107,22 @@ PathPlayer::PathPlayer(Document* doc, SceneView* view, PlannerPanel* planner, QW
   timeLimit_->setDecimals(1);
   timeLimit_->setValue(5.0);
   timeLimit_->setSuffix(" s");
+  from_ = new QComboBox(this);
+  from_->setObjectName("pathFrom");
+  from_->addItem("initial posture", 0);
+  from_->addItem("current posture", 1);
+  from_->setToolTip("Where the path starts: the scene's initial posture, or the posture shown "
+                    "when Plan path is pressed (set it with the posture panel or the palm target "
+                    "after selecting the grasp)");
   form->addRow("Planner", algorithm_);
   form->addRow("Time limit", timeLimit_);
+  form->addRow("From", from_);
   layout->addLayout(form);
   planButton_ = new QPushButton("Plan path", this);
   planButton_->setObjectName("planPathButton");
   planButton_->setToolTip(
     "Plans the approach path (Sec. V) of the grasp selected in the planner panel, "
-    "from the scene's initial posture");
+    "from the posture chosen in From");
   cancelButton_ = new QPushButton("Cancel", this);
   cancelButton_->setObjectName("cancelPathButton");
   cancelButton_->setToolTip("Stops the path planner (the result then reads \"cancelled\")");
@@ -256,7 +264,8 @@ void PathPlayer::planPath()
   // The worker gets its own copies, so edits in the window cannot race with it.
   auto ws = std::make_shared<Workspace>(doc_->workspace());
   auto g = std::make_shared<Grasp>(*grasp);
-  const Eigen::VectorXd start = ws->initialPosture;
+  const Eigen::VectorXd start =
+    from_->currentData().toInt() == 1 ? doc_->posture() : ws->initialPosture;
   status_->setText(QString("Planning the path (%1, at most %2 s)...")
                      .arg(algorithm_->currentText())
                      .arg(request.timeLimit));

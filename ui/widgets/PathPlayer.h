@@ -74,7 +74,8 @@ public:
   bool playing() const;
 
 public slots:
-  /// Plans the path of the selected grasp from the workspace's initial posture, on a worker.
+  /// Plans the path of the selected grasp, on a worker: from the workspace's initial posture, or
+  /// with From set to "current posture" from the posture shown now.
   void planPath();
   /// Stops the path planner on the worker (PathRequest::cancelled): its result reads "cancelled".
   void cancel();
@@ -103,6 +104,7 @@ private:
   PlannerPanel* planner_;
   QComboBox* algorithm_;
   QDoubleSpinBox* timeLimit_;
+  QComboBox* from_; ///< initial posture (0) or current posture (1)
   QPushButton* planButton_;
   QPushButton* cancelButton_;
   QLabel* status_;
