@@ -8,6 +8,11 @@ add_library(graspbox_scene STATIC ${GRASPBOX_UI_SCENE})
 target_include_directories(graspbox_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(graspbox_scene PUBLIC graspbox::core ${VTK_LIBRARIES})
 target_compile_options(graspbox_scene PRIVATE -Wall -Wextra)
+# The scene makes its own render windows (GraspScene::renderToPng, the headless mode): VTK's
+# OpenGL and text factories registered by the library itself, not only by the programs that link it
+# (without them vtkRenderWindow::New() gives a window that cannot draw).
+vtk_module_autoinit(TARGETS graspbox_scene MODULES VTK::RenderingOpenGL2 VTK::RenderingFreeType
+  VTK::InteractionStyle)
 
 file(GLOB GRASPBOX_UI_WIDGETS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.h)

@@ -4,6 +4,7 @@
 #                            compared with tests/baselines/<screenshot>.png (8/255 per channel, at
 #                            most 0.5% of the pixels); actual and diff images of a failure are left in
 #                            <build>/Testing/Temporary/render/<scenario>/
+#   test_scene_update        overlays updated in place draw the image of a scene built fresh
 #   render_private_xvfb      the default scene with DISPLAY unset: the headless mode's own Xvfb
 # They need an X server: ctest runs under `xvfb-run -a -s "-screen 0 1280x1024x24"` (tools/dev.sh
 # test), or the headless mode starts Xvfb itself. Where neither works they are skipped (exit 77),
@@ -24,6 +25,10 @@ target_compile_definitions(test_render_support PRIVATE
 add_dependencies(test_render_support graspbox)
 gtest_discover_tests(test_render_support DISCOVERY_MODE PRE_TEST PROPERTIES LABELS render TIMEOUT 300
   ENVIRONMENT "GRASPBOX_DATA_DIR=${PROJECT_SOURCE_DIR}/resources")
+
+add_executable(test_scene_update test_scene_update.cpp)
+target_link_libraries(test_scene_update PRIVATE graspbox_scene GTest::gtest_main)
+gtest_discover_tests(test_scene_update DISCOVERY_MODE PRE_TEST PROPERTIES LABELS render TIMEOUT 300)
 
 foreach(scenario ${GRASPBOX_SCENARIOS})
   get_filename_component(name ${scenario} NAME_WE)

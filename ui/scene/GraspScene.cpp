@@ -59,6 +59,11 @@ void setPose(vtkActor* actor, const Eigen::Isometry3d& T)
 {
   double m[16];
   toVtkMatrix(T, m);
+  if (vtkMatrix4x4* mat = actor->GetUserMatrix())
+  {
+    mat->DeepCopy(m); // marks the matrix modified: the actor redraws at its new pose
+    return;
+  }
   auto mat = vtkSmartPointer<vtkMatrix4x4>::New();
   mat->DeepCopy(m);
   actor->SetUserMatrix(mat);
@@ -223,6 +228,16 @@ struct GraspScene::Impl
       renderer->RemoveViewProp(p);
     }
     props[static_cast<size_t>(layer)].clear();
+    if (auto it = shownBoxes.find(layer); it != shownBoxes.end())
+    {
+      it->second.first.clear();
+      it->second.second.clear();
+    }
+    if (layer == Layer::Contacts || layer == Layer::FrictionCones || layer == Layer::Ellipsoids)
+    {
+      contactActors.clear(); // the next setContacts builds them again
+      normalsActor = nullptr;
+    }
   }
 
   void addModel(Layer layer, const RobotModel& model, const std::vector<Eigen::Isometry3d>& poses,
@@ -261,14 +276,78 @@ struct GraspScene::Impl
     }
   }
 
+  /// The actors of one overlay box (an OCP or a GRC), placed by placeBox.
+  struct BoxActors
+  {
+    vtkSmartPointer<vtkActor> fill; ///< only for solid boxes
+    vtkSmartPointer<vtkActor> edges;
+    std::vector<vtkSmartPointer<vtkActor>> faces; ///< the marked faces, in the box's frame
+    vtkSmartPointer<vtkActor> arrow;
+    vtkSmartPointer<vtkBillboardTextActor3D> text;
+  };
+  /// The actors of one contact (dot, friction cone, ellipsoid), on shared canonical geometry.
+  struct ContactActors
+  {
+    vtkSmartPointer<vtkActor> dot, cone, ellipsoid;
+  };
+  std::vector<ContactActors> contactActors;
+  vtkSmartPointer<vtkActor> normalsActor; ///< every contact's normal, one actor
+  double contactMu = -1;
+  int contactK = -1;
+  vtkSmartPointer<vtkPolyData> dotPoly, ellipsoidPoly; ///< a dot at the origin, the unit sphere
+  /// The boxes shown in the Ocps and Grcs layers, and their actors.
+  std::map<Layer, std::pair<std::vector<SceneBox>, std::vector<BoxActors>>> shownBoxes;
+
+  /// Same geometry, colours and label: only the pose and the arrow's direction may differ.
+  static bool sameShape(const SceneBox& a, const SceneBox& b)
+  {
+    return a.edges == b.edges && a.color == b.color && a.label == b.label &&
+      a.markedFaces == b.markedFaces && a.arrow.norm() == b.arrow.norm();
+  }
+
+  /// Puts a box's actors at its pose; picking reports that pose.
+  void placeBox(BoxActors& actors, const SceneBox& b)
+  {
+    for (vtkActor* a : { actors.fill.GetPointer(), actors.edges.GetPointer() })
+      if (a)
+      {
+        setPose(a, b.pose);
+        owners[a].boxPose = b.pose;
+      }
+    for (auto& f : actors.faces)
+      setPose(f, b.pose);
+    if (actors.arrow)
+      setAffine(actors.arrow, alongX(b.pose.translation(), b.arrow, b.arrow.norm()));
+    if (actors.text)
+    {
+      const Eigen::Vector3d p = b.pose * Eigen::Vector3d(0, 0, b.edges.z() / 2 + 0.01);
+      actors.text->SetPosition(p.x(), p.y(), p.z());
+    }
+  }
+
   void boxes(Layer layer, const std::vector<SceneBox>& list, bool solid)
   {
+    auto& [shown, shownActors] = shownBoxes[layer];
+    // Only moved (a GRC following the palm as the posture changes): the same actors, placed anew.
+    bool moved = shown.size() == list.size() && shownActors.size() == list.size();
+    for (std::size_t i = 0; moved && i < list.size(); ++i)
+      moved = sameShape(shown[i], list[i]);
+    if (moved)
+    {
+      for (std::size_t i = 0; i < list.size(); ++i)
+        placeBox(shownActors[i], list[i]);
+      shown = list;
+      return;
+    }
     clear(layer);
+    shown = list;
+    shownActors.assign(list.size(), {});
     const PickResult::Kind kind =
       layer == Layer::Ocps ? PickResult::Kind::Ocp : PickResult::Kind::Grc;
     for (std::size_t i = 0; i < list.size(); ++i)
     {
       const SceneBox& b = list[i];
+      BoxActors& actors = shownActors[i];
       const Owner owner{ kind, static_cast<int>(i), b.label, b.pose, b.edges };
       auto cube = vtkSmartPointer<vtkCubeSource>::New();
       cube->SetXLength(std::max(b.edges.x(), 1e-4));
@@ -278,18 +357,16 @@ struct GraspScene::Impl
       vtkSmartPointer<vtkPolyData> poly = cube->GetOutput();
       if (solid)
       {
-        auto fill = meshActor(poly);
-        setColor(fill, b.color, 0.25);
-        setPose(fill, b.pose);
-        add(layer, fill, owner);
+        actors.fill = meshActor(poly);
+        setColor(actors.fill, b.color, 0.25);
+        add(layer, actors.fill, owner);
       }
-      auto edges = meshActor(poly);
-      setColor(edges, b.color, 1.0);
-      edges->GetProperty()->SetRepresentationToWireframe();
-      edges->GetProperty()->SetLineWidth(2.0);
-      edges->GetProperty()->LightingOff();
-      setPose(edges, b.pose);
-      add(layer, edges, owner);
+      actors.edges = meshActor(poly);
+      setColor(actors.edges, b.color, 1.0);
+      actors.edges->GetProperty()->SetRepresentationToWireframe();
+      actors.edges->GetProperty()->SetLineWidth(2.0);
+      actors.edges->GetProperty()->LightingOff();
+      add(layer, actors.edges, owner);
       for (int f : b.markedFaces)
       {
         const int axis = f / 2;
@@ -306,8 +383,8 @@ struct GraspScene::Impl
         face->Update();
         auto fa = meshActor(face->GetOutput());
         setColor(fa, Eigen::Vector3d(1.0, 0.55, 0.1), 0.55);
-        setPose(fa, b.pose);
         add(layer, fa);
+        actors.faces.push_back(fa);
       }
       if (b.arrow.norm() > 0)
       {
@@ -315,22 +392,20 @@ struct GraspScene::Impl
         arrowSrc->SetTipResolution(24);
         arrowSrc->SetShaftResolution(24);
         arrowSrc->Update();
-        auto arrow = meshActor(arrowSrc->GetOutput());
-        setColor(arrow, b.color);
-        setAffine(arrow, alongX(b.pose.translation(), b.arrow, b.arrow.norm()));
-        add(layer, arrow);
+        actors.arrow = meshActor(arrowSrc->GetOutput());
+        setColor(actors.arrow, b.color);
+        add(layer, actors.arrow);
       }
       if (!b.label.empty())
       {
-        auto text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-        text->SetInput(b.label.c_str());
-        const Eigen::Vector3d p = b.pose * Eigen::Vector3d(0, 0, b.edges.z() / 2 + 0.01);
-        text->SetPosition(p.x(), p.y(), p.z());
-        text->GetTextProperty()->SetFontSize(14);
-        text->GetTextProperty()->SetColor(0.05, 0.05, 0.1);
-        text->GetTextProperty()->SetBold(true);
-        add(layer, text);
+        actors.text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+        actors.text->SetInput(b.label.c_str());
+        actors.text->GetTextProperty()->SetFontSize(14);
+        actors.text->GetTextProperty()->SetColor(0.05, 0.05, 0.1);
+        actors.text->GetTextProperty()->SetBold(true);
+        add(layer, actors.text);
       }
+      placeBox(actors, b);
     }
   }
 
@@ -409,37 +484,46 @@ void GraspScene::setGrcs(const std::vector<SceneBox>& boxes)
 
 void GraspScene::setContacts(const std::vector<SceneContact>& contacts, double mu, int k)
 {
-  d_->clear(Layer::Contacts);
-  d_->clear(Layer::FrictionCones);
-  d_->clear(Layer::Ellipsoids);
   const double coneLength = 0.04;
-  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> normals;
-  for (const SceneContact& c : contacts)
+  Impl& d = *d_;
+  // The same number of contacts with the same cone (the stepper going from sample to sample):
+  // the same actors, placed anew. Otherwise new actors on shared canonical geometry.
+  const bool reuse = !contacts.empty() && contacts.size() == d.contactActors.size() &&
+    mu == d.contactMu && k == d.contactK;
+  if (!reuse)
   {
-    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
-    sphere->SetRadius(0.005);
-    sphere->SetThetaResolution(16);
-    sphere->SetPhiResolution(12);
-    sphere->SetCenter(c.position.data());
-    sphere->Update();
-    auto dot = meshActor(sphere->GetOutput());
-    setColor(dot, Eigen::Vector3d(0.9, 0.1, 0.1));
-    d_->add(Layer::Contacts, dot);
-    const Eigen::Vector3d n = c.normal.normalized();
-    normals.push_back({ c.position, c.position - n * coneLength * 1.2 });
-
-    // Polyhedral friction cone: apex at the contact, opening outward (against the inward normal:
-    // the finger pushes along n, the cone of admissible forces is drawn on the finger's side).
-    const Eigen::Vector3d t1 = perpendicular(n);
-    const Eigen::Vector3d t2 = n.cross(t1);
+    d.clear(Layer::Contacts);
+    d.clear(Layer::FrictionCones);
+    d.clear(Layer::Ellipsoids);
+    if (contacts.empty())
+      return;
+    d.contactMu = mu;
+    d.contactK = k;
+    if (!d.dotPoly)
+    {
+      auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+      sphere->SetRadius(0.005);
+      sphere->SetThetaResolution(16);
+      sphere->SetPhiResolution(12);
+      sphere->Update();
+      d.dotPoly = sphere->GetOutput();
+      auto ell = vtkSmartPointer<vtkSphereSource>::New();
+      ell->SetThetaResolution(24);
+      ell->SetPhiResolution(16);
+      ell->Update();
+      d.ellipsoidPoly = ell->GetOutput();
+    }
+    // Polyhedral friction cone in the contact frame (t1, t2, n): apex at the origin, opening
+    // outward (against the inward normal: the finger pushes along n, the cone of admissible forces
+    // is drawn on the finger's side).
     auto pts = vtkSmartPointer<vtkPoints>::New();
     auto tris = vtkSmartPointer<vtkCellArray>::New();
-    pts->InsertNextPoint(c.position.data());
+    pts->InsertNextPoint(0.0, 0.0, 0.0);
     for (int j = 0; j < k; ++j)
     {
       const double a = 2 * M_PI * j / k;
-      const Eigen::Vector3d edge = n + mu * (std::cos(a) * t1 + std::sin(a) * t2);
-      const Eigen::Vector3d p = c.position - edge.normalized() * coneLength;
+      const Eigen::Vector3d edge(mu * std::cos(a), mu * std::sin(a), 1.0);
+      const Eigen::Vector3d p = -edge.normalized() * coneLength;
       pts->InsertNextPoint(p.data());
     }
     for (int j = 0; j < k; ++j)
@@ -450,35 +534,53 @@ void GraspScene::setContacts(const std::vector<SceneContact>& contacts, double m
     auto cone = vtkSmartPointer<vtkPolyData>::New();
     cone->SetPoints(pts);
     cone->SetPolys(tris);
-    auto ca = meshActor(cone);
-    setColor(ca, Eigen::Vector3d(0.1, 0.7, 0.3), 0.35);
-    d_->add(Layer::FrictionCones, ca);
-
+    for (std::size_t i = 0; i < contacts.size(); ++i)
+    {
+      Impl::ContactActors actors;
+      actors.dot = meshActor(d.dotPoly);
+      setColor(actors.dot, Eigen::Vector3d(0.9, 0.1, 0.1));
+      d.add(Layer::Contacts, actors.dot);
+      actors.cone = meshActor(cone);
+      setColor(actors.cone, Eigen::Vector3d(0.1, 0.7, 0.3), 0.35);
+      d.add(Layer::FrictionCones, actors.cone);
+      actors.ellipsoid = meshActor(d.ellipsoidPoly);
+      setColor(actors.ellipsoid, Eigen::Vector3d(0.6, 0.3, 0.8), 0.3);
+      d.add(Layer::Ellipsoids, actors.ellipsoid);
+      d.contactActors.push_back(actors);
+    }
+    d.normalsActor = meshActor(vtkSmartPointer<vtkPolyData>::New());
+    setColor(d.normalsActor, Eigen::Vector3d(0.8, 0.0, 0.0));
+    d.normalsActor->GetProperty()->SetLineWidth(3.0);
+    d.normalsActor->GetProperty()->LightingOff();
+    d.add(Layer::Contacts, d.normalsActor);
+  }
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> normals;
+  for (std::size_t i = 0; i < contacts.size(); ++i)
+  {
+    const SceneContact& c = contacts[i];
+    Impl::ContactActors& actors = d.contactActors[i];
+    const Eigen::Vector3d n = c.normal.normalized();
+    const Eigen::Vector3d t1 = perpendicular(n);
+    const Eigen::Vector3d t2 = n.cross(t1);
+    Eigen::Isometry3d frame = Eigen::Isometry3d::Identity(); // the contact frame (t1, t2, n)
+    frame.linear().col(0) = t1;
+    frame.linear().col(1) = t2;
+    frame.linear().col(2) = n;
+    frame.translation() = c.position;
+    setPose(actors.dot, Eigen::Isometry3d(Eigen::Translation3d(c.position)));
+    setPose(actors.cone, frame);
     // Ellipsoid approximation (eq. 2) drawn in the same scale: centre at f_max n, semi-axes mu
     // f_max (tangential) and alpha f_max (normal), with f_max mapped to the cone length and alpha =
     // 0.5.
-    auto ell = vtkSmartPointer<vtkSphereSource>::New();
-    ell->SetThetaResolution(24);
-    ell->SetPhiResolution(16);
-    ell->Update();
-    auto ea = meshActor(ell->GetOutput());
     Eigen::Isometry3d E = Eigen::Isometry3d::Identity();
     E.linear().col(0) = t1 * mu * coneLength;
     E.linear().col(1) = t2 * mu * coneLength;
     E.linear().col(2) = n * 0.5 * coneLength;
     E.translation() = c.position - n * coneLength;
-    setAffine(ea, E);
-    setColor(ea, Eigen::Vector3d(0.6, 0.3, 0.8), 0.3);
-    d_->add(Layer::Ellipsoids, ea);
+    setAffine(actors.ellipsoid, E);
+    normals.push_back({ c.position, c.position - n * coneLength * 1.2 });
   }
-  if (!normals.empty())
-  {
-    auto na = meshActor(lines(normals));
-    setColor(na, Eigen::Vector3d(0.8, 0.0, 0.0));
-    na->GetProperty()->SetLineWidth(3.0);
-    na->GetProperty()->LightingOff();
-    d_->add(Layer::Contacts, na);
-  }
+  vtkPolyDataMapper::SafeDownCast(d.normalsActor->GetMapper())->SetInputData(lines(normals));
 }
 
 void GraspScene::setHighlightedLinks(const std::vector<int>& links)
