@@ -1,6 +1,9 @@
 #pragma once
-// Shared by the QTest executables in tests/gui: where screenshots go and the main() that runs a
-// test object under a display (Xvfb in CI).
+// Shared by the QTest executables in tests/gui: where screenshots go, a window shown with the
+// default scene, answering message boxes, and the main() that runs a test object under a display
+// (Xvfb in CI).
+#include "widgets/MainWindow.h"
+
 #include <QAbstractButton>
 #include <QApplication>
 #include <QDir>
@@ -25,6 +28,24 @@ inline QString screenshotPath(const QString& name)
   const QString dir = qEnvironmentVariable("GRASPBOX_GUI_SCREENSHOTS", QDir::tempPath());
   QDir().mkpath(dir);
   return dir + "/" + name;
+}
+
+/// Shows `w`, waits until it is on screen and opens the built-in default scene in it. False, with a
+/// warning naming the step, when one of them fails (use as QVERIFY(showDefaultScene(w))).
+inline bool showDefaultScene(graspbox::ui::MainWindow* w)
+{
+  w->show();
+  if (!QTest::qWaitForWindowExposed(w))
+  {
+    qWarning("the window was not exposed");
+    return false;
+  }
+  if (!w->openScene())
+  {
+    qWarning("the default scene did not open");
+    return false;
+  }
+  return true;
 }
 
 /// What a message box said, and that one was shown (answerNextDialog).

@@ -19,12 +19,12 @@
 #include <QImage>
 #include <QLabel>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSurfaceFormat>
 #include <QTableWidget>
-#include <QSettings>
 #include <QVTKOpenGLWindow.h>
 #include <QtTest>
 #include <vtkRenderWindow.h>
@@ -48,9 +48,7 @@ private slots:
   void initTestCase()
   {
     w = new MainWindow;
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openScene());
+    QVERIFY(graspbox::test::showDefaultScene(w));
     QTest::qWait(200);
   }
 

@@ -98,9 +98,7 @@ private slots:
   {
     QVERIFY(tmp.isValid());
     w = new MainWindow;
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openScene());
+    QVERIFY(graspbox::test::showDefaultScene(w));
     QVERIFY(doc()->hand());
   }
 
@@ -402,9 +400,7 @@ private slots:
   {
     // A second window, closed for good: Save in the guard writes the hand file, then closes.
     auto* other = new MainWindow;
-    other->show();
-    QVERIFY(QTest::qWaitForWindowExposed(other));
-    QVERIFY(other->openScene());
+    QVERIFY(graspbox::test::showDefaultScene(other));
     const QString file = tmp.filePath("closing.hand.yaml");
     QVERIFY(other->saveHandAs(file));
     other->document()->setSelectedStyle(1);

@@ -87,9 +87,7 @@ private slots:
   {
     QVERIFY(tmp.isValid());
     w = new MainWindow;
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openScene());
+    QVERIFY(graspbox::test::showDefaultScene(w));
     hand = tmp.filePath("hand.yaml");
     QVERIFY(w->saveHandAs(hand));
     QCOMPARE(doc()->handFile(), hand);

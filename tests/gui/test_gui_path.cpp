@@ -56,9 +56,7 @@ private slots:
   void initTestCase()
   {
     w = new MainWindow;
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openScene());
+    QVERIFY(graspbox::test::showDefaultScene(w));
     PlannerPanel* p = w->plannerPanel();
     QSignalSpy done(p, &PlannerPanel::planFinished);
     p->findChild<QPushButton*>("planButton")->click();

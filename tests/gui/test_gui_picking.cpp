@@ -85,9 +85,7 @@ private slots:
   void initTestCase()
   {
     w = new MainWindow;
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openScene());
+    QVERIFY(graspbox::test::showDefaultScene(w));
     w->sceneView()->setLayerVisible(Layer::Ocps, true);
     w->sceneView()->render();
     QTest::qWait(100);

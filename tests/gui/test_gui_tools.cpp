@@ -116,9 +116,7 @@ private slots:
   void initTestCase()
   {
     w = new MainWindow;
-    w->show();
-    QVERIFY(QTest::qWaitForWindowExposed(w));
-    QVERIFY(w->openScene());
+    QVERIFY(graspbox::test::showDefaultScene(w));
     QTest::qWait(100);
   }
 
