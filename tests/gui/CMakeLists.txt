@@ -15,5 +15,8 @@ add_test(NAME gui_path COMMAND test_gui_path)
 add_test(NAME gui_tools COMMAND test_gui_tools)
 # The window's performance figures (docs/PERFORMANCE.md, "GUI"): printed, never asserted.
 add_test(NAME gui_measure COMMAND graspbox --measure)
-set_tests_properties(gui gui_editing gui_files gui_picking gui_path gui_tools gui_measure PROPERTIES SKIP_RETURN_CODE 77 LABELS gui TIMEOUT 300
+# One at a time (RESOURCE_LOCK): they share one X server, and a window of one test taking the
+# keyboard focus would take it from another's (the shortcut test needs the focus in the 3-D view).
+set_tests_properties(gui gui_editing gui_files gui_picking gui_path gui_tools gui_measure PROPERTIES
+  SKIP_RETURN_CODE 77 LABELS gui TIMEOUT 300 RESOURCE_LOCK x_display_focus
   ENVIRONMENT "GRASPBOX_DATA_DIR=${CMAKE_SOURCE_DIR}/resources;GRASPBOX_GUI_SCREENSHOTS=${CMAKE_BINARY_DIR}/Testing/gui")

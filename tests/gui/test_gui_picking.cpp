@@ -182,8 +182,9 @@ private slots:
   void aLeftDragOrbitsWithoutMultisamplingUntilItStops()
   {
     SceneView* view = w->sceneView();
-    // A click is a (short) camera move too: the clicks of the tests before end first.
-    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
+    // A click (press and release, no move) is no camera move: the frame is not redrawn jagged.
+    QTest::mouseClick(view->vtkWindow(), Qt::LeftButton, Qt::NoModifier, QPoint(20, 20));
+    QVERIFY(!view->moving());
     view->setCamera(CameraPreset::Iso);
     view->setMultiSamples(8);
     vtkRenderWindow* rw = view->vtkWindow()->renderWindow();

@@ -63,8 +63,9 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   window_->setRenderWindow(renderWindow);
   scene_->attachTo(renderWindow);
   layout->addWidget(container_);
-  // Left drag orbits, middle drag (or shift + left) pans, the wheel zooms. Its start and end of a
-  // camera move switch multisampling off and on (setMoving).
+  // Left drag orbits, middle drag (or shift + left) pans, the wheel zooms. A camera move is moving
+  // from its first step (the style's InteractionEvent: a press alone, e.g. a click that picks,
+  // leaves the frame as it is) to its end (setMoving).
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   window_->interactor()->SetInteractorStyle(style);
   auto motion = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -72,10 +73,14 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   motion->SetCallback(
     [](vtkObject*, unsigned long event, void* self, void*)
     {
-      static_cast<SceneView*>(self)->setMoving(
-        Motion::Camera, event == vtkCommand::StartInteractionEvent);
+      auto* view = static_cast<SceneView*>(self);
+      const bool camera = (view->motions_ & static_cast<int>(Motion::Camera)) != 0;
+      if (event == vtkCommand::InteractionEvent && !camera)
+        view->setMoving(Motion::Camera, true);
+      else if (event == vtkCommand::EndInteractionEvent && camera)
+        view->setMoving(Motion::Camera, false);
     });
-  style->AddObserver(vtkCommand::StartInteractionEvent, motion);
+  style->AddObserver(vtkCommand::InteractionEvent, motion);
   style->AddObserver(vtkCommand::EndInteractionEvent, motion);
   stillTimer_ = new QTimer(this);
   stillTimer_->setSingleShot(true);
