@@ -161,9 +161,10 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
   }
   view->setSmoothWhileMoving(false);
 
-  // Stepper: plan (seed 1, the panel's defaults), then show every traced event once: as Play or a
-  // drag of the stepper's slider shows them (a moving sequence: no multisampling), as single steps
-  // (each a still frame, with the view's multisampling), and as single steps with antialiasing off.
+  // Stepper: plan (seed 1, the panel's defaults), then show every traced event once, each timed
+  // until its frame is on screen: as Play or a drag of the stepper's slider shows them (a moving
+  // sequence: no multisampling), then as single steps (Next clicked, each drawn at once without
+  // multisampling and its still frame with it 120 ms later, waited for before the next step).
   graspbox::ui::PlannerPanel* planner = window.plannerPanel();
   QEventLoop loop;
   QObject::connect(planner, &graspbox::ui::PlannerPanel::planFinished, &loop, &QEventLoop::quit);
@@ -176,31 +177,47 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
     return 1;
   }
   const int events = static_cast<int>(planner->result()->trace.size());
-  auto stepThrough = [&]
+  auto untilStill = [&]
   {
-    std::vector<double> ms;
-    for (int i = 0; i < events; ++i)
-    {
-      const int before = frames.swapped();
-      QElapsedTimer t;
-      t.start();
-      planner->showEvent(i); // posture, contacts, label, render
-      frames.waitPast(before);
-      ms.push_back(t.nsecsElapsed() / 1e6);
-    }
-    return medianMax(ms);
+    while (view->moving())
+      QApplication::processEvents(QEventLoop::AllEvents);
   };
   view->setMultiSamples(8);
+  untilStill();
+  std::vector<double> playing, steps, stills;
   view->setMoving(SceneView::Motion::Stepper, true);
-  std::cout << "stepper, playing (no multisampling while moving): " << events << " events, "
-            << stepThrough() << " per event (posture, contacts and label set, frame on screen)\n";
+  for (int i = 0; i < events; ++i)
+  {
+    const int before = frames.swapped();
+    QElapsedTimer t;
+    t.start();
+    planner->showEvent(i); // posture, contacts, label, frame
+    frames.waitPast(before);
+    playing.push_back(t.nsecsElapsed() / 1e6);
+  }
   view->setMoving(SceneView::Motion::Stepper, false);
-  while (view->moving())
-    QApplication::processEvents(QEventLoop::AllEvents);
-  std::cout << "stepper, single steps (still frames, " << view->multiSamples()
-            << "x multisampling): " << stepThrough() << " per event\n";
-  view->setMultiSamples(0);
-  std::cout << "stepper, single steps, antialiasing off: " << stepThrough() << " per event\n";
+  untilStill();
+  for (int i = 0; i < events; ++i)
+  {
+    int before = frames.swapped();
+    QElapsedTimer t;
+    t.start();
+    planner->showEvent(i);
+    frames.waitPast(before);
+    steps.push_back(t.nsecsElapsed() / 1e6);
+    before = frames.swapped();
+    t.restart();
+    untilStill();
+    frames.waitPast(before);
+    stills.push_back(t.nsecsElapsed() / 1e6 - 120.0); // less the still timer's 120 ms
+  }
+  std::cout << "stepper, playing (no multisampling while moving): " << events << " events, "
+            << medianMax(playing)
+            << " per event (posture, contacts and label set, frame on screen)\n";
+  std::cout << "stepper, single steps: " << medianMax(steps)
+            << " per event to its frame on screen; then its still frame with "
+            << rw->GetMultiSamples() << "x multisampling: " << medianMax(stills)
+            << " (after the 120 ms wait)\n";
   view->setMultiSamples(saved);
   return 0;
 }

@@ -135,7 +135,18 @@ private slots:
         break;
       }
     QVERIFY(k >= 0);
+    SceneView* view = w->sceneView();
+    view->setMultiSamples(8);
+    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
+    vtkRenderWindow* rw = view->vtkWindow()->renderWindow();
+    const int still = rw->GetMultiSamples(); // the context's limit (llvmpipe: 4)
+    QVERIFY(still > 0);
     stepper->setValue(k);
+    // A single step is drawn at once without multisampling, its still frame with it after.
+    QVERIFY(view->moving());
+    QCOMPARE(rw->GetMultiSamples(), 0);
+    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
+    QCOMPARE(rw->GetMultiSamples(), still);
     QCOMPARE(p->currentEvent(), k);
     QVERIFY((w->document()->posture() - trace[k].q).norm() < 1e-12);
     QVERIFY(p->findChild<QLabel*>("eventLabel")->text().contains("palm_sample"));
@@ -146,10 +157,6 @@ private slots:
     p->findChild<QDoubleSpinBox*>("stepperSpeed")->setValue(100.0);
     std::vector<int> visited;
     QObject::connect(stepper, &QSlider::valueChanged, p, [&](int v) { visited.push_back(v); });
-    SceneView* view = w->sceneView();
-    view->setMultiSamples(8);
-    vtkRenderWindow* rw = view->vtkWindow()->renderWindow();
-    const int still = rw->GetMultiSamples();
     p->findChild<QPushButton*>("stepperPlay")->click();
     QVERIFY(p->playing());
     // Playing is a moving sequence: its frames go without multisampling.

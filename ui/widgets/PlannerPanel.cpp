@@ -383,7 +383,7 @@ void PlannerPanel::showEvent(int index)
     text += QString("\nn - f = %1 (δ_f = %2)").arg(e.value, 0, 'g', 4).arg(deltaF_);
   eventLabel_->setText(text);
   plot_->setCurrentEvent(index);
-  view_->render();
+  view_->renderStep(SceneView::Motion::Stepper);
 }
 
 } // namespace graspbox::ui

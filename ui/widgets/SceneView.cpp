@@ -388,6 +388,16 @@ void SceneView::setMoving(Motion what, bool moving)
     stillTimer_->start(); // the still frame, unless something moves again first
 }
 
+void SceneView::renderStep(Motion what)
+{
+  const bool alreadyMoving = (motions_ & static_cast<int>(what)) != 0;
+  if (!alreadyMoving)
+    setMoving(what, true);
+  render();
+  if (!alreadyMoving)
+    setMoving(what, false); // the still frame follows
+}
+
 void SceneView::render()
 {
   renderPending_ = false;

@@ -92,6 +92,10 @@ public:
   /// `what` started or stopped moving. While anything moves, frames go without multisampling
   /// (unless smoothWhileMoving); 120 ms after the last stops, the still frame is drawn with it.
   void setMoving(Motion what, bool moving);
+  /// Draws one frame of `what` at once as a moving frame, and the still frame 120 ms later unless
+  /// something moves by then: a single step (the stepper's next event) shows without waiting for
+  /// multisampling. While `what` already moves (playing), just the frame.
+  void renderStep(Motion what);
   /// Something moves, or has stopped less than 120 ms ago (the still frame is not drawn yet).
   bool moving() const
   {
