@@ -17,6 +17,7 @@
 #include <QSurfaceFormat>
 #include <QUndoStack>
 #include <QVTKOpenGLWindow.h>
+#include <QWheelEvent>
 #include <QtTest>
 #include <vtkCamera.h>
 #include <vtkRenderWindow.h>
@@ -222,6 +223,34 @@ private slots:
     dragInTheSky(w, 3, [&] { QCOMPARE(rw->GetMultiSamples(), still); });
     QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
     view->setSmoothWhileMoving(false);
+    view->setCamera(CameraPreset::Iso);
+  }
+
+  void aWheelStepZoomsWithoutMultisamplingUntilItStops()
+  {
+    SceneView* view = w->sceneView();
+    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
+    view->setCamera(CameraPreset::Iso);
+    view->setMultiSamples(8);
+    vtkRenderWindow* rw = view->vtkWindow()->renderWindow();
+    const int still = rw->GetMultiSamples();
+    vtkCamera* camera = scene().renderer()->GetActiveCamera();
+    const Eigen::Vector3d focal(camera->GetFocalPoint());
+    const double before = (Eigen::Vector3d(camera->GetPosition()) - focal).norm();
+    // One notch forward (120 eighths of a degree) at the view's centre.
+    QWindow* gl = view->vtkWindow();
+    const QPointF at(gl->width() / 2.0, gl->height() / 2.0);
+    QWheelEvent wheel(at, gl->mapToGlobal(at.toPoint()), QPoint(), QPoint(0, 120), Qt::NoButton,
+      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(gl, &wheel);
+    QVERIFY(view->moving());
+    QCOMPARE(rw->GetMultiSamples(), 0);
+    // VTK's trackball camera dollies by 1.1^(MotionFactor 10 * 0.2 * MouseWheelMotionFactor 1)
+    // = 1.21 towards the focal point.
+    const double after = (Eigen::Vector3d(camera->GetPosition()) - focal).norm();
+    QVERIFY2(std::abs(before / after - 1.21) < 1e-9, qPrintable(QString::number(before / after)));
+    QTRY_VERIFY_WITH_TIMEOUT(!view->moving(), 2000);
+    QCOMPARE(rw->GetMultiSamples(), still);
     view->setCamera(CameraPreset::Iso);
   }
 

@@ -82,6 +82,20 @@ SceneView::SceneView(Document* doc, QWidget* parent)
     });
   style->AddObserver(vtkCommand::InteractionEvent, motion);
   style->AddObserver(vtkCommand::EndInteractionEvent, motion);
+  // A wheel step zooms and renders at once, with no interaction event before its frame: moving
+  // from the wheel event on (observed before the style acts on it), stopped once the event has
+  // been handled (also when the wheel turned over no renderer and nothing moved).
+  auto wheel = vtkSmartPointer<vtkCallbackCommand>::New();
+  wheel->SetClientData(this);
+  wheel->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void*)
+    {
+      auto* view = static_cast<SceneView*>(self);
+      view->setMoving(Motion::Camera, true);
+      QTimer::singleShot(0, view, [view] { view->setMoving(Motion::Camera, false); });
+    });
+  window_->interactor()->AddObserver(vtkCommand::MouseWheelForwardEvent, wheel, 1.0f);
+  window_->interactor()->AddObserver(vtkCommand::MouseWheelBackwardEvent, wheel, 1.0f);
   stillTimer_ = new QTimer(this);
   stillTimer_->setSingleShot(true);
   stillTimer_->setInterval(120);
