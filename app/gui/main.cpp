@@ -17,7 +17,6 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QVTKOpenGLWindow.h>
-#include <QWindow>
 #include <vtkRenderWindow.h>
 
 #include <algorithm>

@@ -195,8 +195,8 @@ struct GraspScene::Impl
     renderer->GradientBackgroundOn();
     // FXAA off: llvmpipe renders it, but it blurs thin lines and labels.
     // Translucent overlays (OCP boxes, marked faces) by plain alpha blending in VTK's standard
-    // steps: the default order-independent translucency adds full-window passes that cost about
-    // 4 ms a frame on software OpenGL, and a few convex boxes at 25% opacity need no sorting.
+    // steps: the default order-independent translucency adds full-window passes that cost 4 to
+    // 6 ms a frame on software OpenGL, and a few convex boxes at 25% opacity need no sorting.
     auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
     steps->SetTranslucentPass(vtkSmartPointer<vtkTranslucentPass>::New());
     renderer->SetPass(steps);

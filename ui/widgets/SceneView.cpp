@@ -17,17 +17,12 @@
 #include <QVTKOpenGLWindow.h>
 #include <vtkCallbackCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkImageData.h>
 #include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkPointData.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
-#include <vtkUnsignedCharArray.h>
-#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace graspbox::ui
 {
@@ -422,23 +417,12 @@ void SceneView::render()
 QImage SceneView::frameImage()
 {
   render();
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(window_->renderWindow());
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkImageData* image = grab->GetOutput();
-  int dims[3];
-  image->GetDimensions(dims);
-  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
-  if (!rgb || dims[0] <= 0 || dims[1] <= 0)
+  const RgbImage frame = captureWindow(window_->renderWindow());
+  if (frame.width <= 0)
     return {};
-  // VTK's rows run bottom to top.
-  QImage out(dims[0], dims[1], QImage::Format_RGB888);
-  for (int y = 0; y < dims[1]; ++y)
-    std::memcpy(out.scanLine(dims[1] - 1 - y), rgb->GetPointer(3 * y * dims[0]),
-      static_cast<std::size_t>(3 * dims[0]));
-  return out;
+  return QImage(frame.rgb.data(), frame.width, frame.height, 3 * frame.width,
+    QImage::Format_RGB888)
+    .copy(); // own the pixels
 }
 
 bool SceneView::grab(const QString& file, QString* error)

@@ -84,7 +84,7 @@ public:
   /// What can make the view's frames a moving sequence.
   enum class Motion
   {
-    Camera = 1,  ///< an orbit, pan or zoom with the mouse (the interactor style says so)
+    Camera = 1,  ///< an orbit, pan or zoom with the mouse or the wheel
     Stepper = 2, ///< the search stepper playing, or its slider dragged
     Path = 4,    ///< the path player playing, or its time slider dragged
     Widget = 8,  ///< a drag of the GRC box or the palm target
