@@ -97,7 +97,6 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   connect(stillTimer_, &QTimer::timeout, this,
     [this]
     {
-      moving_ = false;
       window_->renderWindow()->SetMultiSamples(multiSamples_);
       render();
     });
@@ -364,7 +363,7 @@ void SceneView::requestRender()
 void SceneView::setMultiSamples(int samples)
 {
   multiSamples_ = std::max(samples, 0);
-  if (!moving_ || smoothWhileMoving_)
+  if (!moving() || smoothWhileMoving_)
     window_->renderWindow()->SetMultiSamples(multiSamples_);
   render();
 }
@@ -372,7 +371,7 @@ void SceneView::setMultiSamples(int samples)
 int SceneView::multiSamples() const
 {
   // After a render VTK has lowered the window's value to the context's limit.
-  if (moving_ && !smoothWhileMoving_)
+  if (moving() && !smoothWhileMoving_)
     return multiSamples_;
   return window_->renderWindow()->GetMultiSamples();
 }
@@ -385,16 +384,21 @@ void SceneView::setSmoothWhileMoving(bool on)
 void SceneView::setMoving(Motion what, bool moving)
 {
   const int bit = static_cast<int>(what);
+  const int before = motions_;
   motions_ = moving ? (motions_ | bit) : (motions_ & ~bit);
   if (motions_ != 0)
   {
     stillTimer_->stop();
-    moving_ = true;
     if (!smoothWhileMoving_)
       window_->renderWindow()->SetMultiSamples(0);
   }
-  else if (moving_)
+  else if (before != 0)
     stillTimer_->start(); // the still frame, unless something moves again first
+}
+
+bool SceneView::moving() const
+{
+  return motions_ != 0 || stillTimer_->isActive();
 }
 
 void SceneView::renderStep(Motion what)

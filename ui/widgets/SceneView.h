@@ -97,10 +97,7 @@ public:
   /// multisampling. While `what` already moves (playing), just the frame.
   void renderStep(Motion what);
   /// Something moves, or has stopped less than 120 ms ago (the still frame is not drawn yet).
-  bool moving() const
-  {
-    return moving_;
-  }
+  bool moving() const;
   /// The native window VTK draws into (for tests that click into the view, and --measure).
   QVTKOpenGLWindow* vtkWindow() const
   {
@@ -151,7 +148,6 @@ private:
   int multiSamples_ = 8; ///< asked for still frames
   bool smoothWhileMoving_ = false;
   int motions_ = 0;              ///< the Motion bits now moving
-  bool moving_ = false;          ///< motions_ != 0, or the still frame is due
   QTimer* stillTimer_ = nullptr; ///< the still frame once nothing moves
   QPoint pressPos_;
   bool renderPending_ = false;
