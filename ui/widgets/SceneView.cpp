@@ -432,7 +432,8 @@ QImage SceneView::frameImage()
 bool SceneView::grab(const QString& file, QString* error)
 {
   render();
-  if (!writeWindowPng(window_->renderWindow(), file.toLocal8Bit().constData()))
+  const RgbImage frame = captureWindow(window_->renderWindow()); // the frame just drawn
+  if (frame.width <= 0 || !writePng(file.toLocal8Bit().constData(), frame, nullptr))
   {
     if (error)
       *error = "cannot write " + file;
