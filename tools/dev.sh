@@ -43,8 +43,9 @@ case "$cmd" in
       # row sums of heap matrices (it trusts malloc's 16-byte alignment); the scalar path keeps
       # Eigen's other assertions on. Leaks inside OMPL's own state allocations are suppressed
       # (tools/lsan.supp: Debian's libompl has no frame pointers, so the reports stop there).
-      # Instrumented code runs several times slower: the path tests' wall-clock limits are scaled.
-      GRASPBOX_TEST_TIME_SCALE=10 LSAN_OPTIONS=suppressions=$root/tools/lsan.supp \
+      # Instrumented code runs several times slower; no test verdict depends on the clock (tests
+      # bound planners by samples and roadmap size: tests/unit/BoundedRequests.h).
+      LSAN_OPTIONS=suppressions=$root/tools/lsan.supp \
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
         ctest --test-dir "$build-asan" -L unit --output-on-failure -j "$jobs" || status=$?
     fi

@@ -344,7 +344,7 @@ TEST(CliPlan, UnknownStyleIsAnError)
 
 TEST(CliPath, DefaultSceneGivesTheDocumentedJsonFromStartToTheGrasp)
 {
-  const CliRun r = run("path --json --seed 1");
+  const CliRun r = run("path --json --seed 1 --time 600");
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = json::parse(r.out);
   for (const char* k : { "found", "planner", "segments", "trajectory", "roadmap", "timing_ms" })
@@ -381,7 +381,7 @@ TEST(CliPath, ReadsAGraspFileAndWritesTheTrajectoryCsv)
   ASSERT_EQ(p.code, 0) << p.err;
   const std::string grasp = write("grasp2.json", p.out);
   const fs::path csv = scratch() / "trajectory.csv";
-  const CliRun r = run("path --grasp " + grasp + " --planner rrtconnect --trajectory " +
+  const CliRun r = run("path --grasp " + grasp + " --planner rrtconnect --time 600 --trajectory " +
     csv.string() + " --scene " + resources() + "/scenes/table_edge.scene.yaml");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("segment close"), std::string::npos) << r.out;

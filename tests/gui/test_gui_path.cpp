@@ -89,7 +89,7 @@ private slots:
     QVERIFY(button->isEnabled());
     auto* algorithm = player->findChild<QComboBox*>("pathPlanner");
     QCOMPARE(algorithm->currentText(), QString("PRM"));
-    player->findChild<QDoubleSpinBox*>("pathTimeLimit")->setValue(20.0);
+    player->findChild<QDoubleSpinBox*>("pathTimeLimit")->setValue(600.0);
     const int undoBefore = w->document()->undoStack()->count();
     QSignalSpy done(player, &PathPlayer::pathFinished);
     button->click();
@@ -270,7 +270,7 @@ private slots:
     QCOMPARE(QString::fromStdString(player->result()->reason), QString("cancelled"));
     QVERIFY(player->findChild<QLabel*>("pathStatus")->text().contains("cancelled"));
     QVERIFY(!cancelButton->isEnabled());
-    player->findChild<QDoubleSpinBox*>("pathTimeLimit")->setValue(5.0);
+    player->findChild<QDoubleSpinBox*>("pathTimeLimit")->setValue(600.0);
   }
 
   void aPathPlannedForAGraspNoLongerShownIsDropped()

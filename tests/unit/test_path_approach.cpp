@@ -35,7 +35,7 @@ TEST(ApproachPath, DefaultSceneIsCollisionFreeAtAFinerResolution)
 {
   auto s = makePathScene("default.scene.yaml");
   PathRequest req = testPathRequest();
-  const PathResult r = planApproach(s->problem, req);
+  const PathResult r = test::planApproachBounded(s->problem, req);
   expectCollisionFreeTrajectory(*s, r, req.resolution);
   ASSERT_EQ(r.segments.size(), 3u) << r.reason;
   EXPECT_EQ(r.segments[0].name, "approach");
@@ -46,7 +46,7 @@ TEST(ApproachPath, DefaultSceneIsCollisionFreeAtAFinerResolution)
 TEST(ApproachPath, StartsAtTheStartAndEndsAtTheFinalGrasp)
 {
   auto s = makePathScene("default.scene.yaml");
-  const PathResult r = planApproach(s->problem, testPathRequest());
+  const PathResult r = test::planApproachBounded(s->problem, testPathRequest());
   ASSERT_TRUE(r.found()) << r.reason;
   EXPECT_TRUE(test::isApprox(r.trajectory.front().q, s->problem.start, 0.0));
   EXPECT_TRUE(test::isApprox(r.trajectory.back().q, s->problem.finalPosture, 1e-12));
@@ -68,7 +68,7 @@ TEST(ApproachPath, StartsAtTheStartAndEndsAtTheFinalGrasp)
 TEST(ApproachPath, TranslationMovesThePalmAlongTheApproach)
 {
   auto s = makePathScene("default.scene.yaml");
-  const PathResult r = planApproach(s->problem, testPathRequest());
+  const PathResult r = test::planApproachBounded(s->problem, testPathRequest());
   ASSERT_TRUE(r.found()) << r.reason;
   const auto& wp = r.segments[1].waypoints;
   const RobotModel& robot = *s->ws.robot;
@@ -98,7 +98,7 @@ TEST(ApproachPath, TableEdgeSceneGoesAroundTheTable)
 {
   auto s = makePathScene("table_edge.scene.yaml");
   PathRequest req = testPathRequest();
-  const PathResult r = planApproach(s->problem, req);
+  const PathResult r = test::planApproachBounded(s->problem, req);
   expectCollisionFreeTrajectory(*s, r, req.resolution);
   EXPECT_FALSE(r.stats.straightLine);
   EXPECT_EQ(r.planner, "PRM");
@@ -128,7 +128,7 @@ TEST(ApproachPath, OtherPlannersFindTheTableEdgePathToo)
     auto s = makePathScene("table_edge.scene.yaml");
     PathRequest req = testPathRequest();
     req.planner = planner;
-    const PathResult r = planApproach(s->problem, req);
+    const PathResult r = test::planApproachBounded(s->problem, req);
     expectCollisionFreeTrajectory(*s, r, req.resolution);
     EXPECT_EQ(r.planner, plannerName(planner));
   }
@@ -146,7 +146,7 @@ TEST(ApproachPath, StartInCollisionIsReported)
   const CollisionReport report = s->world->checkRobot({});
   ASSERT_TRUE(report.inCollision);
   s->problem.start = q;
-  const PathResult r = planApproach(s->problem, testPathRequest());
+  const PathResult r = test::planApproachBounded(s->problem, testPathRequest());
   EXPECT_EQ(r.status, PathStatus::InvalidStart);
   EXPECT_NE(r.reason.find("in collision"), std::string::npos) << r.reason;
   EXPECT_NE(r.reason.find(report.pairs.front().first), std::string::npos) << r.reason;
@@ -157,7 +157,7 @@ TEST(ApproachPath, StartOutsideTheLimitsIsReported)
 {
   auto s = makePathScene("default.scene.yaml");
   s->problem.start[0] = 5.0; // r_shoulder_pitch: limits -3 .. 1
-  const PathResult r = planApproach(s->problem, testPathRequest());
+  const PathResult r = test::planApproachBounded(s->problem, testPathRequest());
   EXPECT_EQ(r.status, PathStatus::InvalidStart);
   EXPECT_NE(r.reason.find("outside"), std::string::npos) << r.reason;
 }
@@ -167,7 +167,7 @@ TEST(ApproachPath, UnreachableIntermediateGoalIsReported)
   auto s = makePathScene("default.scene.yaml");
   // 2 m behind the final palm pose along the approach: far beyond the arm's 0.61 m reach.
   s->problem.touchPalmPose.translation() = s->finalPalm.translation() - 2.0 * s->approach;
-  const PathResult r = planApproach(s->problem, testPathRequest());
+  const PathResult r = test::planApproachBounded(s->problem, testPathRequest());
   EXPECT_EQ(r.status, PathStatus::InvalidGoal);
   EXPECT_NE(r.reason.find("IK"), std::string::npos) << r.reason;
 }
@@ -179,7 +179,7 @@ TEST(ApproachPath, GoalBlockedByTheObjectIsReported)
   // would start inside it.
   PathProblem p = s->problem;
   p.touchPalmPose.translation() += (s->approachLength + 0.03) * s->approach;
-  const PathResult r = planApproach(p, testPathRequest());
+  const PathResult r = test::planApproachBounded(p, testPathRequest());
   EXPECT_EQ(r.status, PathStatus::InvalidGoal);
   EXPECT_NE(r.reason.find("object"), std::string::npos) << r.reason;
 }
@@ -191,7 +191,7 @@ TEST(ApproachPath, TimeLimitBoundsAHopelessSearch)
   req.planner = PathRequest::Planner::RRTConnect;
   req.timeLimit = 0.05;
   req.rrtRange = 1e-3; // steps of 1 mrad: no path can be built in 50 ms
-  const PathResult r = planApproach(s->problem, req);
+  const PathResult r = test::planApproachBounded(s->problem, req);
   EXPECT_EQ(r.status, PathStatus::Timeout);
   EXPECT_NE(r.reason.find("0.05 s"), std::string::npos) << r.reason;
 }
@@ -214,7 +214,7 @@ TEST(ApproachPath, CancelStopsThePlannerWithAReason)
       ++polls;
       return true;
     };
-    const PathResult r = planApproach(s->problem, req);
+    const PathResult r = test::planApproachBounded(s->problem, req);
     EXPECT_EQ(r.status, PathStatus::Timeout) << plannerName(planner) << ": " << r.reason;
     EXPECT_EQ(r.reason, "cancelled") << plannerName(planner);
     EXPECT_GE(polls, 1);
@@ -227,7 +227,7 @@ TEST(ApproachPath, RoadmapBoundEndsTheSearchWithAReason)
   auto s = makePathScene("table_edge.scene.yaml");
   PathRequest req = testPathRequest();
   req.maxRoadmapVertices = 2; // start and goal only: they are not connected
-  const PathResult r = planApproach(s->problem, req);
+  const PathResult r = test::planApproachBounded(s->problem, req);
   EXPECT_EQ(r.status, PathStatus::Failed);
   EXPECT_NE(r.reason.find("bound of 2 vertices"), std::string::npos) << r.reason;
 }
@@ -237,7 +237,7 @@ TEST(ApproachPath, TrajectoryRespectsTheVelocityLimits)
   auto s = makePathScene("table_edge.scene.yaml");
   PathRequest req = testPathRequest();
   req.timing.velocityScale = 0.5;
-  const PathResult r = planApproach(s->problem, req);
+  const PathResult r = test::planApproachBounded(s->problem, req);
   ASSERT_TRUE(r.found()) << r.reason;
   const RobotModel& robot = *s->ws.robot;
   double fastest = 0.0; // the largest fraction of a limit reached
@@ -260,7 +260,7 @@ TEST(ApproachPath, TrajectoryRespectsTheVelocityLimits)
 TEST(ApproachPath, MimicJointsFollowTheirLeadersAlongThePath)
 {
   auto s = makePathScene("table_edge.scene.yaml");
-  const PathResult r = planApproach(s->problem, testPathRequest());
+  const PathResult r = test::planApproachBounded(s->problem, testPathRequest());
   ASSERT_TRUE(r.found()) << r.reason;
   const RobotModel& robot = *s->ws.robot;
   int mimics = 0;
@@ -291,9 +291,9 @@ TEST(ApproachPath, SameSeedGivesTheSameResult)
     req.planner = planner;
     req.seed = 7;
     auto s1 = makePathScene("table_edge.scene.yaml");
-    const std::string a = pathResultToJson(*s1->ws.robot, planApproach(s1->problem, req), false);
+    const std::string a = pathResultToJson(*s1->ws.robot, test::planApproachBounded(s1->problem, req), false);
     auto s2 = makePathScene("table_edge.scene.yaml");
-    const std::string b = pathResultToJson(*s2->ws.robot, planApproach(s2->problem, req), false);
+    const std::string b = pathResultToJson(*s2->ws.robot, test::planApproachBounded(s2->problem, req), false);
     EXPECT_TRUE(a == b) << plannerName(planner);
     EXPECT_NE(a.find("\"found\": true"), std::string::npos);
   }
@@ -309,18 +309,17 @@ TEST(ApproachPath, ObjectBoundsOnlySpeedUpTheChecks)
   s2->problem.object = nullptr;
   PathRequest req = testPathRequest();
   req.planner = PathRequest::Planner::RRTConnect;
-  req.timeLimit = 60.0;
-  const PathResult r1 = planApproach(s1->problem, req);
+  const PathResult r1 = test::planApproachBounded(s1->problem, req);
   ASSERT_TRUE(r1.found()) << r1.reason;
   const std::string a = pathResultToJson(*s1->ws.robot, r1, false);
-  const std::string b = pathResultToJson(*s2->ws.robot, planApproach(s2->problem, req), false);
+  const std::string b = pathResultToJson(*s2->ws.robot, test::planApproachBounded(s2->problem, req), false);
   EXPECT_TRUE(a == b);
 }
 
 TEST(ApproachPath, JsonAndCsvDescribeTheResult)
 {
   auto s = makePathScene("table_edge.scene.yaml");
-  const PathResult r = planApproach(s->problem, testPathRequest());
+  const PathResult r = test::planApproachBounded(s->problem, testPathRequest());
   ASSERT_TRUE(r.found()) << r.reason;
   const RobotModel& robot = *s->ws.robot;
   const auto j = nlohmann::json::parse(pathResultToJson(robot, r, true));
@@ -358,13 +357,13 @@ TEST(ApproachPath, RejectsBadInput)
   auto s = makePathScene("default.scene.yaml");
   PathProblem p = s->problem;
   p.start = Eigen::VectorXd::Zero(3);
-  EXPECT_THROW(planApproach(p, testPathRequest()), InvalidArgument);
+  EXPECT_THROW(test::planApproachBounded(p, testPathRequest()), InvalidArgument);
   PathRequest req = testPathRequest();
   req.resolution = 0.0;
-  EXPECT_THROW(planApproach(s->problem, req), InvalidArgument);
+  EXPECT_THROW(test::planApproachBounded(s->problem, req), InvalidArgument);
   p = s->problem;
   p.finalPalmPose->translation() += Eigen::Vector3d(0.01, 0, 0);
-  EXPECT_THROW(planApproach(p, testPathRequest()), InvalidArgument);
+  EXPECT_THROW(test::planApproachBounded(p, testPathRequest()), InvalidArgument);
   EXPECT_THROW(parsePlanner("dijkstra"), InvalidArgument);
   EXPECT_EQ(parsePlanner("rrtconnect"), PathRequest::Planner::RRTConnect);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the test_path_*.cpp tests: the built-in scenes with the grasp the planner finds there,
 // and an independent re-check of a trajectory.
+#include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "collision/CollisionWorld.h"
 #include "model/InverseKinematics.h"
@@ -37,24 +38,6 @@ struct PathScene
   std::vector<int> contactLinks;
 };
 
-/// The default request with its wall-clock limit scaled by $GRASPBOX_TEST_TIME_SCALE (the sanitizer
-/// run sets it: instrumented code runs several times slower, and a plan cut off by the clock is
-/// not what these tests are about).
-inline PathRequest testPathRequest()
-{
-  PathRequest r;
-  if (const char* s = std::getenv("GRASPBOX_TEST_TIME_SCALE"))
-  {
-    const double k = std::atof(s);
-    if (k > 1.0)
-    {
-      r.timeLimit *= k;
-      r.simplifyTimeLimit *= k;
-    }
-  }
-  return r;
-}
-
 /// `scene` (a file in resources/scenes) with the grasp the planner finds there for seed 1 (the
 /// vase, style 229) and its path problem (planner/MotionPlanner.h pathProblemFor): the paper's
 /// pipeline end to end. finalPalm, approach and contactLinks restate the grasp for the checks.
@@ -65,9 +48,9 @@ inline std::unique_ptr<PathScene> makePathScene(const std::string& scene)
   wr.sceneFile = resources() + "/scenes/" + scene;
   s->ws = loadWorkspace(wr);
   s->world = makeCollisionWorld(s->ws);
-  PlanRequest plan;
+  PlanRequest plan = testPlanRequest();
   plan.search.seed = 1;
-  const PlanResult planned = planGrasp(s->ws, plan);
+  const PlanResult planned = planGraspBounded(s->ws, plan);
   EXPECT_TRUE(planned.search.found()) << statusName(planned.search.status);
   if (!planned.search.found())
     return s;

@@ -1,4 +1,5 @@
 // The grasp search (Algorithm 1) on the built-in scene and on small cases built in code.
+#include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "closure/ClosureTest.h"
 #include "collision/CollisionWorld.h"
@@ -26,9 +27,9 @@ Workspace defaultWorkspace()
 TEST(NominalPalmPose, PalmClearsTheObjectAtTheNominalPose)
 {
   const Workspace ws = defaultWorkspace();
-  PlanRequest req;
+  PlanRequest req = test::testPlanRequest();
   req.search.maxSamples = 1;
-  const PlanResult r = planGrasp(ws, req);
+  const PlanResult r = test::planGraspBounded(ws, req);
   ASSERT_FALSE(r.search.palmCandidates.empty());
   auto world = makeCollisionWorld(ws);
   for (const PalmCandidate& c : r.search.palmCandidates)
@@ -102,25 +103,25 @@ TEST(StyleSelection, HeavyObjectRejectsEveryStyleByMass)
 TEST(GraspSearch, SameSeedGivesByteIdenticalJson)
 {
   const Workspace ws = defaultWorkspace();
-  PlanRequest req;
+  PlanRequest req = test::testPlanRequest();
   req.search.seed = 7;
   req.search.maxSamples = 20;
-  const std::string a = planResultToJson(ws, planGrasp(ws, req), false);
-  const std::string b = planResultToJson(ws, planGrasp(ws, req), false);
+  const std::string a = planResultToJson(ws, test::planGraspBounded(ws, req), false);
+  const std::string b = planResultToJson(ws, test::planGraspBounded(ws, req), false);
   EXPECT_EQ(a, b);
   req.search.seed = 8;
-  const std::string c = planResultToJson(ws, planGrasp(ws, req), false);
+  const std::string c = planResultToJson(ws, test::planGraspBounded(ws, req), false);
   EXPECT_NE(a, c); // the samples differ
 }
 
 TEST(GraspSearch, TracingDoesNotChangeTheResult)
 {
   const Workspace ws = defaultWorkspace();
-  PlanRequest req;
+  PlanRequest req = test::testPlanRequest();
   req.search.maxSamples = 15;
-  const std::string plain = planResultToJson(ws, planGrasp(ws, req), false);
+  const std::string plain = planResultToJson(ws, test::planGraspBounded(ws, req), false);
   req.trace = true;
-  const PlanResult traced = planGrasp(ws, req);
+  const PlanResult traced = test::planGraspBounded(ws, req);
   EXPECT_EQ(plain, planResultToJson(ws, traced, false));
   ASSERT_FALSE(traced.trace.empty());
   EXPECT_EQ(traced.trace.front().stage, SearchStage::Style);
@@ -134,10 +135,10 @@ TEST(GraspSearch, TracingDoesNotChangeTheResult)
 TEST(GraspSearch, FingerContactsLieOnTheRealSurfaceWithinTolerance)
 {
   const Workspace ws = defaultWorkspace();
-  PlanRequest req;
+  PlanRequest req = test::testPlanRequest();
   req.search.maxSamples = 30;
   req.trace = true;
-  const PlanResult r = planGrasp(ws, req);
+  const PlanResult r = test::planGraspBounded(ws, req);
   auto world = makeCollisionWorld(ws);
   int checked = 0;
   for (const SearchEvent& e : r.trace)
@@ -193,9 +194,9 @@ TEST_P(PaperResult, FinalPosturePassesBothTestsCollisionFreeOnTheSurface)
   WorkspaceRequest wr;
   wr.objectFile = test::resources() + "/objects/" + pc.object;
   const Workspace ws = loadWorkspace(wr);
-  PlanRequest req;
+  PlanRequest req = test::testPlanRequest();
   req.search.seed = 1;
-  const PlanResult r = planGrasp(ws, req);
+  const PlanResult r = test::planGraspBounded(ws, req);
   ASSERT_TRUE(r.search.found()) << statusName(r.search.status);
   EXPECT_EQ(r.search.styleId, pc.style);
   const Grasp& g = r.search.grasps.front();
@@ -258,10 +259,10 @@ TEST(GraspSearch, WithoutThePalmContactTheFingertipsAloneDoNotPassTheEllipsoidTe
 {
   // The reason the palm takes part in the enveloping styles (docs/search.md).
   const Workspace ws = defaultWorkspace();
-  PlanRequest req;
+  PlanRequest req = test::testPlanRequest();
   req.search.palmContact = false;
   req.search.maxSamples = 40;
-  const PlanResult r = planGrasp(ws, req);
+  const PlanResult r = test::planGraspBounded(ws, req);
   EXPECT_FALSE(r.search.found());
   EXPECT_GT(r.search.rejections.ellipsoid, 0);
 }

@@ -1,6 +1,7 @@
 // The planning workspace: the built-in scene loads whole, and the collision worlds made from it
 // (cached robot and environment geometry, cloned) answer like freshly built ones and follow a
 // replaced object or robot.
+#include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "collision/CollisionWorld.h"
 #include "collision/SelfCollisionFilter.h"
@@ -115,11 +116,11 @@ TEST(Workspace, CachedSearchWorldsGiveTheSamePlansAsFreshOnes)
   uncached.cache = nullptr;
   for (std::uint64_t seed : { 1u, 2u })
   {
-    PlanRequest req;
+    PlanRequest req = test::testPlanRequest();
     req.search.seed = seed;
-    const std::string fresh = planResultToJson(uncached, planGrasp(uncached, req), false);
-    const std::string first = planResultToJson(ws, planGrasp(ws, req), false);
-    const std::string again = planResultToJson(ws, planGrasp(ws, req), false);
+    const std::string fresh = planResultToJson(uncached, test::planGraspBounded(uncached, req), false);
+    const std::string first = planResultToJson(ws, test::planGraspBounded(ws, req), false);
+    const std::string again = planResultToJson(ws, test::planGraspBounded(ws, req), false);
     EXPECT_EQ(first, fresh);
     EXPECT_EQ(again, fresh);
   }

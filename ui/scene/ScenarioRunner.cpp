@@ -392,7 +392,10 @@ private:
       const PathProblem problem = pathProblemFor(ws_, g, ws_.initialPosture, *world);
       PathRequest req;
       req.seed = planSeed_;
-      req.timeLimit = 60.0; // generous: a planner stopped by the clock is not reproducible
+      // Bounded by the roadmap size and the simplifier's rounds; the clock is only a safety net
+      // (a planner or a simplification stopped by it is not reproducible).
+      req.timeLimit = 600.0;
+      req.simplifyTimeLimit = 600.0;
       try
       {
         path_ = planApproach(problem, req);
