@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <utility>
 
 namespace graspbox
@@ -66,48 +65,118 @@ std::vector<HullFace> hullFaces(const Mesh& hull, const RestPoseOptions& o)
   return faces;
 }
 
-/// Signed distance of p (projected into the face's plane) to the face's boundary: positive inside.
-/// The boundary edges are those used by one triangle of the face; the face is convex.
-double insideMargin(const Mesh& hull, const HullFace& f, const Eigen::Vector3d& p)
+/// Andrew's monotone chain: the convex hull of 2-D points, counter-clockwise, no repeated point.
+std::vector<Eigen::Vector2d> hull2d(std::vector<Eigen::Vector2d> pts)
 {
-  std::map<std::pair<int, int>, int> uses;
-  for (int t : f.triangles)
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = hull.triangles[t][k], b = hull.triangles[t][(k + 1) % 3];
-      ++uses[{ std::min(a, b), std::max(a, b) }];
-    }
+  std::sort(pts.begin(), pts.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+    { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  if (pts.size() < 3)
+    return pts;
+  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+  { return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x(); };
+  std::vector<Eigen::Vector2d> h(2 * pts.size());
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+  {
+    while (k >= 2 && cross(h[k - 2], h[k - 1], pts[i]) <= 0)
+      --k;
+    h[k++] = pts[i];
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;)
+  {
+    while (k >= t && cross(h[k - 2], h[k - 1], pts[i]) <= 0)
+      --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+
+/// The support polygon of the hull resting on its side with outward normal n: the convex hull of
+/// the hull vertices within `tolerance` of the supporting plane, in plane coordinates (u, v),
+/// counter-clockwise in those coordinates.
+struct SupportPolygon
+{
+  double offset = 0.0; ///< max over the hull of n . x
+  Eigen::Vector3d u, v;
+  std::vector<Eigen::Vector2d> corners;
+};
+
+SupportPolygon supportPolygon(const Mesh& hull, const Eigen::Vector3d& n, double tolerance)
+{
+  SupportPolygon sp;
+  sp.offset = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& x : hull.vertices)
+    sp.offset = std::max(sp.offset, n.dot(x));
+  sp.u = n.unitOrthogonal();
+  sp.v = n.cross(sp.u);
+  std::vector<Eigen::Vector2d> touching;
+  for (const Eigen::Vector3d& x : hull.vertices)
+    if (n.dot(x) >= sp.offset - tolerance)
+      touching.emplace_back(sp.u.dot(x), sp.v.dot(x));
+  sp.corners = hull2d(std::move(touching));
+  return sp;
+}
+
+/// Signed distance of p to the polygon's boundary: positive inside; -inf for a polygon of fewer
+/// than three corners (an edge or a point holds nothing).
+double insideMargin(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p)
+{
+  if (poly.size() < 3)
+    return -std::numeric_limits<double>::infinity();
   double margin = std::numeric_limits<double>::infinity();
-  for (int t : f.triangles)
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = hull.triangles[t][k], b = hull.triangles[t][(k + 1) % 3];
-      if (uses[{ std::min(a, b), std::max(a, b) }] != 1)
-        continue;
-      const Eigen::Vector3d e = hull.vertices[b] - hull.vertices[a];
-      const double len = e.norm();
-      if (!(len > 0.0))
-        continue;
-      // Counter-clockwise seen from outside: the inside lies to the left, along n x e.
-      const Eigen::Vector3d inward = f.normal.cross(e / len);
-      margin = std::min(margin, inward.dot(p - hull.vertices[a]));
-    }
+  for (std::size_t i = 0; i < poly.size(); ++i)
+  {
+    const Eigen::Vector2d e = poly[(i + 1) % poly.size()] - poly[i];
+    const double len = e.norm();
+    if (!(len > 0.0))
+      continue;
+    const Eigen::Vector2d inward(-e.y() / len, e.x() / len); // left of a counter-clockwise edge
+    margin = std::min(margin, inward.dot(p - poly[i]));
+  }
   return margin;
 }
 
-RestPose restOn(const HullFace& f, const Eigen::Vector3d& com, double margin)
+double polygonArea(const std::vector<Eigen::Vector2d>& poly)
+{
+  double a = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i)
+  {
+    const Eigen::Vector2d& p = poly[i];
+    const Eigen::Vector2d& q = poly[(i + 1) % poly.size()];
+    a += p.x() * q.y() - p.y() * q.x();
+  }
+  return 0.5 * std::abs(a);
+}
+
+RestPose restOn(const Eigen::Vector3d& n, const SupportPolygon& sp, const Eigen::Vector3d& com,
+  double margin)
 {
   RestPose r;
-  r.faceNormal = f.normal;
-  r.faceOffset = f.offset;
-  r.faceArea = f.area;
+  r.faceNormal = n;
+  r.faceOffset = sp.offset;
+  r.faceArea = polygonArea(sp.corners);
   r.margin = margin;
-  r.comHeight = f.offset - f.normal.dot(com);
-  r.upright = f.normal.dot(-Eigen::Vector3d::UnitZ()) >= std::cos(1e-6);
+  r.comHeight = sp.offset - n.dot(com);
+  r.upright = n.dot(-Eigen::Vector3d::UnitZ()) >= std::cos(1e-9);
   r.rotation = r.upright
     ? Eigen::Matrix3d::Identity()
-    : Eigen::Quaterniond::FromTwoVectors(f.normal, -Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    : Eigen::Quaterniond::FromTwoVectors(n, -Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return r;
+}
+
+/// Keeps one rest per direction (normals within mergeAngle): the upright first, then by margin.
+std::vector<RestPose> mergeNearby(std::vector<RestPose> rests, double mergeAngle)
+{
+  std::stable_sort(rests.begin(), rests.end(), [](const RestPose& a, const RestPose& b)
+    { return a.upright != b.upright ? a.upright : a.margin > b.margin; });
+  const double cosMerge = std::cos(mergeAngle);
+  std::vector<RestPose> kept;
+  for (const RestPose& r : rests)
+    if (std::none_of(kept.begin(), kept.end(),
+          [&](const RestPose& k) { return k.faceNormal.dot(r.faceNormal) >= cosMerge; }))
+      kept.push_back(r);
+  return kept;
 }
 
 bool restBefore(const RestPose& a, const RestPose& b)
@@ -129,14 +198,19 @@ std::vector<RestPose> stableRestPoses(
   if (!com.allFinite())
     throw GeometryError("centre of mass is not finite");
   const Mesh hull = convexHull(mesh.vertices);
-  std::vector<RestPose> rests;
+  std::vector<Eigen::Vector3d> normals{ -Eigen::Vector3d::UnitZ() }; // the file's own upright
   for (const HullFace& f : hullFaces(hull, options))
+    normals.push_back(f.normal);
+  std::vector<RestPose> rests;
+  for (const Eigen::Vector3d& n : normals)
   {
-    const Eigen::Vector3d p = com - (f.normal.dot(com) - f.offset) * f.normal;
-    const double margin = insideMargin(hull, f, p);
+    const SupportPolygon sp = supportPolygon(hull, n, options.contactTolerance);
+    const Eigen::Vector2d p(sp.u.dot(com), sp.v.dot(com));
+    const double margin = insideMargin(sp.corners, p);
     if (margin >= options.minMargin && margin > 0.0)
-      rests.push_back(restOn(f, com, margin));
+      rests.push_back(restOn(n, sp, com, margin));
   }
+  rests = mergeNearby(std::move(rests), options.mergeAngle);
   std::sort(rests.begin(), rests.end(), restBefore);
   return rests;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Stable resting poses of a rigid object on a horizontal support: the object rests on a face of
 // its convex hull, and the rest is stable when the centre of mass projects (along the face's
-// normal) strictly inside that face. Used to place an object that comes without a pose
+// normal) inside the support polygon (the hull's vertices that touch the support, within a
+// tolerance) by a margin. The file's own upright (resting on its -z side) is always a candidate. Used to place an object that comes without a pose
 // (planner/ObjectPlacement.h). Conventions: object frame as in ObjectModel; the support's normal is
 // world +z; metres.
 #include "geometry/Mesh.h"
@@ -16,12 +17,19 @@ namespace graspbox
 
 struct RestPoseOptions
 {
-  /// A rest is listed only when the centre of mass projects at least this far inside the face's
-  /// boundary (m): thinner margins (the facets along a faceted cylinder's side, noise on a scanned
-  /// surface) are rests the object rolls off.
+  /// A rest is listed only when the centre of mass projects at least this far inside the support
+  /// polygon's boundary (m): thinner margins (the facets along a faceted cylinder's side, noise on
+  /// a scanned surface) are rests the object rolls off.
   double minMargin = 0.002;
-  /// Faces of the hull whose normals differ by less than this angle (rad) and whose planes lie
-  /// within planeTolerance (m) are merged into one face.
+  /// Hull vertices within this distance of the support plane touch it (m): the support polygon is
+  /// their convex hull in the plane. A scan's flat bottom is many facets a fraction of a millimetre
+  /// apart; this makes it one face.
+  double contactTolerance = 1e-3;
+  /// Rests whose face normals lie within this angle (rad) of each other are one rest (the one with
+  /// the larger margin is kept; the file's own upright is preferred).
+  double mergeAngle = 0.05;
+  /// Hull facets whose normals differ by less than this angle (rad) and whose planes lie within
+  /// planeTolerance (m) are one candidate face.
   double angleTolerance = 1e-6;
   double planeTolerance = 1e-7;
 };
@@ -33,9 +41,9 @@ struct RestPose
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d faceNormal = -Eigen::Vector3d::UnitZ(); ///< outward, object frame
   double faceOffset = 0.0; ///< the face's plane: faceNormal . x = faceOffset (object frame)
-  double faceArea = 0.0;   ///< m^2
+  double faceArea = 0.0;   ///< area of the support polygon, m^2
   double comHeight = 0.0;  ///< centre of mass above the support, m
-  double margin = 0.0;     ///< distance from the projected centre of mass to the face's boundary
+  double margin = 0.0; ///< distance from the projected centre of mass to the support polygon's boundary
   bool upright = false;    ///< the object frame's own orientation (faceNormal = -z)
 };
 
