@@ -20,6 +20,13 @@ void ModelOptions::add(CLI::App* cmd)
   cmd->add_option("--object", object, "object: mesh file, *.object.yaml sidecar, or one-link URDF");
   cmd->add_option("--mass", mass, "object mass in kg (overrides the file's)");
   cmd->add_option("--scale", scale, "object mesh units to metres, e.g. 0.001 for millimetres");
+  cmd->add_option("--object-pose", objectPose,
+       "object frame in the world: X Y Z ROLL PITCH YAW (m, rad); default: the file's pose, else "
+       "at rest on the support")
+    ->expected(6);
+  cmd->add_option("--object-rest", objectRest,
+       "rest the object on the support in its N-th stable rest (info --json: object.rest_poses)")
+    ->check(CLI::NonNegativeNumber);
   cmd->add_option(
     "--package-path", packagePaths, "folder searched for package://NAME/... (repeatable)");
 }
@@ -34,6 +41,19 @@ WorkspaceRequest ModelOptions::request() const
   r.mass = mass;
   r.unitScale = scale;
   r.packagePaths = packagePaths;
+  if (objectPose.size() == 6)
+  {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = Eigen::Vector3d(objectPose[0], objectPose[1], objectPose[2]);
+    T.linear() = (Eigen::AngleAxisd(objectPose[5], Eigen::Vector3d::UnitZ()) *
+      Eigen::AngleAxisd(objectPose[4], Eigen::Vector3d::UnitY()) *
+      Eigen::AngleAxisd(objectPose[3], Eigen::Vector3d::UnitX()))
+                    .toRotationMatrix();
+    if (!T.matrix().allFinite())
+      throw InvalidArgument("--object-pose: the values must be finite");
+    r.objectPose = T;
+  }
+  r.objectRest = objectRest;
   return r;
 }
 
@@ -52,6 +72,11 @@ Commands::Commands(CLI::App& app)
     "(ellipsoid eq. 3, qhull wrench hull, holding test)");
   closure->add_option("--contacts", contactsFile_, "contacts file (JSON, docs/closure.md)")
     ->required();
+  closure
+    ->add_option("--final-test", closureFinalTest_,
+      "override the file's final_test: fast (expanding polytope + LP), hull (qhull union hull + "
+      "LP, the reference) or combination (union hull + the paper's combination hull)")
+    ->check(CLI::IsMember({ "fast", "hull", "combination" }));
   closure->add_flag("--json", json_, "print one JSON object");
   handlers_.push_back({ closure, [this] { return this->closure(); } });
 
@@ -66,9 +91,14 @@ Commands::Commands(CLI::App& app)
   plan->add_option("--samples", plan_.maxSamples, "palm sample budget")->check(CLI::PositiveNumber);
   plan->add_option("--time", plan_.timeBudgetMs, "time budget in ms")->check(CLI::PositiveNumber);
   plan
-    ->add_option(
-      "--final-test", plan_.finalTest, "final test: fast (LP, exact) or combination (paper's hull)")
-    ->check(CLI::IsMember({ "fast", "combination" }));
+    ->add_option("--final-test", plan_.finalTest,
+      "final test: fast (expanding polytope + LP, exact), hull (qhull union hull + LP, the "
+      "reference) or combination (union hull + the paper's combination hull)")
+    ->check(CLI::IsMember({ "fast", "hull", "combination" }));
+  plan
+    ->add_option("--prefilter", plan_.prefilter,
+      "none (only exact tests reject; default) or ellipsoid (the paper's eq. 3 rejects first)")
+    ->check(CLI::IsMember({ "none", "ellipsoid" }));
   plan->add_option("--trace", plan_.trace, "write every step of the search to this JSON file");
   plan->add_flag("--json", json_, "print one JSON object (keys in docs/cli.md)");
   handlers_.push_back({ plan, [this] { return this->plan(); } });
@@ -93,6 +123,16 @@ Commands::Commands(CLI::App& app)
 
 namespace
 {
+// --final-test NAME: fast = expanding polytope + LP hold test; hull = qhull union hull + LP;
+// combination = union hull + the paper's combination hull (docs/cli.md).
+void applyFinalTest(const std::string& name, ClosureParameters& p)
+{
+  p.forceClosureTest = name == "fast" ? ClosureParameters::ForceClosureTest::ExpandingPolytope
+                                      : ClosureParameters::ForceClosureTest::UnionHull;
+  p.finalTest = name == "combination" ? ClosureParameters::FinalTest::CombinationHull
+                                      : ClosureParameters::FinalTest::FastExact;
+}
+
 void writeFileOrThrow(const std::string& file, const std::string& text)
 {
   std::ofstream out(file, std::ios::binary);
@@ -127,9 +167,9 @@ int Commands::plan()
   request.search.count = plan_.count;
   request.search.maxSamples = plan_.maxSamples;
   request.search.timeBudgetMs = plan_.timeBudgetMs;
-  request.search.closure.finalTest = plan_.finalTest == "combination"
-    ? ClosureParameters::FinalTest::CombinationHull
-    : ClosureParameters::FinalTest::FastExact;
+  applyFinalTest(plan_.finalTest, request.search.closure);
+  request.search.prefilter = plan_.prefilter == "ellipsoid" ? SearchRequest::Prefilter::Ellipsoid
+                                                            : SearchRequest::Prefilter::None;
   request.trace = !plan_.trace.empty();
   const PlanResult result = planGrasp(ws, request);
   if (!plan_.trace.empty())
@@ -212,7 +252,9 @@ int Commands::path()
 
 int Commands::closure()
 {
-  const ContactsProblem problem = loadContactsFile(contactsFile_);
+  ContactsProblem problem = loadContactsFile(contactsFile_);
+  if (!closureFinalTest_.empty())
+    applyFinalTest(closureFinalTest_, problem.params);
   const ClosureReport report = evaluateClosure(problem.contacts, problem.params);
   if (json_)
   {

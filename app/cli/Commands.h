@@ -17,6 +17,8 @@ struct ModelOptions
 {
   std::string scene, robot, hand, object;
   std::optional<double> mass, scale;
+  std::vector<double> objectPose; ///< X Y Z ROLL PITCH YAW (m, rad), empty when not given
+  std::optional<int> objectRest;
   std::vector<std::string> packagePaths;
   void add(CLI::App* cmd);
   WorkspaceRequest request() const;
@@ -39,6 +41,7 @@ private:
   ModelOptions models_;
   bool json_ = false;
   std::string contactsFile_;
+  std::string closureFinalTest_; ///< "" = the contacts file's final_test
   struct PlanOptions
   {
     std::uint64_t seed = 1;
@@ -48,6 +51,7 @@ private:
     double timeBudgetMs = 10000;
     std::string trace;
     std::string finalTest = "fast";
+    std::string prefilter = "none";
   } plan_;
   struct PathOptions
   {

@@ -1,5 +1,6 @@
 #include "closure/ClosureTest.h"
 
+#include "closure/ExpandingPolytope.h"
 #include "closure/HoldTest.h"
 #include "closure/WrenchHull.h"
 
@@ -22,6 +23,50 @@ void addReason(std::string& all, const std::string& r)
     all += "; ";
   all += r;
 }
+// Force closure and epsilon by the selected method; returns the reason ("" when closed).
+std::string forceClosureStage(
+  const WrenchMatrix& W, const ClosureParameters& params, ClosureReport& report)
+{
+  if (params.forceClosureTest == ClosureParameters::ForceClosureTest::UnionHull)
+  {
+    const UnionHullResult u = unionHullTest(W, params.interiorTolerance);
+    report.forceClosure = u.forceClosure;
+    report.epsilon = u.epsilon;
+    report.hullFacets = u.facets;
+    return u.reason;
+  }
+  const ExpandingPolytopeResult e = expandingPolytopeTest(W, params.interiorTolerance);
+  report.forceClosure = e.forceClosure;
+  report.epsilon = e.epsilon;
+  report.hullFacets = e.facets;
+  report.usedUnionHull = e.usedUnionHull;
+  return e.reason;
+}
+// "Holds" by the selected hold test; returns the reason ("" when it holds).
+std::string holdStage(const WrenchMatrix& W, const ClosureParameters& params, const Wrench& wHold,
+  ClosureReport& report)
+{
+  const auto t = Clock::now();
+  std::string reason;
+  if (params.finalTest == ClosureParameters::FinalTest::FastExact)
+  {
+    const HoldResult h = holdTestFast(W, params.k, params.f_max, wHold, params.interiorTolerance);
+    report.holds = h.holds;
+    report.holdMargin = h.margin;
+    reason = h.reason;
+  }
+  else
+  {
+    const CombinationHullResult h = combinationHullTest(
+      W, params.k, params.f_max, wHold, params.maxCombinationPoints, params.interiorTolerance);
+    report.holds = h.holds;
+    report.holdMargin = h.margin;
+    report.combinationHullFacets = h.facets;
+    reason = h.reason;
+  }
+  report.timing.holdMs = msSince(t);
+  return reason;
+}
 } // namespace
 
 ClosureReport evaluateClosure(const std::vector<Contact>& contacts, const ClosureParameters& params)
@@ -30,6 +75,7 @@ ClosureReport evaluateClosure(const std::vector<Contact>& contacts, const Closur
   validateClosureInput(contacts, params);
   ClosureReport report;
   report.finalTest = params.finalTest;
+  report.forceClosureTest = params.forceClosureTest;
   report.rho = effectiveRho(contacts, params);
   if (contacts.size() < 2)
   {
@@ -55,37 +101,26 @@ ClosureReport evaluateClosure(const std::vector<Contact>& contacts, const Closur
   report.timing.ellipsoidMs = msSince(t);
 
   const WrenchMatrix W = primitiveWrenches(contacts, params, report.rho);
-  t = Clock::now();
-  const UnionHullResult u = unionHullTest(W, params.interiorTolerance);
-  report.timing.unionHullMs = msSince(t);
-  report.forceClosure = u.forceClosure;
-  report.epsilon = u.epsilon;
-  report.hullFacets = u.facets;
-
-  t = Clock::now();
-  std::string holdReason;
-  if (params.finalTest == ClosureParameters::FinalTest::FastExact)
+  std::string closureReason, holdReason;
+  // Cheapest exact test first when asked to stop at the first failure: the hold LP.
+  if (params.stopAtFirstFailure)
+    holdReason = holdStage(W, params, wHoldScaled, report);
+  if (!params.stopAtFirstFailure || report.holds)
   {
-    const HoldResult h =
-      holdTestFast(W, params.k, params.f_max, wHoldScaled, params.interiorTolerance);
-    report.holds = h.holds;
-    report.holdMargin = h.margin;
-    holdReason = h.reason;
+    t = Clock::now();
+    closureReason = forceClosureStage(W, params, report);
+    report.timing.unionHullMs = msSince(t);
   }
   else
   {
-    const CombinationHullResult h = combinationHullTest(W, params.k, params.f_max, wHoldScaled,
-      params.maxCombinationPoints, params.interiorTolerance);
-    report.holds = h.holds;
-    report.holdMargin = h.margin;
-    report.combinationHullFacets = h.facets;
-    holdReason = h.reason;
+    closureReason = "force closure not evaluated (it does not hold)";
   }
-  report.timing.holdMs = msSince(t);
+  if (!params.stopAtFirstFailure)
+    holdReason = holdStage(W, params, wHoldScaled, report);
   report.closed = report.forceClosure && report.holds;
 
   addReason(report.reason, report.ellipsoid.reason);
-  addReason(report.reason, u.reason);
+  addReason(report.reason, closureReason);
   if (!holdReason.empty())
     addReason(report.reason, "does not hold: " + holdReason);
   if (report.reason.empty())

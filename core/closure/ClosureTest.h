@@ -1,7 +1,8 @@
 #pragma once
 // The whole closure evaluation of one contact set: the ellipsoid test (eq. 2-3), force closure and
-// epsilon from the union hull, and whether the contacts hold the object against gravity (the
-// final test of eq. 4-5, by the fast exact LP or the paper's combination hull).
+// epsilon (the expanding-polytope search, or the qhull union hull as the reference), and whether
+// the contacts hold the object against gravity (the final test of eq. 4-5, by the fast exact LP or
+// the paper's combination hull).
 #include "closure/Contact.h"
 #include "closure/EllipsoidTest.h"
 #include "closure/WrenchSpace.h"
@@ -16,7 +17,7 @@ namespace graspbox
 struct ClosureTiming
 {
   double ellipsoidMs = 0.0;
-  double unionHullMs = 0.0; ///< force closure + epsilon
+  double unionHullMs = 0.0; ///< force closure + epsilon (either method)
   double holdMs = 0.0;      ///< the final hold test (LP or combination hull)
   double totalMs = 0.0;
 };
@@ -30,9 +31,16 @@ struct ClosureReport
   double holdMargin = 0.0; ///< LP margin t* (FastExact) or facet distance / f_max (CombinationHull)
   bool closed = false;     ///< forceClosure && holds (ellipsoid.ok is reported, not required)
   double rho = 0.0;        ///< the torque scale used, m
-  int hullFacets = 0;      ///< facets of the union hull
+  /// Facets of the union hull (UnionHull), or of the inner polytope when the expanding search
+  /// ended (ExpandingPolytope; a small part of the union hull's).
+  int hullFacets = 0;
   int combinationHullFacets = 0; ///< facets of the combination hull (CombinationHull mode only)
   ClosureParameters::FinalTest finalTest = ClosureParameters::FinalTest::FastExact;
+  ClosureParameters::ForceClosureTest forceClosureTest =
+    ClosureParameters::ForceClosureTest::ExpandingPolytope;
+  /// ExpandingPolytope only: a step was too degenerate to take accurately, so force closure and
+  /// epsilon came from the union hull.
+  bool usedUnionHull = false;
   std::string reason; ///< "closed", or the failures joined by "; "
   ClosureTiming timing;
 };

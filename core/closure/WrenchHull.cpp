@@ -120,23 +120,9 @@ WrenchHullFacets computeWrenchHull(const WrenchMatrix& points, const std::string
 UnionHullResult unionHullTest(const WrenchMatrix& primitives, double tolerance)
 {
   UnionHullResult r;
-  const int rank = wrenchRank(primitives);
-  if (rank < 6)
-  {
-    r.reason = "not force closure: the primitive wrenches span only " + std::to_string(rank) +
-      " of 6 dimensions";
+  r.reason = flatWrenchSetReason(primitives);
+  if (!r.reason.empty())
     return r;
-  }
-  // Linear rank 6 but affine rank 5: all points on one hyperplane that misses the origin (e.g.
-  // every contact pushing along the same normal), so the origin is outside; qhull would only say
-  // "flat".
-  const WrenchMatrix centred = primitives.colwise() - primitives.rowwise().mean();
-  if (wrenchRank(centred) < 6)
-  {
-    r.reason = "not force closure: the primitive wrenches lie in a hyperplane that misses the "
-               "origin";
-    return r;
-  }
   const WrenchHullFacets hull = computeWrenchHull(primitives);
   if (!hull.ok)
   {

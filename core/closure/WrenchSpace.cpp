@@ -133,4 +133,21 @@ int wrenchRank(const WrenchMatrix& W)
   return r;
 }
 
+std::string flatWrenchSetReason(const WrenchMatrix& primitives)
+{
+  // The centred columns lie in the span of the columns, so affine rank 6 implies linear rank 6:
+  // one decomposition settles the usual, full case.
+  const WrenchMatrix centred = primitives.colwise() - primitives.rowwise().mean();
+  if (wrenchRank(centred) == 6)
+    return "";
+  const int rank = wrenchRank(primitives);
+  if (rank < 6)
+    return "not force closure: the primitive wrenches span only " + std::to_string(rank) +
+      " of 6 dimensions";
+  // Linear rank 6 but affine rank 5: all points on one hyperplane that misses the origin (e.g.
+  // every contact pushing along the same normal), so the origin is outside; qhull would only say
+  // "flat".
+  return "not force closure: the primitive wrenches lie in a hyperplane that misses the origin";
+}
+
 } // namespace graspbox

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace graspbox
@@ -32,13 +33,26 @@ struct ClosureParameters
   Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();     ///< c, metres
   double mass = 0.5;                                          ///< kg, >= 0
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81); ///< m/s^2
-  /// Final test (eq. 4-5): FastExact = union hull (force closure, epsilon) + LP hold test;
-  /// CombinationHull = the paper's hull of the (k+1)^n combinations (slow, same verdict).
+  /// How "holds" is decided (the final test of eq. 4-5): FastExact = the LP hold test
+  /// (HoldTest.h); CombinationHull = the paper's hull of the (k+1)^n combinations (slow, same
+  /// verdict). Independent of forceClosureTest.
   enum class FinalTest
   {
     FastExact,
     CombinationHull
   } finalTest = FinalTest::FastExact;
+  /// How force closure and the epsilon are decided: ExpandingPolytope = the exact
+  /// expanding-polytope search (ExpandingPolytope.h); UnionHull = qhull's hull of the n*k
+  /// primitive wrenches (WrenchHull.h), the reference. Same verdicts, same epsilon.
+  enum class ForceClosureTest
+  {
+    ExpandingPolytope,
+    UnionHull
+  } forceClosureTest = ForceClosureTest::ExpandingPolytope;
+  /// Decide "holds" (the LP, tens of microseconds) before force closure and epsilon, and skip
+  /// those when it fails: the verdict `closed` is the same, only a rejected set's epsilon is not
+  /// computed (reported 0, with the reason). The search sets this; the default evaluates all.
+  bool stopAtFirstFailure = false;
   /// Also require the sphere aggregate (the "sphere" of Sec. IV-A-1) to pass the δ_f margin.
   bool sphereInEllipsoidTest = false;
   /// Reciprocal condition number of G U^-1 G^T below which the ellipsoid test says "singular".
@@ -77,5 +91,11 @@ Wrench holdingWrench(const ClosureParameters& params);
 
 /// Rank of the columns of W (singular values above 1e-9 times the largest one; 0 for W = 0).
 int wrenchRank(const WrenchMatrix& W);
+
+/// Why conv(primitives) has no interior point at the origin because it is flat: "" when the
+/// columns span 6 dimensions linearly and affinely, else the reason ("not force closure: ..."):
+/// a linear rank below 6 (e.g. two opposite contacts leave the torque about their line), or an
+/// affine rank below 6 (every column on one hyperplane that misses the origin).
+std::string flatWrenchSetReason(const WrenchMatrix& primitives);
 
 } // namespace graspbox

@@ -26,6 +26,9 @@ struct ObjectModel
   Mesh mesh;              ///< in the object frame, metres
   double mass = 0.0;      ///< kg, > 0
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity(); ///< object frame in the world
+  /// The pose came from the file or the caller; false: the workspace places the object at rest on
+  /// its support (planner/ObjectPlacement.h).
+  bool poseGiven = false;
   std::vector<SplitPlane> splitPlanes;                    ///< empty: OCPs are found automatically
 };
 

@@ -27,7 +27,7 @@ struct RestPoseOptions
   double contactTolerance = 1e-3;
   /// Rests whose face normals lie within this angle (rad) of each other are one rest (the one with
   /// the larger margin is kept; the file's own upright is preferred).
-  double mergeAngle = 0.05;
+  double mergeAngle = 0.15;
   /// Hull facets whose normals differ by less than this angle (rad) and whose planes lie within
   /// planeTolerance (m) are one candidate face.
   double angleTolerance = 1e-6;

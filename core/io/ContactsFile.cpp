@@ -1,9 +1,10 @@
 #include "io/ContactsFile.h"
 
+#include "io/JsonBounds.h"
 #include "util/Error.h"
 
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -66,6 +67,9 @@ OrderedJson vecJson(const Eigen::Vector3d& v)
 ContactsProblem parseContactsJson(const std::string& text, const std::string& source)
 {
   const Reader rd{ source };
+  const InputLimits limits;
+  // Size, nesting depth and value count are bounded before nlohmann builds the document.
+  checkJsonText(text, source, limits);
   Json root;
   try
   {
@@ -88,6 +92,10 @@ ContactsProblem parseContactsJson(const std::string& text, const std::string& so
     {
       if (!v.is_array())
         rd.fail("\"contacts\" must be an array");
+      if (v.size() > limits.maxListItems)
+        rd.fail("\"contacts\" has " + std::to_string(v.size()) +
+          " entries, more than the limit of " + std::to_string(limits.maxListItems) +
+          " (InputLimits::maxListItems)");
       haveContacts = true;
       for (std::size_t i = 0; i < v.size(); ++i)
       {
@@ -198,14 +206,12 @@ ContactsProblem parseContactsJson(const std::string& text, const std::string& so
 
 ContactsProblem loadContactsFile(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw LoadError(path, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-    throw LoadError(path, "cannot read the file");
-  return parseContactsJson(text.str(), path);
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw LoadError(path, "cannot open the file: no such file");
+  const std::string text =
+    readBoundedFile(path, InputLimits{}.maxJsonBytes, "JSON", "maxJsonBytes");
+  return parseContactsJson(text, path);
 }
 
 std::string contactsProblemToJson(const ContactsProblem& prob)

@@ -20,7 +20,8 @@ struct ContactsProblem
 /// Reads a contacts file. Throws LoadError(path, fault) when the file is missing or unreadable,
 /// the JSON is malformed, a key is unknown or has the wrong type, or a value is out of range
 /// (mu, f_max, alpha > 0; k in [3, 64]; rho, mass >= 0; finite numbers; non-zero normals; at least
-/// one contact).
+/// one contact), or the text is over the JSON limits of io/InputLimits.h (size, nesting depth,
+/// values, InputLimits::maxListItems contacts).
 ContactsProblem loadContactsFile(const std::string& path);
 
 /// As loadContactsFile, from JSON text; source names it in the LoadError.

@@ -1,19 +1,16 @@
 // Hand description files: YAML in, YAML out (docs/hand-file.md). yaml-cpp stays in this file.
 #include "io/HandFile.h"
 
+#include "io/InputLimits.h"
+#include "io/YamlBounds.h"
+#include "util/AtomicFile.h"
 #include "util/Error.h"
+#include "util/Format.h"
 #include "util/Log.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <set>
-#include <sys/stat.h>
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 namespace graspbox
@@ -31,10 +28,20 @@ constexpr int kVersion = 1;
 struct Reader
 {
   std::string file;
+  InputLimits limits = {};
 
   [[noreturn]] void fail(const std::string& fault) const
   {
     throw LoadError(file, fault);
+  }
+
+  // Refuses a list or map longer than `max` before anything is built from it.
+  void bound(
+    const YAML::Node& n, std::uint64_t max, const std::string& what, const char* limitName) const
+  {
+    if ((n.IsSequence() || n.IsMap()) && n.size() > max)
+      fail(what + " has " + std::to_string(n.size()) + " entries, more than the limit of " +
+        std::to_string(max) + " (InputLimits::" + limitName + ")");
   }
 
   void warnUnknown(
@@ -91,6 +98,7 @@ struct Reader
   std::vector<std::string> names(const YAML::Node& n, const std::string& what) const
   {
     std::vector<std::string> out;
+    bound(n, limits.maxListItems, what, "maxListItems");
     if (n.IsScalar())
       out.push_back(n.Scalar());
     else if (n.IsSequence())
@@ -105,6 +113,7 @@ struct Reader
   {
     if (!n.IsMap())
       fail(what + " must be a map joint: value");
+    bound(n, limits.maxListItems, what, "maxListItems");
     std::map<std::string, double> out;
     for (const auto& kv : n)
       out[kv.first.Scalar()] = num(kv.second, what + " '" + kv.first.Scalar() + "'");
@@ -117,9 +126,11 @@ YAML::Node parseFile(const std::string& file)
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     throw LoadError(file, "cannot read: no such file");
+  // Size, nesting depth and alias expansion are bounded before yaml-cpp builds the document.
+  const std::string text = readCheckedYamlFile(file, InputLimits{});
   try
   {
-    YAML::Node root = YAML::LoadFile(file);
+    YAML::Node root = YAML::Load(text);
     if (!root.IsMap())
       throw LoadError(file, "not a hand file (expected a YAML map)");
     return root;
@@ -132,6 +143,80 @@ YAML::Node parseFile(const std::string& file)
   {
     throw LoadError(file, "cannot read");
   }
+}
+
+GraspStyle parseStyle(const Reader& r, const YAML::Node& sn)
+{
+  if (!sn.IsMap())
+    r.fail("styles: each style must be a map");
+  GraspStyle s;
+  s.id = r.integer(r.need(sn, "id", "styles: "), "styles: id");
+  const std::string w = "style " + std::to_string(s.id) + ": ";
+  r.warnUnknown(sn,
+    { "id", "name", "type", "m_max", "grc", "fingers", "contact_links", "closing_joints",
+      "closing_signs", "reference_posture", "open_posture" },
+    w);
+  s.name = r.str(r.need(sn, "name", w), w + "name");
+  const std::string type = r.str(r.need(sn, "type", w), w + "type");
+  if (type == "fingertip")
+    s.type = GraspType::Fingertip;
+  else if (type == "enveloping")
+    s.type = GraspType::Enveloping;
+  else
+    r.fail(w + "type must be 'fingertip' or 'enveloping', not '" + type + "'");
+  s.m_max = r.num(r.need(sn, "m_max", w), w + "m_max");
+  const YAML::Node grc = r.need(sn, "grc", w);
+  if (!grc.IsMap())
+    r.fail(w + "grc must be a map");
+  r.warnUnknown(grc, { "position", "rpy", "edges", "approach" }, w + "grc: ");
+  s.grc.position = r.vec3(r.need(grc, "position", w + "grc: "), w + "grc position");
+  s.grc.rpy = grc["rpy"].IsDefined() ? r.vec3(grc["rpy"], w + "grc rpy") : Eigen::Vector3d::Zero();
+  s.grc.edges = r.vec3(r.need(grc, "edges", w + "grc: "), w + "grc edges");
+  s.grc.approach = r.vec3(r.need(grc, "approach", w + "grc: "), w + "grc approach");
+  r.bound(sn["fingers"], r.limits.maxFingers, w + "fingers", "maxFingers");
+  for (const auto& name : r.names(r.need(sn, "fingers", w), w + "fingers"))
+  {
+    StyleFinger sf;
+    sf.finger = name;
+    s.fingers.push_back(sf);
+  }
+  // Optional per-finger overrides; keys must be fingers of this style.
+  auto perFinger = [&](const char* key)
+  {
+    const YAML::Node m = sn[key];
+    if (!m.IsDefined() || m.IsNull())
+      return std::map<std::string, YAML::Node>();
+    if (!m.IsMap())
+      r.fail(w + key + " must be a map finger: value");
+    r.bound(m, r.limits.maxFingers, w + key, "maxFingers");
+    std::map<std::string, YAML::Node> out;
+    for (const auto& kv : m)
+    {
+      bool found = false;
+      for (const auto& sf : s.fingers)
+        found = found || sf.finger == kv.first.Scalar();
+      if (!found)
+        r.fail(w + key + ": finger '" + kv.first.Scalar() + "' is not one of the style's fingers");
+      out[kv.first.Scalar()] = kv.second;
+    }
+    return out;
+  };
+  const auto contacts = perFinger("contact_links");
+  const auto closing = perFinger("closing_joints");
+  const auto signs = perFinger("closing_signs");
+  for (auto& sf : s.fingers)
+  {
+    if (contacts.count(sf.finger))
+      sf.contactLinks = r.names(contacts.at(sf.finger), w + "contact_links");
+    if (closing.count(sf.finger))
+      sf.closingJoint = r.str(closing.at(sf.finger), w + "closing_joints");
+    if (signs.count(sf.finger))
+      sf.closingSign = r.num(signs.at(sf.finger), w + "closing_signs");
+  }
+  s.referencePosture = r.posture(r.need(sn, "reference_posture", w), w + "reference_posture");
+  if (sn["open_posture"].IsDefined() && !sn["open_posture"].IsNull())
+    s.openPosture = r.posture(sn["open_posture"], w + "open_posture");
+  return s;
 }
 
 HandDescription parseHand(const Reader& r, const YAML::Node& root)
@@ -161,6 +246,7 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
   const YAML::Node fingers = r.need(root, "fingers", "");
   if (!fingers.IsSequence())
     r.fail("fingers must be a list");
+  r.bound(fingers, r.limits.maxFingers, "fingers", "maxFingers");
   for (const auto& fn : fingers)
   {
     if (!fn.IsMap())
@@ -180,79 +266,9 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
   const YAML::Node styles = r.need(root, "styles", "");
   if (!styles.IsSequence())
     r.fail("styles must be a list");
+  r.bound(styles, r.limits.maxStyles, "styles", "maxStyles");
   for (const auto& sn : styles)
-  {
-    if (!sn.IsMap())
-      r.fail("styles: each style must be a map");
-    GraspStyle s;
-    s.id = r.integer(r.need(sn, "id", "styles: "), "styles: id");
-    const std::string w = "style " + std::to_string(s.id) + ": ";
-    r.warnUnknown(sn,
-      { "id", "name", "type", "m_max", "grc", "fingers", "contact_links", "closing_joints",
-        "closing_signs", "reference_posture", "open_posture" },
-      w);
-    s.name = r.str(r.need(sn, "name", w), w + "name");
-    const std::string type = r.str(r.need(sn, "type", w), w + "type");
-    if (type == "fingertip")
-      s.type = GraspType::Fingertip;
-    else if (type == "enveloping")
-      s.type = GraspType::Enveloping;
-    else
-      r.fail(w + "type must be 'fingertip' or 'enveloping', not '" + type + "'");
-    s.m_max = r.num(r.need(sn, "m_max", w), w + "m_max");
-    const YAML::Node grc = r.need(sn, "grc", w);
-    if (!grc.IsMap())
-      r.fail(w + "grc must be a map");
-    r.warnUnknown(grc, { "position", "rpy", "edges", "approach" }, w + "grc: ");
-    s.grc.position = r.vec3(r.need(grc, "position", w + "grc: "), w + "grc position");
-    s.grc.rpy =
-      grc["rpy"].IsDefined() ? r.vec3(grc["rpy"], w + "grc rpy") : Eigen::Vector3d::Zero();
-    s.grc.edges = r.vec3(r.need(grc, "edges", w + "grc: "), w + "grc edges");
-    s.grc.approach = r.vec3(r.need(grc, "approach", w + "grc: "), w + "grc approach");
-    for (const auto& name : r.names(r.need(sn, "fingers", w), w + "fingers"))
-    {
-      StyleFinger sf;
-      sf.finger = name;
-      s.fingers.push_back(sf);
-    }
-    // Optional per-finger overrides; keys must be fingers of this style.
-    auto perFinger = [&](const char* key)
-    {
-      const YAML::Node m = sn[key];
-      if (!m.IsDefined() || m.IsNull())
-        return std::map<std::string, YAML::Node>();
-      if (!m.IsMap())
-        r.fail(w + key + " must be a map finger: value");
-      std::map<std::string, YAML::Node> out;
-      for (const auto& kv : m)
-      {
-        bool found = false;
-        for (const auto& sf : s.fingers)
-          found = found || sf.finger == kv.first.Scalar();
-        if (!found)
-          r.fail(
-            w + key + ": finger '" + kv.first.Scalar() + "' is not one of the style's fingers");
-        out[kv.first.Scalar()] = kv.second;
-      }
-      return out;
-    };
-    const auto contacts = perFinger("contact_links");
-    const auto closing = perFinger("closing_joints");
-    const auto signs = perFinger("closing_signs");
-    for (auto& sf : s.fingers)
-    {
-      if (contacts.count(sf.finger))
-        sf.contactLinks = r.names(contacts.at(sf.finger), w + "contact_links");
-      if (closing.count(sf.finger))
-        sf.closingJoint = r.str(closing.at(sf.finger), w + "closing_joints");
-      if (signs.count(sf.finger))
-        sf.closingSign = r.num(signs.at(sf.finger), w + "closing_signs");
-    }
-    s.referencePosture = r.posture(r.need(sn, "reference_posture", w), w + "reference_posture");
-    if (sn["open_posture"].IsDefined() && !sn["open_posture"].IsNull())
-      s.openPosture = r.posture(sn["open_posture"], w + "open_posture");
-    hand.styles.push_back(std::move(s));
-  }
+    hand.styles.push_back(parseStyle(r, sn));
   return hand;
 }
 
@@ -263,16 +279,7 @@ std::string number(double v)
 {
   if (!std::isfinite(v))
     throw InvalidArgument("saveHandFile: non-finite number");
-  if (v == 0.0)
-    return "0";
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision)
-  {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v)
-      break;
-  }
-  return buf;
+  return formatExact(v);
 }
 
 void emitVec(YAML::Emitter& out, const Eigen::Vector3d& v)
@@ -388,63 +395,6 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
   return std::string("# Graspbox hand description (docs/hand-file.md)\n") + out.c_str() + "\n";
 }
 
-void writeAtomically(const std::string& file, const std::string& text)
-{
-  auto fail = [&](const std::string& reason) { throw Error(file + ": cannot write: " + reason); };
-  std::string tmpl = file + ".tmp-XXXXXX";
-  std::vector<char> name(tmpl.begin(), tmpl.end());
-  name.push_back('\0');
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0)
-    fail(std::strerror(errno));
-  const std::string tmp(name.data());
-  auto abandon = [&](const std::string& reason)
-  {
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    fail(reason);
-  };
-  std::size_t done = 0;
-  while (done < text.size())
-  {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0)
-    {
-      if (errno == EINTR)
-        continue;
-      abandon(std::strerror(errno));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  // Keep an existing file's permissions; a new file gets rw-r--r-- (mkstemp made it rw-------).
-  struct stat old
-  {
-  };
-  const mode_t mode = ::stat(file.c_str(), &old) == 0 ? (old.st_mode & 07777) : 0644;
-  if (::fchmod(fd, mode) != 0 || ::fsync(fd) != 0)
-    abandon(std::strerror(errno));
-  if (::close(fd) != 0)
-  {
-    const std::string reason = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    fail(reason);
-  }
-  if (::rename(tmp.c_str(), file.c_str()) != 0)
-  {
-    const std::string reason = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    fail(reason);
-  }
-  // Make the rename itself durable; failing here loses nothing already written.
-  fs::path dir = fs::path(file).parent_path();
-  const int dfd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (dfd >= 0)
-  {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
-}
-
 } // namespace
 
 std::string handFileRobotPath(const std::string& handFile)
@@ -493,7 +443,7 @@ void saveHandFile(const HandDescription& hand, const std::string& file)
     const fs::path rel = target.lexically_relative(fs::absolute(fs::path(file)).parent_path());
     robotFile = rel.empty() ? target.string() : rel.string();
   }
-  writeAtomically(file, emitHand(hand, robotFile));
+  writeFileAtomically(file, emitHand(hand, robotFile));
 }
 
 } // namespace graspbox

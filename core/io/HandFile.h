@@ -26,9 +26,9 @@ HandDescription loadHandFile(const std::string& file, const RobotModel& robot);
 /// Writes `hand` in the format loadHandFile reads, so that loading the result against the same
 /// robot gives an equal description. When hand.sourceFile is set and hand.robotFile is relative,
 /// the robot path is rewritten relative to the new file's folder so that it names the same URDF.
-/// Atomic: the text goes to a temporary file beside `file`, is flushed to disk and renamed over
-/// `file`; on any failure the temporary file is removed and an existing `file` is left untouched.
-/// Throws Error ("FILE: cannot write: REASON") on failure.
+/// Atomic (util/AtomicFile.h): a failure, a kill or a full disk leaves either the old `file` or the
+/// new one, complete; on a failure the temporary file is removed and an existing `file` is left
+/// untouched. Throws Error ("FILE: cannot write: REASON (the old file is kept)") on failure.
 void saveHandFile(const HandDescription& hand, const std::string& file);
 
 } // namespace graspbox

@@ -1,11 +1,14 @@
 // loadMesh: assimp import, node transforms baked, all sub-meshes merged and welded.
 #include "io/MeshLoader.h"
 
+#include "io/MeshPrescan.h"
 #include "util/Error.h"
 #include "util/Log.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <assimp/config.h>
+#include <assimp/importerdesc.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -17,7 +20,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <set>
 #include <unordered_map>
 
 namespace graspbox
@@ -58,51 +61,6 @@ std::string oneLine(const std::string& in, const std::string& file)
   if (out.size() > 160)
     out = out.substr(0, 157) + "...";
   return out;
-}
-
-// Assimp regroups the vertices of an ASCII STL by three, whatever the facets say, so a facet with
-// two or four vertices yields shifted triangles instead of an error. This pass rejects such a file.
-// Returns "" when the file is binary or its facets are all triangles.
-std::string asciiStlFault(const std::string& file)
-{
-  std::ifstream in(file, std::ios::binary);
-  std::string head(84, '\0');
-  in.read(head.data(), 84);
-  const std::streamsize got = in.gcount();
-  std::error_code ec;
-  const auto size = fs::file_size(file, ec);
-  if (got == 84)
-  {
-    std::uint32_t count = 0;
-    std::memcpy(&count, head.data() + 80, 4);
-    if (size == 84 + 50 * static_cast<std::uint64_t>(count))
-      return ""; // a consistent binary STL, whatever its header says
-  }
-  std::size_t first = head.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos || head.compare(first, 5, "solid") != 0)
-    return ""; // binary
-  in.clear();
-  in.seekg(0);
-  std::string token;
-  std::size_t facet = 0;
-  int vertices = -1; // -1: outside a loop
-  while (in >> token)
-  {
-    if (token == "facet")
-      ++facet;
-    else if (token == "loop")
-      vertices = 0;
-    else if (token == "vertex" && vertices >= 0)
-      ++vertices;
-    else if (token == "endloop")
-    {
-      if (vertices != 3)
-        return "facet " + std::to_string(facet) + " has " + std::to_string(vertices) +
-          " vertices, an STL facet needs 3";
-      vertices = -1;
-    }
-  }
-  return "";
 }
 
 struct PositionHash
@@ -198,6 +156,184 @@ std::vector<std::string> absentTextures(const aiScene* scene, const fs::path& di
   return missing;
 }
 
+// Keeps in `importer` only the importers of the file's format (for glTF, the glTF 2.0 one): assimp
+// would otherwise hand a file its importer declines to any other importer that recognises the
+// content, and those formats are not bounded by the pre-scan.
+void keepOnlyImporterFor(Assimp::Importer& importer, const std::string& ext)
+{
+  std::vector<Assimp::BaseImporter*> others;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i)
+  {
+    const aiImporterDesc* desc = importer.GetImporterInfo(i);
+    bool keep = false;
+    if (desc && desc->mFileExtensions)
+    {
+      std::string list = std::string(" ") + desc->mFileExtensions + " ";
+      keep = list.find(" " + ext.substr(1) + " ") != std::string::npos;
+      if (ext == ".gltf" || ext == ".glb")
+        keep = keep && std::string(desc->mName).find("glTF2") != std::string::npos;
+    }
+    if (!keep)
+      others.push_back(importer.GetImporter(i));
+  }
+  for (Assimp::BaseImporter* other : others)
+    if (importer.UnregisterLoader(other) == AI_SUCCESS)
+      delete other;
+}
+
+const aiScene* importScene(
+  Assimp::Importer& importer, const std::string& file, const MeshLoadOptions& options)
+{
+  keepOnlyImporterFor(importer, lowerExtension(file));
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+    aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
+      aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+      aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, !options.colladaUpAxis);
+  // No aiProcess_JoinIdenticalVertices: mergeScene welds positions itself, and assimp's joining
+  // took most of the load time of a large mesh (about 25 s and 2 GB for 1 M unindexed triangles).
+  const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate |
+    aiProcess_PreTransformVertices | aiProcess_ValidateDataStructure;
+  const aiScene* scene = nullptr;
+  try
+  {
+    scene = importer.ReadFile(file, flags);
+  }
+  catch (const std::exception& e)
+  {
+    throw LoadError(file, std::string("cannot be read as a mesh: ") + oneLine(e.what(), file));
+  }
+  if (!scene)
+  {
+    const std::string reason = oneLine(importer.GetErrorString(), file);
+    throw LoadError(file,
+      "cannot be read as a mesh: " +
+        (reason.empty() ? std::string("unknown assimp error") : reason));
+  }
+  return scene;
+}
+
+// What assimp built, checked again against the limits (polygons are triangulated and instances
+// copied by now), and every coordinate finite.
+void checkScene(const aiScene* scene, const std::string& file, const MeshLoadOptions& options)
+{
+  std::uint64_t faces = 0, vertices = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+  {
+    faces += scene->mMeshes[m]->mNumFaces;
+    vertices += scene->mMeshes[m]->mNumVertices;
+  }
+  if (faces > options.limits.maxTriangles)
+    throw LoadError(file,
+      "more than " + std::to_string(options.limits.maxTriangles) +
+        " triangles (InputLimits::maxTriangles): it has " + std::to_string(faces));
+  if (vertices > options.limits.maxVertices)
+    throw LoadError(file,
+      "more than " + std::to_string(options.limits.maxVertices) +
+        " vertices (InputLimits::maxVertices): it has " + std::to_string(vertices));
+  // Counted by distinct position (bitwise): assimp repeats a vertex for every face that uses it.
+  std::set<std::array<std::uint32_t, 3>> nonFiniteAt;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+  {
+    const aiMesh* am = scene->mMeshes[m];
+    for (unsigned v = 0; v < am->mNumVertices; ++v)
+    {
+      const aiVector3D& p = am->mVertices[v];
+      const Eigen::Vector3d q = Eigen::Vector3d(p.x, p.y, p.z) * options.unitScale;
+      if (q.allFinite())
+        continue;
+      std::array<std::uint32_t, 3> bits;
+      std::memcpy(bits.data(), &p.x, 4);
+      std::memcpy(bits.data() + 1, &p.y, 4);
+      std::memcpy(bits.data() + 2, &p.z, 4);
+      nonFiniteAt.insert(bits);
+    }
+  }
+  const std::size_t nonFinite = nonFiniteAt.size();
+  if (nonFinite > 0)
+    throw LoadError(file,
+      std::to_string(nonFinite) + (nonFinite == 1 ? " vertex has" : " vertices have") +
+        " non-finite coordinates (NaN or inf)");
+}
+
+// All sub-meshes into one Mesh, positions welded.
+Mesh mergeScene(const aiScene* scene, const MeshLoadOptions& options, MeshLoadStats& st)
+{
+  Mesh mesh;
+  Welder welder(options.weldTolerance);
+  std::size_t inputVertices = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+  {
+    const aiMesh* am = scene->mMeshes[m];
+    inputVertices += am->mNumVertices;
+    std::vector<int> map(am->mNumVertices);
+    for (unsigned v = 0; v < am->mNumVertices; ++v)
+    {
+      const aiVector3D& p = am->mVertices[v];
+      map[v] = welder.add(Eigen::Vector3d(p.x, p.y, p.z) * options.unitScale, mesh.vertices);
+    }
+    for (unsigned f = 0; f < am->mNumFaces; ++f)
+    {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3)
+        continue; // points and lines carry no surface
+      ++st.inputTriangles;
+      const Eigen::Vector3i t(map[face.mIndices[0]], map[face.mIndices[1]], map[face.mIndices[2]]);
+      mesh.triangles.push_back(t);
+    }
+  }
+  st.weldedVertices = inputVertices - mesh.vertices.size();
+  return mesh;
+}
+
+// Drops zero-area triangles: repeated vertices after welding, or collinear corners (relative to
+// the size of the whole mesh, so that the test does not depend on units).
+void dropDegenerateTriangles(Mesh& mesh, MeshLoadStats& st)
+{
+  double diag2 = 0.0;
+  if (!mesh.vertices.empty())
+  {
+    Eigen::AlignedBox3d box;
+    for (const Eigen::Vector3d& v : mesh.vertices)
+      box.extend(v);
+    diag2 = box.diagonal().squaredNorm();
+  }
+  const double minCross = 1e-14 * diag2;
+  std::vector<Eigen::Vector3i> kept;
+  kept.reserve(mesh.triangles.size());
+  for (const Eigen::Vector3i& t : mesh.triangles)
+  {
+    const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+    const Eigen::Vector3d& a = mesh.vertices[t[0]];
+    const double cross = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).norm();
+    if (repeated || !(cross > minCross))
+      ++st.degenerateTriangles;
+    else
+      kept.push_back(t);
+  }
+  mesh.triangles.swap(kept);
+}
+
+// Only the vertices some triangle uses, renumbered in order of first use.
+void keepUsedVertices(Mesh& mesh)
+{
+  std::vector<int> remap(mesh.vertices.size(), -1);
+  std::vector<Eigen::Vector3d> used;
+  used.reserve(mesh.vertices.size());
+  for (Eigen::Vector3i& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+    {
+      int& r = remap[t[k]];
+      if (r < 0)
+      {
+        r = static_cast<int>(used.size());
+        used.push_back(mesh.vertices[t[k]]);
+      }
+      t[k] = r;
+    }
+  mesh.vertices.swap(used);
+}
+
 } // namespace
 
 EdgeReport checkEdges(const Mesh& mesh)
@@ -229,10 +365,9 @@ EdgeReport checkEdges(const Mesh& mesh)
 
 bool isMeshFileName(const std::string& file)
 {
-  static const char* const known[] = { ".stl", ".obj", ".ply", ".off", ".dae", ".gltf", ".glb",
-    ".fbx", ".3ds", ".x3d", ".wrl", ".ase", ".lwo", ".ms3d", ".blend", ".3mf", ".amf", ".smd" };
   const std::string ext = lowerExtension(file);
-  return std::any_of(std::begin(known), std::end(known), [&](const char* k) { return ext == k; });
+  const auto& known = supportedMeshExtensions();
+  return std::find(known.begin(), known.end(), ext) != known.end();
 }
 
 Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadStats* stats)
@@ -243,143 +378,19 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
   if (!(std::isfinite(options.weldTolerance) && options.weldTolerance >= 0.0))
     throw InvalidArgument("mesh weld tolerance must be finite and >= 0");
 
-  std::error_code ec;
-  if (!fs::exists(file, ec))
-    throw LoadError(file, "no such file");
-  if (!fs::is_regular_file(file, ec))
-    throw LoadError(file, "not a regular file");
-  {
-    std::ifstream probe(file, std::ios::binary);
-    if (!probe)
-      throw LoadError(file, "cannot be opened for reading");
-  }
-  if (fs::file_size(file, ec) == 0)
-    throw LoadError(file, "empty file (no triangles)");
-
-  if (lowerExtension(file) == ".stl")
-    if (const std::string fault = asciiStlFault(file); !fault.empty())
-      throw LoadError(file, "malformed ASCII STL: " + fault);
-
+  // Every count the file claims is checked against its size and the limits before assimp runs.
+  prescanMesh(file, options.limits);
   Assimp::Importer importer; // no DefaultLogger is created: assimp stays silent
-  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
-    aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS | aiComponent_COLORS |
-      aiComponent_TEXCOORDS | aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-      aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, !options.colladaUpAxis);
-  const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate |
-    aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-    aiProcess_ValidateDataStructure;
-  const aiScene* scene = nullptr;
-  try
-  {
-    scene = importer.ReadFile(file, flags);
-  }
-  catch (const std::exception& e)
-  {
-    throw LoadError(file, std::string("cannot be read as a mesh: ") + oneLine(e.what(), file));
-  }
-  if (!scene)
-  {
-    const std::string reason = oneLine(importer.GetErrorString(), file);
-    const std::string ext = lowerExtension(file);
-    if (!ext.empty() && !importer.IsExtensionSupported(ext))
-      throw LoadError(file,
-        "unsupported mesh format '" + ext + "'" +
-          (reason.empty() ? std::string() : " (" + reason + ")"));
-    throw LoadError(file,
-      "cannot be read as a mesh: " +
-        (reason.empty() ? std::string("unknown assimp error") : reason));
-  }
+  const aiScene* scene = importScene(importer, file, options);
+  checkScene(scene, file, options);
 
   MeshLoadStats local;
   MeshLoadStats& st = stats ? *stats : local;
   st = MeshLoadStats{};
   st.subMeshes = scene->mNumMeshes;
-
-  // Non-finite coordinates are rejected before anything else.
-  std::size_t nonFinite = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-  {
-    const aiMesh* am = scene->mMeshes[m];
-    for (unsigned v = 0; v < am->mNumVertices; ++v)
-    {
-      const aiVector3D& p = am->mVertices[v];
-      const Eigen::Vector3d q = Eigen::Vector3d(p.x, p.y, p.z) * options.unitScale;
-      if (!q.allFinite())
-        ++nonFinite;
-    }
-  }
-  if (nonFinite > 0)
-    throw LoadError(file,
-      std::to_string(nonFinite) + (nonFinite == 1 ? " vertex has" : " vertices have") +
-        " non-finite coordinates (NaN or inf)");
-
-  Mesh mesh;
-  Welder welder(options.weldTolerance);
-  std::size_t inputVertices = 0;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-  {
-    const aiMesh* am = scene->mMeshes[m];
-    inputVertices += am->mNumVertices;
-    std::vector<int> map(am->mNumVertices);
-    for (unsigned v = 0; v < am->mNumVertices; ++v)
-    {
-      const aiVector3D& p = am->mVertices[v];
-      map[v] = welder.add(Eigen::Vector3d(p.x, p.y, p.z) * options.unitScale, mesh.vertices);
-    }
-    for (unsigned f = 0; f < am->mNumFaces; ++f)
-    {
-      const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3)
-        continue; // points and lines carry no surface
-      ++st.inputTriangles;
-      const Eigen::Vector3i t(map[face.mIndices[0]], map[face.mIndices[1]], map[face.mIndices[2]]);
-      mesh.triangles.push_back(t);
-    }
-  }
-  st.weldedVertices = inputVertices - mesh.vertices.size();
-
-  // Drop zero-area triangles: repeated vertices after welding, or collinear corners (relative to
-  // the size of the whole mesh, so that the test does not depend on units).
-  double diag2 = 0.0;
-  if (!mesh.vertices.empty())
-  {
-    Eigen::AlignedBox3d box;
-    for (const Eigen::Vector3d& v : mesh.vertices)
-      box.extend(v);
-    diag2 = box.diagonal().squaredNorm();
-  }
-  const double minCross = 1e-14 * diag2;
-  std::vector<Eigen::Vector3i> kept;
-  kept.reserve(mesh.triangles.size());
-  for (const Eigen::Vector3i& t : mesh.triangles)
-  {
-    const bool repeated = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
-    const Eigen::Vector3d& a = mesh.vertices[t[0]];
-    const double cross = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).norm();
-    if (repeated || !(cross > minCross))
-      ++st.degenerateTriangles;
-    else
-      kept.push_back(t);
-  }
-  mesh.triangles.swap(kept);
-
-  // Compact: only vertices some triangle uses.
-  std::vector<int> remap(mesh.vertices.size(), -1);
-  std::vector<Eigen::Vector3d> used;
-  used.reserve(mesh.vertices.size());
-  for (Eigen::Vector3i& t : mesh.triangles)
-    for (int k = 0; k < 3; ++k)
-    {
-      int& r = remap[t[k]];
-      if (r < 0)
-      {
-        r = static_cast<int>(used.size());
-        used.push_back(mesh.vertices[t[k]]);
-      }
-      t[k] = r;
-    }
-  mesh.vertices.swap(used);
+  Mesh mesh = mergeScene(scene, options, st);
+  dropDegenerateTriangles(mesh, st);
+  keepUsedVertices(mesh);
 
   st.missingTextures = absentTextures(scene, fs::path(file).parent_path());
   if (!st.missingTextures.empty())

@@ -1,7 +1,9 @@
 #pragma once
-// Triangle meshes from files (STL ASCII/binary, OBJ, PLY, OFF, Collada, glTF/GLB and the other
-// formats assimp reads), merged into one welded Mesh in metres.
+// Triangle meshes from files (STL ASCII/binary, OBJ, PLY ASCII/binary, OFF, Collada, glTF 2.0 and
+// GLB), merged into one welded Mesh in metres. Other formats are refused: only these are checked
+// against the limits of io/InputLimits.h before assimp reads them.
 #include "geometry/Mesh.h"
+#include "io/InputLimits.h"
 
 #include <cstddef>
 #include <string>
@@ -20,6 +22,9 @@ struct MeshLoadOptions
   /// assimp's Y-up). Off by default: the file's own axes are kept, as ROS tools do for URDF meshes.
   /// The <unit meter=...> of a Collada file is always applied.
   bool colladaUpAxis = false;
+  /// File size, triangle and vertex limits (and the others of InputLimits) checked before and
+  /// after assimp reads the file.
+  InputLimits limits;
 };
 
 /// What loadMesh did beyond the result, for callers and tests that care.
@@ -37,9 +42,13 @@ struct MeshLoadStats
 /// welded so that closedness can be checked, coordinates multiplied by options.unitScale.
 /// Zero-area triangles are dropped with a warning through util/Log.h; textures named by the
 /// materials but absent are reported with a warning, never an error. Assimp's own logging stays
-/// off. Throws LoadError (what() = "FILE: FAULT", one line) for a missing or unreadable file, an
-/// unsupported or malformed file (with assimp's reason), no triangles, or any non-finite
-/// coordinate (with the count). Throws InvalidArgument for a bad options.unitScale/weldTolerance.
+/// off. Before assimp sees the file, prescanMesh (io/MeshPrescan.h) checks its format and every
+/// count in it against its size and options.limits; after, the triangles and vertices assimp built
+/// are checked against the limits again. Throws LoadError (what() = "FILE: FAULT", one line) for a
+/// missing or unreadable file, an unsupported format ("unsupported mesh format '.x' (supported:
+/// ...)"), a file or a count over a limit or beyond the file's size (naming the limit), a malformed
+/// file (with assimp's reason), no triangles, or any non-finite coordinate (with the count).
+/// Throws InvalidArgument for a bad options.unitScale/weldTolerance.
 Mesh loadMesh(
   const std::string& file, const MeshLoadOptions& options = {}, MeshLoadStats* stats = nullptr);
 
@@ -58,8 +67,8 @@ struct EdgeReport
 };
 EdgeReport checkEdges(const Mesh& mesh);
 
-/// True when the file name's extension is one loadMesh is meant for (stl, obj, ply, off, dae,
-/// gltf, glb, fbx, 3ds, ...; case-insensitive). A cheap dispatch test, not a guarantee.
+/// True when the file name's extension is one loadMesh reads (stl, obj, ply, off, dae, gltf, glb;
+/// case-insensitive). A cheap dispatch test, not a guarantee.
 bool isMeshFileName(const std::string& file);
 
 } // namespace graspbox

@@ -3,6 +3,7 @@
 
 #include "io/MeshLoader.h"
 #include "io/UrdfLoader.h"
+#include "io/YamlBounds.h"
 #include "util/Error.h"
 #include "util/Log.h"
 
@@ -70,21 +71,20 @@ struct Sidecar
 class SidecarReader
 {
 public:
-  explicit SidecarReader(std::string file)
+  SidecarReader(std::string file, const InputLimits& limits)
     : file_(std::move(file))
+    , limits_(limits)
   {
   }
 
   Sidecar read()
   {
+    // Size, nesting depth and alias expansion are bounded before yaml-cpp builds the document.
+    const std::string content = readCheckedYamlFile(file_, limits_);
     YAML::Node root;
     try
     {
-      root = YAML::LoadFile(file_);
-    }
-    catch (const YAML::BadFile&)
-    {
-      throw LoadError(file_, "cannot be opened for reading");
+      root = YAML::Load(content);
     }
     catch (const YAML::ParserException& e)
     {
@@ -194,6 +194,10 @@ private:
   {
     if (!v.IsSequence())
       bad("split_planes", "a list of {normal: [x, y, z], offset: d}");
+    if (v.size() > limits_.maxListItems)
+      throw LoadError(file_,
+        "split_planes has " + std::to_string(v.size()) + " entries, more than the limit of " +
+          std::to_string(limits_.maxListItems) + " (InputLimits::maxListItems)");
     std::vector<SplitPlane> out;
     for (std::size_t i = 0; i < v.size(); ++i)
     {
@@ -225,6 +229,7 @@ private:
   }
 
   std::string file_;
+  InputLimits limits_;
 };
 
 // The surface and what the surface file itself says.
@@ -254,6 +259,9 @@ Surface readSurface(const std::string& file, double unitScale, const ObjectLoadO
   {
     UrdfLoadOptions uo;
     uo.packagePaths = options.packagePaths;
+    uo.limits = options.limits;
+    // An object's meshes together are one object: the object size limit bounds them all.
+    uo.limits.maxRobotTriangles = std::min(uo.limits.maxRobotTriangles, uo.limits.maxTriangles);
     const RobotModel robot = loadUrdf(file, uo);
     if (robot.links().size() != 1)
       throw LoadError(file,
@@ -276,6 +284,7 @@ Surface readSurface(const std::string& file, double unitScale, const ObjectLoadO
   }
   MeshLoadOptions mo;
   mo.unitScale = unitScale;
+  mo.limits = options.limits;
   s.mesh = loadMesh(file, mo);
   return s;
 }
@@ -299,7 +308,7 @@ ObjectModel loadObject(const std::string& file, const ObjectLoadOptions& options
   std::string surfaceFile = file;
   if (isObjectSidecarName(file))
   {
-    side = SidecarReader(file).read();
+    side = SidecarReader(file, options.limits).read();
     if (!side.mesh)
       throw LoadError(file, "no 'mesh:' key naming the object's mesh file");
     surfaceFile = *side.mesh;
@@ -316,7 +325,7 @@ ObjectModel loadObject(const std::string& file, const ObjectLoadOptions& options
       const fs::path beside = p.parent_path() / (p.stem().string() + ext);
       if (fs::is_regular_file(beside, ec))
       {
-        side = SidecarReader(beside.string()).read();
+        side = SidecarReader(beside.string(), options.limits).read();
         if (side.mesh && fs::path(*side.mesh).lexically_normal() != p.lexically_normal() &&
           fs::weakly_canonical(*side.mesh, ec) != fs::weakly_canonical(p, ec))
           log::warn(beside.string() + ": 'mesh:' names '" + *side.mesh + "', but '" + file +
@@ -349,6 +358,7 @@ ObjectModel loadObject(const std::string& file, const ObjectLoadOptions& options
     object.pose = *options.pose;
   else if (side.pose)
     object.pose = *side.pose;
+  object.poseGiven = options.pose.has_value() || side.pose.has_value();
   if (!object.pose.matrix().allFinite())
     throw LoadError(file, "the pose is not finite");
   object.splitPlanes = side.splitPlanes;

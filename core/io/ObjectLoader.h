@@ -1,6 +1,7 @@
 #pragma once
 // Objects to grasp: a mesh file, a *.object.yaml sidecar, or a one-link URDF (e.g. the YCB models).
 #include "geometry/ObjectModel.h"
+#include "io/InputLimits.h"
 
 #include <Eigen/Geometry>
 
@@ -20,6 +21,9 @@ struct ObjectLoadOptions
   std::optional<std::string> name;
   /// package:// search folders for URDF objects (then $ROS_PACKAGE_PATH).
   std::vector<std::string> packagePaths;
+  /// Limits on the sidecar, the URDF and the mesh (io/InputLimits.h); maxTriangles is the limit on
+  /// the object's size (default 5 M triangles).
+  InputLimits limits;
 };
 
 /// Loads an object from
@@ -36,7 +40,8 @@ struct ObjectLoadOptions
 /// that is not closed only warns.
 /// Throws LoadError ("FILE: FAULT", one line) for unreadable files, malformed YAML, a mass that is
 /// not > 0 ("mass must be > 0 kg"), no mass anywhere (telling to pass --mass), a bad unit scale,
-/// pose or split plane, and an empty or flat surface (naming the mesh file).
+/// pose or split plane, an empty or flat surface (naming the mesh file), and any file over
+/// options.limits (naming the limit).
 ObjectModel loadObject(const std::string& file, const ObjectLoadOptions& options = {});
 
 /// True when `file` names a sidecar (ends with .object.yaml, .object.yml, or .yaml/.yml).

@@ -1,5 +1,6 @@
 #include "io/ScenarioFile.h"
 
+#include "io/YamlBounds.h"
 #include "util/Error.h"
 
 #include <cmath>
@@ -68,6 +69,16 @@ public:
     if (line >= 0)
       throw LoadError(source_, "line " + std::to_string(line + 1) + ": " + fault);
     throw LoadError(source_, fault);
+  }
+
+  // Refuses a list or map longer than InputLimits::maxListItems before anything is built from it.
+  void bounded(const YAML::Node& n, const std::string& what) const
+  {
+    const std::uint64_t max = InputLimits{}.maxListItems;
+    if ((n.IsSequence() || n.IsMap()) && n.size() > max)
+      fail(n,
+        what + " has " + std::to_string(n.size()) + " entries, more than the limit of " +
+          std::to_string(max) + " (InputLimits::maxListItems)");
   }
 
   void onlyKeys(
@@ -217,6 +228,7 @@ public:
   {
     if (!n.IsSequence())
       fail(n, "'layers' must be a list of layer names");
+    bounded(n, "'layers'");
     std::vector<std::string> out;
     for (const auto& l : n)
       out.push_back(text(l, "a layer name"));
@@ -319,6 +331,7 @@ public:
       s.action = ScenarioAction::Joints;
       if (!j.IsMap() || j.size() == 0)
         fail(j, "'joints' must map joint names to values (degrees; metres for prismatic joints)");
+      bounded(j, "'joints'");
       for (const auto& kv : j)
         s.joints[text(kv.first, "a joint name")] =
           number(kv.second, "joint '" + kv.first.Scalar() + "'");
@@ -397,6 +410,7 @@ public:
     {
       if (!steps.IsSequence())
         fail(steps, "'steps' must be a list");
+      bounded(steps, "'steps'");
       for (const auto& s : steps)
         sc.steps.push_back(step(s, used));
       if (root["screenshot"])
@@ -436,6 +450,13 @@ std::string stemOf(const std::string& file)
 Scenario parseScenario(
   const std::string& text, const std::string& sourceName, const std::string& baseDir)
 {
+  const InputLimits limits;
+  if (text.size() > limits.maxYamlBytes)
+    throw LoadError(sourceName,
+      "the YAML text is " + std::to_string(text.size()) + " bytes, more than the limit of " +
+        std::to_string(limits.maxYamlBytes) + " bytes (InputLimits::maxYamlBytes)");
+  // Nesting depth and alias expansion are bounded before yaml-cpp builds the document.
+  checkYamlText(text, sourceName, limits);
   YAML::Node root;
   try
   {
@@ -464,13 +485,10 @@ Scenario loadScenarioFile(const std::string& file)
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     throw LoadError(file, "no such file");
-  std::ifstream in(file);
-  if (!in)
-    throw LoadError(file, "cannot be read");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
+  const std::string text =
+    readBoundedFile(file, InputLimits{}.maxYamlBytes, "YAML", "maxYamlBytes");
   const std::string absolute = fs::absolute(file).lexically_normal().string();
-  Scenario sc = parseScenario(buffer.str(), file, fs::path(absolute).parent_path().string());
+  Scenario sc = parseScenario(text, file, fs::path(absolute).parent_path().string());
   sc.sourceFile = absolute;
   return sc;
 }

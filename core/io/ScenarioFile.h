@@ -104,7 +104,8 @@ struct Scenario
 
 /// Reads a scenario file. Throws LoadError(file, fault) for a missing file, malformed YAML, a wrong
 /// version, an unknown key, a bad value (with its line), a referenced file that does not exist, or
-/// a screenshot name that is not a plain "*.png" file name or is used twice.
+/// a screenshot name that is not a plain "*.png" file name or is used twice, and text over the YAML
+/// limits of io/InputLimits.h (size, nesting depth, nodes with aliases expanded, list lengths).
 Scenario loadScenarioFile(const std::string& file);
 
 /// The same from text; relative paths resolve against `baseDir`, messages name `sourceName`.

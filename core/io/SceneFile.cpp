@@ -1,6 +1,9 @@
 #include "io/SceneFile.h"
 
+#include "io/YamlBounds.h"
+#include "util/AtomicFile.h"
 #include "util/Error.h"
+#include "util/Format.h"
 #include "util/Log.h"
 
 #include <cmath>
@@ -27,6 +30,30 @@ std::string resolve(
     throw LoadError(file, std::string("'") + key + "' names a missing file: " + p.string());
   return p.string();
 }
+
+/// `support: {link: NAME, spot: [x, y]}`, both optional.
+void readSupport(const std::string& file, const YAML::Node& support, SceneDescription& scene)
+{
+  if (!support.IsMap())
+    throw LoadError(file, "'support' must be a map {link: NAME, spot: [x, y]}");
+  for (const auto& kv : support)
+  {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "link")
+      scene.supportLink = kv.second.as<std::string>();
+    else if (key == "spot")
+    {
+      if (!kv.second.IsSequence() || kv.second.size() != 2)
+        throw LoadError(file, "'support.spot' must be [x, y] (world, m)");
+      const Eigen::Vector2d spot(kv.second[0].as<double>(), kv.second[1].as<double>());
+      if (!spot.allFinite())
+        throw LoadError(file, "'support.spot' is not finite");
+      scene.supportSpot = spot;
+    }
+    else
+      log::warn(file + ": unknown key 'support." + key + "' ignored");
+  }
+}
 } // namespace
 
 SceneDescription loadSceneFile(const std::string& file)
@@ -34,10 +61,13 @@ SceneDescription loadSceneFile(const std::string& file)
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     throw LoadError(file, "no such file");
+  // Size, nesting depth and alias expansion are bounded before yaml-cpp builds the document.
+  const InputLimits limits;
+  const std::string text = readCheckedYamlFile(file, limits);
   YAML::Node root;
   try
   {
-    root = YAML::LoadFile(file);
+    root = YAML::Load(text);
   }
   catch (const YAML::Exception& e)
   {
@@ -66,6 +96,10 @@ SceneDescription loadSceneFile(const std::string& file)
     {
       if (!env.IsSequence())
         throw LoadError(file, "'environment' must be a list of URDF files");
+      if (env.size() > limits.maxListItems)
+        throw LoadError(file,
+          "'environment' has " + std::to_string(env.size()) + " entries, more than the limit of " +
+            std::to_string(limits.maxListItems) + " (InputLimits::maxListItems)");
       for (const auto& e : env)
         scene.environmentFiles.push_back(resolve(file, dir, e.as<std::string>(), "environment"));
     }
@@ -73,6 +107,11 @@ SceneDescription loadSceneFile(const std::string& file)
     {
       if (!post.IsMap())
         throw LoadError(file, "'initial_posture' must map joint names to angles");
+      if (post.size() > limits.maxListItems)
+        throw LoadError(file,
+          "'initial_posture' has " + std::to_string(post.size()) +
+            " entries, more than the limit of " + std::to_string(limits.maxListItems) +
+            " (InputLimits::maxListItems)");
       for (const auto& kv : post)
       {
         const double v = kv.second.as<double>();
@@ -82,11 +121,13 @@ SceneDescription loadSceneFile(const std::string& file)
         scene.initialPosture[kv.first.as<std::string>()] = v;
       }
     }
+    if (const YAML::Node support = root["support"]; support && !support.IsNull())
+      readSupport(file, support, scene);
     for (const auto& kv : root)
     {
       const std::string key = kv.first.as<std::string>();
       if (key != "graspbox_scene" && key != "robot" && key != "hand" && key != "object" &&
-        key != "environment" && key != "initial_posture")
+        key != "environment" && key != "initial_posture" && key != "support")
         log::warn(file + ": unknown key '" + key + "' ignored");
     }
   }
@@ -95,6 +136,79 @@ SceneDescription loadSceneFile(const std::string& file)
     throw LoadError(file, std::string("wrong value type: ") + e.what());
   }
   return scene;
+}
+
+// ----------------------------------------------------------------------------------------- write
+
+namespace
+{
+/// `value` (absolute, or relative to the working folder) as seen from the folder `dir`.
+std::string relativeTo(const fs::path& dir, const std::string& value)
+{
+  const fs::path target = fs::absolute(fs::path(value)).lexically_normal();
+  const fs::path rel = target.lexically_relative(dir);
+  return rel.empty() ? target.string() : rel.string();
+}
+
+void writeSupport(YAML::Emitter& out, const SceneDescription& scene)
+{
+  if (scene.supportLink.empty() && !scene.supportSpot)
+    return;
+  out << YAML::Key << "support" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  if (!scene.supportLink.empty())
+    out << YAML::Key << "link" << YAML::Value << scene.supportLink;
+  if (scene.supportSpot)
+  {
+    if (!scene.supportSpot->allFinite())
+      throw InvalidArgument("saveSceneFile: support.spot is not finite");
+    out << YAML::Key << "spot" << YAML::Value << YAML::Flow << YAML::BeginSeq
+        << formatExact(scene.supportSpot->x()) << formatExact(scene.supportSpot->y())
+        << YAML::EndSeq;
+  }
+  out << YAML::EndMap;
+}
+} // namespace
+
+void saveSceneFile(const SceneDescription& scene, const std::string& file)
+{
+  if (scene.robotFile.empty())
+    throw InvalidArgument("saveSceneFile: the scene has no robot file");
+  const fs::path dir = fs::absolute(fs::path(file)).lexically_normal().parent_path();
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "graspbox_scene" << YAML::Value << 1;
+  out << YAML::Key << "robot" << YAML::Value << relativeTo(dir, scene.robotFile);
+  if (!scene.handFile.empty())
+    out << YAML::Key << "hand" << YAML::Value << relativeTo(dir, scene.handFile);
+  if (!scene.environmentFiles.empty())
+  {
+    out << YAML::Key << "environment" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& e : scene.environmentFiles)
+      out << relativeTo(dir, e);
+    out << YAML::EndSeq;
+  }
+  if (!scene.objectFile.empty())
+    out << YAML::Key << "object" << YAML::Value << relativeTo(dir, scene.objectFile);
+  if (!scene.initialPosture.empty())
+  {
+    out << YAML::Key << "initial_posture" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const auto& [joint, angle] : scene.initialPosture)
+    {
+      if (!std::isfinite(angle))
+        throw InvalidArgument(
+          "saveSceneFile: initial_posture: joint '" + joint + "' is not finite");
+      out << YAML::Key << joint << YAML::Value << formatExact(angle);
+    }
+    out << YAML::EndMap;
+  }
+  writeSupport(out, scene);
+  out << YAML::EndMap;
+  if (!out.good())
+    throw InvalidArgument(std::string("saveSceneFile: ") + out.GetLastError());
+  writeFileAtomically(file,
+    std::string("# Graspbox scene (docs/builtin-model.md, \"Scene files\"); paths relative to this "
+                "file.\n") +
+      out.c_str() + "\n");
 }
 
 } // namespace graspbox

@@ -7,7 +7,10 @@
 //   environment: [table.urdf]                         # URDFs in world coordinates, optional
 //   object: ../objects/vase.object.yaml               # optional
 //   initial_posture: {joint: angle_rad}               # optional; joints not named are 0
+#include <Eigen/Core>
+
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,10 +25,25 @@ struct SceneDescription
   std::vector<std::string> environmentFiles; ///< absolute
   std::string objectFile;                    ///< "" when none
   std::map<std::string, double> initialPosture;
+  /// `support: {link: NAME, spot: [x, y]}`: where an object without a pose is put at rest (the
+  /// environment link whose top face holds it, and the world x-y of its centre of mass). Both
+  /// optional: "" is the environment's topmost horizontal surface, no spot its reachable half's
+  /// centre (planner/ObjectPlacement.h).
+  std::string supportLink;
+  std::optional<Eigen::Vector2d> supportSpot;
 };
 
 /// Reads a scene file. Throws LoadError(file, fault) for a missing file, malformed YAML, a wrong
 /// version, a missing `robot`, or a referenced file that does not exist.
 SceneDescription loadSceneFile(const std::string& file);
+
+/// Writes `scene` in the format loadSceneFile reads, so that loading the result gives the same
+/// files, posture and support (and sourceFile = `file`). Paths are written relative to the folder of `file`
+/// (a relative path in `scene` is taken relative to the working folder first); the optional keys
+/// are left out when empty; numbers are written as the shortest decimal that reads back exactly.
+/// Atomic (util/AtomicFile.h): a failure, a kill or a full disk leaves either the old `file` or the
+/// new one, complete. Throws InvalidArgument for an empty robotFile or a non-finite number, and
+/// Error ("FILE: cannot write: REASON (the old file is kept)") when the file cannot be written.
+void saveSceneFile(const SceneDescription& scene, const std::string& file);
 
 } // namespace graspbox

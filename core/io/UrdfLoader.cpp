@@ -4,7 +4,9 @@
 #include "io/UrdfLoader.h"
 
 #include "io/MeshLoader.h"
+#include "io/MeshPrescan.h"
 #include "io/PackagePath.h"
+#include "io/XmlBounds.h"
 #include "util/Error.h"
 #include "util/Log.h"
 
@@ -165,7 +167,62 @@ public:
     : file_(std::move(file))
     , baseDir_(std::move(baseDir))
     , searchPath_(packageSearchPath(options.packagePaths, options.useRosPackagePath))
+    , limits_(options.limits)
   {
+  }
+
+  // Pre-scans every mesh the links name, each distinct (file, scale) once, and refuses the robot
+  // when their triangles together exceed limits.maxRobotTriangles, before any mesh is loaded.
+  // Meshes that cannot be resolved or read are left to geometry(), which reports them in order.
+  void checkMeshBudget(const urdf::ModelInterface& model)
+  {
+    std::set<std::pair<std::string, std::array<double, 3>>> seen;
+    std::map<std::string, std::uint64_t> triangles;
+    std::uint64_t total = 0;
+    auto count = [&](const urdf::GeometrySharedPtr& g)
+    {
+      if (!g || g->type != urdf::Geometry::MESH)
+        return;
+      const auto& m = static_cast<const urdf::Mesh&>(*g);
+      std::string path;
+      try
+      {
+        path = resolveResourcePath(m.filename, baseDir_, searchPath_);
+      }
+      catch (const InvalidArgument&)
+      {
+        return;
+      }
+      if (!seen.insert({ path, { m.scale.x, m.scale.y, m.scale.z } }).second)
+        return;
+      if (!triangles.count(path))
+      {
+        try
+        {
+          triangles[path] = prescanMesh(path, limits_).triangles;
+        }
+        catch (const LoadError&)
+        {
+          triangles[path] = 0; // reported by geometry() with the link's name
+        }
+      }
+      total += triangles[path];
+      if (total > limits_.maxRobotTriangles)
+        throw LoadError(file_,
+          "more than " + std::to_string(limits_.maxRobotTriangles) +
+            " triangles in all its meshes (InputLimits::maxRobotTriangles)");
+    };
+    for (const auto& [name, link] : model.links_)
+    {
+      if (!link)
+        continue;
+      for (const urdf::VisualSharedPtr& v : link->visual_array)
+        if (v)
+          count(v->geometry);
+      for (const urdf::CollisionSharedPtr& c : link->collision_array)
+        if (c)
+          count(c->geometry);
+    }
   }
 
   Geometry geometry(const urdf::GeometrySharedPtr& g, const urdf::Pose& origin,
@@ -242,7 +299,9 @@ public:
     {
       try
       {
-        raw = std::make_shared<const Mesh>(loadMesh(path));
+        MeshLoadOptions mo;
+        mo.limits = limits_;
+        raw = std::make_shared<const Mesh>(loadMesh(path, mo));
       }
       catch (const LoadError& e)
       {
@@ -296,6 +355,7 @@ private:
   std::string file_;
   std::string baseDir_;
   std::vector<std::string> searchPath_;
+  InputLimits limits_;
   std::map<std::string, std::shared_ptr<const Mesh>> raw_;
   std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<const Mesh>> scaled_;
 };
@@ -330,12 +390,22 @@ urdf::ModelInterfaceSharedPtr parseWithUrdfdom(const std::string& xml, const std
   return model;
 }
 
-} // namespace
-
-RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
-  const std::string& baseDir, const UrdfLoadOptions& options)
+// Links and joints in document order (urdfdom keeps them in maps sorted by name).
+struct DocumentOrder
 {
-  // 1. XML syntax, with the line number urdfdom would not give.
+  std::vector<std::string> links, joints;
+};
+
+// The checks before urdfdom: limits on the text (size, depth, elements) before any recursive XML
+// parser sees it, the XML syntax with the line number urdfdom would not give, NaN and inf anywhere
+// (urdfdom would only say it cannot parse the number); returns the document order.
+DocumentOrder checkXml(const std::string& xml, const std::string& file, const InputLimits& limits)
+{
+  if (xml.size() > limits.maxUrdfBytes)
+    throw LoadError(file,
+      "the URDF is " + std::to_string(xml.size()) + " bytes, more than the limit of " +
+        std::to_string(limits.maxUrdfBytes) + " bytes (InputLimits::maxUrdfBytes)");
+  checkXmlText(xml, file, limits);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error())
@@ -347,28 +417,26 @@ RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
   if (std::string(robot->Value()) != "robot")
     throw LoadError(file,
       "malformed URDF: root element is <" + std::string(robot->Value()) + ">, expected <robot>");
-  // 2. NaN and inf anywhere (urdfdom would only say it cannot parse the number).
   checkFinite(robot, file);
-  // 3. Document order of links and joints (urdfdom keeps them in maps sorted by name).
-  std::vector<std::string> linkOrder, jointOrder;
+  DocumentOrder order;
   for (const TiXmlElement* e = robot->FirstChildElement("link"); e;
        e = e->NextSiblingElement("link"))
     if (e->Attribute("name"))
-      linkOrder.push_back(*e->Attribute(std::string("name")));
+      order.links.push_back(*e->Attribute(std::string("name")));
   for (const TiXmlElement* e = robot->FirstChildElement("joint"); e;
        e = e->NextSiblingElement("joint"))
     if (e->Attribute("name"))
-      jointOrder.push_back(*e->Attribute(std::string("name")));
+      order.joints.push_back(*e->Attribute(std::string("name")));
+  return order;
+}
 
-  // 4. URDF semantics.
-  const urdf::ModelInterfaceSharedPtr model = parseWithUrdfdom(xml, file);
-
-  Builder builder(file, baseDir, options);
+std::vector<Link> readLinks(const urdf::ModelInterface& model, const DocumentOrder& order,
+  Builder& builder, std::map<std::string, int>& linkIndex)
+{
   std::vector<Link> links;
-  std::map<std::string, int> linkIndex;
-  for (const std::string& name : linkOrder)
+  for (const std::string& name : order.links)
   {
-    urdf::LinkConstSharedPtr ul = model->getLink(name);
+    urdf::LinkConstSharedPtr ul = model.getLink(name);
     if (!ul || linkIndex.count(name))
       continue;
     Link link;
@@ -392,12 +460,17 @@ RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
     linkIndex[name] = static_cast<int>(links.size());
     links.push_back(std::move(link));
   }
+  return links;
+}
 
+std::vector<Joint> readJoints(const urdf::ModelInterface& model, const DocumentOrder& order,
+  const std::map<std::string, int>& linkIndex, const std::string& file)
+{
   std::vector<Joint> joints;
   std::map<std::string, int> jointIndex;
-  for (const std::string& name : jointOrder)
+  for (const std::string& name : order.joints)
   {
-    urdf::JointConstSharedPtr uj = model->getJoint(name);
+    urdf::JointConstSharedPtr uj = model.getJoint(name);
     if (!uj || jointIndex.count(name))
       continue;
     jointIndex[name] = static_cast<int>(joints.size());
@@ -405,7 +478,7 @@ RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
   }
   for (const auto& [name, index] : jointIndex)
   {
-    urdf::JointConstSharedPtr uj = model->getJoint(name);
+    urdf::JointConstSharedPtr uj = model.getJoint(name);
     Joint& j = joints[index];
     const std::string where = "joint '" + name + "': ";
     j.name = name;
@@ -472,7 +545,21 @@ RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
       j.mimicOffset = uj->mimic->offset;
     }
   }
+  return joints;
+}
 
+} // namespace
+
+RobotModel loadUrdfFromString(const std::string& xml, const std::string& file,
+  const std::string& baseDir, const UrdfLoadOptions& options)
+{
+  const DocumentOrder order = checkXml(xml, file, options.limits);
+  const urdf::ModelInterfaceSharedPtr model = parseWithUrdfdom(xml, file);
+  Builder builder(file, baseDir, options);
+  builder.checkMeshBudget(*model);
+  std::map<std::string, int> linkIndex;
+  std::vector<Link> links = readLinks(*model, order, builder, linkIndex);
+  std::vector<Joint> joints = readJoints(*model, order, linkIndex, file);
   try
   {
     return RobotModel(model->getName(), std::move(links), std::move(joints));
@@ -490,13 +577,10 @@ RobotModel loadUrdf(const std::string& file, const UrdfLoadOptions& options)
     throw LoadError(file, "no such file");
   if (!fs::is_regular_file(file, ec))
     throw LoadError(file, "not a regular file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw LoadError(file, "cannot be opened for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text =
+    readBoundedFile(file, options.limits.maxUrdfBytes, "URDF", "maxUrdfBytes");
   const fs::path base = fs::absolute(fs::path(file), ec).parent_path();
-  return loadUrdfFromString(text.str(), file, base.string(), options);
+  return loadUrdfFromString(text, file, base.string(), options);
 }
 
 } // namespace graspbox

@@ -1,5 +1,6 @@
 #pragma once
 // Robots (and one-link objects) from URDF files.
+#include "io/InputLimits.h"
 #include "model/RobotModel.h"
 
 #include <string>
@@ -14,6 +15,9 @@ struct UrdfLoadOptions
   std::vector<std::string> packagePaths;
   /// Also search the colon-separated folders of $ROS_PACKAGE_PATH.
   bool useRosPackagePath = true;
+  /// File size, XML depth and element count of the URDF, the triangles of all its meshes together
+  /// (maxRobotTriangles) and every limit of each mesh (io/MeshLoader.h).
+  InputLimits limits;
 };
 
 /// Reads a URDF into a RobotModel: links with their visual and collision geometry (box, cylinder,
@@ -25,7 +29,12 @@ struct UrdfLoadOptions
 /// Throws LoadError (what() = "FILE: FAULT", one line, FILE the URDF) when the file is missing,
 /// the XML is malformed ("malformed URDF: line N: ..."), a number is NaN or infinite, a joint is
 /// floating or planar ("unsupported joint type"), an axis is zero, a mesh is missing or unreadable
-/// (naming the mesh), or the tree is invalid (RobotModel's checks).
+/// (naming the mesh), or the tree is invalid (RobotModel's checks: a joint cycle, a link that is
+/// its own parent or the child of two joints, ...). Before any XML parser runs, the text is checked
+/// against options.limits (size, XML nesting depth, element count; "FILE: XML elements nested
+/// deeper than 100 levels (InputLimits::maxXmlDepth)"); before any mesh is loaded, every mesh is
+/// pre-scanned and their triangles summed ("... more than N triangles in all its meshes
+/// (InputLimits::maxRobotTriangles)").
 RobotModel loadUrdf(const std::string& file, const UrdfLoadOptions& options = {});
 
 /// loadUrdf for a URDF already in memory: `sourceName` is the FILE of the errors, relative mesh

@@ -10,6 +10,13 @@
 
 namespace graspbox
 {
+// planner/PoseJson.cpp
+nlohmann::json vectorJson(const Eigen::Vector3d& v);
+nlohmann::json poseJson(const Eigen::Isometry3d& T);
+} // namespace graspbox
+
+namespace graspbox
+{
 
 namespace
 {
@@ -18,17 +25,12 @@ using nlohmann::json;
 
 json vec(const Eigen::Vector3d& v)
 {
-  return json::array({ v.x(), v.y(), v.z() });
+  return vectorJson(v);
 }
 
 json pose(const Eigen::Isometry3d& T)
 {
-  const Eigen::Quaterniond qt(T.linear());
-  json rows = json::array();
-  for (int r = 0; r < 3; ++r)
-    rows.push_back(json::array({ T.linear()(r, 0), T.linear()(r, 1), T.linear()(r, 2) }));
-  return { { "position", vec(T.translation()) }, { "rotation", rows },
-    { "quaternion_wxyz", json::array({ qt.w(), qt.x(), qt.y(), qt.z() }) } };
+  return poseJson(T);
 }
 
 json joints(const RobotModel& robot, const Eigen::VectorXd& q)
@@ -129,6 +131,8 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
       { "touching_faces", touching } });
   }
   j["center_of_mass"] = vec(s.centerOfMass);
+  if (ws.object)
+    j["object_pose"] = pose(ws.object->pose);
   j["rho"] = s.rho;
   j["palm_candidates"] = json::array();
   for (const PalmCandidate& c : s.palmCandidates)

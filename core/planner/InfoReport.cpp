@@ -2,10 +2,20 @@
 
 #include "collision/CollisionWorld.h"
 #include "geometry/Mesh.h"
+#include "model/Kinematics.h"
+#include "planner/ObjectPlacement.h"
+#include "util/Error.h"
 
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+namespace graspbox
+{
+// planner/PoseJson.cpp
+nlohmann::json vectorJson(const Eigen::Vector3d& v);
+nlohmann::json poseJson(const Eigen::Isometry3d& T);
+} // namespace graspbox
 
 namespace graspbox
 {
@@ -30,6 +40,39 @@ const char* jointTypeName(JointType t)
 nlohmann::json vec(const Eigen::Vector3d& v)
 {
   return nlohmann::json::array({ v.x(), v.y(), v.z() });
+}
+} // namespace
+
+namespace
+{
+/// The object's stable rests on the support, as world poses on the same spot. The workspace's
+/// placement when it made one; else computed for the environment's support, when there is one
+/// the object fits on (an object given a pose lists its rests too, for `--object-rest N`).
+void addRests(const Workspace& ws, ObjectInfo& oi)
+{
+  oi.placed = ws.placement.has_value();
+  std::optional<ObjectPlacement> p = ws.placement;
+  if (!p && !ws.environment.empty())
+  {
+    try
+    {
+      p = placeOnSupport(*ws.object, ws.environment,
+        linkPose(*ws.robot, ws.robot->neutral(), ws.robot->rootLink()).translation());
+    }
+    catch (const Error&)
+    {
+      return; // no support, no stable rest, or it does not fit: nothing to list
+    }
+  }
+  if (!p)
+    return;
+  oi.support = p->support.link;
+  oi.rest = ws.placement ? p->restIndex : -1;
+  for (const RestPose& rest : p->rests)
+  {
+    oi.restPoses.push_back(restingPose(rest, p->centerOfMass, p->support.z, p->spot));
+    oi.restHeights.push_back(rest.comHeight);
+  }
 }
 } // namespace
 
@@ -81,6 +124,8 @@ InfoReport makeInfoReport(const Workspace& ws)
     const Eigen::AlignedBox3d b = world.bounds();
     oi.boundsMin = b.min();
     oi.boundsMax = b.max();
+    oi.pose = o.pose;
+    addRests(ws, oi);
     r.object = oi;
   }
   const auto world = makeCollisionWorld(ws);
@@ -118,7 +163,20 @@ std::string toJson(const InfoReport& r)
     j["object"] = { { "name", o.name }, { "triangles", o.triangles }, { "area", o.area },
       { "volume", o.volume }, { "mass", o.mass }, { "closed", o.closed },
       { "center_of_mass", vec(o.centerOfMass) },
-      { "bounds", { { "min", vec(o.boundsMin) }, { "max", vec(o.boundsMax) } } } };
+      { "bounds", { { "min", vec(o.boundsMin) }, { "max", vec(o.boundsMax) } } },
+      { "pose", poseJson(o.pose) }, { "placed_on_support", o.placed } };
+    if (!o.support.empty())
+    {
+      j["object"]["support"] = o.support;
+      j["object"]["rest"] = o.rest;
+      j["object"]["rest_poses"] = nlohmann::json::array();
+      for (std::size_t i = 0; i < o.restPoses.size(); ++i)
+      {
+        nlohmann::json rp = poseJson(o.restPoses[i]);
+        rp["com_height"] = o.restHeights[i];
+        j["object"]["rest_poses"].push_back(rp);
+      }
+    }
   }
   j["initial_posture_collision_free"] = r.initialPostureCollisionFree;
   j["collisions"] = nlohmann::json::array();

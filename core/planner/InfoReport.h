@@ -31,6 +31,14 @@ struct ObjectInfo
   Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero(); ///< world frame
   Eigen::Vector3d boundsMin = Eigen::Vector3d::Zero(),
                   boundsMax = Eigen::Vector3d::Zero(); ///< world
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity(); ///< the object frame in the world
+  bool placed = false; ///< put at rest on the support by the workspace (no pose given)
+  std::string support; ///< the support link, when the workspace rested the object on one
+  /// The object's stable rests on the support (each as the object's world pose resting so on the
+  /// same spot), lowest centre of mass first, and the index of the one chosen (-1: none).
+  std::vector<Eigen::Isometry3d> restPoses;
+  std::vector<double> restHeights; ///< centre of mass above the support, m
+  int rest = -1;
 };
 
 struct InfoReport

@@ -1,6 +1,7 @@
 #include "planner/ObjectPlacement.h"
 
 #include "geometry/ConvexHull.h"
+#include "planner/Workspace.h"
 #include "util/Error.h"
 #include "util/Format.h"
 

@@ -4,7 +4,6 @@
 // (geometry/RestingPose.h), its centre of mass above a spot on that surface.
 #include "geometry/ObjectModel.h"
 #include "geometry/RestingPose.h"
-#include "planner/Workspace.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -15,6 +14,8 @@
 
 namespace graspbox
 {
+
+struct EnvironmentModel; // planner/Workspace.h
 
 /// An upward-facing horizontal face of the environment's collision geometry.
 struct SupportSurface

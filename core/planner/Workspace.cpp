@@ -9,9 +9,11 @@
 #include "model/Kinematics.h"
 #include "search/GraspSearch.h"
 #include "util/Error.h"
+#include "util/Format.h"
 #include "util/Paths.h"
 #include "util/Random.h"
 
+#include <limits>
 #include <mutex>
 #include <optional>
 
@@ -37,6 +39,70 @@ std::string defaultSceneFile()
 {
   return resourcePath("scenes/default.scene.yaml");
 }
+
+namespace
+{
+
+/// A given pose must not sink the object into the support surface (by more than 1 mm): the
+/// object crossing the surface's plane above its extent has no vertex below it there.
+void requireAboveSupport(const Workspace& ws, const SceneDescription* scene)
+{
+  const std::optional<SupportSurface> support =
+    findSupportSurface(ws.environment, scene ? scene->supportLink : std::string());
+  if (!support)
+    return;
+  double depth = 0.0, top = -std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : ws.object->mesh.vertices)
+  {
+    const Eigen::Vector3d w = ws.object->pose * v;
+    top = std::max(top, w.z());
+    if (support->extent.contains(w.head<2>()) && w.z() < support->z)
+      depth = std::max(depth, support->z - w.z());
+  }
+  // An object wholly below the surface (under the table) does not cross it.
+  if (depth > 1e-3 && top > support->z)
+    throw LoadError(ws.objectFile,
+      "the object's pose puts it " + formatNumber(depth, 3) + " m into the support surface of " +
+        support->link + " (z = " + formatNumber(support->z, 4) + " m)");
+}
+
+/// The object's pose: the caller's, else the file's, else at rest on the environment's support
+/// (planner/ObjectPlacement.h), as the scene's `support` key says; objectRest asks for a rest
+/// even when the file gives a pose. An object with no environment to rest on keeps its file pose.
+void placeObject(Workspace& ws, const WorkspaceRequest& request, const SceneDescription* scene)
+{
+  ObjectModel& object = *ws.object;
+  if (request.objectPose)
+  {
+    object.pose = *request.objectPose;
+    object.poseGiven = true;
+  }
+  if (request.objectPose || (object.poseGiven && !request.objectRest) || ws.environment.empty())
+  {
+    requireAboveSupport(ws, scene);
+    return;
+  }
+  ObjectPlacementRequest placement;
+  if (scene)
+  {
+    placement.supportLink = scene->supportLink;
+    placement.spot = scene->supportSpot;
+  }
+  placement.rest = request.objectRest.value_or(-1);
+  const Eigen::Vector3d base =
+    linkPose(*ws.robot, ws.robot->neutral(), ws.robot->rootLink()).translation();
+  try
+  {
+    ws.placement = placeOnSupport(object, ws.environment, base, placement);
+  }
+  catch (const Error& e)
+  {
+    throw LoadError(ws.objectFile, e.what());
+  }
+  object.pose = ws.placement->pose;
+}
+
+} // namespace
 
 Workspace loadWorkspace(const WorkspaceRequest& request)
 {
@@ -90,6 +156,7 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
     objectOptions.unitScale = request.unitScale;
     objectOptions.packagePaths = request.packagePaths;
     ws.object = loadObject(ws.objectFile, objectOptions);
+    placeObject(ws, request, haveScene ? &scene : nullptr);
   }
 
   Eigen::VectorXd q = ws.robot->neutral();

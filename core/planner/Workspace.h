@@ -6,6 +6,7 @@
 #include "geometry/ObjectModel.h"
 #include "hand/HandDescription.h"
 #include "model/RobotModel.h"
+#include "planner/ObjectPlacement.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -40,6 +41,9 @@ struct Workspace
   std::shared_ptr<const HandDescription> hand; ///< may be null
   std::vector<EnvironmentModel> environment;
   std::optional<ObjectModel> object;
+  /// How the object was put on its support when it came without a pose (or a rest was asked for):
+  /// the support surface, the stable rests and the one chosen. nullopt when the pose was given.
+  std::optional<ObjectPlacement> placement;
   Eigen::VectorXd initialPosture; ///< within limits, mimic joints derived
   /// Shared by copies; makeCollisionWorld keeps the robot's and the environment's collision
   /// geometry and the self-collision filter here (rebuilt when robot or environment change).
@@ -60,6 +64,11 @@ struct WorkspaceRequest
   bool noEnvironment = false;
   std::optional<double> mass;      ///< overrides the object's mass (kg)
   std::optional<double> unitScale; ///< object mesh units -> metres
+  /// The object frame in the world (overrides the file's pose and the placement).
+  std::optional<Eigen::Isometry3d> objectPose;
+  /// Rest the object on its support in its N-th stable rest (ObjectPlacement::rests), even when
+  /// the file gives a pose.
+  std::optional<int> objectRest;
   std::vector<std::string> packagePaths;
 };
 

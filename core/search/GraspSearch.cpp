@@ -385,6 +385,11 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   params.centerOfMass = res.centerOfMass;
   params.rho = res.rho;
   const Wrench wHold = holdingWrench(params);
+  // The final test stops at its first failing stage (the hold LP before force closure): same
+  // verdicts, and a rejected sample's epsilon is not needed. The benchmark baseline
+  // (finalTestEveryCandidate) evaluates everything on every candidate.
+  ClosureParameters finalParams = params;
+  finalParams.stopAtFirstFailure = !request.finalTestEveryCandidate;
 
   res.status = SearchStatus::BudgetExhausted;
   bool stop = false;
@@ -614,15 +619,15 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       }
       emit(SearchStage::Ellipsoid, ell.ok, ell.ok ? "n - f >= δ_f" : ell.reason, sample, ci, -1,
         dpp, &q, &contacts, ell.value);
-      if (!ell.ok && !request.finalTestEveryCandidate)
-      {
+      if (!ell.ok)
         ++res.rejections.ellipsoid;
+      if (!ell.ok && request.prefilter == SearchRequest::Prefilter::Ellipsoid &&
+        !request.finalTestEveryCandidate)
         continue;
-      }
       ClosureReport closure;
       {
         StageTimer timer{ res.timing.finalMs };
-        closure = evaluateClosure(contacts, params);
+        closure = evaluateClosure(contacts, finalParams);
       }
       const bool ok = closure.forceClosure && closure.holds;
       emit(SearchStage::FinalTest, ok, closure.reason, sample, ci, -1, dpp, &q, &contacts,

@@ -55,7 +55,7 @@ struct Rejections
   int ik = 0;        ///< palm samples whose arm IK failed
   int finger = 0;    ///< samples where a finger found no contact (IK or closing)
   int collision = 0; ///< samples where the robot hit itself, the table or the object
-  int ellipsoid = 0; ///< samples rejected by n - f < δ_f
+  int ellipsoid = 0; ///< samples with n - f < δ_f (they stop there only with Prefilter::Ellipsoid)
   int qhull = 0;     ///< samples rejected by the final test
 };
 
@@ -101,7 +101,18 @@ struct SearchRequest
   /// sample, the palm is moved along the approach d_r until it is within contactTolerance of the
   /// object (arm IK again), and that contact joins the fingertips'.
   bool palmContact = true;
-  bool finalTestEveryCandidate = false; ///< skip the ellipsoid pre-filter (benchmark baseline)
+  /// Which cheap test may reject a sample before the final test (docs/search.md). None: only
+  /// exact tests reject, cheapest first (the hold LP, then force closure and epsilon); the
+  /// ellipsoid test (eq. 3) is still computed and reported. Ellipsoid: the paper's pipeline,
+  /// n - f < δ_f rejects, which also loses grasps the final test accepts.
+  enum class Prefilter
+  {
+    None,
+    Ellipsoid
+  } prefilter = Prefilter::None;
+  /// Benchmark baseline: no pre-filter whatever `prefilter` says, and the whole final test
+  /// (force closure, epsilon and holds) on every candidate, none skipped after a failure.
+  bool finalTestEveryCandidate = false;
   ClosureParameters closure; ///< mu, k, f_max, alpha, δ_f (mass, c and rho are set from the object)
   SearchTrace* trace = nullptr; ///< when set, every step is appended
   /// Polled before every palm sample; returning true ends the search (status Timeout).

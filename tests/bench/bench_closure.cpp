@@ -1,8 +1,11 @@
-// Closure tests for 4 contacts, k = 8 (the paper's final-test size): the union hull + epsilon,
-// the fast LP hold test, the ellipsoid test (eq. 3) and the paper's combination hull (6,561
-// points). Run: graspbox_bench_closure  (numbers recorded in docs/closure.md)
+// Closure tests for 4 contacts, k = 8 (the paper's final-test size): force closure + epsilon by
+// the qhull union hull (the reference) and by the expanding-polytope search (the default), the
+// fast LP hold test, the ellipsoid test (eq. 3), the whole default evaluation next to the whole
+// evaluation on the union hull, and the paper's combination hull (6,561 points).
+// Run: graspbox_bench_closure  (numbers recorded in docs/closure.md and docs/PERFORMANCE.md)
 #include "closure/ClosureTest.h"
 #include "closure/EllipsoidTest.h"
+#include "closure/ExpandingPolytope.h"
 #include "closure/HoldTest.h"
 #include "closure/WrenchHull.h"
 
@@ -53,6 +56,24 @@ static void BM_UnionHullEpsilon(benchmark::State& state)
 }
 BENCHMARK(BM_UnionHullEpsilon)->Unit(benchmark::kMillisecond);
 
+static void BM_ExpandingPolytopeEpsilon(benchmark::State& state)
+{
+  Setup s;
+  int facets = 0, points = 0, created = 0;
+  for (auto _ : state)
+  {
+    const ExpandingPolytopeResult r = expandingPolytopeTest(s.W);
+    facets = r.facets;
+    points = r.points;
+    created = r.createdFacets;
+    benchmark::DoNotOptimize(r.epsilon);
+  }
+  state.counters["facets"] = facets;
+  state.counters["points"] = points;
+  state.counters["created"] = created;
+}
+BENCHMARK(BM_ExpandingPolytopeEpsilon)->Unit(benchmark::kMicrosecond);
+
 static void BM_FastHoldTest(benchmark::State& state)
 {
   Setup s;
@@ -81,7 +102,16 @@ static void BM_EvaluateClosureFast(benchmark::State& state)
   for (auto _ : state)
     benchmark::DoNotOptimize(evaluateClosure(s.contacts, s.params).closed);
 }
-BENCHMARK(BM_EvaluateClosureFast)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_EvaluateClosureFast)->Unit(benchmark::kMicrosecond);
+
+static void BM_EvaluateClosureHull(benchmark::State& state)
+{
+  Setup s;
+  s.params.forceClosureTest = ClosureParameters::ForceClosureTest::UnionHull;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(evaluateClosure(s.contacts, s.params).closed);
+}
+BENCHMARK(BM_EvaluateClosureHull)->Unit(benchmark::kMillisecond);
 
 static void BM_CombinationHull(benchmark::State& state)
 {

@@ -1,7 +1,9 @@
 // Benchmark of the grasp search (Algorithm 1; docs/PERFORMANCE.md, "Grasp search"): the paper's
 // three objects (vase, cellular phone, shaver) on the built-in scene, N seeds each, one confirmed
-// grasp per plan (count 1), with the ellipsoid pre-filter (the paper's pipeline) and without it
-// (SearchRequest::finalTestEveryCandidate: the final test on every candidate that reaches it).
+// grasp per plan (count 1), in three pipelines: the default (only exact tests reject, cheapest
+// first), the paper's (the ellipsoid pre-filter of eq. 3 rejects first; SearchRequest::prefilter)
+// and the baseline (SearchRequest::finalTestEveryCandidate: the whole final test on every
+// candidate that reaches it).
 // The workspace's cache (planner/Workspace.h) keeps the robot's and the object's collision geometry
 // and the OCPs between plans; the "cold" row plans without it (the first plan after loading), on at
 // most 10 seeds. Prints, per object and mode: success rate, median and p95 of the whole plan and
@@ -36,14 +38,23 @@ struct Figures
     finalCalls;
 };
 
-Figures run(const Workspace& ws, int seeds, bool everyCandidate, bool trace = false)
+enum class Mode
+{
+  Default,
+  Paper,
+  Every
+};
+
+Figures run(const Workspace& ws, int seeds, Mode mode, bool trace = false)
 {
   Figures f;
   for (int seed = 1; seed <= seeds; ++seed)
   {
     PlanRequest req;
     req.search.seed = static_cast<std::uint64_t>(seed);
-    req.search.finalTestEveryCandidate = everyCandidate;
+    req.search.finalTestEveryCandidate = mode == Mode::Every;
+    if (mode == Mode::Paper)
+      req.search.prefilter = SearchRequest::Prefilter::Ellipsoid;
     req.trace = trace;
     const auto t0 = std::chrono::steady_clock::now();
     const PlanResult r = planGrasp(ws, req);
@@ -107,9 +118,9 @@ int main(int argc, char** argv)
     "built-in scene, %d seeds per object and mode, one confirmed grasp per plan, one thread\n"
     "times in ms: median (p95) of the plan over the seeds that found one, wall = the whole\n"
     "planGrasp call; stage medians; samples = palm samples, final = final-test calls;\n"
-    "cold = no workspace cache (at most 10 seeds), ellipsoid = the paper's pipeline,\n"
-    "qhull-all = the final test on every candidate (no ellipsoid pre-filter),\n"
-    "traced = the paper's pipeline recording every step (PlanRequest::trace)\n\n",
+    "cold = no workspace cache (at most 10 seeds), default = only exact tests reject,\n"
+    "ellipsoid = the paper's pipeline (eq. 3 pre-filter), every = the whole final test on\n"
+    "every candidate, traced = the default recording every step (PlanRequest::trace)\n\n",
     seeds);
   std::printf("%-15s %-9s %7s %8s %8s %8s | %6s %6s %6s %6s %6s %6s %6s | %5s %5s\n", "object",
     "mode", "found", "median", "p95", "wall", "OCP", "palm", "IK", "finger", "coll", "ellip",
@@ -123,17 +134,21 @@ int main(int argc, char** argv)
     // the self-collision filter and the OCPs, as the first plan after loading does.
     Workspace cold = ws;
     cold.cache = nullptr;
-    const Figures first = run(cold, std::min(seeds, 10), false);
-    const Figures with = run(ws, seeds, false);
-    const Figures without = run(ws, seeds, true);
-    const Figures traced = run(ws, seeds, false, true);
+    const Figures first = run(cold, std::min(seeds, 10), Mode::Default);
+    const Figures byDefault = run(ws, seeds, Mode::Default);
+    const Figures paper = run(ws, seeds, Mode::Paper);
+    const Figures every = run(ws, seeds, Mode::Every);
+    const Figures traced = run(ws, seeds, Mode::Default, true);
     print(ws.object->name.c_str(), "cold", first);
-    print(ws.object->name.c_str(), "ellipsoid", with);
-    print(ws.object->name.c_str(), "qhull-all", without);
+    print(ws.object->name.c_str(), "default", byDefault);
+    print(ws.object->name.c_str(), "ellipsoid", paper);
+    print(ws.object->name.c_str(), "every", every);
     print(ws.object->name.c_str(), "traced", traced);
-    const double a = quantile(with.total, 0.5), b = quantile(without.total, 0.5);
-    std::printf("%-15s ratio of medians, with pre-filter / qhull on every candidate: %.2f\n\n",
-      ws.object->name.c_str(), b > 0 ? a / b : 0.0);
+    const double d = quantile(byDefault.total, 0.5), p = quantile(paper.total, 0.5),
+                 e = quantile(every.total, 0.5);
+    std::printf("%-15s ratio of medians to the final test on every candidate: default %.2f, "
+                "ellipsoid pre-filter %.2f\n\n",
+      ws.object->name.c_str(), e > 0 ? d / e : 0.0, e > 0 ? p / e : 0.0);
   }
   return 0;
 }

@@ -173,6 +173,71 @@ TEST(CliInfo, SharedObjectsLoadWithTheirMassesAndClosedSurfaces)
   }
 }
 
+TEST(CliInfo, AnObjectWithoutAPoseRestsOnTheTable)
+{
+  if (shared().empty())
+    GTEST_SKIP() << "no ../shared on this machine";
+  // The built-in table's top is z = 0.75, x 0.30..0.95, y -0.60..0.30 (resources/scenes/table.urdf);
+  // the robot stands at the origin, so the spot is the near half's centre (0.4625, -0.15).
+  const std::string dir = shared() + "/models/objects/ycb/ycb/";
+  for (const char* name : { "mustard_bottle", "tomato_soup_can", "banana", "mug", "cracker_box" })
+  {
+    const CliRun r = run(std::string("info --json --object ") + dir + name + ".urdf");
+    ASSERT_EQ(r.code, 0) << name << r.err;
+    const json o = json::parse(r.out)["object"];
+    EXPECT_TRUE(o["placed_on_support"].get<bool>()) << name;
+    EXPECT_EQ(o["support"], "table/table") << name;
+    EXPECT_NEAR(o["bounds"]["min"][2].get<double>(), 0.75, 1e-9) << name;
+    EXPECT_NEAR(o["center_of_mass"][0].get<double>(), 0.4625, 0.02) << name;
+    EXPECT_NEAR(o["center_of_mass"][1].get<double>(), -0.15, 0.02) << name;
+    ASSERT_FALSE(o["rest_poses"].empty()) << name;
+    // YCB's files stand their objects upright: the default rest keeps the file's orientation.
+    const json& qwxyz = o["pose"]["quaternion_wxyz"];
+    EXPECT_NEAR(std::abs(qwxyz[0].get<double>()), 1.0, 1e-12) << name;
+  }
+  // Another rest turns it over; --object-pose puts it exactly where asked.
+  const CliRun side = run("info --json --object-rest 0 --object " + dir + "cracker_box.urdf");
+  ASSERT_EQ(side.code, 0) << side.err;
+  const json so = json::parse(side.out)["object"];
+  EXPECT_EQ(so["rest"], 0);
+  EXPECT_NEAR(so["bounds"]["min"][2].get<double>(), 0.75, 1e-9);
+  EXPECT_LT(so["bounds"]["max"][2].get<double>(), 0.75 + 0.1); // lying flat: < its 0.21 m height
+  const CliRun at = run("info --json --object-pose 0.5 -0.3 0.9 0 0 1.5707963267948966 --object " +
+    dir + "mustard_bottle.urdf");
+  ASSERT_EQ(at.code, 0) << at.err;
+  const json ao = json::parse(at.out)["object"];
+  EXPECT_FALSE(ao["placed_on_support"].get<bool>());
+  EXPECT_NEAR(ao["pose"]["position"][0].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(ao["pose"]["position"][2].get<double>(), 0.9, 1e-12);
+  EXPECT_NEAR(ao["pose"]["rotation"][1][0].get<double>(), 1.0, 1e-12); // yaw 90 deg: x -> y
+}
+
+TEST(CliInfo, ImpossibleObjectPosesAreOneLineErrors)
+{
+  // The vase's file pose stands it on the table; 5 cm lower it would sink into the table top.
+  const std::string vase = resources() + "/objects/vase.object.yaml";
+  const CliRun sunk = run("info --object-pose 0.45 -0.28 0.70 0 0 0 --object " + vase);
+  EXPECT_NE(sunk.code, 0);
+  expectOneLineError(sunk, vase, "into the support surface");
+  const CliRun rest = run("info --object-rest 999 --object " + vase);
+  EXPECT_NE(rest.code, 0);
+  expectOneLineError(rest, vase, "rest 999 does not exist");
+  EXPECT_NE(run("info --object-pose 1 2 3").code, 0); // six numbers
+}
+
+TEST(CliPlan, ThePlanSaysWhereTheObjectIs)
+{
+  const CliRun r = run("plan --json --samples 5");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  // The default scene's vase: pose {position: [0.45, -0.28, 0.75], rpy: [0, 0, 0]}.
+  ASSERT_TRUE(j.contains("object_pose"));
+  EXPECT_NEAR(j["object_pose"]["position"][0].get<double>(), 0.45, 1e-12);
+  EXPECT_NEAR(j["object_pose"]["position"][1].get<double>(), -0.28, 1e-12);
+  EXPECT_NEAR(j["object_pose"]["position"][2].get<double>(), 0.75, 1e-12);
+  EXPECT_EQ(j["object_pose"]["quaternion_wxyz"][0].get<double>(), 1.0);
+}
+
 TEST(CliInfo, BrokenStlFixturesNeverCrash)
 {
   if (shared().empty())

@@ -187,15 +187,23 @@ class PaperResult : public ::testing::TestWithParam<PaperCase>
 {
 };
 
-TEST_P(PaperResult, FinalPosturePassesBothTestsCollisionFreeOnTheSurface)
+/// The built-in scene with one of the paper's objects (resources/objects) in place of the vase.
+Workspace paperWorkspace(const PaperCase& pc)
 {
-  const PaperCase pc = GetParam();
   setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
   WorkspaceRequest wr;
   wr.objectFile = test::resources() + "/objects/" + pc.object;
-  const Workspace ws = loadWorkspace(wr);
+  return loadWorkspace(wr);
+}
+
+TEST_P(PaperResult, FinalPosturePassesBothTestsCollisionFreeOnTheSurface)
+{
+  const PaperCase pc = GetParam();
+  const Workspace ws = paperWorkspace(pc);
   PlanRequest req = test::testPlanRequest();
   req.search.seed = 1;
+  // The paper's pipeline: the ellipsoid test (eq. 3) gates before the final test.
+  req.search.prefilter = SearchRequest::Prefilter::Ellipsoid;
   const PlanResult r = test::planGraspBounded(ws, req);
   ASSERT_TRUE(r.search.found()) << statusName(r.search.status);
   EXPECT_EQ(r.search.styleId, pc.style);
@@ -255,11 +263,36 @@ INSTANTIATE_TEST_SUITE_P(Paper, PaperResult,
     return name;
   });
 
+TEST_P(PaperResult, TheDefaultPipelineFindsAGraspTheExactTestAccepts)
+{
+  // By default eq. 3 does not gate (docs/search.md): the grasp found must pass the exact final
+  // test, re-checked here by the qhull union hull, the reference method.
+  const PaperCase pc = GetParam();
+  const Workspace ws = paperWorkspace(pc);
+  PlanRequest req = test::testPlanRequest();
+  req.search.seed = 1;
+  const PlanResult r = test::planGraspBounded(ws, req);
+  ASSERT_TRUE(r.search.found()) << statusName(r.search.status);
+  EXPECT_EQ(r.search.styleId, pc.style);
+  const Grasp& g = r.search.grasps.front();
+  EXPECT_TRUE(g.closure.forceClosure && g.closure.holds);
+  ClosureParameters p = req.search.closure;
+  p.mass = ws.object->mass;
+  p.centerOfMass = r.search.centerOfMass;
+  p.rho = r.search.rho;
+  p.forceClosureTest = ClosureParameters::ForceClosureTest::UnionHull;
+  const ClosureReport hull = evaluateClosure(g.contacts, p);
+  EXPECT_TRUE(hull.forceClosure && hull.holds);
+  EXPECT_NEAR(hull.epsilon, g.closure.epsilon, 1e-9 + 1e-6 * hull.epsilon);
+}
+
 TEST(GraspSearch, WithoutThePalmContactTheFingertipsAloneDoNotPassTheEllipsoidTest)
 {
-  // The reason the palm takes part in the enveloping styles (docs/search.md).
+  // The reason the palm takes part in the enveloping styles (docs/search.md), in the paper's
+  // pipeline (eq. 3 gating).
   const Workspace ws = defaultWorkspace();
   PlanRequest req = test::testPlanRequest();
+  req.search.prefilter = SearchRequest::Prefilter::Ellipsoid;
   req.search.palmContact = false;
   req.search.maxSamples = 40;
   const PlanResult r = test::planGraspBounded(ws, req);

@@ -1,0 +1,454 @@
+// Pre-scans of STL, OBJ, PLY and OFF: header counts against the file's size, or a streaming token
+// count where the format has no counts. Nothing is allocated from a count the file gives.
+#include "io/MeshFormatScans.h"
+
+#include "io/InputLimits.h"
+#include "io/StlAsciiCheck.h"
+#include "util/Error.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace graspbox
+{
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+bool isBlank(int c)
+{
+  return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// Whitespace-separated tokens of a file, read in pieces of 1 MiB; a token longer than maxLength is
+// cut (the rest of it is consumed).
+class TokenReader
+{
+public:
+  TokenReader(const std::string& file, std::size_t maxLength = 4096)
+    : in_(file, std::ios::binary)
+    , buffer_(1u << 20)
+    , maxLength_(maxLength)
+  {
+    if (!in_)
+      throw LoadError(file, "cannot be opened for reading");
+  }
+
+  /// The next token; lineStart tells whether a newline (or the file's start) precedes it.
+  bool next(std::string& token, bool& lineStart)
+  {
+    token.clear();
+    lineStart = newline_;
+    int c;
+    while ((c = get()) >= 0 && isBlank(c))
+      if (c == '\n')
+        lineStart = true;
+    if (c < 0)
+      return false;
+    newline_ = false;
+    do
+    {
+      if (token.size() < maxLength_)
+        token.push_back(static_cast<char>(c));
+    } while ((c = get()) >= 0 && !isBlank(c));
+    if (c == '\n')
+      newline_ = true;
+    return true;
+  }
+
+private:
+  int get()
+  {
+    if (pos_ < len_)
+      return static_cast<unsigned char>(buffer_[pos_++]);
+    if (pos_ == len_)
+    {
+      in_.read(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+      len_ = static_cast<std::size_t>(in_.gcount());
+      pos_ = 0;
+      if (len_ == 0)
+        return -1;
+    }
+    return static_cast<unsigned char>(buffer_[pos_++]);
+  }
+
+  std::ifstream in_;
+  std::vector<char> buffer_;
+  std::size_t pos_ = 0, len_ = 0;
+  std::size_t maxLength_;
+  bool newline_ = true;
+};
+
+std::string readHead(const std::string& file, std::size_t bytes)
+{
+  std::ifstream in(file, std::ios::binary);
+  std::string head(bytes, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(bytes));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  return head;
+}
+
+[[noreturn]] void claimFault(const std::string& file, const std::string& format,
+  const std::string& claim, std::uint64_t needed, std::uint64_t size)
+{
+  throw LoadError(file,
+    format + " header claims " + claim + " (at least " + std::to_string(needed) +
+      " bytes) but the file has " + std::to_string(size) + " bytes");
+}
+
+// a * b, saturated at UINT64_MAX.
+std::uint64_t mulSat(std::uint64_t a, std::uint64_t b)
+{
+  if (a != 0 && b > UINT64_MAX / a)
+    return UINT64_MAX;
+  return a * b;
+}
+
+std::uint64_t addSat(std::uint64_t a, std::uint64_t b)
+{
+  return b > UINT64_MAX - a ? UINT64_MAX : a + b;
+}
+
+// A non-negative decimal count; false when the token is not one or exceeds 2^63.
+bool parseCount(const std::string& token, std::uint64_t& out)
+{
+  if (token.empty() || token.size() > 18 ||
+    !std::all_of(token.begin(), token.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return false;
+  out = std::stoull(token);
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------- STL
+
+MeshPrescan asciiStl(const std::string& file, std::uint64_t size, const InputLimits& limits)
+{
+  MeshPrescan p{ "ASCII STL", size, 0, 0 };
+  TokenReader tokens(file, 16);
+  std::string token;
+  bool lineStart;
+  int vertices = -1; // -1: outside a loop
+  while (tokens.next(token, lineStart))
+  {
+    if (token == "facet")
+    {
+      if (++p.triangles > limits.maxTriangles)
+        checkMeshCounts(file, p.format, p.triangles, 0, limits);
+    }
+    else if (token == "loop")
+      vertices = 0;
+    else if (token == "vertex" && vertices >= 0)
+    {
+      ++vertices;
+      ++p.vertices;
+    }
+    else if (token == "endloop")
+    {
+      if (vertices != 3)
+        throw LoadError(file,
+          "malformed ASCII STL: facet " + std::to_string(p.triangles) + " has " +
+            std::to_string(std::max(vertices, 0)) + " vertices, an STL facet needs 3");
+      vertices = -1;
+    }
+  }
+  return p;
+}
+
+// ---------------------------------------------------------------------------------------- PLY
+
+struct PlyElement
+{
+  std::string name;
+  std::uint64_t count = 0;
+  std::uint64_t minBytes = 0; // per instance
+};
+
+std::uint64_t plyTypeSize(const std::string& type)
+{
+  static const std::pair<const char*, std::uint64_t> sizes[] = { { "char", 1 }, { "uchar", 1 },
+    { "int8", 1 }, { "uint8", 1 }, { "short", 2 }, { "ushort", 2 }, { "int16", 2 }, { "uint16", 2 },
+    { "int", 4 }, { "uint", 4 }, { "int32", 4 }, { "uint32", 4 }, { "float", 4 }, { "float32", 4 },
+    { "double", 8 }, { "float64", 8 } };
+  for (const auto& [name, bytes] : sizes)
+    if (type == name)
+      return bytes;
+  return 0;
+}
+
+} // namespace
+
+void checkMeshCounts(const std::string& file, const std::string& format, std::uint64_t triangles,
+  std::uint64_t vertices, const InputLimits& limits)
+{
+  if (triangles > limits.maxTriangles)
+    throw LoadError(file,
+      format + " with more than " + std::to_string(limits.maxTriangles) +
+        " triangles (InputLimits::maxTriangles)" +
+        (triangles != UINT64_MAX ? ": it has " + std::to_string(triangles) : std::string()));
+  if (vertices > limits.maxVertices)
+    throw LoadError(file,
+      format + " with more than " + std::to_string(limits.maxVertices) +
+        " vertices (InputLimits::maxVertices): it has " + std::to_string(vertices));
+}
+
+MeshPrescan prescanStl(const std::string& file, std::uint64_t size, const InputLimits& limits)
+{
+  const std::string head = readHead(file, 84);
+  std::uint32_t count = 0;
+  if (head.size() == 84)
+    std::memcpy(&count, head.data() + 80, 4);
+  if (head.size() == 84 && size == 84 + 50 * static_cast<std::uint64_t>(count))
+  {
+    // A consistent binary STL, whatever its header text says.
+    checkMeshCounts(file, "binary STL", count, 0, limits);
+    return { "binary STL", size, count, 3ull * count };
+  }
+  const std::size_t first = head.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || head.compare(first, 5, "solid") != 0)
+  {
+    if (head.size() < 84)
+      throw LoadError(file, "not an STL file: too short for a binary STL and no 'solid' line");
+    claimFault(file, "binary STL", std::to_string(count) + " triangles",
+      84 + 50 * static_cast<std::uint64_t>(count), size);
+  }
+  const MeshPrescan scan = asciiStl(file, size, limits);
+  // assimp leaks the meshes it has built when its ASCII STL reader throws (io/StlAsciiCheck.h).
+  const std::string text =
+    readBoundedFile(file, limits.maxMeshFileBytes, "mesh", "maxMeshFileBytes");
+  if (const std::string fault = asciiStlParseFault(text); !fault.empty())
+    throw LoadError(file, "malformed ASCII STL: " + fault);
+  return scan;
+}
+
+MeshPrescan prescanObj(const std::string& file, std::uint64_t size, const InputLimits& limits)
+{
+  // Line by line in pieces of 1 MiB: the first word of a line says what it is; only face lines
+  // ("f", corners counted) and material library lines are read further, others are skipped to
+  // their newline at once.
+  MeshPrescan p{ "OBJ", size, 0, 0 };
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw LoadError(file, "cannot be opened for reading");
+  std::vector<char> buffer(1u << 20);
+  enum class Line
+  {
+    Start, // before the first word
+    Word,  // in the first word (kept in `word`)
+    Skip,  // a line of no interest
+    Face,
+    Material
+  } line = Line::Start;
+  std::string word, name;
+  std::vector<std::string> libraries;
+  std::uint64_t corners = 0;
+  bool inToken = false;
+  auto endLine = [&]
+  {
+    if (line == Line::Face && corners >= 3)
+      p.triangles += corners - 2;
+    if (line == Line::Material && !name.empty() && libraries.size() < 64)
+      libraries.push_back(name);
+    if (line == Line::Word && word == "v")
+      ++p.vertices;
+    if (p.triangles > limits.maxTriangles || p.vertices > limits.maxVertices ||
+      corners > limits.maxTriangles + 2)
+      checkMeshCounts(file, p.format, corners > limits.maxTriangles + 2 ? UINT64_MAX : p.triangles,
+        p.vertices, limits);
+    line = Line::Start;
+    word.clear();
+    name.clear();
+    corners = 0;
+    inToken = false;
+  };
+  while (in)
+  {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const char* c = buffer.data();
+    const char* end = c + in.gcount();
+    for (; c < end; ++c)
+    {
+      if (*c == '\n')
+      {
+        endLine();
+        continue;
+      }
+      const bool blank = isBlank(static_cast<unsigned char>(*c));
+      switch (line)
+      {
+        case Line::Start:
+          if (!blank)
+          {
+            line = Line::Word;
+            word.push_back(*c);
+          }
+          break;
+        case Line::Word:
+          if (!blank)
+          {
+            if (word.size() < 8)
+              word.push_back(*c);
+            break;
+          }
+          if (word == "v")
+          {
+            ++p.vertices;
+            line = Line::Skip;
+          }
+          else
+            line = word == "f" ? Line::Face : word == "mtllib" ? Line::Material : Line::Skip;
+          break;
+        case Line::Skip:
+        {
+          const void* nl = std::memchr(c, '\n', static_cast<std::size_t>(end - c));
+          c = nl ? static_cast<const char*>(nl) - 1 : end - 1;
+          break;
+        }
+        case Line::Face:
+          if (!blank && !inToken)
+            ++corners;
+          inToken = !blank;
+          break;
+        case Line::Material:
+          if (!blank && name.size() < 4096)
+            name.push_back(*c); // one library per line; names with spaces are kept whole
+          else if (blank && !name.empty())
+            name.push_back(' ');
+          break;
+      }
+    }
+  }
+  endLine();
+  for (std::string& lib : libraries)
+    while (!lib.empty() && lib.back() == ' ')
+      lib.pop_back();
+  // The material libraries assimp will read beside the OBJ.
+  const fs::path dir = fs::path(file).parent_path();
+  for (const std::string& name : libraries)
+  {
+    const fs::path lib = fs::path(name).is_absolute() ? fs::path(name) : dir / name;
+    std::error_code ec;
+    if (!fs::exists(lib, ec))
+      continue; // assimp skips an absent library; the mesh still loads
+    if (!fs::is_regular_file(lib, ec))
+      throw LoadError(file, "material library '" + name + "' is not a regular file");
+    const std::uint64_t bytes = fs::file_size(lib, ec);
+    if (bytes > limits.maxMaterialFileBytes)
+      throw LoadError(file,
+        "material library '" + name + "' is " + std::to_string(bytes) +
+          " bytes, more than the limit of " + std::to_string(limits.maxMaterialFileBytes) +
+          " bytes (InputLimits::maxMaterialFileBytes)");
+  }
+  return p;
+}
+
+MeshPrescan prescanPly(const std::string& file, std::uint64_t size, const InputLimits& limits)
+{
+  constexpr std::size_t kMaxHeader = 64 * 1024;
+  const std::string head = readHead(file, kMaxHeader);
+  std::size_t end = head.find("end_header");
+  if (head.compare(0, 3, "ply") != 0)
+    throw LoadError(file, "not a PLY file (no 'ply' line)");
+  if (end == std::string::npos)
+    throw LoadError(file,
+      "PLY header without 'end_header' in its first " + std::to_string(kMaxHeader) + " bytes");
+  end = head.find('\n', end);
+  const std::uint64_t body = end == std::string::npos ? 0 : size - (end + 1);
+  std::istringstream lines(head.substr(0, end));
+  std::string line, format;
+  std::vector<PlyElement> elements;
+  while (std::getline(lines, line))
+  {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "format")
+      words >> format;
+    else if (key == "element")
+    {
+      PlyElement e;
+      std::string count;
+      words >> e.name >> count;
+      if (!parseCount(count, e.count))
+        throw LoadError(file, "PLY element '" + e.name + "' has a bad count '" + count + "'");
+      elements.push_back(e);
+    }
+    else if (key == "property" && !elements.empty())
+    {
+      std::string type, countType;
+      words >> type;
+      const bool binary = format != "ascii";
+      if (type == "list")
+      {
+        words >> countType;
+        elements.back().minBytes += binary ? std::max<std::uint64_t>(plyTypeSize(countType), 1) : 2;
+      }
+      else
+        elements.back().minBytes += binary ? std::max<std::uint64_t>(plyTypeSize(type), 1) : 2;
+    }
+  }
+  const std::string kind = format == "ascii" ? "ASCII PLY" : "binary PLY";
+  MeshPrescan p{ kind, size, 0, 0 };
+  std::uint64_t needed = 0;
+  for (const PlyElement& e : elements)
+  {
+    needed = addSat(needed, mulSat(e.count, std::max<std::uint64_t>(e.minBytes, 1)));
+    if (needed > body)
+      claimFault(file, kind, std::to_string(e.count) + " " + e.name + " elements",
+        addSat(needed, size - body), size);
+    if (e.name == "vertex")
+      p.vertices += e.count;
+    else if (e.name == "face")
+      p.triangles += e.count;
+    else if (e.count > 100000)
+      throw LoadError(file,
+        kind + " element '" + e.name + "' has " + std::to_string(e.count) +
+          " instances; elements other than vertex and face may have at most 100000");
+  }
+  checkMeshCounts(file, kind, p.triangles, p.vertices, limits);
+  return p;
+}
+
+MeshPrescan prescanOff(const std::string& file, std::uint64_t size, const InputLimits& limits)
+{
+  // OFF [NV NF NE]: the first three numbers after the keyword, comments skipped.
+  const std::string head = readHead(file, 4096);
+  std::istringstream in(head);
+  std::string line, word;
+  std::vector<std::string> words;
+  bool keyword = false;
+  while (words.size() < 3 && std::getline(in, line))
+  {
+    line = line.substr(0, line.find('#'));
+    std::istringstream ws(line);
+    while (words.size() < 3 && ws >> word)
+    {
+      if (!keyword)
+      {
+        keyword = true;
+        if (word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0)
+          continue;
+        throw LoadError(file, "not an OFF file (it does not begin with 'OFF')");
+      }
+      words.push_back(word);
+    }
+  }
+  std::uint64_t nv = 0, nf = 0;
+  if (words.size() < 2 || !parseCount(words[0], nv) || !parseCount(words[1], nf))
+    throw LoadError(file, "OFF header without vertex and face counts");
+  // Every vertex takes at least "0 0 0\n", every face at least "0\n".
+  const std::uint64_t needed = addSat(mulSat(nv, 6), mulSat(nf, 2));
+  if (needed > size)
+    claimFault(file, "OFF", std::to_string(nv) + " vertices and " + std::to_string(nf) + " faces",
+      needed, size);
+  checkMeshCounts(file, "OFF", nf, nv, limits);
+  return { "OFF", size, nf, nv };
+}
+
+} // namespace graspbox
