@@ -21,18 +21,19 @@ _graspbox_cli()
     --start) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --object | --trace | --trajectory) COMPREPLY=($(compgen -f -- "$cur")); return ;;
     --package-path) COMPREPLY=($(compgen -d -- "$cur")); return ;;
-    --final-test) COMPREPLY=($(compgen -W "fast combination" -- "$cur")); return ;;
+    --final-test) COMPREPLY=($(compgen -W "fast hull combination" -- "$cur")); return ;;
+    --prefilter) COMPREPLY=($(compgen -W "none ellipsoid" -- "$cur")); return ;;
     --planner) COMPREPLY=($(compgen -W "prm lazyprm rrtconnect" -- "$cur")); return ;;
-    --mass | --scale | --style | --seed | --count | --samples | --time) return ;;
+    --mass | --scale | --style | --seed | --count | --samples | --time | --object-pose | --object-rest) return ;;
   esac
 
-  local model="--scene --robot --hand --object --mass --scale --package-path"
+  local model="--scene --robot --hand --object --mass --scale --object-pose --object-rest --package-path"
   local words
   case $cmd in
     info) words="$model --json --help" ;;
-    plan) words="$model --style --seed --count --samples --time --final-test --trace --json --help" ;;
+    plan) words="$model --style --seed --count --samples --time --final-test --prefilter --trace --json --help" ;;
     path) words="$model --grasp --start --planner --time --seed --style --trajectory --json --help" ;;
-    closure) words="--contacts --json --help" ;;
+    closure) words="--contacts --final-test --json --help" ;;
     *) words="info plan path closure --verbose --version --help" ;;
   esac
   COMPREPLY=($(compgen -W "$words" -- "$cur"))

@@ -328,11 +328,15 @@ private slots:
 
   void ellipsoidPlotOfALongerSearch()
   {
-    // Fingertips only: the search runs through its budget with many ellipsoid tests.
+    // Fingertips only, in the paper's pipeline (eq. 3 gates): the search runs through its budget
+    // with many ellipsoid tests.
     PlannerPanel* p = w->plannerPanel();
     QSignalSpy done(p, &PlannerPanel::planFinished);
     auto* palm = p->findChild<QCheckBox*>("palmContact");
     palm->setChecked(false);
+    auto* gate = p->findChild<QCheckBox*>("ellipsoidPrefilter");
+    QVERIFY(gate && !gate->isChecked());
+    gate->setChecked(true);
     p->findChild<QSpinBox*>("samples")->setValue(60);
     p->plan();
     QVERIFY(done.wait(120000));
@@ -356,6 +360,7 @@ private slots:
     QTest::qWait(50);
     QVERIFY(w->screenshot().save(shot("ellipsoid_plot_long.png")));
     palm->setChecked(true);
+    gate->setChecked(false);
     p->findChild<QSpinBox*>("samples")->setValue(400);
   }
 

@@ -55,7 +55,7 @@ for c in $commands; do
   got=$(completions "$c" | grep -- '^--')
   [[ $got == "$want" ]] || fail "completion of '$c' offers [$(echo $got)], its --help lists [$(echo $want)]"
 done
-[[ $(completions plan --final-test | tr '\n' ' ') == "combination fast " ]] || fail "completion of --final-test"
+[[ $(completions plan --final-test | tr '\n' ' ') == "combination fast hull " ]] || fail "completion of --final-test"
 ok "bash completion matches --help: commands $(echo $commands), and each one's options"
 
 # The man page describes every command.

@@ -66,6 +66,13 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
     "Take the palm as a contact in enveloping styles (227-229), as the paper describes; "
     "off: fingertips only, as in its numerical example");
   form->addRow(palm_);
+  prefilter_ = new QCheckBox("Ellipsoid test gates (the paper's pipeline)", this);
+  prefilter_->setObjectName("ellipsoidPrefilter");
+  prefilter_->setChecked(false);
+  prefilter_->setToolTip("Reject a sample whose ellipsoid test (eq. 3) fails before the exact final "
+                         "test, as the paper does. Off: eq. 3 is computed and plotted but rejects "
+                         "nothing (docs/search.md).");
+  form->addRow(prefilter_);
   layout->addLayout(form);
   auto* buttons = new QHBoxLayout;
   planButton_ = new QPushButton("Plan", this);
@@ -216,6 +223,8 @@ void PlannerPanel::plan()
   if (const int id = style_->currentData().toInt(); id > 0)
     request.search.style = id;
   request.search.palmContact = palm_->isChecked();
+  request.search.prefilter = prefilter_->isChecked() ? SearchRequest::Prefilter::Ellipsoid
+                                                     : SearchRequest::Prefilter::None;
   request.trace = true;
   deltaF_ = request.search.closure.delta_f;
   cancelFlag_ = std::make_shared<std::atomic<bool>>(false);

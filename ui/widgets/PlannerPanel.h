@@ -82,6 +82,7 @@ private:
   QSpinBox* samples_;
   QComboBox* style_;
   QCheckBox* palm_;
+  QCheckBox* prefilter_;
   QPushButton* planButton_;
   QPushButton* cancelButton_;
   QProgressBar* progress_;
