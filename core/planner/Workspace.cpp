@@ -125,10 +125,17 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
     ws.robotFile = request.robotFile;
     ws.handFile = request.handFile;
   }
+  else if (!request.handFile.empty())
+  {
+    // A hand file alone brings its own robot (its `robot` key); the scene's environment and
+    // object stay, its initial posture (of the scene's robot) does not.
+    ws.handFile = request.handFile;
+    ws.robotFile = handFileRobotPath(request.handFile);
+  }
   else
   {
     ws.robotFile = scene.robotFile;
-    ws.handFile = request.handFile.empty() ? scene.handFile : request.handFile;
+    ws.handFile = scene.handFile;
   }
   ws.robot = std::make_shared<const RobotModel>(loadUrdf(ws.robotFile, urdfOptions));
   if (!ws.handFile.empty())
@@ -160,7 +167,8 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   }
 
   Eigen::VectorXd q = ws.robot->neutral();
-  if (haveScene && request.robotFile.empty() && !scene.initialPosture.empty())
+  if (haveScene && request.robotFile.empty() && ws.robotFile == scene.robotFile &&
+    !scene.initialPosture.empty())
   {
     try
     {

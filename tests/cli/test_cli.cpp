@@ -55,6 +55,7 @@ CliRun run(const std::string& args)
 std::string write(const std::string& name, const std::string& text)
 {
   const fs::path p = scratch() / name;
+  fs::create_directories(p.parent_path());
   std::ofstream(p) << text;
   return p.string();
 }
@@ -236,6 +237,29 @@ TEST(CliPlan, ThePlanSaysWhereTheObjectIs)
   EXPECT_NEAR(j["object_pose"]["position"][1].get<double>(), -0.28, 1e-12);
   EXPECT_NEAR(j["object_pose"]["position"][2].get<double>(), 0.75, 1e-12);
   EXPECT_EQ(j["object_pose"]["quaternion_wxyz"][0].get<double>(), 1.0);
+}
+
+TEST(CliInfo, AHandFileAloneBringsTheRobotItNames)
+{
+  // A copy of the built-in robot under another name, and the built-in hand file naming it: with
+  // --hand alone the robot is the hand file's, and the default scene's table and vase stay.
+  std::ifstream urdfIn(resources() + "/robots/graspbox_arm_hand/arm_hand.urdf");
+  std::string urdf((std::istreambuf_iterator<char>(urdfIn)), std::istreambuf_iterator<char>());
+  urdf.replace(urdf.find("<robot name=\"graspbox_arm_hand\">"),
+    std::string("<robot name=\"graspbox_arm_hand\">").size(), "<robot name=\"my_copy\">");
+  write("own_robot/copy.urdf", urdf);
+  std::ifstream handIn(resources() + "/robots/graspbox_arm_hand/hand.yaml");
+  std::string hand((std::istreambuf_iterator<char>(handIn)), std::istreambuf_iterator<char>());
+  hand.replace(hand.find("robot: arm_hand.urdf"), std::string("robot: arm_hand.urdf").size(),
+    "robot: copy.urdf");
+  const std::string handFile = write("own_robot/hand.yaml", hand);
+  const CliRun r = run("info --json --hand " + handFile);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["robot"]["name"], "my_copy");
+  EXPECT_EQ(j["hand_file"], handFile);
+  EXPECT_EQ(j["object"]["name"], "vase");
+  EXPECT_EQ(j["dof"], 24);
 }
 
 TEST(CliInfo, BrokenStlFixturesNeverCrash)
