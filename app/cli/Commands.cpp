@@ -99,6 +99,7 @@ Commands::Commands(CLI::App& app)
     ->add_option("--prefilter", plan_.prefilter,
       "none (only exact tests reject; default) or ellipsoid (the paper's eq. 3 rejects first)")
     ->check(CLI::IsMember({ "none", "ellipsoid" }));
+  addClosureOptions(plan);
   plan->add_option("--trace", plan_.trace, "write every step of the search to this JSON file");
   plan->add_flag("--json", json_, "print one JSON object (keys in docs/cli.md)");
   handlers_.push_back({ plan, [this] { return this->plan(); } });
@@ -116,9 +117,30 @@ Commands::Commands(CLI::App& app)
   path->add_option("--time", path_.time, "planning time limit in s")->check(CLI::PositiveNumber);
   path->add_option("--seed", plan_.seed, "seed of the grasp search and the path planner");
   path->add_option("--style", plan_.style, "force a grasp style");
+  addClosureOptions(path);
   path->add_option("--trajectory", path_.trajectory, "write the trajectory as CSV to this file");
   path->add_flag("--json", json_, "print one JSON object (keys in docs/path.md)");
   handlers_.push_back({ path, [this] { return this->path(); } });
+}
+
+void Commands::addClosureOptions(CLI::App* cmd)
+{
+  // Defaults are ClosureParameters' own (closure/WrenchSpace.h); CLI11 shows them in --help.
+  ClosureParameters& c = plan_.closure;
+  cmd->add_option("--mu", c.mu, "Coulomb friction coefficient (> 0)")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
+  cmd->add_option("--f-max", c.f_max, "largest normal force of one contact, N (> 0)")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
+  cmd->add_option("--k", c.k, "edges of each polyhedral friction cone (>= 3)")
+    ->check(CLI::Range(3, 64))
+    ->capture_default_str();
+  cmd->add_option("--alpha", c.alpha, "ellipsoid normal semi-axis as a fraction of f_max (> 0)")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
+  cmd->add_option("--delta-f", c.delta_f, "margin of the ellipsoid test: accepts n - f >= delta_f")
+    ->capture_default_str();
 }
 
 namespace
@@ -167,6 +189,7 @@ int Commands::plan()
   request.search.count = plan_.count;
   request.search.maxSamples = plan_.maxSamples;
   request.search.timeBudgetMs = plan_.timeBudgetMs;
+  request.search.closure = plan_.closure;
   applyFinalTest(plan_.finalTest, request.search.closure);
   request.search.prefilter = plan_.prefilter == "ellipsoid" ? SearchRequest::Prefilter::Ellipsoid
                                                             : SearchRequest::Prefilter::None;
@@ -205,6 +228,7 @@ int Commands::path()
     PlanRequest request;
     request.search.seed = plan_.seed;
     request.search.style = plan_.style;
+    request.search.closure = plan_.closure;
     const PlanResult plan = planGrasp(ws, request);
     if (!plan.search.found())
     {

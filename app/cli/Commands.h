@@ -1,5 +1,6 @@
 #pragma once
 // The subcommands of graspbox-cli, each a small function over core.
+#include "closure/WrenchSpace.h"
 #include "planner/Workspace.h"
 
 #include <CLI/CLI.hpp>
@@ -37,6 +38,7 @@ private:
   int plan();
   int path();
 
+  void addClosureOptions(CLI::App* cmd);
   CLI::App& app_;
   ModelOptions models_;
   bool json_ = false;
@@ -52,6 +54,7 @@ private:
     std::string trace;
     std::string finalTest = "fast";
     std::string prefilter = "none";
+    ClosureParameters closure; ///< mu, k, f_max, alpha, δ_f: the library's defaults
   } plan_;
   struct PathOptions
   {

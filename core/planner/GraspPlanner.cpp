@@ -78,6 +78,8 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   if (!ws.object)
     throw InvalidArgument("planning needs an object (--object FILE)");
   PlanResult result;
+  result.closure = request.search.closure;
+  result.ellipsoidPrefilter = request.search.prefilter == SearchRequest::Prefilter::Ellipsoid;
   // The world with the object and its convex pieces, and the OCPs: built once per object and
   // cloned after that. Its time is the plan's too (under OCPs in timing_ms).
   const auto t0 = std::chrono::steady_clock::now();
@@ -130,6 +132,14 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
     j["ocps"].push_back({ { "center", vec(T * o.p_o) }, { "axes", axes }, { "edges", vec(o.e_o) },
       { "touching_faces", touching } });
   }
+  const ClosureParameters& cp = result.closure;
+  j["closure_parameters"] = { { "mu", cp.mu }, { "k", cp.k }, { "f_max", cp.f_max },
+    { "alpha", cp.alpha }, { "delta_f", cp.delta_f },
+    { "final_test",
+      cp.finalTest == ClosureParameters::FinalTest::CombinationHull ? "combination"
+        : cp.forceClosureTest == ClosureParameters::ForceClosureTest::UnionHull ? "hull"
+                                                                              : "fast" },
+    { "prefilter", result.ellipsoidPrefilter ? "ellipsoid" : "none" } };
   j["center_of_mass"] = vec(s.centerOfMass);
   if (ws.object)
     j["object_pose"] = pose(ws.object->pose);

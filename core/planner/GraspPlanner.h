@@ -22,6 +22,10 @@ struct PlanResult
 {
   SearchResult search;
   SearchTrace trace;
+  /// The closure parameters the search used (mu, k, f_max, alpha, δ_f, the final test) and whether
+  /// the ellipsoid test gated, as reported in the plan JSON's "closure_parameters".
+  ClosureParameters closure;
+  bool ellipsoidPrefilter = false;
 };
 
 /// Plans a grasp of the workspace's object. Throws InvalidArgument when the workspace has no hand

@@ -226,6 +226,30 @@ TEST(CliInfo, ImpossibleObjectPosesAreOneLineErrors)
   EXPECT_NE(run("info --object-pose 1 2 3").code, 0); // six numbers
 }
 
+TEST(CliPlan, ClosureParametersFromTheCommandLineAreUsedAndReported)
+{
+  const CliRun r =
+    run("plan --json --samples 5 --mu 0.3 --k 6 --f-max 5 --alpha 0.4 --delta-f 0.05");
+  ASSERT_TRUE(r.code == 0 || r.code == 3) << r.err; // found or not, the JSON is printed
+  const json c = json::parse(r.out)["closure_parameters"];
+  EXPECT_EQ(c["mu"].get<double>(), 0.3);
+  EXPECT_EQ(c["k"].get<int>(), 6);
+  EXPECT_EQ(c["f_max"].get<double>(), 5.0);
+  EXPECT_EQ(c["alpha"].get<double>(), 0.4);
+  EXPECT_EQ(c["delta_f"].get<double>(), 0.05);
+  EXPECT_EQ(c["final_test"], "fast");
+  EXPECT_EQ(c["prefilter"], "none");
+  // A margin no ellipsoid reaches, with eq. 3 gating: every sample stops at the ellipsoid test.
+  const CliRun none = run("plan --json --samples 5 --delta-f 1000 --prefilter ellipsoid");
+  EXPECT_EQ(none.code, 3) << none.err;
+  const json j = json::parse(none.out);
+  EXPECT_FALSE(j["found"].get<bool>());
+  EXPECT_GT(j["rejections"]["ellipsoid"].get<int>(), 0);
+  EXPECT_EQ(j["rejections"]["qhull"].get<int>(), 0);
+  EXPECT_EQ(run("plan --mu 0").code, 2);
+  EXPECT_EQ(run("plan --k 2").code, 2);
+}
+
 TEST(CliPlan, ThePlanSaysWhereTheObjectIs)
 {
   const CliRun r = run("plan --json --samples 5");
