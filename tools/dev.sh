@@ -3,7 +3,8 @@
 #   tools/dev.sh run    install what is missing, build, start the graspbox window on the built-in scene
 #   tools/dev.sh test   install what is missing, build, run the whole test suite with ctest (GUI and
 #                       render tests under Xvfb), then the core unit tests under ASan + UBSan
-# Environment: BUILD_DIR (default build), JOBS (default: number of cores), GRASPBOX_SKIP_ASAN=1.
+# Environment: BUILD_DIR (default build), JOBS (default: number of cores), GRASPBOX_SKIP_ASAN=1,
+# GRASPBOX_SKIP_FUZZ=1, FUZZ_SECONDS (default 60 per fuzz target).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -48,6 +49,11 @@ case "$cmd" in
       LSAN_OPTIONS=suppressions=$root/tools/lsan.supp \
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
         ctest --test-dir "$build-asan" -L unit --output-on-failure -j "$jobs" || status=$?
+    fi
+    if [[ ${GRASPBOX_SKIP_FUZZ:-0} != 1 ]]; then
+      # The loaders' libFuzzer harnesses (docs/fuzzing.md): every regression input and seed, then
+      # 60 s of fuzzing per target, two targets at a time (one per core).
+      FUZZ_PARALLEL=2 FUZZ_SECONDS=${FUZZ_SECONDS:-60} FUZZ_FRESH=1 JOBS=$jobs tools/fuzz.sh || status=$?
     fi
     echo "tools/dev.sh test: $(( $(date +%s) - start )) s after package install, status $status"
     exit $status

@@ -5,9 +5,12 @@
 #include "io/InputLimits.h"
 #include "io/StlAsciiCheck.h"
 #include "util/Error.h"
+#include "util/Format.h"
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +106,17 @@ std::string readHead(const std::string& file, std::size_t bytes)
       " bytes) but the file has " + std::to_string(size) + " bytes");
 }
 
+// True when the file has a NUL byte anywhere (read in pieces of 1 MiB).
+bool hasNulByte(const std::string& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  std::vector<char> buffer(1u << 20);
+  while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0)
+    if (std::memchr(buffer.data(), '\0', static_cast<std::size_t>(in.gcount())))
+      return true;
+  return false;
+}
+
 // a * b, saturated at UINT64_MAX.
 std::uint64_t mulSat(std::uint64_t a, std::uint64_t b)
 {
@@ -163,11 +177,20 @@ MeshPrescan asciiStl(const std::string& file, std::uint64_t size, const InputLim
 
 // ---------------------------------------------------------------------------------------- PLY
 
+struct PlyProperty
+{
+  std::string name;
+  bool list = false;
+  std::string type;      ///< the scalar's type, or a list's entry type
+  std::string countType; ///< a list's length type
+};
+
 struct PlyElement
 {
   std::string name;
   std::uint64_t count = 0;
   std::uint64_t minBytes = 0; // per instance
+  std::vector<PlyProperty> properties;
 };
 
 std::uint64_t plyTypeSize(const std::string& type)
@@ -180,6 +203,145 @@ std::uint64_t plyTypeSize(const std::string& type)
     if (type == name)
       return bytes;
   return 0;
+}
+
+/// Every property type is one PLY knows, and the vertex element has x, y and z (assimp's
+/// triangulation aborts on a vertex element without them).
+void checkPlyProperties(const std::string& file, const std::vector<PlyElement>& elements,
+  const std::vector<std::string>& types)
+{
+  for (const std::string& t : types)
+    if (plyTypeSize(t) == 0)
+      throw LoadError(file, "PLY property of unknown type '" + t + "'");
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex")
+      for (const char* axis : { "x", "y", "z" })
+        if (std::none_of(e.properties.begin(), e.properties.end(),
+              [&](const PlyProperty& p) { return !p.list && p.name == axis; }))
+          throw LoadError(file, std::string("PLY vertex element without the property '") + axis + "'");
+}
+
+/// An ASCII PLY body holds, one line per element instance, exactly the numbers its header
+/// promises: one per scalar property, a count and that many entries per list; face indices name
+/// existing vertices. Files cut short, rows with words or missing numbers are refused here (assimp
+/// aborts on some of them).
+void checkAsciiPlyBody(const std::string& file, std::uint64_t bodyStart,
+  const std::vector<PlyElement>& elements)
+{
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(bodyStart));
+  std::uint64_t vertices = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex")
+      vertices = e.count;
+  std::string line;
+  for (const PlyElement& e : elements)
+    for (std::uint64_t i = 0; i < e.count; ++i)
+    {
+      auto bad = [&](const std::string& what)
+      {
+        throw LoadError(file, "ASCII PLY " + e.name + " " + std::to_string(i) + ": " + what);
+      };
+      if (!std::getline(in, line))
+        bad("missing (the file ends early)");
+      std::istringstream words(line);
+      for (const PlyProperty& p : e.properties)
+      {
+        double v = 0.0;
+        if (!(words >> v) || !std::isfinite(v))
+          bad("property '" + p.name + "' is not a number");
+        if (!p.list)
+          continue;
+        if (v < 0 || v != std::floor(v) || v > 1000)
+          bad("list '" + p.name + "' has a bad length");
+        if (e.name == "face" && v < 3)
+          bad("a face of fewer than 3 corners (assimp's triangulation aborts on it)");
+        for (int k = 0; k < static_cast<int>(v); ++k)
+        {
+          double idx = 0.0;
+          if (!(words >> idx) || !std::isfinite(idx))
+            bad("list '" + p.name + "' has fewer entries than its length");
+          if (e.name == "face" && (idx < 0 || idx != std::floor(idx) ||
+                                    idx >= static_cast<double>(vertices)))
+            bad("index " + formatNumber(idx, 10) + " names no vertex");
+        }
+      }
+      std::string extra;
+      if (words >> extra)
+        bad("more numbers than the header's properties");
+    }
+}
+
+/// One binary PLY value of `type` (a known type) from `bytes`, as a double.
+double plyValue(const std::string& type, const unsigned char* bytes, bool bigEndian)
+{
+  const std::uint64_t n = plyTypeSize(type);
+  unsigned char b[8] = {};
+  for (std::uint64_t i = 0; i < n; ++i)
+    b[i] = bytes[bigEndian ? n - 1 - i : i];
+  auto as = [&](auto v)
+  {
+    std::memcpy(&v, b, sizeof v);
+    return static_cast<double>(v);
+  };
+  const bool isSigned = type == "char" || type == "int8" || type == "short" || type == "int16" ||
+    type == "int" || type == "int32";
+  if (type == "float" || type == "float32")
+    return as(float{});
+  if (type == "double" || type == "float64")
+    return as(double{});
+  if (n == 1)
+    return isSigned ? as(std::int8_t{}) : as(std::uint8_t{});
+  if (n == 2)
+    return isSigned ? as(std::int16_t{}) : as(std::uint16_t{});
+  return isSigned ? as(std::int32_t{}) : as(std::uint32_t{});
+}
+
+/// A binary PLY body holds every element instance its header promises, list lengths in [0, 1000]
+/// and face indices that name existing vertices (assimp aborts or reads past its buffers on
+/// others).
+void checkBinaryPlyBody(const std::string& file, std::uint64_t bodyStart,
+  const std::vector<PlyElement>& elements, bool bigEndian)
+{
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(bodyStart));
+  std::uint64_t vertices = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex")
+      vertices = e.count;
+  unsigned char buf[8];
+  for (const PlyElement& e : elements)
+    for (std::uint64_t i = 0; i < e.count; ++i)
+      for (const PlyProperty& p : e.properties)
+      {
+        auto bad = [&](const std::string& what)
+        {
+          throw LoadError(file, "binary PLY " + e.name + " " + std::to_string(i) + ": " + what);
+        };
+        auto read = [&](const std::string& type)
+        {
+          if (!in.read(reinterpret_cast<char*>(buf), static_cast<std::streamsize>(plyTypeSize(type))))
+            bad("missing (the file ends early)");
+          return plyValue(type, buf, bigEndian);
+        };
+        if (!p.list)
+        {
+          read(p.type);
+          continue;
+        }
+        const double n = read(p.countType);
+        if (!(n >= 0 && n <= 1000 && n == std::floor(n)))
+          bad("list '" + p.name + "' has a bad length");
+        if (e.name == "face" && n < 3)
+          bad("a face of fewer than 3 corners (assimp's triangulation aborts on it)");
+        for (int k = 0; k < static_cast<int>(n); ++k)
+        {
+          const double idx = read(p.type);
+          if (e.name == "face" && !(idx >= 0 && idx == std::floor(idx) &&
+                                    idx < static_cast<double>(vertices)))
+            bad("index " + formatNumber(idx, 10) + " names no vertex");
+        }
+      }
 }
 
 } // namespace
@@ -352,17 +514,26 @@ MeshPrescan prescanPly(const std::string& file, std::uint64_t size, const InputL
 {
   constexpr std::size_t kMaxHeader = 64 * 1024;
   const std::string head = readHead(file, kMaxHeader);
-  std::size_t end = head.find("end_header");
+  // A line of its own: assimp searches a header without one (e.g. "xend_header") forever.
+  std::size_t end = std::string::npos;
+  for (std::size_t at = head.find("\nend_header");
+       at != std::string::npos && end == std::string::npos; at = head.find("\nend_header", at + 1))
+    if (at + 11 == head.size() || isBlank(head[at + 11]))
+      end = at + 1;
   if (head.compare(0, 3, "ply") != 0)
     throw LoadError(file, "not a PLY file (no 'ply' line)");
   if (end == std::string::npos)
     throw LoadError(file,
       "PLY header without 'end_header' in its first " + std::to_string(kMaxHeader) + " bytes");
   end = head.find('\n', end);
-  const std::uint64_t body = end == std::string::npos ? 0 : size - (end + 1);
+  // assimp seeks for the end of a header that the file's end cuts off, forever.
+  if (end == std::string::npos)
+    throw LoadError(file, "PLY header whose 'end_header' line has no line end");
+  const std::uint64_t body = size - (end + 1);
   std::istringstream lines(head.substr(0, end));
   std::string line, format;
   std::vector<PlyElement> elements;
+  std::vector<std::string> types;
   while (std::getline(lines, line))
   {
     std::istringstream words(line);
@@ -384,15 +555,36 @@ MeshPrescan prescanPly(const std::string& file, std::uint64_t size, const InputL
       std::string type, countType;
       words >> type;
       const bool binary = format != "ascii";
+      PlyProperty prop;
       if (type == "list")
       {
-        words >> countType;
+        std::string itemType;
+        words >> countType >> itemType;
+        types.push_back(countType);
+        types.push_back(itemType);
+        prop.list = true;
+        prop.countType = countType;
+        prop.type = itemType;
         elements.back().minBytes += binary ? std::max<std::uint64_t>(plyTypeSize(countType), 1) : 2;
       }
       else
+      {
+        types.push_back(type);
+        prop.type = type;
         elements.back().minBytes += binary ? std::max<std::uint64_t>(plyTypeSize(type), 1) : 2;
+      }
+      words >> prop.name;
+      elements.back().properties.push_back(prop);
     }
   }
+  // assimp reads a PLY of another format as text, and its triangulation then aborts the process
+  // on an assertion (assimp 5.2, TriangulateProcess).
+  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+    throw LoadError(file,
+      "PLY 'format' line names no known format (ascii, binary_little_endian, binary_big_endian)");
+  if (format == "ascii" && hasNulByte(file))
+    throw LoadError(file, "ASCII PLY with a NUL byte (assimp's triangulation aborts on it)");
+  checkPlyProperties(file, elements, types);
   const std::string kind = format == "ascii" ? "ASCII PLY" : "binary PLY";
   MeshPrescan p{ kind, size, 0, 0 };
   std::uint64_t needed = 0;
@@ -412,6 +604,14 @@ MeshPrescan prescanPly(const std::string& file, std::uint64_t size, const InputL
           " instances; elements other than vertex and face may have at most 100000");
   }
   checkMeshCounts(file, kind, p.triangles, p.vertices, limits);
+  for (const char* needed : { "vertex", "face" })
+    if (std::none_of(elements.begin(), elements.end(),
+          [&](const PlyElement& e) { return e.name == needed; }))
+      throw LoadError(file, std::string("PLY without a '") + needed + "' element (no triangles)");
+  if (format == "ascii")
+    checkAsciiPlyBody(file, size - body, elements);
+  else
+    checkBinaryPlyBody(file, size - body, elements, format == "binary_big_endian");
   return p;
 }
 
