@@ -221,6 +221,14 @@ void checkPlyProperties(const std::string& file, const std::vector<PlyElement>& 
           throw LoadError(file, std::string("PLY vertex element without the property '") + axis + "'");
 }
 
+std::uint64_t vertexCount(const std::vector<PlyElement>& elements)
+{
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex")
+      return e.count;
+  return 0;
+}
+
 /// An ASCII PLY body holds, one line per element instance, exactly the numbers its header
 /// promises: one per scalar property, a count and that many entries per list; face indices name
 /// existing vertices. Files cut short, rows with words or missing numbers are refused here (assimp
@@ -230,10 +238,7 @@ void checkAsciiPlyBody(const std::string& file, std::uint64_t bodyStart,
 {
   std::ifstream in(file, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(bodyStart));
-  std::uint64_t vertices = 0;
-  for (const PlyElement& e : elements)
-    if (e.name == "vertex")
-      vertices = e.count;
+  const std::uint64_t vertices = vertexCount(elements);
   std::string line;
   for (const PlyElement& e : elements)
     for (std::uint64_t i = 0; i < e.count; ++i)
@@ -305,10 +310,7 @@ void checkBinaryPlyBody(const std::string& file, std::uint64_t bodyStart,
 {
   std::ifstream in(file, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(bodyStart));
-  std::uint64_t vertices = 0;
-  for (const PlyElement& e : elements)
-    if (e.name == "vertex")
-      vertices = e.count;
+  const std::uint64_t vertices = vertexCount(elements);
   unsigned char buf[8];
   for (const PlyElement& e : elements)
     for (std::uint64_t i = 0; i < e.count; ++i)
