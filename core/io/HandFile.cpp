@@ -430,6 +430,10 @@ HandDescription loadHandFile(const std::string& file, const RobotModel& robot)
   {
     r.fail(e.what());
   }
+  if (robot.link(hand.palmLinkIndex).collisions.empty())
+    log::warn(file + ": palm_link '" + hand.palmLink +
+      "' has no collision geometry: the palm is never a contact (enveloping styles grasp with "
+      "the fingertips alone) and is not checked against the object or the environment");
   return hand;
 }
 

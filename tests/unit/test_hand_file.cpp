@@ -2,6 +2,7 @@
 #include "TestSupport.h"
 #include "hand/HandDescription.h"
 #include "io/HandFile.h"
+#include "io/UrdfLoader.h"
 #include "util/Error.h"
 
 #include <cmath>
@@ -309,6 +310,25 @@ TEST(HandFile, UnknownKeysAreAcceptedForForwardCompatibility)
   writeText(dir.file("hand.yaml"),
     replaced(kTinyHand, "palm_link: palm", "palm_link: palm\nfuture_key: {a: 1}"));
   EXPECT_NO_THROW(loadHandFile(dir.file("hand.yaml"), tinyRobot()));
+}
+
+TEST(HandFile, APalmWithoutCollisionGeometryIsWarnedAbout)
+{
+  // The tiny robot's links have no geometry at all.
+  TempDir dir;
+  writeText(dir.file("hand.yaml"), kTinyHand);
+  {
+    test::LogCapture log;
+    loadHandFile(dir.file("hand.yaml"), tinyRobot());
+    EXPECT_TRUE(log.contains("palm_link 'palm' has no collision geometry")) << log.messages().size();
+  }
+  // The built-in hand's palm has a collision box: no warning.
+  const std::string folder = test::resources() + "/robots/graspbox_arm_hand/";
+  const RobotModel robot = loadUrdf(folder + "arm_hand.urdf");
+  ASSERT_FALSE(robot.link(robot.linkIndex("palm")).collisions.empty());
+  test::LogCapture log;
+  loadHandFile(folder + "hand.yaml", robot);
+  EXPECT_FALSE(log.contains("has no collision geometry"));
 }
 
 TEST(HandFile, RoundTripsExactly)
