@@ -1,6 +1,7 @@
 #include "planner/GraspPlanner.h"
 
 #include "collision/CollisionWorld.h"
+#include "planner/MissReport.h"
 #include "util/Error.h"
 
 #include <chrono>
@@ -154,6 +155,16 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   j["rejections"] = { { "style", r.style }, { "palm_pose", r.palmPose }, { "ik", r.ik },
     { "finger_contact", r.finger }, { "collision", r.collision }, { "ellipsoid", r.ellipsoid },
     { "qhull", r.qhull } };
+  const PalmPoseCauses causes = palmPoseCauses(s);
+  json pairs = json::array();
+  for (const auto& [pair, n] : causes.collisionPairs)
+    pairs.push_back({ { "links", { pair.first, pair.second } }, { "poses", n } });
+  j["rejections"]["palm_pose_causes"] = { { "touching_face", causes.touchingFace },
+    { "containment", causes.containment }, { "arm_ik", causes.armIk },
+    { "closest_ik_residual", causes.closestIkResidual }, { "collision", causes.collision },
+    { "collision_pairs", pairs } };
+  if (!s.found())
+    j["why"] = whyNoGrasp(s);
   if (s.found())
   {
     const Grasp& g = s.grasps.front();
@@ -202,6 +213,8 @@ std::string planResultToText(const Workspace& ws, const PlanResult& result)
   o << "rejections: style " << r.style << ", palm pose " << r.palmPose << ", ik " << r.ik
     << ", finger contact " << r.finger << ", collision " << r.collision << ", ellipsoid "
     << r.ellipsoid << ", qhull " << r.qhull << "\n";
+  if (!s.found())
+    o << "why: " << whyNoGrasp(s) << "\n";
   if (s.found())
   {
     const Grasp& g = s.grasps.front();

@@ -146,6 +146,7 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
       if (ocp.faceTouchesOther[f])
       {
         c.reason = "face touches another OCP";
+        c.rejection = PalmCandidate::Rejection::TouchingFace;
         out.push_back(c);
         continue;
       }
@@ -173,6 +174,7 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
       if (!c.contains)
       {
         c.reason = "GRC cannot contain the OCP in this rotation";
+        c.rejection = PalmCandidate::Rejection::Containment;
         out.push_back(c);
         continue;
       }
@@ -184,6 +186,8 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
       {
         c.reason =
           "arm IK has no solution (position error " + formatNumber(ik.positionError) + " m)";
+        c.rejection = PalmCandidate::Rejection::ArmIk;
+        c.ikError = ik.positionError;
       }
       else
       {
@@ -337,6 +341,9 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
       if (rep.inCollision)
       {
         c.ikSolved = false;
+        c.rejection = PalmCandidate::Rejection::Collision;
+        if (!rep.pairs.empty())
+          c.collisionPair = rep.pairs[0];
         c.reason = "robot hits " +
           (rep.pairs.empty() ? std::string("the environment")
                              : rep.pairs[0].first + " - " + rep.pairs[0].second) +

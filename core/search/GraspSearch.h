@@ -22,6 +22,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace graspbox
@@ -45,6 +46,17 @@ struct PalmCandidate
   Eigen::VectorXd q;      ///< arm IK solution at palmPose (hand in the reference posture)
   double wristNorm = 0.0; ///< || wrist joints || of q: the paper's choice among candidates
   std::string reason;     ///< why rejected, "" when usable
+  /// The cause of a rejection, by kind (reason says it in words).
+  enum class Rejection
+  {
+    None,
+    TouchingFace, ///< the OCP face touches another OCP (no approach through it)
+    Containment,  ///< the GRC cannot contain the OCP in this rotation
+    ArmIk,        ///< the arm IK has no solution for the nominal palm pose
+    Collision     ///< the robot at the nominal pose hits the environment or itself
+  } rejection = Rejection::None;
+  double ikError = 0.0; ///< ArmIk: the IK's closest position residual, m
+  std::pair<std::string, std::string> collisionPair; ///< Collision: the first pair found
 };
 
 /// Per-stage rejection counts (what the CLI prints when nothing is found).

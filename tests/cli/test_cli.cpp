@@ -250,6 +250,32 @@ TEST(CliPlan, ClosureParametersFromTheCommandLineAreUsedAndReported)
   EXPECT_EQ(run("plan --k 2").code, 2);
 }
 
+TEST(CliPlan, ANoGraspSaysWhyWithThePalmPosesCauses)
+{
+  // The vase 2.5 m in front of the robot, far beyond the arm's reach (under 1 m): no nominal palm
+  // pose has arm IK, and the closest one misses by more than a metre.
+  const CliRun r = run("plan --json --samples 20 --object-pose 2.5 0 0.75 0 0 0");
+  EXPECT_EQ(r.code, 3) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["status"], "no_palm_pose");
+  const json& c = j["rejections"]["palm_pose_causes"];
+  EXPECT_GT(c["arm_ik"].get<int>(), 0);
+  EXPECT_GT(c["closest_ik_residual"].get<double>(), 1.0);
+  EXPECT_EQ(c["touching_face"].get<int>() + c["containment"].get<int>() + c["arm_ik"].get<int>() +
+      c["collision"].get<int>(),
+    static_cast<int>(j["palm_candidates"].size()));
+  const std::string why = j["why"];
+  EXPECT_NE(why.find("style 229"), std::string::npos) << why;
+  EXPECT_NE(why.find("the closest arm IK misses the palm pose by"), std::string::npos) << why;
+  // The text form says the same.
+  const CliRun t = run("plan --samples 20 --object-pose 2.5 0 0.75 0 0 0");
+  EXPECT_NE(t.out.find("why: " + why), std::string::npos) << t.out;
+  // A found grasp has no "why".
+  const CliRun ok = run("plan --json --samples 20");
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_FALSE(json::parse(ok.out).contains("why"));
+}
+
 TEST(CliPlan, ThePlanSaysWhereTheObjectIs)
 {
   const CliRun r = run("plan --json --samples 5");

@@ -1,0 +1,93 @@
+#include "planner/MissReport.h"
+
+#include "util/Format.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace graspbox
+{
+
+PalmPoseCauses palmPoseCauses(const SearchResult& result)
+{
+  PalmPoseCauses c;
+  for (const PalmCandidate& p : result.palmCandidates)
+    switch (p.rejection)
+    {
+      case PalmCandidate::Rejection::None:
+        break;
+      case PalmCandidate::Rejection::TouchingFace:
+        ++c.touchingFace;
+        break;
+      case PalmCandidate::Rejection::Containment:
+        ++c.containment;
+        break;
+      case PalmCandidate::Rejection::ArmIk:
+        ++c.armIk;
+        if (c.closestIkResidual < 0.0 || p.ikError < c.closestIkResidual)
+          c.closestIkResidual = p.ikError;
+        break;
+      case PalmCandidate::Rejection::Collision:
+        ++c.collision;
+        ++c.collisionPairs[p.collisionPair];
+        break;
+    }
+  return c;
+}
+
+namespace
+{
+
+std::string palmPoseSentence(const SearchResult& r, const PalmPoseCauses& c)
+{
+  std::string s = "style " + std::to_string(r.styleId) + ": none of its " +
+    std::to_string(r.palmCandidates.size()) + " nominal palm poses is usable (" +
+    std::to_string(c.touchingFace) + " on a face touching another OCP, " +
+    std::to_string(c.containment) + " where the GRC cannot contain the OCP, " +
+    std::to_string(c.armIk) + " without arm IK, " + std::to_string(c.collision) +
+    " in collision)";
+  if (c.armIk > 0)
+    s += "; the closest arm IK misses the palm pose by " + formatNumber(c.closestIkResidual, 3) +
+      " m";
+  if (!c.collisionPairs.empty())
+  {
+    const auto most = std::max_element(c.collisionPairs.begin(), c.collisionPairs.end(),
+      [](const auto& a, const auto& b) { return a.second < b.second; });
+    s += "; most often the robot hits " + most->first.first + " - " + most->first.second + " (" +
+      std::to_string(most->second) + " poses)";
+  }
+  return s;
+}
+
+std::string sampleSentence(const SearchResult& r)
+{
+  const Rejections& j = r.rejections;
+  const std::vector<std::pair<int, const char*>> stages = { { j.ik, "the arm IK of the samples" },
+    { j.finger, "a finger finding no contact" }, { j.collision, "collisions" },
+    { j.ellipsoid, "the ellipsoid test" }, { j.qhull, "the final test" } };
+  const auto most = std::max_element(stages.begin(), stages.end(),
+    [](const auto& a, const auto& b) { return a.first < b.first; });
+  return std::string(statusName(r.status)) + " after " + std::to_string(r.samples) +
+    " palm samples of style " + std::to_string(r.styleId) + "; most were rejected by " +
+    most->second + " (" + std::to_string(most->first) + ")";
+}
+
+} // namespace
+
+std::string whyNoGrasp(const SearchResult& result)
+{
+  if (result.found())
+    return "";
+  if (result.status == SearchStatus::NoStyle)
+  {
+    for (const StyleVerdict& v : result.selection.verdicts)
+      if (!v.reason.empty())
+        return "no style fits: style " + std::to_string(v.styleId) + " " + v.reason;
+    return "no style fits the object";
+  }
+  if (result.status == SearchStatus::NoPalmPose)
+    return palmPoseSentence(result, palmPoseCauses(result));
+  return sampleSentence(result);
+}
+
+} // namespace graspbox

@@ -1,0 +1,32 @@
+#pragma once
+// Why a plan found nothing, or what stood in its way: the nominal palm poses' rejections split by
+// cause (a face touching another OCP, containment, arm IK with its closest residual, collision with
+// the pairs hit) and one sentence about the nearest miss. Computed from a SearchResult; no planning.
+#include "search/GraspSearch.h"
+
+#include <map>
+#include <string>
+#include <utility>
+
+namespace graspbox
+{
+
+struct PalmPoseCauses
+{
+  int touchingFace = 0;
+  int containment = 0;
+  int armIk = 0;
+  int collision = 0;
+  double closestIkResidual = -1.0; ///< m, over the ArmIk rejections; -1 when none
+  std::map<std::pair<std::string, std::string>, int> collisionPairs; ///< pair -> nominal poses
+};
+
+/// The palm candidates' rejections of `result`, by cause.
+PalmPoseCauses palmPoseCauses(const SearchResult& result);
+
+/// One sentence on why `result` found no grasp ("" when it found one): the style selection's
+/// verdict when no style was kept, else the nominal palm poses' causes with the closest arm IK
+/// residual and the most frequent collision pair, else the stage that rejected the samples most.
+std::string whyNoGrasp(const SearchResult& result);
+
+} // namespace graspbox
