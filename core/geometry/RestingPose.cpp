@@ -13,56 +13,37 @@ namespace graspbox
 namespace
 {
 
-/// One planar face of the hull: the hull triangles that share its plane.
-struct HullFace
+/// The outward normals of the hull's planar faces: its triangles grouped by plane (qhull
+/// triangulates coplanar facets), each normal area-weighted over its group. The planes themselves
+/// are found again from the vertices (supportPolygon).
+std::vector<Eigen::Vector3d> faceNormals(const Mesh& hull, const RestPoseOptions& o)
 {
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero(); ///< area-weighted sum, normalised at the end
-  double offset = 0.0;
-  double area = 0.0;
-  std::vector<int> triangles;
-};
-
-Eigen::Vector3d triangleNormal(const Mesh& m, const Eigen::Vector3i& t, double* area)
-{
-  const Eigen::Vector3d c = (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]);
-  *area = 0.5 * c.norm();
-  return c.normalized();
-}
-
-/// Groups the hull's triangles by plane (qhull triangulates coplanar facets).
-std::vector<HullFace> hullFaces(const Mesh& hull, const RestPoseOptions& o)
-{
-  std::vector<HullFace> faces;
+  struct Group
+  {
+    Eigen::Vector3d first, weighted;
+    double offset;
+  };
+  std::vector<Group> groups;
   const double cosTol = std::cos(o.angleTolerance);
-  for (int i = 0; i < static_cast<int>(hull.triangles.size()); ++i)
+  for (const Eigen::Vector3i& t : hull.triangles)
   {
-    double area = 0.0;
-    const Eigen::Vector3d n = triangleNormal(hull, hull.triangles[i], &area);
-    if (!(area > 0.0))
+    const Eigen::Vector3d& a = hull.vertices[t[0]];
+    const Eigen::Vector3d c = (hull.vertices[t[1]] - a).cross(hull.vertices[t[2]] - a);
+    if (!(c.norm() > 0.0))
       continue;
-    const double d = n.dot(hull.vertices[hull.triangles[i][0]]);
-    auto same = [&](const HullFace& f)
-    { return f.triangles.size() && f.normal.normalized().dot(n) >= cosTol && std::abs(f.offset - d) <= o.planeTolerance; };
-    auto it = std::find_if(faces.begin(), faces.end(), same);
-    if (it == faces.end())
-    {
-      faces.push_back(HullFace{ Eigen::Vector3d::Zero(), d, 0.0, {} });
-      it = faces.end() - 1;
-    }
-    it->normal += area * n;
-    it->area += area;
-    it->triangles.push_back(i);
+    const Eigen::Vector3d n = c.normalized();
+    const double d = n.dot(a);
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g)
+      { return g.first.dot(n) >= cosTol && std::abs(g.offset - d) <= o.planeTolerance; });
+    if (it == groups.end())
+      groups.push_back(Group{ n, 0.5 * c, d });
+    else
+      it->weighted += 0.5 * c;
   }
-  for (HullFace& f : faces)
-  {
-    f.normal.normalize();
-    double d = -std::numeric_limits<double>::infinity();
-    for (int t : f.triangles)
-      for (int k = 0; k < 3; ++k)
-        d = std::max(d, f.normal.dot(hull.vertices[hull.triangles[t][k]]));
-    f.offset = d; // the supporting plane of the merged face
-  }
-  return faces;
+  std::vector<Eigen::Vector3d> normals;
+  for (const Group& g : groups)
+    normals.push_back(g.weighted.normalized());
+  return normals;
 }
 
 /// Andrew's monotone chain: the convex hull of 2-D points, counter-clockwise, no repeated point.
@@ -199,8 +180,8 @@ std::vector<RestPose> stableRestPoses(
     throw GeometryError("centre of mass is not finite");
   const Mesh hull = convexHull(mesh.vertices);
   std::vector<Eigen::Vector3d> normals{ -Eigen::Vector3d::UnitZ() }; // the file's own upright
-  for (const HullFace& f : hullFaces(hull, options))
-    normals.push_back(f.normal);
+  for (const Eigen::Vector3d& n : faceNormals(hull, options))
+    normals.push_back(n);
   std::vector<RestPose> rests;
   for (const Eigen::Vector3d& n : normals)
   {

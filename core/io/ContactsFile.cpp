@@ -62,6 +62,57 @@ OrderedJson vecJson(const Eigen::Vector3d& v)
 {
   return OrderedJson::array({ v.x(), v.y(), v.z() });
 }
+
+/// The "contacts" array: each {position, normal, link?}, the normal made a unit vector.
+std::vector<Contact> readContacts(const Reader& rd, const Json& v, const InputLimits& limits)
+{
+  std::vector<Contact> contacts;
+  if (!v.is_array())
+    rd.fail("\"contacts\" must be an array");
+  if (v.size() > limits.maxListItems)
+    rd.fail("\"contacts\" has " + std::to_string(v.size()) +
+      " entries, more than the limit of " + std::to_string(limits.maxListItems) +
+      " (InputLimits::maxListItems)");
+  for (std::size_t i = 0; i < v.size(); ++i)
+  {
+    const std::string name = "contacts[" + std::to_string(i) + "]";
+    const Json& c = v[i];
+    if (!c.is_object())
+      rd.fail(name + " must be an object");
+    Contact contact;
+    bool havePosition = false, haveNormal = false;
+    for (auto ct = c.begin(); ct != c.end(); ++ct)
+    {
+      if (ct.key() == "position")
+      {
+        contact.position = rd.vec3(ct.value(), name + ".position");
+        havePosition = true;
+      }
+      else if (ct.key() == "normal")
+      {
+        contact.normal = rd.vec3(ct.value(), name + ".normal");
+        haveNormal = true;
+      }
+      else if (ct.key() == "link")
+      {
+        contact.link = rd.integer(ct.value(), name + ".link");
+      }
+      else
+      {
+        rd.fail("unknown key \"" + ct.key() + "\" in " + name);
+      }
+    }
+    if (!havePosition)
+      rd.fail(name + " has no \"position\"");
+    if (!haveNormal)
+      rd.fail(name + " has no \"normal\"");
+    if (!(contact.normal.norm() > 1e-12))
+      rd.fail(name + ".normal is zero");
+    contact.normal.normalize();
+    contacts.push_back(contact);
+  }
+  return contacts;
+}
 } // namespace
 
 ContactsProblem parseContactsJson(const std::string& text, const std::string& source)
@@ -90,51 +141,8 @@ ContactsProblem parseContactsJson(const std::string& text, const std::string& so
     const Json& v = it.value();
     if (key == "contacts")
     {
-      if (!v.is_array())
-        rd.fail("\"contacts\" must be an array");
-      if (v.size() > limits.maxListItems)
-        rd.fail("\"contacts\" has " + std::to_string(v.size()) +
-          " entries, more than the limit of " + std::to_string(limits.maxListItems) +
-          " (InputLimits::maxListItems)");
+      prob.contacts = readContacts(rd, v, limits);
       haveContacts = true;
-      for (std::size_t i = 0; i < v.size(); ++i)
-      {
-        const std::string name = "contacts[" + std::to_string(i) + "]";
-        const Json& c = v[i];
-        if (!c.is_object())
-          rd.fail(name + " must be an object");
-        Contact contact;
-        bool havePosition = false, haveNormal = false;
-        for (auto ct = c.begin(); ct != c.end(); ++ct)
-        {
-          if (ct.key() == "position")
-          {
-            contact.position = rd.vec3(ct.value(), name + ".position");
-            havePosition = true;
-          }
-          else if (ct.key() == "normal")
-          {
-            contact.normal = rd.vec3(ct.value(), name + ".normal");
-            haveNormal = true;
-          }
-          else if (ct.key() == "link")
-          {
-            contact.link = rd.integer(ct.value(), name + ".link");
-          }
-          else
-          {
-            rd.fail("unknown key \"" + ct.key() + "\" in " + name);
-          }
-        }
-        if (!havePosition)
-          rd.fail(name + " has no \"position\"");
-        if (!haveNormal)
-          rd.fail(name + " has no \"normal\"");
-        if (!(contact.normal.norm() > 1e-12))
-          rd.fail(name + ".normal is zero");
-        contact.normal.normalize();
-        prob.contacts.push_back(contact);
-      }
     }
     else if (key == "mu")
     {

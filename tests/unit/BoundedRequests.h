@@ -4,17 +4,28 @@
 // roadmap's size (PathRequest::maxRoadmapVertices) and the simplifier's fixed number of rounds;
 // both are deterministic for a seed. The product's wall-clock limits stay, set here far beyond any
 // bounded run (kSafetyNetSeconds): they only end a hang, and a test that reaches one fails with a
-// message saying so instead of passing or failing by the clock.
+// message saying so instead of passing or failing by the clock. Also the built-in workspace the
+// planner tests start from.
 #include "path/ApproachPlanner.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
 #include "search/GraspSearch.h"
+#include "TestSupport.h"
+
+#include <cstdlib>
 
 #include <gtest/gtest.h>
 #include <string>
 
 namespace graspbox::test
 {
+
+/// The built-in default scene (arm/hand, table, vase), resources from the source tree.
+inline Workspace defaultWorkspace()
+{
+  setenv("GRASPBOX_DATA_DIR", resources().c_str(), 1);
+  return loadWorkspace({});
+}
 
 /// Wall-clock safety net of every bounded test request, s.
 constexpr double kSafetyNetSeconds = 900.0;

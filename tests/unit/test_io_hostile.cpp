@@ -124,10 +124,9 @@ struct Hostile
   std::vector<std::string> fault; // substrings of the fault
 };
 
-// Every hostile fixture, written into `dir`. Shared by the refusal and the memory tests.
-std::vector<Hostile> hostileFixtures(const TempDir& dir)
+// The mesh fixtures, written into `dir`, appended to h.
+void meshFixtures(const TempDir& dir, std::vector<Hostile>& h)
 {
-  std::vector<Hostile> h;
   auto mesh = [&](const std::string& name, const std::string& path, std::vector<std::string> fault)
   {
     h.push_back({ name, path, [path] { loadMesh(path); }, std::move(fault) });
@@ -209,7 +208,11 @@ std::vector<Hostile> hostileFixtures(const TempDir& dir)
   mesh("content of another format", dir.write("x.3ds", "MM\x10\0\0\0"),
     { "unsupported mesh format '.3ds'" });
 
-  // --- URDF
+}
+
+// The URDF and hand-file fixtures.
+void robotFixtures(const TempDir& dir, std::vector<Hostile>& h)
+{
   auto urdf = [&](const std::string& name, const std::string& path, std::vector<std::string> fault)
   {
     h.push_back({ name, path, [path] { loadUrdf(path); }, std::move(fault) });
@@ -296,6 +299,11 @@ std::vector<Hostile> hostileFixtures(const TempDir& dir)
   hand("hand size", sparseFile(dir, "big.hand.yaml", "graspbox_hand: 1\n", 5ull << 20),
     { "the YAML file is 5242880 bytes", "maxYamlBytes" });
 
+}
+
+// The scene, object sidecar, contacts and scenario fixtures.
+void textFixtures(const TempDir& dir, std::vector<Hostile>& h)
+{
   // --- scene files
   auto scene = [&](const std::string& name, const std::string& path, std::vector<std::string> fault)
   {
@@ -364,6 +372,15 @@ std::vector<Hostile> hostileFixtures(const TempDir& dir)
        "graspbox_scenario: 1\nsteps:\n" + repeat("  - screenshot: a.png\n", 5000))]
     { loadScenarioFile(p); },
     { "'steps' has 5000 entries", "maxListItems" } });
+}
+
+// Every hostile fixture, written into `dir`. Shared by the refusal and the memory tests.
+std::vector<Hostile> hostileFixtures(const TempDir& dir)
+{
+  std::vector<Hostile> h;
+  meshFixtures(dir, h);
+  robotFixtures(dir, h);
+  textFixtures(dir, h);
   return h;
 }
 

@@ -1,5 +1,6 @@
 // Placing an object without a pose on the scene's support: the built-in table's top (its URDF
 // says: z = 0.75, x 0.30..0.95, y -0.60..0.30), the reachable half, rests and their errors.
+#include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "io/ObjectLoader.h"
 #include "planner/ObjectPlacement.h"
@@ -10,14 +11,7 @@
 
 using namespace graspbox;
 
-namespace
-{
-Workspace defaultWorkspace()
-{
-  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
-  return loadWorkspace({});
-}
-} // namespace
+using graspbox::test::defaultWorkspace;
 
 TEST(ObjectPlacement, TheTableTopIsTheSupport)
 {

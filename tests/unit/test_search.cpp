@@ -15,14 +15,7 @@
 
 using namespace graspbox;
 
-namespace
-{
-Workspace defaultWorkspace()
-{
-  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
-  return loadWorkspace({});
-}
-} // namespace
+using graspbox::test::defaultWorkspace;
 
 TEST(NominalPalmPose, PalmClearsTheObjectAtTheNominalPose)
 {

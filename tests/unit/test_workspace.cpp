@@ -16,17 +16,7 @@
 
 using namespace graspbox;
 
-namespace
-{
-
-Workspace defaultWorkspace()
-{
-  WorkspaceRequest wr;
-  wr.sceneFile = test::resources() + "/scenes/default.scene.yaml";
-  return loadWorkspace(wr);
-}
-
-} // namespace
+using graspbox::test::defaultWorkspace;
 
 TEST(Workspace, DefaultSceneHasRobotHandTableAndVase)
 {

@@ -59,20 +59,7 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   form->addRow("Seed", seed_);
   form->addRow("Palm samples", samples_);
   form->addRow("Style", style_);
-  palm_ = new QCheckBox("Palm contact in enveloping styles", this);
-  palm_->setObjectName("palmContact");
-  palm_->setChecked(true);
-  palm_->setToolTip(
-    "Take the palm as a contact in enveloping styles (227-229), as the paper describes; "
-    "off: fingertips only, as in its numerical example");
-  form->addRow(palm_);
-  prefilter_ = new QCheckBox("Ellipsoid test gates (the paper's pipeline)", this);
-  prefilter_->setObjectName("ellipsoidPrefilter");
-  prefilter_->setChecked(false);
-  prefilter_->setToolTip("Reject a sample whose ellipsoid test (eq. 3) fails before the exact final "
-                         "test, as the paper does. Off: eq. 3 is computed and plotted but rejects "
-                         "nothing (docs/search.md).");
-  form->addRow(prefilter_);
+  addSearchOptions(form);
   layout->addLayout(form);
   auto* buttons = new QHBoxLayout;
   planButton_ = new QPushButton("Plan", this);
@@ -209,6 +196,24 @@ PlannerPanel::~PlannerPanel()
     cancel();
     worker_->wait();
   }
+}
+
+void PlannerPanel::addSearchOptions(QFormLayout* form)
+{
+  palm_ = new QCheckBox("Palm contact in enveloping styles", this);
+  palm_->setObjectName("palmContact");
+  palm_->setChecked(true);
+  palm_->setToolTip(
+    "Take the palm as a contact in enveloping styles (227-229), as the paper describes; "
+    "off: fingertips only, as in its numerical example");
+  form->addRow(palm_);
+  prefilter_ = new QCheckBox("Ellipsoid test gates (the paper's pipeline)", this);
+  prefilter_->setObjectName("ellipsoidPrefilter");
+  prefilter_->setChecked(false);
+  prefilter_->setToolTip("Reject a sample whose ellipsoid test (eq. 3) fails before the exact final "
+                         "test, as the paper does. Off: eq. 3 is computed and plotted but rejects "
+                         "nothing (docs/search.md).");
+  form->addRow(prefilter_);
 }
 
 void PlannerPanel::plan()

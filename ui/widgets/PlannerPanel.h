@@ -18,6 +18,7 @@ class QSlider;
 class QSpinBox;
 class QComboBox;
 class QCheckBox;
+class QFormLayout;
 class QTableWidget;
 class QPlainTextEdit;
 class QProgressBar;
@@ -81,6 +82,8 @@ private:
   QSpinBox* seed_;
   QSpinBox* samples_;
   QComboBox* style_;
+  /// The palm-contact and ellipsoid-gating check boxes.
+  void addSearchOptions(QFormLayout* form);
   QCheckBox* palm_;
   QCheckBox* prefilter_;
   QPushButton* planButton_;
