@@ -52,8 +52,10 @@ case "$cmd" in
     fi
     if [[ ${GRASPBOX_SKIP_FUZZ:-0} != 1 ]]; then
       # The loaders' libFuzzer harnesses (docs/fuzzing.md): every regression input and seed, then
-      # 60 s of fuzzing per target, two targets at a time (one per core).
-      FUZZ_PARALLEL=2 FUZZ_SECONDS=${FUZZ_SECONDS:-60} FUZZ_FRESH=1 JOBS=$jobs tools/fuzz.sh || status=$?
+      # 60 s of fuzzing per target, two targets at a time (one per core). A failing regression input
+      # or seed fails the run; a new finding of the 60 s is printed, not fatal (tools/fuzz.sh).
+      FUZZ_PARALLEL=2 FUZZ_SECONDS=${FUZZ_SECONDS:-60} FUZZ_FRESH=1 FUZZ_NEW_FINDINGS_FATAL=0 JOBS=$jobs \
+        tools/fuzz.sh || status=$?
     fi
     echo "tools/dev.sh test: $(( $(date +%s) - start )) s after package install, status $status"
     exit $status

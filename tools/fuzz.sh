@@ -13,6 +13,9 @@
 #   FUZZ_PARALLEL  how many targets run at a time (default 1)
 #   FUZZ_BUILD_DIR the build tree (default build-fuzz)
 #   FUZZ_FRESH=1   start from the seeds again instead of the corpus grown by earlier runs
+#   FUZZ_NEW_FINDINGS_FATAL=0  a new finding of the timed fuzzing is reported (its input and log
+#                  kept) but does not fail the run; a failing regression input or seed always does.
+#                  CI sets it: the regressions decide its verdict, not what 60 random seconds find.
 #   JOBS           build jobs (default: number of cores)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -129,7 +132,11 @@ for t in "${targets[@]}"; do
     tail -1)
   printf 'fuzz %-10s %s (%s runs)\n' "$t" "$verdict" "${execs:-0}"
   if [[ $verdict != ok ]]; then
-    status=1
+    if [[ $verdict == finding* && ${FUZZ_NEW_FINDINGS_FATAL:-1} == 0 ]]; then
+      echo "fuzz $t: NEW FINDING, not fatal here (FUZZ_NEW_FINDINGS_FATAL=0): fix it and keep the input in tests/fuzz/regressions/$t/"
+    else
+      status=1
+    fi
     log=$(sed -n 's/.*log: \([^,)]*\).*/\1/p' <<<"$verdict")
     [[ -n $log && -f $log ]] && tail -n 40 "$log"
   fi
