@@ -1,7 +1,7 @@
 // Collada pre-scan, streamed through the XML tag scanner: nesting depth, element count, every
 // count="N" (times stride="S") against the file's size, and the triangles of the visual scenes with
-// every <instance_geometry> and <instance_node> expanded (cycles refused), before assimp builds
-// its document.
+// every <instance_geometry> and <instance_node> expanded (cycles refused), and the index lists of
+// the primitives (<p>, <h>) numbers only, before assimp builds its document.
 #include "io/ColladaPrescan.h"
 
 #include "io/MeshFormatScans.h"
@@ -32,6 +32,15 @@ std::uint64_t attrCount(const XmlTag& tag, const char* key, std::uint64_t fallba
   return std::stoull(*v);
 }
 
+std::string describeByte(char c)
+{
+  const auto u = static_cast<unsigned char>(c);
+  if (u >= 0x21 && u < 0x7f)
+    return std::string("'") + c + "'";
+  static const char* hex = "0123456789abcdef";
+  return std::string("byte 0x") + hex[u >> 4] + hex[u & 15];
+}
+
 std::string urlId(const std::string* url)
 {
   if (!url || url->empty())
@@ -60,12 +69,18 @@ public:
   {
     checkCount(tag);
     const std::string& n = tag.name;
-    if (n == "geometry")
+    if ((n == "p" || n == "h") && primitive_ > 0 && !tag.selfClosing)
+      indexList_ = n;
+    else if (n == "geometry")
       geometry_ = tag.attribute("id") ? *tag.attribute("id") : std::string();
     else if (n == "triangles" || n == "polylist" || n == "polygons" || n == "tristrips" ||
       n == "trifans")
+    {
       geometryTriangles_[geometry_] =
         addSat(geometryTriangles_[geometry_], attrCount(tag, "count", 0));
+      primitive_ += tag.selfClosing ? 0 : 1;
+      primitiveName_ = n;
+    }
     else if (n == "visual_scene" && !tag.selfClosing)
       ++inScene_;
     else if (n == "node")
@@ -78,12 +93,37 @@ public:
 
   void endTag(const std::string& name, int) override
   {
-    if (name == "node" && !open_.empty())
+    if (name == indexList_)
+      indexList_.clear();
+    else if ((name == "triangles" || name == "polylist" || name == "polygons" ||
+               name == "tristrips" || name == "trifans") && primitive_ > 0)
+      --primitive_;
+    else if (name == "node" && !open_.empty())
       open_.pop_back();
     else if (name == "visual_scene" && inScene_ > 0)
       --inScene_;
     else if (name == "geometry")
       geometry_.clear();
+  }
+
+  bool wantsText() const override
+  {
+    return !indexList_.empty();
+  }
+
+  // assimp reads a <p> until its text ends, one number at a time: a character that is neither a
+  // digit nor a space stops the number without moving on, and the list grows until memory is gone.
+  void text(const char* data, std::size_t size) override
+  {
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      const char c = data[i];
+      if ((c < '0' || c > '9') && c != ' ' && c != '\t' && c != '\n' && c != '\r')
+        throw LoadError(file_,
+          "Collada <" + indexList_ + "> of a <" + primitiveName_ +
+            "> holds a character that is not a digit or a space (" + describeByte(c) +
+            "): index lists are unsigned integers");
+    }
   }
 
   // Triangles of the visual scenes with instancing expanded; throws on a cycle or an excess.
@@ -175,6 +215,9 @@ private:
   std::string file_;
   std::uint64_t size_;
   std::string geometry_;
+  int primitive_ = 0;         // open <triangles>, <polylist>, ... elements
+  std::string primitiveName_; // the innermost one's name
+  std::string indexList_;     // "p" or "h" while inside one, else empty
   std::map<std::string, std::uint64_t> geometryTriangles_;
   int inScene_ = 0;
   std::vector<Node> nodes_;

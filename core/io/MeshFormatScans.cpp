@@ -512,6 +512,28 @@ MeshPrescan prescanObj(const std::string& file, std::uint64_t size, const InputL
   return p;
 }
 
+namespace
+{
+
+// assimp splits a header line into words at spaces and tabs only and ends a line at a form feed or
+// a NUL too; other control characters would make this scan and assimp read different words.
+void checkPlyHeaderLine(const std::string& file, const std::string& line, int number)
+{
+  for (const char c : line)
+  {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 && c != '\t' && c != '\r')
+    {
+      static const char* hex = "0123456789abcdef";
+      throw LoadError(file, "PLY header line " + std::to_string(number) +
+          " holds a control character (byte 0x" + hex[u >> 4] + hex[u & 15] +
+          "); header words are separated by spaces or tabs");
+    }
+  }
+}
+
+} // namespace
+
 MeshPrescan prescanPly(const std::string& file, std::uint64_t size, const InputLimits& limits)
 {
   constexpr std::size_t kMaxHeader = 64 * 1024;
@@ -536,8 +558,9 @@ MeshPrescan prescanPly(const std::string& file, std::uint64_t size, const InputL
   std::string line, format;
   std::vector<PlyElement> elements;
   std::vector<std::string> types;
-  while (std::getline(lines, line))
+  for (int number = 1; std::getline(lines, line); ++number)
   {
+    checkPlyHeaderLine(file, line, number);
     std::istringstream words(line);
     std::string key;
     words >> key;

@@ -96,9 +96,12 @@ void XmlScanner::feed(const char* data, std::size_t size)
     {
       // The bulk of a file is text: skip to the next tag at once.
       const void* lt = std::memchr(data + i, '<', size - i);
+      const std::size_t stop = lt ? static_cast<std::size_t>(static_cast<const char*>(lt) - data) : size;
+      if (handler_ && stop > i && handler_->wantsText())
+        handler_->text(data + i, stop - i);
       if (!lt)
         return;
-      i = static_cast<std::size_t>(static_cast<const char*>(lt) - data);
+      i = stop;
       state_ = State::Open;
       tag_.clear();
       continue;

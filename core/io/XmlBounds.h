@@ -1,8 +1,9 @@
 #pragma once
 // A streaming scan of XML tags that checks nesting depth and element count before a recursive XML
-// parser (TinyXML for URDF, assimp's Collada reader) sees the text. It reads tags and attributes
-// only; text, comments, CDATA and processing instructions are skipped, and syntax errors are left
-// to the real parser. Limits: io/InputLimits.h.
+// parser (TinyXML for URDF, assimp's Collada reader) sees the text. It reads tags and attributes,
+// and hands element text (in pieces, entities not decoded) to a handler that asks for it; comments,
+// CDATA and processing instructions are skipped, and syntax errors are left to the real parser.
+// Limits: io/InputLimits.h.
 #include "io/InputLimits.h"
 
 #include <cstdint>
@@ -34,6 +35,17 @@ public:
   {
     (void)name;
     (void)depth;
+  }
+  /// Whether text() is wanted at all (the scan skips text fast when it is not).
+  virtual bool wantsText() const
+  {
+    return false;
+  }
+  /// A piece of the text between tags; one element's text may come in several pieces.
+  virtual void text(const char* data, std::size_t size)
+  {
+    (void)data;
+    (void)size;
   }
 };
 
