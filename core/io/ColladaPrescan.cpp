@@ -149,6 +149,11 @@ public:
 private:
   void checkCount(const XmlTag& tag)
   {
+    // assimp reads an array's values by its count attribute and crashes on an array without one.
+    const std::size_t n = tag.name.size();
+    if (n > 6 && tag.name.compare(n - 6, 6, "_array") == 0 &&
+      attrCount(tag, "count", UINT64_MAX) == UINT64_MAX)
+      throw LoadError(file_, "Collada <" + tag.name + "> without a numeric count attribute");
     const std::uint64_t count = attrCount(tag, "count", 0);
     const std::uint64_t stride = std::max<std::uint64_t>(attrCount(tag, "stride", 1), 1);
     // Every value takes at least two bytes ("0 "); an accessor reads count * stride of them.

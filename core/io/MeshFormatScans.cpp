@@ -564,6 +564,15 @@ MeshPrescan prescanPly(const std::string& file, std::uint64_t size, const InputL
     std::istringstream words(line);
     std::string key;
     words >> key;
+    // assimp ends an element's property list at the first line that is not a property, so a line
+    // it does not know would make it read another layout than this scan.
+    if (!key.empty() && key != "ply" && key != "format" && key != "comment" && key != "obj_info" &&
+      key != "element" && key != "property" && key != "end_header")
+      throw LoadError(file, "PLY header line " + std::to_string(number) + " starts with '" +
+          key.substr(0, 40) + "', not a PLY keyword");
+    if (key == "property" && elements.empty())
+      throw LoadError(file, "PLY header line " + std::to_string(number) +
+          ": a property before any element");
     if (key == "format")
       words >> format;
     else if (key == "element")
