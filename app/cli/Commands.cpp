@@ -90,15 +90,6 @@ Commands::Commands(CLI::App& app)
     ->check(CLI::PositiveNumber);
   plan->add_option("--samples", plan_.maxSamples, "palm sample budget")->check(CLI::PositiveNumber);
   plan->add_option("--time", plan_.timeBudgetMs, "time budget in ms")->check(CLI::PositiveNumber);
-  plan
-    ->add_option("--final-test", plan_.finalTest,
-      "final test: fast (expanding polytope + LP, exact), hull (qhull union hull + LP, the "
-      "reference) or combination (union hull + the paper's combination hull)")
-    ->check(CLI::IsMember({ "fast", "hull", "combination" }));
-  plan
-    ->add_option("--prefilter", plan_.prefilter,
-      "none (only exact tests reject; default) or ellipsoid (the paper's eq. 3 rejects first)")
-    ->check(CLI::IsMember({ "none", "ellipsoid" }));
   addClosureOptions(plan);
   plan->add_option("--trace", plan_.trace, "write every step of the search to this JSON file");
   plan->add_flag("--json", json_, "print one JSON object (keys in docs/cli.md)");
@@ -125,6 +116,20 @@ Commands::Commands(CLI::App& app)
 
 void Commands::addClosureOptions(CLI::App* cmd)
 {
+  cmd
+    ->add_option("--styles", plan_.styles,
+      "in-turn (every kept style, best first, each with its share of the budgets; default) or "
+      "best (the paper's single best style)")
+    ->check(CLI::IsMember({ "in-turn", "best" }));
+  cmd
+    ->add_option("--final-test", plan_.finalTest,
+      "final test: fast (expanding polytope + LP, exact), hull (qhull union hull + LP, the "
+      "reference) or combination (union hull + the paper's combination hull)")
+    ->check(CLI::IsMember({ "fast", "hull", "combination" }));
+  cmd
+    ->add_option("--prefilter", plan_.prefilter,
+      "none (only exact tests reject; default) or ellipsoid (the paper's eq. 3 rejects first)")
+    ->check(CLI::IsMember({ "none", "ellipsoid" }));
   // Defaults are ClosureParameters' own (closure/WrenchSpace.h); CLI11 shows them in --help.
   ClosureParameters& c = plan_.closure;
   cmd->add_option("--mu", c.mu, "Coulomb friction coefficient (> 0)")
@@ -180,19 +185,28 @@ int Commands::info()
   return 0;
 }
 
+SearchRequest Commands::searchRequest() const
+{
+  SearchRequest r;
+  r.seed = plan_.seed;
+  r.style = plan_.style;
+  r.count = plan_.count;
+  r.maxSamples = plan_.maxSamples;
+  r.timeBudgetMs = plan_.timeBudgetMs;
+  r.closure = plan_.closure;
+  applyFinalTest(plan_.finalTest, r.closure);
+  r.prefilter = plan_.prefilter == "ellipsoid" ? SearchRequest::Prefilter::Ellipsoid
+                                               : SearchRequest::Prefilter::None;
+  r.styleOrder =
+    plan_.styles == "best" ? SearchRequest::StyleOrder::Best : SearchRequest::StyleOrder::InTurn;
+  return r;
+}
+
 int Commands::plan()
 {
   const Workspace ws = loadWorkspace(models_.request());
   PlanRequest request;
-  request.search.seed = plan_.seed;
-  request.search.style = plan_.style;
-  request.search.count = plan_.count;
-  request.search.maxSamples = plan_.maxSamples;
-  request.search.timeBudgetMs = plan_.timeBudgetMs;
-  request.search.closure = plan_.closure;
-  applyFinalTest(plan_.finalTest, request.search.closure);
-  request.search.prefilter = plan_.prefilter == "ellipsoid" ? SearchRequest::Prefilter::Ellipsoid
-                                                            : SearchRequest::Prefilter::None;
+  request.search = searchRequest();
   request.trace = !plan_.trace.empty();
   const PlanResult result = planGrasp(ws, request);
   if (!plan_.trace.empty())
@@ -226,9 +240,7 @@ int Commands::path()
   else
   {
     PlanRequest request;
-    request.search.seed = plan_.seed;
-    request.search.style = plan_.style;
-    request.search.closure = plan_.closure;
+    request.search = searchRequest();
     const PlanResult plan = planGrasp(ws, request);
     if (!plan.search.found())
     {

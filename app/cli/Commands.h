@@ -2,6 +2,7 @@
 // The subcommands of graspbox-cli, each a small function over core.
 #include "closure/WrenchSpace.h"
 #include "planner/Workspace.h"
+#include "search/GraspSearch.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -39,6 +40,8 @@ private:
   int path();
 
   void addClosureOptions(CLI::App* cmd);
+  /// The search request of `plan` and `path` from their options.
+  SearchRequest searchRequest() const;
   CLI::App& app_;
   ModelOptions models_;
   bool json_ = false;
@@ -54,6 +57,7 @@ private:
     std::string trace;
     std::string finalTest = "fast";
     std::string prefilter = "none";
+    std::string styles = "in-turn";
     ClosureParameters closure; ///< mu, k, f_max, alpha, δ_f: the library's defaults
   } plan_;
   struct PathOptions

@@ -81,6 +81,8 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   PlanResult result;
   result.closure = request.search.closure;
   result.ellipsoidPrefilter = request.search.prefilter == SearchRequest::Prefilter::Ellipsoid;
+  result.styleOrder = request.search.style ? SearchRequest::StyleOrder::Best
+                                           : request.search.styleOrder;
   // The world with the object and its convex pieces, and the OCPs: built once per object and
   // cloned after that. Its time is the plan's too (under OCPs in timing_ms).
   const auto t0 = std::chrono::steady_clock::now();
@@ -115,10 +117,24 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   const GraspStyle* style = ws.hand ? ws.hand->style(s.styleId) : nullptr;
   j["selected_style"] =
     style ? json{ { "id", style->id }, { "name", style->name } } : json(nullptr);
+  j["style_order"] = result.styleOrder == SearchRequest::StyleOrder::Best ? "best" : "in_turn";
   j["styles"] = json::array();
   for (const StyleVerdict& v : s.selection.verdicts)
+  {
+    json outcome = nullptr;
+    for (std::size_t k = 0; k < s.attempts.size(); ++k)
+      if (s.attempts[k].styleId == v.styleId)
+      {
+        const StyleAttempt& a = s.attempts[k];
+        outcome = { { "order", k }, { "status", statusName(a.status) },
+          { "sample_budget", a.sampleBudget }, { "samples", a.samples },
+          { "usable_palm_poses", a.usableCandidates }, { "grasps", a.grasps },
+          { "reason", a.reason } };
+      }
     j["styles"].push_back({ { "id", v.styleId }, { "name", v.name }, { "kept", v.kept },
-      { "reason", v.reason }, { "score", v.score }, { "ocp", v.bestOcp } });
+      { "reason", v.reason }, { "score", v.score }, { "ocp", v.bestOcp },
+      { "outcome", outcome } });
+  }
   j["ocps"] = json::array();
   const Eigen::Isometry3d T = ws.object ? ws.object->pose : Eigen::Isometry3d::Identity();
   for (const ObjectConvexPolygon& o : s.ocps)
@@ -147,7 +163,7 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   j["rho"] = s.rho;
   j["palm_candidates"] = json::array();
   for (const PalmCandidate& c : s.palmCandidates)
-    j["palm_candidates"].push_back({ { "ocp", c.ocp }, { "face", c.face },
+    j["palm_candidates"].push_back({ { "style", c.styleId }, { "ocp", c.ocp }, { "face", c.face },
       { "rotation", c.rotation }, { "contains", c.contains }, { "ik", c.ikSolved },
       { "wrist_norm", c.wristNorm }, { "reason", c.reason } });
   j["samples"] = s.samples;
@@ -208,6 +224,9 @@ std::string planResultToText(const Workspace& ws, const PlanResult& result)
   for (const StyleVerdict& v : s.selection.verdicts)
     o << "  " << v.styleId << " " << std::left << std::setw(34) << v.name
       << (v.kept ? " kept     " : " rejected ") << v.reason << "\n";
+  for (const StyleAttempt& a : s.attempts)
+    o << "  searched style " << a.styleId << ": " << statusName(a.status) << ", " << a.reason
+      << "\n";
   o << "status: " << statusName(s.status) << " after " << s.samples << " palm samples\n";
   const Rejections& r = s.rejections;
   o << "rejections: style " << r.style << ", palm pose " << r.palmPose << ", ik " << r.ik
@@ -248,7 +267,8 @@ std::string traceToJson(const Workspace& ws, const SearchTrace& trace, bool with
   json events = json::array();
   for (const SearchEvent& e : trace)
   {
-    json j = { { "stage", stageName(e.stage) }, { "ok", e.ok }, { "reason", e.reason },
+    json j = { { "stage", stageName(e.stage) }, { "style", e.style }, { "ok", e.ok },
+      { "reason", e.reason },
       { "sample", e.sample }, { "candidate", e.candidate }, { "finger", e.finger },
       { "delta", vec(e.delta) }, { "value", e.value } };
     if (e.q.size() > 0)

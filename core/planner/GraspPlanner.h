@@ -26,6 +26,8 @@ struct PlanResult
   /// the ellipsoid test gated, as reported in the plan JSON's "closure_parameters".
   ClosureParameters closure;
   bool ellipsoidPrefilter = false;
+  /// Best when one style was searched by request (the paper's order, or a forced style).
+  SearchRequest::StyleOrder styleOrder = SearchRequest::StyleOrder::InTurn;
 };
 
 /// Plans a grasp of the workspace's object. Throws InvalidArgument when the workspace has no hand

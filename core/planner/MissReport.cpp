@@ -8,11 +8,11 @@
 namespace graspbox
 {
 
-PalmPoseCauses palmPoseCauses(const SearchResult& result)
+PalmPoseCauses palmPoseCauses(const SearchResult& result, int styleId)
 {
   PalmPoseCauses c;
   for (const PalmCandidate& p : result.palmCandidates)
-    switch (p.rejection)
+    switch (styleId >= 0 && p.styleId != styleId ? PalmCandidate::Rejection::None : p.rejection)
     {
       case PalmCandidate::Rejection::None:
         break;
@@ -38,10 +38,13 @@ PalmPoseCauses palmPoseCauses(const SearchResult& result)
 namespace
 {
 
-std::string palmPoseSentence(const SearchResult& r, const PalmPoseCauses& c)
+std::string palmPoseSentence(const SearchResult& r, int styleId)
 {
-  std::string s = "style " + std::to_string(r.styleId) + ": none of its " +
-    std::to_string(r.palmCandidates.size()) + " nominal palm poses is usable (" +
+  const PalmPoseCauses c = palmPoseCauses(r, styleId);
+  const auto count = std::count_if(r.palmCandidates.begin(), r.palmCandidates.end(),
+    [&](const PalmCandidate& p) { return p.styleId == styleId; });
+  std::string s = "style " + std::to_string(styleId) + ": none of its " + std::to_string(count) +
+    " nominal palm poses is usable (" +
     std::to_string(c.touchingFace) + " on a face touching another OCP, " +
     std::to_string(c.containment) + " where the GRC cannot contain the OCP, " +
     std::to_string(c.armIk) + " without arm IK, " + std::to_string(c.collision) +
@@ -59,7 +62,7 @@ std::string palmPoseSentence(const SearchResult& r, const PalmPoseCauses& c)
   return s;
 }
 
-std::string sampleSentence(const SearchResult& r)
+std::string rejectionSentence(const SearchResult& r)
 {
   const Rejections& j = r.rejections;
   const std::vector<std::pair<int, const char*>> stages = { { j.ik, "the arm IK of the samples" },
@@ -67,9 +70,8 @@ std::string sampleSentence(const SearchResult& r)
     { j.ellipsoid, "the ellipsoid test" }, { j.qhull, "the final test" } };
   const auto most = std::max_element(stages.begin(), stages.end(),
     [](const auto& a, const auto& b) { return a.first < b.first; });
-  return std::string(statusName(r.status)) + " after " + std::to_string(r.samples) +
-    " palm samples of style " + std::to_string(r.styleId) + "; most were rejected by " +
-    most->second + " (" + std::to_string(most->first) + ")";
+  return std::string("most were rejected by ") + most->second + " (" +
+    std::to_string(most->first) + ")";
 }
 
 } // namespace
@@ -85,9 +87,23 @@ std::string whyNoGrasp(const SearchResult& result)
         return "no style fits: style " + std::to_string(v.styleId) + " " + v.reason;
     return "no style fits the object";
   }
-  if (result.status == SearchStatus::NoPalmPose)
-    return palmPoseSentence(result, palmPoseCauses(result));
-  return sampleSentence(result);
+  std::string why;
+  bool sampled = false;
+  for (const StyleAttempt& a : result.attempts)
+  {
+    why += why.empty() ? "" : "; then ";
+    if (a.status == SearchStatus::NoPalmPose)
+      why += palmPoseSentence(result, a.styleId);
+    else
+    {
+      why += std::string(statusName(a.status)) + " after " + std::to_string(a.samples) +
+        " palm samples of style " + std::to_string(a.styleId);
+      sampled = true;
+    }
+  }
+  if (sampled)
+    why += "; " + rejectionSentence(result);
+  return why;
 }
 
 } // namespace graspbox

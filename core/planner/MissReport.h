@@ -21,12 +21,13 @@ struct PalmPoseCauses
   std::map<std::pair<std::string, std::string>, int> collisionPairs; ///< pair -> nominal poses
 };
 
-/// The palm candidates' rejections of `result`, by cause.
-PalmPoseCauses palmPoseCauses(const SearchResult& result);
+/// The palm candidates' rejections of `result`, by cause; with `styleId`, of that style's only.
+PalmPoseCauses palmPoseCauses(const SearchResult& result, int styleId = -1);
 
 /// One sentence on why `result` found no grasp ("" when it found one): the style selection's
-/// verdict when no style was kept, else the nominal palm poses' causes with the closest arm IK
-/// residual and the most frequent collision pair, else the stage that rejected the samples most.
+/// verdict when no style was kept, else per style searched the nominal palm poses' causes with the
+/// closest arm IK residual and the most frequent collision pair, or the stage that rejected its
+/// samples most.
 std::string whyNoGrasp(const SearchResult& result);
 
 } // namespace graspbox

@@ -11,6 +11,7 @@
 #include "hand/HandDescription.h"
 #include "hand/StyleSelection.h"
 #include "model/RobotModel.h"
+#include "search/PalmCandidates.h"
 #include "search/SearchTrace.h"
 #include "util/Random.h"
 
@@ -29,35 +30,6 @@ namespace graspbox
 {
 
 class CollisionWorld;
-
-/// A nominal palm pose (Fig. 5): the GRC's approach face put on OCP face `face`, centre on centre,
-/// in one of four rotations about the approach axis.
-struct PalmCandidate
-{
-  int ocp = -1;
-  int face = -1;         ///< 0..5: +x, -x, +y, -y, +z, -z of the OCP
-  int rotation = 0;      ///< 0..3: quarter turns about the approach axis
-  bool contains = false; ///< the GRC slid along d_r can contain the OCP
-  Eigen::Isometry3d grcPose = Eigen::Isometry3d::Identity();  ///< world, GRC centred on the OCP
-  Eigen::Isometry3d palmPose = Eigen::Isometry3d::Identity(); ///< world palm pose at grcPose
-  /// The intermediate goal of the approach (Sec. V): the GRC's approach face touching the OCP face.
-  Eigen::Isometry3d touchPalmPose = Eigen::Isometry3d::Identity();
-  bool ikSolved = false;
-  Eigen::VectorXd q;      ///< arm IK solution at palmPose (hand in the reference posture)
-  double wristNorm = 0.0; ///< || wrist joints || of q: the paper's choice among candidates
-  std::string reason;     ///< why rejected, "" when usable
-  /// The cause of a rejection, by kind (reason says it in words).
-  enum class Rejection
-  {
-    None,
-    TouchingFace, ///< the OCP face touches another OCP (no approach through it)
-    Containment,  ///< the GRC cannot contain the OCP in this rotation
-    ArmIk,        ///< the arm IK has no solution for the nominal palm pose
-    Collision     ///< the robot at the nominal pose hits the environment or itself
-  } rejection = Rejection::None;
-  double ikError = 0.0; ///< ArmIk: the IK's closest position residual, m
-  std::pair<std::string, std::string> collisionPair; ///< Collision: the first pair found
-};
 
 /// Per-stage rejection counts (what the CLI prints when nothing is found).
 struct Rejections
@@ -97,7 +69,19 @@ struct Grasp
 struct SearchRequest
 {
   std::uint64_t seed = 1;
-  std::optional<int> style;      ///< force a grasp style (Kapandji id)
+  std::optional<int> style; ///< force a grasp style (Kapandji id)
+  /// Which kept styles are searched (docs/search.md, "Styles in turn"). InTurn: every style kept
+  /// by eq. (1) gets its nominal palm poses; those with a usable one are sampled in the order of
+  /// their expected modification (StyleSelection::ranking), each with an equal share of what is
+  /// left of the sample and time budgets (a style that ends early passes the rest on), until
+  /// `count` grasps are found. Style k draws from its own generator (the seed's for the first),
+  /// so the first style's search is the same as alone. Best: the paper's single style, the best
+  /// ranked, with the whole budget. A forced `style` is the only one searched either way.
+  enum class StyleOrder
+  {
+    InTurn,
+    Best
+  } styleOrder = StyleOrder::InTurn;
   int count = 1;                 ///< stop after this many grasps (distinct samples)
   int maxSamples = 400;          ///< palm samples over all candidates
   int samplesPerCandidate = 100; ///< palm samples before moving to the next nominal candidate
@@ -107,7 +91,15 @@ struct SearchRequest
   double fingerOffsetRange = 0.005; ///< Δp_i uniform in [-r, r]^3, m
   double minPalmRange = 0.001;      ///< lower bound of the half range of Δp_p per axis, m
   double contactTolerance = 2e-3;   ///< finger closing: contact when within this distance, m
-  bool useConvexPieces = true;      ///< coarse distances on convex hulls of the OCP regions
+  /// Iteration budgets of the search's IK calls (per attempt, extra random restarts).
+  struct IkBudgets
+  {
+    IkBudget nominal{ 150, 4 };     ///< arm IK of a nominal palm pose (Fig. 5)
+    IkBudget palmSample{ 60, 1 };   ///< arm IK of a sampled palm pose (Δp_p), from the nominal q
+    IkBudget palmApproach{ 40, 0 }; ///< each step of bringing the palm onto the object
+    IkBudget finger{ 60, 0 };       ///< finger IK to the sampled fingertip offset (Δp_i)
+  } ik;
+  bool useConvexPieces = true; ///< coarse distances on convex hulls of the OCP regions
   /// Enveloping styles also take the palm as a contact (Sec. III-A: in the digito-palmar and full
   /// palmar prehensions the hand touches the object at the palm): after the arm IK of a palm
   /// sample, the palm is moved along the approach d_r until it is within contactTolerance of the
@@ -141,6 +133,20 @@ enum class SearchStatus
 };
 const char* statusName(SearchStatus status);
 
+/// What happened to one style the search tried.
+struct StyleAttempt
+{
+  int styleId = 0;
+  int ocp = -1;                                   ///< the OCP its palm was placed on (its best fit)
+  SearchStatus status = SearchStatus::NoPalmPose; ///< Found, NoPalmPose, BudgetExhausted, Timeout
+  int sampleBudget = 0;                           ///< its share of the palm samples
+  int samples = 0;                                ///< palm samples drawn
+  int firstCandidate = 0;   ///< index of its first candidate in SearchResult::palmCandidates
+  int usableCandidates = 0; ///< nominal palm poses left after containment, IK and collision
+  int grasps = 0;           ///< grasps it found
+  std::string reason;       ///< one line: what ended it
+};
+
 struct SearchResult
 {
   SearchStatus status = SearchStatus::NoStyle;
@@ -150,9 +156,13 @@ struct SearchResult
   }
   std::vector<ObjectConvexPolygon> ocps; ///< object frame
   StyleSelection selection;
-  int styleId = 0;                           ///< the style searched
-  std::vector<PalmCandidate> palmCandidates; ///< in the order tried (smallest wrist norm first)
-  std::vector<Grasp> grasps;                 ///< ranked by epsilon, best first
+  int styleId = 0; ///< the style of the best grasp; when none, the first style searched
+  /// Every style searched, in the order tried.
+  std::vector<StyleAttempt> attempts;
+  /// Per style searched, in that order: its candidates, usable ones first, smallest wrist norm
+  /// first.
+  std::vector<PalmCandidate> palmCandidates;
+  std::vector<Grasp> grasps; ///< ranked by epsilon, best first
   Rejections rejections;
   int samples = 0;
   StageTimes timing;
@@ -188,11 +198,5 @@ std::vector<Mesh> objectConvexPieces(
 
 /// Throws InvalidArgument for a missing robot, hand, object or world, or bad request values.
 SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& request);
-
-/// The nominal palm candidates of `style` on `ocp` (all 6 faces x 4 rotations, with the reason
-/// for each rejection), IK solved for those that contain the OCP. Object frame OCP, world poses.
-std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
-  const HandDescription& hand, const GraspStyle& style, const ObjectModel& object,
-  const ObjectConvexPolygon& ocp, int ocpIndex, const Eigen::VectorXd& seed, Random& rng);
 
 } // namespace graspbox

@@ -31,6 +31,7 @@ struct SearchEvent
   SearchStage stage = SearchStage::Style;
   bool ok = false;
   std::string reason;                              ///< why it failed (or a short note when ok)
+  int style = 0;                                   ///< the style searched (Kapandji id)
   int sample = -1;                                 ///< palm sample index (-1 before sampling)
   int candidate = -1;                              ///< nominal palm candidate index
   int finger = -1;                                 ///< style finger index, for Finger events

@@ -195,8 +195,10 @@ TEST_P(PaperResult, FinalPosturePassesBothTestsCollisionFreeOnTheSurface)
   const Workspace ws = paperWorkspace(pc);
   PlanRequest req = test::testPlanRequest();
   req.search.seed = 1;
-  // The paper's pipeline: the ellipsoid test (eq. 3) gates before the final test.
+  // The paper's pipeline: one style, the best of eq. (1), and the ellipsoid test (eq. 3) gating
+  // before the final test.
   req.search.prefilter = SearchRequest::Prefilter::Ellipsoid;
+  req.search.styleOrder = SearchRequest::StyleOrder::Best;
   const PlanResult r = test::planGraspBounded(ws, req);
   ASSERT_TRUE(r.search.found()) << statusName(r.search.status);
   EXPECT_EQ(r.search.styleId, pc.style);

@@ -1,0 +1,66 @@
+#pragma once
+// Nominal palm poses, paper Sec. III-B and Fig. 5: the GRC's approach face put on each face of the
+// selected OCP in four rotations, kept when the GRC can contain the OCP and the arm IK reaches the
+// palm pose, and ranked by the wrist norm as the paper chooses among them.
+#include "geometry/ObjectConvexPolygon.h"
+#include "geometry/ObjectModel.h"
+#include "hand/HandDescription.h"
+#include "model/RobotModel.h"
+#include "search/PalmIk.h"
+#include "util/Random.h"
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace graspbox
+{
+
+class CollisionWorld;
+
+/// A nominal palm pose (Fig. 5): the GRC's approach face put on OCP face `face`, centre on centre,
+/// in one of four rotations about the approach axis.
+struct PalmCandidate
+{
+  int styleId = 0; ///< the style whose GRC is placed
+  int ocp = -1;
+  int face = -1;         ///< 0..5: +x, -x, +y, -y, +z, -z of the OCP
+  int rotation = 0;      ///< 0..3: quarter turns about the approach axis
+  bool contains = false; ///< the GRC slid along d_r can contain the OCP
+  Eigen::Isometry3d grcPose = Eigen::Isometry3d::Identity();  ///< world, GRC centred on the OCP
+  Eigen::Isometry3d palmPose = Eigen::Isometry3d::Identity(); ///< world palm pose at grcPose
+  /// The intermediate goal of the approach (Sec. V): the GRC's approach face touching the OCP face.
+  Eigen::Isometry3d touchPalmPose = Eigen::Isometry3d::Identity();
+  bool ikSolved = false;
+  Eigen::VectorXd q;      ///< arm IK solution at palmPose (hand in the reference posture)
+  double wristNorm = 0.0; ///< || wrist joints || of q: the paper's choice among candidates
+  std::string reason;     ///< why rejected, "" when usable
+  /// The cause of a rejection, by kind (reason says it in words).
+  enum class Rejection
+  {
+    None,
+    TouchingFace, ///< the OCP face touches another OCP (no approach through it)
+    Containment,  ///< the GRC cannot contain the OCP in this rotation
+    ArmIk,        ///< the arm IK has no solution for the nominal palm pose
+    Collision     ///< the robot at the nominal pose hits the environment or itself
+  } rejection = Rejection::None;
+  double ikError = 0.0; ///< ArmIk: the IK's closest position residual, m
+  std::pair<std::string, std::string> collisionPair; ///< Collision: the first pair found
+};
+
+/// The nominal palm candidates of `style` on `ocp` (all 6 faces x 4 rotations, with the reason
+/// for each rejection), IK solved for those that contain the OCP. Object frame OCP, world poses.
+std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
+  const HandDescription& hand, const GraspStyle& style, const ObjectModel& object,
+  const ObjectConvexPolygon& ocp, int ocpIndex, const Eigen::VectorXd& seed, Random& rng,
+  const IkBudget& budget = { 150, 4 });
+
+/// Rejects the reachable candidates whose robot posture hits the environment or itself (the object
+/// is not checked: the GRC is meant to enclose it), then orders the usable ones first, smallest
+/// wrist norm first (stable). Returns the number of usable candidates.
+int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates);
+
+} // namespace graspbox

@@ -1,0 +1,182 @@
+// Styles in turn (SearchRequest::StyleOrder::InTurn, docs/search.md): every style kept by eq. (1)
+// is searched, best first, each with its share of the budgets; the paper's single style (Best)
+// stays selectable. The hands are the built-in one with one style changed in code.
+#include "BoundedRequests.h"
+#include "TestSupport.h"
+#include "planner/GraspPlanner.h"
+#include "planner/MissReport.h"
+#include "planner/Workspace.h"
+
+#include <algorithm>
+#include <gtest/gtest.h>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+using namespace graspbox;
+
+namespace
+{
+
+/// The built-in scene with the paper's cellular phone: eq. (1) keeps 221, 228 and 229, 221 best.
+Workspace phoneWorkspace()
+{
+  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
+  WorkspaceRequest wr;
+  wr.objectFile = test::resources() + "/objects/cellular_phone.object.yaml";
+  return loadWorkspace(wr);
+}
+
+GraspStyle& styleOf(HandDescription& hand, int id)
+{
+  for (GraspStyle& s : hand.styles)
+    if (s.id == id)
+      return s;
+  throw std::runtime_error("no style " + std::to_string(id));
+}
+
+/// The workspace with a copy of its hand changed by `edit`.
+template<class Edit>
+Workspace withHand(Workspace ws, Edit edit)
+{
+  auto hand = std::make_shared<HandDescription>(*ws.hand);
+  edit(*hand);
+  ws.hand = hand;
+  return ws;
+}
+
+PlanRequest request(SearchRequest::StyleOrder order)
+{
+  PlanRequest r = test::testPlanRequest();
+  r.search.styleOrder = order;
+  return r;
+}
+
+} // namespace
+
+TEST(StylesInTurn, TheNextStyleIsSearchedWhenTheBestHasNoReachablePalmPose)
+{
+  // Style 221's GRC moved 3 m in front of the palm: its edges, so eq. (1) and its rank, are
+  // unchanged, but no palm pose that puts it on the phone is within the arm's reach. Style 900 is
+  // the original 221 with 5 % longer GRC edges: kept, ranked after 221 (more slack), reachable.
+  // (228 and 229 have no usable palm pose on this phone.)
+  const Workspace ws = withHand(phoneWorkspace(),
+    [](HandDescription& h)
+    {
+      GraspStyle copy = styleOf(h, 221);
+      copy.id = 900;
+      copy.grc.edges *= 1.05;
+      h.styles.push_back(copy);
+      styleOf(h, 221).grc.position += 3.0 * Eigen::Vector3d::UnitX();
+    });
+  const PlanResult best = test::planGraspBounded(ws, request(SearchRequest::StyleOrder::Best));
+  ASSERT_EQ(best.search.selection.verdicts[best.search.selection.selected].styleId, 221);
+  EXPECT_FALSE(best.search.found());
+  EXPECT_EQ(best.search.status, SearchStatus::NoPalmPose);
+  ASSERT_EQ(best.search.attempts.size(), 1u);
+
+  const PlanResult turn = test::planGraspBounded(ws, request(SearchRequest::StyleOrder::InTurn));
+  std::string tried;
+  for (const StyleAttempt& a : turn.search.attempts)
+    tried += " " + std::to_string(a.styleId) + ": " + a.reason + ";";
+  ASSERT_TRUE(turn.search.found()) << whyNoGrasp(turn.search) << " (tried" << tried << ")";
+  ASSERT_GE(turn.search.attempts.size(), 2u);
+  EXPECT_EQ(turn.search.attempts[0].styleId, 221);
+  EXPECT_EQ(turn.search.attempts[0].status, SearchStatus::NoPalmPose);
+  EXPECT_EQ(turn.search.attempts[0].usableCandidates, 0);
+  EXPECT_EQ(turn.search.attempts[0].samples, 0);
+  const Grasp& g = turn.search.grasps.front();
+  EXPECT_EQ(g.styleId, 900);
+  EXPECT_EQ(turn.search.styleId, g.styleId);
+  // The order is eq. (1)'s ranking.
+  const StyleSelection& sel = turn.search.selection;
+  for (std::size_t k = 0; k < turn.search.attempts.size(); ++k)
+    EXPECT_EQ(turn.search.attempts[k].styleId, sel.verdicts[sel.ranking[k]].styleId);
+  // The grasp's candidate is one of its style's.
+  EXPECT_EQ(turn.search.palmCandidates[g.candidate].styleId, g.styleId);
+}
+
+TEST(StylesInTurn, EachStyleWithAPalmPoseGetsAnEqualShareOfWhatIsLeft)
+{
+  // A second copy of style 221 (id 900, the same GRC and fingers, so the same score; the tie goes
+  // to the lower id), in the paper's pipeline where 221 finds nothing in a few samples on this
+  // phone. 228 and 229 have no usable palm pose here, so they take no share.
+  const Workspace ws = withHand(phoneWorkspace(),
+    [](HandDescription& h)
+    {
+      GraspStyle copy = styleOf(h, 221);
+      copy.id = 900;
+      copy.name = "copy of 221";
+      h.styles.push_back(copy);
+    });
+  PlanRequest req = request(SearchRequest::StyleOrder::InTurn);
+  req.search.prefilter = SearchRequest::Prefilter::Ellipsoid;
+  req.search.maxSamples = 31;
+  req.search.samplesPerCandidate = 3;
+  const PlanResult r = test::planGraspBounded(ws, req);
+  ASSERT_FALSE(r.search.found()) << "the case needs a search that finds nothing";
+  const auto& at = r.search.attempts;
+  ASSERT_EQ(at.size(), 4u);
+  EXPECT_EQ(at[0].styleId, 221);
+  EXPECT_EQ(at[1].styleId, 900);
+  int sampled = 0;
+  for (const StyleAttempt& a : at)
+    sampled += a.usableCandidates > 0 ? 1 : 0;
+  ASSERT_EQ(sampled, 2) << "221 and its copy are sampled, 228 and 229 have no palm pose";
+  // By hand: 221 may use ceil(31 / 2) = 16 samples but has only 3 per usable candidate; its copy
+  // gets all that is left, again at most 3 per candidate.
+  EXPECT_EQ(at[0].sampleBudget, 16);
+  const int used0 = std::min(16, 3 * at[0].usableCandidates);
+  EXPECT_EQ(at[0].samples, used0);
+  EXPECT_EQ(at[1].sampleBudget, 31 - used0);
+  EXPECT_EQ(at[1].samples, std::min(31 - used0, 3 * at[1].usableCandidates));
+  EXPECT_EQ(r.search.samples, at[0].samples + at[1].samples);
+  EXPECT_EQ(at[2].samples + at[3].samples, 0);
+}
+
+TEST(StylesInTurn, TheFirstStyleSearchesAsItWouldAlone)
+{
+  // Style k draws from its own generator (the seed's for the first): on the phone, 221 finds its
+  // grasp within its share, the very grasp of the paper's single-style search.
+  const Workspace ws = phoneWorkspace();
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+  {
+    PlanRequest a = request(SearchRequest::StyleOrder::Best),
+                b = request(SearchRequest::StyleOrder::InTurn);
+    a.search.seed = b.search.seed = seed;
+    const PlanResult alone = test::planGraspBounded(ws, a);
+    const PlanResult turn = test::planGraspBounded(ws, b);
+    ASSERT_TRUE(alone.search.found() && turn.search.found()) << "seed " << seed;
+    const Grasp &ga = alone.search.grasps.front(), &gb = turn.search.grasps.front();
+    EXPECT_EQ(gb.styleId, ga.styleId);
+    EXPECT_EQ(gb.sample, ga.sample);
+    EXPECT_EQ(gb.q, ga.q);
+    EXPECT_TRUE(gb.palmPose.isApprox(ga.palmPose, 0.0));
+  }
+}
+
+TEST(StylesInTurn, AForcedStyleIsTheOnlyOneSearchedAndTheJsonSaysWhatEachStyleDid)
+{
+  const Workspace ws = phoneWorkspace();
+  PlanRequest req = request(SearchRequest::StyleOrder::InTurn);
+  req.search.style = 228;
+  const PlanResult forced = test::planGraspBounded(ws, req);
+  ASSERT_EQ(forced.search.attempts.size(), 1u);
+  EXPECT_EQ(forced.search.attempts[0].styleId, 228);
+
+  const PlanResult turn = test::planGraspBounded(ws, request(SearchRequest::StyleOrder::InTurn));
+  const nlohmann::json j = nlohmann::json::parse(planResultToJson(ws, turn, false));
+  EXPECT_EQ(j.at("style_order"), "in_turn");
+  int withOutcome = 0;
+  for (const auto& s : j.at("styles"))
+  {
+    if (s.at("outcome").is_null())
+      continue;
+    ++withOutcome;
+    const StyleAttempt& a = turn.search.attempts[s.at("outcome").at("order").get<int>()];
+    EXPECT_EQ(s.at("id").get<int>(), a.styleId);
+    EXPECT_EQ(s.at("outcome").at("status"), statusName(a.status));
+    EXPECT_EQ(s.at("outcome").at("samples").get<int>(), a.samples);
+    EXPECT_FALSE(s.at("outcome").at("reason").get<std::string>().empty());
+  }
+  EXPECT_EQ(withOutcome, static_cast<int>(turn.search.attempts.size()));
+}
