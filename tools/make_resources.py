@@ -639,6 +639,11 @@ def write_hand_yaml(path, styles):
         # The style's open posture: its reference posture with every flexion joint straightened, so
         # that the thumb stays in opposition and the fingers' spread is kept while the palm approaches.
         o.append("    open_posture: %s\n" % yaml_map({n: 0.0 if "flex" in n else v for n, v in s["posture"].items()}))
+        # Two point contacts leave the torque about their line free: the two-finger pinches take
+        # soft-finger contacts (torsional friction about the normal, docs/closure.md) to be able
+        # to hold at all. The paper's styles (221, 228, 229) keep the paper's point contacts.
+        if len(s["fingers"]) + (1 if s["type"] == "enveloping" else 0) < 3:
+            o.append("    contact_model: soft_finger\n")
     with open(path, "w") as f:
         f.write("".join(o))
 

@@ -20,12 +20,14 @@ void ModelOptions::add(CLI::App* cmd)
   cmd->add_option("--object", object, "object: mesh file, *.object.yaml sidecar, or one-link URDF");
   cmd->add_option("--mass", mass, "object mass in kg (overrides the file's)");
   cmd->add_option("--scale", scale, "object mesh units to metres, e.g. 0.001 for millimetres");
-  cmd->add_option("--object-pose", objectPose,
-       "object frame in the world: X Y Z ROLL PITCH YAW (m, rad); default: the file's pose, else "
-       "at rest on the support")
+  cmd
+    ->add_option("--object-pose", objectPose,
+      "object frame in the world: X Y Z ROLL PITCH YAW (m, rad); default: the file's pose, else "
+      "at rest on the support")
     ->expected(6);
-  cmd->add_option("--object-rest", objectRest,
-       "rest the object on the support in its N-th stable rest (info --json: object.rest_poses)")
+  cmd
+    ->add_option("--object-rest", objectRest,
+      "rest the object on the support in its N-th stable rest (info --json: object.rest_poses)")
     ->check(CLI::NonNegativeNumber);
   cmd->add_option(
     "--package-path", packagePaths, "folder searched for package://NAME/... (repeatable)");
@@ -48,7 +50,7 @@ WorkspaceRequest ModelOptions::request() const
     T.linear() = (Eigen::AngleAxisd(objectPose[5], Eigen::Vector3d::UnitZ()) *
       Eigen::AngleAxisd(objectPose[4], Eigen::Vector3d::UnitY()) *
       Eigen::AngleAxisd(objectPose[3], Eigen::Vector3d::UnitX()))
-                    .toRotationMatrix();
+                   .toRotationMatrix();
     if (!T.matrix().allFinite())
       throw InvalidArgument("--object-pose: the values must be finite");
     r.objectPose = T;
@@ -121,6 +123,15 @@ void Commands::addClosureOptions(CLI::App* cmd)
       "in-turn (every kept style, best first, each with its share of the budgets; default) or "
       "best (the paper's single best style)")
     ->check(CLI::IsMember({ "in-turn", "best" }));
+  cmd
+    ->add_option("--contact-model", plan_.contactModel,
+      "point or soft_finger (torsional friction about the normal) for every style; default: "
+      "each style's from the hand file, else point")
+    ->check(CLI::IsMember({ "point", "soft_finger" }));
+  cmd
+    ->add_option("--torsional-friction", plan_.torsionalFriction,
+      "gamma of soft-finger contacts, m (> 0; default: the hand file's, else 0.005)")
+    ->check(CLI::PositiveNumber);
   cmd
     ->add_option("--final-test", plan_.finalTest,
       "final test: fast (expanding polytope + LP, exact), hull (qhull union hull + LP, the "
@@ -197,6 +208,11 @@ SearchRequest Commands::searchRequest() const
   applyFinalTest(plan_.finalTest, r.closure);
   r.prefilter = plan_.prefilter == "ellipsoid" ? SearchRequest::Prefilter::Ellipsoid
                                                : SearchRequest::Prefilter::None;
+  if (!plan_.contactModel.empty())
+    r.contactModel = plan_.contactModel == "soft_finger"
+      ? ClosureParameters::ContactModel::SoftFinger
+      : ClosureParameters::ContactModel::Point;
+  r.torsionalFriction = plan_.torsionalFriction;
   r.styleOrder =
     plan_.styles == "best" ? SearchRequest::StyleOrder::Best : SearchRequest::StyleOrder::InTurn;
   return r;

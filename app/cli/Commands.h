@@ -58,6 +58,8 @@ private:
     std::string finalTest = "fast";
     std::string prefilter = "none";
     std::string styles = "in-turn";
+    std::string contactModel; ///< "" = the hand file's
+    std::optional<double> torsionalFriction;
     ClosureParameters closure; ///< mu, k, f_max, alpha, δ_f: the library's defaults
   } plan_;
   struct PathOptions

@@ -50,15 +50,16 @@ std::string holdStage(const WrenchMatrix& W, const ClosureParameters& params, co
   std::string reason;
   if (params.finalTest == ClosureParameters::FinalTest::FastExact)
   {
-    const HoldResult h = holdTestFast(W, params.k, params.f_max, wHold, params.interiorTolerance);
+    const HoldResult h =
+      holdTestFast(W, generatorsPerContact(params), params.f_max, wHold, params.interiorTolerance);
     report.holds = h.holds;
     report.holdMargin = h.margin;
     reason = h.reason;
   }
   else
   {
-    const CombinationHullResult h = combinationHullTest(
-      W, params.k, params.f_max, wHold, params.maxCombinationPoints, params.interiorTolerance);
+    const CombinationHullResult h = combinationHullTest(W, generatorsPerContact(params),
+      params.f_max, wHold, params.maxCombinationPoints, params.interiorTolerance);
     report.holds = h.holds;
     report.holdMargin = h.margin;
     report.combinationHullFacets = h.facets;

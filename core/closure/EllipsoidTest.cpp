@@ -56,6 +56,7 @@ EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const Closur
   // U^-1 = blockdiag(U_i S^-1 U_i^T); G U^-1 G^T accumulated block by block, as are G N.
   const Eigen::Vector3d sInv(
     std::pow(params.mu * fm, 2), std::pow(params.mu * fm, 2), std::pow(params.alpha * fm, 2));
+  const bool soft = params.contactModel == ClosureParameters::ContactModel::SoftFinger;
   Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Zero();
   Wrench GN = Wrench::Zero();
   for (std::size_t i = 0; i < n; ++i)
@@ -65,6 +66,14 @@ EllipsoidResult ellipsoidTest(const std::vector<Contact>& contacts, const Closur
     const auto Gi = G.middleCols<3>(3 * static_cast<Eigen::Index>(i));
     M.noalias() += Gi * Ai * Gi.transpose();
     GN.noalias() += Gi * U.col(2);
+    if (soft)
+    {
+      // The torsion about n_i, a fourth force component with semi-axis gamma f_max (centre 0):
+      // its column of the grasp matrix is [0; n_i / rho].
+      Wrench gt = Wrench::Zero();
+      gt.tail<3>() = U.col(2) / rho;
+      M.noalias() += std::pow(params.torsionalFriction * fm, 2) * gt * gt.transpose();
+    }
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(M, Eigen::EigenvaluesOnly);
   const double lmax = eig.eigenvalues().maxCoeff();

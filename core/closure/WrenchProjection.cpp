@@ -25,16 +25,17 @@ WrenchProjection projectWrenchSet(
     return out;
   }
   const WrenchMatrix W = primitiveWrenches(contacts, params, rho);
+  const int g = generatorsPerContact(params);
   std::vector<Eigen::Vector3d> sum{ Eigen::Vector3d::Zero() };
   for (std::size_t i = 0; i < contacts.size(); ++i)
   {
     std::vector<Eigen::Vector3d> next;
-    next.reserve(sum.size() * (params.k + 1));
+    next.reserve(sum.size() * (g + 1));
     for (const auto& s : sum)
     {
       next.push_back(s);
-      for (int j = 0; j < params.k; ++j)
-        next.push_back(s + params.f_max * W.block<3, 1>(row, static_cast<int>(i) * params.k + j));
+      for (int j = 0; j < g; ++j)
+        next.push_back(s + params.f_max * W.block<3, 1>(row, static_cast<int>(i) * g + j));
     }
     try
     {

@@ -51,6 +51,9 @@ void validateClosureInput(const std::vector<Contact>& contacts, const ClosurePar
   require(std::isfinite(p.f_max) && p.f_max > 0.0, "f_max must be > 0 and finite");
   require(std::isfinite(p.alpha) && p.alpha > 0.0, "alpha must be > 0 and finite");
   require(std::isfinite(p.delta_f), "delta_f must be finite");
+  require(p.contactModel == ClosureParameters::ContactModel::Point ||
+      (std::isfinite(p.torsionalFriction) && p.torsionalFriction > 0.0),
+    "torsional friction (gamma) must be > 0 and finite for soft-finger contacts");
   require(std::isfinite(p.rho) && p.rho >= 0.0, "rho must be >= 0 and finite (0: default rule)");
   require(finite(p.centerOfMass), "center of mass is not finite");
   require(std::isfinite(p.mass) && p.mass >= 0.0, "mass must be >= 0 and finite");
@@ -93,20 +96,37 @@ WrenchMatrix primitiveWrenches(
   require(rho > 0.0 && std::isfinite(rho), "rho must be > 0");
   require(params.k >= 3, "k must be >= 3");
   const int k = params.k;
-  WrenchMatrix W(6, static_cast<Eigen::Index>(contacts.size()) * k);
+  const int g = generatorsPerContact(params);
+  WrenchMatrix W(6, static_cast<Eigen::Index>(contacts.size()) * g);
   for (std::size_t i = 0; i < contacts.size(); ++i)
   {
     const Eigen::Matrix3d U = contactFrame(contacts[i].normal);
+    const Eigen::Index first = static_cast<Eigen::Index>(i) * g;
     for (int j = 0; j < k; ++j)
     {
       const double theta = 2.0 * M_PI * j / k;
       const Eigen::Vector3d f =
         U.col(2) + params.mu * (std::cos(theta) * U.col(0) + std::sin(theta) * U.col(1));
-      W.col(static_cast<Eigen::Index>(i) * k + j) =
-        wrenchOf(contacts[i].position, f, params.centerOfMass, rho);
+      W.col(first + j) = wrenchOf(contacts[i].position, f, params.centerOfMass, rho);
+    }
+    if (g == k)
+      continue;
+    // Soft finger: the normal force with a torsion of +-gamma f_n about the normal.
+    const Wrench normal = wrenchOf(contacts[i].position, U.col(2), params.centerOfMass, rho);
+    for (int s = 0; s < 2; ++s)
+    {
+      W.col(first + k + s) = normal;
+      W.col(first + k + s).tail<3>() +=
+        (s == 0 ? 1.0 : -1.0) * params.torsionalFriction * U.col(2) / rho;
     }
   }
   return W;
+}
+
+int generatorsPerContact(const ClosureParameters& params)
+{
+  return params.contactModel == ClosureParameters::ContactModel::SoftFinger ? params.k + 2
+                                                                            : params.k;
 }
 
 Wrench holdingWrench(const ClosureParameters& params)

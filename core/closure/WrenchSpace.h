@@ -3,6 +3,9 @@
 //  - contact frame U_i = [t1 t2 n_i] (contactFrame), right handed, deterministic from n_i;
 //  - primitive force f_ij = n_i + mu (cos(2 pi j/k) t1 + sin(2 pi j/k) t2), j = 0..k-1
 //    (unit normal component; the cone edge scaled by f_max is the largest force along it);
+//  - soft-finger contacts (ContactModel::SoftFinger) add two generators per contact: the normal
+//    force n_i with a torque of +-gamma about n_i (gamma = torsionalFriction, m), so a contact can
+//    also apply |tau_n| <= gamma f_n about its normal;
 //  - wrench of a force f at p: [f; (p - c) x f / rho], c the centre of mass, rho the torque scale;
 //  - holding wrench w_hold = [-m g; 0]: what the fingers must apply to cancel gravity acting at c.
 #include "closure/Contact.h"
@@ -29,7 +32,15 @@ struct ClosureParameters
   double f_max = 10.0;  ///< largest normal force of one contact, N, > 0
   double alpha = 0.5;   ///< normal semi-axis of the ellipsoid (eq. 2) as a fraction of f_max, > 0
   double delta_f = 0.1; ///< δ_f: the ellipsoid test accepts when n - f >= δ_f
-  double rho = 0.0;     ///< torque scale rho (m); 0: the largest distance from c to a contact
+  /// Point: the paper's point contact with friction. SoftFinger: also torsional friction about the
+  /// normal, |tau_n| <= torsionalFriction * f_n (a fingertip pad), in every test alike.
+  enum class ContactModel
+  {
+    Point,
+    SoftFinger
+  } contactModel = ContactModel::Point;
+  double torsionalFriction = 0.005; ///< gamma of SoftFinger, m (> 0): torque per newton of f_n
+  double rho = 0.0; ///< torque scale rho (m); 0: the largest distance from c to a contact
   Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero();     ///< c, metres
   double mass = 0.5;                                          ///< kg, >= 0
   Eigen::Vector3d gravity = Eigen::Vector3d(0.0, 0.0, -9.81); ///< m/s^2
@@ -81,8 +92,11 @@ double effectiveRho(const std::vector<Contact>& contacts, const ClosureParameter
 Wrench wrenchOf(
   const Eigen::Vector3d& p, const Eigen::Vector3d& f, const Eigen::Vector3d& c, double rho);
 
-/// The n*k primitive wrenches w_ij of unit normal component (multiply by f_max for newtons);
-/// column i*k + j is contact i, edge j. rho > 0.
+/// Generators per contact: k (Point) or k + 2 (SoftFinger: the two torsion generators last).
+int generatorsPerContact(const ClosureParameters& params);
+
+/// The n*g primitive wrenches w_ij of unit normal component (multiply by f_max for newtons),
+/// g = generatorsPerContact; column i*g + j is contact i, generator j. rho > 0.
 WrenchMatrix primitiveWrenches(
   const std::vector<Contact>& contacts, const ClosureParameters& params, double rho);
 

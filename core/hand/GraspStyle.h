@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,15 @@ struct StyleFinger
   int closingVariable = -1;            ///< index into q
 };
 
+/// How a style's contacts resist the object (docs/hand-file.md, "Contact model"): Point = the
+/// paper's point contact with friction; SoftFinger = also torsional friction about the normal.
+enum class ContactModel
+{
+  Point,
+  SoftFinger
+};
+const char* contactModelName(ContactModel model); ///< "point" or "soft_finger"
+
 struct GraspStyle
 {
   int id = 0;       ///< Kapandji's number (213, 229, ...); unique within a hand
@@ -93,6 +103,9 @@ struct GraspStyle
   /// posture with the flexion joints straightened, so that the thumb stays in opposition and the
   /// closing motion is short; empty: the hand's open_posture as it is.
   std::map<std::string, double> openPosture;
+  /// The style's contact model and torsional friction gamma (m); unset: the hand's.
+  std::optional<ContactModel> contactModel;
+  std::optional<double> torsionalFriction;
 
   /// The StyleFinger of finger `name`, nullptr when the style does not use it.
   const StyleFinger* finger(const std::string& name) const;

@@ -121,7 +121,8 @@ bool operator==(const HandDescription& a, const HandDescription& b)
 {
   if (a.version != b.version || a.robotFile != b.robotFile || a.palmLink != b.palmLink ||
     !sameArm(a.arm, b.arm) || a.fingers.size() != b.fingers.size() ||
-    a.openPosture != b.openPosture || a.styles != b.styles)
+    a.openPosture != b.openPosture || a.styles != b.styles ||
+    a.contactModel != b.contactModel || a.torsionalFriction != b.torsionalFriction)
     return false;
   for (std::size_t i = 0; i < a.fingers.size(); ++i)
     if (!sameFinger(a.fingers[i], b.fingers[i]))
@@ -275,6 +276,16 @@ Eigen::VectorXd applyPosture(
   }
   robot.applyMimic(out);
   return out;
+}
+
+ContactModel HandDescription::contactModelOf(const GraspStyle& style, ContactModel fallback) const
+{
+  return style.contactModel.value_or(contactModel.value_or(fallback));
+}
+
+double HandDescription::torsionalFrictionOf(const GraspStyle& style, double fallback) const
+{
+  return style.torsionalFriction.value_or(torsionalFriction.value_or(fallback));
 }
 
 } // namespace graspbox

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,10 @@ struct HandDescription
   /// Every hand joint's value with the fingers fully open (used on the approach path).
   std::map<std::string, double> openPosture;
   std::vector<GraspStyle> styles;
+  /// The contact model and torsional friction gamma (m) of styles that set none; unset: the
+  /// closure parameters' (point contacts).
+  std::optional<ContactModel> contactModel;
+  std::optional<double> torsionalFriction;
 
   int palmLinkIndex = -1;
   /// Names of the hand's mimic joints (filled by resolveHandDescription).
@@ -64,6 +69,10 @@ struct HandDescription
   const GraspStyle* style(int id) const;
   /// q indices of every finger joint (mimic ones included), finger by finger.
   std::vector<int> handVariables() const;
+  /// The style's contact model: its own, else the hand's, else `fallback`.
+  ContactModel contactModelOf(const GraspStyle& style, ContactModel fallback) const;
+  /// The style's torsional friction gamma (m): its own, else the hand's, else `fallback`.
+  double torsionalFrictionOf(const GraspStyle& style, double fallback) const;
   /// The open posture of `style`: the hand's openPosture with the style's openPosture entries
   /// replacing it joint by joint. When the style lists any joint, the hand's entries for mimic
   /// joints (mimicJoints) the style does not list are left out: they follow their leaders

@@ -70,9 +70,8 @@ std::vector<Contact> readContacts(const Reader& rd, const Json& v, const InputLi
   if (!v.is_array())
     rd.fail("\"contacts\" must be an array");
   if (v.size() > limits.maxListItems)
-    rd.fail("\"contacts\" has " + std::to_string(v.size()) +
-      " entries, more than the limit of " + std::to_string(limits.maxListItems) +
-      " (InputLimits::maxListItems)");
+    rd.fail("\"contacts\" has " + std::to_string(v.size()) + " entries, more than the limit of " +
+      std::to_string(limits.maxListItems) + " (InputLimits::maxListItems)");
   for (std::size_t i = 0; i < v.size(); ++i)
   {
     const std::string name = "contacts[" + std::to_string(i) + "]";
@@ -180,6 +179,18 @@ ContactsProblem parseContactsJson(const std::string& text, const std::string& so
     {
       p.gravity = rd.vec3(v, key);
     }
+    else if (key == "contact_model")
+    {
+      const std::string m = v.is_string() ? v.get<std::string>() : std::string();
+      if (m != "point" && m != "soft_finger")
+        rd.fail("\"contact_model\" must be \"point\" or \"soft_finger\"");
+      p.contactModel = m == "point" ? ClosureParameters::ContactModel::Point
+                                    : ClosureParameters::ContactModel::SoftFinger;
+    }
+    else if (key == "torsional_friction")
+    {
+      p.torsionalFriction = rd.number(v, key);
+    }
     else if (key == "final_test")
     {
       if (!v.is_string())
@@ -247,6 +258,11 @@ std::string contactsProblemToJson(const ContactsProblem& prob)
   root["mass"] = p.mass;
   root["gravity"] = vecJson(p.gravity);
   root["final_test"] = finalTestName(p.finalTest);
+  if (p.contactModel == ClosureParameters::ContactModel::SoftFinger)
+  {
+    root["contact_model"] = "soft_finger";
+    root["torsional_friction"] = p.torsionalFriction;
+  }
   return root.dump(2) + "\n";
 }
 

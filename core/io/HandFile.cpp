@@ -145,6 +145,25 @@ YAML::Node parseFile(const std::string& file)
   }
 }
 
+// `contact_model: point | soft_finger` and `torsional_friction: GAMMA` (m, > 0), both optional.
+void readContactModel(const Reader& r, const YAML::Node& node, const std::string& w,
+  std::optional<ContactModel>& model, std::optional<double>& gamma)
+{
+  if (node["contact_model"].IsDefined())
+  {
+    const std::string m = r.str(node["contact_model"], w + "contact_model");
+    if (m != "point" && m != "soft_finger")
+      r.fail(w + "contact_model must be 'point' or 'soft_finger', not '" + m + "'");
+    model = m == "point" ? ContactModel::Point : ContactModel::SoftFinger;
+  }
+  if (node["torsional_friction"].IsDefined())
+  {
+    gamma = r.num(node["torsional_friction"], w + "torsional_friction");
+    if (!(*gamma > 0.0))
+      r.fail(w + "torsional_friction must be > 0 (m)");
+  }
+}
+
 GraspStyle parseStyle(const Reader& r, const YAML::Node& sn)
 {
   if (!sn.IsMap())
@@ -154,7 +173,7 @@ GraspStyle parseStyle(const Reader& r, const YAML::Node& sn)
   const std::string w = "style " + std::to_string(s.id) + ": ";
   r.warnUnknown(sn,
     { "id", "name", "type", "m_max", "grc", "fingers", "contact_links", "closing_joints",
-      "closing_signs", "reference_posture", "open_posture" },
+      "closing_signs", "reference_posture", "open_posture", "contact_model", "torsional_friction" },
     w);
   s.name = r.str(r.need(sn, "name", w), w + "name");
   const std::string type = r.str(r.need(sn, "type", w), w + "type");
@@ -216,14 +235,38 @@ GraspStyle parseStyle(const Reader& r, const YAML::Node& sn)
   s.referencePosture = r.posture(r.need(sn, "reference_posture", w), w + "reference_posture");
   if (sn["open_posture"].IsDefined() && !sn["open_posture"].IsNull())
     s.openPosture = r.posture(sn["open_posture"], w + "open_posture");
+  readContactModel(r, sn, w, s.contactModel, s.torsionalFriction);
   return s;
+}
+
+// Force closure in 3-D takes at least three point contacts (two leave the torque about the line
+// through them free: rank 5 of 6), or two soft-finger ones. An enveloping style's palm counts.
+void warnUnclosableStyles(const std::string& file, const HandDescription& hand)
+{
+  for (const GraspStyle& s : hand.styles)
+  {
+    const int contacts =
+      static_cast<int>(s.fingers.size()) + (s.type == GraspType::Enveloping ? 1 : 0);
+    const bool soft = hand.contactModelOf(s, ContactModel::Point) == ContactModel::SoftFinger;
+    if (contacts >= (soft ? 2 : 3))
+      continue;
+    log::warn(file + ": style " + std::to_string(s.id) + " (" + s.name + ") has " +
+      std::to_string(contacts) + (soft ? " soft-finger contact" : " point contact") +
+      (contacts == 1 ? "" : "s") + " and can never reach force closure" +
+      (soft ? ""
+            : " (two point contacts leave the torque about their line free); "
+              "contact_model: soft_finger lets a two-finger pinch hold"));
+  }
 }
 
 HandDescription parseHand(const Reader& r, const YAML::Node& root)
 {
   HandDescription hand;
   r.warnUnknown(root,
-    { "graspbox_hand", "robot", "palm_link", "arm", "fingers", "open_posture", "styles" }, "");
+    { "graspbox_hand", "robot", "palm_link", "arm", "fingers", "open_posture", "styles",
+      "contact_model", "torsional_friction" },
+    "");
+  readContactModel(r, root, "", hand.contactModel, hand.torsionalFriction);
   const YAML::Node version = root["graspbox_hand"];
   if (!version.IsDefined())
     r.fail("missing 'graspbox_hand' (format version); not a hand file?");
@@ -309,6 +352,15 @@ void emitPosture(YAML::Emitter& out, const std::map<std::string, double>& postur
   out << YAML::EndMap;
 }
 
+void emitContactModel(
+  YAML::Emitter& out, const std::optional<ContactModel>& model, const std::optional<double>& gamma)
+{
+  if (model)
+    out << YAML::Key << "contact_model" << YAML::Value << contactModelName(*model);
+  if (gamma)
+    out << YAML::Key << "torsional_friction" << YAML::Value << number(*gamma);
+}
+
 std::string emitHand(const HandDescription& hand, const std::string& robotFile)
 {
   YAML::Emitter out;
@@ -334,6 +386,7 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
   out << YAML::EndSeq;
   out << YAML::Key << "open_posture" << YAML::Value;
   emitPosture(out, hand.openPosture);
+  emitContactModel(out, hand.contactModel, hand.torsionalFriction);
   out << YAML::Key << "styles" << YAML::Value << YAML::BeginSeq;
   for (const auto& s : hand.styles)
   {
@@ -386,6 +439,7 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
       out << YAML::Key << "open_posture" << YAML::Value;
       emitPosture(out, s.openPosture);
     }
+    emitContactModel(out, s.contactModel, s.torsionalFriction);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -430,6 +484,7 @@ HandDescription loadHandFile(const std::string& file, const RobotModel& robot)
   {
     r.fail(e.what());
   }
+  warnUnclosableStyles(file, hand);
   if (robot.link(hand.palmLinkIndex).collisions.empty())
     log::warn(file + ": palm_link '" + hand.palmLink +
       "' has no collision geometry: the palm is never a contact (enveloping styles grasp with "

@@ -59,7 +59,11 @@ json graspJson(const RobotModel& robot, const Grasp& g, bool withTiming)
     { "joints", joints(robot, g.q) }, { "contacts", contacts(robot, g.contacts) },
     { "ellipsoid", { { "value", g.closure.ellipsoid.value }, { "ok", g.closure.ellipsoid.ok } } },
     { "force_closure", g.closure.forceClosure }, { "holds", g.closure.holds },
-    { "epsilon", g.closure.epsilon }, { "hull_facets", g.closure.hullFacets } };
+    { "epsilon", g.closure.epsilon }, { "hull_facets", g.closure.hullFacets },
+    { "contact_model",
+      g.contactModel == ClosureParameters::ContactModel::SoftFinger ? "soft_finger" : "point" } };
+  if (g.contactModel == ClosureParameters::ContactModel::SoftFinger)
+    j["torsional_friction"] = g.torsionalFriction;
   json dpi = json::array();
   for (const auto& d : g.deltaFingers)
     dpi.push_back(vec(d));
@@ -81,8 +85,13 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   PlanResult result;
   result.closure = request.search.closure;
   result.ellipsoidPrefilter = request.search.prefilter == SearchRequest::Prefilter::Ellipsoid;
-  result.styleOrder = request.search.style ? SearchRequest::StyleOrder::Best
-                                           : request.search.styleOrder;
+  if (request.search.contactModel)
+    result.contactModel =
+      *request.search.contactModel == ClosureParameters::ContactModel::SoftFinger ? "soft_finger"
+                                                                                  : "point";
+  result.torsionalFriction = request.search.torsionalFriction;
+  result.styleOrder =
+    request.search.style ? SearchRequest::StyleOrder::Best : request.search.styleOrder;
   // The world with the object and its convex pieces, and the OCPs: built once per object and
   // cloned after that. Its time is the plan's too (under OCPs in timing_ms).
   const auto t0 = std::chrono::steady_clock::now();
@@ -132,8 +141,7 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
           { "reason", a.reason } };
       }
     j["styles"].push_back({ { "id", v.styleId }, { "name", v.name }, { "kept", v.kept },
-      { "reason", v.reason }, { "score", v.score }, { "ocp", v.bestOcp },
-      { "outcome", outcome } });
+      { "reason", v.reason }, { "score", v.score }, { "ocp", v.bestOcp }, { "outcome", outcome } });
   }
   j["ocps"] = json::array();
   const Eigen::Isometry3d T = ws.object ? ws.object->pose : Eigen::Isometry3d::Identity();
@@ -153,10 +161,13 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   j["closure_parameters"] = { { "mu", cp.mu }, { "k", cp.k }, { "f_max", cp.f_max },
     { "alpha", cp.alpha }, { "delta_f", cp.delta_f },
     { "final_test",
-      cp.finalTest == ClosureParameters::FinalTest::CombinationHull ? "combination"
+      cp.finalTest == ClosureParameters::FinalTest::CombinationHull             ? "combination"
         : cp.forceClosureTest == ClosureParameters::ForceClosureTest::UnionHull ? "hull"
-                                                                              : "fast" },
-    { "prefilter", result.ellipsoidPrefilter ? "ellipsoid" : "none" } };
+                                                                                : "fast" },
+    { "prefilter", result.ellipsoidPrefilter ? "ellipsoid" : "none" },
+    { "contact_model", result.contactModel.empty() ? json(nullptr) : json(result.contactModel) },
+    { "torsional_friction",
+      result.torsionalFriction ? json(*result.torsionalFriction) : json(nullptr) } };
   j["center_of_mass"] = vec(s.centerOfMass);
   if (ws.object)
     j["object_pose"] = pose(ws.object->pose);
@@ -185,9 +196,9 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   {
     const Grasp& g = s.grasps.front();
     const json best = graspJson(robot, g, withTiming);
-    for (const char* key :
-      { "ocp", "face", "rotation", "sample", "palm_pose", "intermediate_palm_pose", "joints",
-        "contacts", "ellipsoid", "force_closure", "holds", "epsilon", "delta_p_p", "delta_p_i" })
+    for (const char* key : { "ocp", "face", "rotation", "sample", "palm_pose",
+           "intermediate_palm_pose", "joints", "contacts", "ellipsoid", "force_closure", "holds",
+           "epsilon", "delta_p_p", "delta_p_i", "contact_model" })
       j[key] = best[key];
   }
   else
@@ -268,9 +279,8 @@ std::string traceToJson(const Workspace& ws, const SearchTrace& trace, bool with
   for (const SearchEvent& e : trace)
   {
     json j = { { "stage", stageName(e.stage) }, { "style", e.style }, { "ok", e.ok },
-      { "reason", e.reason },
-      { "sample", e.sample }, { "candidate", e.candidate }, { "finger", e.finger },
-      { "delta", vec(e.delta) }, { "value", e.value } };
+      { "reason", e.reason }, { "sample", e.sample }, { "candidate", e.candidate },
+      { "finger", e.finger }, { "delta", vec(e.delta) }, { "value", e.value } };
     if (e.q.size() > 0)
       j["q"] = joints(robot, e.q);
     j["contacts"] = contacts(robot, e.contacts);

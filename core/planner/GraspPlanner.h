@@ -5,6 +5,7 @@
 #include "search/GraspSearch.h"
 
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace graspbox
@@ -26,6 +27,10 @@ struct PlanResult
   /// the ellipsoid test gated, as reported in the plan JSON's "closure_parameters".
   ClosureParameters closure;
   bool ellipsoidPrefilter = false;
+  /// The request's contact model override ("point", "soft_finger"; "" = each style's own, from
+  /// the hand file) and gamma override.
+  std::string contactModel;
+  std::optional<double> torsionalFriction;
   /// Best when one style was searched by request (the paper's order, or a forced style).
   SearchRequest::StyleOrder styleOrder = SearchRequest::StyleOrder::InTurn;
 };

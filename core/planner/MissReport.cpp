@@ -65,9 +65,11 @@ std::string palmPoseSentence(const SearchResult& r, int styleId)
 std::string rejectionSentence(const SearchResult& r)
 {
   const Rejections& j = r.rejections;
+  // Without the ellipsoid pre-filter eq. (3) rejects nothing: its count is not a cause.
   const std::vector<std::pair<int, const char*>> stages = { { j.ik, "the arm IK of the samples" },
     { j.finger, "a finger finding no contact" }, { j.collision, "collisions" },
-    { j.ellipsoid, "the ellipsoid test" }, { j.qhull, "the final test" } };
+    { r.ellipsoidPrefilter ? j.ellipsoid : 0, "the ellipsoid test" },
+    { j.qhull, "the final test" } };
   const auto most = std::max_element(stages.begin(), stages.end(),
     [](const auto& a, const auto& b) { return a.first < b.first; });
   return std::string("most were rejected by ") + most->second + " (" +

@@ -198,6 +198,8 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   const SearchClock::time_point t0 = SearchClock::now();
   validate(problem, request);
   SearchResult res;
+  res.ellipsoidPrefilter =
+    request.prefilter == SearchRequest::Prefilter::Ellipsoid && !request.finalTestEveryCandidate;
   SearchTracer tracer(request.trace, t0);
   Random rng(request.seed);
   prepareObject(problem, res);

@@ -64,6 +64,9 @@ struct Grasp
   Eigen::VectorXd q;               ///< the final grasping posture (every joint)
   std::vector<Contact> contacts;   ///< on the real surface; normals inward
   ClosureReport closure;           ///< ellipsoid value, force closure, holds, epsilon
+  /// The contact model its tests used, and gamma (m) for soft fingers.
+  ClosureParameters::ContactModel contactModel = ClosureParameters::ContactModel::Point;
+  double torsionalFriction = 0.0;
 };
 
 struct SearchRequest
@@ -118,6 +121,10 @@ struct SearchRequest
   /// (force closure, epsilon and holds) on every candidate, none skipped after a failure.
   bool finalTestEveryCandidate = false;
   ClosureParameters closure; ///< mu, k, f_max, alpha, δ_f (mass, c and rho are set from the object)
+  /// The contact model and gamma of every style; unset: each style's from the hand file
+  /// (HandDescription::contactModelOf), else closure's.
+  std::optional<ClosureParameters::ContactModel> contactModel;
+  std::optional<double> torsionalFriction;
   SearchTrace* trace = nullptr; ///< when set, every step is appended
   /// Polled before every palm sample; returning true ends the search (status Timeout).
   std::function<bool()> cancelled;
@@ -165,6 +172,7 @@ struct SearchResult
   std::vector<Grasp> grasps; ///< ranked by epsilon, best first
   Rejections rejections;
   int samples = 0;
+  bool ellipsoidPrefilter = false; ///< the ellipsoid test rejected samples (Prefilter::Ellipsoid)
   StageTimes timing;
   Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero(); ///< world
   double rho = 0.0;

@@ -60,6 +60,22 @@ int StyleSearch::placeCandidates(
   return usable;
 }
 
+void StyleSearch::applyContactModel(
+  const HandDescription& hand, const GraspStyle& style, ClosureParameters& params) const
+{
+  const ContactModel fallback = params.contactModel == ClosureParameters::ContactModel::SoftFinger
+    ? ContactModel::SoftFinger
+    : ContactModel::Point;
+  const bool soft = request_.contactModel
+    ? *request_.contactModel == ClosureParameters::ContactModel::SoftFinger
+    : hand.contactModelOf(style, fallback) == ContactModel::SoftFinger;
+  params.contactModel =
+    soft ? ClosureParameters::ContactModel::SoftFinger : ClosureParameters::ContactModel::Point;
+  params.torsionalFriction = request_.torsionalFriction
+    ? *request_.torsionalFriction
+    : hand.torsionalFrictionOf(style, params.torsionalFriction);
+}
+
 StyleAttempt StyleSearch::prepare(const StyleVerdict& verdict, Random& rng, SearchResult& res)
 {
   StyleAttempt a;
@@ -92,6 +108,7 @@ void StyleSearch::sample(StyleAttempt& a, const StyleShare& share, Random& rng, 
   for (const StyleFinger& sf : style.fingers)
     s.objectExcluded.insert(
       s.objectExcluded.end(), sf.contactLinkIndices.begin(), sf.contactLinkIndices.end());
+  applyContactModel(hand, style, s.params);
   s.params.mass = problem_.object->mass;
   s.params.centerOfMass = res.centerOfMass;
   s.params.rho = res.rho;
@@ -193,6 +210,10 @@ bool StyleSearch::trySample(
   g.q = fp.q;
   g.contacts = contacts;
   g.closure = closure;
+  g.contactModel = s.params.contactModel;
+  g.torsionalFriction = g.contactModel == ClosureParameters::ContactModel::SoftFinger
+    ? s.params.torsionalFriction
+    : 0.0;
   res.grasps.push_back(std::move(g));
   tracer_.emit(SearchStage::Found, true, "grasp " + std::to_string(res.grasps.size()), site)
     .delta(ps.deltaPalm)

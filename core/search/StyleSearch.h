@@ -36,6 +36,9 @@ private:
   struct Sampling; // the per-style state of the sampling loop
   /// Nominal candidates of the style appended to res.palmCandidates; returns the usable count.
   int placeCandidates(const GraspStyle& style, int ocpIndex, Random& rng, SearchResult& res);
+  /// The style's contact model and gamma into `params`: the request's, else the hand file's.
+  void applyContactModel(
+    const HandDescription& hand, const GraspStyle& style, ClosureParameters& params) const;
   SearchStatus samplingLoop(
     Sampling& s, StyleAttempt& a, const StyleShare& share, Random& rng, SearchResult& res);
   /// One palm sample from candidate `ci`; true when it gave a grasp.

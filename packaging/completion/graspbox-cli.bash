@@ -24,16 +24,17 @@ _graspbox_cli()
     --final-test) COMPREPLY=($(compgen -W "fast hull combination" -- "$cur")); return ;;
     --prefilter) COMPREPLY=($(compgen -W "none ellipsoid" -- "$cur")); return ;;
     --styles) COMPREPLY=($(compgen -W "in-turn best" -- "$cur")); return ;;
+    --contact-model) COMPREPLY=($(compgen -W "point soft_finger" -- "$cur")); return ;;
     --planner) COMPREPLY=($(compgen -W "prm lazyprm rrtconnect" -- "$cur")); return ;;
-    --mass | --scale | --style | --seed | --count | --samples | --time | --object-pose | --object-rest | --mu | --f-max | --k | --alpha | --delta-f) return ;;
+    --mass | --scale | --style | --seed | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mu | --f-max | --k | --alpha | --delta-f) return ;;
   esac
 
   local model="--scene --robot --hand --object --mass --scale --object-pose --object-rest --package-path"
   local words
   case $cmd in
     info) words="$model --json --help" ;;
-    plan) words="$model --style --seed --count --samples --time --styles --final-test --prefilter --mu --f-max --k --alpha --delta-f --trace --json --help" ;;
-    path) words="$model --grasp --start --planner --time --seed --style --styles --final-test --prefilter --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
+    plan) words="$model --style --seed --count --samples --time --styles --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trace --json --help" ;;
+    path) words="$model --grasp --start --planner --time --seed --style --styles --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
     closure) words="--contacts --final-test --json --help" ;;
     *) words="info plan path closure --verbose --version --help" ;;
   esac

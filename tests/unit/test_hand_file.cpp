@@ -320,7 +320,8 @@ TEST(HandFile, APalmWithoutCollisionGeometryIsWarnedAbout)
   {
     test::LogCapture log;
     loadHandFile(dir.file("hand.yaml"), tinyRobot());
-    EXPECT_TRUE(log.contains("palm_link 'palm' has no collision geometry")) << log.messages().size();
+    EXPECT_TRUE(log.contains("palm_link 'palm' has no collision geometry"))
+      << log.messages().size();
   }
   // The built-in hand's palm has a collision box: no warning.
   const std::string folder = test::resources() + "/robots/graspbox_arm_hand/";
@@ -473,4 +474,52 @@ TEST(GraspRectangularConvex, DistanceAndContainmentInThePalmFrame)
   EXPECT_EQ(grc.approach, Eigen::Vector3d(0, 0, 1));
   grc.approach = Eigen::Vector3d(0, 0.1, 1.0);
   EXPECT_THROW(validateGrc(grc, "g"), InvalidArgument);
+}
+
+TEST(HandFile, ContactModelsAreReadSavedAndStylesThatCanNeverCloseAreWarnedAbout)
+{
+  TempDir dir;
+  const RobotModel robot = tinyRobot();
+  // Point contacts: the pinch (two fingertips) and the wrap (one finger and the palm) can never
+  // reach force closure.
+  writeText(dir.file("point.yaml"), kTinyHand);
+  {
+    test::LogCapture log;
+    loadHandFile(dir.file("point.yaml"), robot);
+    EXPECT_TRUE(log.contains("style 7 (pinch) has 2 point contacts and can never reach force"));
+    EXPECT_TRUE(log.contains("style 8 (wrap) has 2 point contacts"));
+  }
+  // Soft fingers for the whole hand, gamma set for the pinch only: no warning, values resolved.
+  std::string text = replaced(kTinyHand, "palm_link: palm",
+    "palm_link: palm\ncontact_model: soft_finger\ntorsional_friction: 0.004");
+  text = replaced(text, "    name: pinch\n", "    name: pinch\n    torsional_friction: 0.008\n");
+  text = replaced(text, "    name: wrap\n", "    name: wrap\n    contact_model: point\n");
+  writeText(dir.file("soft.yaml"), text);
+  test::LogCapture log;
+  const HandDescription hand = loadHandFile(dir.file("soft.yaml"), robot);
+  EXPECT_FALSE(log.contains("style 7 (pinch)"));
+  EXPECT_TRUE(log.contains("style 8 (wrap) has 2 point contacts"));
+  EXPECT_EQ(hand.contactModelOf(hand.styles[0], ContactModel::Point), ContactModel::SoftFinger);
+  EXPECT_EQ(hand.torsionalFrictionOf(hand.styles[0], 1.0), 0.008);
+  EXPECT_EQ(hand.contactModelOf(hand.styles[1], ContactModel::SoftFinger), ContactModel::Point);
+  EXPECT_EQ(hand.torsionalFrictionOf(hand.styles[1], 1.0), 0.004);
+  saveHandFile(hand, dir.file("saved.yaml"));
+  EXPECT_TRUE(loadHandFile(dir.file("saved.yaml"), robot) == hand);
+  // Bad values: one line naming the key.
+  writeText(dir.file("bad.yaml"),
+    replaced(kTinyHand, "    name: pinch\n", "    name: pinch\n    contact_model: sticky\n"));
+  try
+  {
+    loadHandFile(dir.file("bad.yaml"), robot);
+    ADD_FAILURE() << "an unknown contact model was accepted";
+  }
+  catch (const LoadError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("style 7: contact_model must be 'point' or 'soft_finger'"),
+      std::string::npos)
+      << e.what();
+  }
+  writeText(dir.file("bad2.yaml"),
+    replaced(kTinyHand, "palm_link: palm", "palm_link: palm\ntorsional_friction: -1"));
+  EXPECT_THROW(loadHandFile(dir.file("bad2.yaml"), robot), LoadError);
 }

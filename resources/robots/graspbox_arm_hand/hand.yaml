@@ -21,6 +21,7 @@ styles:
     closing_joints: {thumb: thumb_abd, index: index_flex2}
     reference_posture: {thumb_rot: 0.8299, thumb_abd: 0.0785, thumb_flex1: 0.7196, thumb_flex2: 1.0035, thumb_flex3: 1.0035, index_abd: 0, index_flex1: 0.2809, index_flex2: 0.8155, index_flex3: 0.8155, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
     open_posture: {thumb_rot: 0.8299, thumb_abd: 0.0785, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: 0, index_flex1: 0, index_flex2: 0, index_flex3: 0, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
+    contact_model: soft_finger
   - id: 214
     name: prehension by subtermino-lateral opposition
     type: fingertip
@@ -32,6 +33,7 @@ styles:
     closing_signs: {index: -1}
     reference_posture: {thumb_rot: 0.35, thumb_abd: 0.5357, thumb_flex1: 0.0349, thumb_flex2: 0.9437, thumb_flex3: 0.9437, index_abd: 0, index_flex1: 1, index_flex2: 0.9, index_flex3: 0.9, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
     open_posture: {thumb_rot: 0.35, thumb_abd: 0.5357, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: 0, index_flex1: 0, index_flex2: 0, index_flex3: 0, middle_abd: 0, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
+    contact_model: soft_finger
   - id: 217
     name: interdigital latero-lateral prehension
     type: fingertip
@@ -43,6 +45,7 @@ styles:
     closing_signs: {middle: -1}
     reference_posture: {thumb_rot: 0, thumb_abd: 0, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: -0.1, index_flex1: 0.15, index_flex2: 0.15, index_flex3: 0.15, middle_abd: 0.08, middle_flex1: 0.15, middle_flex2: 0.15, middle_flex3: 0.15, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
     open_posture: {thumb_rot: 0, thumb_abd: 0, thumb_flex1: 0, thumb_flex2: 0, thumb_flex3: 0, index_abd: -0.1, index_flex1: 0, index_flex2: 0, index_flex3: 0, middle_abd: 0.08, middle_flex1: 0, middle_flex2: 0, middle_flex3: 0, third_abd: 0, third_flex1: 0, third_flex2: 0, third_flex3: 0}
+    contact_model: soft_finger
   - id: 221
     name: pollici-tridigital prehension
     type: fingertip
