@@ -17,6 +17,17 @@ void ModelOptions::add(CLI::App* cmd)
   cmd->add_option("--scene", scene, "scene file (*.scene.yaml); default: the built-in scene");
   cmd->add_option("--robot", robot, "robot URDF (replaces the scene's robot)");
   cmd->add_option("--hand", hand, "hand description file (*.yaml) for the robot");
+  cmd->add_option("--arm", arm,
+    "arm URDF: the robot is then --robot (a hand URDF) mounted on the arm's --mount link");
+  cmd->add_option("--mount", mountLink, "with --arm: the arm link the hand's root is fixed to");
+  cmd->add_option("--mount-xyz", mountXyz, "with --arm: the hand root in the mount link, m")
+    ->expected(3);
+  cmd->add_option("--mount-rpy", mountRpy, "with --arm: the hand root's roll pitch yaw, rad")
+    ->expected(3);
+  cmd->add_option("--base-xyz", baseXyz, "with --robot: the robot's base in the world, m")
+    ->expected(3);
+  cmd->add_option("--base-rpy", baseRpy, "with --robot: the base's roll pitch yaw, rad")
+    ->expected(3);
   cmd->add_option("--object", object, "object: mesh file, *.object.yaml sidecar, or one-link URDF");
   cmd->add_option("--mass", mass, "object mass in kg (overrides the file's)");
   cmd->add_option("--scale", scale, "object mesh units to metres, e.g. 0.001 for millimetres");
@@ -33,9 +44,40 @@ void ModelOptions::add(CLI::App* cmd)
     "--package-path", packagePaths, "folder searched for package://NAME/... (repeatable)");
 }
 
+namespace
+{
+/// The pose of an xyz and an rpy option (either may be empty: zero).
+Eigen::Isometry3d poseOf(
+  const std::vector<double>& xyz, const std::vector<double>& rpy, const char* what)
+{
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  if (xyz.size() == 3)
+    T.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+  if (rpy.size() == 3)
+    T.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+      Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+      Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  if (!T.matrix().allFinite())
+    throw InvalidArgument(std::string(what) + ": the values must be finite");
+  return T;
+}
+} // namespace
+
 WorkspaceRequest ModelOptions::request() const
 {
   WorkspaceRequest r;
+  if (!arm.empty() && (robot.empty() || mountLink.empty()))
+    throw InvalidArgument("--arm needs --robot (the hand URDF) and --mount LINK");
+  if (arm.empty() && (!mountLink.empty() || !mountXyz.empty() || !mountRpy.empty()))
+    throw InvalidArgument("--mount, --mount-xyz and --mount-rpy need --arm");
+  if (robot.empty() && (!baseXyz.empty() || !baseRpy.empty()))
+    throw InvalidArgument("--base-xyz and --base-rpy need --robot");
+  r.armFile = arm;
+  r.mount.link = mountLink;
+  r.mount.transform = poseOf(mountXyz, mountRpy, "--mount-xyz/--mount-rpy");
+  if (!baseXyz.empty() || !baseRpy.empty())
+    r.basePose = poseOf(baseXyz, baseRpy, "--base-xyz/--base-rpy");
   r.sceneFile = scene;
   r.robotFile = robot;
   r.handFile = hand;

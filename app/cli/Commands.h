@@ -18,6 +18,8 @@ namespace graspbox::cli
 struct ModelOptions
 {
   std::string scene, robot, hand, object;
+  std::string arm, mountLink; ///< --arm URDF: --robot is then the hand URDF, on --mount LINK
+  std::vector<double> mountXyz, mountRpy, baseXyz, baseRpy;
   std::optional<double> mass, scale;
   std::vector<double> objectPose; ///< X Y Z ROLL PITCH YAW (m, rad), empty when not given
   std::optional<int> objectRest;

@@ -122,7 +122,8 @@ bool operator==(const HandDescription& a, const HandDescription& b)
   if (a.version != b.version || a.robotFile != b.robotFile || a.palmLink != b.palmLink ||
     !sameArm(a.arm, b.arm) || a.fingers.size() != b.fingers.size() ||
     a.openPosture != b.openPosture || a.styles != b.styles ||
-    a.contactModel != b.contactModel || a.torsionalFriction != b.torsionalFriction)
+    a.contactModel != b.contactModel || a.torsionalFriction != b.torsionalFriction ||
+    a.floating != b.floating)
     return false;
   for (std::size_t i = 0; i < a.fingers.size(); ++i)
     if (!sameFinger(a.fingers[i], b.fingers[i]))

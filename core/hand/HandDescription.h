@@ -49,6 +49,8 @@ struct HandDescription
   std::string sourceFile; ///< the file it was loaded from ("" when built in code)
   std::string robotFile;  ///< the robot URDF as written in the file (relative to that file)
   std::string palmLink;
+  /// No arm in the file: the palm pose is free (the arm is floatingRobot's six virtual joints).
+  bool floating = false;
   ArmDescription arm;
   std::vector<FingerDescription> fingers;
   /// Every hand joint's value with the fingers fully open (used on the approach path).

@@ -3,6 +3,7 @@
 
 #include "io/InputLimits.h"
 #include "io/YamlBounds.h"
+#include "model/RobotComposition.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"
 #include "util/Format.h"
@@ -277,14 +278,24 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
   hand.robotFile = r.str(r.need(root, "robot", ""), "robot");
   hand.palmLink = r.str(r.need(root, "palm_link", ""), "palm_link");
 
-  const YAML::Node arm = r.need(root, "arm", "");
-  if (!arm.IsMap())
-    r.fail("arm must be a map");
-  r.warnUnknown(arm, { "base_link", "joints", "wrist_joints" }, "arm: ");
-  hand.arm.baseLink = r.str(r.need(arm, "base_link", "arm: "), "arm: base_link");
-  hand.arm.joints = r.names(r.need(arm, "joints", "arm: "), "arm: joints");
-  if (arm["wrist_joints"].IsDefined())
-    hand.arm.wristJoints = r.names(arm["wrist_joints"], "arm: wrist_joints");
+  const YAML::Node arm = root["arm"];
+  if (!arm.IsDefined())
+  {
+    // No arm: a free-floating hand, its palm moved by the virtual joints of floatingRobot.
+    hand.floating = true;
+    hand.arm.baseLink = kWorldLinkName;
+    hand.arm.joints = floatingJointNames();
+  }
+  else
+  {
+    if (!arm.IsMap())
+      r.fail("arm must be a map");
+    r.warnUnknown(arm, { "base_link", "joints", "wrist_joints" }, "arm: ");
+    hand.arm.baseLink = r.str(r.need(arm, "base_link", "arm: "), "arm: base_link");
+    hand.arm.joints = r.names(r.need(arm, "joints", "arm: "), "arm: joints");
+    if (arm["wrist_joints"].IsDefined())
+      hand.arm.wristJoints = r.names(arm["wrist_joints"], "arm: wrist_joints");
+  }
 
   const YAML::Node fingers = r.need(root, "fingers", "");
   if (!fingers.IsSequence())
@@ -368,11 +379,14 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
   out << YAML::Key << "graspbox_hand" << YAML::Value << kVersion;
   out << YAML::Key << "robot" << YAML::Value << robotFile;
   out << YAML::Key << "palm_link" << YAML::Value << hand.palmLink;
-  out << YAML::Key << "arm" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "base_link" << YAML::Value << hand.arm.baseLink;
-  out << YAML::Key << "joints" << YAML::Value << YAML::Flow << hand.arm.joints;
-  out << YAML::Key << "wrist_joints" << YAML::Value << YAML::Flow << hand.arm.wristJoints;
-  out << YAML::EndMap;
+  if (!hand.floating)
+  {
+    out << YAML::Key << "arm" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "base_link" << YAML::Value << hand.arm.baseLink;
+    out << YAML::Key << "joints" << YAML::Value << YAML::Flow << hand.arm.joints;
+    out << YAML::Key << "wrist_joints" << YAML::Value << YAML::Flow << hand.arm.wristJoints;
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "fingers" << YAML::Value << YAML::BeginSeq;
   for (const auto& f : hand.fingers)
   {
@@ -450,6 +464,11 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
 }
 
 } // namespace
+
+bool handFileIsFloating(const std::string& handFile)
+{
+  return !parseFile(handFile)["arm"].IsDefined();
+}
 
 std::string handFileRobotPath(const std::string& handFile)
 {

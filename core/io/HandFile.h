@@ -13,6 +13,9 @@ namespace graspbox
 /// URDF before the hand file. Throws LoadError when the file cannot be read, is not YAML or has no
 /// `robot` string.
 std::string handFileRobotPath(const std::string& handFile);
+/// True when the hand file has no `arm`: a free-floating hand, to be loaded against
+/// floatingRobot(its URDF) (model/RobotComposition.h). Throws LoadError as loadHandFile.
+bool handFileIsFloating(const std::string& handFile);
 
 /// Reads a hand file and checks it against `robot` (resolveHandDescription): every joint and link
 /// name, the arm chain, GRCs (edges > 0, d_r an axis unit vector), m_max > 0, unique style ids,

@@ -54,6 +54,74 @@ void readSupport(const std::string& file, const YAML::Node& support, SceneDescri
       log::warn(file + ": unknown key 'support." + key + "' ignored");
   }
 }
+/// `{xyz: [x, y, z], rpy: [r, p, y]}`, both optional (m, rad; R = Rz(y) Ry(p) Rx(r)).
+Eigen::Isometry3d readPose(const std::string& file, const YAML::Node& node, const std::string& key)
+{
+  if (!node.IsMap())
+    throw LoadError(file, "'" + key + "' must be a map {xyz: [x, y, z], rpy: [r, p, y]}");
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero(), rpy = Eigen::Vector3d::Zero();
+  for (const auto& kv : node)
+  {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "xyz" && k != "rpy" && k != "link")
+      log::warn(file + ": unknown key '" + key + "." + k + "' ignored");
+    if (k != "xyz" && k != "rpy")
+      continue;
+    if (!kv.second.IsSequence() || kv.second.size() != 3)
+      throw LoadError(file, "'" + key + "." + k + "' must be 3 numbers");
+    Eigen::Vector3d& v = k == "xyz" ? xyz : rpy;
+    for (int i = 0; i < 3; ++i)
+      v[i] = kv.second[i].as<double>();
+    if (!v.allFinite())
+      throw LoadError(file, "'" + key + "." + k + "' is not finite");
+  }
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = xyz;
+  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+    Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+    Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                 .toRotationMatrix();
+  return T;
+}
+
+/// `robot: FILE` or `robot: {urdf: FILE | arm: ARM, hand: HAND, mount: {...}, base: {...}}`.
+void readRobot(
+  const std::string& file, const fs::path& dir, const YAML::Node& node, SceneDescription& scene)
+{
+  if (node.IsScalar())
+  {
+    scene.robotFile = resolve(file, dir, node.as<std::string>(), "robot");
+    return;
+  }
+  if (!node.IsMap())
+    throw LoadError(file, "'robot' must be a URDF file or a map {arm, hand, mount, base}");
+  for (const auto& kv : node)
+  {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "urdf" && k != "arm" && k != "hand" && k != "mount" && k != "base")
+      log::warn(file + ": unknown key 'robot." + k + "' ignored");
+  }
+  if (node["base"])
+    scene.basePose = readPose(file, node["base"], "robot.base");
+  if (node["urdf"])
+  {
+    if (node["arm"] || node["hand"] || node["mount"])
+      throw LoadError(file, "'robot' has 'urdf' and 'arm'/'hand'/'mount': one robot or two parts");
+    scene.robotFile = resolve(file, dir, node["urdf"].as<std::string>(), "robot.urdf");
+    return;
+  }
+  if (!node["arm"] || !node["hand"])
+    throw LoadError(file, "'robot' needs 'urdf', or 'arm' and 'hand' (with 'mount')");
+  scene.armFile = resolve(file, dir, node["arm"].as<std::string>(), "robot.arm");
+  scene.robotFile = resolve(file, dir, node["hand"].as<std::string>(), "robot.hand");
+  const YAML::Node mount = node["mount"];
+  if (!mount || !mount.IsMap() || !mount["link"])
+    throw LoadError(file,
+      "'robot.mount' must name the arm link the hand goes on: "
+      "{link: NAME, xyz: [x, y, z], rpy: [r, p, y]}");
+  scene.mount.link = mount["link"].as<std::string>();
+  scene.mount.transform = readPose(file, mount, "robot.mount");
+}
 } // namespace
 
 SceneDescription loadSceneFile(const std::string& file)
@@ -87,7 +155,7 @@ SceneDescription loadSceneFile(const std::string& file)
         file, "unsupported graspbox_scene version " + root["graspbox_scene"].as<std::string>());
     if (!root["robot"])
       throw LoadError(file, "missing 'robot'");
-    scene.robotFile = resolve(file, dir, root["robot"].as<std::string>(), "robot");
+    readRobot(file, dir, root["robot"], scene);
     if (root["hand"] && !root["hand"].IsNull())
       scene.handFile = resolve(file, dir, root["hand"].as<std::string>(), "hand");
     if (root["object"] && !root["object"].IsNull())
@@ -150,6 +218,53 @@ std::string relativeTo(const fs::path& dir, const std::string& value)
   return rel.empty() ? target.string() : rel.string();
 }
 
+void writePose(YAML::Emitter& out, const Eigen::Isometry3d& T, const std::string* link = nullptr)
+{
+  if (!T.matrix().allFinite())
+    throw InvalidArgument("saveSceneFile: a robot pose is not finite");
+  const Eigen::Matrix3d R = T.linear();
+  // R = Rz(yaw) Ry(pitch) Rx(roll).
+  const double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
+  const bool locked = std::abs(R(2, 0)) > 1.0 - 1e-12;
+  const double yaw = locked ? std::atan2(-R(0, 1), R(1, 1)) : std::atan2(R(1, 0), R(0, 0));
+  const double roll = locked ? 0.0 : std::atan2(R(2, 1), R(2, 2));
+  out << YAML::Flow << YAML::BeginMap;
+  if (link)
+    out << YAML::Key << "link" << YAML::Value << *link;
+  out << YAML::Key << "xyz" << YAML::Value << YAML::Flow << YAML::BeginSeq
+      << formatExact(T.translation().x()) << formatExact(T.translation().y())
+      << formatExact(T.translation().z()) << YAML::EndSeq;
+  out << YAML::Key << "rpy" << YAML::Value << YAML::Flow << YAML::BeginSeq << formatExact(roll)
+      << formatExact(pitch) << formatExact(yaw) << YAML::EndSeq;
+  out << YAML::EndMap;
+}
+
+void writeRobot(YAML::Emitter& out, const fs::path& dir, const SceneDescription& scene)
+{
+  out << YAML::Key << "robot" << YAML::Value;
+  if (scene.armFile.empty() && !scene.basePose)
+  {
+    out << relativeTo(dir, scene.robotFile);
+    return;
+  }
+  out << YAML::BeginMap;
+  if (scene.armFile.empty())
+    out << YAML::Key << "urdf" << YAML::Value << relativeTo(dir, scene.robotFile);
+  else
+  {
+    out << YAML::Key << "arm" << YAML::Value << relativeTo(dir, scene.armFile);
+    out << YAML::Key << "hand" << YAML::Value << relativeTo(dir, scene.robotFile);
+    out << YAML::Key << "mount" << YAML::Value;
+    writePose(out, scene.mount.transform, &scene.mount.link);
+  }
+  if (scene.basePose)
+  {
+    out << YAML::Key << "base" << YAML::Value;
+    writePose(out, *scene.basePose);
+  }
+  out << YAML::EndMap;
+}
+
 void writeSupport(YAML::Emitter& out, const SceneDescription& scene)
 {
   if (scene.supportLink.empty() && !scene.supportSpot)
@@ -177,7 +292,7 @@ void saveSceneFile(const SceneDescription& scene, const std::string& file)
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "graspbox_scene" << YAML::Value << 1;
-  out << YAML::Key << "robot" << YAML::Value << relativeTo(dir, scene.robotFile);
+  writeRobot(out, dir, scene);
   if (!scene.handFile.empty())
     out << YAML::Key << "hand" << YAML::Value << relativeTo(dir, scene.handFile);
   if (!scene.environmentFiles.empty())

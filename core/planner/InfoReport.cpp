@@ -1,5 +1,7 @@
 #include "planner/InfoReport.h"
 
+#include "model/RobotComposition.h"
+
 #include "collision/CollisionWorld.h"
 #include "geometry/Mesh.h"
 #include "model/Kinematics.h"
@@ -82,6 +84,10 @@ InfoReport makeInfoReport(const Workspace& ws)
   const RobotModel& robot = *ws.robot;
   r.robotName = robot.name();
   r.robotFile = ws.robotFile;
+  r.armFile = ws.armFile;
+  if (!ws.armFile.empty() && robot.jointIndex(kMountJointName) >= 0)
+    r.mountLink = robot.link(robot.joint(robot.jointIndex(kMountJointName)).parentLink).name;
+  r.floating = ws.hand && ws.hand->floating;
   r.handFile = ws.handFile;
   r.sceneFile = ws.sceneFile;
   r.dof = robot.dof();
@@ -139,6 +145,12 @@ std::string toJson(const InfoReport& r)
 {
   nlohmann::json j;
   j["robot"] = { { "name", r.robotName }, { "file", r.robotFile } };
+  if (!r.armFile.empty())
+  {
+    j["robot"]["arm_file"] = r.armFile;
+    j["robot"]["mount_link"] = r.mountLink;
+  }
+  j["robot"]["floating"] = r.floating;
   if (!r.handFile.empty())
     j["hand_file"] = r.handFile;
   if (!r.sceneFile.empty())
@@ -190,6 +202,10 @@ std::string toText(const InfoReport& r)
   std::ostringstream s;
   s << std::setprecision(6);
   s << "robot: " << r.robotName << " (" << r.robotFile << ")\n";
+  if (!r.armFile.empty())
+    s << "  composed: the hand above mounted on " << r.mountLink << " of " << r.armFile << "\n";
+  if (r.floating)
+    s << "  free-floating hand: its palm pose is free (six virtual joints graspbox_float_*)\n";
   if (!r.handFile.empty())
     s << "hand file: " << r.handFile << "\n";
   s << "dof: " << r.dof << " (" << r.independentDof << " independent)\n";

@@ -44,6 +44,9 @@ struct ObjectInfo
 struct InfoReport
 {
   std::string robotName, robotFile, handFile, sceneFile;
+  std::string armFile;   ///< composed robots: the arm URDF (robotFile is then the hand's)
+  std::string mountLink; ///< composed robots: the arm link the hand is mounted on
+  bool floating = false; ///< a free-floating hand (its hand file has no arm)
   int dof = 0;
   int independentDof = 0;
   std::vector<JointInfo> joints; ///< movable joints, in joint-vector order

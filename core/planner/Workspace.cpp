@@ -66,6 +66,34 @@ void requireAboveSupport(const Workspace& ws, const SceneDescription* scene)
         support->link + " (z = " + formatNumber(support->z, 4) + " m)");
 }
 
+/// The robot of the workspace's files: one URDF, or the arm and the hand composed by `mount`; at
+/// `basePose` in the world; with a floating base when the hand file has no arm.
+RobotModel loadRobot(const Workspace& ws, const RobotMount& mount,
+  const std::optional<Eigen::Isometry3d>& basePose, const UrdfLoadOptions& options)
+{
+  RobotModel robot = loadUrdf(ws.robotFile, options);
+  const std::string where = !ws.sceneFile.empty() ? ws.sceneFile : ws.robotFile;
+  try
+  {
+    if (!ws.armFile.empty())
+      robot = composeRobots(loadUrdf(ws.armFile, options), ws.armFile, robot, ws.robotFile, mount,
+        basePose.value_or(Eigen::Isometry3d::Identity()));
+    else if (basePose)
+      robot = placeRobot(robot, *basePose);
+    if (!ws.handFile.empty() && handFileIsFloating(ws.handFile))
+    {
+      if (!ws.armFile.empty())
+        throw InvalidArgument("the hand file has no arm, but the robot is composed with one");
+      robot = floatingRobot(robot);
+    }
+  }
+  catch (const InvalidArgument& e)
+  {
+    throw LoadError(where, e.what());
+  }
+  return robot;
+}
+
 /// The object's pose: the caller's, else the file's, else at rest on the environment's support
 /// (planner/ObjectPlacement.h), as the scene's `support` key says; objectRest asks for a rest
 /// even when the file gives a pose. An object with no environment to rest on keeps its file pose.
@@ -89,8 +117,10 @@ void placeObject(Workspace& ws, const WorkspaceRequest& request, const SceneDesc
     placement.spot = scene->supportSpot;
   }
   placement.rest = request.objectRest.value_or(-1);
-  const Eigen::Vector3d base =
-    linkPose(*ws.robot, ws.robot->neutral(), ws.robot->rootLink()).translation();
+  // The arm's base (the root of a robot without a hand file; the world origin for a floating hand).
+  const int baseLink =
+    ws.hand && ws.hand->arm.baseLinkIndex >= 0 ? ws.hand->arm.baseLinkIndex : ws.robot->rootLink();
+  const Eigen::Vector3d base = linkPose(*ws.robot, ws.robot->neutral(), baseLink).translation();
   try
   {
     ws.placement = placeOnSupport(object, ws.environment, base, placement);
@@ -120,10 +150,16 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
     haveScene = true;
   }
 
+  RobotMount mount = scene.mount;
+  std::optional<Eigen::Isometry3d> basePose = scene.basePose;
+  ws.armFile = scene.armFile;
   if (!request.robotFile.empty())
   {
     ws.robotFile = request.robotFile;
     ws.handFile = request.handFile;
+    ws.armFile = request.armFile;
+    mount = request.mount;
+    basePose = request.basePose;
   }
   else if (!request.handFile.empty())
   {
@@ -131,13 +167,15 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
     // object stay, its initial posture (of the scene's robot) does not.
     ws.handFile = request.handFile;
     ws.robotFile = handFileRobotPath(request.handFile);
+    ws.armFile.clear();
+    basePose.reset();
   }
   else
   {
     ws.robotFile = scene.robotFile;
     ws.handFile = scene.handFile;
   }
-  ws.robot = std::make_shared<const RobotModel>(loadUrdf(ws.robotFile, urdfOptions));
+  ws.robot = std::make_shared<const RobotModel>(loadRobot(ws, mount, basePose, urdfOptions));
   if (!ws.handFile.empty())
     ws.hand = std::make_shared<const HandDescription>(loadHandFile(ws.handFile, *ws.robot));
 
@@ -168,7 +206,7 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
 
   Eigen::VectorXd q = ws.robot->neutral();
   if (haveScene && request.robotFile.empty() && ws.robotFile == scene.robotFile &&
-    !scene.initialPosture.empty())
+    ws.armFile == scene.armFile && !scene.initialPosture.empty())
   {
     try
     {

@@ -5,6 +5,7 @@
 #include "geometry/ObjectConvexPolygon.h"
 #include "geometry/ObjectModel.h"
 #include "hand/HandDescription.h"
+#include "model/RobotComposition.h"
 #include "model/RobotModel.h"
 #include "planner/ObjectPlacement.h"
 
@@ -33,8 +34,9 @@ struct WorkspaceCache;
 
 struct Workspace
 {
-  std::string sceneFile; ///< "" when the parts were named one by one
-  std::string robotFile;
+  std::string sceneFile;  ///< "" when the parts were named one by one
+  std::string robotFile;  ///< the robot URDF; with armFile, the hand URDF mounted on the arm
+  std::string armFile;    ///< the arm URDF of a composed robot ("" for one URDF)
   std::string handFile;   ///< "" when the robot has no hand description
   std::string objectFile; ///< "" when there is no object
   std::shared_ptr<const RobotModel> robot;
@@ -60,6 +62,11 @@ struct WorkspaceRequest
   std::string robotFile;
   std::string handFile;
   std::string objectFile;
+  /// With robotFile: the arm URDF on which robotFile (then the hand's URDF) is mounted by `mount`
+  /// (model/RobotComposition.h), and where the arm's base is in the world.
+  std::string armFile;
+  RobotMount mount;
+  std::optional<Eigen::Isometry3d> basePose;
   /// Drop the scene's object/environment (e.g. `info --robot X` alone).
   bool noEnvironment = false;
   std::optional<double> mass;      ///< overrides the object's mass (kg)

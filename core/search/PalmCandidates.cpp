@@ -75,7 +75,7 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
         continue;
       }
       const IkRequest req = palmIkRequest(hand, armVars, c.palmPose, budget);
-      const IkResult ik = solveIk(robot, seed, req, rng);
+      const IkResult ik = solvePalmIk(robot, hand, seed, req, rng);
       c.ikSolved = ik.success;
       c.q = ik.q;
       if (!ik.success)

@@ -4,6 +4,7 @@
 #include "hand/HandDescription.h"
 #include "model/InverseKinematics.h"
 #include "model/RobotModel.h"
+#include "util/Random.h"
 
 #include <vector>
 
@@ -19,6 +20,12 @@ struct IkBudget
 
 /// The variables of `variables` that are not mimic joints (the ones IK may move).
 std::vector<int> independentOf(const RobotModel& robot, const std::vector<int>& variables);
+
+/// Solves a palmIkRequest. A floating hand (HandDescription::floating) is solved in closed form:
+/// its six virtual joints are set so that the palm is at the target exactly (success when that is
+/// within their limits); an arm by solveIk.
+IkResult solvePalmIk(const RobotModel& robot, const HandDescription& hand,
+  const Eigen::VectorXd& seed, const IkRequest& request, Random& rng);
 
 /// The arm IK request that puts the palm at `target`, moving `armVariables`.
 IkRequest palmIkRequest(const HandDescription& hand, const std::vector<int>& armVariables,

@@ -59,7 +59,7 @@ PalmSample PalmSampler::sample(
   Eigen::Isometry3d grcPose = candidate.grcPose;
   grcPose.translation() -= grcPose.linear() * s.deltaPalm;
   s.palmPose = grcPose * grcToPalm_;
-  const IkResult ik = solveIk(robot_, candidate.q,
+  const IkResult ik = solvePalmIk(robot_, hand_, candidate.q,
     palmIkRequest(hand_, armVariables_, s.palmPose, request_.ik.palmSample), rng);
   if (!ik.success)
   {
@@ -99,8 +99,8 @@ bool PalmSampler::bringPalmOnto(PalmSample& s, const Eigen::Matrix3d& grcAxes, R
     // Move by the gap along d_r, less half the tolerance (the gap is measured along the nearest
     // direction, which is no longer than the gap along d_r).
     s.palmPose.translation() += dWorld * (d.distance - 0.5 * request_.contactTolerance);
-    const IkResult ik = solveIk(
-      robot_, s.q, palmIkRequest(hand_, armVariables_, s.palmPose, request_.ik.palmApproach), rng);
+    const IkResult ik = solvePalmIk(robot_, hand_, s.q,
+      palmIkRequest(hand_, armVariables_, s.palmPose, request_.ik.palmApproach), rng);
     if (!ik.success)
       return false;
     s.q = ik.q;

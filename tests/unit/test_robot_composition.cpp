@@ -1,0 +1,224 @@
+// Robots made of parts (model/RobotComposition.h, docs/scenes.md): an arm and a hand URDF
+// composed by a mount, a base pose, a hand cut from a combined URDF, and free-floating hands,
+// checked against forward kinematics of the parts computed on their own.
+#include "BoundedRequests.h"
+#include "TestSupport.h"
+#include "io/HandFile.h"
+#include "io/SceneFile.h"
+#include "io/UrdfLoader.h"
+#include "model/Kinematics.h"
+#include "model/RobotComposition.h"
+#include "planner/GraspPlanner.h"
+#include "planner/Workspace.h"
+#include "search/PalmIk.h"
+#include "util/Error.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+using namespace graspbox;
+
+namespace
+{
+
+const std::string kArm = test::resources() + "/robots/iiwa7_allegro/iiwa7/iiwa7.urdf";
+const std::string kHand =
+  test::resources() + "/robots/iiwa7_allegro/allegro_hand/allegro_hand_right.urdf";
+
+Eigen::Isometry3d pose(double x, double y, double z, double roll, double pitch, double yaw)
+{
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  T.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+    Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+    Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                 .toRotationMatrix();
+  return T;
+}
+
+/// q of `model` with each named joint of `from` (same names) at its value there.
+Eigen::VectorXd byName(const RobotModel& model, const RobotModel& from, const Eigen::VectorXd& q)
+{
+  Eigen::VectorXd out = model.neutral();
+  for (int v = 0; v < from.dof(); ++v)
+    out[model.joint(model.jointIndex(from.joint(from.variableJoint(v)).name)).variable] = q[v];
+  return out;
+}
+
+} // namespace
+
+TEST(RobotComposition, TheHandSitsOnTheMountLinkAtTheMountTransform)
+{
+  const RobotModel arm = loadUrdf(kArm), hand = loadUrdf(kHand);
+  RobotMount mount{ "ee_link", pose(0.01, -0.02, 0.03, 0.1, M_PI / 2, -0.2) };
+  const Eigen::Isometry3d base = pose(0.1, -0.15, 0.752, 0.0, 0.0, 0.3);
+  const RobotModel both = composeRobots(arm, kArm, hand, kHand, mount, base);
+  EXPECT_EQ(both.dof(), arm.dof() + hand.dof());
+  EXPECT_EQ(both.links().size(), arm.links().size() + hand.links().size() + 1); // + world
+  Random rng(7);
+  for (int trial = 0; trial < 5; ++trial)
+  {
+    Eigen::VectorXd qa = arm.neutral(), qh = hand.neutral();
+    for (int v = 0; v < arm.dof(); ++v)
+      qa[v] = rng.uniform(-1.0, 1.0);
+    for (int v = 0; v < hand.dof(); ++v)
+      qh[v] = rng.uniform(0.0, 0.4);
+    Eigen::VectorXd q = byName(both, arm, qa);
+    q += byName(both, hand, qh) - both.neutral();
+    // Independently: the arm's FK of the mount link, then the hand's own FK of each link.
+    const Eigen::Isometry3d flange = base * linkPose(arm, qa, arm.linkIndex("ee_link"));
+    const std::vector<Eigen::Isometry3d> handPoses = forwardKinematics(hand, qh);
+    const std::vector<Eigen::Isometry3d> poses = forwardKinematics(both, q);
+    for (int l = 0; l < static_cast<int>(hand.links().size()); ++l)
+    {
+      const Eigen::Isometry3d expected = flange * mount.transform * handPoses[l];
+      const Eigen::Isometry3d got = poses[both.linkIndex(hand.link(l).name)];
+      EXPECT_LT((got.matrix() - expected.matrix()).norm(), 1e-12) << hand.link(l).name;
+    }
+    EXPECT_LT((poses[both.linkIndex("link_3")].matrix() -
+                (base * linkPose(arm, qa, arm.linkIndex("link_3"))).matrix())
+                .norm(),
+      1e-12);
+  }
+}
+
+TEST(RobotComposition, NameClashesAndUnknownMountLinksAreOneLineErrors)
+{
+  const RobotModel arm = loadUrdf(kArm);
+  try
+  {
+    composeRobots(arm, "a.urdf", arm, "b.urdf", { "ee_link", Eigen::Isometry3d::Identity() });
+    ADD_FAILURE() << "a clash was accepted";
+  }
+  catch (const InvalidArgument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("link name 'link_0' is in both a.urdf and b.urdf"),
+      std::string::npos)
+      << e.what();
+  }
+  const RobotModel hand = loadUrdf(kHand);
+  try
+  {
+    composeRobots(arm, "a.urdf", hand, "b.urdf", { "flange", Eigen::Isometry3d::Identity() });
+    ADD_FAILURE() << "an unknown mount link was accepted";
+  }
+  catch (const InvalidArgument& e)
+  {
+    EXPECT_NE(
+      std::string(e.what()).find("mount link 'flange' is not a link of a.urdf"), std::string::npos)
+      << e.what();
+  }
+}
+
+TEST(RobotComposition, TheShippedSceneComposesTheIiwaAndTheAllegroAndSavesBackTheSame)
+{
+  const std::string file = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
+  WorkspaceRequest wr;
+  wr.sceneFile = file;
+  const Workspace ws = loadWorkspace(wr);
+  EXPECT_EQ(ws.armFile, std::filesystem::path(kArm).lexically_normal().string());
+  EXPECT_GE(ws.robot->linkIndex("link_15.0_tip"), 0);
+  EXPECT_GE(ws.robot->linkIndex("link_7"), 0);
+  EXPECT_EQ(ws.robot->dof(), 7 + 16);
+  // The arm's base is where the scene says: link_0 at (0.1, -0.15, 0.752).
+  const Eigen::Vector3d p0 =
+    linkPose(*ws.robot, ws.initialPosture, ws.robot->linkIndex("link_0")).translation();
+  EXPECT_LT((p0 - Eigen::Vector3d(0.1, -0.15, 0.752)).norm(), 1e-12);
+
+  const SceneDescription scene = loadSceneFile(file);
+  const std::string copy =
+    (std::filesystem::temp_directory_path() / "graspbox-composed.scene.yaml").string();
+  saveSceneFile(scene, copy);
+  const SceneDescription back = loadSceneFile(copy);
+  std::filesystem::remove(copy);
+  EXPECT_EQ(back.armFile, scene.armFile);
+  EXPECT_EQ(back.robotFile, scene.robotFile);
+  EXPECT_EQ(back.mount.link, "ee_link");
+  EXPECT_LT((back.mount.transform.matrix() - scene.mount.transform.matrix()).norm(), 1e-12);
+  ASSERT_TRUE(back.basePose.has_value());
+  EXPECT_LT((back.basePose->matrix() - scene.basePose->matrix()).norm(), 1e-12);
+}
+
+TEST(RobotComposition, ASubtreeKeepsItsLinksJointsAndMimics)
+{
+  const RobotModel builtIn =
+    loadUrdf(test::resources() + "/robots/graspbox_arm_hand/arm_hand.urdf");
+  const RobotModel hand = subtreeRobot(builtIn, "palm");
+  EXPECT_EQ(hand.link(hand.rootLink()).name, "palm");
+  EXPECT_EQ(hand.dof(), 17); // the hand's 17 joints, 4 of them mimic (docs/builtin-model.md)
+  EXPECT_EQ(static_cast<int>(hand.independentVariables().size()), 13);
+  EXPECT_LT(hand.linkIndex("torso"), 0);
+  EXPECT_THROW(subtreeRobot(builtIn, "no_such_link"), InvalidArgument);
+}
+
+TEST(FloatingHand, ThePalmIsPutExactlyOnAnyTarget)
+{
+  // The floating base's closed form, checked by forward kinematics of the result.
+  const RobotModel robot = floatingRobot(loadUrdf(kHand));
+  HandDescription hand;
+  hand.floating = true;
+  hand.palmLinkIndex = robot.linkIndex("palm");
+  for (const std::string& n : floatingJointNames())
+  {
+    hand.arm.jointIndices.push_back(robot.jointIndex(n));
+    hand.arm.variables.push_back(robot.joint(robot.jointIndex(n)).variable);
+  }
+  Random rng(3);
+  for (int trial = 0; trial < 50; ++trial)
+  {
+    const Eigen::Isometry3d target = pose(rng.uniform(-1, 1), rng.uniform(-1, 1),
+      rng.uniform(0, 1.5), rng.uniform(-3, 3), rng.uniform(-1.5, 1.5), rng.uniform(-3, 3));
+    IkRequest req = palmIkRequest(hand, hand.arm.variables, target, { 1, 0 });
+    Eigen::VectorXd seed = robot.neutral();
+    for (int v = 0; v < robot.dof(); ++v)
+      seed[v] = 0.5 *
+        (robot.joint(robot.variableJoint(v)).lower + robot.joint(robot.variableJoint(v)).upper);
+    const IkResult r = solvePalmIk(robot, hand, seed, req, rng);
+    ASSERT_TRUE(r.success);
+    const Eigen::Isometry3d got = linkPose(robot, r.q, hand.palmLinkIndex);
+    EXPECT_LT((got.matrix() - target.matrix()).norm(), 1e-9);
+  }
+}
+
+TEST(FloatingHand, TheBuiltInHandWithoutItsArmGraspsTheVaseAndThePhone)
+{
+  // The built-in hand cut from its arm, its hand file without `arm`: the palm pose is free, so
+  // every nominal palm pose the GRC can take is reachable, and the grasps found pass both tests.
+  namespace fs = std::filesystem;
+  const std::string folder = test::resources() + "/robots/graspbox_arm_hand/";
+  std::ifstream in(folder + "hand.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto armLine = text.find("\narm:");
+  ASSERT_NE(armLine, std::string::npos);
+  text.erase(armLine + 1, text.find('\n', armLine + 1) - armLine);
+  const fs::path file = fs::temp_directory_path() / "graspbox-floating-hand.yaml";
+  std::ofstream(file) << text;
+  ASSERT_TRUE(handFileIsFloating(file.string()));
+  const RobotModel hand = subtreeRobot(loadUrdf(folder + "arm_hand.urdf"), "palm");
+  for (const char* object : { "vase.object.yaml", "cellular_phone.object.yaml" })
+  {
+    setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
+    WorkspaceRequest wr;
+    wr.objectFile = test::resources() + "/objects/" + object;
+    Workspace ws = loadWorkspace(wr);
+    ws.robot = std::make_shared<const RobotModel>(floatingRobot(hand));
+    ws.hand = std::make_shared<const HandDescription>(loadHandFile(file.string(), *ws.robot));
+    ws.initialPosture = ws.robot->neutral();
+    ws.cache.reset();
+    ASSERT_TRUE(ws.hand->floating);
+    PlanRequest req = test::testPlanRequest();
+    const PlanResult r = test::planGraspBounded(ws, req);
+    ASSERT_TRUE(r.search.found()) << object << ": " << statusName(r.search.status);
+    for (const PalmCandidate& c : r.search.palmCandidates)
+      EXPECT_NE(c.rejection, PalmCandidate::Rejection::ArmIk) << object << ": " << c.reason;
+    const Grasp& g = r.search.grasps.front();
+    EXPECT_TRUE(g.closure.forceClosure && g.closure.holds) << object;
+    // The palm is where the grasp says.
+    EXPECT_LT(
+      (linkPose(*ws.robot, g.q, ws.hand->palmLinkIndex).matrix() - g.palmPose.matrix()).norm(),
+      1e-6)
+      << object;
+  }
+  fs::remove(file);
+}
