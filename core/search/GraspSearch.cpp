@@ -216,16 +216,20 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   StyleSearch search(problem, request, tracer, t0);
   const int n = static_cast<int>(order.size());
   std::vector<Random> rngs;
-  for (int k = 0; k < n; ++k)
+  // Each style in turn, its palm poses computed when it is reached.
+  for (int k = 0; k < n && !searchOver(request, res, t0); ++k)
   {
     rngs.push_back(styleGenerator(request.seed, k));
     res.attempts.push_back(search.prepare(res.selection.verdicts[order[k]], rngs[k], res));
-  }
-  int left = static_cast<int>(std::count_if(res.attempts.begin(), res.attempts.end(),
-    [](const StyleAttempt& a) { return a.usableCandidates > 0; }));
-  for (int k = 0; k < n && !searchOver(request, res, t0); ++k)
     if (res.attempts[k].usableCandidates > 0)
-      search.sample(res.attempts[k], shareOf(left--, request, res, t0), rngs[k], res);
+      search.sample(res.attempts[k], shareOf(n - k, request, res, t0), rngs[k], res);
+  }
+  // What is left goes back to the styles their share cut short.
+  int cut = static_cast<int>(std::count_if(
+    res.attempts.begin(), res.attempts.end(), [](const StyleAttempt& a) { return a.cutByShare; }));
+  for (std::size_t k = 0; k < res.attempts.size() && !searchOver(request, res, t0); ++k)
+    if (res.attempts[k].cutByShare)
+      search.sample(res.attempts[k], shareOf(cut--, request, res, t0), rngs[k], res);
   std::stable_sort(res.grasps.begin(), res.grasps.end(),
     [](const Grasp& a, const Grasp& b) { return a.closure.epsilon > b.closure.epsilon; });
   if (!res.grasps.empty())

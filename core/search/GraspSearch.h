@@ -73,10 +73,11 @@ struct SearchRequest
 {
   std::uint64_t seed = 1;
   std::optional<int> style; ///< force a grasp style (Kapandji id)
-  /// Which kept styles are searched (docs/search.md, "Styles in turn"). InTurn: every style kept
-  /// by eq. (1) gets its nominal palm poses; those with a usable one are sampled in the order of
-  /// their expected modification (StyleSelection::ranking), each with an equal share of what is
-  /// left of the sample and time budgets (a style that ends early passes the rest on), until
+  /// Which kept styles are searched (docs/search.md, "Styles in turn"). InTurn: the styles kept
+  /// by eq. (1) are searched in the order of their expected modification
+  /// (StyleSelection::ranking), each with an equal share of what is left of the sample and time
+  /// budgets (a style that ends early, or has no usable palm pose, passes the rest on); what is
+  /// left after the last goes back to the styles their share cut short, in the same order; until
   /// `count` grasps are found. Style k draws from its own generator (the seed's for the first),
   /// so the first style's search is the same as alone. Best: the paper's single style, the best
   /// ranked, with the whole budget. A forced `style` is the only one searched either way.
@@ -151,7 +152,11 @@ struct StyleAttempt
   int firstCandidate = 0;   ///< index of its first candidate in SearchResult::palmCandidates
   int usableCandidates = 0; ///< nominal palm poses left after containment, IK and collision
   int grasps = 0;           ///< grasps it found
-  std::string reason;       ///< one line: what ended it
+  /// Its sampling stopped at the end of its share (not of its candidates): it may go on with
+  /// what the styles after it leave, from candidate nextCandidate, sample nextSample.
+  bool cutByShare = false;
+  int nextCandidate = -1, nextSample = 0;
+  std::string reason; ///< one line: what ended it
 };
 
 struct SearchResult

@@ -7,6 +7,8 @@
 #include "search/PalmSampler.h"
 #include "util/Format.h"
 
+#include <algorithm>
+
 namespace graspbox
 {
 
@@ -98,7 +100,7 @@ void StyleSearch::sample(StyleAttempt& a, const StyleShare& share, Random& rng, 
   const HandDescription& hand = *problem_.hand;
   const GraspStyle& style = *hand.style(a.styleId);
   tracer_.setStyle(a.styleId);
-  a.sampleBudget = share.samples;
+  a.sampleBudget += share.samples;
   Sampling s{ style, PalmSampler(*problem_.robot, hand, style, *problem_.world, request_),
     FingerPlacer(*problem_.robot, hand, style, *problem_.world, request_,
       applyPosture(*problem_.robot, problem_.start, hand.openPostureOf(style))),
@@ -126,33 +128,45 @@ SearchStatus StyleSearch::samplingLoop(
 {
   const ObjectConvexPolygon& ocp = res.ocps[a.ocp];
   const Eigen::Matrix3d ocpAxes = problem_.object->pose.linear() * ocp.R_o;
-  const int foundBefore = static_cast<int>(res.grasps.size());
-  SearchStatus status = SearchStatus::BudgetExhausted;
-  a.reason = "its " + std::to_string(share.samples) + " palm samples gave no grasp";
-  for (int ci = a.firstCandidate; ci < a.firstCandidate + a.usableCandidates; ++ci)
+  SearchStatus status = a.grasps > 0 ? SearchStatus::Found : SearchStatus::BudgetExhausted;
+  a.cutByShare = false;
+  int drawn = 0;
+  const int end = a.firstCandidate + a.usableCandidates;
+  for (int ci = std::max(a.firstCandidate, a.nextCandidate); ci < end; ++ci, a.nextSample = 0)
   {
+    a.nextCandidate = ci;
     const Eigen::Vector3d half = s.palm.offsetRange(res.palmCandidates[ci], ocpAxes, ocp.e_o);
-    for (int k = 0; k < request_.samplesPerCandidate; ++k)
+    for (; a.nextSample < request_.samplesPerCandidate; ++a.nextSample)
     {
-      if (a.samples >= share.samples)
+      if (drawn >= share.samples)
+      {
+        a.cutByShare = true;
+        if (a.grasps == 0)
+          a.reason = "its " + std::to_string(a.sampleBudget) + " palm samples gave no grasp";
         return status;
+      }
       const bool cancelled = request_.cancelled && request_.cancelled();
       if (cancelled || msSince(start_) > share.deadlineMs)
       {
         a.reason = cancelled ? "cancelled" : "its share of the time budget ran out";
         return a.grasps > 0 ? SearchStatus::Found : SearchStatus::Timeout;
       }
+      ++drawn;
       ++a.samples;
       if (!trySample(s, ci, half, rng, res))
         continue;
-      a.grasps = static_cast<int>(res.grasps.size()) - foundBefore;
+      ++a.grasps;
       status = SearchStatus::Found;
       a.reason =
         std::to_string(a.grasps) + " grasp(s) in " + std::to_string(a.samples) + " palm samples";
       if (static_cast<int>(res.grasps.size()) >= request_.count)
+      {
+        ++a.nextSample;
         return status;
+      }
     }
   }
+  a.nextCandidate = end;
   if (a.grasps == 0)
     a.reason = "every usable palm pose was sampled without a grasp";
   return status;

@@ -15,7 +15,7 @@ _graspbox_cli()
 
   case $prev in
     --scene) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
-    --robot) COMPREPLY=($(compgen -f -X '!*.urdf' -- "$cur") $(compgen -d -- "$cur")); return ;;
+    --robot | --arm) COMPREPLY=($(compgen -f -X '!*.urdf' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --hand) COMPREPLY=($(compgen -f -X '!*.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --contacts | --grasp) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --start) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
@@ -26,10 +26,10 @@ _graspbox_cli()
     --styles) COMPREPLY=($(compgen -W "in-turn best" -- "$cur")); return ;;
     --contact-model) COMPREPLY=($(compgen -W "point soft_finger" -- "$cur")); return ;;
     --planner) COMPREPLY=($(compgen -W "prm lazyprm rrtconnect" -- "$cur")); return ;;
-    --mass | --scale | --style | --seed | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mu | --f-max | --k | --alpha | --delta-f) return ;;
+    --mass | --scale | --style | --seed | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mount | --mount-xyz | --mount-rpy | --base-xyz | --base-rpy | --mu | --f-max | --k | --alpha | --delta-f) return ;;
   esac
 
-  local model="--scene --robot --hand --object --mass --scale --object-pose --object-rest --package-path"
+  local model="--scene --robot --hand --arm --mount --mount-xyz --mount-rpy --base-xyz --base-rpy --object --mass --scale --object-pose --object-rest --package-path"
   local words
   case $cmd in
     info) words="$model --json --help" ;;

@@ -122,14 +122,37 @@ TEST(StylesInTurn, EachStyleWithAPalmPoseGetsAnEqualShareOfWhatIsLeft)
   for (const StyleAttempt& a : at)
     sampled += a.usableCandidates > 0 ? 1 : 0;
   ASSERT_EQ(sampled, 2) << "221 and its copy are sampled, 228 and 229 have no palm pose";
-  // By hand: 221 may use ceil(31 / 2) = 16 samples but has only 3 per usable candidate; its copy
-  // gets all that is left, again at most 3 per candidate.
-  EXPECT_EQ(at[0].sampleBudget, 16);
-  const int used0 = std::min(16, 3 * at[0].usableCandidates);
-  EXPECT_EQ(at[0].samples, used0);
-  EXPECT_EQ(at[1].sampleBudget, 31 - used0);
-  EXPECT_EQ(at[1].samples, std::min(31 - used0, 3 * at[1].usableCandidates));
-  EXPECT_EQ(r.search.samples, at[0].samples + at[1].samples);
+  // By hand, the rule of docs/search.md: four styles to go, so 221 may draw ceil(31 / 4) = 8,
+  // at most 3 per usable candidate; its copy ceil(left / 3); 228 and 229 draw nothing; what is
+  // left then goes back to those their share cut short (a cap not reached), in order.
+  const int U = at[0].usableCandidates, cap = 3 * U;
+  ASSERT_EQ(at[1].usableCandidates, U);
+  int left = 31;
+  int budget[2], drawn[2];
+  budget[0] = (left + 3) / 4;
+  drawn[0] = std::min(budget[0], cap);
+  left -= drawn[0];
+  budget[1] = (left + 2) / 3;
+  drawn[1] = std::min(budget[1], cap);
+  left -= drawn[1];
+  const bool cut[2] = { drawn[0] == budget[0] && drawn[0] < cap,
+    drawn[1] == budget[1] && drawn[1] < cap };
+  int m = (cut[0] ? 1 : 0) + (cut[1] ? 1 : 0);
+  for (int k = 0; k < 2; ++k)
+    if (cut[k] && left > 0)
+    {
+      const int share = (left + m - 1) / m--;
+      budget[k] += share;
+      const int more = std::min(share, cap - drawn[k]);
+      drawn[k] += more;
+      left -= more;
+    }
+  for (int k = 0; k < 2; ++k)
+  {
+    EXPECT_EQ(at[k].sampleBudget, budget[k]) << "style " << at[k].styleId;
+    EXPECT_EQ(at[k].samples, drawn[k]) << "style " << at[k].styleId;
+  }
+  EXPECT_EQ(r.search.samples, drawn[0] + drawn[1]);
   EXPECT_EQ(at[2].samples + at[3].samples, 0);
 }
 
