@@ -9,6 +9,7 @@
 #include "model/Kinematics.h"
 #include "model/RobotComposition.h"
 #include "planner/GraspPlanner.h"
+#include "planner/MissReport.h"
 #include "planner/Workspace.h"
 #include "search/PalmIk.h"
 #include "util/Error.h"
@@ -221,4 +222,32 @@ TEST(FloatingHand, TheBuiltInHandWithoutItsArmGraspsTheVaseAndThePhone)
       << object;
   }
   fs::remove(file);
+}
+
+TEST(FloatingHand, TheShippedFloatingAllegroWrapsTheCylinder)
+{
+  // resources/scenes/allegro_floating.scene.yaml: the Allegro hand file without an arm, its power
+  // style on the project's cylinder (r 0.03 m, h 0.15 m, standing at (0.45, -0.25) on the table
+  // top z = 0.75). Every contact must lie on that cylinder, found analytically.
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/allegro_floating.scene.yaml";
+  const Workspace ws = loadWorkspace(wr);
+  ASSERT_TRUE(ws.hand->floating);
+  PlanRequest req = test::testPlanRequest();
+  req.search.maxSamples = 100;
+  const PlanResult r = test::planGraspBounded(ws, req);
+  ASSERT_TRUE(r.search.found()) << whyNoGrasp(r.search);
+  const Grasp& g = r.search.grasps.front();
+  EXPECT_EQ(g.styleId, 229);
+  EXPECT_TRUE(g.closure.forceClosure && g.closure.holds);
+  ASSERT_GE(g.contacts.size(), 4u);
+  for (const Contact& c : g.contacts)
+  {
+    const double radial = (c.position.head<2>() - Eigen::Vector2d(0.45, -0.25)).norm();
+    const bool onSide = std::abs(radial - 0.03) < 2e-3 && c.position.z() > 0.75 - 1e-3 &&
+      c.position.z() < 0.90 + 1e-3;
+    const bool onTop = std::abs(c.position.z() - 0.90) < 2e-3 && radial < 0.03 + 1e-3;
+    EXPECT_TRUE(onSide || onTop) << "contact at " << c.position.transpose() << ", radial "
+                                 << radial;
+  }
 }
