@@ -251,3 +251,29 @@ TEST(FloatingHand, TheShippedFloatingAllegroWrapsTheCylinder)
                                  << radial;
   }
 }
+
+TEST(RobotComposition, TheShippedIiwaWithTheAllegroGraspsTheCylinder)
+{
+  // The composed robot plans like a single URDF: arm IK over the iiwa's seven joints, the
+  // Allegro's power style, both tests; its contacts on the analytic cylinder.
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
+  const Workspace ws = loadWorkspace(wr);
+  PlanRequest req = test::testPlanRequest();
+  req.search.maxSamples = 100;
+  const PlanResult r = test::planGraspBounded(ws, req);
+  ASSERT_TRUE(r.search.found()) << whyNoGrasp(r.search);
+  const Grasp& g = r.search.grasps.front();
+  EXPECT_TRUE(g.closure.forceClosure && g.closure.holds);
+  for (const Contact& c : g.contacts)
+  {
+    const double radial = (c.position.head<2>() - Eigen::Vector2d(0.45, -0.25)).norm();
+    EXPECT_TRUE(std::abs(radial - 0.03) < 2e-3 || std::abs(c.position.z() - 0.90) < 2e-3)
+      << c.position.transpose();
+  }
+  // The arm moved, the pedestal stayed: link_0 where the scene put it.
+  EXPECT_LT((linkPose(*ws.robot, g.q, ws.robot->linkIndex("link_0")).translation() -
+              Eigen::Vector3d(0.1, -0.15, 0.752))
+              .norm(),
+    1e-12);
+}

@@ -1,0 +1,36 @@
+# The Allegro right hand on the KUKA iiwa7 (resources/scenes/iiwa7_allegro.scene.yaml composes them);
+# the styles are those of ../allegro/allegro_floating.hand.yaml.
+# Written by hand from the hand's forward kinematics (docs/hand-file.md, "The Allegro hand files"):
+# the palm frame is base_link, fingers along +z, their inner (flexion) side +x, index at +y.
+graspbox_hand: 1
+robot: allegro_hand/allegro_hand_right.urdf   # the hand; the scene composes it with the arm
+palm_link: base_link
+arm: {base_link: link_0, joints: [A1, A2, A3, A4, A5, A6, A7], wrist_joints: [A5, A6, A7]}
+fingers:
+  - {name: thumb, joints: [joint_12.0, joint_13.0, joint_14.0, joint_15.0], contact_links: [link_15.0_tip], closing_joint: joint_14.0}
+  - {name: index, joints: [joint_0.0, joint_1.0, joint_2.0, joint_3.0], contact_links: [link_3.0_tip], closing_joint: joint_2.0}
+  - {name: middle, joints: [joint_4.0, joint_5.0, joint_6.0, joint_7.0], contact_links: [link_7.0_tip], closing_joint: joint_6.0}
+  - {name: ring, joints: [joint_8.0, joint_9.0, joint_10.0, joint_11.0], contact_links: [link_11.0_tip], closing_joint: joint_10.0}
+open_posture: {joint_12.0: 0.263, joint_13.0: 0, joint_14.0: 0, joint_15.0: 0, joint_0.0: 0, joint_1.0: 0, joint_2.0: 0, joint_3.0: 0, joint_4.0: 0, joint_5.0: 0, joint_6.0: 0, joint_7.0: 0, joint_8.0: 0, joint_9.0: 0, joint_10.0: 0, joint_11.0: 0}
+styles:
+  # Power: the thumb (below, +z up) against the three fingers (above) around an object in front
+  # of the palm; the GRC is the box their tips and the palm's inner face (x = 0.012) enclose in
+  # the reference posture. The palm approaches along +x (d_r: the face opposite the palm).
+  - id: 229
+    name: full palmar prehension
+    type: enveloping
+    m_max: 1.5
+    grc: {position: [0.056, 0, 0.015], edges: [0.088, 0.30, 0.10], approach: [1, 0, 0]}
+    fingers: [thumb, index, middle, ring]
+    reference_posture: {joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.3, joint_15.0: 0.3, joint_0.0: 0, joint_1.0: 0.6, joint_2.0: 0.6, joint_3.0: 0.4, joint_4.0: 0, joint_5.0: 0.6, joint_6.0: 0.6, joint_7.0: 0.4, joint_8.0: 0, joint_9.0: 0.6, joint_10.0: 0.6, joint_11.0: 0.4}
+    open_posture: {joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0, joint_15.0: 0, joint_1.0: 0, joint_2.0: 0, joint_3.0: 0, joint_5.0: 0, joint_6.0: 0, joint_7.0: 0, joint_9.0: 0, joint_10.0: 0, joint_11.0: 0}
+  # Tripod: the thumb tip against the index and middle tips, across palm z, in front of the
+  # fingers (x 0.07 to 0.14); fingertip style, approach +x.
+  - id: 221
+    name: pollici-tridigital prehension
+    type: fingertip
+    m_max: 0.5
+    grc: {position: [0.105, 0.02, 0.01], edges: [0.07, 0.09, 0.09], approach: [1, 0, 0]}
+    fingers: [thumb, index, middle]
+    reference_posture: {joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0.2, joint_15.0: 0.3, joint_0.0: 0, joint_1.0: 0.7, joint_2.0: 0.5, joint_3.0: 0.5, joint_4.0: 0, joint_5.0: 0.7, joint_6.0: 0.5, joint_7.0: 0.5, joint_8.0: 0, joint_9.0: 0, joint_10.0: 0, joint_11.0: 0}
+    open_posture: {joint_12.0: 1.3, joint_13.0: 0.5, joint_14.0: 0, joint_15.0: 0, joint_1.0: 0.3, joint_2.0: 0, joint_3.0: 0, joint_5.0: 0.3, joint_6.0: 0, joint_7.0: 0}
