@@ -156,6 +156,7 @@ Commands::Commands(CLI::App& app)
   path->add_option("--trajectory", path_.trajectory, "write the trajectory as CSV to this file");
   path->add_flag("--json", json_, "print one JSON object (keys in docs/path.md)");
   handlers_.push_back({ path, [this] { return this->path(); } });
+  addHandCommands(app);
 }
 
 void Commands::addClosureOptions(CLI::App* cmd)

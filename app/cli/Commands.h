@@ -42,6 +42,18 @@ private:
   int path();
 
   void addClosureOptions(CLI::App* cmd);
+  // `hand init` and `hand suggest-grc` (HandCommands.cpp).
+  void addHandCommands(CLI::App& app);
+  int handInit();
+  int handSuggestGrc();
+  struct HandInitOptions
+  {
+    std::string robot, arm, mount, palm, out;
+    std::vector<double> mountXyz, mountRpy;
+    std::vector<std::string> styles{ "power", "pinch", "tripod" };
+    int style = 0;
+  } handInit_;
+  ModelOptions handModels_;
   /// The search request of `plan` and `path` from their options.
   SearchRequest searchRequest() const;
   CLI::App& app_;

@@ -10,13 +10,18 @@ _graspbox_cli()
   for ((i = 1; i < COMP_CWORD; i++)); do
     case ${COMP_WORDS[i]} in
       info | plan | path | closure) cmd=${COMP_WORDS[i]}; break ;;
+      hand) cmd=hand ;;
+      init | suggest-grc) [[ $cmd == hand ]] && { cmd=hand-${COMP_WORDS[i]}; break; } ;;
     esac
   done
+  if [[ $cmd == hand-init && $prev == --styles ]]; then
+    COMPREPLY=($(compgen -W "power pinch tripod power,pinch,tripod" -- "$cur")); return
+  fi
 
   case $prev in
     --scene) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --robot | --arm) COMPREPLY=($(compgen -f -X '!*.urdf' -- "$cur") $(compgen -d -- "$cur")); return ;;
-    --hand) COMPREPLY=($(compgen -f -X '!*.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
+    --hand | --out) COMPREPLY=($(compgen -f -X '!*.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --contacts | --grasp) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --start) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --object | --trace | --trajectory) COMPREPLY=($(compgen -f -- "$cur")); return ;;
@@ -26,7 +31,7 @@ _graspbox_cli()
     --styles) COMPREPLY=($(compgen -W "in-turn best" -- "$cur")); return ;;
     --contact-model) COMPREPLY=($(compgen -W "point soft_finger" -- "$cur")); return ;;
     --planner) COMPREPLY=($(compgen -W "prm lazyprm rrtconnect" -- "$cur")); return ;;
-    --mass | --scale | --style | --seed | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mount | --mount-xyz | --mount-rpy | --base-xyz | --base-rpy | --mu | --f-max | --k | --alpha | --delta-f) return ;;
+    --mass | --scale | --style | --palm | --seed | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mount | --mount-xyz | --mount-rpy | --base-xyz | --base-rpy | --mu | --f-max | --k | --alpha | --delta-f) return ;;
   esac
 
   local model="--scene --robot --hand --arm --mount --mount-xyz --mount-rpy --base-xyz --base-rpy --object --mass --scale --object-pose --object-rest --package-path"
@@ -36,7 +41,10 @@ _graspbox_cli()
     plan) words="$model --style --seed --count --samples --time --styles --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trace --json --help" ;;
     path) words="$model --grasp --start --planner --time --seed --style --styles --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
     closure) words="--contacts --final-test --json --help" ;;
-    *) words="info plan path closure --verbose --version --help" ;;
+    hand) words="init suggest-grc --help" ;;
+    hand-init) words="--robot --arm --mount --mount-xyz --mount-rpy --palm --out --styles --help" ;;
+    hand-suggest-grc) words="$model --style --help" ;;
+    *) words="info plan path closure hand --verbose --version --help" ;;
   esac
   COMPREPLY=($(compgen -W "$words" -- "$cur"))
 }

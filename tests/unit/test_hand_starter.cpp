@@ -1,0 +1,112 @@
+// `hand init` (hand/HandStarter.h, docs/hand-file.md "A first hand file"): what it finds in the
+// kinematic trees of the Allegro hand and of the built-in arm/hand, checked against the URDFs'
+// own numbers, the hand-written built-in hand file and forward kinematics.
+#include "TestSupport.h"
+#include "hand/HandStarter.h"
+#include "io/HandFile.h"
+#include "io/UrdfLoader.h"
+#include "model/Kinematics.h"
+#include "model/RobotComposition.h"
+#include "util/Error.h"
+
+#include <filesystem>
+#include <gtest/gtest.h>
+
+using namespace graspbox;
+
+namespace
+{
+const std::string kAllegro =
+  test::resources() + "/robots/iiwa7_allegro/allegro_hand/allegro_hand_right.urdf";
+const std::string kBuiltIn = test::resources() + "/robots/graspbox_arm_hand/";
+} // namespace
+
+TEST(HandStarter, FindsTheAllegrosFingersThumbAndPalmSide)
+{
+  const RobotModel urdf = loadUrdf(kAllegro);
+  HandStarterRequest req;
+  req.palmLink = "base_link";
+  const HandStarter s = startHand(urdf, req);
+  const HandDescription& h = s.hand;
+  EXPECT_TRUE(h.floating); // no joint above base_link
+  // The fingers flex towards +x of base_link: at 0 the index tip is at z = 0.1454 m, x = 0; flexed
+  // it moves to +x (the URDF's joint origins and axes, computed by hand).
+  EXPECT_EQ(s.palmNormal, Eigen::Vector3d::UnitX());
+  ASSERT_EQ(h.fingers.size(), 4u);
+  EXPECT_EQ(h.fingers[0].name, "thumb");
+  EXPECT_EQ(h.fingers[0].contactLinks, std::vector<std::string>{ "link_15.0_tip" });
+  EXPECT_EQ(h.fingers[1].contactLinks, std::vector<std::string>{ "link_3.0_tip" }); // index
+  EXPECT_EQ(h.fingers[2].contactLinks, std::vector<std::string>{ "link_7.0_tip" }); // middle
+  EXPECT_EQ(h.fingers[3].contactLinks, std::vector<std::string>{ "link_11.0_tip" });
+  EXPECT_EQ(h.fingers[1].joints,
+    (std::vector<std::string>{ "joint_0.0", "joint_1.0", "joint_2.0", "joint_3.0" }));
+  // Each closing joint, turned by 0.1 rad its way, moves its contact link towards +x.
+  const RobotModel robot = floatingRobot(urdf);
+  const Eigen::VectorXd q0 = applyPosture(robot, robot.neutral(), h.openPosture);
+  const int palm = robot.linkIndex("base_link");
+  for (const GraspStyle& st : h.styles)
+    for (const StyleFinger& sf : st.fingers)
+    {
+      Eigen::VectorXd q1 = q0;
+      q1[robot.joint(robot.jointIndex(sf.closingJoint)).variable] += 0.1 * sf.closingSign;
+      const int tip = robot.linkIndex(h.fingers[h.fingerIndex(sf.finger)].contactLinks.front());
+      const double x0 =
+        (linkPose(robot, q0, palm).inverse() * linkPose(robot, q0, tip)).translation().x();
+      const double x1 =
+        (linkPose(robot, q1, palm).inverse() * linkPose(robot, q1, tip)).translation().x();
+      EXPECT_GT(x1, x0 + 1e-3) << st.id << " " << sf.finger << " " << sf.closingJoint;
+    }
+  // The power GRC starts at the palm's inner face: base_link's collision boxes reach
+  // x = -0.009 + 0.0414 / 2 = 0.0117 m; d_r = +x; the pinch takes soft fingers.
+  ASSERT_EQ(h.styles.size(), 3u);
+  const GraspRectangularConvex& g = h.styles[0].grc;
+  EXPECT_EQ(h.styles[0].id, 229);
+  EXPECT_NEAR(g.position.x() - 0.5 * g.edges.x(), 0.0117, 1e-9);
+  EXPECT_EQ(g.approach, Eigen::Vector3d::UnitX());
+  EXPECT_EQ(h.styles[1].contactModel, std::optional<ContactModel>(ContactModel::SoftFinger));
+}
+
+TEST(HandStarter, AgreesWithTheHandWrittenBuiltInHandFile)
+{
+  const RobotModel robot = loadUrdf(kBuiltIn + "arm_hand.urdf");
+  const HandDescription written = loadHandFile(kBuiltIn + "hand.yaml", robot);
+  HandStarterRequest req;
+  req.palmLink = "palm";
+  const HandStarter s = startHand(robot, req);
+  EXPECT_FALSE(s.hand.floating);
+  EXPECT_EQ(s.hand.arm.joints, written.arm.joints);
+  EXPECT_EQ(s.hand.arm.wristJoints, written.arm.wristJoints);
+  // The built-in styles approach with R_r d_r = palm +z (docs/hand-file.md).
+  EXPECT_EQ(s.palmNormal, Eigen::Vector3d::UnitZ());
+  ASSERT_EQ(s.hand.fingers.size(), written.fingers.size());
+  for (std::size_t i = 0; i < written.fingers.size(); ++i)
+  {
+    EXPECT_EQ(s.hand.fingers[i].contactLinks, written.fingers[i].contactLinks) << i;
+    EXPECT_EQ(s.hand.fingers[i].joints, written.fingers[i].joints) << i;
+  }
+}
+
+TEST(HandStarter, TheStarterFileLoadsBackAndBadInputIsRefused)
+{
+  const RobotModel urdf = loadUrdf(kAllegro);
+  HandStarterRequest req;
+  req.palmLink = "base_link";
+  HandStarter s = startHand(urdf, req);
+  const std::string file =
+    (std::filesystem::temp_directory_path() / "graspbox-starter.hand.yaml").string();
+  s.hand.robotFile = kAllegro;
+  saveHandFile(s.hand, file);
+  ASSERT_TRUE(handFileIsFloating(file));
+  const HandDescription back = loadHandFile(file, floatingRobot(urdf));
+  std::filesystem::remove(file);
+  EXPECT_EQ(back.styles.size(), 3u);
+  EXPECT_EQ(back.fingers.size(), 4u);
+
+  req.palmLink = "no_such_link";
+  EXPECT_THROW(startHand(urdf, req), InvalidArgument);
+  req.palmLink = "link_15.0_tip"; // a fingertip: nothing below it
+  EXPECT_THROW(startHand(urdf, req), InvalidArgument);
+  req.palmLink = "base_link";
+  req.styles = { "karate" };
+  EXPECT_THROW(startHand(urdf, req), InvalidArgument);
+}
