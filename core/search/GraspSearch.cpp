@@ -165,10 +165,32 @@ const char* statusName(SearchStatus status)
   return "?";
 }
 
+int approachableFaces(const std::vector<ObjectConvexPolygon>& ocps)
+{
+  int n = 0;
+  for (const ObjectConvexPolygon& o : ocps)
+    for (bool touching : o.faceTouchesOther)
+      n += touching ? 0 : 1;
+  return n;
+}
+
 std::vector<ObjectConvexPolygon> objectOcps(const ObjectModel& object)
 {
-  return object.splitPlanes.empty() ? splitAutomatically(object.mesh)
-                                    : splitByPlanes(object.mesh, object.splitPlanes);
+  if (!object.splitPlanes.empty())
+    return splitByPlanes(object.mesh, object.splitPlanes);
+  std::vector<ObjectConvexPolygon> split = splitAutomatically(object.mesh);
+  // Pieces that touch each other on most faces leave the palm less to approach than the whole
+  // object's one box with its six faces: keep the box then.
+  if (split.size() > 1 && approachableFaces(split) < 6)
+  {
+    log::info("automatic split of " +
+      (object.name.empty() ? std::string("the object") : object.name) + " into " +
+      std::to_string(split.size()) + " OCPs leaves " + std::to_string(approachableFaces(split)) +
+      " approachable faces, fewer than one box's 6: "
+      "one OCP is used");
+    return { computeOcp(object.mesh) };
+  }
+  return split;
 }
 
 std::vector<Mesh> objectConvexPieces(

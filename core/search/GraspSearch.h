@@ -201,8 +201,11 @@ struct SearchProblem
 };
 
 /// The OCPs of an object, object frame: from its split planes, else by automatic splitting
-/// (geometry/ObjectSplitter.h).
+/// (geometry/ObjectSplitter.h), unless that split leaves fewer approachable faces (faces touching
+/// no other OCP) than the whole object's single OCP has (6): then that one OCP.
 std::vector<ObjectConvexPolygon> objectOcps(const ObjectModel& object);
+/// Faces of `ocps` that touch no other OCP (the ones a palm may approach through).
+int approachableFaces(const std::vector<ObjectConvexPolygon>& ocps);
 
 /// The search's convex model of the object (object frame): the convex hull of each OCP region's
 /// surface, in OCP order; a region whose hull cannot be built (flat) is left out, with a log line.

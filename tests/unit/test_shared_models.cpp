@@ -2,9 +2,11 @@
 // their masses and a boundary-free surface whose volume agrees with the V-HACD collision mesh,
 // and every broken STL fixture gives a clear error or a correct mesh.
 #include "TestSupport.h"
+#include "geometry/ObjectSplitter.h"
 #include "io/MeshLoader.h"
 #include "io/ObjectLoader.h"
 #include "io/UrdfLoader.h"
+#include "search/GraspSearch.h"
 #include "util/Error.h"
 #include "util/Log.h"
 
@@ -247,4 +249,32 @@ TEST(SharedModels, BrokenStlFixturesGiveAClearErrorOrACorrectMesh)
     }
   }
   EXPECT_EQ(files, static_cast<int>(known.size()));
+}
+
+TEST(SharedModels, TheAutomaticSplitNeverLeavesFewerApproachableFacesThanOneBox)
+{
+  // The banana's automatic split gives five boxes touching each other on 4-6 faces and the
+  // scissors' three: fewer faces to approach than the single box of the whole object, so the
+  // search takes that box (its six faces). Objects whose split adds faces keep it.
+  GRASPBOX_REQUIRE_SHARED(shared);
+  QuietLog quiet;
+  const std::string dir = shared + "/models/objects/ycb/ycb/";
+  for (const char* name : { "banana", "scissors", "power_drill", "mustard_bottle", "mug", "bowl",
+         "cracker_box", "sugar_box", "gelatin_box", "tomato_soup_can" })
+  {
+    SCOPED_TRACE(name);
+    const ObjectModel o = loadObject(dir + std::string(name) + ".urdf");
+    const std::vector<ObjectConvexPolygon> used = objectOcps(o);
+    EXPECT_GE(approachableFaces(used), 6);
+    const std::string n = name;
+    if (n == "banana" || n == "scissors")
+    {
+      // Measured: their splits leave 5 approachable faces; the whole object's box is used.
+      ASSERT_EQ(used.size(), 1u);
+      EXPECT_TRUE(used[0].e_o.isApprox(computeOcp(o.mesh).e_o, 1e-12));
+    }
+    if (n == "power_drill")
+      EXPECT_EQ(used.size(), 5u); // its split has 10 approachable faces: kept
+  }
+  EXPECT_LT(approachableFaces(splitAutomatically(loadObject(dir + "banana.urdf").mesh)), 6);
 }
