@@ -167,6 +167,10 @@ void Commands::addClosureOptions(CLI::App* cmd)
       "best (the paper's single best style)")
     ->check(CLI::IsMember({ "in-turn", "best" }));
   cmd
+    ->add_option("--palm-candidates", plan_.palmCandidates,
+      "extended (the paper's nominal palm poses, then slid and tilted variants; default) or paper")
+    ->check(CLI::IsMember({ "extended", "paper" }));
+  cmd
     ->add_option("--contact-model", plan_.contactModel,
       "point or soft_finger (torsional friction about the normal) for every style; default: "
       "each style's from the hand file, else point")
@@ -256,6 +260,8 @@ SearchRequest Commands::searchRequest() const
       ? ClosureParameters::ContactModel::SoftFinger
       : ClosureParameters::ContactModel::Point;
   r.torsionalFriction = plan_.torsionalFriction;
+  r.palmCandidates = plan_.palmCandidates == "paper" ? SearchRequest::PalmCandidates::Paper
+                                                     : SearchRequest::PalmCandidates::Extended;
   r.styleOrder =
     plan_.styles == "best" ? SearchRequest::StyleOrder::Best : SearchRequest::StyleOrder::InTurn;
   return r;

@@ -72,6 +72,7 @@ private:
     std::string finalTest = "fast";
     std::string prefilter = "none";
     std::string styles = "in-turn";
+    std::string palmCandidates = "extended";
     std::string contactModel; ///< "" = the hand file's
     std::optional<double> torsionalFriction;
     ClosureParameters closure; ///< mu, k, f_max, alpha, δ_f: the library's defaults

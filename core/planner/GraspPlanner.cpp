@@ -174,9 +174,17 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   j["rho"] = s.rho;
   j["palm_candidates"] = json::array();
   for (const PalmCandidate& c : s.palmCandidates)
-    j["palm_candidates"].push_back({ { "style", c.styleId }, { "ocp", c.ocp }, { "face", c.face },
-      { "rotation", c.rotation }, { "contains", c.contains }, { "ik", c.ikSolved },
-      { "wrist_norm", c.wristNorm }, { "reason", c.reason } });
+    j["palm_candidates"].push_back({ { "style", c.styleId }, { "ocp", c.ocp },
+      { "variant",
+        c.variant == PalmCandidate::Variant::Centred  ? "centred"
+          : c.variant == PalmCandidate::Variant::Slid ? "slid"
+                                                      : "tilted" },
+      { "palm_pose", pose(c.palmPose) },
+      { "approach",
+        vec(c.grcPose.linear().col(ws.hand->style(c.styleId)->grc.approachAxis()) *
+          ws.hand->style(c.styleId)->grc.approachSign()) },
+      { "face", c.face }, { "rotation", c.rotation }, { "contains", c.contains },
+      { "ik", c.ikSolved }, { "wrist_norm", c.wristNorm }, { "reason", c.reason } });
   j["samples"] = s.samples;
   const Rejections& r = s.rejections;
   j["rejections"] = { { "style", r.style }, { "palm_pose", r.palmPose }, { "ik", r.ik },

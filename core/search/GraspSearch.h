@@ -92,6 +92,14 @@ struct SearchRequest
   int fingerTries = 5;           ///< Δp_i draws per finger (the inner loop's m)
   double timeBudgetMs =
     10000.0; ///< wall-clock budget (ends the search early: then not deterministic)
+  /// Paper: the nominal palm poses of Fig. 5 only (the GRC centred on the OCP). Extended: also
+  /// slid and tilted variants of each (PalmCandidate::Variant), tried after the paper's ones.
+  enum class PalmCandidates
+  {
+    Paper,
+    Extended
+  } palmCandidates = PalmCandidates::Extended;
+  double tiltAngle = 0.35;          ///< rad (20 degrees): the tilted variants' turn of the approach
   double fingerOffsetRange = 0.005; ///< Δp_i uniform in [-r, r]^3, m
   double minPalmRange = 0.001;      ///< lower bound of the half range of Δp_p per axis, m
   double contactTolerance = 2e-3;   ///< finger closing: contact when within this distance, m

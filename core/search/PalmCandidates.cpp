@@ -98,6 +98,114 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
   return out;
 }
 
+namespace
+{
+
+/// Extent of an oriented box (axes R, edges e) along unit direction u.
+double extentAlong(const Eigen::Matrix3d& R, const Eigen::Vector3d& e, const Eigen::Vector3d& u)
+{
+  double s = 0.0;
+  for (int j = 0; j < 3; ++j)
+    s += std::abs(u.dot(R.col(j))) * e[j];
+  return s;
+}
+
+/// `v` placed at GRC pose `grc`: palm and touch poses, containment, arm IK, wrist norm.
+void completeVariant(PalmCandidate& v, const Eigen::Isometry3d& grc, const RobotModel& robot,
+  const HandDescription& hand, const GraspStyle& style, const Eigen::Matrix3d& ocpAxes,
+  const Eigen::Vector3d& ocpEdges, const Eigen::VectorXd& seed, Random& rng, const IkBudget& budget)
+{
+  const GraspRectangularConvex& g = style.grc;
+  const int ga = g.approachAxis();
+  v.grcPose = grc;
+  v.palmPose = grc * g.pose().inverse();
+  const Eigen::Vector3d dr = grc.linear().col(ga) * g.approachSign();
+  Eigen::Isometry3d touch = grc;
+  touch.translation() -= dr * 0.5 * (g.edges[ga] + extentAlong(ocpAxes, ocpEdges, dr));
+  v.touchPalmPose = touch * g.pose().inverse();
+  v.contains = true;
+  for (int i = 0; i < 3; ++i)
+    if (i != ga || style.type == GraspType::Enveloping)
+      v.contains = v.contains && g.edges[i] > extentAlong(ocpAxes, ocpEdges, grc.linear().col(i));
+  v.ikSolved = false;
+  if (!v.contains)
+  {
+    v.reason = "GRC cannot contain the OCP in this variant";
+    v.rejection = PalmCandidate::Rejection::Containment;
+    return;
+  }
+  const std::vector<int> armVars = independentOf(robot, hand.arm.variables);
+  const IkResult ik =
+    solvePalmIk(robot, hand, seed, palmIkRequest(hand, armVars, v.palmPose, budget), rng);
+  v.ikSolved = ik.success;
+  v.q = ik.q;
+  v.reason.clear();
+  v.rejection = PalmCandidate::Rejection::None;
+  if (!ik.success)
+  {
+    v.reason = "arm IK has no solution (position error " + formatNumber(ik.positionError) + " m)";
+    v.rejection = PalmCandidate::Rejection::ArmIk;
+    v.ikError = ik.positionError;
+    return;
+  }
+  double w = 0.0;
+  for (int var : hand.arm.wristVariables)
+    w += v.q[var] * v.q[var];
+  v.wristNorm = std::sqrt(w);
+}
+
+} // namespace
+
+std::vector<PalmCandidate> palmCandidateVariants(const RobotModel& robot,
+  const HandDescription& hand, const GraspStyle& style, const ObjectModel& object,
+  const ObjectConvexPolygon& ocp, const std::vector<PalmCandidate>& centred,
+  const Eigen::VectorXd& seed, Random& rng, const IkBudget& budget, double tilt)
+{
+  const Eigen::Matrix3d ocpAxes = object.pose.linear() * ocp.R_o;
+  const GraspRectangularConvex& g = style.grc;
+  const int ga = g.approachAxis();
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  std::vector<PalmCandidate> out;
+  for (const PalmCandidate& c : centred)
+  {
+    if (!c.contains || c.rejection == PalmCandidate::Rejection::TouchingFace)
+      continue;
+    const Eigen::Matrix3d R = c.grcPose.linear();
+    // The in-plane GRC axes (not d_r), the most vertical and the most horizontal.
+    int vert = (ga + 1) % 3, horiz = (ga + 2) % 3;
+    if (std::abs(R.col(horiz).dot(up)) > std::abs(R.col(vert).dot(up)))
+      std::swap(vert, horiz);
+    const double room = g.edges[vert] - extentAlong(ocpAxes, ocp.e_o, R.col(vert));
+    if (std::abs(R.col(vert).dot(up)) > 0.5 && room > 2e-3)
+    {
+      PalmCandidate v = c;
+      v.variant = PalmCandidate::Variant::Slid;
+      Eigen::Isometry3d grc = c.grcPose;
+      const double sign = R.col(vert).dot(up) > 0.0 ? 1.0 : -1.0;
+      grc.translation() += sign * 0.5 * room * R.col(vert);
+      completeVariant(v, grc, robot, hand, style, ocpAxes, ocp.e_o, seed, rng, budget);
+      out.push_back(v);
+    }
+    const Eigen::Vector3d dr = R.col(ga) * g.approachSign();
+    if (tilt > 0.0 && std::abs(dr.dot(up)) < 0.9)
+    {
+      // Turn d_r about the horizontal in-plane axis so that it points further down (the palm
+      // comes from above), about the OCP's centre.
+      const Eigen::Vector3d axis = R.col(horiz);
+      const Eigen::Matrix3d plus = Eigen::AngleAxisd(tilt, axis).toRotationMatrix();
+      const Eigen::Matrix3d minus = Eigen::AngleAxisd(-tilt, axis).toRotationMatrix();
+      const Eigen::Matrix3d turn = (plus * dr).dot(up) < (minus * dr).dot(up) ? plus : minus;
+      PalmCandidate v = c;
+      v.variant = PalmCandidate::Variant::Tilted;
+      Eigen::Isometry3d grc = c.grcPose;
+      grc.linear() = turn * R;
+      completeVariant(v, grc, robot, hand, style, ocpAxes, ocp.e_o, seed, rng, budget);
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
 int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates)
 {
   CollisionCheckRequest envOnly;
@@ -125,7 +233,13 @@ int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candid
     {
       if (a.ikSolved != b.ikSolved)
         return a.ikSolved;
-      return a.ikSolved && a.wristNorm < b.wristNorm;
+      if (!a.ikSolved)
+        return false;
+      const bool ca = a.variant == PalmCandidate::Variant::Centred;
+      const bool cb = b.variant == PalmCandidate::Variant::Centred;
+      if (ca != cb)
+        return ca;
+      return a.wristNorm < b.wristNorm;
     });
   return static_cast<int>(std::count_if(
     candidates.begin(), candidates.end(), [](const PalmCandidate& c) { return c.ikSolved; }));

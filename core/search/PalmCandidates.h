@@ -27,8 +27,18 @@ struct PalmCandidate
 {
   int styleId = 0; ///< the style whose GRC is placed
   int ocp = -1;
-  int face = -1;         ///< 0..5: +x, -x, +y, -y, +z, -z of the OCP
-  int rotation = 0;      ///< 0..3: quarter turns about the approach axis
+  int face = -1;    ///< 0..5: +x, -x, +y, -y, +z, -z of the OCP
+  int rotation = 0; ///< 0..3: quarter turns about the approach axis
+  /// Centred: the paper's placement, centre on centre. Slid: the GRC moved up along the face by
+  /// half its room over the OCP, so that the hand stays clear of what the object stands on.
+  /// Tilted: the approach turned by SearchRequest::tiltAngle about the face's most horizontal axis,
+  /// towards coming from above (docs/search.md, "Palm candidates").
+  enum class Variant
+  {
+    Centred,
+    Slid,
+    Tilted
+  } variant = Variant::Centred;
   bool contains = false; ///< the GRC slid along d_r can contain the OCP
   Eigen::Isometry3d grcPose = Eigen::Isometry3d::Identity();  ///< world, GRC centred on the OCP
   Eigen::Isometry3d palmPose = Eigen::Isometry3d::Identity(); ///< world palm pose at grcPose
@@ -58,9 +68,19 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
   const ObjectConvexPolygon& ocp, int ocpIndex, const Eigen::VectorXd& seed, Random& rng,
   const IkBudget& budget = { 150, 4 });
 
+/// Beyond the paper's placement: for every centred candidate that can contain the OCP, a slid
+/// variant (when the GRC has more than 2 mm of room along the face's most vertical axis) and a
+/// tilted one (by `tilt` rad, when the approach is not vertical), each checked for containment
+/// and solved by arm IK like the centred ones. World poses.
+std::vector<PalmCandidate> palmCandidateVariants(const RobotModel& robot,
+  const HandDescription& hand, const GraspStyle& style, const ObjectModel& object,
+  const ObjectConvexPolygon& ocp, const std::vector<PalmCandidate>& centred,
+  const Eigen::VectorXd& seed, Random& rng, const IkBudget& budget, double tilt);
+
 /// Rejects the reachable candidates whose robot posture hits the environment or itself (the object
-/// is not checked: the GRC is meant to enclose it), then orders the usable ones first, smallest
-/// wrist norm first (stable). Returns the number of usable candidates.
+/// is not checked: the GRC is meant to enclose it), then orders the usable ones first: the paper's
+/// centred candidates by wrist norm, then the variants by wrist norm (stable). Returns the number
+/// of usable candidates.
 int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates);
 
 } // namespace graspbox

@@ -43,6 +43,17 @@ int StyleSearch::placeCandidates(
     StageTimer timer(res.timing.palmPoseMs);
     cands = nominalPalmCandidates(robot, *problem_.hand, style, *problem_.object,
       res.ocps[ocpIndex], ocpIndex, seed, rng, request_.ik.nominal);
+    if (request_.palmCandidates == SearchRequest::PalmCandidates::Extended)
+    {
+      // Their own generator, so that the paper's candidates and the samples after them draw
+      // exactly what they draw without the variants.
+      Random variantRng(
+        request_.seed ^ (0xD1B54A32D192ED03ull * static_cast<std::uint64_t>(style.id)));
+      const std::vector<PalmCandidate> more =
+        palmCandidateVariants(robot, *problem_.hand, style, *problem_.object, res.ocps[ocpIndex],
+          cands, seed, variantRng, request_.ik.nominal, request_.tiltAngle);
+      cands.insert(cands.end(), more.begin(), more.end());
+    }
     usable = rankPalmCandidates(*problem_.world, cands);
   }
   const int first = static_cast<int>(res.palmCandidates.size());

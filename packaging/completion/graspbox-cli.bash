@@ -29,6 +29,7 @@ _graspbox_cli()
     --final-test) COMPREPLY=($(compgen -W "fast hull combination" -- "$cur")); return ;;
     --prefilter) COMPREPLY=($(compgen -W "none ellipsoid" -- "$cur")); return ;;
     --styles) COMPREPLY=($(compgen -W "in-turn best" -- "$cur")); return ;;
+    --palm-candidates) COMPREPLY=($(compgen -W "extended paper" -- "$cur")); return ;;
     --contact-model) COMPREPLY=($(compgen -W "point soft_finger" -- "$cur")); return ;;
     --planner) COMPREPLY=($(compgen -W "prm lazyprm rrtconnect" -- "$cur")); return ;;
     --mass | --scale | --style | --palm | --seed | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mount | --mount-xyz | --mount-rpy | --base-xyz | --base-rpy | --mu | --f-max | --k | --alpha | --delta-f) return ;;
@@ -38,8 +39,8 @@ _graspbox_cli()
   local words
   case $cmd in
     info) words="$model --json --help" ;;
-    plan) words="$model --style --seed --count --samples --time --styles --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trace --json --help" ;;
-    path) words="$model --grasp --start --planner --time --seed --style --styles --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
+    plan) words="$model --style --seed --count --samples --time --styles --palm-candidates --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trace --json --help" ;;
+    path) words="$model --grasp --start --planner --time --seed --style --styles --palm-candidates --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
     closure) words="--contacts --final-test --json --help" ;;
     hand) words="init suggest-grc --help" ;;
     hand-init) words="--robot --arm --mount --mount-xyz --mount-rpy --palm --out --styles --help" ;;

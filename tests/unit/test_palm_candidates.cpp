@@ -1,0 +1,133 @@
+// Palm candidates beyond the paper's (search/PalmCandidates.h, docs/search.md "Palm candidates"):
+// slid and tilted variants of the nominal poses, checked with the OCP's corners put into the GRC's
+// frame by hand, and the paper's candidates kept first so that the paper's grasps stay the same.
+#include "BoundedRequests.h"
+#include "TestSupport.h"
+#include "model/Kinematics.h"
+#include "planner/GraspPlanner.h"
+#include "planner/Workspace.h"
+#include "search/PalmCandidates.h"
+
+#include <algorithm>
+#include <cmath>
+#include <gtest/gtest.h>
+
+using namespace graspbox;
+
+namespace
+{
+
+Workspace phone()
+{
+  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
+  WorkspaceRequest wr;
+  wr.objectFile = test::resources() + "/objects/cellular_phone.object.yaml";
+  return loadWorkspace(wr);
+}
+
+/// The OCP's eight corners in the world.
+std::vector<Eigen::Vector3d> corners(const ObjectModel& object, const ObjectConvexPolygon& o)
+{
+  std::vector<Eigen::Vector3d> out;
+  for (int i = 0; i < 8; ++i)
+  {
+    Eigen::Vector3d local;
+    for (int a = 0; a < 3; ++a)
+      local[a] = ((i >> a) & 1 ? 0.5 : -0.5) * o.e_o[a];
+    out.push_back(object.pose * (o.p_o + o.R_o * local));
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(PalmCandidates, VariantsContainTheOcpSlideUpAndTiltTheApproachDown)
+{
+  const Workspace ws = phone();
+  const GraspStyle& style = *ws.hand->style(221);
+  const std::vector<ObjectConvexPolygon> ocps = objectOcps(*ws.object);
+  Random rng(1);
+  const std::vector<PalmCandidate> centred = nominalPalmCandidates(
+    *ws.robot, *ws.hand, style, *ws.object, ocps[0], 0, ws.initialPosture, rng);
+  Random vrng(2);
+  const double tilt = 0.35;
+  const std::vector<PalmCandidate> variants = palmCandidateVariants(*ws.robot, *ws.hand, style,
+    *ws.object, ocps[0], centred, ws.initialPosture, vrng, { 150, 4 }, tilt);
+  ASSERT_FALSE(variants.empty());
+  const int ga = style.grc.approachAxis();
+  int slid = 0, tilted = 0;
+  for (const PalmCandidate& v : variants)
+  {
+    // Its centred original: same face and rotation.
+    const PalmCandidate* c = nullptr;
+    for (const PalmCandidate& k : centred)
+      if (k.face == v.face && k.rotation == v.rotation)
+        c = &k;
+    ASSERT_NE(c, nullptr);
+    // Containment by hand: every corner inside the GRC box across d_r (a fingertip style).
+    bool inside = true;
+    for (const Eigen::Vector3d& p : corners(*ws.object, ocps[0]))
+    {
+      const Eigen::Vector3d g = v.grcPose.inverse() * p;
+      for (int a = 0; a < 3; ++a)
+        if (a != ga && std::abs(g[a]) > 0.5 * style.grc.edges[a] + 1e-12)
+          inside = false;
+    }
+    EXPECT_EQ(v.contains, inside) << "face " << v.face << " rotation " << v.rotation;
+    const Eigen::Vector3d dv = v.grcPose.linear().col(ga) * style.grc.approachSign();
+    const Eigen::Vector3d dc = c->grcPose.linear().col(ga) * style.grc.approachSign();
+    if (v.variant == PalmCandidate::Variant::Slid)
+    {
+      ++slid;
+      // Same orientation, moved straight up the face by half the room left above the OCP.
+      EXPECT_TRUE(v.grcPose.linear().isApprox(c->grcPose.linear(), 1e-12));
+      const Eigen::Vector3d shift = v.grcPose.translation() - c->grcPose.translation();
+      EXPECT_GT(shift.z(), 0.0);
+      EXPECT_NEAR(shift.dot(dc), 0.0, 1e-12);
+    }
+    else
+    {
+      ASSERT_EQ(v.variant, PalmCandidate::Variant::Tilted);
+      ++tilted;
+      EXPECT_NEAR(std::acos(std::clamp(dv.dot(dc), -1.0, 1.0)), tilt, 1e-9);
+      EXPECT_LT(dv.z(), dc.z()); // the palm comes more from above
+      EXPECT_TRUE(v.grcPose.translation().isApprox(c->grcPose.translation(), 1e-12));
+    }
+    if (v.ikSolved)
+      EXPECT_LT(
+        (linkPose(*ws.robot, v.q, ws.hand->palmLinkIndex).translation() - v.palmPose.translation())
+          .norm(),
+        1e-3);
+  }
+  EXPECT_GT(slid, 0);
+  EXPECT_GT(tilted, 0);
+}
+
+TEST(PalmCandidates, ThePapersCandidatesComeFirstAndItsGraspsStayTheSame)
+{
+  const Workspace ws = phone();
+  for (std::uint64_t seed = 1; seed <= 3; ++seed)
+  {
+    PlanRequest paper = test::testPlanRequest(), extended = test::testPlanRequest();
+    paper.search.seed = extended.search.seed = seed;
+    paper.search.palmCandidates = SearchRequest::PalmCandidates::Paper;
+    const PlanResult a = test::planGraspBounded(ws, paper);
+    const PlanResult b = test::planGraspBounded(ws, extended);
+    for (const PalmCandidate& c : a.search.palmCandidates)
+      EXPECT_EQ(c.variant, PalmCandidate::Variant::Centred);
+    EXPECT_GT(b.search.palmCandidates.size(), a.search.palmCandidates.size());
+    ASSERT_TRUE(a.search.found() && b.search.found());
+    EXPECT_EQ(a.search.grasps.front().q, b.search.grasps.front().q) << "seed " << seed;
+    EXPECT_EQ(a.search.grasps.front().sample, b.search.grasps.front().sample);
+    // The usable centred candidates lead the extended list, in the paper's order.
+    std::size_t k = 0;
+    for (const PalmCandidate& c : a.search.palmCandidates)
+      if (c.ikSolved)
+      {
+        ASSERT_LT(k, b.search.palmCandidates.size());
+        EXPECT_EQ(b.search.palmCandidates[k].variant, PalmCandidate::Variant::Centred);
+        EXPECT_TRUE(b.search.palmCandidates[k].palmPose.isApprox(c.palmPose, 1e-12));
+        ++k;
+      }
+  }
+}
