@@ -1,6 +1,7 @@
 #include "planner/Workspace.h"
 
 #include "collision/CollisionWorld.h"
+#include "collision/SelfCollisionCache.h"
 #include "collision/SelfCollisionFilter.h"
 #include "io/HandFile.h"
 #include "io/ObjectLoader.h"
@@ -234,8 +235,7 @@ std::unique_ptr<CollisionWorld> makeRobotWorld(const Workspace& ws)
     for (int l = 0; l < static_cast<int>(env.model->links().size()); ++l)
       for (const Geometry& g : env.model->link(l).collisions)
         world->addObstacle(env.model->name() + "/" + env.model->link(l).name, g, env.linkPoses[l]);
-  Random rng(kSelfCollisionSeed);
-  world->setAllowedPairs(computeAlwaysIgnoredPairs(*ws.robot, rng));
+  world->setAllowedPairs(cachedAlwaysIgnoredPairs(*ws.robot, kSelfCollisionSeed));
   return world;
 }
 
