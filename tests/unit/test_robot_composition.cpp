@@ -3,6 +3,7 @@
 // checked against forward kinematics of the parts computed on their own.
 #include "BoundedRequests.h"
 #include "TestSupport.h"
+#include "collision/CollisionWorld.h"
 #include "io/HandFile.h"
 #include "io/SceneFile.h"
 #include "io/UrdfLoader.h"
@@ -10,6 +11,7 @@
 #include "model/RobotComposition.h"
 #include "planner/GraspPlanner.h"
 #include "planner/MissReport.h"
+#include "planner/MotionPlanner.h"
 #include "planner/Workspace.h"
 #include "search/PalmIk.h"
 #include "util/Error.h"
@@ -276,4 +278,26 @@ TEST(RobotComposition, TheShippedIiwaWithTheAllegroGraspsTheCylinder)
               Eigen::Vector3d(0.1, -0.15, 0.752))
               .norm(),
     1e-12);
+}
+
+TEST(FloatingHand, TheFloatingAllegroHasAnApproachPathToItsGrasp)
+{
+  // The path planner treats the virtual joints as an arm: roadmap to the touch pose, the straight
+  // approach along d_r, the closing.
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/allegro_floating.scene.yaml";
+  const Workspace ws = loadWorkspace(wr);
+  PlanRequest req = test::testPlanRequest();
+  req.search.maxSamples = 100;
+  const PlanResult plan = test::planGraspBounded(ws, req);
+  ASSERT_TRUE(plan.search.found());
+  const Grasp& g = plan.search.grasps.front();
+  std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws);
+  const PathResult path = test::planApproachBounded(
+    pathProblemFor(ws, g, ws.initialPosture, *world), test::testPathRequest());
+  ASSERT_TRUE(path.found()) << path.reason;
+  ASSERT_FALSE(path.trajectory.empty());
+  // It ends in the grasp's posture, the palm where the grasp put it.
+  const Eigen::VectorXd& last = path.trajectory.back().q;
+  EXPECT_LT((last - g.q).cwiseAbs().maxCoeff(), 1e-6);
 }

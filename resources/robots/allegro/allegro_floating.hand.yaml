@@ -21,7 +21,7 @@ styles:
     grc: {position: [0.056, 0, 0.015], edges: [0.088, 0.30, 0.10], approach: [1, 0, 0]}
     fingers: [thumb, index, middle, ring]
     reference_posture: {joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0.3, joint_15.0: 0.3, joint_0.0: 0, joint_1.0: 0.6, joint_2.0: 0.6, joint_3.0: 0.4, joint_4.0: 0, joint_5.0: 0.6, joint_6.0: 0.6, joint_7.0: 0.4, joint_8.0: 0, joint_9.0: 0.6, joint_10.0: 0.6, joint_11.0: 0.4}
-    open_posture: {joint_12.0: 1.3, joint_13.0: 0.2, joint_14.0: 0, joint_15.0: 0, joint_1.0: 0, joint_2.0: 0, joint_3.0: 0, joint_5.0: 0, joint_6.0: 0, joint_7.0: 0, joint_9.0: 0, joint_10.0: 0, joint_11.0: 0}
+    open_posture: {joint_12.0: 0.263, joint_13.0: 0, joint_14.0: 0, joint_15.0: 0, joint_1.0: 0, joint_2.0: 0, joint_3.0: 0, joint_5.0: 0, joint_6.0: 0, joint_7.0: 0, joint_9.0: 0, joint_10.0: 0, joint_11.0: 0}
   # Tripod: the thumb tip against the index and middle tips, across palm z, in front of the
   # fingers (x 0.07 to 0.14); fingertip style, approach +x.
   - id: 221
