@@ -121,15 +121,69 @@ bool operator==(const HandDescription& a, const HandDescription& b)
 {
   if (a.version != b.version || a.robotFile != b.robotFile || a.palmLink != b.palmLink ||
     !sameArm(a.arm, b.arm) || a.fingers.size() != b.fingers.size() ||
-    a.openPosture != b.openPosture || a.styles != b.styles ||
-    a.contactModel != b.contactModel || a.torsionalFriction != b.torsionalFriction ||
-    a.floating != b.floating)
+    a.openPosture != b.openPosture || a.styles != b.styles || a.contactModel != b.contactModel ||
+    a.torsionalFriction != b.torsionalFriction || a.floating != b.floating)
     return false;
   for (std::size_t i = 0; i < a.fingers.size(); ++i)
     if (!sameFinger(a.fingers[i], b.fingers[i]))
       return false;
   return true;
 }
+
+namespace
+{
+
+/// The palm link and every link fixed to it (through fixed joints, up or down).
+std::set<int> palmGroup(const RobotModel& robot, int palm)
+{
+  std::set<int> group{ palm };
+  std::vector<int> todo{ palm };
+  while (!todo.empty())
+  {
+    const int l = todo.back();
+    todo.pop_back();
+    std::vector<int> joints = robot.link(l).childJoints;
+    if (robot.link(l).parentJoint >= 0)
+      joints.push_back(robot.link(l).parentJoint);
+    for (int j : joints)
+    {
+      const Joint& jt = robot.joint(j);
+      const int other = jt.childLink == l ? jt.parentLink : jt.childLink;
+      if (!jt.movable() && group.insert(other).second)
+        todo.push_back(other);
+    }
+  }
+  return group;
+}
+
+/// A finger is a chain below the palm: each of its joints below the palm's rigid group, each
+/// contact link moved by one of its joints.
+void checkFingerChain(const RobotModel& robot, const HandDescription& hand,
+  const FingerDescription& f, const std::string& what)
+{
+  const std::set<int> palm = palmGroup(robot, hand.palmLinkIndex);
+  auto below = [&](int link)
+  {
+    const std::vector<int> chain = robot.chainTo(link);
+    return std::any_of(chain.begin(), chain.end(), [&](int l) { return palm.count(l) > 0; });
+  };
+  for (int j : f.jointIndices)
+    if (!below(robot.joint(j).parentLink))
+      throw InvalidArgument(what + ": joint " + quoted(robot.joint(j).name) +
+        " is not below the palm link " + quoted(hand.palmLink) + " (the chain leaves the hand)");
+  for (std::size_t k = 0; k < f.contactLinkIndices.size(); ++k)
+  {
+    const std::vector<int> chain = robot.chainTo(f.contactLinkIndices[k]);
+    const bool moved = std::any_of(f.jointIndices.begin(), f.jointIndices.end(),
+      [&](int j)
+      { return std::find(chain.begin(), chain.end(), robot.joint(j).childLink) != chain.end(); });
+    if (!moved)
+      throw InvalidArgument(what + ": contact link " + quoted(f.contactLinks[k]) +
+        " is not moved by any of the finger's joints");
+  }
+}
+
+} // namespace
 
 void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
 {
@@ -195,6 +249,7 @@ void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
       throw InvalidArgument(what + ": no contact_links");
     for (const auto& name : f.contactLinks)
       f.contactLinkIndices.push_back(needLink(robot, name, what));
+    checkFingerChain(robot, hand, f, what);
     const int c = needMovableJoint(robot, f.closingJoint, what);
     if (std::find(f.jointIndices.begin(), f.jointIndices.end(), c) == f.jointIndices.end())
       throw InvalidArgument(

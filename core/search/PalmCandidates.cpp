@@ -206,7 +206,7 @@ std::vector<PalmCandidate> palmCandidateVariants(const RobotModel& robot,
   return out;
 }
 
-int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates)
+int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates, int palmLink)
 {
   CollisionCheckRequest envOnly;
   envOnly.object = false;
@@ -217,6 +217,17 @@ int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candid
       continue;
     world.setJointValues(c.q);
     const CollisionReport rep = world.checkRobot(envOnly);
+    // A variant moves the palm off the OCP's centre: it may sink it into the object's other
+    // regions, which the GRC does not enclose.
+    if (!rep.inCollision && c.variant != PalmCandidate::Variant::Centred && palmLink >= 0 &&
+      world.linkCollidesObject(palmLink))
+    {
+      c.ikSolved = false;
+      c.rejection = PalmCandidate::Rejection::Collision;
+      c.collisionPair = { "palm", "object" };
+      c.reason = "the palm hits the object at this variant";
+      continue;
+    }
     if (!rep.inCollision)
       continue;
     c.ikSolved = false;

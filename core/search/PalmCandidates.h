@@ -81,6 +81,9 @@ std::vector<PalmCandidate> palmCandidateVariants(const RobotModel& robot,
 /// is not checked: the GRC is meant to enclose it), then orders the usable ones first: the paper's
 /// centred candidates by wrist norm, then the variants by wrist norm (stable). Returns the number
 /// of usable candidates.
-int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates);
+/// Variants are also rejected when the link `palmLink` (>= 0) touches the object (`world` holds
+/// it).
+int rankPalmCandidates(
+  CollisionWorld& world, std::vector<PalmCandidate>& candidates, int palmLink = -1);
 
 } // namespace graspbox

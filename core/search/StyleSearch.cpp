@@ -54,7 +54,7 @@ int StyleSearch::placeCandidates(
           cands, seed, variantRng, request_.ik.nominal, request_.tiltAngle);
       cands.insert(cands.end(), more.begin(), more.end());
     }
-    usable = rankPalmCandidates(*problem_.world, cands);
+    usable = rankPalmCandidates(*problem_.world, cands, problem_.hand->palmLinkIndex);
   }
   const int first = static_cast<int>(res.palmCandidates.size());
   for (int i = 0; i < static_cast<int>(cands.size()); ++i)

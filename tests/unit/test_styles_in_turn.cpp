@@ -48,6 +48,8 @@ PlanRequest request(SearchRequest::StyleOrder order)
 {
   PlanRequest r = test::testPlanRequest();
   r.search.styleOrder = order;
+  // The paper's palm poses only: on this phone 228 and 229 then have none, which the cases use.
+  r.search.palmCandidates = SearchRequest::PalmCandidates::Paper;
   return r;
 }
 
