@@ -175,14 +175,17 @@ std::vector<PalmCandidate> palmCandidateVariants(const RobotModel& robot,
     int vert = (ga + 1) % 3, horiz = (ga + 2) % 3;
     if (std::abs(R.col(horiz).dot(up)) > std::abs(R.col(vert).dot(up)))
       std::swap(vert, horiz);
-    const double room = g.edges[vert] - extentAlong(ocpAxes, ocp.e_o, R.col(vert));
+    const double extent = extentAlong(ocpAxes, ocp.e_o, R.col(vert));
+    const double room = g.edges[vert] - extent;
     if (std::abs(R.col(vert).dot(up)) > 0.5 && room > 2e-3)
     {
       PalmCandidate v = c;
       v.variant = PalmCandidate::Variant::Slid;
       Eigen::Isometry3d grc = c.grcPose;
       const double sign = R.col(vert).dot(up) > 0.0 ? 1.0 : -1.0;
-      grc.translation() += sign * 0.5 * room * R.col(vert);
+      // Up by half the room, but no more than a quarter of the OCP's extent: the palm stays over
+      // the object (as the Δp_p range keeps it, search/PalmSampler.h).
+      grc.translation() += sign * std::min(0.5 * room, 0.25 * extent) * R.col(vert);
       completeVariant(v, grc, robot, hand, style, ocpAxes, ocp.e_o, seed, rng, budget);
       out.push_back(v);
     }

@@ -30,7 +30,8 @@ struct PalmCandidate
   int face = -1;    ///< 0..5: +x, -x, +y, -y, +z, -z of the OCP
   int rotation = 0; ///< 0..3: quarter turns about the approach axis
   /// Centred: the paper's placement, centre on centre. Slid: the GRC moved up along the face by
-  /// half its room over the OCP, so that the hand stays clear of what the object stands on.
+  /// half its room over the OCP (at most a quarter of the OCP's extent), so that the hand stays
+  /// clear of what the object stands on.
   /// Tilted: the approach turned by SearchRequest::tiltAngle about the face's most horizontal axis,
   /// towards coming from above (docs/search.md, "Palm candidates").
   enum class Variant

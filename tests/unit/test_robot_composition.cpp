@@ -301,3 +301,43 @@ TEST(FloatingHand, TheFloatingAllegroHasAnApproachPathToItsGrasp)
   const Eigen::VectorXd& last = path.trajectory.back().q;
   EXPECT_LT((last - g.q).cwiseAbs().maxCoeff(), 1e-6);
 }
+
+TEST(FloatingHand, AFingerMustBeAChainBelowThePalm)
+{
+  // The floating Allegro hand file, broken two ways: a finger's contact link on another finger,
+  // and the palm put on the index finger so that the other fingers leave it.
+  namespace fs = std::filesystem;
+  const std::string src = test::resources() + "/robots/allegro/allegro_floating.hand.yaml";
+  std::ifstream in(src);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const RobotModel robot = floatingRobot(loadUrdf(kHand));
+  auto expectError = [&](const std::string& from, const std::string& to, const std::string& what)
+  {
+    std::string t = text;
+    const auto at = t.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    t.replace(at, from.size(), to);
+    const auto robotLine = t.find("robot: ../iiwa7_allegro/allegro_hand/allegro_hand_right.urdf");
+    ASSERT_NE(robotLine, std::string::npos);
+    t.replace(robotLine,
+      std::string("robot: ../iiwa7_allegro/allegro_hand/allegro_hand_right.urdf").size(),
+      "robot: " + kHand);
+    const fs::path file = fs::temp_directory_path() / "graspbox-broken.hand.yaml";
+    std::ofstream(file) << t;
+    try
+    {
+      loadHandFile(file.string(), robot);
+      ADD_FAILURE() << "accepted: " << what;
+    }
+    catch (const LoadError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+    fs::remove(file);
+  };
+  expectError("contact_links: [link_3.0_tip], closing_joint: joint_2.0",
+    "contact_links: [link_7.0_tip], closing_joint: joint_2.0",
+    "finger 'index': contact link 'link_7.0_tip' is not moved by any of the finger's joints");
+  expectError("palm_link: base_link", "palm_link: link_1.0",
+    "finger 'thumb': joint 'joint_12.0' is not below the palm link 'link_1.0'");
+}
