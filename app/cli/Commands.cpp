@@ -189,21 +189,27 @@ void Commands::addClosureOptions(CLI::App* cmd)
       "none (only exact tests reject; default) or ellipsoid (the paper's eq. 3 rejects first)")
     ->check(CLI::IsMember({ "none", "ellipsoid" }));
   // Defaults are ClosureParameters' own (closure/WrenchSpace.h); CLI11 shows them in --help.
+  // A value given here overrides the hand file's `closure` defaults of every style.
   ClosureParameters& c = plan_.closure;
-  cmd->add_option("--mu", c.mu, "Coulomb friction coefficient (> 0)")
-    ->check(CLI::PositiveNumber)
-    ->capture_default_str();
-  cmd->add_option("--f-max", c.f_max, "largest normal force of one contact, N (> 0)")
-    ->check(CLI::PositiveNumber)
-    ->capture_default_str();
-  cmd->add_option("--k", c.k, "edges of each polyhedral friction cone (>= 3)")
-    ->check(CLI::Range(3, 64))
-    ->capture_default_str();
-  cmd->add_option("--alpha", c.alpha, "ellipsoid normal semi-axis as a fraction of f_max (> 0)")
-    ->check(CLI::PositiveNumber)
-    ->capture_default_str();
-  cmd->add_option("--delta-f", c.delta_f, "margin of the ellipsoid test: accepts n - f >= delta_f")
-    ->capture_default_str();
+  ClosureOptions o;
+  o.mu = cmd->add_option("--mu", c.mu, "Coulomb friction coefficient (> 0)")
+           ->check(CLI::PositiveNumber)
+           ->capture_default_str();
+  o.fMax = cmd->add_option("--f-max", c.f_max, "largest normal force of one contact, N (> 0)")
+             ->check(CLI::PositiveNumber)
+             ->capture_default_str();
+  o.k = cmd->add_option("--k", c.k, "edges of each polyhedral friction cone (>= 3)")
+          ->check(CLI::Range(3, 64))
+          ->capture_default_str();
+  o.alpha =
+    cmd->add_option("--alpha", c.alpha, "ellipsoid normal semi-axis as a fraction of f_max (> 0)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  o.deltaF =
+    cmd
+      ->add_option("--delta-f", c.delta_f, "margin of the ellipsoid test: accepts n - f >= delta_f")
+      ->capture_default_str();
+  closureOptions_.push_back(o);
 }
 
 namespace
@@ -253,6 +259,14 @@ SearchRequest Commands::searchRequest() const
   r.timeBudgetMs = plan_.timeBudgetMs;
   r.closure = plan_.closure;
   applyFinalTest(plan_.finalTest, r.closure);
+  for (const ClosureOptions& o : closureOptions_)
+  {
+    r.closureGiven.mu |= o.mu->count() > 0;
+    r.closureGiven.fMax |= o.fMax->count() > 0;
+    r.closureGiven.k |= o.k->count() > 0;
+    r.closureGiven.alpha |= o.alpha->count() > 0;
+    r.closureGiven.deltaF |= o.deltaF->count() > 0;
+  }
   r.prefilter = plan_.prefilter == "ellipsoid" ? SearchRequest::Prefilter::Ellipsoid
                                                : SearchRequest::Prefilter::None;
   if (!plan_.contactModel.empty())

@@ -42,6 +42,12 @@ private:
   int path();
 
   void addClosureOptions(CLI::App* cmd);
+  /// The closure options of `plan` and `path`, to tell values given from defaults.
+  struct ClosureOptions
+  {
+    CLI::Option *mu = nullptr, *fMax = nullptr, *k = nullptr, *alpha = nullptr, *deltaF = nullptr;
+  };
+  std::vector<ClosureOptions> closureOptions_;
   // `hand init` and `hand suggest-grc` (HandCommands.cpp).
   void addHandCommands(CLI::App& app);
   int handInit();

@@ -129,7 +129,7 @@ bool operator==(const GraspStyle& a, const GraspStyle& b)
   return a.id == b.id && a.name == b.name && a.type == b.type && a.m_max == b.m_max &&
     a.grc == b.grc && a.fingers == b.fingers && a.referencePosture == b.referencePosture &&
     a.openPosture == b.openPosture && a.contactModel == b.contactModel &&
-    a.torsionalFriction == b.torsionalFriction;
+    a.torsionalFriction == b.torsionalFriction && a.closure == b.closure;
 }
 
 const char* contactModelName(ContactModel model)

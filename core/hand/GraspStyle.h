@@ -86,6 +86,22 @@ enum class ContactModel
 };
 const char* contactModelName(ContactModel model); ///< "point" or "soft_finger"
 
+/// Closure parameters a hand file may set for its styles (`closure: {mu, f_max, k, alpha,
+/// delta_f}`); unset fields fall back to the hand's, then to the planner's (docs/hand-file.md).
+struct ClosureDefaults
+{
+  std::optional<double> mu, fMax, alpha, deltaF;
+  std::optional<int> k;
+  bool empty() const
+  {
+    return !mu && !fMax && !alpha && !deltaF && !k;
+  }
+  bool operator==(const ClosureDefaults& o) const
+  {
+    return mu == o.mu && fMax == o.fMax && alpha == o.alpha && deltaF == o.deltaF && k == o.k;
+  }
+};
+
 struct GraspStyle
 {
   int id = 0;       ///< Kapandji's number (213, 229, ...); unique within a hand
@@ -106,6 +122,7 @@ struct GraspStyle
   /// The style's contact model and torsional friction gamma (m); unset: the hand's.
   std::optional<ContactModel> contactModel;
   std::optional<double> torsionalFriction;
+  ClosureDefaults closure; ///< unset fields: the hand's
 
   /// The StyleFinger of finger `name`, nullptr when the style does not use it.
   const StyleFinger* finger(const std::string& name) const;

@@ -344,4 +344,16 @@ double HandDescription::torsionalFrictionOf(const GraspStyle& style, double fall
   return style.torsionalFriction.value_or(torsionalFriction.value_or(fallback));
 }
 
+ClosureDefaults HandDescription::closureOf(const GraspStyle& style) const
+{
+  ClosureDefaults d;
+  const ClosureDefaults& s = style.closure;
+  d.mu = s.mu ? s.mu : closure.mu;
+  d.fMax = s.fMax ? s.fMax : closure.fMax;
+  d.alpha = s.alpha ? s.alpha : closure.alpha;
+  d.deltaF = s.deltaF ? s.deltaF : closure.deltaF;
+  d.k = s.k ? s.k : closure.k;
+  return d;
+}
+
 } // namespace graspbox

@@ -60,6 +60,7 @@ struct HandDescription
   /// closure parameters' (point contacts).
   std::optional<ContactModel> contactModel;
   std::optional<double> torsionalFriction;
+  ClosureDefaults closure; ///< defaults of the styles' closure parameters
 
   int palmLinkIndex = -1;
   /// Names of the hand's mimic joints (filled by resolveHandDescription).
@@ -73,6 +74,8 @@ struct HandDescription
   std::vector<int> handVariables() const;
   /// The style's contact model: its own, else the hand's, else `fallback`.
   ContactModel contactModelOf(const GraspStyle& style, ContactModel fallback) const;
+  /// The style's closure defaults: each field its own, else the hand's (unset when neither).
+  ClosureDefaults closureOf(const GraspStyle& style) const;
   /// The style's torsional friction gamma (m): its own, else the hand's, else `fallback`.
   double torsionalFrictionOf(const GraspStyle& style, double fallback) const;
   /// The open posture of `style`: the hand's openPosture with the style's openPosture entries

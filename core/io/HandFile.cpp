@@ -165,6 +165,37 @@ void readContactModel(const Reader& r, const YAML::Node& node, const std::string
   }
 }
 
+// `closure: {mu, f_max, k, alpha, delta_f}`, every key optional, each > 0 (k in 3..64; delta_f
+// any finite number).
+void readClosure(const Reader& r, const YAML::Node& node, const std::string& w, ClosureDefaults& c)
+{
+  const YAML::Node n = node["closure"];
+  if (!n.IsDefined() || n.IsNull())
+    return;
+  if (!n.IsMap())
+    r.fail(w + "closure must be a map {mu, f_max, k, alpha, delta_f}");
+  r.warnUnknown(n, { "mu", "f_max", "k", "alpha", "delta_f" }, w + "closure: ");
+  auto positive = [&](const char* key, std::optional<double>& out)
+  {
+    if (!n[key].IsDefined())
+      return;
+    out = r.num(n[key], w + "closure: " + key);
+    if (!(*out > 0.0))
+      r.fail(w + "closure: " + key + " must be > 0");
+  };
+  positive("mu", c.mu);
+  positive("f_max", c.fMax);
+  positive("alpha", c.alpha);
+  if (n["delta_f"].IsDefined())
+    c.deltaF = r.num(n["delta_f"], w + "closure: delta_f");
+  if (n["k"].IsDefined())
+  {
+    c.k = r.integer(n["k"], w + "closure: k");
+    if (*c.k < 3 || *c.k > 64)
+      r.fail(w + "closure: k must be in [3, 64]");
+  }
+}
+
 GraspStyle parseStyle(const Reader& r, const YAML::Node& sn)
 {
   if (!sn.IsMap())
@@ -237,6 +268,7 @@ GraspStyle parseStyle(const Reader& r, const YAML::Node& sn)
   if (sn["open_posture"].IsDefined() && !sn["open_posture"].IsNull())
     s.openPosture = r.posture(sn["open_posture"], w + "open_posture");
   readContactModel(r, sn, w, s.contactModel, s.torsionalFriction);
+  readClosure(r, sn, w, s.closure);
   return s;
 }
 
@@ -265,9 +297,10 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
   HandDescription hand;
   r.warnUnknown(root,
     { "graspbox_hand", "robot", "palm_link", "arm", "fingers", "open_posture", "styles",
-      "contact_model", "torsional_friction" },
+      "contact_model", "torsional_friction", "closure" },
     "");
   readContactModel(r, root, "", hand.contactModel, hand.torsionalFriction);
+  readClosure(r, root, "", hand.closure);
   const YAML::Node version = root["graspbox_hand"];
   if (!version.IsDefined())
     r.fail("missing 'graspbox_hand' (format version); not a hand file?");
@@ -372,6 +405,24 @@ void emitContactModel(
     out << YAML::Key << "torsional_friction" << YAML::Value << number(*gamma);
 }
 
+void emitClosure(YAML::Emitter& out, const ClosureDefaults& c)
+{
+  if (c.empty())
+    return;
+  out << YAML::Key << "closure" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  if (c.mu)
+    out << YAML::Key << "mu" << YAML::Value << number(*c.mu);
+  if (c.fMax)
+    out << YAML::Key << "f_max" << YAML::Value << number(*c.fMax);
+  if (c.k)
+    out << YAML::Key << "k" << YAML::Value << *c.k;
+  if (c.alpha)
+    out << YAML::Key << "alpha" << YAML::Value << number(*c.alpha);
+  if (c.deltaF)
+    out << YAML::Key << "delta_f" << YAML::Value << number(*c.deltaF);
+  out << YAML::EndMap;
+}
+
 std::string emitHand(const HandDescription& hand, const std::string& robotFile)
 {
   YAML::Emitter out;
@@ -401,6 +452,7 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
   out << YAML::Key << "open_posture" << YAML::Value;
   emitPosture(out, hand.openPosture);
   emitContactModel(out, hand.contactModel, hand.torsionalFriction);
+  emitClosure(out, hand.closure);
   out << YAML::Key << "styles" << YAML::Value << YAML::BeginSeq;
   for (const auto& s : hand.styles)
   {
@@ -454,6 +506,7 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
       emitPosture(out, s.openPosture);
     }
     emitContactModel(out, s.contactModel, s.torsionalFriction);
+    emitClosure(out, s.closure);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;

@@ -60,6 +60,9 @@ json graspJson(const RobotModel& robot, const Grasp& g, bool withTiming)
     { "ellipsoid", { { "value", g.closure.ellipsoid.value }, { "ok", g.closure.ellipsoid.ok } } },
     { "force_closure", g.closure.forceClosure }, { "holds", g.closure.holds },
     { "epsilon", g.closure.epsilon }, { "hull_facets", g.closure.hullFacets },
+    { "closure",
+      { { "mu", g.mu }, { "k", g.k }, { "f_max", g.fMax }, { "alpha", g.alpha },
+        { "delta_f", g.deltaF } } },
     { "contact_model",
       g.contactModel == ClosureParameters::ContactModel::SoftFinger ? "soft_finger" : "point" } };
   if (g.contactModel == ClosureParameters::ContactModel::SoftFinger)

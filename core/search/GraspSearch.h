@@ -64,6 +64,9 @@ struct Grasp
   Eigen::VectorXd q;               ///< the final grasping posture (every joint)
   std::vector<Contact> contacts;   ///< on the real surface; normals inward
   ClosureReport closure;           ///< ellipsoid value, force closure, holds, epsilon
+  /// mu, k, f_max, alpha, δ_f its tests used (the request's, or its style's hand-file defaults).
+  double mu = 0.0, fMax = 0.0, alpha = 0.0, deltaF = 0.0;
+  int k = 0;
   /// The contact model its tests used, and gamma (m) for soft fingers.
   ClosureParameters::ContactModel contactModel = ClosureParameters::ContactModel::Point;
   double torsionalFriction = 0.0;
@@ -130,6 +133,12 @@ struct SearchRequest
   /// (force closure, epsilon and holds) on every candidate, none skipped after a failure.
   bool finalTestEveryCandidate = false;
   ClosureParameters closure; ///< mu, k, f_max, alpha, δ_f (mass, c and rho are set from the object)
+  /// The fields of `closure` the caller set on purpose; the others take the style's (then the
+  /// hand's) `closure` defaults from the hand file when it sets them (HandDescription::closureOf).
+  struct ClosureGiven
+  {
+    bool mu = false, fMax = false, k = false, alpha = false, deltaF = false;
+  } closureGiven;
   /// The contact model and gamma of every style; unset: each style's from the hand file
   /// (HandDescription::contactModelOf), else closure's.
   std::optional<ClosureParameters::ContactModel> contactModel;

@@ -73,6 +73,25 @@ int StyleSearch::placeCandidates(
   return usable;
 }
 
+namespace
+{
+/// The hand file's defaults into `p`, for every field the request did not set on purpose.
+void applyClosureDefaults(
+  const ClosureDefaults& d, const SearchRequest::ClosureGiven& given, ClosureParameters& p)
+{
+  if (d.mu && !given.mu)
+    p.mu = *d.mu;
+  if (d.fMax && !given.fMax)
+    p.f_max = *d.fMax;
+  if (d.k && !given.k)
+    p.k = *d.k;
+  if (d.alpha && !given.alpha)
+    p.alpha = *d.alpha;
+  if (d.deltaF && !given.deltaF)
+    p.delta_f = *d.deltaF;
+}
+} // namespace
+
 void StyleSearch::applyContactModel(
   const HandDescription& hand, const GraspStyle& style, ClosureParameters& params) const
 {
@@ -122,6 +141,7 @@ void StyleSearch::sample(StyleAttempt& a, const StyleShare& share, Random& rng, 
     s.objectExcluded.insert(
       s.objectExcluded.end(), sf.contactLinkIndices.begin(), sf.contactLinkIndices.end());
   applyContactModel(hand, style, s.params);
+  applyClosureDefaults(hand.closureOf(style), request_.closureGiven, s.params);
   s.params.mass = problem_.object->mass;
   s.params.centerOfMass = res.centerOfMass;
   s.params.rho = res.rho;
@@ -235,6 +255,11 @@ bool StyleSearch::trySample(
   g.q = fp.q;
   g.contacts = contacts;
   g.closure = closure;
+  g.mu = s.params.mu;
+  g.fMax = s.params.f_max;
+  g.k = s.params.k;
+  g.alpha = s.params.alpha;
+  g.deltaF = s.params.delta_f;
   g.contactModel = s.params.contactModel;
   g.torsionalFriction = g.contactModel == ClosureParameters::ContactModel::SoftFinger
     ? s.params.torsionalFriction

@@ -505,6 +505,23 @@ TEST(HandFile, ContactModelsAreReadSavedAndStylesThatCanNeverCloseAreWarnedAbout
   EXPECT_EQ(hand.torsionalFrictionOf(hand.styles[1], 1.0), 0.004);
   saveHandFile(hand, dir.file("saved.yaml"));
   EXPECT_TRUE(loadHandFile(dir.file("saved.yaml"), robot) == hand);
+  // Closure defaults per hand and per style: read, merged, saved.
+  writeText(dir.file("closure.yaml"),
+    replaced(replaced(text, "    name: pinch\n", "    name: pinch\n    closure: {mu: 0.8, k: 6}\n"),
+      "palm_link: palm\n", "palm_link: palm\nclosure: {f_max: 5, delta_f: 0.2}\n"));
+  const HandDescription withClosure = loadHandFile(dir.file("closure.yaml"), robot);
+  const ClosureDefaults merged = withClosure.closureOf(withClosure.styles[0]);
+  EXPECT_EQ(merged.mu, std::optional<double>(0.8));
+  EXPECT_EQ(merged.k, std::optional<int>(6));
+  EXPECT_EQ(merged.fMax, std::optional<double>(5.0));
+  EXPECT_EQ(merged.deltaF, std::optional<double>(0.2));
+  EXPECT_FALSE(merged.alpha.has_value());
+  EXPECT_EQ(withClosure.closureOf(withClosure.styles[1]).mu, std::nullopt);
+  saveHandFile(withClosure, dir.file("closure2.yaml"));
+  EXPECT_TRUE(loadHandFile(dir.file("closure2.yaml"), robot) == withClosure);
+  writeText(dir.file("badk.yaml"),
+    replaced(text, "    name: pinch\n", "    name: pinch\n    closure: {k: 2}\n"));
+  EXPECT_THROW(loadHandFile(dir.file("badk.yaml"), robot), LoadError);
   // Bad values: one line naming the key.
   writeText(dir.file("bad.yaml"),
     replaced(kTinyHand, "    name: pinch\n", "    name: pinch\n    contact_model: sticky\n"));

@@ -3,6 +3,7 @@
 // stays selectable. The hands are the built-in one with one style changed in code.
 #include "BoundedRequests.h"
 #include "TestSupport.h"
+#include "closure/ClosureTest.h"
 #include "planner/GraspPlanner.h"
 #include "planner/MissReport.h"
 #include "planner/Workspace.h"
@@ -204,4 +205,39 @@ TEST(StylesInTurn, AForcedStyleIsTheOnlyOneSearchedAndTheJsonSaysWhatEachStyleDi
     EXPECT_FALSE(s.at("outcome").at("reason").get<std::string>().empty());
   }
   EXPECT_EQ(withOutcome, static_cast<int>(turn.search.attempts.size()));
+}
+
+TEST(ClosureDefaults, AStylesHandFileValuesApplyUnlessTheRequestSetsThem)
+{
+  // Style 221 with its own mu, the hand with an f_max for every style (docs/hand-file.md).
+  const Workspace ws = withHand(phoneWorkspace(),
+    [](HandDescription& h)
+    {
+      styleOf(h, 221).closure.mu = 0.9;
+      h.closure.fMax = 7.0;
+    });
+  PlanRequest req = request(SearchRequest::StyleOrder::Best);
+  const PlanResult a = test::planGraspBounded(ws, req);
+  ASSERT_TRUE(a.search.found());
+  EXPECT_EQ(a.search.grasps.front().mu, 0.9);
+  EXPECT_EQ(a.search.grasps.front().fMax, 7.0);
+  EXPECT_EQ(a.search.grasps.front().k, ClosureParameters().k); // not set anywhere: the library's
+  // The verdict is the one of those parameters, re-checked by qhull's union hull.
+  ClosureParameters p;
+  p.mu = 0.9;
+  p.f_max = 7.0;
+  p.mass = ws.object->mass;
+  p.centerOfMass = a.search.centerOfMass;
+  p.rho = a.search.rho;
+  p.forceClosureTest = ClosureParameters::ForceClosureTest::UnionHull;
+  const ClosureReport check = evaluateClosure(a.search.grasps.front().contacts, p);
+  EXPECT_TRUE(check.closed);
+  EXPECT_NEAR(check.epsilon, a.search.grasps.front().closure.epsilon, 1e-9);
+  // A value the request sets on purpose wins.
+  req.search.closure.mu = 0.6;
+  req.search.closureGiven.mu = true;
+  const PlanResult b = test::planGraspBounded(ws, req);
+  ASSERT_TRUE(b.search.found());
+  EXPECT_EQ(b.search.grasps.front().mu, 0.6);
+  EXPECT_EQ(b.search.grasps.front().fMax, 7.0);
 }
