@@ -1,5 +1,6 @@
 #include "Commands.h"
 
+#include "geometry/Rpy.h"
 #include "io/ContactsFile.h"
 #include "planner/GraspPlanner.h"
 #include "planner/InfoReport.h"
@@ -44,25 +45,16 @@ void ModelOptions::add(CLI::App* cmd)
     "--package-path", packagePaths, "folder searched for package://NAME/... (repeatable)");
 }
 
-namespace
-{
-/// The pose of an xyz and an rpy option (either may be empty: zero).
-Eigen::Isometry3d poseOf(
+Eigen::Isometry3d poseOption(
   const std::vector<double>& xyz, const std::vector<double>& rpy, const char* what)
 {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  if (xyz.size() == 3)
-    T.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
-  if (rpy.size() == 3)
-    T.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-      Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-      Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
+  const Eigen::Isometry3d T = poseFromXyzRpy(
+    xyz.size() == 3 ? Eigen::Vector3d(xyz[0], xyz[1], xyz[2]) : Eigen::Vector3d::Zero(),
+    rpy.size() == 3 ? Eigen::Vector3d(rpy[0], rpy[1], rpy[2]) : Eigen::Vector3d::Zero());
   if (!T.matrix().allFinite())
     throw InvalidArgument(std::string(what) + ": the values must be finite");
   return T;
 }
-} // namespace
 
 WorkspaceRequest ModelOptions::request() const
 {
@@ -75,9 +67,9 @@ WorkspaceRequest ModelOptions::request() const
     throw InvalidArgument("--base-xyz and --base-rpy need --robot");
   r.armFile = arm;
   r.mount.link = mountLink;
-  r.mount.transform = poseOf(mountXyz, mountRpy, "--mount-xyz/--mount-rpy");
+  r.mount.transform = poseOption(mountXyz, mountRpy, "--mount-xyz/--mount-rpy");
   if (!baseXyz.empty() || !baseRpy.empty())
-    r.basePose = poseOf(baseXyz, baseRpy, "--base-xyz/--base-rpy");
+    r.basePose = poseOption(baseXyz, baseRpy, "--base-xyz/--base-rpy");
   r.sceneFile = scene;
   r.robotFile = robot;
   r.handFile = hand;
@@ -86,17 +78,8 @@ WorkspaceRequest ModelOptions::request() const
   r.unitScale = scale;
   r.packagePaths = packagePaths;
   if (objectPose.size() == 6)
-  {
-    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.translation() = Eigen::Vector3d(objectPose[0], objectPose[1], objectPose[2]);
-    T.linear() = (Eigen::AngleAxisd(objectPose[5], Eigen::Vector3d::UnitZ()) *
-      Eigen::AngleAxisd(objectPose[4], Eigen::Vector3d::UnitY()) *
-      Eigen::AngleAxisd(objectPose[3], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-    if (!T.matrix().allFinite())
-      throw InvalidArgument("--object-pose: the values must be finite");
-    r.objectPose = T;
-  }
+    r.objectPose = poseOption({ objectPose.begin(), objectPose.begin() + 3 },
+      { objectPose.begin() + 3, objectPose.end() }, "--object-pose");
   r.objectRest = objectRest;
   return r;
 }

@@ -16,21 +16,6 @@ namespace graspbox::cli
 namespace
 {
 
-Eigen::Isometry3d mountPose(const std::vector<double>& xyz, const std::vector<double>& rpy)
-{
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  if (xyz.size() == 3)
-    T.translation() = Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
-  if (rpy.size() == 3)
-    T.linear() = (Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-      Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-      Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()))
-                   .toRotationMatrix();
-  if (!T.matrix().allFinite())
-    throw InvalidArgument("--mount-xyz/--mount-rpy: the values must be finite");
-  return T;
-}
-
 std::string vec(const Eigen::Vector3d& v)
 {
   return "[" + formatExact(v.x()) + ", " + formatExact(v.y()) + ", " + formatExact(v.z()) + "]";
@@ -72,8 +57,8 @@ int Commands::handInit()
   {
     if (o.mount.empty())
       throw InvalidArgument("--arm needs --mount LINK");
-    robot = composeRobots(
-      loadUrdf(o.arm), o.arm, hand, o.robot, { o.mount, mountPose(o.mountXyz, o.mountRpy) });
+    robot = composeRobots(loadUrdf(o.arm), o.arm, hand, o.robot,
+      { o.mount, poseOption(o.mountXyz, o.mountRpy, "--mount-xyz/--mount-rpy") });
   }
   HandStarterRequest request;
   request.palmLink = o.palm;

@@ -1,5 +1,6 @@
 #include "hand/GraspStyle.h"
 
+#include "geometry/Rpy.h"
 #include "util/Error.h"
 
 #include <algorithm>
@@ -16,10 +17,7 @@ const char* graspTypeName(GraspType type)
 
 Eigen::Matrix3d GraspRectangularConvex::rotation() const
 {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-    Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-    Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-    .toRotationMatrix();
+  return rotationFromRpy(rpy);
 }
 
 Eigen::Isometry3d GraspRectangularConvex::pose() const

@@ -1,5 +1,6 @@
 #include "hand/HandDescription.h"
 
+#include "model/RobotComposition.h"
 #include "util/Error.h"
 
 #include <algorithm>
@@ -133,35 +134,12 @@ bool operator==(const HandDescription& a, const HandDescription& b)
 namespace
 {
 
-/// The palm link and every link fixed to it (through fixed joints, up or down).
-std::set<int> palmGroup(const RobotModel& robot, int palm)
-{
-  std::set<int> group{ palm };
-  std::vector<int> todo{ palm };
-  while (!todo.empty())
-  {
-    const int l = todo.back();
-    todo.pop_back();
-    std::vector<int> joints = robot.link(l).childJoints;
-    if (robot.link(l).parentJoint >= 0)
-      joints.push_back(robot.link(l).parentJoint);
-    for (int j : joints)
-    {
-      const Joint& jt = robot.joint(j);
-      const int other = jt.childLink == l ? jt.parentLink : jt.childLink;
-      if (!jt.movable() && group.insert(other).second)
-        todo.push_back(other);
-    }
-  }
-  return group;
-}
-
 /// A finger is a chain below the palm: each of its joints below the palm's rigid group, each
 /// contact link moved by one of its joints.
 void checkFingerChain(const RobotModel& robot, const HandDescription& hand,
   const FingerDescription& f, const std::string& what)
 {
-  const std::set<int> palm = palmGroup(robot, hand.palmLinkIndex);
+  const std::set<int> palm = rigidlyAttachedLinks(robot, hand.palmLinkIndex);
   auto below = [&](int link)
   {
     const std::vector<int> chain = robot.chainTo(link);

@@ -23,29 +23,6 @@ struct Chain
   int contact = -1;
 };
 
-/// The palm and every link fixed to it (through fixed joints, up or down).
-std::set<int> rigidGroup(const RobotModel& robot, int palm)
-{
-  std::set<int> group{ palm };
-  std::vector<int> todo{ palm };
-  while (!todo.empty())
-  {
-    const int l = todo.back();
-    todo.pop_back();
-    std::vector<int> joints = robot.link(l).childJoints;
-    if (robot.link(l).parentJoint >= 0)
-      joints.push_back(robot.link(l).parentJoint);
-    for (int j : joints)
-    {
-      const Joint& jt = robot.joint(j);
-      const int other = jt.childLink == l ? jt.parentLink : jt.childLink;
-      if (!jt.movable() && group.insert(other).second)
-        todo.push_back(other);
-    }
-  }
-  return group;
-}
-
 int subtreeSize(const RobotModel& robot, int link)
 {
   int n = 1;
@@ -84,7 +61,7 @@ Chain followChain(const RobotModel& robot, int first)
 /// The fingers: chains of movable joints that leave the palm's rigid group downwards.
 std::vector<Chain> fingerChains(const RobotModel& robot, int palm)
 {
-  const std::set<int> group = rigidGroup(robot, palm);
+  const std::set<int> group = rigidlyAttachedLinks(robot, palm);
   const std::vector<int> up = robot.chainTo(palm);
   std::vector<Chain> out;
   for (int l : group)
@@ -195,7 +172,7 @@ GraspRectangularConvex suggestGrc(const RobotModel& robot, const HandDescription
   // The palm's inner face: the highest point along n of the palm's rigid group's geometry.
   const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, q);
   double face = -1e9;
-  for (int l : rigidGroup(robot, palm))
+  for (int l : rigidlyAttachedLinks(robot, palm))
     for (const Geometry& g : robot.link(l).collisions)
       for (const Eigen::Vector3d& v :
         g.toMesh().transformed(poses[palm].inverse() * poses[l] * g.origin).vertices)

@@ -1,6 +1,7 @@
 // loadObject: mesh files, *.object.yaml sidecars and one-link URDFs.
 #include "io/ObjectLoader.h"
 
+#include "geometry/Rpy.h"
 #include "io/MeshLoader.h"
 #include "io/UrdfLoader.h"
 #include "io/YamlBounds.h"
@@ -50,11 +51,7 @@ std::string numberText(double v)
 
 Eigen::Matrix3d rpyMatrix(const Eigen::Vector3d& rpy)
 {
-  // URDF convention: fixed axes x (roll), y (pitch), z (yaw): R = Rz(yaw) Ry(pitch) Rx(roll).
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-    Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-    Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-    .toRotationMatrix();
+  return rotationFromRpy(rpy); // URDF convention: fixed axes x (roll), y (pitch), z (yaw)
 }
 
 // What a sidecar says; every field optional.

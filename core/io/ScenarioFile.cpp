@@ -1,5 +1,6 @@
 #include "io/ScenarioFile.h"
 
+#include "geometry/Rpy.h"
 #include "io/YamlBounds.h"
 #include "util/Error.h"
 
@@ -259,10 +260,7 @@ public:
     if (n["rpy"])
     {
       const Eigen::Vector3d rpy = vec3(n["rpy"], "object_pose rpy") * kPi / 180.0;
-      T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-        Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-        Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                     .toRotationMatrix();
+      T.linear() = rotationFromRpy(rpy);
     }
     return T;
   }

@@ -1,5 +1,6 @@
 #include "io/SceneFile.h"
 
+#include "geometry/Rpy.h"
 #include "io/YamlBounds.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"
@@ -75,13 +76,7 @@ Eigen::Isometry3d readPose(const std::string& file, const YAML::Node& node, cons
     if (!v.allFinite())
       throw LoadError(file, "'" + key + "." + k + "' is not finite");
   }
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.translation() = xyz;
-  T.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-    Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-    Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                 .toRotationMatrix();
-  return T;
+  return poseFromXyzRpy(xyz, rpy);
 }
 
 /// `robot: FILE` or `robot: {urdf: FILE | arm: ARM, hand: HAND, mount: {...}, base: {...}}`.
@@ -222,20 +217,15 @@ void writePose(YAML::Emitter& out, const Eigen::Isometry3d& T, const std::string
 {
   if (!T.matrix().allFinite())
     throw InvalidArgument("saveSceneFile: a robot pose is not finite");
-  const Eigen::Matrix3d R = T.linear();
-  // R = Rz(yaw) Ry(pitch) Rx(roll).
-  const double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
-  const bool locked = std::abs(R(2, 0)) > 1.0 - 1e-12;
-  const double yaw = locked ? std::atan2(-R(0, 1), R(1, 1)) : std::atan2(R(1, 0), R(0, 0));
-  const double roll = locked ? 0.0 : std::atan2(R(2, 1), R(2, 2));
+  const Eigen::Vector3d rpy = rpyFromRotation(T.linear());
   out << YAML::Flow << YAML::BeginMap;
   if (link)
     out << YAML::Key << "link" << YAML::Value << *link;
   out << YAML::Key << "xyz" << YAML::Value << YAML::Flow << YAML::BeginSeq
       << formatExact(T.translation().x()) << formatExact(T.translation().y())
       << formatExact(T.translation().z()) << YAML::EndSeq;
-  out << YAML::Key << "rpy" << YAML::Value << YAML::Flow << YAML::BeginSeq << formatExact(roll)
-      << formatExact(pitch) << formatExact(yaw) << YAML::EndSeq;
+  out << YAML::Key << "rpy" << YAML::Value << YAML::Flow << YAML::BeginSeq << formatExact(rpy.x())
+      << formatExact(rpy.y()) << formatExact(rpy.z()) << YAML::EndSeq;
   out << YAML::EndMap;
 }
 

@@ -1,5 +1,6 @@
 #include "model/RobotComposition.h"
 
+#include "geometry/Rpy.h"
 #include "util/Error.h"
 
 #include <algorithm>
@@ -153,6 +154,28 @@ RobotModel subtreeRobot(const RobotModel& robot, const std::string& rootLink)
   return RobotModel(robot.name() + " from " + rootLink, std::move(links), std::move(joints));
 }
 
+std::set<int> rigidlyAttachedLinks(const RobotModel& robot, int link)
+{
+  std::set<int> group{ link };
+  std::vector<int> todo{ link };
+  while (!todo.empty())
+  {
+    const int l = todo.back();
+    todo.pop_back();
+    std::vector<int> joints = robot.link(l).childJoints;
+    if (robot.link(l).parentJoint >= 0)
+      joints.push_back(robot.link(l).parentJoint);
+    for (int j : joints)
+    {
+      const Joint& jt = robot.joint(j);
+      const int other = jt.childLink == l ? jt.parentLink : jt.childLink;
+      if (!jt.movable() && group.insert(other).second)
+        todo.push_back(other);
+    }
+  }
+  return group;
+}
+
 const std::vector<std::string>& floatingJointNames()
 {
   static const std::vector<std::string> names = { "graspbox_float_x", "graspbox_float_y",
@@ -204,26 +227,9 @@ RobotModel floatingRobot(const RobotModel& hand, double reach)
 
 Eigen::Matrix<double, 6, 1> floatingJointValues(const Eigen::Isometry3d& rootPose)
 {
-  const Eigen::Matrix3d R = rootPose.linear();
+  const Eigen::Vector3d rpy = rpyFromRotation(rootPose.linear());
   Eigen::Matrix<double, 6, 1> q;
-  q.head<3>() = rootPose.translation();
-  // R = Rz(yaw) Ry(pitch) Rx(roll).
-  const double pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  double yaw, roll;
-  if (std::abs(R(2, 0)) < 1.0 - 1e-12)
-  {
-    yaw = std::atan2(R(1, 0), R(0, 0));
-    roll = std::atan2(R(2, 1), R(2, 2));
-  }
-  else
-  {
-    // Gimbal lock: only yaw -+ roll is defined; put it all in yaw.
-    roll = 0.0;
-    yaw = std::atan2(-R(0, 1), R(1, 1));
-  }
-  q[3] = yaw;
-  q[4] = pitch;
-  q[5] = roll;
+  q << rootPose.translation(), rpy.z(), rpy.y(), rpy.x(); // x, y, z, yaw, pitch, roll
   return q;
 }
 

@@ -7,7 +7,9 @@
 
 #include <Eigen/Geometry>
 
+#include <set>
 #include <string>
+#include <vector>
 
 namespace graspbox
 {
@@ -40,6 +42,10 @@ RobotModel placeRobot(const RobotModel& robot, const Eigen::Isometry3d& basePose
 /// The part of `robot` below `rootLink` (that link and every link under it, with their joints),
 /// e.g. a hand cut from a combined arm-and-hand URDF. Throws InvalidArgument for an unknown link.
 RobotModel subtreeRobot(const RobotModel& robot, const std::string& rootLink);
+
+/// `link` and every link fixed to it through fixed joints, up or down the tree (e.g. a palm and
+/// the links rigidly attached to it).
+std::set<int> rigidlyAttachedLinks(const RobotModel& robot, int link);
 
 /// The names of the six virtual joints of a floating base, in chain order: x, y, z (prismatic
 /// along the world axes), then yaw, pitch, roll (revolute about z, y, x), so that the hand root's

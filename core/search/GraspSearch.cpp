@@ -97,8 +97,8 @@ StyleShare shareOf(
 bool searchOver(
   const SearchRequest& request, const SearchResult& res, SearchClock::time_point start)
 {
-  const bool cancelled = std::any_of(res.attempts.begin(), res.attempts.end(),
-    [](const StyleAttempt& a) { return a.reason == "cancelled"; });
+  const bool cancelled = std::any_of(
+    res.attempts.begin(), res.attempts.end(), [](const StyleAttempt& a) { return a.cancelled; });
   return static_cast<int>(res.grasps.size()) >= request.count ||
     res.samples >= request.maxSamples || msSince(start) > request.timeBudgetMs || cancelled;
 }

@@ -172,6 +172,7 @@ struct StyleAttempt
   /// Its sampling stopped at the end of its share (not of its candidates): it may go on with
   /// what the styles after it leave, from candidate nextCandidate, sample nextSample.
   bool cutByShare = false;
+  bool cancelled = false; ///< SearchRequest::cancelled ended its sampling (and the search)
   int nextCandidate = -1, nextSample = 0;
   std::string reason; ///< one line: what ended it
 };

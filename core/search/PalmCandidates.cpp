@@ -101,15 +101,6 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
 namespace
 {
 
-/// Extent of an oriented box (axes R, edges e) along unit direction u.
-double extentAlong(const Eigen::Matrix3d& R, const Eigen::Vector3d& e, const Eigen::Vector3d& u)
-{
-  double s = 0.0;
-  for (int j = 0; j < 3; ++j)
-    s += std::abs(u.dot(R.col(j))) * e[j];
-  return s;
-}
-
 /// `v` placed at GRC pose `grc`: palm and touch poses, containment, arm IK, wrist norm.
 void completeVariant(PalmCandidate& v, const Eigen::Isometry3d& grc, const RobotModel& robot,
   const HandDescription& hand, const GraspStyle& style, const Eigen::Matrix3d& ocpAxes,
@@ -207,6 +198,14 @@ std::vector<PalmCandidate> palmCandidateVariants(const RobotModel& robot,
     }
   }
   return out;
+}
+
+double extentAlong(const Eigen::Matrix3d& R, const Eigen::Vector3d& e, const Eigen::Vector3d& u)
+{
+  double s = 0.0;
+  for (int j = 0; j < 3; ++j)
+    s += std::abs(u.dot(R.col(j))) * e[j];
+  return s;
 }
 
 int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates, int palmLink)

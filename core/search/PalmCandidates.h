@@ -62,6 +62,9 @@ struct PalmCandidate
   std::pair<std::string, std::string> collisionPair; ///< Collision: the first pair found
 };
 
+/// Extent of an oriented box (axes R as columns, edges e) along the unit direction u.
+double extentAlong(const Eigen::Matrix3d& R, const Eigen::Vector3d& e, const Eigen::Vector3d& u);
+
 /// The nominal palm candidates of `style` on `ocp` (all 6 faces x 4 rotations, with the reason
 /// for each rejection), IK solved for those that contain the OCP. Object frame OCP, world poses.
 std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,

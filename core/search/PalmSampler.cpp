@@ -9,20 +9,6 @@
 namespace graspbox
 {
 
-namespace
-{
-
-/// Extent of an oriented box (axes R, edges e) along unit direction u.
-double extentAlong(const Eigen::Matrix3d& R, const Eigen::Vector3d& e, const Eigen::Vector3d& u)
-{
-  double s = 0.0;
-  for (int j = 0; j < 3; ++j)
-    s += std::abs(u.dot(R.col(j))) * e[j];
-  return s;
-}
-
-} // namespace
-
 PalmSampler::PalmSampler(const RobotModel& robot, const HandDescription& hand,
   const GraspStyle& style, CollisionWorld& world, const SearchRequest& request)
   : robot_(robot)

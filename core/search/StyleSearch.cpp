@@ -179,6 +179,7 @@ SearchStatus StyleSearch::samplingLoop(
       const bool cancelled = request_.cancelled && request_.cancelled();
       if (cancelled || msSince(start_) > share.deadlineMs)
       {
+        a.cancelled = cancelled;
         a.reason = cancelled ? "cancelled" : "its share of the time budget ran out";
         return a.grasps > 0 ? SearchStatus::Found : SearchStatus::Timeout;
       }

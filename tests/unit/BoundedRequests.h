@@ -6,14 +6,13 @@
 // bounded run (kSafetyNetSeconds): they only end a hang, and a test that reaches one fails with a
 // message saying so instead of passing or failing by the clock. Also the built-in workspace the
 // planner tests start from.
+#include "TestSupport.h"
 #include "path/ApproachPlanner.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
 #include "search/GraspSearch.h"
-#include "TestSupport.h"
 
 #include <cstdlib>
-
 #include <gtest/gtest.h>
 #include <string>
 
@@ -25,6 +24,15 @@ inline Workspace defaultWorkspace()
 {
   setenv("GRASPBOX_DATA_DIR", resources().c_str(), 1);
   return loadWorkspace({});
+}
+
+/// The built-in scene with resources/objects/`object` (e.g. "cellular_phone.object.yaml").
+inline Workspace builtInSceneWith(const std::string& object)
+{
+  setenv("GRASPBOX_DATA_DIR", resources().c_str(), 1);
+  WorkspaceRequest wr;
+  wr.objectFile = resources() + "/objects/" + object;
+  return loadWorkspace(wr);
 }
 
 /// Wall-clock safety net of every bounded test request, s.
@@ -70,8 +78,8 @@ inline PathResult planApproachBounded(const PathProblem& problem, const PathRequ
 {
   PathResult r = planApproach(problem, request);
   if (request.timeLimit >= kSafetyNetSeconds && !request.cancelled)
-    EXPECT_NE(r.status, PathStatus::Timeout) << safetyNetMessage("the path planner") << " ("
-                                             << r.reason << ")";
+    EXPECT_NE(r.status, PathStatus::Timeout)
+      << safetyNetMessage("the path planner") << " (" << r.reason << ")";
   return r;
 }
 

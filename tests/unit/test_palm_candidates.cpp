@@ -19,10 +19,7 @@ namespace
 
 Workspace phone()
 {
-  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
-  WorkspaceRequest wr;
-  wr.objectFile = test::resources() + "/objects/cellular_phone.object.yaml";
-  return loadWorkspace(wr);
+  return test::builtInSceneWith("cellular_phone.object.yaml");
 }
 
 /// The OCP's eight corners in the world.

@@ -40,6 +40,16 @@ Eigen::Isometry3d pose(double x, double y, double z, double roll, double pitch, 
   return T;
 }
 
+/// Within 2 mm of the project's cylinder (r 0.03 m, h 0.15 m, standing at (0.45, -0.25) on the
+/// table top z = 0.75): on its side or its top.
+bool onProjectCylinder(const Eigen::Vector3d& p)
+{
+  const double radial = (p.head<2>() - Eigen::Vector2d(0.45, -0.25)).norm();
+  const bool onSide = std::abs(radial - 0.03) < 2e-3 && p.z() > 0.75 - 1e-3 && p.z() < 0.90 + 1e-3;
+  const bool onTop = std::abs(p.z() - 0.90) < 2e-3 && radial < 0.03 + 1e-3;
+  return onSide || onTop;
+}
+
 /// q of `model` with each named joint of `from` (same names) at its value there.
 Eigen::VectorXd byName(const RobotModel& model, const RobotModel& from, const Eigen::VectorXd& q)
 {
@@ -245,12 +255,7 @@ TEST(FloatingHand, TheShippedFloatingAllegroWrapsTheCylinder)
   ASSERT_GE(g.contacts.size(), 4u);
   for (const Contact& c : g.contacts)
   {
-    const double radial = (c.position.head<2>() - Eigen::Vector2d(0.45, -0.25)).norm();
-    const bool onSide = std::abs(radial - 0.03) < 2e-3 && c.position.z() > 0.75 - 1e-3 &&
-      c.position.z() < 0.90 + 1e-3;
-    const bool onTop = std::abs(c.position.z() - 0.90) < 2e-3 && radial < 0.03 + 1e-3;
-    EXPECT_TRUE(onSide || onTop) << "contact at " << c.position.transpose() << ", radial "
-                                 << radial;
+    EXPECT_TRUE(onProjectCylinder(c.position)) << "contact at " << c.position.transpose();
   }
 }
 
@@ -269,9 +274,7 @@ TEST(RobotComposition, TheShippedIiwaWithTheAllegroGraspsTheCylinder)
   EXPECT_TRUE(g.closure.forceClosure && g.closure.holds);
   for (const Contact& c : g.contacts)
   {
-    const double radial = (c.position.head<2>() - Eigen::Vector2d(0.45, -0.25)).norm();
-    EXPECT_TRUE(std::abs(radial - 0.03) < 2e-3 || std::abs(c.position.z() - 0.90) < 2e-3)
-      << c.position.transpose();
+    EXPECT_TRUE(onProjectCylinder(c.position)) << "contact at " << c.position.transpose();
   }
   // The arm moved, the pedestal stayed: link_0 where the scene put it.
   EXPECT_LT((linkPose(*ws.robot, g.q, ws.robot->linkIndex("link_0")).translation() -

@@ -183,10 +183,7 @@ class PaperResult : public ::testing::TestWithParam<PaperCase>
 /// The built-in scene with one of the paper's objects (resources/objects) in place of the vase.
 Workspace paperWorkspace(const PaperCase& pc)
 {
-  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
-  WorkspaceRequest wr;
-  wr.objectFile = test::resources() + "/objects/" + pc.object;
-  return loadWorkspace(wr);
+  return test::builtInSceneWith(pc.object);
 }
 
 TEST_P(PaperResult, FinalPosturePassesBothTestsCollisionFreeOnTheSurface)

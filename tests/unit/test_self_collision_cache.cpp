@@ -46,8 +46,8 @@ TEST(SelfCollisionCache, ReadsBackWhatItComputedAndIgnoresAFileThatDoesNotFit)
     std::distance(fs::directory_iterator(dir / "self-collision"), fs::directory_iterator()), 2);
   setenv("GRASPBOX_NO_CACHE", "1", 1);
   EXPECT_EQ(selfCollisionCacheDir(), "");
-  EXPECT_EQ(cachedAlwaysIgnoredPairs(robot, 7, 50).size(),
-    computeAlwaysIgnoredPairs(robot, *std::make_unique<Random>(7), 50).size());
+  Random rng7(7);
+  EXPECT_EQ(cachedAlwaysIgnoredPairs(robot, 7, 50), computeAlwaysIgnoredPairs(robot, rng7, 50));
   EXPECT_EQ(
     std::distance(fs::directory_iterator(dir / "self-collision"), fs::directory_iterator()), 2);
   unsetenv("GRASPBOX_NO_CACHE");

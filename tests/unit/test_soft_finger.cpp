@@ -176,10 +176,7 @@ TEST(SoftFinger, TheBuiltInHandsTwoFingerPinchGraspsTheSphereWithSoftFingersOnly
 {
   // Style 213 (thumb pad against index pad) of the built-in hand, which the hand file gives
   // soft-finger contacts, on the 6 cm sphere; then the same search with point contacts.
-  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
-  WorkspaceRequest wr;
-  wr.objectFile = test::resources() + "/objects/sphere.object.yaml";
-  const Workspace ws = loadWorkspace(wr);
+  const Workspace ws = test::builtInSceneWith("sphere.object.yaml");
   ASSERT_EQ(
     ws.hand->contactModelOf(*ws.hand->style(213), ContactModel::Point), ContactModel::SoftFinger);
   PlanRequest req = test::testPlanRequest();

@@ -21,10 +21,7 @@ namespace
 /// The built-in scene with the paper's cellular phone: eq. (1) keeps 221, 228 and 229, 221 best.
 Workspace phoneWorkspace()
 {
-  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
-  WorkspaceRequest wr;
-  wr.objectFile = test::resources() + "/objects/cellular_phone.object.yaml";
-  return loadWorkspace(wr);
+  return test::builtInSceneWith("cellular_phone.object.yaml");
 }
 
 GraspStyle& styleOf(HandDescription& hand, int id)

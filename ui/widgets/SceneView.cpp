@@ -1,5 +1,6 @@
 #include "widgets/SceneView.h"
 
+#include "geometry/Rpy.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
@@ -26,20 +27,6 @@
 
 namespace graspbox::ui
 {
-
-namespace
-{
-
-/// Roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll) (the URDF convention of GRC rpy).
-Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R)
-{
-  const double pitch = std::atan2(-R(2, 0), std::hypot(R(0, 0), R(1, 0)));
-  const double roll = std::atan2(R(2, 1), R(2, 2));
-  const double yaw = std::atan2(R(1, 0), R(0, 0));
-  return { roll, pitch, yaw };
-}
-
-} // namespace
 
 SceneView::SceneView(Document* doc, QWidget* parent)
   : QWidget(parent)
