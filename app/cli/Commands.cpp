@@ -5,6 +5,7 @@
 #include "planner/GraspPlanner.h"
 #include "planner/InfoReport.h"
 #include "planner/MotionPlanner.h"
+#include "planner/RequestOptions.h"
 #include "util/Error.h"
 
 #include <fstream>
@@ -197,16 +198,6 @@ void Commands::addClosureOptions(CLI::App* cmd)
 
 namespace
 {
-// --final-test NAME: fast = expanding polytope + LP hold test; hull = qhull union hull + LP;
-// combination = union hull + the paper's combination hull (docs/cli.md).
-void applyFinalTest(const std::string& name, ClosureParameters& p)
-{
-  p.forceClosureTest = name == "fast" ? ClosureParameters::ForceClosureTest::ExpandingPolytope
-                                      : ClosureParameters::ForceClosureTest::UnionHull;
-  p.finalTest = name == "combination" ? ClosureParameters::FinalTest::CombinationHull
-                                      : ClosureParameters::FinalTest::FastExact;
-}
-
 void writeFileOrThrow(const std::string& file, const std::string& text)
 {
   std::ofstream out(file, std::ios::binary);
@@ -241,7 +232,7 @@ SearchRequest Commands::searchRequest() const
   r.maxSamples = plan_.maxSamples;
   r.timeBudgetMs = plan_.timeBudgetMs;
   r.closure = plan_.closure;
-  applyFinalTest(plan_.finalTest, r.closure);
+  setFinalTest(r.closure, plan_.finalTest);
   for (const ClosureOptions& o : closureOptions_)
   {
     r.closureGiven.mu |= o.mu->count() > 0;
@@ -250,17 +241,12 @@ SearchRequest Commands::searchRequest() const
     r.closureGiven.alpha |= o.alpha->count() > 0;
     r.closureGiven.deltaF |= o.deltaF->count() > 0;
   }
-  r.prefilter = plan_.prefilter == "ellipsoid" ? SearchRequest::Prefilter::Ellipsoid
-                                               : SearchRequest::Prefilter::None;
+  setPrefilter(r, plan_.prefilter);
   if (!plan_.contactModel.empty())
-    r.contactModel = plan_.contactModel == "soft_finger"
-      ? ClosureParameters::ContactModel::SoftFinger
-      : ClosureParameters::ContactModel::Point;
+    setContactModel(r, plan_.contactModel);
   r.torsionalFriction = plan_.torsionalFriction;
-  r.palmCandidates = plan_.palmCandidates == "paper" ? SearchRequest::PalmCandidates::Paper
-                                                     : SearchRequest::PalmCandidates::Extended;
-  r.styleOrder =
-    plan_.styles == "best" ? SearchRequest::StyleOrder::Best : SearchRequest::StyleOrder::InTurn;
+  setPalmCandidates(r, plan_.palmCandidates);
+  setStyleOrder(r, plan_.styles);
   return r;
 }
 
@@ -352,7 +338,7 @@ int Commands::closure()
 {
   ContactsProblem problem = loadContactsFile(contactsFile_);
   if (!closureFinalTest_.empty())
-    applyFinalTest(closureFinalTest_, problem.params);
+    setFinalTest(problem.params, closureFinalTest_);
   const ClosureReport report = evaluateClosure(problem.contacts, problem.params);
   if (json_)
   {

@@ -610,6 +610,10 @@ PathResult planApproach(const PathProblem& problem, const PathRequest& request)
   if (&problem.world->model() != &robot)
     log::debug("path: the collision world's model is another RobotModel object");
 
+  // OMPL's RNG instances draw their seeds from one global generator, and its log handler is
+  // process-wide: one path is planned at a time, so that concurrent calls stay each their seed's.
+  static std::mutex omplMutex;
+  const std::lock_guard<std::mutex> omplLock(omplMutex);
   installOmplLog();
   PathResult result;
   tlTrace = &result.trace;

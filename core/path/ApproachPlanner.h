@@ -190,7 +190,9 @@ struct PathResult
 ///   space of the arm's and hand's independent joints (mimic joints derived).
 /// Joints that are neither arm nor hand joints stay at the start's values (finalPosture must
 /// agree). Throws InvalidArgument for a missing robot, hand or world, wrong vector sizes,
-/// non-finite values or bad request values; planning outcomes are statuses.
+/// non-finite values or bad request values; planning outcomes are statuses. Thread safe, and
+/// serialised: OMPL seeds its samplers from one process-wide generator, so calls from several
+/// threads run one at a time, each giving its seed's path.
 PathResult planApproach(const PathProblem& problem, const PathRequest& request);
 
 /// Joint vectors from `a` to `b` (both included) on the straight line, with consecutive ones at

@@ -4,6 +4,7 @@
 #include "util/Error.h"
 
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
 namespace graspbox
@@ -59,13 +60,19 @@ Eigen::Isometry3d readPose(const nlohmann::json& j)
 
 Grasp loadGraspJson(const std::string& file, const Workspace& ws)
 {
-  std::ifstream in(file);
+  std::ifstream in(file, std::ios::binary);
   if (!in)
     throw LoadError(file, "no such file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return graspFromJson(text, file, ws);
+}
+
+Grasp graspFromJson(const std::string& text, const std::string& file, const Workspace& ws)
+{
   nlohmann::json j;
   try
   {
-    j = nlohmann::json::parse(in);
+    j = nlohmann::json::parse(text);
   }
   catch (const std::exception& e)
   {

@@ -24,5 +24,7 @@ PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::V
 /// Reads the best grasp of a `graspbox-cli plan --json` document (keys `joints`, `palm_pose`,
 /// `intermediate_palm_pose`, `contacts`). Throws LoadError naming the file.
 Grasp loadGraspJson(const std::string& file, const Workspace& ws);
+/// The same from the document's text; `source` names it in errors.
+Grasp graspFromJson(const std::string& text, const std::string& source, const Workspace& ws);
 
 } // namespace graspbox

@@ -1,0 +1,158 @@
+"""The Python module against graspbox-cli: the same documents for the same options, the GIL
+released while planning, and the CLI's errors as exceptions."""
+
+import json
+import os
+import subprocess
+import threading
+import time
+
+import numpy
+import pytest
+
+import graspbox
+
+CLI = os.environ["GRASPBOX_CLI"]
+RESOURCES = os.environ["GRASPBOX_DATA_DIR"]
+PHONE = os.path.join(RESOURCES, "objects", "cellular_phone.object.yaml")
+
+
+def cli_json(*args):
+    out = subprocess.run([CLI, *args, "--json"], capture_output=True, text=True)
+    assert out.returncode in (0, 3), out.stderr
+    return json.loads(out.stdout)
+
+
+def without_timing(doc):
+    """The document without its wall-clock figures (timing_ms anywhere, time_ms and t_ms of
+    trace events)."""
+    if isinstance(doc, dict):
+        return {k: without_timing(v) for k, v in doc.items() if k not in ("timing_ms", "time_ms", "t_ms")}
+    if isinstance(doc, list):
+        return [without_timing(v) for v in doc]
+    return doc
+
+
+def test_plan_equals_cli_plan_json():
+    for seed in (1, 2):
+        expected = cli_json("plan", "--seed", str(seed), "--samples", "40")
+        got = graspbox.plan(seed=seed, samples=40)
+        assert set(got) == set(expected)
+        assert without_timing(got) == without_timing(expected)
+    assert expected["found"], "the comparison should cover a found grasp"
+
+
+def test_plan_options_reach_the_search_as_on_the_cli():
+    args = ["--object", PHONE, "--seed", "3", "--samples", "30", "--count", "2", "--final-test",
+            "hull", "--mu", "0.7", "--k", "6", "--styles", "best", "--palm-candidates", "paper"]
+    expected = cli_json("plan", *args)
+    got = graspbox.plan(object=PHONE, seed=3, samples=30, count=2, final_test="hull", mu=0.7, k=6,
+                        styles="best", palm_candidates="paper")
+    assert without_timing(got) == without_timing(expected)
+    assert got["closure_parameters"]["mu"] == pytest.approx(0.7)
+    assert got["closure_parameters"]["k"] == 6
+
+
+def test_workspace_plans_repeatedly_as_fresh_loads():
+    ws = graspbox.Workspace()
+    for seed in (4, 5):
+        assert without_timing(ws.plan(seed=seed, samples=30)) == without_timing(
+            graspbox.plan(seed=seed, samples=30))
+
+
+def test_path_equals_cli_path_json(tmp_path):
+    grasp = graspbox.plan(seed=1, samples=40)
+    assert grasp["found"]
+    grasp_file = tmp_path / "grasp.json"
+    grasp_file.write_text(json.dumps(grasp))
+    expected = cli_json("path", "--grasp", str(grasp_file), "--seed", "2", "--planner",
+                        "rrtconnect", "--time", "20")
+    got = graspbox.Workspace().path(grasp=grasp, seed=2, planner="rrtconnect", time=20)
+    assert got["status"] == expected["status"] == "found"
+    assert without_timing(got) == without_timing(expected)
+
+
+def test_closure_equals_cli_closure_json(tmp_path):
+    # Four contacts on a unit cube's faces (docs/closure.md's format): force closure.
+    contacts = {
+        "mu": 0.5, "k": 8, "f_max": 10.0,
+        "contacts": [
+            {"position": [0.5, 0, 0], "normal": [-1, 0, 0]},
+            {"position": [-0.5, 0.1, 0], "normal": [1, 0, 0]},
+            {"position": [0, 0.5, 0.1], "normal": [0, -1, 0]},
+            {"position": [0.1, -0.5, -0.1], "normal": [0, 1, 0]},
+        ],
+    }
+    f = tmp_path / "contacts.json"
+    f.write_text(json.dumps(contacts))
+    expected = cli_json("closure", "--contacts", str(f))
+    assert without_timing(graspbox.closure(contacts)) == without_timing(expected)
+    assert without_timing(graspbox.closure(str(f))) == without_timing(expected)
+    hull = cli_json("closure", "--contacts", str(f), "--final-test", "hull")
+    assert without_timing(graspbox.closure(contacts, final_test="hull")) == without_timing(hull)
+
+
+def test_info_equals_cli_info_json():
+    assert graspbox.Workspace(object=PHONE).info() == cli_json("info", "--object", PHONE)
+
+
+def test_numpy_views_of_a_plan():
+    ws = graspbox.Workspace()
+    plan = ws.plan(seed=1, samples=40)
+    q = ws.q_array(plan["joints"])
+    assert isinstance(q, numpy.ndarray) and q.shape == (len(ws.joint_names),)
+    for name, value in plan["joints"].items():
+        assert q[ws.joint_names.index(name)] == value
+    T = graspbox.pose_matrix(plan["palm_pose"])
+    assert T.shape == (4, 4)
+    numpy.testing.assert_allclose(T[:3, 3], plan["palm_pose"]["position"])
+    numpy.testing.assert_allclose(T[:3, :3] @ T[:3, :3].T, numpy.eye(3), atol=1e-12)
+    # The quaternion gives the same rotation as the matrix (an independent conversion).
+    R = graspbox.pose_matrix({"position": [0, 0, 0],
+                              "quaternion_wxyz": plan["palm_pose"]["quaternion_wxyz"]})
+    numpy.testing.assert_allclose(R[:3, :3], T[:3, :3], atol=1e-12)
+
+
+def test_errors_carry_the_cli_message(tmp_path):
+    missing = str(tmp_path / "missing.urdf")
+    out = subprocess.run([CLI, "plan", "--object", missing], capture_output=True, text=True)
+    assert out.returncode == 1
+    message = out.stderr.strip().removeprefix("graspbox-cli: error: ")
+    with pytest.raises(graspbox.Error) as e:
+        graspbox.plan(object=missing)
+    assert str(e.value) == message
+    assert missing in str(e.value)
+    with pytest.raises(graspbox.Error, match="final test: unknown value 'quick'"):
+        graspbox.plan(final_test="quick")
+    with pytest.raises(TypeError, match="unexpected keyword argument 'sampels'"):
+        graspbox.plan(sampels=3)
+
+
+def test_threads_plan_at_once_with_the_gil_released():
+    ws = graspbox.Workspace()
+    seeds = [1, 2, 3, 4]
+    alone = [without_timing(ws.plan(seed=s, samples=40)) for s in seeds]
+    results = [None] * len(seeds)
+    ticks = []
+    stop = threading.Event()
+
+    def ticker():  # runs Python code only while the planning threads do not hold the GIL
+        while not stop.is_set():
+            ticks.append(time.monotonic())
+            time.sleep(0.001)
+
+    def work(i):
+        results[i] = without_timing(ws.plan(seed=seeds[i], samples=40))
+
+    t = threading.Thread(target=ticker)
+    t.start()
+    workers = [threading.Thread(target=work, args=(i,)) for i in range(len(seeds))]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    stop.set()
+    t.join()
+    assert results == alone
+    # Planning took some 100 ms or more; a held GIL would have frozen the ticker meanwhile.
+    assert len(ticks) > 10
