@@ -92,7 +92,7 @@ set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Depends: computed from the executables' shared libraries by dpkg-shlibdeps (package dpkg-dev).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The headless mode starts Xvfb when there is no display; Mesa's drivers render there.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "xvfb, xauth, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "xvfb, xauth, libgl1-mesa-dri, python3-numpy, python3-distributed")
 
 set(CPACK_SOURCE_GENERATOR TGZ)
 # Regular expressions on full paths: anchored at the source folder so that a clone inside some

@@ -7,6 +7,7 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 2.6 CONFIG REQUIRED)
+set(GRASPBOX_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "the python3 of the module")
 
 set(GRASPBOX_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/graspbox)
 file(MAKE_DIRECTORY ${GRASPBOX_PYTHON_DIR})

@@ -2,8 +2,10 @@
 # Graspbox's two developer commands, for a fresh Debian 12 machine:
 #   tools/dev.sh run    install what is missing, build, start the graspbox window on the built-in scene
 #   tools/dev.sh test   install what is missing, build, run the whole test suite with ctest (GUI and
-#                       render tests under Xvfb), then the core unit tests under ASan + UBSan
+#                       render tests under Xvfb), then the core unit tests under ASan + UBSan, the
+#                       threaded planning and batch tests under TSan, and the loaders' fuzzers
 # Environment: BUILD_DIR (default build), JOBS (default: number of cores), GRASPBOX_SKIP_ASAN=1,
+# GRASPBOX_SKIP_TSAN=1,
 # GRASPBOX_SKIP_FUZZ=1, FUZZ_SECONDS (default 60 per fuzz target).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -49,6 +51,18 @@ case "$cmd" in
       LSAN_OPTIONS=suppressions=$root/tools/lsan.supp \
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
         ctest --test-dir "$build-asan" -L unit --output-on-failure -j "$jobs" || status=$?
+    fi
+    if [[ ${GRASPBOX_SKIP_TSAN:-0} != 1 ]]; then
+      # The threaded planning and batch tests under ThreadSanitizer: core and those two tests only.
+      cmake -S . -B "$build-tsan" -G Ninja -DGRASPBOX_TSAN=ON -DGRASPBOX_BUILD_UI=OFF \
+        -DGRASPBOX_BUILD_BENCHMARKS=OFF -DGRASPBOX_CLI_TESTS=OFF -DGRASPBOX_BUILD_PYTHON=OFF \
+        -DCMAKE_BUILD_TYPE=None "-DCMAKE_CXX_FLAGS=-O1 -g1" >"$build-tsan.configure.log" 2>&1 \
+        || { cat "$build-tsan.configure.log"; exit 1; }
+      ninja -C "$build-tsan" -j "$jobs" test_threads test_batch
+      for t in test_threads test_batch; do
+        GRASPBOX_DATA_DIR=$root/resources TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+          "$build-tsan/bin/$t" || status=$?
+      done
     fi
     if [[ ${GRASPBOX_SKIP_FUZZ:-0} != 1 ]]; then
       # The loaders' libFuzzer harnesses (docs/fuzzing.md): every regression input and seed, then

@@ -141,6 +141,7 @@ Commands::Commands(CLI::App& app)
   path->add_flag("--json", json_, "print one JSON object (keys in docs/path.md)");
   handlers_.push_back({ path, [this] { return this->path(); } });
   addHandCommands(app);
+  addBatchCommand(app);
 }
 
 void Commands::addClosureOptions(CLI::App* cmd)

@@ -45,8 +45,19 @@ private:
   int closure();
   int plan();
   int path();
+  int batch();
 
   void addClosureOptions(CLI::App* cmd);
+  void addBatchCommand(CLI::App& app); // BatchCommand.cpp
+  ModelOptions batchModels_;
+  struct BatchOptions
+  {
+    std::vector<std::string> objects;
+    std::vector<std::uint64_t> seeds;
+    std::string out;
+    int threads = 1;
+    bool timing = false;
+  } batch_;
   /// The closure options of `plan` and `path`, to tell values given from defaults.
   struct ClosureOptions
   {

@@ -9,7 +9,7 @@ _graspbox_cli()
   cmd=
   for ((i = 1; i < COMP_CWORD; i++)); do
     case ${COMP_WORDS[i]} in
-      info | plan | path | closure) cmd=${COMP_WORDS[i]}; break ;;
+      info | plan | path | closure | batch) cmd=${COMP_WORDS[i]}; break ;;
       hand) cmd=hand ;;
       init | suggest-grc) [[ $cmd == hand ]] && { cmd=hand-${COMP_WORDS[i]}; break; } ;;
     esac
@@ -21,10 +21,11 @@ _graspbox_cli()
   case $prev in
     --scene) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --robot | --arm) COMPREPLY=($(compgen -f -X '!*.urdf' -- "$cur") $(compgen -d -- "$cur")); return ;;
-    --hand | --out) COMPREPLY=($(compgen -f -X '!*.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
+    --hand | --out) [[ $cmd == batch ]] && { COMPREPLY=($(compgen -f -- "$cur")); return; }
+      COMPREPLY=($(compgen -f -X '!*.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --contacts | --grasp) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")); return ;;
     --start) COMPREPLY=($(compgen -f -X '!*.scene.yaml' -- "$cur") $(compgen -d -- "$cur")); return ;;
-    --object | --trace | --trajectory) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+    --object | --objects | --trace | --trajectory) COMPREPLY=($(compgen -f -- "$cur")); return ;;
     --package-path) COMPREPLY=($(compgen -d -- "$cur")); return ;;
     --final-test) COMPREPLY=($(compgen -W "fast hull combination" -- "$cur")); return ;;
     --prefilter) COMPREPLY=($(compgen -W "none ellipsoid" -- "$cur")); return ;;
@@ -32,7 +33,7 @@ _graspbox_cli()
     --palm-candidates) COMPREPLY=($(compgen -W "extended paper" -- "$cur")); return ;;
     --contact-model) COMPREPLY=($(compgen -W "point soft_finger" -- "$cur")); return ;;
     --planner) COMPREPLY=($(compgen -W "prm lazyprm rrtconnect" -- "$cur")); return ;;
-    --mass | --scale | --style | --palm | --seed | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mount | --mount-xyz | --mount-rpy | --base-xyz | --base-rpy | --mu | --f-max | --k | --alpha | --delta-f) return ;;
+    --mass | --scale | --style | --palm | --seed | --seeds | --threads | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mount | --mount-xyz | --mount-rpy | --base-xyz | --base-rpy | --mu | --f-max | --k | --alpha | --delta-f) return ;;
   esac
 
   local model="--scene --robot --hand --arm --mount --mount-xyz --mount-rpy --base-xyz --base-rpy --object --mass --scale --object-pose --object-rest --package-path"
@@ -42,10 +43,11 @@ _graspbox_cli()
     plan) words="$model --style --seed --count --samples --time --styles --palm-candidates --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trace --json --help" ;;
     path) words="$model --grasp --start --planner --time --seed --style --styles --palm-candidates --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
     closure) words="--contacts --final-test --json --help" ;;
+    batch) words="${model/--object /--objects } --seeds --out --threads --style --count --samples --time --timing --styles --palm-candidates --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --help" ;;
     hand) words="init suggest-grc --help" ;;
     hand-init) words="--robot --arm --mount --mount-xyz --mount-rpy --palm --out --styles --help" ;;
     hand-suggest-grc) words="$model --style --help" ;;
-    *) words="info plan path closure hand --verbose --version --help" ;;
+    *) words="info plan path closure batch hand --verbose --version --help" ;;
   esac
   COMPREPLY=($(compgen -W "$words" -- "$cur"))
 }

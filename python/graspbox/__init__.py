@@ -21,12 +21,14 @@ import sys as _sys
 
 def _find_resources():
     """Point core at Graspbox's resources when GRASPBOX_DATA_DIR is not set: the build tree
-    (build/python/graspbox -> build/share/graspbox) or the install prefix (share/graspbox)."""
+    (build/python/graspbox -> build/share/graspbox), the prefix the package is installed in
+    (PREFIX/lib/python3/dist-packages/graspbox -> PREFIX/share/graspbox), or Python's prefix."""
     if _os.environ.get("GRASPBOX_DATA_DIR"):
         return
     here = _os.path.dirname(_os.path.abspath(__file__))
     for candidate in (
         _os.path.join(here, "..", "..", "share", "graspbox"),
+        _os.path.join(here, "..", "..", "..", "..", "share", "graspbox"),
         _os.path.join(_sys.prefix, "share", "graspbox"),
     ):
         if _os.path.isfile(_os.path.join(candidate, "scenes", "default.scene.yaml")):

@@ -3,6 +3,7 @@
 // and the documents come back as the JSON text the CLI prints; graspbox/__init__.py turns them
 // into dicts. The GIL is released while core works; core's errors become graspbox.Error with the
 // CLI's one-line message.
+#include "batch/BatchFile.h"
 #include "closure/ClosureTest.h"
 #include "geometry/Rpy.h"
 #include "io/ContactsFile.h"
@@ -234,6 +235,23 @@ public:
     return json;
   }
 
+  /// The batch line of (object, seed): this workspace's plan, or the error planning raised.
+  std::string planLine(const std::string& object, const SearchArgs& args, bool withTiming) const
+  {
+    PlanRequest request;
+    request.search = args.request();
+    py::gil_scoped_release release;
+    try
+    {
+      return batchPlanLine(
+        object, args.seed, planResultToJson(*ws_, planGrasp(*ws_, request), withTiming));
+    }
+    catch (const Error& e)
+    {
+      return batchErrorLine(object, args.seed, e.what());
+    }
+  }
+
   std::vector<std::string> jointNames() const
   {
     std::vector<std::string> names;
@@ -339,8 +357,20 @@ PYBIND11_MODULE(_graspbox, m)
     .def("plan_json", &PyWorkspace::plan)
     .def("path_json", &PyWorkspace::path, py::arg("search"), py::arg("grasp_json"),
       py::arg("planner"), py::arg("time"), py::arg("start_scene"))
+    .def("plan_line", &PyWorkspace::planLine, py::arg("object"), py::arg("search"),
+      py::arg("with_timing"))
     .def_property_readonly("joint_names", &PyWorkspace::jointNames)
     .def_property_readonly("initial_posture", &PyWorkspace::initialPosture);
+
+  py::class_<BatchFile>(m, "BatchFile")
+    .def(py::init<const std::string&>())
+    .def("written", &BatchFile::written)
+    .def("append_line", &BatchFile::appendLine)
+    .def_property_readonly("resumed_lines", &BatchFile::resumedLines)
+    .def("summary_text", [](const BatchFile& f, const std::vector<std::string>& objects)
+      { return batchSummaryText(f.summary(objects)); });
+  m.def("batch_error_line", &batchErrorLine, py::arg("object"), py::arg("seed"),
+    py::arg("message"));
 
   m.def("closure_json", &closureJson, py::arg("contacts_json"), py::arg("final_test"));
 }

@@ -45,7 +45,8 @@ completions() { # words typed so far -> the completions of an empty next word
   bash -c 'source "$1"; shift; COMP_WORDS=("$@" ""); COMP_CWORD=$#; _graspbox_cli; printf "%s\n" "${COMPREPLY[@]}"' \
     _ "$share/bash-completion/completions/graspbox-cli" graspbox-cli "$@" | sort -u
 }
-help_options() { "$prefix/bin/graspbox-cli" "$@" --help | grep -o -- '--[a-z][a-z-]*' | sort -u; }
+# The options --help lists: the first word of its option lines (not options named in descriptions).
+help_options() { "$prefix/bin/graspbox-cli" "$@" --help | sed -n 's/^ *\(-[a-zA-Z], *\)\{0,1\}\(--[a-z][a-z-]*\).*/\2/p' | sort -u; }
 commands=$("$prefix/bin/graspbox-cli" --help | sed -n '/^Subcommands:/,$p' | sed -n 's/^  \([a-z][a-z-]*\) .*/\1/p' | sort -u)
 [[ -n $commands ]] || fail "graspbox-cli --help lists no commands"
 [[ $(completions | grep -v -- '^-') == "$commands" ]] \

@@ -18,7 +18,7 @@ const std::map<std::string, int>& layerRanks()
 {
   static const std::map<std::string, int> ranks = { { "util", 0 }, { "geometry", 1 },
     { "model", 2 }, { "collision", 3 }, { "hand", 4 }, { "closure", 4 }, { "search", 5 },
-    { "path", 5 }, { "io", 5 }, { "planner", 6 } };
+    { "path", 5 }, { "io", 5 }, { "planner", 6 }, { "batch", 7 } };
   return ranks;
 }
 
@@ -104,7 +104,7 @@ TEST(Architecture, ThirdPartyLibrariesStayInTheirModules)
   const std::vector<std::pair<std::string, std::set<std::string>>> allowed = { { "fcl/",
                                                                                  { "collision" } },
     { "libqhull", { "geometry", "closure" } }, { "assimp/", { "io" } }, { "urdf", { "io" } },
-    { "yaml-cpp/", { "io" } }, { "nlohmann/", { "io", "search", "path", "planner" } },
+    { "yaml-cpp/", { "io" } }, { "nlohmann/", { "io", "search", "path", "planner", "batch" } },
     { "ompl/", { "path" } }, { "boost/", { "path" } } };
   for (const auto& inc : coreIncludes())
     for (const auto& [prefix, folders] : allowed)

@@ -1,0 +1,207 @@
+#include "batch/BatchRunner.h"
+
+#include "util/Error.h"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace graspbox
+{
+
+namespace
+{
+
+struct Job
+{
+  int object = 0; ///< index into the run's objects
+  std::uint64_t seed = 0;
+};
+
+// One object's workspace, loaded by the first job that needs it, dropped after its last job.
+struct ObjectSlot
+{
+  std::once_flag loaded;
+  std::shared_ptr<const Workspace> ws;
+  std::string error;
+  std::atomic<int> pending{ 0 };
+};
+
+struct Line
+{
+  std::string text;
+  bool found = false;
+};
+
+class Run
+{
+public:
+  Run(const BatchRequest& request, BatchFile& out)
+    : request_(request)
+    , out_(out)
+    , slots_(request.objects.size())
+    , start_(std::chrono::steady_clock::now())
+  {
+    for (std::size_t o = 0; o < request.objects.size(); ++o)
+      for (std::uint64_t seed : request.seeds)
+        if (!out.written(request.objects[o], seed) && !queued(static_cast<int>(o), seed))
+        {
+          jobs_.push_back({ static_cast<int>(o), seed });
+          ++slots_[o].pending;
+        }
+        else
+        {
+          ++result_.skipped;
+        }
+    lines_.resize(jobs_.size());
+  }
+
+  BatchRunResult operator()()
+  {
+    const int n = std::max(1, std::min<int>(request_.threads, static_cast<int>(jobs_.size())));
+    std::vector<std::thread> threads;
+    for (int t = 1; t < n; ++t)
+      threads.emplace_back([this] { work(); });
+    work();
+    for (std::thread& t : threads)
+      t.join();
+    if (failure_)
+      std::rethrow_exception(failure_);
+    result_.cancelled = stopped();
+    return result_;
+  }
+
+private:
+  // A pair listed twice (the same object or seed named twice) is planned once.
+  bool queued(int object, std::uint64_t seed) const
+  {
+    for (const Job& j : jobs_)
+      if (request_.objects[j.object] == request_.objects[object] && j.seed == seed)
+        return true;
+    return false;
+  }
+
+  bool stopped() const
+  {
+    return failed_ || (request_.cancelled && request_.cancelled());
+  }
+
+  void work()
+  {
+    for (std::size_t i = next_++; i < jobs_.size() && !stopped(); i = next_++)
+    {
+      Line line = plan(jobs_[i]);
+      ObjectSlot& slot = slots_[jobs_[i].object];
+      if (--slot.pending == 0)
+        slot.ws.reset();
+      write(i, std::move(line));
+    }
+  }
+
+  const Workspace* workspace(int object)
+  {
+    ObjectSlot& slot = slots_[object];
+    std::call_once(slot.loaded,
+      [&]
+      {
+        WorkspaceRequest r = request_.models;
+        r.objectFile = request_.objects[object];
+        try
+        {
+          slot.ws = std::make_shared<const Workspace>(loadWorkspace(r));
+        }
+        catch (const Error& e)
+        {
+          slot.error = e.what();
+        }
+      });
+    return slot.ws.get();
+  }
+
+  Line plan(const Job& job)
+  {
+    const std::string& object = request_.objects[job.object];
+    const Workspace* ws = workspace(job.object);
+    if (!ws)
+      return { batchErrorLine(object, job.seed, slots_[job.object].error), false };
+    PlanRequest r = request_.plan;
+    r.search.seed = job.seed;
+    r.trace = false;
+    r.cancelled = [this] { return stopped(); };
+    try
+    {
+      const PlanResult result = planGrasp(*ws, r);
+      return { batchPlanLine(object, job.seed, planResultToJson(*ws, result, request_.withTiming)),
+        result.search.found() };
+    }
+    catch (const Error& e)
+    {
+      return { batchErrorLine(object, job.seed, e.what()), false };
+    }
+  }
+
+  // Stores line i and writes every line from the first unwritten one on that is ready.
+  void write(std::size_t i, Line line)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    lines_[i] = std::move(line);
+    try
+    {
+      for (; flushed_ < lines_.size() && lines_[flushed_]; ++flushed_)
+        writeLine(*lines_[flushed_]);
+    }
+    catch (...)
+    {
+      failure_ = std::current_exception();
+      failed_ = true;
+    }
+  }
+
+  void writeLine(const Line& line)
+  {
+    // The pair is in the line; BatchFile reads it back for the summary and the resume.
+    out_.appendLine(line.text);
+    ++result_.planned;
+    progress_.done = result_.planned;
+    progress_.total = static_cast<int>(jobs_.size());
+    progress_.found += line.found;
+    progress_.elapsedS =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    lines_[flushed_]->text.clear();
+    if (request_.progress)
+      request_.progress(progress_);
+  }
+
+  const BatchRequest& request_;
+  BatchFile& out_;
+  std::vector<Job> jobs_;
+  std::vector<ObjectSlot> slots_;
+  std::vector<std::optional<Line>> lines_;
+  std::atomic<std::size_t> next_{ 0 };
+  std::size_t flushed_ = 0;
+  std::mutex mutex_;
+  std::exception_ptr failure_;
+  std::atomic<bool> failed_{ false };
+  BatchRunResult result_;
+  BatchProgress progress_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+} // namespace
+
+BatchRunResult runBatch(const BatchRequest& request, BatchFile& out)
+{
+  if (request.objects.empty())
+    throw InvalidArgument("batch: no objects");
+  if (request.seeds.empty())
+    throw InvalidArgument("batch: no seeds");
+  if (request.threads < 1)
+    throw InvalidArgument("batch: threads must be >= 1");
+  return Run(request, out)();
+}
+
+} // namespace graspbox

@@ -1,0 +1,68 @@
+"""python3 -m graspbox.batch against graspbox-cli batch: the same bytes in process, on threads and
+on a Dask LocalCluster of 2 workers; resume; bad input."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from graspbox import batch, Error
+
+CLI = os.environ["GRASPBOX_CLI"]
+OBJECTS = [os.path.join(os.environ["GRASPBOX_DATA_DIR"], "objects", name)
+           for name in ("vase.object.yaml", "cellular_phone.object.yaml")]
+SEEDS = [1, 2]
+SEARCH = {"samples": 30}
+
+
+@pytest.fixture(scope="module")
+def cli_lines(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cli") / "cli.jsonl"
+    run = subprocess.run([CLI, "batch", "--objects", *OBJECTS, "/no/such.stl", "--seeds",
+                          *map(str, SEEDS), "--samples", "30", "--out", str(out)],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    text = out.read_text()
+    assert text.count("\n") == 6
+    return text
+
+
+def test_in_process_threads_equal_the_cli_batch(tmp_path, cli_lines):
+    out = tmp_path / "py.jsonl"
+    summary = batch.run(OBJECTS + ["/no/such.stl"], SEEDS, out, search=SEARCH, workers=2)
+    assert out.read_text() == cli_lines
+    assert "total: 3 objects, 4 plans" in summary
+
+
+def test_local_cluster_of_two_workers_equals_the_cli_batch(tmp_path, cli_lines):
+    out = tmp_path / "dask.jsonl"
+    batch.run(OBJECTS + ["/no/such.stl"], SEEDS, out, search=SEARCH, scheduler="local",
+              workers=2)
+    assert out.read_text() == cli_lines
+
+
+def test_a_rerun_resumes(tmp_path, cli_lines):
+    out = tmp_path / "resume.jsonl"
+    first = cli_lines.splitlines(keepends=True)
+    out.write_text("".join(first[:2]) + first[2][:25])  # killed while writing line 3
+    summary = batch.run(OBJECTS + ["/no/such.stl"], SEEDS, out, search=SEARCH)
+    assert out.read_text() == cli_lines
+    assert summary.startswith("4 plans written, 2 lines already in")
+
+
+def test_bad_input_gives_clear_messages(tmp_path):
+    notes = tmp_path / "notes.jsonl"
+    notes.write_text("not json\n")
+    with pytest.raises(Error, match="line 1 is not a batch line"):
+        batch.run(OBJECTS, SEEDS, notes, search=SEARCH)
+    assert notes.read_text() == "not json\n"
+    with pytest.raises(Error, match="unknown value 'quick'"):
+        batch.run(OBJECTS, SEEDS, tmp_path / "x.jsonl", search={"final_test": "quick"})
+    # An unreachable scheduler: the command's one-line message and exit status 1.
+    run = subprocess.run([sys.executable, "-m", "graspbox.batch", "--objects", OBJECTS[0],
+                          "--seeds", "1", "--out", str(tmp_path / "y.jsonl"), "--scheduler",
+                          "tcp://127.0.0.1:9"], capture_output=True, text=True)
+    assert run.returncode == 1
+    assert "cannot reach the Dask scheduler at tcp://127.0.0.1:9" in run.stderr
+    assert (tmp_path / "y.jsonl").read_text() == ""
