@@ -29,6 +29,8 @@ struct ObjectSlot
   std::shared_ptr<const Workspace> ws;
   std::string error;
   std::atomic<int> pending{ 0 };
+  bool claimed = false;            ///< a job of it was handed out (Run::pickMutex_)
+  std::atomic<bool> ready{ false }; ///< loaded (or failed to load)
 };
 
 struct Line
@@ -58,6 +60,7 @@ public:
           ++result_.skipped;
         }
     lines_.resize(jobs_.size());
+    claimed_.assign(jobs_.size(), false);
   }
 
   BatchRunResult operator()()
@@ -92,7 +95,7 @@ private:
 
   void work()
   {
-    for (std::size_t i = next_++; i < jobs_.size() && !stopped(); i = next_++)
+    for (std::size_t i = pick(); i < jobs_.size() && !stopped(); i = pick())
     {
       Line line = plan(jobs_[i]);
       ObjectSlot& slot = slots_[jobs_[i].object];
@@ -100,6 +103,32 @@ private:
         slot.ws.reset();
       write(i, std::move(line));
     }
+  }
+
+  // The next job to plan: the first one whose object is loaded or not yet being loaded, so that a
+  // thread does not wait for another thread's load while other objects wait too; the first
+  // unclaimed job when every object left is being loaded. jobs_.size() when none is left.
+  std::size_t pick()
+  {
+    std::lock_guard<std::mutex> lock(pickMutex_);
+    while (firstUnclaimed_ < jobs_.size() && claimed_[firstUnclaimed_])
+      ++firstUnclaimed_;
+    std::size_t chosen = firstUnclaimed_;
+    for (std::size_t i = firstUnclaimed_; i < jobs_.size(); ++i)
+    {
+      const ObjectSlot& slot = slots_[jobs_[i].object];
+      if (!claimed_[i] && (slot.ready || !slot.claimed))
+      {
+        chosen = i;
+        break;
+      }
+    }
+    if (chosen < jobs_.size())
+    {
+      claimed_[chosen] = true;
+      slots_[jobs_[chosen].object].claimed = true;
+    }
+    return chosen;
   }
 
   const Workspace* workspace(int object)
@@ -118,6 +147,7 @@ private:
         {
           slot.error = e.what();
         }
+        slot.ready = true;
       });
     return slot.ws.get();
   }
@@ -181,7 +211,9 @@ private:
   std::vector<Job> jobs_;
   std::vector<ObjectSlot> slots_;
   std::vector<std::optional<Line>> lines_;
-  std::atomic<std::size_t> next_{ 0 };
+  std::mutex pickMutex_;
+  std::vector<bool> claimed_;
+  std::size_t firstUnclaimed_ = 0;
   std::size_t flushed_ = 0;
   std::mutex mutex_;
   std::exception_ptr failure_;

@@ -13,8 +13,9 @@ order (objects as listed, then seeds), so the file is the same whatever runs the
 - --scheduler ADDRESS: a running Dask scheduler (tcp://host:8786) and its workers, each with
   graspbox installed and the object files at the same paths.
 
-Each worker keeps one Workspace per (models, object). Dask retries the tasks of a worker that
-dies on another worker; lines already written stay valid.
+On Dask, one task plans all the seeds of one object, so each object is loaded once, by the worker
+that plans it; each worker keeps one Workspace per (models, object) for the last few objects.
+Dask retries the tasks of a worker that dies on another worker; lines already written stay valid.
 """
 
 import argparse
@@ -96,22 +97,28 @@ def _jobs(out, objects, seeds):
     return jobs
 
 
+def plan_lines(models, obj, seeds, search, with_timing=False):
+    """The batch lines of one object's seeds, in order: one Dask task per object, so that its
+    workspace is loaded once, on the worker that plans all its seeds."""
+    return [plan_line(models, obj, seed, search, with_timing) for seed in seeds]
+
+
 def _write_in_order(out, futures, progress, result_of):
-    """Writes the jobs' lines in job order as their futures complete."""
-    ready, next_line = {}, 0
+    """Writes the lines of the futures (each a list of lines) in their order as they complete."""
+    ready, next_future = {}, 0
     index = {f: i for i, f in enumerate(futures)}
     for f in result_of(futures):
         ready[index[f]] = f.result()
-        while next_line in ready:
-            line = ready.pop(next_line)
-            out.append_line(line)
-            progress.line_written(line)
-            next_line += 1
+        while next_future in ready:
+            for line in ready.pop(next_future):
+                out.append_line(line)
+                progress.line_written(line)
+            next_future += 1
 
 
 def _run_in_process(models, jobs, search, with_timing, workers, out, progress):
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, workers)) as pool:
-        futures = [pool.submit(plan_line, models, o, s, search, with_timing) for o, s in jobs]
+        futures = [pool.submit(plan_lines, models, o, [s], search, with_timing) for o, s in jobs]
         _write_in_order(out, futures, progress, concurrent.futures.as_completed)
 
 
@@ -142,9 +149,15 @@ def _run_on_dask(models, jobs, search, with_timing, scheduler, workers, out, pro
 
     client, cluster = _client(scheduler, workers)
     try:
-        futures = [client.submit(plan_line, models, o, s, search, with_timing, pure=False,
+        groups = []  # consecutive jobs of one object (jobs are object-major)
+        for o, s in jobs:
+            if groups and groups[-1][0] == o:
+                groups[-1][1].append(s)
+            else:
+                groups.append((o, [s]))
+        futures = [client.submit(plan_lines, models, o, seeds, search, with_timing, pure=False,
                                  key=f"graspbox-plan-{i}")
-                   for i, (o, s) in enumerate(jobs)]
+                   for i, (o, seeds) in enumerate(groups)]
         _write_in_order(out, futures, progress, distributed.as_completed)
     finally:
         client.close()
