@@ -7,7 +7,7 @@ foreach(src ${GRASPBOX_UNIT_TESTS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
-  target_link_libraries(${name} PRIVATE graspbox::core GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE graspbox::core GTest::gtest_main GTest::gmock yaml-cpp)
   target_compile_definitions(${name} PRIVATE
     GRASPBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     GRASPBOX_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")

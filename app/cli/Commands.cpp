@@ -142,6 +142,7 @@ Commands::Commands(CLI::App& app)
   handlers_.push_back({ path, [this] { return this->path(); } });
   addHandCommands(app);
   addBatchCommand(app);
+  addExportCommand(app);
 }
 
 void Commands::addClosureOptions(CLI::App* cmd)

@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of graspbox-cli, each a small function over core.
 #include "closure/WrenchSpace.h"
+#include "planner/MoveItExport.h"
 #include "planner/Workspace.h"
 #include "search/GraspSearch.h"
 
@@ -46,9 +47,20 @@ private:
   int plan();
   int path();
   int batch();
+  int exportGrasps();
 
   void addClosureOptions(CLI::App* cmd);
-  void addBatchCommand(CLI::App& app); // BatchCommand.cpp
+  void addBatchCommand(CLI::App& app);  // BatchCommand.cpp
+  void addExportCommand(CLI::App& app); // ExportCommand.cpp
+  ModelOptions exportModels_;
+  struct ExportOptions
+  {
+    std::string plan, batch, out;
+    std::string format = "moveit";
+    std::string frame = "world";
+    int ros = 2;
+    MoveItExportRequest request;
+  } export_;
   ModelOptions batchModels_;
   struct BatchOptions
   {

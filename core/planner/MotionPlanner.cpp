@@ -41,22 +41,8 @@ PathResult planGraspPath(
   return planApproach(pathProblemFor(ws, grasp, start, *world), request);
 }
 
-namespace
-{
-Eigen::Isometry3d readPose(const nlohmann::json& j)
-{
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  const auto& p = j.at("position");
-  T.translation() =
-    Eigen::Vector3d(p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>());
-  const auto& q = j.at("quaternion_wxyz");
-  T.linear() = Eigen::Quaterniond(
-    q.at(0).get<double>(), q.at(1).get<double>(), q.at(2).get<double>(), q.at(3).get<double>())
-                 .normalized()
-                 .toRotationMatrix();
-  return T;
-}
-} // namespace
+// planner/PoseJson.cpp
+Eigen::Isometry3d poseFromJson(const nlohmann::json& j);
 
 Grasp loadGraspJson(const std::string& file, const Workspace& ws)
 {
@@ -93,8 +79,8 @@ Grasp graspFromJson(const std::string& text, const std::string& file, const Work
       g.q[robot.joint(joint).variable] = value.get<double>();
     }
     robot.applyMimic(g.q);
-    g.palmPose = readPose(j.at("palm_pose"));
-    g.touchPalmPose = readPose(j.at("intermediate_palm_pose"));
+    g.palmPose = poseFromJson(j.at("palm_pose"));
+    g.touchPalmPose = poseFromJson(j.at("intermediate_palm_pose"));
     if (j.contains("style"))
       g.styleId = j["style"].get<int>();
     else if (j.contains("selected_style") && j["selected_style"].is_object())

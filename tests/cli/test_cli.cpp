@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -550,4 +551,55 @@ TEST(CliPath, StartInCollisionAndBadOptionsAreClearErrors)
   EXPECT_NE(r.err.find("table"), std::string::npos) << r.err;
   EXPECT_EQ(run("path --planner bogus").code, 2);
   EXPECT_EQ(run("path --time -1").code, 2);
+}
+
+TEST(CliBatch, WritesOneLinePerPairResumesAndSummarises)
+{
+  const fs::path out = scratch() / "set.jsonl";
+  fs::remove(out);
+  const std::string vase = resources() + "/objects/vase.object.yaml";
+  const std::string args = "batch --objects " + vase + " /no/such.stl --seeds 1 2 --samples 30 " +
+    "--threads 2 --out " + out.string();
+  const CliRun r = run(args);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("4 plans written, 0 already in"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("total: 2 objects, 2 plans"), std::string::npos) << r.out;
+  std::ifstream in(out);
+  std::vector<nlohmann::json> lines;
+  for (std::string l; std::getline(in, l);)
+    lines.push_back(nlohmann::json::parse(l));
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0]["object"], vase);
+  EXPECT_EQ(lines[1]["seed"], 2);
+  EXPECT_TRUE(lines[0]["plan"].contains("found"));
+  EXPECT_FALSE(lines[0]["plan"].contains("timing_ms"));
+  EXPECT_EQ(lines[2]["error"], "/no/such.stl: no such file");
+  const CliRun again = run(args);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("0 plans written, 4 already in"), std::string::npos) << again.out;
+  const CliRun bad = run("batch --objects " + vase + " --seeds 1 --out " +
+    write("notes.jsonl", "hello\n"));
+  expectOneLineError(bad, "notes.jsonl", "line 1 is not a batch line");
+}
+
+TEST(CliExport, PlanAndBatchFilesBecomeMoveItGraspYaml)
+{
+  const CliRun p = run("plan --json --seed 1 --samples 40");
+  ASSERT_EQ(p.code, 0) << p.err;
+  const std::string plan = write("export_plan.json", p.out);
+  const fs::path yaml = scratch() / "grasps.yaml";
+  const CliRun r = run("export --plan " + plan + " --format moveit --frame object --object-frame "
+    "vase --ros 1 --out " + yaml.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 grasps exported"), std::string::npos) << r.err;
+  std::ifstream in(yaml);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.rfind("- id: \"grasp-0\"", 0), 0u) << text.substr(0, 200);
+  EXPECT_NE(text.find("frame_id: \"vase\""), std::string::npos);
+  EXPECT_NE(text.find("nsecs: 500000000"), std::string::npos);
+  const CliRun none = run("export --plan " + write("noplan.json", "{\"found\": false}"));
+  expectOneLineError(none, "noplan.json", "the plan found no grasp");
+  const CliRun both = run("export");
+  EXPECT_EQ(both.code, 1) << both.err;
+  EXPECT_NE(both.err.find("--plan FILE or --batch FILE"), std::string::npos) << both.err;
 }
