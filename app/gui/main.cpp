@@ -2,6 +2,7 @@
 #include "Headless.h"
 #include "scene/GraspScene.h"
 #include "util/Version.h"
+#include "widgets/GraspSetPanel.h"
 #include "widgets/MainWindow.h"
 #include "widgets/PlannerPanel.h"
 #include "widgets/SceneView.h"
@@ -32,13 +33,16 @@ namespace
 
 void usage(std::ostream& out)
 {
-  out << "usage: graspbox [--scene FILE] [--object FILE] [--grasp-style ID] [--camera PRESET]\n"
+  out << "usage: graspbox [--scene FILE] [--object FILE] [--grasps FILE [--grasp-row N]]\n"
+         "                [--grasp-style ID] [--camera PRESET]\n"
          "       graspbox --headless SCENARIO [--output DIR]\n"
          "       graspbox --version | --help\n"
          "--screenshot PNG saves the window once it is shown, then exits.\n"
          "--grasp-style ID selects that grasp style in the style editor (its GRC and box widget "
          "are shown);\n"
          "--camera front|top|side|iso|fit sets the view.\n"
+         "--grasps FILE opens a plan JSON or batch JSON-lines file in the grasp-set panel; "
+         "--grasp-row N shows its N-th row (from 0).\n"
          "--measure prints the window's opening time, orbit frame rate and stepper redraw time, "
          "then exits.\n"
          "Opens the Graspbox window on the built-in scene (or FILE). --headless renders the "
@@ -230,7 +234,8 @@ int main(int argc, char** argv)
   // The headless mode renders without Qt: handled before anything Qt is constructed.
   if (argc > 1 && std::strcmp(argv[1], "--headless") == 0)
     return runHeadless(argc, argv);
-  std::string scene, object, screenshot, camera;
+  std::string scene, object, screenshot, camera, grasps;
+  int graspRow = -1;
   int style = 0;
   bool measuring = false;
   for (int i = 1; i < argc; ++i)
@@ -264,6 +269,16 @@ int main(int argc, char** argv)
     if (a == "--camera" && i + 1 < argc)
     {
       camera = argv[++i];
+      continue;
+    }
+    if (a == "--grasps" && i + 1 < argc)
+    {
+      grasps = argv[++i];
+      continue;
+    }
+    if (a == "--grasp-row" && i + 1 < argc)
+    {
+      graspRow = std::atoi(argv[++i]);
       continue;
     }
     if ((a == "--scene" || a == "--object") && i + 1 < argc)
@@ -309,6 +324,9 @@ int main(int argc, char** argv)
   window.openScene(QString::fromStdString(scene));
   if (!object.empty())
     window.openObject(QString::fromStdString(object));
+  if (!grasps.empty() && window.openGrasps(QString::fromStdString(grasps)) && graspRow >= 0 &&
+    !window.graspSetPanel()->showRow(graspRow))
+    std::cerr << "graspbox: row " << graspRow << " of " << grasps << " has no grasp to show\n";
   if (style != 0 && !window.selectStyle(style))
     std::cerr << "graspbox: no grasp style " << style << "\n";
   if (!camera.empty())

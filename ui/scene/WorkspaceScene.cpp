@@ -91,14 +91,29 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
 void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result,
   const Grasp& grasp, const ClosureParameters& params, WrenchSubspace subspace)
 {
+  showWrenchView(scene, ws, grasp, result.centerOfMass, result.rho, params, subspace);
+}
+
+void showWrenchView(GraspScene& scene, const Workspace& ws, const Grasp& grasp,
+  const Eigen::Vector3d& centerOfMass, double rho, const ClosureParameters& params,
+  WrenchSubspace subspace)
+{
   ClosureParameters p = params;
   p.mass = ws.object ? ws.object->mass : p.mass;
-  p.centerOfMass = result.centerOfMass;
-  p.rho = result.rho;
+  p.centerOfMass = centerOfMass;
+  p.rho = rho;
   const WrenchProjection w = projectWrenchSet(grasp.contacts, p, subspace);
   scene.setWrenchView(w.valid ? w.hull : Mesh{}, w.holding,
     subspace == WrenchSubspace::Force ? "force subspace (N), w_hold in red"
                                       : "torque subspace (torque / rho, N), w_hold in red");
+}
+
+std::vector<SceneContact> sceneContacts(const std::vector<Contact>& cs)
+{
+  std::vector<SceneContact> out;
+  for (const Contact& c : cs)
+    out.push_back({ c.position, c.normal });
+  return out;
 }
 
 } // namespace graspbox::ui

@@ -35,5 +35,11 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
 void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result,
   const Grasp& grasp, const ClosureParameters& params,
   WrenchSubspace subspace = WrenchSubspace::Force);
+/// The same with the centre of mass (world) and rho given, for a grasp read from a file.
+void showWrenchView(GraspScene& scene, const Workspace& ws, const Grasp& grasp,
+  const Eigen::Vector3d& centerOfMass, double rho, const ClosureParameters& params,
+  WrenchSubspace subspace = WrenchSubspace::Force);
+/// A grasp's contacts as the scene draws them.
+std::vector<SceneContact> sceneContacts(const std::vector<Contact>& contacts);
 
 } // namespace graspbox::ui

@@ -20,6 +20,15 @@ FileKind fileKind(const QString& path)
   for (const QString& ext : meshes)
     if (name.endsWith(ext))
       return FileKind::Object;
+  if (name.endsWith(".jsonl"))
+    return FileKind::GraspSet;
+  if (name.endsWith(".json"))
+  {
+    QFile f(path);
+    if (f.open(QIODevice::ReadOnly) && f.read(65536).contains("\"grasps\""))
+      return FileKind::GraspSet;
+    return FileKind::Unknown;
+  }
   if (name.endsWith(".yaml") || name.endsWith(".yml"))
   {
     QFile f(path);
@@ -48,6 +57,8 @@ const char* fileKindName(FileKind kind)
       return "hand";
     case FileKind::Object:
       return "object";
+    case FileKind::GraspSet:
+      return "grasp set";
     case FileKind::Unknown:
       break;
   }

@@ -7,6 +7,7 @@
 #include "util/Version.h"
 #include "widgets/Document.h"
 #include "widgets/FileKind.h"
+#include "widgets/GraspSetPanel.h"
 #include "widgets/ObjectUnitsDialog.h"
 #include "widgets/PathPlayer.h"
 #include "widgets/PickInfo.h"
@@ -91,6 +92,15 @@ MainWindow::MainWindow(QWidget* parent)
   tabifyDockWidget(plannerDock, pathDock);
   plannerDock->raise();
   connect(path_, &PathPlayer::failed, this, &MainWindow::showError);
+
+  graspSet_ = new GraspSetPanel(doc_, view_, this);
+  graspSetDock_ = new QDockWidget("Grasp set", this);
+  graspSetDock_->setObjectName("graspSetDock");
+  graspSetDock_->setWidget(graspSet_);
+  addDockWidget(Qt::LeftDockWidgetArea, graspSetDock_);
+  tabifyDockWidget(pathDock, graspSetDock_);
+  plannerDock->raise();
+  connect(graspSet_, &GraspSetPanel::failed, this, &MainWindow::showError);
   connect(posture_, &PosturePanel::palmTargetToggled, view_, &SceneView::setPalmTargetEnabled);
 
   auto* info = new QLabel("Click a link, the object, an OCP or a GRC in the view.", this);
@@ -215,6 +225,15 @@ void MainWindow::buildMenus()
         "Objects (*.object.yaml *.stl *.obj *.ply *.off *.dae *.gltf *.glb *.urdf);;All files (*)");
       if (!f.isEmpty())
         openObject(f);
+    });
+  file->addAction("Open &Grasps...", this,
+    [this]
+    {
+      const QString f = QFileDialog::getOpenFileName(this, "Open grasps",
+        QSettings().value("lastFolder").toString(),
+        "Grasp sets (*.json *.jsonl);;All files (*)");
+      if (!f.isEmpty())
+        openGrasps(f);
     });
   file->addSeparator();
   QAction* save = file->addAction("&Save Hand File", this, [this] { saveHand(); });
@@ -617,12 +636,34 @@ bool MainWindow::openFile(const QString& file)
         showError("Cannot open hand file", e.what());
         return false;
       }
+    case FileKind::GraspSet:
+      return openGrasps(file);
     case FileKind::Unknown:
       break;
   }
   showError("Cannot open file",
-    QString("%1: not a scene, robot (URDF), hand file or object Graspbox opens").arg(file));
+    QString("%1: not a scene, robot (URDF), hand file, object or grasp set Graspbox opens")
+      .arg(file));
   return false;
+}
+
+bool MainWindow::openGrasps(const QString& file)
+{
+  try
+  {
+    graspSet_->open(file);
+  }
+  catch (const std::exception& e)
+  {
+    showError("Cannot open grasps", e.what());
+    return false;
+  }
+  rememberFile(file);
+  graspSetDock_->show();
+  graspSetDock_->raise();
+  appendLog(static_cast<int>(log::Level::Info),
+    QString("opened %1 grasp-set rows from %2").arg(graspSet_->rows().size()).arg(file));
+  return true;
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event)

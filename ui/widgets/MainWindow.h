@@ -28,6 +28,7 @@ namespace graspbox::ui
 
 class Document;
 class GraspScene;
+class GraspSetPanel;
 class PathPlayer;
 class PlannerPanel;
 class PosturePanel;
@@ -65,14 +66,21 @@ public:
   {
     return path_;
   }
+  GraspSetPanel* graspSetPanel() const
+  {
+    return graspSet_;
+  }
+  /// Opens a plan JSON or batch JSON-lines file in the grasp-set panel (File > Open Grasps) and
+  /// shows the panel; shows a dialog and keeps the current set on failure.
+  bool openGrasps(const QString& file);
   /// Loads the built-in default scene, or a scene file; shows a dialog on failure.
   bool openScene(const QString& file = {});
   bool openRobot(const QString& urdf, const QString& handFile = {});
   /// Opens an object file; for a plain mesh without a sidecar it first asks for the mass and the
   /// unit (ObjectUnitsDialog), and Cancel keeps the current object (returns false).
   bool openObject(const QString& file);
-  /// Opens a file by its kind (fileKind): scene, robot URDF, hand file (with the robot it names)
-  /// or object. Shows a dialog and returns false for a file Graspbox does not open.
+  /// Opens a file by its kind (fileKind): scene, robot URDF, hand file (with the robot it names),
+  /// object or grasp set. Shows a dialog and returns false for a file Graspbox does not open.
   bool openFile(const QString& file);
   /// The files watched for changes on disk (robot, hand, object, scene).
   QStringList watchedFiles() const;
@@ -121,6 +129,8 @@ private:
   PosturePanel* posture_ = nullptr;
   PlannerPanel* planner_ = nullptr;
   PathPlayer* path_ = nullptr;
+  GraspSetPanel* graspSet_ = nullptr;
+  QDockWidget* graspSetDock_ = nullptr;
   StylePanel* styles_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QMenu* recentMenu_ = nullptr;

@@ -28,17 +28,6 @@
 namespace graspbox::ui
 {
 
-namespace
-{
-std::vector<SceneContact> sceneContacts(const std::vector<Contact>& cs)
-{
-  std::vector<SceneContact> out;
-  for (const Contact& c : cs)
-    out.push_back({ c.position, c.normal });
-  return out;
-}
-} // namespace
-
 PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   : QWidget(parent)
   , doc_(doc)
