@@ -66,3 +66,43 @@ def test_bad_input_gives_clear_messages(tmp_path):
     assert run.returncode == 1
     assert "cannot reach the Dask scheduler at tcp://127.0.0.1:9" in run.stderr
     assert (tmp_path / "y.jsonl").read_text() == ""
+
+
+def test_a_killed_worker_loses_no_line(tmp_path, cli_lines):
+    """A worker killed in the middle of the batch: Dask runs its task again on another worker
+    (the nanny restarts the dead one); the file is still the whole batch, line for line."""
+    import signal
+    import threading
+    import time
+
+    import distributed
+
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                       dashboard_address=None)
+    client = distributed.Client(cluster)
+    try:
+        pids = list(client.run(os.getpid).values())
+        out = tmp_path / "killed.jsonl"
+        done = {}
+
+        def run():
+            done["summary"] = batch.run(OBJECTS + ["/no/such.stl"], SEEDS, out, search=SEARCH,
+                                        scheduler=cluster.scheduler_address)
+
+        t = threading.Thread(target=run)
+        t.start()
+        # Kill a worker while the first object's task runs (its line is not written yet).
+        deadline = time.monotonic() + 60
+        while not client.processing() or not any(client.processing().values()):
+            assert time.monotonic() < deadline, "no task started"
+            time.sleep(0.01)
+        busy = [w for w, tasks in client.processing().items() if tasks]
+        pid = client.run(os.getpid, workers=busy[:1])[busy[0]]
+        os.kill(pid, signal.SIGKILL)
+        t.join(timeout=300)
+        assert not t.is_alive()
+        assert pid in pids
+        assert out.read_text() == cli_lines
+    finally:
+        client.close()
+        cluster.close()
