@@ -64,6 +64,23 @@ endif()
 install(FILES ${_pkg}/completion/graspbox-cli.bash RENAME graspbox-cli
   DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions COMPONENT doc)
 
+# --- development files (component dev): the public headers, the static library, the CMake package
+install(TARGETS graspbox_core EXPORT GraspboxTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY ${CMAKE_BINARY_DIR}/include/graspbox DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  COMPONENT dev)
+set(GRASPBOX_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Graspbox)
+install(EXPORT GraspboxTargets NAMESPACE graspbox:: DESTINATION ${GRASPBOX_CMAKE_DIR}
+  COMPONENT dev)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/GraspboxConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/GraspboxConfig.cmake INSTALL_DESTINATION ${GRASPBOX_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/GraspboxConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/GraspboxConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/GraspboxConfigVersion.cmake
+  DESTINATION ${GRASPBOX_CMAKE_DIR} COMPONENT dev)
+
 # --- CPack: one Debian package "graspbox" (and a .tar.gz of the same tree) --------------------
 set(CPACK_GENERATOR "DEB;TGZ")
 set(CPACK_PACKAGE_NAME graspbox)

@@ -16,6 +16,10 @@ add_test(NAME install_files COMMAND bash ${_here}/check_files.sh ${_prefix} ${PR
 set_tests_properties(install_cli install_files PROPERTIES LABELS install
   FIXTURES_REQUIRED graspbox_installed)
 set_tests_properties(install_files PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME install_consumer COMMAND bash ${_here}/check_consumer.sh ${_prefix} ${CMAKE_SOURCE_DIR}
+  ${PROJECT_VERSION})
+set_tests_properties(install_consumer PROPERTIES LABELS install FIXTURES_REQUIRED graspbox_installed
+  TIMEOUT 600 ENVIRONMENT CMAKE=${CMAKE_COMMAND})
 if(TARGET graspbox_python)
   add_test(NAME install_python COMMAND bash ${_here}/check_python.sh ${_prefix} ${GRASPBOX_PYTHON_EXECUTABLE})
   set_tests_properties(install_python PROPERTIES LABELS install FIXTURES_REQUIRED graspbox_installed)

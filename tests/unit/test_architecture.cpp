@@ -125,3 +125,24 @@ TEST(Architecture, DetectsAnUpwardInclude)
   EXPECT_TRUE(std::regex_match(std::string("vtkActor.h"), forbidden));
   EXPECT_FALSE(std::regex_match(std::string("geometry/Mesh.h"), forbidden));
 }
+
+TEST(Architecture, PublicHeadersIncludeOnlyPublicHeaders)
+{
+  // core/public-headers.txt is what `cmake --install` puts under include/graspbox/: a public
+  // header that includes an unlisted one would not compile for an outside project.
+  std::ifstream in(fs::path(graspbox::test::sourceDir()) / "core" / "public-headers.txt");
+  ASSERT_TRUE(in);
+  std::set<std::string> listed;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#')
+      listed.insert(line);
+  EXPECT_GT(listed.size(), 30u);
+  EXPECT_TRUE(listed.count("planner/GraspPlanner.h"));
+  for (const std::string& h : listed)
+    if (h != "util/Version.h") // generated into the build tree
+      EXPECT_TRUE(fs::exists(fs::path(graspbox::test::sourceDir()) / "core" / h)) << h;
+  for (const auto& inc : coreIncludes())
+    if (inc.quoted && listed.count(inc.file))
+      EXPECT_TRUE(listed.count(inc.target))
+        << "public header " << inc.file << " includes " << inc.target << ", which is not public";
+}
