@@ -590,9 +590,534 @@ std::vector<Eigen::VectorXd> interpolateJoints(
   return out;
 }
 
-PathResult planApproach(const PathProblem& problem, const PathRequest& request)
+namespace
 {
-  const auto t0 = Clock::now();
+
+// One run of planApproach: the problem and request, the planning context and the result, and the
+// stages in the order they run (segment 2 first: it yields the intermediate goal). Each stage
+// returns nothing when it succeeded, else the status and reason the path ends with.
+class ApproachRun
+{
+public:
+  struct Failure
+  {
+    PathStatus status;
+    std::string reason;
+  };
+  using Outcome = std::optional<Failure>;
+
+  ApproachRun(const PathProblem& problem, const PathRequest& request, Clock::time_point t0)
+    : problem_(problem)
+    , request_(request)
+    , robot_(*problem.robot)
+    , hand_(*problem.hand)
+    , t0_(t0)
+    , rng_(request.seed)
+    , ctx_(robot_, *problem.world, problem.start, problem.object)
+  {
+  }
+
+  /// Which variables are planned, the contact links; throws InvalidArgument like planApproach.
+  void prepare();
+
+  PathResult operator()()
+  {
+    restore_ = problem_.world->linkPoses();
+    struct RestoreGuard
+    {
+      CollisionWorld& world;
+      const std::vector<Eigen::Isometry3d>& poses;
+      ~RestoreGuard()
+      {
+        try
+        {
+          world.setRobotState(poses);
+        }
+        catch (...)
+        {
+        }
+      }
+    } restore{ *problem_.world, restore_ };
+    if (Outcome f = checkStart())
+      return finish(*f);
+    const auto tGoal = Clock::now();
+    if (Outcome f = translateSegment())
+      return finish(*f);
+    result_.stats.goalMs = msSince(tGoal);
+    if (Outcome f = closeSegment())
+      return finish(*f);
+    if (Outcome f = approachSegment())
+      return finish(*f);
+    timeTrajectory();
+    return finish({ PathStatus::Found, "" });
+  }
+
+  PathResult& result()
+  {
+    return result_;
+  }
+
+private:
+  void event(const std::string& segment, const std::string& kind, const std::string& msg)
+  {
+    result_.trace.push_back({ msSince(t0_), segment, kind, msg });
+    log::debug("path: [" + segment + "] " + kind + ": " + msg);
+  }
+  PathResult finish(const Failure& f)
+  {
+    result_.status = f.status;
+    result_.reason = f.reason;
+    result_.stats.collisionChecks = ctx_.checks;
+    result_.stats.totalMs = msSince(t0_);
+    event("", f.status == PathStatus::Found ? "done" : "failed",
+      std::string(pathStatusName(f.status)) + (f.reason.empty() ? "" : ": " + f.reason));
+    return result_;
+  }
+
+  Outcome checkStart();
+  Outcome translateSegment();
+  /// One hand pre-shape of the translation: the sweep from the touch pose to the final palm pose
+  /// by arm IK, or why it is blocked (`blocked`); a hard failure (no IK, a jump) as the Outcome.
+  Outcome sweepWithPreshape(double lambda, bool& done, std::string& blocked);
+  Outcome closeSegment();
+  Outcome approachSegment();
+  Outcome planWithOmpl(
+    const Eigen::VectorXd& qGoal, Clock::time_point tPlan, std::vector<Eigen::VectorXd>& approach);
+  ob::SpaceInformationPtr makeSpaceInformation();
+  ob::PlannerPtr makePlanner(const ob::SpaceInformationPtr& si, CountedPrm*& counted,
+    og::LazyPRM*& lazy) const;
+  Failure plannerFailure(const ob::PlannerStatus& status, bool cancelled, bool reachedBound) const;
+  void readRoadmap(const ob::SpaceInformationPtr& si, const ob::Planner& planner);
+  void timeTrajectory();
+
+  const PathProblem& problem_;
+  const PathRequest& request_;
+  const RobotModel& robot_;
+  const HandDescription& hand_;
+  Clock::time_point t0_;
+  Random rng_;
+  Context ctx_;
+  PathResult result_;
+  std::vector<Eigen::Isometry3d> restore_;
+  std::vector<int> contactLinks_;
+  Eigen::VectorXd qStart_, qFinal_, qFinalOpen_, qPreshape_;
+};
+
+void ApproachRun::prepare()
+{
+  const int dof = robot_.dof();
+  // Which variables are planned: the independent arm and hand variables.
+  std::set<int> moving(hand_.arm.variables.begin(), hand_.arm.variables.end());
+  for (int v : hand_.handVariables())
+    moving.insert(v);
+  for (int v : robot_.independentVariables())
+    if (moving.count(v))
+      ctx_.planned.push_back(v);
+  robot_.applyMimic(ctx_.base);
+  for (int v = 0; v < dof; ++v)
+    if (!moving.count(v) && std::abs(problem_.finalPosture[v] - problem_.start[v]) > 1e-9)
+      throw InvalidArgument("path: joint '" + robot_.joint(robot_.variableJoint(v)).name +
+        "' is neither an arm nor a hand joint and differs between start and final posture");
+  contactLinks_ = problem_.contactLinks;
+  if (contactLinks_.empty())
+    for (const auto& f : hand_.fingers)
+      contactLinks_.insert(
+        contactLinks_.end(), f.contactLinkIndices.begin(), f.contactLinkIndices.end());
+  for (int l : contactLinks_)
+    if (l < 0 || l >= static_cast<int>(robot_.links().size()))
+      throw InvalidArgument("path: contact link index " + std::to_string(l) + " out of range");
+}
+
+ApproachRun::Outcome ApproachRun::checkStart()
+{
+  qStart_ = ctx_.base;
+  qFinal_ = problem_.finalPosture;
+  robot_.applyMimic(qFinal_);
+  event("", "start",
+    std::string("planner ") + plannerName(request_.planner) + ", seed " +
+      std::to_string(request_.seed) + ", resolution " + fmt(request_.resolution, 4) + " rad, " +
+      std::to_string(ctx_.planned.size()) + " planned joints");
+  for (int v = 0; v < robot_.dof(); ++v)
+  {
+    const Joint& j = robot_.joint(robot_.variableJoint(v));
+    if (j.type != JointType::Continuous &&
+      (qStart_[v] < j.lower - 1e-9 || qStart_[v] > j.upper + 1e-9))
+      return Failure{ PathStatus::InvalidStart,
+        "start: joint '" + j.name + "' = " + fmt(qStart_[v], 4) + " outside [" + fmt(j.lower, 4) +
+          ", " + fmt(j.upper, 4) + "]" };
+  }
+  if (ctx_.collides(qStart_))
+    return Failure{ PathStatus::InvalidStart,
+      "start posture in collision: " + pairsText(ctx_.report(qStart_)) };
+  return std::nullopt;
+}
+
+// Segment 2: the palm from the touch pose (the intermediate goal) to the final palm pose along
+// the approach, the hand open (or, with preshapeFallback, pre-shaped towards the final posture).
+ApproachRun::Outcome ApproachRun::translateSegment()
+{
+  qFinalOpen_ = applyPosture(
+    robot_, qFinal_, problem_.openPosture.empty() ? hand_.openPosture : problem_.openPosture);
+  const Eigen::Isometry3d finalPalm = linkPose(robot_, qFinalOpen_, hand_.palmLinkIndex);
+  if (problem_.finalPalmPose)
+  {
+    const double dp = (problem_.finalPalmPose->translation() - finalPalm.translation()).norm();
+    const double dr =
+      Eigen::AngleAxisd(problem_.finalPalmPose->linear().transpose() * finalPalm.linear()).angle();
+    if (dp > 1e-3 || dr > 1e-2)
+      throw InvalidArgument("path: finalPalmPose is " + fmt(dp * 1e3, 2) + " mm / " + fmt(dr, 4) +
+        " rad from the palm pose of the final posture");
+  }
+  qPreshape_ = qFinalOpen_; // the hand during the translation
+  const int preshapes = request_.preshapeFallback ? 10 : 1;
+  std::string blocked;
+  bool done = false;
+  for (int step = 0; step < preshapes && !done; ++step)
+    if (Outcome f = sweepWithPreshape(step / 10.0, done, blocked))
+      return f;
+  if (!done)
+    return Failure{ PathStatus::InvalidGoal, blocked };
+  return std::nullopt;
+}
+
+ApproachRun::Outcome ApproachRun::sweepWithPreshape(double lambda, bool& done, std::string& blocked)
+{
+  const std::string seg = "translate";
+  const Eigen::Isometry3d finalPalm = linkPose(robot_, qFinalOpen_, hand_.palmLinkIndex);
+  const Eigen::Vector3d p0 = problem_.touchPalmPose.translation(), p1 = finalPalm.translation();
+  const Eigen::Quaterniond r0(problem_.touchPalmPose.linear()), r1(finalPalm.linear());
+  const double length = (p1 - p0).norm();
+  const double angle = r0.angularDistance(r1);
+  const int n = std::max(static_cast<int>(std::ceil(length / request_.translationStep - 1e-12)),
+    static_cast<int>(std::ceil(angle / request_.resolution - 1e-12)));
+  if (lambda == 0.0)
+    event(seg, "segment",
+      "palm " + fmt(length * 1e3, 1) + " mm along the approach" +
+        (angle > 1e-9 ? ", turning " + fmt(angle, 4) + " rad" : "") + ", " +
+        std::to_string(n + 1) + " waypoints");
+  // Hand posture open + λ (final - open).
+  Eigen::VectorXd qEnd = qFinalOpen_;
+  for (int v : hand_.handVariables())
+    qEnd[v] = qFinalOpen_[v] + lambda * (qFinal_[v] - qFinalOpen_[v]);
+  robot_.applyMimic(qEnd);
+  const std::string handText =
+    lambda == 0.0 ? "fingers open" : "hand pre-shaped at " + fmt(lambda, 1);
+  if (ctx_.collides(qEnd))
+  {
+    blocked =
+      "final palm pose with the " + handText + " in collision: " + pairsText(ctx_.report(qEnd));
+    event(seg, "blocked", blocked);
+    return std::nullopt;
+  }
+  std::vector<Eigen::VectorXd> sweep(n + 1);
+  sweep[n] = qEnd;
+  IkRequest ik;
+  ik.tipLink = hand_.palmLinkIndex;
+  ik.variables = hand_.arm.variables;
+  ik.restarts = 0;
+  const double maxJump = std::max(0.25, 10.0 * request_.resolution);
+  for (int k = n - 1; k >= 0; --k)
+  {
+    const double s = static_cast<double>(k) / n;
+    ik.target = Eigen::Isometry3d::Identity();
+    ik.target.translation() = p0 + s * (p1 - p0);
+    ik.target.linear() = r0.slerp(s, r1).toRotationMatrix();
+    IkResult sol = solveIk(robot_, sweep[k + 1], ik, rng_);
+    const std::string where = fmt(s * length * 1e3, 1) + " mm from the touch pose";
+    if (!sol.success)
+      return Failure{ PathStatus::InvalidGoal,
+        (k == 0 ? "intermediate goal" : "translate") + std::string(": arm IK fails ") + where +
+          " (error " + fmt(sol.positionError * 1e3, 2) + " mm, " + fmt(sol.orientationError, 4) +
+          " rad)" };
+    const double jump = (sol.q - sweep[k + 1]).cwiseAbs().maxCoeff();
+    if (jump > maxJump)
+      return Failure{ PathStatus::InvalidGoal,
+        "translate: arm IK jumps by " + fmt(jump, 3) + " rad " + where };
+    sweep[k] = sol.q;
+    if (ctx_.collides(sweep[k]))
+      blocked = (k == 0 ? "intermediate goal" : "translate") + std::string(" with the ") +
+        handText + " in collision " + where + ": " + pairsText(ctx_.report(sweep[k]));
+    else if (auto hit = firstCollision(ctx_, sweep[k], sweep[k + 1], request_.resolution))
+      blocked =
+        "translate with the " + handText + " blocked " + where + ": " + pairsText(hit->second);
+    else
+      continue;
+    event(seg, "blocked", blocked);
+    return std::nullopt;
+  }
+  done = true;
+  qPreshape_ = qEnd;
+  result_.intermediateGoal = sweep[0];
+  event(seg, "goal",
+    "intermediate goal reached by arm IK with the " + handText + ", palm " +
+      fmt(length * 1e3, 1) + " mm before the final palm pose");
+  result_.segments.push_back({ seg, sweep });
+  return std::nullopt;
+}
+
+// Segment 3: the fingers close, the arm fixed; the contact links may touch the object.
+ApproachRun::Outcome ApproachRun::closeSegment()
+{
+  const std::string seg = "close";
+  const auto tClose = Clock::now();
+  event(seg, "segment",
+    "hand joints to the final posture, " + std::to_string(contactLinks_.size()) +
+      " contact links may touch the object");
+  const auto states = interpolateJoints(qPreshape_, qFinal_, request_.resolution);
+  bool reported = false;
+  for (std::size_t k = 1; k < states.size(); ++k)
+  {
+    const double s = static_cast<double>(k) / (states.size() - 1);
+    if (ctx_.collides(states[k], contactLinks_))
+      return Failure{ PathStatus::InvalidGoal,
+        "close: blocked at s = " + fmt(s, 3) + ": " +
+          pairsText(ctx_.report(states[k], contactLinks_)) };
+    if (!reported && k + 1 < states.size())
+      for (int l : contactLinks_)
+        if (problem_.world->linkCollidesObject(l))
+        {
+          event(seg, "contact",
+            "contact link '" + robot_.link(l).name +
+              "' touches the object before the final posture, at s = " + fmt(s, 3));
+          reported = true;
+          break;
+        }
+  }
+  result_.segments.push_back({ seg, { qPreshape_, qFinal_ } });
+  result_.stats.closeMs = msSince(tClose);
+  return std::nullopt;
+}
+
+ob::PlannerPtr ApproachRun::makePlanner(
+  const ob::SpaceInformationPtr& si, CountedPrm*& counted, og::LazyPRM*& lazy) const
+{
+  switch (request_.planner)
+  {
+    case PathRequest::Planner::PRM:
+      if (request_.deterministic)
+      {
+        auto p = std::make_shared<CountedPrm>(si, request_.maxRoadmapVertices);
+        counted = p.get();
+        p->setMaxNearestNeighbors(request_.prmNeighbours);
+        return p;
+      }
+      else
+      {
+        auto p = std::make_shared<og::PRM>(si);
+        p->setMaxNearestNeighbors(request_.prmNeighbours);
+        return p;
+      }
+    case PathRequest::Planner::LazyPRM:
+    {
+      auto p = std::make_shared<og::LazyPRM>(si);
+      // OMPL's default connection radius (0.2 x the space's extent) leaves a 20-joint roadmap
+      // nearly unconnected; the k nearest neighbours within the whole extent are tried instead.
+      p->setRange(si->getStateSpace()->getMaximumExtent());
+      lazy = p.get();
+      return p;
+    }
+    case PathRequest::Planner::RRTConnect:
+      break;
+  }
+  auto p = std::make_shared<og::RRTConnect>(si);
+  if (request_.rrtRange > 0.0)
+    p->setRange(request_.rrtRange);
+  return p;
+}
+
+// The roadmap (or tree) the planner built, as full joint vectors and palm positions.
+void ApproachRun::readRoadmap(const ob::SpaceInformationPtr& si, const ob::Planner& planner)
+{
+  ob::PlannerData data(si);
+  planner.getPlannerData(data);
+  std::set<std::pair<int, int>> edges;
+  std::vector<unsigned int> out;
+  for (unsigned int i = 0; i < data.numVertices(); ++i)
+  {
+    const Eigen::VectorXd q = ctx_.toFull(
+      data.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>()->values);
+    result_.roadmap.vertices.push_back(q);
+    result_.roadmap.palmPositions.push_back(
+      linkPose(robot_, q, hand_.palmLinkIndex).translation());
+    out.clear();
+    data.getEdges(i, out);
+    for (unsigned int j : out)
+      if (j != i)
+        edges.insert({ std::min<int>(i, j), std::max<int>(i, j) });
+  }
+  result_.roadmap.edges.assign(edges.begin(), edges.end());
+  result_.stats.roadmapVertices = static_cast<int>(result_.roadmap.vertices.size());
+  result_.stats.roadmapEdges = static_cast<int>(result_.roadmap.edges.size());
+}
+
+// Segment 1: start to the intermediate goal, the straight line when free, else OMPL's planner in
+// the space of the planned joints, then simplified.
+ApproachRun::Outcome ApproachRun::approachSegment()
+{
+  const Eigen::VectorXd qGoal = result_.intermediateGoal;
+  const auto tPlan = Clock::now();
+  const std::string seg = "approach";
+  std::vector<Eigen::VectorXd> approach;
+  if (request_.straightLineFirst)
+  {
+    if (auto hit = firstCollision(ctx_, qStart_, qGoal, request_.resolution))
+      event(seg, "blocked",
+        "straight joint-space line blocked at s = " + fmt(hit->first, 3) + " by " +
+          pairsText(hit->second));
+    else
+    {
+      approach = { qStart_, qGoal };
+      result_.planner = "straight";
+      result_.stats.straightLine = true;
+      event(seg, "straight_line", "straight joint-space line is collision free");
+    }
+  }
+  if (approach.empty())
+  {
+    if (Outcome f = planWithOmpl(qGoal, tPlan, approach))
+      return f;
+  }
+  else
+    result_.stats.planningMs = msSince(tPlan);
+  result_.segments.insert(result_.segments.begin(), PathSegment{ seg, approach });
+  return std::nullopt;
+}
+
+ob::SpaceInformationPtr ApproachRun::makeSpaceInformation()
+{
+  const std::size_t dim = ctx_.planned.size();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(dim));
+  ob::RealVectorBounds bounds(static_cast<unsigned int>(dim));
+  for (std::size_t i = 0; i < dim; ++i)
+  {
+    const Joint& j = robot_.joint(robot_.variableJoint(ctx_.planned[i]));
+    const bool continuous = j.type == JointType::Continuous;
+    bounds.setLow(i, continuous ? -M_PI : j.lower);
+    bounds.setHigh(i, continuous ? M_PI : j.upper);
+  }
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<RobotValidityChecker>(si, &ctx_));
+  si->setMotionValidator(std::make_shared<JointStepMotionValidator>(si, request_.resolution, dim));
+  // The fraction OMPL uses where it needs a segment length itself (e.g.
+  // PathGeometric::interpolate).
+  si->setStateValidityCheckingResolution(
+    std::min(1.0, request_.resolution / std::max(1e-12, space->getMaximumExtent())));
+  si->setup();
+  return si;
+}
+
+// Why the planner ended without an exact solution.
+ApproachRun::Failure ApproachRun::plannerFailure(
+  const ob::PlannerStatus& status, bool cancelled, bool reachedBound) const
+{
+  if (cancelled)
+    return { PathStatus::Timeout, "cancelled" };
+  if (reachedBound)
+    return { PathStatus::Failed,
+      "no path: the roadmap reached its bound of " + std::to_string(request_.maxRoadmapVertices) +
+        " vertices" };
+  if (status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
+    return { PathStatus::Timeout,
+      std::string("no path within ") + fmt(request_.timeLimit, 2) + " s (" + result_.planner +
+        ", " + std::to_string(result_.stats.roadmapVertices) + " vertices)" };
+  return { PathStatus::Failed, std::string(result_.planner) + ": " + status.asString() };
+}
+
+ApproachRun::Outcome ApproachRun::planWithOmpl(
+  const Eigen::VectorXd& qGoal, Clock::time_point tPlan, std::vector<Eigen::VectorXd>& approach)
+{
+  const std::string seg = "approach";
+  const ob::SpaceInformationPtr si = makeSpaceInformation();
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<ob::RealVectorStateSpace> sStart(si->getStateSpace()), sGoal(si->getStateSpace());
+  ctx_.toState(qStart_, sStart.get());
+  ctx_.toState(qGoal, sGoal.get());
+  pdef->setStartAndGoalStates(sStart, sGoal, 1e-9);
+  CountedPrm* counted = nullptr;
+  og::LazyPRM* lazy = nullptr;
+  const ob::PlannerPtr planner = makePlanner(si, counted, lazy);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  result_.planner = plannerName(request_.planner);
+  event(seg, "planner",
+    result_.planner + " in " + std::to_string(ctx_.planned.size()) + " dimensions, time limit " +
+      fmt(request_.timeLimit, 2) + " s" + (counted ? ", deterministic roadmap growth" : ""));
+  const auto deadline = ob::timedPlannerTerminationCondition(request_.timeLimit);
+  bool lazyFull = false;
+  bool cancelled = false;
+  const unsigned long maxVertices = static_cast<unsigned long>(request_.maxRoadmapVertices);
+  const ob::PlannerTerminationCondition ptc(
+    [&]
+    {
+      if (lazy && lazy->milestoneCount() >= maxVertices)
+        lazyFull = true;
+      if (request_.cancelled && request_.cancelled())
+        cancelled = true;
+      return lazyFull || cancelled || deadline();
+    });
+  const ob::PlannerStatus status = planner->solve(ptc);
+  result_.stats.planningMs = msSince(tPlan);
+  readRoadmap(si, *planner);
+  event(seg, "status",
+    std::string("OMPL status: ") + status.asString() + ", roadmap " +
+      std::to_string(result_.stats.roadmapVertices) + " vertices, " +
+      std::to_string(result_.stats.roadmapEdges) + " edges");
+  if (status != ob::PlannerStatus::EXACT_SOLUTION)
+    return plannerFailure(status, cancelled, (counted && counted->reachedBound()) || lazyFull);
+  auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  event(seg, "path",
+    std::to_string(path->getStateCount()) + " states, length " + fmt(path->length(), 3) + " rad");
+  if (request_.simplify)
+  {
+    const auto tSimplify = Clock::now();
+    og::PathSimplifier simplifier(si);
+    simplifier.simplify(*path, ob::timedPlannerTerminationCondition(request_.simplifyTimeLimit));
+    result_.stats.simplifyMs = msSince(tSimplify);
+    event(seg, "simplify",
+      std::to_string(path->getStateCount()) + " states, length " + fmt(path->length(), 3) +
+        " rad");
+  }
+  for (std::size_t i = 0; i < path->getStateCount(); ++i)
+    approach.push_back(
+      ctx_.toFull(path->getState(i)->as<ob::RealVectorStateSpace::StateType>()->values));
+  // The planner's ends are the exact start and goal (up to the state copy).
+  approach.front() = qStart_;
+  approach.back() = qGoal;
+  return std::nullopt;
+}
+
+// The segments densified at the resolution and time-parameterised (path/TimeParameterization).
+void ApproachRun::timeTrajectory()
+{
+  const auto tTiming = Clock::now();
+  std::vector<std::vector<Eigen::VectorXd>> dense;
+  for (const auto& segment : result_.segments)
+  {
+    std::vector<Eigen::VectorXd> pts;
+    for (std::size_t k = 0; k < segment.waypoints.size(); ++k)
+    {
+      if (k == 0 || !request_.interpolate)
+      {
+        pts.push_back(segment.waypoints[k]);
+        continue;
+      }
+      auto piece =
+        interpolateJoints(segment.waypoints[k - 1], segment.waypoints[k], request_.resolution);
+      pts.insert(pts.end(), piece.begin() + 1, piece.end());
+    }
+    dense.push_back(std::move(pts));
+  }
+  result_.trajectory = timeParameterize(robot_, dense, request_.timing);
+  result_.stats.timingMs = msSince(tTiming);
+  event("", "timing",
+    std::to_string(result_.trajectory.size()) + " trajectory points, " +
+      fmt(result_.trajectory.empty() ? 0.0 : result_.trajectory.back().t, 3) + " s");
+}
+
+// Throws InvalidArgument for a problem or request planApproach cannot start from.
+void validateProblem(const PathProblem& problem, const PathRequest& request)
+{
   if (!problem.robot || !problem.hand || !problem.world)
     throw InvalidArgument("path: the problem needs a robot, a hand and a collision world");
   checkRequest(request);
@@ -609,14 +1134,25 @@ PathResult planApproach(const PathProblem& problem, const PathRequest& request)
     throw InvalidArgument("path: the hand description is not resolved against the robot");
   if (&problem.world->model() != &robot)
     log::debug("path: the collision world's model is another RobotModel object");
+}
 
+} // namespace
+
+PathResult planApproach(const PathProblem& problem, const PathRequest& request)
+{
+  const auto t0 = Clock::now();
+  validateProblem(problem, request);
   // OMPL's RNG instances draw their seeds from one global generator, and its log handler is
   // process-wide: one path is planned at a time, so that concurrent calls stay each their seed's.
   static std::mutex omplMutex;
   const std::lock_guard<std::mutex> omplLock(omplMutex);
   installOmplLog();
-  PathResult result;
-  tlTrace = &result.trace;
+  // Reseed OMPL's generator before any OMPL object that samples exists, so that this plan's
+  // samples depend on the seed alone.
+  std::uint32_t seed32 = static_cast<std::uint32_t>(request.seed ^ (request.seed >> 32));
+  ompl::RNG::setSeed(seed32 == 0 ? 1u : seed32);
+  ApproachRun run(problem, request, t0);
+  tlTrace = &run.result().trace; // OMPL's messages join this run's trace
   tlStart = t0;
   struct TraceGuard
   {
@@ -625,421 +1161,8 @@ PathResult planApproach(const PathProblem& problem, const PathRequest& request)
       tlTrace = nullptr;
     }
   } traceGuard;
-  auto event = [&](const std::string& segment, const std::string& kind, const std::string& msg)
-  {
-    result.trace.push_back({ msSince(t0), segment, kind, msg });
-    log::debug("path: [" + segment + "] " + kind + ": " + msg);
-  };
-  // OMPL's RNG instances draw their seeds from one global generator: reseed it before any OMPL
-  // object that samples exists, so that this plan's samples depend on the seed alone.
-  std::uint32_t seed32 = static_cast<std::uint32_t>(request.seed ^ (request.seed >> 32));
-  ompl::RNG::setSeed(seed32 == 0 ? 1u : seed32);
-  Random rng(request.seed);
-
-  // Which variables are planned: the independent arm and hand variables.
-  std::set<int> moving(hand.arm.variables.begin(), hand.arm.variables.end());
-  for (int v : hand.handVariables())
-    moving.insert(v);
-  Context ctx(robot, *problem.world, problem.start, problem.object);
-  for (int v : robot.independentVariables())
-    if (moving.count(v))
-      ctx.planned.push_back(v);
-  robot.applyMimic(ctx.base);
-  for (int v = 0; v < dof; ++v)
-    if (!moving.count(v) && std::abs(problem.finalPosture[v] - problem.start[v]) > 1e-9)
-      throw InvalidArgument("path: joint '" + robot.joint(robot.variableJoint(v)).name +
-        "' is neither an arm nor a hand joint and differs between start and final posture");
-
-  std::vector<int> contactLinks = problem.contactLinks;
-  if (contactLinks.empty())
-    for (const auto& f : hand.fingers)
-      contactLinks.insert(
-        contactLinks.end(), f.contactLinkIndices.begin(), f.contactLinkIndices.end());
-  for (int l : contactLinks)
-    if (l < 0 || l >= static_cast<int>(robot.links().size()))
-      throw InvalidArgument("path: contact link index " + std::to_string(l) + " out of range");
-
-  const std::vector<Eigen::Isometry3d> savedPoses = problem.world->linkPoses();
-  struct RestoreGuard
-  {
-    CollisionWorld& world;
-    const std::vector<Eigen::Isometry3d>& poses;
-    ~RestoreGuard()
-    {
-      try
-      {
-        world.setRobotState(poses);
-      }
-      catch (...)
-      {
-      }
-    }
-  } restore{ *problem.world, savedPoses };
-
-  auto finish = [&](PathStatus status, const std::string& reason)
-  {
-    result.status = status;
-    result.reason = reason;
-    result.stats.collisionChecks = ctx.checks;
-    result.stats.totalMs = msSince(t0);
-    event("", status == PathStatus::Found ? "done" : "failed",
-      std::string(pathStatusName(status)) + (reason.empty() ? "" : ": " + reason));
-    return result;
-  };
-
-  // ---- start ----
-  Eigen::VectorXd qStart = ctx.base;
-  Eigen::VectorXd qFinal = problem.finalPosture;
-  robot.applyMimic(qFinal);
-  event("", "start",
-    std::string("planner ") + plannerName(request.planner) + ", seed " +
-      std::to_string(request.seed) + ", resolution " + fmt(request.resolution, 4) + " rad, " +
-      std::to_string(ctx.planned.size()) + " planned joints");
-  for (int v = 0; v < dof; ++v)
-  {
-    const Joint& j = robot.joint(robot.variableJoint(v));
-    if (j.type != JointType::Continuous &&
-      (qStart[v] < j.lower - 1e-9 || qStart[v] > j.upper + 1e-9))
-      return finish(PathStatus::InvalidStart,
-        "start: joint '" + j.name + "' = " + fmt(qStart[v], 4) + " outside [" + fmt(j.lower, 4) +
-          ", " + fmt(j.upper, 4) + "]");
-  }
-  if (ctx.collides(qStart))
-    return finish(
-      PathStatus::InvalidStart, "start posture in collision: " + pairsText(ctx.report(qStart)));
-
-  // ---- segment 2 (computed first: it yields the intermediate goal) ----
-  const auto tGoal = Clock::now();
-  const Eigen::VectorXd qFinalOpen = applyPosture(
-    robot, qFinal, problem.openPosture.empty() ? hand.openPosture : problem.openPosture);
-  const int palm = hand.palmLinkIndex;
-  const Eigen::Isometry3d finalPalm = linkPose(robot, qFinalOpen, palm);
-  if (problem.finalPalmPose)
-  {
-    const double dp = (problem.finalPalmPose->translation() - finalPalm.translation()).norm();
-    const double dr =
-      Eigen::AngleAxisd(problem.finalPalmPose->linear().transpose() * finalPalm.linear()).angle();
-    if (dp > 1e-3 || dr > 1e-2)
-      throw InvalidArgument("path: finalPalmPose is " + fmt(dp * 1e3, 2) + " mm / " + fmt(dr, 4) +
-        " rad from the palm pose of the final posture");
-  }
-  Eigen::VectorXd qPreshape = qFinalOpen; // the hand during the translation
-  {
-    const std::string seg = "translate";
-    const Eigen::Vector3d p0 = problem.touchPalmPose.translation(), p1 = finalPalm.translation();
-    const Eigen::Quaterniond r0(problem.touchPalmPose.linear()), r1(finalPalm.linear());
-    const double length = (p1 - p0).norm();
-    const double angle = r0.angularDistance(r1);
-    const int n = std::max(static_cast<int>(std::ceil(length / request.translationStep - 1e-12)),
-      static_cast<int>(std::ceil(angle / request.resolution - 1e-12)));
-    event(seg, "segment",
-      "palm " + fmt(length * 1e3, 1) + " mm along the approach" +
-        (angle > 1e-9 ? ", turning " + fmt(angle, 4) + " rad" : "") + ", " + std::to_string(n + 1) +
-        " waypoints");
-    const std::vector<int> handVars = hand.handVariables();
-    const int preshapes = request.preshapeFallback ? 10 : 1;
-    std::string blocked;
-    bool done = false;
-    for (int step = 0; step < preshapes && !done; ++step)
-    {
-      // Hand posture open + λ (final - open), λ = step / 10.
-      const double lambda = step / 10.0;
-      Eigen::VectorXd qEnd = qFinalOpen;
-      for (int v : handVars)
-        qEnd[v] = qFinalOpen[v] + lambda * (qFinal[v] - qFinalOpen[v]);
-      robot.applyMimic(qEnd);
-      const std::string handText =
-        lambda == 0.0 ? "fingers open" : "hand pre-shaped at " + fmt(lambda, 1);
-      if (ctx.collides(qEnd))
-      {
-        blocked =
-          "final palm pose with the " + handText + " in collision: " + pairsText(ctx.report(qEnd));
-        event(seg, "blocked", blocked);
-        continue;
-      }
-      std::vector<Eigen::VectorXd> sweep(n + 1);
-      sweep[n] = qEnd;
-      IkRequest ik;
-      ik.tipLink = palm;
-      ik.variables = hand.arm.variables;
-      ik.restarts = 0;
-      const double maxJump = std::max(0.25, 10.0 * request.resolution);
-      bool ok = true;
-      for (int k = n - 1; k >= 0 && ok; --k)
-      {
-        const double s = static_cast<double>(k) / n;
-        ik.target = Eigen::Isometry3d::Identity();
-        ik.target.translation() = p0 + s * (p1 - p0);
-        ik.target.linear() = r0.slerp(s, r1).toRotationMatrix();
-        IkResult sol = solveIk(robot, sweep[k + 1], ik, rng);
-        const std::string where = fmt(s * length * 1e3, 1) + " mm from the touch pose";
-        if (!sol.success)
-          return finish(PathStatus::InvalidGoal,
-            (k == 0 ? "intermediate goal" : "translate") + std::string(": arm IK fails ") + where +
-              " (error " + fmt(sol.positionError * 1e3, 2) + " mm, " +
-              fmt(sol.orientationError, 4) + " rad)");
-        const double jump = (sol.q - sweep[k + 1]).cwiseAbs().maxCoeff();
-        if (jump > maxJump)
-          return finish(PathStatus::InvalidGoal,
-            "translate: arm IK jumps by " + fmt(jump, 3) + " rad " + where);
-        sweep[k] = sol.q;
-        if (ctx.collides(sweep[k]))
-        {
-          blocked = (k == 0 ? "intermediate goal" : "translate") + std::string(" with the ") +
-            handText + " in collision " + where + ": " + pairsText(ctx.report(sweep[k]));
-          ok = false;
-        }
-        else if (auto hit = firstCollision(ctx, sweep[k], sweep[k + 1], request.resolution))
-        {
-          blocked =
-            "translate with the " + handText + " blocked " + where + ": " + pairsText(hit->second);
-          ok = false;
-        }
-      }
-      if (!ok)
-      {
-        event(seg, "blocked", blocked);
-        continue;
-      }
-      done = true;
-      qPreshape = qEnd;
-      result.intermediateGoal = sweep[0];
-      event(seg, "goal",
-        "intermediate goal reached by arm IK with the " + handText + ", palm " +
-          fmt(length * 1e3, 1) + " mm before the final palm pose");
-      result.segments.push_back({ seg, sweep });
-    }
-    if (!done)
-      return finish(PathStatus::InvalidGoal, blocked);
-  }
-  result.stats.goalMs = msSince(tGoal);
-
-  // ---- segment 3: the fingers close ----
-  {
-    const std::string seg = "close";
-    const auto tClose = Clock::now();
-    event(seg, "segment",
-      "hand joints to the final posture, " + std::to_string(contactLinks.size()) +
-        " contact links may touch the object");
-    const auto states = interpolateJoints(qPreshape, qFinal, request.resolution);
-    bool reported = false;
-    for (std::size_t k = 1; k < states.size(); ++k)
-    {
-      const double s = static_cast<double>(k) / (states.size() - 1);
-      if (ctx.collides(states[k], contactLinks))
-        return finish(PathStatus::InvalidGoal,
-          "close: blocked at s = " + fmt(s, 3) + ": " +
-            pairsText(ctx.report(states[k], contactLinks)));
-      if (!reported && k + 1 < states.size())
-        for (int l : contactLinks)
-          if (problem.world->linkCollidesObject(l))
-          {
-            event(seg, "contact",
-              "contact link '" + robot.link(l).name +
-                "' touches the object before the final posture, at s = " + fmt(s, 3));
-            reported = true;
-            break;
-          }
-    }
-    result.segments.push_back({ seg, { qPreshape, qFinal } });
-    result.stats.closeMs = msSince(tClose);
-  }
-
-  // ---- segment 1: start to the intermediate goal ----
-  const Eigen::VectorXd qGoal = result.intermediateGoal;
-  const auto tPlan = Clock::now();
-  const std::string seg = "approach";
-  std::vector<Eigen::VectorXd> approach;
-  if (request.straightLineFirst)
-  {
-    if (auto hit = firstCollision(ctx, qStart, qGoal, request.resolution))
-      event(seg, "blocked",
-        "straight joint-space line blocked at s = " + fmt(hit->first, 3) + " by " +
-          pairsText(hit->second));
-    else
-    {
-      approach = { qStart, qGoal };
-      result.planner = "straight";
-      result.stats.straightLine = true;
-      event(seg, "straight_line", "straight joint-space line is collision free");
-    }
-  }
-  if (approach.empty())
-  {
-    const std::size_t dim = ctx.planned.size();
-    auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned int>(dim));
-    ob::RealVectorBounds bounds(static_cast<unsigned int>(dim));
-    for (std::size_t i = 0; i < dim; ++i)
-    {
-      const Joint& j = robot.joint(robot.variableJoint(ctx.planned[i]));
-      const bool continuous = j.type == JointType::Continuous;
-      bounds.setLow(i, continuous ? -M_PI : j.lower);
-      bounds.setHigh(i, continuous ? M_PI : j.upper);
-    }
-    space->setBounds(bounds);
-    auto si = std::make_shared<ob::SpaceInformation>(space);
-    si->setStateValidityChecker(std::make_shared<RobotValidityChecker>(si, &ctx));
-    si->setMotionValidator(std::make_shared<JointStepMotionValidator>(si, request.resolution, dim));
-    // The fraction OMPL uses where it needs a segment length itself (e.g.
-    // PathGeometric::interpolate).
-    si->setStateValidityCheckingResolution(
-      std::min(1.0, request.resolution / std::max(1e-12, space->getMaximumExtent())));
-    si->setup();
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    ob::ScopedState<ob::RealVectorStateSpace> sStart(space), sGoal(space);
-    ctx.toState(qStart, sStart.get());
-    ctx.toState(qGoal, sGoal.get());
-    pdef->setStartAndGoalStates(sStart, sGoal, 1e-9);
-
-    ob::PlannerPtr planner;
-    CountedPrm* counted = nullptr;
-    og::LazyPRM* lazy = nullptr;
-    switch (request.planner)
-    {
-      case PathRequest::Planner::PRM:
-        if (request.deterministic)
-        {
-          auto p = std::make_shared<CountedPrm>(si, request.maxRoadmapVertices);
-          counted = p.get();
-          p->setMaxNearestNeighbors(request.prmNeighbours);
-          planner = p;
-        }
-        else
-        {
-          auto p = std::make_shared<og::PRM>(si);
-          p->setMaxNearestNeighbors(request.prmNeighbours);
-          planner = p;
-        }
-        break;
-      case PathRequest::Planner::LazyPRM:
-      {
-        auto p = std::make_shared<og::LazyPRM>(si);
-        // OMPL's default connection radius (0.2 x the space's extent) leaves a 20-joint roadmap
-        // nearly unconnected; the k nearest neighbours within the whole extent are tried instead.
-        p->setRange(space->getMaximumExtent());
-        lazy = p.get();
-        planner = p;
-        break;
-      }
-      case PathRequest::Planner::RRTConnect:
-      {
-        auto p = std::make_shared<og::RRTConnect>(si);
-        if (request.rrtRange > 0.0)
-          p->setRange(request.rrtRange);
-        planner = p;
-        break;
-      }
-    }
-    planner->setProblemDefinition(pdef);
-    planner->setup();
-    result.planner = plannerName(request.planner);
-    event(seg, "planner",
-      result.planner + " in " + std::to_string(dim) + " dimensions, time limit " +
-        fmt(request.timeLimit, 2) + " s" + (counted ? ", deterministic roadmap growth" : ""));
-    const auto deadline = ob::timedPlannerTerminationCondition(request.timeLimit);
-    bool lazyFull = false;
-    bool cancelled = false;
-    const unsigned long maxVertices = static_cast<unsigned long>(request.maxRoadmapVertices);
-    const ob::PlannerTerminationCondition ptc(
-      [&]
-      {
-        if (lazy && lazy->milestoneCount() >= maxVertices)
-          lazyFull = true;
-        if (request.cancelled && request.cancelled())
-          cancelled = true;
-        return lazyFull || cancelled || deadline();
-      });
-    const ob::PlannerStatus status = planner->solve(ptc);
-    result.stats.planningMs = msSince(tPlan);
-
-    ob::PlannerData data(si);
-    planner->getPlannerData(data);
-    {
-      std::set<std::pair<int, int>> edges;
-      std::vector<unsigned int> out;
-      for (unsigned int i = 0; i < data.numVertices(); ++i)
-      {
-        const Eigen::VectorXd q = ctx.toFull(
-          data.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>()->values);
-        result.roadmap.vertices.push_back(q);
-        result.roadmap.palmPositions.push_back(linkPose(robot, q, palm).translation());
-        out.clear();
-        data.getEdges(i, out);
-        for (unsigned int j : out)
-          if (j != i)
-            edges.insert({ std::min<int>(i, j), std::max<int>(i, j) });
-      }
-      result.roadmap.edges.assign(edges.begin(), edges.end());
-      result.stats.roadmapVertices = static_cast<int>(result.roadmap.vertices.size());
-      result.stats.roadmapEdges = static_cast<int>(result.roadmap.edges.size());
-    }
-    event(seg, "status",
-      std::string("OMPL status: ") + status.asString() + ", roadmap " +
-        std::to_string(result.stats.roadmapVertices) + " vertices, " +
-        std::to_string(result.stats.roadmapEdges) + " edges");
-    if (status != ob::PlannerStatus::EXACT_SOLUTION)
-    {
-      if (cancelled)
-        return finish(PathStatus::Timeout, "cancelled");
-      if ((counted && counted->reachedBound()) || lazyFull)
-        return finish(PathStatus::Failed,
-          "no path: the roadmap reached its bound of " +
-            std::to_string(request.maxRoadmapVertices) + " vertices");
-      if (status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION)
-        return finish(PathStatus::Timeout,
-          std::string("no path within ") + fmt(request.timeLimit, 2) + " s (" + result.planner +
-            ", " + std::to_string(result.stats.roadmapVertices) + " vertices)");
-      return finish(PathStatus::Failed, std::string(result.planner) + ": " + status.asString());
-    }
-    auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
-    event(seg, "path",
-      std::to_string(path->getStateCount()) + " states, length " + fmt(path->length(), 3) + " rad");
-    if (request.simplify)
-    {
-      const auto tSimplify = Clock::now();
-      og::PathSimplifier simplifier(si);
-      simplifier.simplify(*path, ob::timedPlannerTerminationCondition(request.simplifyTimeLimit));
-      result.stats.simplifyMs = msSince(tSimplify);
-      event(seg, "simplify",
-        std::to_string(path->getStateCount()) + " states, length " + fmt(path->length(), 3) +
-          " rad");
-    }
-    for (std::size_t i = 0; i < path->getStateCount(); ++i)
-      approach.push_back(
-        ctx.toFull(path->getState(i)->as<ob::RealVectorStateSpace::StateType>()->values));
-    // The planner's ends are the exact start and goal (up to the state copy).
-    approach.front() = qStart;
-    approach.back() = qGoal;
-  }
-  else
-    result.stats.planningMs = msSince(tPlan);
-  result.segments.insert(result.segments.begin(), PathSegment{ seg, approach });
-
-  // ---- trajectory ----
-  const auto tTiming = Clock::now();
-  std::vector<std::vector<Eigen::VectorXd>> dense;
-  for (const auto& segment : result.segments)
-  {
-    std::vector<Eigen::VectorXd> pts;
-    for (std::size_t k = 0; k < segment.waypoints.size(); ++k)
-    {
-      if (k == 0 || !request.interpolate)
-      {
-        pts.push_back(segment.waypoints[k]);
-        continue;
-      }
-      auto piece =
-        interpolateJoints(segment.waypoints[k - 1], segment.waypoints[k], request.resolution);
-      pts.insert(pts.end(), piece.begin() + 1, piece.end());
-    }
-    dense.push_back(std::move(pts));
-  }
-  result.trajectory = timeParameterize(robot, dense, request.timing);
-  result.stats.timingMs = msSince(tTiming);
-  event("", "timing",
-    std::to_string(result.trajectory.size()) + " trajectory points, " +
-      fmt(result.trajectory.empty() ? 0.0 : result.trajectory.back().t, 3) + " s");
-  return finish(PathStatus::Found, "");
+  run.prepare();
+  return run();
 }
 
 } // namespace graspbox
