@@ -309,12 +309,37 @@ int renderImpossible(const Options& opt, const std::string& why)
 
 } // namespace
 
-int runHeadless(int argc, char** argv)
+namespace
 {
-  Options opt;
+
+// A value that ends the run: the process's exit status.
+using Exit = std::optional<int>;
+
+Exit parseThresholdOption(const std::string& a, const std::string& v, Options& opt)
+{
+  double x = 0;
+  const bool threshold = a == "--threshold";
+  if (!parseNumber(v, &x) ||
+    (threshold ? (x < 0 || x > 255 || x != static_cast<int>(x)) : (x < 0 || x > 1)))
+  {
+    std::cerr << "graspbox: " << a << " must be "
+              << (threshold ? "an integer 0..255" : "a number 0..1") << ", not '" << v << "'\n";
+    return kExitUsage;
+  }
+  if (threshold)
+    opt.compare.threshold = static_cast<int>(x);
+  else
+    opt.compare.maxFraction = x;
+  return std::nullopt;
+}
+
+// argv after "--headless" into opt; an exit status for --help and usage errors.
+Exit parseHeadlessOptions(int argc, char** argv, Options& opt)
+{
   for (int i = 2; i < argc; ++i)
   {
     const std::string a = argv[i];
+    std::string v;
     auto value = [&](std::string* out)
     {
       if (i + 1 >= argc)
@@ -325,44 +350,25 @@ int runHeadless(int argc, char** argv)
       *out = argv[++i];
       return true;
     };
-    std::string v;
     if (a == "--help" || a == "-h")
     {
       usage(std::cout);
       return 0;
     }
-    else if (a == "--output" || a == "-o")
+    if (a == "--output" || a == "-o" || a == "--baseline-dir" || a == "--update-baselines" ||
+      a == "--threshold" || a == "--max-fraction")
     {
-      if (!value(&opt.output))
-        return kExitUsage;
-    }
-    else if (a == "--baseline-dir")
-    {
-      if (!value(&opt.baselineDir))
-        return kExitUsage;
-    }
-    else if (a == "--update-baselines")
-    {
-      if (!value(&opt.updateDir))
-        return kExitUsage;
-    }
-    else if (a == "--threshold" || a == "--max-fraction")
-    {
-      double x = 0;
       if (!value(&v))
         return kExitUsage;
-      const bool threshold = a == "--threshold";
-      if (!parseNumber(v, &x) ||
-        (threshold ? (x < 0 || x > 255 || x != static_cast<int>(x)) : (x < 0 || x > 1)))
+      if (a == "--threshold" || a == "--max-fraction")
       {
-        std::cerr << "graspbox: " << a << " must be "
-                  << (threshold ? "an integer 0..255" : "a number 0..1") << ", not '" << v << "'\n";
-        return kExitUsage;
+        if (Exit e = parseThresholdOption(a, v, opt))
+          return e;
       }
-      if (threshold)
-        opt.compare.threshold = static_cast<int>(x);
       else
-        opt.compare.maxFraction = x;
+        (a == "--baseline-dir"          ? opt.baselineDir
+            : a == "--update-baselines" ? opt.updateDir
+                                        : opt.output) = v;
     }
     else if (a == "--skip-without-display")
       opt.skipWithoutDisplay = true;
@@ -388,9 +394,12 @@ int runHeadless(int argc, char** argv)
     std::cerr << "graspbox: give either --baseline-dir or --update-baselines, not both\n";
     return kExitUsage;
   }
+  return std::nullopt;
+}
 
-  // Read every scenario before starting anything: a bad file fails fast, with its line.
-  std::vector<graspbox::Scenario> scenarios;
+// Every scenario read before anything starts: a bad file fails fast, with its line.
+Exit loadScenarios(const Options& opt, std::vector<graspbox::Scenario>& scenarios)
+{
   std::map<std::string, std::string> writer; // screenshot name -> scenario that writes it
   try
   {
@@ -414,11 +423,12 @@ int runHeadless(int argc, char** argv)
     std::cerr << "graspbox: " << e.what() << "\n";
     return kExitFail;
   }
+  return std::nullopt;
+}
 
-  // An X server: the caller's, or a private Xvfb for this run.
-  // Declared before the connection, so the connection closes before the server stops.
-  PrivateXvfb xvfb;
-  DisplayConnection connection;
+// An X server: the caller's, or a private Xvfb for this run.
+Exit connectDisplay(const Options& opt, PrivateXvfb& xvfb, DisplayConnection& connection)
+{
   const char* display = std::getenv("DISPLAY");
   if (display && *display)
   {
@@ -427,103 +437,137 @@ int runHeadless(int argc, char** argv)
       return renderImpossible(opt,
         std::string("cannot open the X display '") + display +
           "' (unset DISPLAY to let graspbox start its own Xvfb)");
+    return std::nullopt;
   }
-  else
-  {
-    std::string error;
-    const std::string name = xvfb.start(&error);
-    if (name.empty())
-      return renderImpossible(opt, error);
-    ::setenv("DISPLAY", name.c_str(), 1);
-    connection.display = openDisplay(name);
-    if (!connection.display)
-      return renderImpossible(opt, "the private Xvfb on " + name + " accepts no connection");
-    if (!opt.quiet)
-      std::cout << "graspbox: started Xvfb on display " << name << " for this run\n";
-  }
+  std::string error;
+  const std::string name = xvfb.start(&error);
+  if (name.empty())
+    return renderImpossible(opt, error);
+  ::setenv("DISPLAY", name.c_str(), 1);
+  connection.display = openDisplay(name);
+  if (!connection.display)
+    return renderImpossible(opt, "the private Xvfb on " + name + " accepts no connection");
+  if (!opt.quiet)
+    std::cout << "graspbox: started Xvfb on display " << name << " for this run\n";
+  return std::nullopt;
+}
 
+// --update-baselines: the image copied into the update folder.
+Exit updateBaseline(const Options& opt, const std::string& image)
+{
+  const std::string name = fs::path(image).filename().string();
+  std::error_code ec;
+  fs::create_directories(opt.updateDir, ec);
+  const fs::path target = fs::path(opt.updateDir) / name;
+  fs::copy_file(image, target, fs::copy_options::overwrite_existing, ec);
+  if (ec)
+  {
+    std::cerr << "graspbox: cannot copy " << image << " to " << target.string() << ": "
+              << ec.message() << "\n";
+    return kExitFail;
+  }
+  std::cout << "graspbox: baseline " << target.string() << " updated\n";
+  return std::nullopt;
+}
+
+// --baseline-dir: the image against its baseline; false (reported) when they differ.
+bool matchesBaseline(const Options& opt, const std::string& image)
+{
+  const std::string name = fs::path(image).filename().string();
+  const fs::path baseline = fs::path(opt.baselineDir) / name;
+  std::error_code ec;
+  if (!fs::exists(baseline, ec))
+  {
+    std::cerr << "graspbox: FAIL " << name << ": no baseline " << baseline.string()
+              << "; the actual image is " << image
+              << " (look at it, then copy it there or run the update-baselines target)\n";
+    return false;
+  }
+  graspbox::ui::RgbImage actual, expected, diff;
+  std::string error;
+  if (!graspbox::ui::readPng(image, &actual, &error) ||
+    !graspbox::ui::readPng(baseline.string(), &expected, &error))
+  {
+    std::cerr << "graspbox: FAIL " << name << ": " << error << "\n";
+    return false;
+  }
+  const auto cmp = graspbox::ui::compareImages(actual, expected, opt.compare, &diff);
+  if (cmp.match)
+  {
+    if (!opt.quiet)
+      std::cout << "graspbox: ok " << name << ": " << cmp.summary << "\n";
+    return true;
+  }
+  const std::string diffFile =
+    (fs::path(image).parent_path() / (fs::path(image).stem().string() + ".diff.png")).string();
+  std::string diffError;
+  const bool wroteDiff = graspbox::ui::writePng(diffFile, diff, &diffError);
+  std::cerr << "graspbox: FAIL " << name << ": " << cmp.summary << "; actual " << image
+            << (wroteDiff ? ", diff " + diffFile : ", no diff image (" + diffError + ")")
+            << ", baseline " << baseline.string() << "\n";
+  return false;
+}
+
+// Renders one scenario and checks (or updates) its images; counts them.
+Exit runOneScenario(
+  const Options& opt, const graspbox::Scenario& sc, void* display, int& compared, int& failures)
+{
+  graspbox::ui::ScenarioRunOptions run;
+  run.outputDir = opt.output;
+  run.displayId = display;
+  if (!opt.quiet)
+    run.log = [&sc](const std::string& line) { std::cout << sc.name << ": " << line << "\n"; };
+  graspbox::ui::ScenarioRunResult result;
+  try
+  {
+    result = graspbox::ui::runScenario(sc, run);
+  }
+  catch (const graspbox::ui::RenderError& e)
+  {
+    std::cerr << "graspbox: " << sc.sourceFile << ": " << e.what() << "\n";
+    return kExitFail;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "graspbox: " << e.what() << "\n";
+    return kExitFail;
+  }
+  for (const std::string& image : result.images)
+  {
+    if (!opt.updateDir.empty())
+    {
+      if (Exit e = updateBaseline(opt, image))
+        return e;
+      continue;
+    }
+    if (opt.baselineDir.empty())
+      continue;
+    ++compared;
+    failures += !matchesBaseline(opt, image);
+  }
+  return std::nullopt;
+}
+
+} // namespace
+
+int runHeadless(int argc, char** argv)
+{
+  Options opt;
+  if (Exit e = parseHeadlessOptions(argc, argv, opt))
+    return *e;
+  std::vector<graspbox::Scenario> scenarios;
+  if (Exit e = loadScenarios(opt, scenarios))
+    return *e;
+  // Declared before the connection, so the connection closes before the server stops.
+  PrivateXvfb xvfb;
+  DisplayConnection connection;
+  if (Exit e = connectDisplay(opt, xvfb, connection))
+    return *e;
   int failures = 0;
   int compared = 0;
   for (const graspbox::Scenario& sc : scenarios)
-  {
-    graspbox::ui::ScenarioRunOptions run;
-    run.outputDir = opt.output;
-    run.displayId = connection.display;
-    if (!opt.quiet)
-      run.log = [&sc](const std::string& line) { std::cout << sc.name << ": " << line << "\n"; };
-    graspbox::ui::ScenarioRunResult result;
-    try
-    {
-      result = graspbox::ui::runScenario(sc, run);
-    }
-    catch (const graspbox::ui::RenderError& e)
-    {
-      std::cerr << "graspbox: " << sc.sourceFile << ": " << e.what() << "\n";
-      return kExitFail;
-    }
-    catch (const std::exception& e)
-    {
-      std::cerr << "graspbox: " << e.what() << "\n";
-      return kExitFail;
-    }
-
-    for (const std::string& image : result.images)
-    {
-      const std::string name = fs::path(image).filename().string();
-      if (!opt.updateDir.empty())
-      {
-        std::error_code ec;
-        fs::create_directories(opt.updateDir, ec);
-        const fs::path target = fs::path(opt.updateDir) / name;
-        fs::copy_file(image, target, fs::copy_options::overwrite_existing, ec);
-        if (ec)
-        {
-          std::cerr << "graspbox: cannot copy " << image << " to " << target.string() << ": "
-                    << ec.message() << "\n";
-          return kExitFail;
-        }
-        std::cout << "graspbox: baseline " << target.string() << " updated\n";
-        continue;
-      }
-      if (opt.baselineDir.empty())
-        continue;
-      ++compared;
-      const fs::path baseline = fs::path(opt.baselineDir) / name;
-      std::error_code ec;
-      if (!fs::exists(baseline, ec))
-      {
-        ++failures;
-        std::cerr << "graspbox: FAIL " << name << ": no baseline " << baseline.string()
-                  << "; the actual image is " << image
-                  << " (look at it, then copy it there or run the update-baselines target)\n";
-        continue;
-      }
-      graspbox::ui::RgbImage actual, expected, diff;
-      std::string error;
-      if (!graspbox::ui::readPng(image, &actual, &error) ||
-        !graspbox::ui::readPng(baseline.string(), &expected, &error))
-      {
-        ++failures;
-        std::cerr << "graspbox: FAIL " << name << ": " << error << "\n";
-        continue;
-      }
-      const auto cmp = graspbox::ui::compareImages(actual, expected, opt.compare, &diff);
-      if (cmp.match)
-      {
-        if (!opt.quiet)
-          std::cout << "graspbox: ok " << name << ": " << cmp.summary << "\n";
-        continue;
-      }
-      ++failures;
-      const std::string diffFile =
-        (fs::path(image).parent_path() / (fs::path(image).stem().string() + ".diff.png")).string();
-      std::string diffError;
-      const bool wroteDiff = graspbox::ui::writePng(diffFile, diff, &diffError);
-      std::cerr << "graspbox: FAIL " << name << ": " << cmp.summary << "; actual " << image
-                << (wroteDiff ? ", diff " + diffFile : ", no diff image (" + diffError + ")")
-                << ", baseline " << baseline.string() << "\n";
-    }
-  }
+    if (Exit e = runOneScenario(opt, sc, connection.display, compared, failures))
+      return *e;
   if (compared > 0)
   {
     if (failures == 0)

@@ -24,6 +24,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -225,19 +226,18 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
   return 0;
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+/// The window's command line.
+struct WindowOptions
 {
-  QElapsedTimer sinceMain;
-  sinceMain.start();
-  // The headless mode renders without Qt: handled before anything Qt is constructed.
-  if (argc > 1 && std::strcmp(argv[1], "--headless") == 0)
-    return runHeadless(argc, argv);
   std::string scene, object, screenshot, camera, grasps;
   int graspRow = -1;
   int style = 0;
   bool measuring = false;
+};
+
+/// argv into opt; an exit status for --version, --help and usage errors.
+std::optional<int> parseWindowOptions(int argc, char** argv, WindowOptions& opt)
+{
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -251,45 +251,73 @@ int main(int argc, char** argv)
       usage(std::cout);
       return 0;
     }
-    if (a == "--screenshot" && i + 1 < argc)
-    {
-      screenshot = argv[++i];
-      continue;
-    }
     if (a == "--measure")
     {
-      measuring = true;
+      opt.measuring = true;
       continue;
     }
-    if (a == "--grasp-style" && i + 1 < argc)
+    std::string* text = a == "--screenshot" ? &opt.screenshot
+      : a == "--camera"                     ? &opt.camera
+      : a == "--grasps"                     ? &opt.grasps
+      : a == "--scene"                      ? &opt.scene
+      : a == "--object"                     ? &opt.object
+                                            : nullptr;
+    int* number = a == "--grasp-style" ? &opt.style : a == "--grasp-row" ? &opt.graspRow : nullptr;
+    if ((text || number) && i + 1 < argc)
     {
-      style = std::atoi(argv[++i]);
-      continue;
-    }
-    if (a == "--camera" && i + 1 < argc)
-    {
-      camera = argv[++i];
-      continue;
-    }
-    if (a == "--grasps" && i + 1 < argc)
-    {
-      grasps = argv[++i];
-      continue;
-    }
-    if (a == "--grasp-row" && i + 1 < argc)
-    {
-      graspRow = std::atoi(argv[++i]);
-      continue;
-    }
-    if ((a == "--scene" || a == "--object") && i + 1 < argc)
-    {
-      (a == "--scene" ? scene : object) = argv[++i];
+      if (text)
+        *text = argv[++i];
+      else
+        *number = std::atoi(argv[++i]);
       continue;
     }
     std::cerr << "graspbox: unknown argument '" << a << "'\n";
     usage(std::cerr);
     return 2;
   }
+  return std::nullopt;
+}
+
+/// The files and the view the command line asks for, in the window; an exit status for a bad
+/// camera name.
+std::optional<int> openStartupFiles(graspbox::ui::MainWindow& window, const WindowOptions& opt)
+{
+  window.openScene(QString::fromStdString(opt.scene));
+  if (!opt.object.empty())
+    window.openObject(QString::fromStdString(opt.object));
+  if (!opt.grasps.empty() && window.openGrasps(QString::fromStdString(opt.grasps)) &&
+    opt.graspRow >= 0 && !window.graspSetPanel()->showRow(opt.graspRow))
+    std::cerr << "graspbox: row " << opt.graspRow << " of " << opt.grasps
+              << " has no grasp to show\n";
+  if (opt.style != 0 && !window.selectStyle(opt.style))
+    std::cerr << "graspbox: no grasp style " << opt.style << "\n";
+  if (!opt.camera.empty())
+  {
+    try
+    {
+      window.sceneView()->setCamera(graspbox::ui::cameraPresetFromName(opt.camera));
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "graspbox: " << e.what() << "\n";
+      return 2;
+    }
+  }
+  return std::nullopt;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  QElapsedTimer sinceMain;
+  sinceMain.start();
+  // The headless mode renders without Qt: handled before anything Qt is constructed.
+  if (argc > 1 && std::strcmp(argv[1], "--headless") == 0)
+    return runHeadless(argc, argv);
+  WindowOptions opt;
+  if (const std::optional<int> exit = parseWindowOptions(argc, argv, opt))
+    return *exit;
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland))
@@ -312,42 +340,24 @@ int main(int argc, char** argv)
   QApplication::setApplicationVersion(graspbox::kVersion);
   // --measure: the default layout on every machine, whatever layout the user saved.
   QTemporaryDir freshSettings;
-  if (measuring)
+  if (opt.measuring)
   {
     QSettings::setDefaultFormat(QSettings::IniFormat);
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, freshSettings.path());
   }
   graspbox::ui::MainWindow window;
-  if (measuring)
+  if (opt.measuring)
     window.resize(1280, 860); // the same size on every run, whatever the saved layout
   window.show();
-  window.openScene(QString::fromStdString(scene));
-  if (!object.empty())
-    window.openObject(QString::fromStdString(object));
-  if (!grasps.empty() && window.openGrasps(QString::fromStdString(grasps)) && graspRow >= 0 &&
-    !window.graspSetPanel()->showRow(graspRow))
-    std::cerr << "graspbox: row " << graspRow << " of " << grasps << " has no grasp to show\n";
-  if (style != 0 && !window.selectStyle(style))
-    std::cerr << "graspbox: no grasp style " << style << "\n";
-  if (!camera.empty())
-  {
-    try
-    {
-      window.sceneView()->setCamera(graspbox::ui::cameraPresetFromName(camera));
-    }
-    catch (const std::exception& e)
-    {
-      std::cerr << "graspbox: " << e.what() << "\n";
-      return 2;
-    }
-  }
-  if (measuring)
+  if (const std::optional<int> exit = openStartupFiles(window, opt))
+    return *exit;
+  if (opt.measuring)
     return measure(window, sinceMain);
-  if (!screenshot.empty())
+  if (!opt.screenshot.empty())
   {
     // Grab the whole window (the 3-D view included) once it has been painted, then quit.
     QTimer::singleShot(1500, &window,
-      [&window, screenshot]
+      [&window, screenshot = opt.screenshot]
       {
         const bool ok = window.screenshot().save(QString::fromStdString(screenshot));
         if (!ok)

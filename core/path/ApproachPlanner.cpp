@@ -684,8 +684,8 @@ private:
   Outcome planWithOmpl(
     const Eigen::VectorXd& qGoal, Clock::time_point tPlan, std::vector<Eigen::VectorXd>& approach);
   ob::SpaceInformationPtr makeSpaceInformation();
-  ob::PlannerPtr makePlanner(const ob::SpaceInformationPtr& si, CountedPrm*& counted,
-    og::LazyPRM*& lazy) const;
+  ob::PlannerPtr makePlanner(
+    const ob::SpaceInformationPtr& si, CountedPrm*& counted, og::LazyPRM*& lazy) const;
   Failure plannerFailure(const ob::PlannerStatus& status, bool cancelled, bool reachedBound) const;
   void readRoadmap(const ob::SpaceInformationPtr& si, const ob::Planner& planner);
   void timeTrajectory();
@@ -793,8 +793,8 @@ ApproachRun::Outcome ApproachRun::sweepWithPreshape(double lambda, bool& done, s
   if (lambda == 0.0)
     event(seg, "segment",
       "palm " + fmt(length * 1e3, 1) + " mm along the approach" +
-        (angle > 1e-9 ? ", turning " + fmt(angle, 4) + " rad" : "") + ", " +
-        std::to_string(n + 1) + " waypoints");
+        (angle > 1e-9 ? ", turning " + fmt(angle, 4) + " rad" : "") + ", " + std::to_string(n + 1) +
+        " waypoints");
   // Hand posture open + λ (final - open).
   Eigen::VectorXd qEnd = qFinalOpen_;
   for (int v : hand_.handVariables())
@@ -849,8 +849,8 @@ ApproachRun::Outcome ApproachRun::sweepWithPreshape(double lambda, bool& done, s
   qPreshape_ = qEnd;
   result_.intermediateGoal = sweep[0];
   event(seg, "goal",
-    "intermediate goal reached by arm IK with the " + handText + ", palm " +
-      fmt(length * 1e3, 1) + " mm before the final palm pose");
+    "intermediate goal reached by arm IK with the " + handText + ", palm " + fmt(length * 1e3, 1) +
+      " mm before the final palm pose");
   result_.segments.push_back({ seg, sweep });
   return std::nullopt;
 }
@@ -934,11 +934,10 @@ void ApproachRun::readRoadmap(const ob::SpaceInformationPtr& si, const ob::Plann
   std::vector<unsigned int> out;
   for (unsigned int i = 0; i < data.numVertices(); ++i)
   {
-    const Eigen::VectorXd q = ctx_.toFull(
-      data.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>()->values);
+    const Eigen::VectorXd q =
+      ctx_.toFull(data.getVertex(i).getState()->as<ob::RealVectorStateSpace::StateType>()->values);
     result_.roadmap.vertices.push_back(q);
-    result_.roadmap.palmPositions.push_back(
-      linkPose(robot_, q, hand_.palmLinkIndex).translation());
+    result_.roadmap.palmPositions.push_back(linkPose(robot_, q, hand_.palmLinkIndex).translation());
     out.clear();
     data.getEdges(i, out);
     for (unsigned int j : out)
@@ -1075,8 +1074,7 @@ ApproachRun::Outcome ApproachRun::planWithOmpl(
     simplifier.simplify(*path, ob::timedPlannerTerminationCondition(request_.simplifyTimeLimit));
     result_.stats.simplifyMs = msSince(tSimplify);
     event(seg, "simplify",
-      std::to_string(path->getStateCount()) + " states, length " + fmt(path->length(), 3) +
-        " rad");
+      std::to_string(path->getStateCount()) + " states, length " + fmt(path->length(), 3) + " rad");
   }
   for (std::size_t i = 0; i < path->getStateCount(); ++i)
     approach.push_back(
