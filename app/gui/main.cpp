@@ -100,25 +100,14 @@ std::string medianMax(std::vector<double> ms)
 /// with the mouse and the redraw time of the search stepper's events (docs/PERFORMANCE.md, "GUI").
 /// Every time runs until the frame is on screen (the view's window swapped its buffers). Figures
 /// only; nothing is asserted.
-int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
+// Orbit: the left button held at the view's centre and the mouse moved 4 px at a time, 120
+// moves, as a user drags; each move is timed until its frame is on screen. The view draws these
+// frames without multisampling (SceneView::setSmoothWhileMoving), then the still frame with it;
+// a second orbit keeps multisampling on while moving.
+void measureOrbit(graspbox::ui::SceneView* view, FrameCounter& frames)
 {
-  using graspbox::ui::SceneView;
-  SceneView* view = window.sceneView();
   QVTKOpenGLWindow* gl = view->vtkWindow();
-  FrameCounter frames(gl);
-  // Until the 3-D view has put its first frame on screen.
-  frames.waitPast(0, 10000);
-  const double openMs = sinceMain.nsecsElapsed() / 1e6;
   vtkRenderWindow* rw = gl->renderWindow();
-  std::cout << "graspbox --measure: OpenGL renderer" << glRenderer(rw) << ", 3-D view "
-            << gl->width() << " x " << gl->height() << " px\n";
-  std::cout << "window open with its scene: " << openMs
-            << " ms (from main() to the first frame of the 3-D view on screen)\n";
-
-  // Orbit: the left button held at the view's centre and the mouse moved 4 px at a time, 120
-  // moves, as a user drags; each move is timed until its frame is on screen. The view draws these
-  // frames without multisampling (SceneView::setSmoothWhileMoving), then the still frame with it;
-  // a second orbit keeps multisampling on while moving.
   const QPointF centre(gl->width() / 2.0, gl->height() / 2.0);
   auto mouse = [gl](QEvent::Type type, const QPointF& pos, Qt::MouseButtons buttons)
   {
@@ -126,7 +115,6 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
       type, pos, gl->mapToGlobal(pos.toPoint()), Qt::LeftButton, buttons, Qt::NoModifier);
     QApplication::sendEvent(gl, &e);
   };
-  const int saved = view->multiSamples();
   view->setMultiSamples(8);
   for (bool smooth : { false, true })
   {
@@ -164,11 +152,17 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
               << "; then the still frame with " << rw->GetMultiSamples() << "x\n";
   }
   view->setSmoothWhileMoving(false);
+}
 
-  // Stepper: plan (seed 1, the panel's defaults), then show every traced event once, each timed
-  // until its frame is on screen: as Play or a drag of the stepper's slider shows them (a moving
-  // sequence: no multisampling), then as single steps (Next clicked, each drawn at once without
-  // multisampling and its still frame with it 120 ms later, waited for before the next step).
+// Stepper: plan (seed 1, the panel's defaults), then show every traced event once, each timed
+// until its frame is on screen: as Play or a drag of the stepper's slider shows them (a moving
+// sequence: no multisampling), then as single steps (Next clicked, each drawn at once without
+// multisampling and its still frame with it 120 ms later, waited for before the next step).
+int measureStepper(graspbox::ui::MainWindow& window, FrameCounter& frames)
+{
+  using graspbox::ui::SceneView;
+  SceneView* view = window.sceneView();
+  vtkRenderWindow* rw = view->vtkWindow()->renderWindow();
   graspbox::ui::PlannerPanel* planner = window.plannerPanel();
   QEventLoop loop;
   QObject::connect(planner, &graspbox::ui::PlannerPanel::planFinished, &loop, &QEventLoop::quit);
@@ -222,8 +216,29 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
             << " per event to its frame on screen; then its still frame with "
             << rw->GetMultiSamples() << "x multisampling: " << medianMax(stills)
             << " (after the 120 ms wait)\n";
-  view->setMultiSamples(saved);
   return 0;
+}
+
+int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
+{
+  using graspbox::ui::SceneView;
+  SceneView* view = window.sceneView();
+  QVTKOpenGLWindow* gl = view->vtkWindow();
+  FrameCounter frames(gl);
+  // Until the 3-D view has put its first frame on screen.
+  frames.waitPast(0, 10000);
+  const double openMs = sinceMain.nsecsElapsed() / 1e6;
+  vtkRenderWindow* rw = gl->renderWindow();
+  std::cout << "graspbox --measure: OpenGL renderer" << glRenderer(rw) << ", 3-D view "
+            << gl->width() << " x " << gl->height() << " px\n";
+  std::cout << "window open with its scene: " << openMs
+            << " ms (from main() to the first frame of the 3-D view on screen)\n";
+
+  const int saved = view->multiSamples();
+  measureOrbit(view, frames);
+  const int status = measureStepper(window, frames);
+  view->setMultiSamples(saved);
+  return status;
 }
 
 /// The window's command line.
