@@ -55,53 +55,7 @@ MainWindow::MainWindow(QWidget* parent)
   view_ = new SceneView(doc_, this);
   setCentralWidget(view_);
 
-  posture_ = new PosturePanel(doc_, this);
-  auto* postureDock = new QDockWidget("Posture", this);
-  postureDock->setObjectName("postureDock");
-  postureDock->setWidget(posture_);
-  addDockWidget(Qt::RightDockWidgetArea, postureDock);
-
-  styles_ = new StylePanel(doc_, this);
-  auto* styleDock = styleDock_ = new QDockWidget("Grasp styles", this);
-  styleDock->setObjectName("styleDock");
-  styleDock->setWidget(styles_);
-  addDockWidget(Qt::RightDockWidgetArea, styleDock);
-  tabifyDockWidget(postureDock, styleDock);
-  postureDock->raise();
-
-  auto* history = new QUndoView(doc_->undoStack(), this);
-  history->setObjectName("undoHistory");
-  history->setEmptyLabel("<loaded>");
-  auto* historyDock = new QDockWidget("Undo history", this);
-  historyDock->setObjectName("historyDock");
-  historyDock->setWidget(history);
-  addDockWidget(Qt::LeftDockWidgetArea, historyDock);
-
-  planner_ = new PlannerPanel(doc_, view_, this);
-  auto* plannerDock = new QDockWidget("Planner", this);
-  plannerDock->setObjectName("plannerDock");
-  plannerDock->setWidget(planner_);
-  addDockWidget(Qt::LeftDockWidgetArea, plannerDock);
-  tabifyDockWidget(historyDock, plannerDock);
-
-  path_ = new PathPlayer(doc_, view_, planner_, this);
-  auto* pathDock = new QDockWidget("Path", this);
-  pathDock->setObjectName("pathDock");
-  pathDock->setWidget(path_);
-  addDockWidget(Qt::LeftDockWidgetArea, pathDock);
-  tabifyDockWidget(plannerDock, pathDock);
-  plannerDock->raise();
-  connect(path_, &PathPlayer::failed, this, &MainWindow::showError);
-
-  graspSet_ = new GraspSetPanel(doc_, view_, this);
-  graspSetDock_ = new QDockWidget("Grasp set", this);
-  graspSetDock_->setObjectName("graspSetDock");
-  graspSetDock_->setWidget(graspSet_);
-  addDockWidget(Qt::LeftDockWidgetArea, graspSetDock_);
-  tabifyDockWidget(pathDock, graspSetDock_);
-  plannerDock->raise();
-  connect(graspSet_, &GraspSetPanel::failed, this, &MainWindow::showError);
-  connect(posture_, &PosturePanel::palmTargetToggled, view_, &SceneView::setPalmTargetEnabled);
+  buildPanels();
 
   auto* info = new QLabel("Click a link, the object, an OCP or a GRC in the view.", this);
   info->setObjectName("pickInfo");
@@ -174,7 +128,8 @@ MainWindow::MainWindow(QWidget* parent)
   if (!settings.contains("window/geometry"))
   {
     resize(1280, 860);
-    resizeDocks({ postureDock, plannerDock }, { 380, 360 }, Qt::Horizontal);
+    resizeDocks({ findChild<QDockWidget*>("postureDock"), findChild<QDockWidget*>("plannerDock") },
+      { 380, 360 }, Qt::Horizontal);
     resizeDocks({ logDock }, { 140 }, Qt::Vertical);
   }
   statusBar()->showMessage("Ready");
@@ -194,7 +149,75 @@ void MainWindow::appendLog(int level, const QString& message)
     QString("[%1] %2").arg(log::levelName(static_cast<log::Level>(level)), message));
 }
 
+// The docks of the editors and tools, tabified in their areas.
+void MainWindow::buildPanels()
+{
+  posture_ = new PosturePanel(doc_, this);
+  auto* postureDock = new QDockWidget("Posture", this);
+  postureDock->setObjectName("postureDock");
+  postureDock->setWidget(posture_);
+  addDockWidget(Qt::RightDockWidgetArea, postureDock);
+
+  styles_ = new StylePanel(doc_, this);
+  auto* styleDock = styleDock_ = new QDockWidget("Grasp styles", this);
+  styleDock->setObjectName("styleDock");
+  styleDock->setWidget(styles_);
+  addDockWidget(Qt::RightDockWidgetArea, styleDock);
+  tabifyDockWidget(postureDock, styleDock);
+  postureDock->raise();
+
+  auto* history = new QUndoView(doc_->undoStack(), this);
+  history->setObjectName("undoHistory");
+  history->setEmptyLabel("<loaded>");
+  auto* historyDock = new QDockWidget("Undo history", this);
+  historyDock->setObjectName("historyDock");
+  historyDock->setWidget(history);
+  addDockWidget(Qt::LeftDockWidgetArea, historyDock);
+
+  planner_ = new PlannerPanel(doc_, view_, this);
+  auto* plannerDock = new QDockWidget("Planner", this);
+  plannerDock->setObjectName("plannerDock");
+  plannerDock->setWidget(planner_);
+  addDockWidget(Qt::LeftDockWidgetArea, plannerDock);
+  tabifyDockWidget(historyDock, plannerDock);
+
+  path_ = new PathPlayer(doc_, view_, planner_, this);
+  auto* pathDock = new QDockWidget("Path", this);
+  pathDock->setObjectName("pathDock");
+  pathDock->setWidget(path_);
+  addDockWidget(Qt::LeftDockWidgetArea, pathDock);
+  tabifyDockWidget(plannerDock, pathDock);
+  plannerDock->raise();
+  connect(path_, &PathPlayer::failed, this, &MainWindow::showError);
+
+  graspSet_ = new GraspSetPanel(doc_, view_, this);
+  graspSetDock_ = new QDockWidget("Grasp set", this);
+  graspSetDock_->setObjectName("graspSetDock");
+  graspSetDock_->setWidget(graspSet_);
+  addDockWidget(Qt::LeftDockWidgetArea, graspSetDock_);
+  tabifyDockWidget(pathDock, graspSetDock_);
+  plannerDock->raise();
+  connect(graspSet_, &GraspSetPanel::failed, this, &MainWindow::showError);
+  connect(posture_, &PosturePanel::palmTargetToggled, view_, &SceneView::setPalmTargetEnabled);
+}
+
 void MainWindow::buildMenus()
+{
+  buildFileMenu();
+  buildEditAndViewMenus();
+  QMenu* help = menuBar()->addMenu("&Help");
+  help->addAction("&About Graspbox", this,
+    [this]
+    {
+      QMessageBox::about(this, "About Graspbox",
+        QString(
+          "<b>Graspbox %1</b><p>Fast grasp planning for hand/arm systems based on convex models "
+          "(Harada, Kaneko &amp; Kanehiro, ICRA 2008).</p>")
+          .arg(kVersion));
+    });
+}
+
+void MainWindow::buildFileMenu()
 {
   QMenu* file = menuBar()->addMenu("&File");
   QAction* openScene = file->addAction("Open &Scene...", this,
@@ -264,6 +287,10 @@ void MainWindow::buildMenus()
   QAction* quit = file->addAction("&Quit", qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
 
+}
+
+void MainWindow::buildEditAndViewMenus()
+{
   QMenu* edit = menuBar()->addMenu("&Edit");
   QAction* undo = doc_->undoStack()->createUndoAction(this, "&Undo");
   undo->setShortcut(QKeySequence::Undo);
@@ -323,16 +350,6 @@ void MainWindow::buildMenus()
       a, &QAction::toggled, this, [this, layer](bool on) { view_->setLayerVisible(layer, on); });
   }
 
-  QMenu* help = menuBar()->addMenu("&Help");
-  help->addAction("&About Graspbox", this,
-    [this]
-    {
-      QMessageBox::about(this, "About Graspbox",
-        QString(
-          "<b>Graspbox %1</b><p>Fast grasp planning for hand/arm systems based on convex models "
-          "(Harada, Kaneko &amp; Kanehiro, ICRA 2008).</p>")
-          .arg(kVersion));
-    });
 }
 
 void MainWindow::showError(const QString& title, const QString& message)

@@ -109,7 +109,10 @@ protected:
   void dropEvent(QDropEvent* event) override;
 
 private:
+  void buildPanels();
   void buildMenus();
+  void buildFileMenu();
+  void buildEditAndViewMenus();
   void updateTitle();
   /// Watches the workspace's files, remembering their contents to tell real changes from touches
   /// and from the window's own saves.
