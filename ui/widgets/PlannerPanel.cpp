@@ -65,6 +65,41 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   progress_->setTextVisible(false);
   layout->addWidget(progress_);
 
+  addResultTables(layout);
+  addStepper(layout);
+
+  connect(planButton_, &QPushButton::clicked, this, &PlannerPanel::plan);
+  connect(cancelButton_, &QPushButton::clicked, this, &PlannerPanel::cancel);
+  connect(grasps_, &QTableWidget::currentCellChanged, this,
+    [this](int row, int, int, int) { showGrasp(row); });
+  connect(wrench_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+    [this] { showGrasp(grasps_->currentRow()); });
+  auto fillStyles = [this]
+  {
+    const int current = style_->currentData().toInt();
+    style_->clear();
+    style_->addItem("automatic (eq. 1)", 0);
+    if (doc_->hasWorkspace() && doc_->workspace().hand)
+      for (const GraspStyle& s : doc_->workspace().hand->styles)
+        style_->addItem(QString("%1 %2").arg(s.id).arg(QString::fromStdString(s.name)), s.id);
+    style_->setCurrentIndex(std::max(0, style_->findData(current)));
+  };
+  connect(doc_, &Document::workspaceChanged, this, fillStyles);
+  connect(doc_, &Document::handChanged, this, fillStyles);
+}
+
+PlannerPanel::~PlannerPanel()
+{
+  if (worker_)
+  {
+    cancel();
+    worker_->wait();
+  }
+}
+
+// The style-selection and grasp tables and the wrench view's subspace.
+void PlannerPanel::addResultTables(QVBoxLayout* layout)
+{
   styles_ = new QTableWidget(0, 3, this);
   styles_->setObjectName("styleTable");
   styles_->setHorizontalHeaderLabels({ "Style", "Kept", "Reason" });
@@ -92,7 +127,11 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
                       "Layers > wrench shows it)");
   wrenchRow->addWidget(wrench_, 1);
   layout->addLayout(wrenchRow);
+}
 
+// The search stepper: its buttons, slider, playing speed, event label and n - f plot.
+void PlannerPanel::addStepper(QVBoxLayout* layout)
+{
   layout->addWidget(new QLabel("Search stepper", this));
   auto* step = new QHBoxLayout;
   auto* first = new QPushButton("|<", this);
@@ -134,8 +173,7 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   summary_->setReadOnly(true);
   layout->addWidget(summary_, 2);
 
-  connect(planButton_, &QPushButton::clicked, this, &PlannerPanel::plan);
-  connect(cancelButton_, &QPushButton::clicked, this, &PlannerPanel::cancel);
+
   connect(stepper_, &QSlider::valueChanged, this, &PlannerPanel::showEvent);
   // Dragging the slider over the events is a moving sequence of frames, like playing.
   connect(stepper_, &QSlider::sliderPressed, this,
@@ -160,31 +198,6 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
       }
       stepper_->setValue(stepper_->value() + 1);
     });
-  connect(grasps_, &QTableWidget::currentCellChanged, this,
-    [this](int row, int, int, int) { showGrasp(row); });
-  connect(wrench_, qOverload<int>(&QComboBox::currentIndexChanged), this,
-    [this] { showGrasp(grasps_->currentRow()); });
-  auto fillStyles = [this]
-  {
-    const int current = style_->currentData().toInt();
-    style_->clear();
-    style_->addItem("automatic (eq. 1)", 0);
-    if (doc_->hasWorkspace() && doc_->workspace().hand)
-      for (const GraspStyle& s : doc_->workspace().hand->styles)
-        style_->addItem(QString("%1 %2").arg(s.id).arg(QString::fromStdString(s.name)), s.id);
-    style_->setCurrentIndex(std::max(0, style_->findData(current)));
-  };
-  connect(doc_, &Document::workspaceChanged, this, fillStyles);
-  connect(doc_, &Document::handChanged, this, fillStyles);
-}
-
-PlannerPanel::~PlannerPanel()
-{
-  if (worker_)
-  {
-    cancel();
-    worker_->wait();
-  }
 }
 
 void PlannerPanel::addSearchOptions(QFormLayout* form)

@@ -19,6 +19,7 @@ class QSpinBox;
 class QComboBox;
 class QCheckBox;
 class QFormLayout;
+class QVBoxLayout;
 class QTableWidget;
 class QPlainTextEdit;
 class QProgressBar;
@@ -84,6 +85,8 @@ private:
   QComboBox* style_;
   /// The palm-contact and ellipsoid-gating check boxes.
   void addSearchOptions(QFormLayout* form);
+  void addResultTables(QVBoxLayout* layout);
+  void addStepper(QVBoxLayout* layout);
   QCheckBox* palm_;
   QCheckBox* prefilter_;
   QPushButton* planButton_;
