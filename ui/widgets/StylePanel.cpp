@@ -68,6 +68,14 @@ StylePanel::StylePanel(Document* doc, QWidget* parent)
   , doc_(doc)
 {
   auto* layout = new QVBoxLayout(this);
+  buildStyleList(layout);
+  buildFields(layout);
+  connectEdits();
+}
+
+// The list of styles with Add, Duplicate and Delete.
+void StylePanel::buildStyleList(QVBoxLayout* layout)
+{
   layout->setContentsMargins(2, 2, 2, 2);
   list_ = new QListWidget(this);
   list_->setObjectName("styleList");
@@ -85,7 +93,11 @@ StylePanel::StylePanel(Document* doc, QWidget* parent)
   buttons->addWidget(duplicate_);
   buttons->addWidget(delete_);
   layout->addLayout(buttons);
+}
 
+// The selected style's fields: id, name, type, m_max, fingers, the GRC and its approach.
+void StylePanel::buildFields(QVBoxLayout* layout)
+{
   fields_ = new QWidget(this);
   auto* form = new QFormLayout(fields_);
   form->setContentsMargins(0, 0, 0, 0);
@@ -149,7 +161,11 @@ StylePanel::StylePanel(Document* doc, QWidget* parent)
   error_->setStyleSheet("color: #b00020");
   error_->hide();
   layout->addWidget(error_);
+}
 
+// Every field's edit becomes one of the document's undoable style edits.
+void StylePanel::connectEdits()
+{
   connect(add_, &QPushButton::clicked, this, &StylePanel::addStyle);
   connect(duplicate_, &QPushButton::clicked, this, &StylePanel::duplicateStyle);
   connect(delete_, &QPushButton::clicked, this, &StylePanel::deleteStyle);

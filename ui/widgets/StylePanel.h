@@ -17,6 +17,7 @@ class QLineEdit;
 class QListWidget;
 class QPushButton;
 class QSpinBox;
+class QVBoxLayout;
 
 namespace graspbox
 {
@@ -48,6 +49,9 @@ public slots:
   void deleteStyle();
 
 private:
+  void buildStyleList(QVBoxLayout* layout);
+  void buildFields(QVBoxLayout* layout);
+  void connectEdits();
   void rebuild();
   void refreshFields();
   /// Applies `change` to a copy of the selected style and submits the styles as one edit.
