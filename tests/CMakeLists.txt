@@ -15,6 +15,10 @@ foreach(src ${GRASPBOX_UNIT_TESTS})
     ENVIRONMENT "GRASPBOX_DATA_DIR=${CMAKE_SOURCE_DIR}/resources")
 endforeach()
 
+# No function longer than 120 lines (Universal Ctags' start and end lines; docs/CONTRIBUTING.md).
+add_test(NAME function_length COMMAND bash ${CMAKE_SOURCE_DIR}/tools/check_function_length.sh)
+set_tests_properties(function_length PROPERTIES LABELS lint)
+
 if(GRASPBOX_CLI_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

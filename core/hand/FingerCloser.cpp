@@ -65,6 +65,26 @@ Nearest nearest(
 
 } // namespace
 
+namespace
+{
+// How far (m) a point of the contact links moves at most per radian of the closing joint, at the
+// world's current posture: the lever arm, times (1 + sum |multiplier|) for the mimic joints that
+// follow the closing joint (they move the tip faster than the lever arm alone says).
+double motionBound(const RobotModel& robot, const CollisionWorld& world, int joint,
+  const std::vector<int>& contactLinks)
+{
+  const double r = leverArm(robot, world.linkPoses(), joint, contactLinks);
+  double follow = 1.0;
+  for (int v = 0; v < robot.dof(); ++v)
+  {
+    const Joint& m = robot.joint(robot.variableJoint(v));
+    if (m.isMimic() && m.mimicJoint == joint)
+      follow += std::abs(m.mimicMultiplier);
+  }
+  return std::max(r * follow, 1e-3);
+}
+} // namespace
+
 CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Eigen::VectorXd& q0,
   const CloseRequest& request)
 {
@@ -87,17 +107,7 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
 
   Eigen::VectorXd q = q0;
   world.setJointValues(q);
-  double rmax = leverArm(robot, world.linkPoses(), joint, request.contactLinks);
-  // Mimic joints that follow the closing joint move the tip faster than the lever arm alone says;
-  // a factor of (1 + sum |multiplier|) bounds it for a chain of followers.
-  double follow = 1.0;
-  for (int v = 0; v < robot.dof(); ++v)
-  {
-    const Joint& m = robot.joint(robot.variableJoint(v));
-    if (m.isMimic() && m.mimicJoint == joint)
-      follow += std::abs(m.mimicMultiplier);
-  }
-  rmax = std::max(rmax * follow, 1e-3);
+  const double rmax = motionBound(robot, world, joint, request.contactLinks);
 
   bool exact = !request.useConvexPieces;
   const double tol = request.contactTolerance;

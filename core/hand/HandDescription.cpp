@@ -163,11 +163,12 @@ void checkFingerChain(const RobotModel& robot, const HandDescription& hand,
 
 } // namespace
 
-void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
+namespace
 {
-  hand.palmLinkIndex = needLink(robot, hand.palmLink, "palm_link");
 
-  // arm
+// The arm's joints between its base link and the palm; returns them.
+std::set<int> resolveArm(HandDescription& hand, const RobotModel& robot)
+{
   ArmDescription& arm = hand.arm;
   arm.baseLinkIndex = needLink(robot, arm.baseLink, "arm");
   if (arm.joints.empty())
@@ -196,102 +197,121 @@ void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
     arm.wristVariables.push_back(robot.joint(j).variable);
   }
 
-  // fingers
+  return armJoints;
+}
+
+// One finger: its joints (no arm joint, no other finger's), contact links, chain and closing joint.
+void resolveFinger(const RobotModel& robot, const HandDescription& hand, FingerDescription& f,
+  const std::set<int>& armJoints, std::set<int>& handJoints, std::set<std::string>& fingerNames)
+{
+  const std::string what = "finger " + quoted(f.name);
+  if (f.name.empty())
+    throw InvalidArgument("fingers: a finger has no name");
+  if (!fingerNames.insert(f.name).second)
+    throw InvalidArgument(what + ": defined twice");
+  if (f.joints.empty())
+    throw InvalidArgument(what + ": no joints");
+  f.jointIndices.clear();
+  f.variables.clear();
+  f.contactLinkIndices.clear();
+  for (const auto& name : f.joints)
+  {
+    const int j = needMovableJoint(robot, name, what);
+    if (armJoints.count(j))
+      throw InvalidArgument(what + ": joint " + quoted(name) + " is an arm joint");
+    if (!handJoints.insert(j).second)
+      throw InvalidArgument(what + ": joint " + quoted(name) + " belongs to another finger");
+    f.jointIndices.push_back(j);
+    f.variables.push_back(robot.joint(j).variable);
+  }
+  if (f.contactLinks.empty())
+    throw InvalidArgument(what + ": no contact_links");
+  for (const auto& name : f.contactLinks)
+    f.contactLinkIndices.push_back(needLink(robot, name, what));
+  checkFingerChain(robot, hand, f, what);
+  const int c = needMovableJoint(robot, f.closingJoint, what);
+  if (std::find(f.jointIndices.begin(), f.jointIndices.end(), c) == f.jointIndices.end())
+    throw InvalidArgument(
+      what + ": closing joint " + quoted(f.closingJoint) + " is not one of its joints");
+  if (robot.joint(c).isMimic())
+    throw InvalidArgument(what + ": closing joint " + quoted(f.closingJoint) + " is a mimic joint");
+  f.closingJointIndex = c;
+  f.closingVariable = robot.joint(c).variable;
+}
+
+// One finger of a style: the hand's finger it names, its contact links and closing joint.
+void resolveStyleFinger(const RobotModel& robot, const HandDescription& hand, StyleFinger& sf,
+  const std::string& what, std::set<std::string>& used)
+{
+  const int fi = hand.fingerIndex(sf.finger);
+  if (fi < 0)
+    throw InvalidArgument(what + ": unknown finger " + quoted(sf.finger));
+  if (!used.insert(sf.finger).second)
+    throw InvalidArgument(what + ": finger " + quoted(sf.finger) + " listed twice");
+  const FingerDescription& f = hand.fingers[fi];
+  sf.fingerIndex = fi;
+  if (sf.contactLinks.empty())
+    sf.contactLinks = f.contactLinks;
+  if (sf.closingJoint.empty())
+    sf.closingJoint = f.closingJoint;
+  sf.contactLinkIndices.clear();
+  for (const auto& name : sf.contactLinks)
+    sf.contactLinkIndices.push_back(needLink(robot, name, what));
+  const int c = needMovableJoint(robot, sf.closingJoint, what);
+  if (std::find(f.jointIndices.begin(), f.jointIndices.end(), c) == f.jointIndices.end())
+    throw InvalidArgument(what + ": closing joint " + quoted(sf.closingJoint) +
+      " is not a joint of finger " + quoted(f.name));
+  if (robot.joint(c).isMimic())
+    throw InvalidArgument(
+      what + ": closing joint " + quoted(sf.closingJoint) + " is a mimic joint");
+  if (sf.closingSign != 1.0 && sf.closingSign != -1.0)
+    throw InvalidArgument(
+      what + ": closing sign of finger " + quoted(sf.finger) + " must be 1 or -1");
+  sf.closingJointIndex = c;
+  sf.closingVariable = robot.joint(c).variable;
+}
+
+// One style: id, name, m_max, GRC, fingers, reference and open postures.
+void resolveStyle(const RobotModel& robot, const HandDescription& hand, GraspStyle& s,
+  const std::set<int>& handJoints, std::set<int>& ids)
+{
+  const std::string what = "style " + std::to_string(s.id);
+  if (!ids.insert(s.id).second)
+    throw InvalidArgument(what + ": duplicate style id");
+  if (s.name.empty())
+    throw InvalidArgument(what + ": no name");
+  if (!(s.m_max > 0.0) || !std::isfinite(s.m_max))
+    throw InvalidArgument(what + ": m_max must be > 0 kg");
+  validateGrc(s.grc, what);
+  if (s.fingers.empty())
+    throw InvalidArgument(what + ": no fingers");
+  std::set<std::string> used;
+  for (auto& sf : s.fingers)
+    resolveStyleFinger(robot, hand, sf, what, used);
+  checkPosture(robot, s.referencePosture, handJoints, what + ": reference_posture");
+  checkPosture(robot, hand.openPostureOf(s), handJoints, what + ": open_posture");
+}
+
+} // namespace
+
+void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
+{
+  hand.palmLinkIndex = needLink(robot, hand.palmLink, "palm_link");
+  const std::set<int> armJoints = resolveArm(hand, robot);
   if (hand.fingers.empty())
     throw InvalidArgument("fingers: none given");
   std::set<int> handJoints;
   std::set<std::string> fingerNames;
   for (auto& f : hand.fingers)
-  {
-    const std::string what = "finger " + quoted(f.name);
-    if (f.name.empty())
-      throw InvalidArgument("fingers: a finger has no name");
-    if (!fingerNames.insert(f.name).second)
-      throw InvalidArgument(what + ": defined twice");
-    if (f.joints.empty())
-      throw InvalidArgument(what + ": no joints");
-    f.jointIndices.clear();
-    f.variables.clear();
-    f.contactLinkIndices.clear();
-    for (const auto& name : f.joints)
-    {
-      const int j = needMovableJoint(robot, name, what);
-      if (armJoints.count(j))
-        throw InvalidArgument(what + ": joint " + quoted(name) + " is an arm joint");
-      if (!handJoints.insert(j).second)
-        throw InvalidArgument(what + ": joint " + quoted(name) + " belongs to another finger");
-      f.jointIndices.push_back(j);
-      f.variables.push_back(robot.joint(j).variable);
-    }
-    if (f.contactLinks.empty())
-      throw InvalidArgument(what + ": no contact_links");
-    for (const auto& name : f.contactLinks)
-      f.contactLinkIndices.push_back(needLink(robot, name, what));
-    checkFingerChain(robot, hand, f, what);
-    const int c = needMovableJoint(robot, f.closingJoint, what);
-    if (std::find(f.jointIndices.begin(), f.jointIndices.end(), c) == f.jointIndices.end())
-      throw InvalidArgument(
-        what + ": closing joint " + quoted(f.closingJoint) + " is not one of its joints");
-    if (robot.joint(c).isMimic())
-      throw InvalidArgument(
-        what + ": closing joint " + quoted(f.closingJoint) + " is a mimic joint");
-    f.closingJointIndex = c;
-    f.closingVariable = robot.joint(c).variable;
-  }
-
+    resolveFinger(robot, hand, f, armJoints, handJoints, fingerNames);
   checkPosture(robot, hand.openPosture, handJoints, "open_posture");
   hand.mimicJoints.clear();
   for (int j : handJoints)
     if (robot.joint(j).isMimic())
       hand.mimicJoints.push_back(robot.joint(j).name);
-
-  // styles
   std::set<int> ids;
   for (auto& s : hand.styles)
-  {
-    const std::string what = "style " + std::to_string(s.id);
-    if (!ids.insert(s.id).second)
-      throw InvalidArgument(what + ": duplicate style id");
-    if (s.name.empty())
-      throw InvalidArgument(what + ": no name");
-    if (!(s.m_max > 0.0) || !std::isfinite(s.m_max))
-      throw InvalidArgument(what + ": m_max must be > 0 kg");
-    validateGrc(s.grc, what);
-    if (s.fingers.empty())
-      throw InvalidArgument(what + ": no fingers");
-    std::set<std::string> used;
-    for (auto& sf : s.fingers)
-    {
-      const int fi = hand.fingerIndex(sf.finger);
-      if (fi < 0)
-        throw InvalidArgument(what + ": unknown finger " + quoted(sf.finger));
-      if (!used.insert(sf.finger).second)
-        throw InvalidArgument(what + ": finger " + quoted(sf.finger) + " listed twice");
-      const FingerDescription& f = hand.fingers[fi];
-      sf.fingerIndex = fi;
-      if (sf.contactLinks.empty())
-        sf.contactLinks = f.contactLinks;
-      if (sf.closingJoint.empty())
-        sf.closingJoint = f.closingJoint;
-      sf.contactLinkIndices.clear();
-      for (const auto& name : sf.contactLinks)
-        sf.contactLinkIndices.push_back(needLink(robot, name, what));
-      const int c = needMovableJoint(robot, sf.closingJoint, what);
-      if (std::find(f.jointIndices.begin(), f.jointIndices.end(), c) == f.jointIndices.end())
-        throw InvalidArgument(what + ": closing joint " + quoted(sf.closingJoint) +
-          " is not a joint of finger " + quoted(f.name));
-      if (robot.joint(c).isMimic())
-        throw InvalidArgument(
-          what + ": closing joint " + quoted(sf.closingJoint) + " is a mimic joint");
-      if (sf.closingSign != 1.0 && sf.closingSign != -1.0)
-        throw InvalidArgument(
-          what + ": closing sign of finger " + quoted(sf.finger) + " must be 1 or -1");
-      sf.closingJointIndex = c;
-      sf.closingVariable = robot.joint(c).variable;
-    }
-    checkPosture(robot, s.referencePosture, handJoints, what + ": reference_posture");
-    checkPosture(robot, hand.openPostureOf(s), handJoints, what + ": open_posture");
-  }
+    resolveStyle(robot, hand, s, handJoints, ids);
 }
 
 Eigen::VectorXd applyPosture(

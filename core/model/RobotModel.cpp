@@ -69,96 +69,101 @@ Mesh Geometry::toMesh() const
   return Mesh{};
 }
 
-RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints)
-  : name_(std::move(name))
+namespace
 {
-  const int nl = static_cast<int>(links.size());
-  const int nj = static_cast<int>(joints.size());
-  if (nl == 0)
-    fail(name_, "no links");
 
-  // Names are unique.
+// Link names unique and non-empty, masses and geometries valid; joint names unique.
+void checkNames(
+  const std::string& model, const std::vector<Link>& links, const std::vector<Joint>& joints)
+{
   std::set<std::string> seen;
   for (const Link& l : links)
   {
     if (l.name.empty())
-      fail(name_, "a link has an empty name");
+      fail(model, "a link has an empty name");
     if (!seen.insert(l.name).second)
-      fail(name_, "duplicate link name '" + l.name + "'");
+      fail(model, "duplicate link name '" + l.name + "'");
     if (!std::isfinite(l.mass) || l.mass < 0.0)
-      fail(name_, "link '" + l.name + "' has a non-finite or negative mass");
+      fail(model, "link '" + l.name + "' has a non-finite or negative mass");
     for (const Geometry& g : l.visuals)
-      validateGeometry(name_, l.name, g);
+      validateGeometry(model, l.name, g);
     for (const Geometry& g : l.collisions)
-      validateGeometry(name_, l.name, g);
+      validateGeometry(model, l.name, g);
   }
   seen.clear();
   for (const Joint& j : joints)
     if (!seen.insert(j.name).second)
-      fail(name_, "duplicate joint name '" + j.name + "'");
+      fail(model, "duplicate joint name '" + j.name + "'");
+}
 
-  // Joint values.
-  std::vector<int> parentOf(nl, -1); // input joint index whose child is the link
-  for (int i = 0; i < nj; ++i)
+// Joint i's links, origin, limits, axis (normalised) and mimic reference; records the link's
+// parent joint in parentOf. Continuous joints without finite limits get -pi..pi.
+void checkJoint(const std::string& model, const std::vector<Link>& links,
+  std::vector<Joint>& joints, int i, std::vector<int>& parentOf)
+{
+  const int nl = static_cast<int>(links.size());
+  const int nj = static_cast<int>(joints.size());
+  Joint& j = joints[i];
+  const std::string where = "joint '" + j.name + "': ";
+  if (j.parentLink < 0 || j.parentLink >= nl)
+    fail(model, where + "unknown parent link (index " + std::to_string(j.parentLink) + ")");
+  if (j.childLink < 0 || j.childLink >= nl)
+    fail(model, where + "unknown child link (index " + std::to_string(j.childLink) + ")");
+  if (j.parentLink == j.childLink)
+    fail(model, where + "parent and child are the same link");
+  if (parentOf[j.childLink] >= 0)
+    fail(model,
+      "link '" + links[j.childLink].name + "' is the child of two joints ('" +
+        joints[parentOf[j.childLink]].name + "' and '" + j.name + "')");
+  parentOf[j.childLink] = i;
+  if (!finiteIso(j.origin))
+    fail(model, where + "non-finite origin");
+  if (!std::isfinite(j.velocity) || !std::isfinite(j.effort))
+    fail(model, where + "non-finite velocity or effort limit");
+  if (!std::isfinite(j.mimicMultiplier) || !std::isfinite(j.mimicOffset))
+    fail(model, where + "non-finite mimic multiplier or offset");
+  if (j.movable())
   {
-    Joint& j = joints[i];
-    const std::string where = "joint '" + j.name + "': ";
-    if (j.parentLink < 0 || j.parentLink >= nl)
-      fail(name_, where + "unknown parent link (index " + std::to_string(j.parentLink) + ")");
-    if (j.childLink < 0 || j.childLink >= nl)
-      fail(name_, where + "unknown child link (index " + std::to_string(j.childLink) + ")");
-    if (j.parentLink == j.childLink)
-      fail(name_, where + "parent and child are the same link");
-    if (parentOf[j.childLink] >= 0)
-      fail(name_,
-        "link '" + links[j.childLink].name + "' is the child of two joints ('" +
-          joints[parentOf[j.childLink]].name + "' and '" + j.name + "')");
-    parentOf[j.childLink] = i;
-    if (!finiteIso(j.origin))
-      fail(name_, where + "non-finite origin");
-    if (!std::isfinite(j.velocity) || !std::isfinite(j.effort))
-      fail(name_, where + "non-finite velocity or effort limit");
-    if (!std::isfinite(j.mimicMultiplier) || !std::isfinite(j.mimicOffset))
-      fail(name_, where + "non-finite mimic multiplier or offset");
-    if (j.movable())
+    if (!j.axis.allFinite())
+      fail(model, where + "non-finite axis");
+    const double n = j.axis.norm();
+    if (n < 1e-12)
+      fail(model, where + "zero axis");
+    j.axis /= n;
+  }
+  if (j.type == JointType::Continuous)
+  {
+    // Unbounded for clamping and FK; -pi..pi is the range samplers draw from.
+    if (!(std::isfinite(j.lower) && std::isfinite(j.upper) && j.lower < j.upper))
     {
-      if (!j.axis.allFinite())
-        fail(name_, where + "non-finite axis");
-      const double n = j.axis.norm();
-      if (n < 1e-12)
-        fail(name_, where + "zero axis");
-      j.axis /= n;
-    }
-    if (j.type == JointType::Continuous)
-    {
-      // Unbounded for clamping and FK; -pi..pi is the range samplers draw from.
-      if (!(std::isfinite(j.lower) && std::isfinite(j.upper) && j.lower < j.upper))
-      {
-        j.lower = -M_PI;
-        j.upper = M_PI;
-      }
-    }
-    else if (j.movable())
-    {
-      if (!std::isfinite(j.lower) || !std::isfinite(j.upper))
-        fail(name_, where + "non-finite limits");
-      if (j.lower > j.upper)
-        fail(name_, where + "lower limit above upper limit");
-    }
-    if (j.isMimic())
-    {
-      if (j.mimicJoint >= nj)
-        fail(name_, where + "mimics an unknown joint");
-      if (j.mimicJoint == i)
-        fail(name_, where + "mimics itself");
-      if (!j.movable())
-        fail(name_, where + "a fixed joint cannot be a mimic joint");
-      if (!joints[j.mimicJoint].movable())
-        fail(name_, where + "mimics the fixed joint '" + joints[j.mimicJoint].name + "'");
+      j.lower = -M_PI;
+      j.upper = M_PI;
     }
   }
+  else if (j.movable())
+  {
+    if (!std::isfinite(j.lower) || !std::isfinite(j.upper))
+      fail(model, where + "non-finite limits");
+    if (j.lower > j.upper)
+      fail(model, where + "lower limit above upper limit");
+  }
+  if (j.isMimic())
+  {
+    if (j.mimicJoint >= nj)
+      fail(model, where + "mimics an unknown joint");
+    if (j.mimicJoint == i)
+      fail(model, where + "mimics itself");
+    if (!j.movable())
+      fail(model, where + "a fixed joint cannot be a mimic joint");
+    if (!joints[j.mimicJoint].movable())
+      fail(model, where + "mimics the fixed joint '" + joints[j.mimicJoint].name + "'");
+  }
+}
 
-  // Mimic cycles: follow each chain of leaders; it must end within nj steps.
+// Follows each chain of mimic leaders; it must end within nj steps.
+void checkMimicCycles(const std::string& model, const std::vector<Joint>& joints)
+{
+  const int nj = static_cast<int>(joints.size());
   for (int i = 0; i < nj; ++i)
   {
     int k = i, steps = 0;
@@ -166,33 +171,45 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
     {
       k = joints[k].mimicJoint;
       if (++steps > nj)
-        fail(name_, "mimic cycle through joint '" + joints[i].name + "'");
+        fail(model, "mimic cycle through joint '" + joints[i].name + "'");
     }
   }
+}
 
-  // One root.
+// The one link without a parent joint.
+int findRoot(
+  const std::string& model, const std::vector<Link>& links, const std::vector<int>& parentOf)
+{
+  const int nl = static_cast<int>(links.size());
   std::vector<int> roots;
   for (int l = 0; l < nl; ++l)
     if (parentOf[l] < 0)
       roots.push_back(l);
   if (roots.empty())
-    fail(name_, "no root link (the joints form a cycle)");
+    fail(model, "no root link (the joints form a cycle)");
   if (roots.size() > 1)
-    fail(name_,
+    fail(model,
       "more than one root link ('" + links[roots[0]].name + "' and '" + links[roots[1]].name +
         "')");
-  root_ = roots[0];
+  return roots[0];
+}
 
-  // Children per link in input order, then a depth-first (pre-order) walk from the root.
+// Input joint indices in depth-first (pre-order) order from the root, children in input order;
+// every link reached exactly once.
+std::vector<int> depthFirstJoints(const std::string& model, const std::vector<Link>& links,
+  const std::vector<Joint>& joints, int root)
+{
+  const int nl = static_cast<int>(links.size());
+  const int nj = static_cast<int>(joints.size());
   std::vector<std::vector<int>> children(nl);
   for (int i = 0; i < nj; ++i)
     children[joints[i].parentLink].push_back(i);
   std::vector<int> order; // input joint indices in depth-first order
   order.reserve(nj);
   std::vector<char> reached(nl, 0);
-  reached[root_] = 1;
+  reached[root] = 1;
   // Explicit stack of (link, next child to visit): children are visited in input order.
-  std::vector<std::pair<int, std::size_t>> frames{ { root_, 0 } };
+  std::vector<std::pair<int, std::size_t>> frames{ { root, 0 } };
   while (!frames.empty())
   {
     auto& [link, next] = frames.back();
@@ -204,15 +221,34 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
     const int ji = children[link][next++];
     const int child = joints[ji].childLink;
     if (reached[child])
-      fail(name_, "link '" + links[child].name + "' is reached twice (cycle)");
+      fail(model, "link '" + links[child].name + "' is reached twice (cycle)");
     reached[child] = 1;
     order.push_back(ji);
     frames.emplace_back(child, 0);
   }
   for (int l = 0; l < nl; ++l)
     if (!reached[l])
-      fail(name_, "link '" + links[l].name + "' is not connected to the root (cycle)");
+      fail(model, "link '" + links[l].name + "' is not connected to the root (cycle)");
 
+  return order;
+}
+
+} // namespace
+
+RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints)
+  : name_(std::move(name))
+{
+  const int nl = static_cast<int>(links.size());
+  const int nj = static_cast<int>(joints.size());
+  if (nl == 0)
+    fail(name_, "no links");
+  checkNames(name_, links, joints);
+  std::vector<int> parentOf(nl, -1); // input joint index whose child is the link
+  for (int i = 0; i < nj; ++i)
+    checkJoint(name_, links, joints, i, parentOf);
+  checkMimicCycles(name_, joints);
+  root_ = findRoot(name_, links, parentOf);
+  const std::vector<int> order = depthFirstJoints(name_, links, joints, root_);
   // Re-number joints; remap mimic references; rebuild the link-joint connectivity.
   std::vector<int> newIndex(nj, -1);
   for (int k = 0; k < nj; ++k)
