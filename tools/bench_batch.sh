@@ -2,7 +2,7 @@
 # Batch throughput, side by side in one run (docs/PERFORMANCE.md, "Batches"): the same plans with
 # graspbox-cli batch on 1 and 2 threads and python3 -m graspbox.batch on a LocalCluster of 2
 # workers, for (a) the built-in scene with its five sample objects x 6 seeds, 100 samples, and
-# (b) the iiwa7 + Allegro scene with the ten YCB objects of the shared models x 2 seeds, 20
+# (b) the iiwa7 + Allegro scene with the ten YCB objects of the shared models x 5 seeds, 20
 # samples. Checks that the three files of each set are identical.
 # usage: tools/bench_batch.sh [BUILD_DIR] [SHARED_DIR]
 set -euo pipefail
@@ -29,5 +29,5 @@ run_set() { # name scene seeds samples objects...
 run_set builtin "$root/resources/scenes/default.scene.yaml" "1 2 3 4 5 6" 100 \
   "$r/vase.object.yaml" "$r/cellular_phone.object.yaml" "$r/shaver.object.yaml" "$r/cylinder.object.yaml" "$r/box.object.yaml"
 if [[ -d $shared/models/objects/ycb/ycb ]]; then
-  run_set ycb "$root/resources/scenes/iiwa7_allegro.scene.yaml" "1 2" 20 "$shared"/models/objects/ycb/ycb/*.urdf
+  run_set ycb "$root/resources/scenes/iiwa7_allegro.scene.yaml" "1 2 3 4 5" 20 "$shared"/models/objects/ycb/ycb/*.urdf
 fi

@@ -1,5 +1,6 @@
 #include "batch/BatchRunner.h"
 
+#include "collision/CollisionWorld.h"
 #include "util/Error.h"
 
 #include <atomic>
@@ -141,7 +142,13 @@ private:
         r.objectFile = request_.objects[object];
         try
         {
-          slot.ws = std::make_shared<const Workspace>(loadWorkspace(r));
+          auto ws = std::make_shared<const Workspace>(loadWorkspace(r));
+          // The object's OCPs and collision geometry now, while the object counts as loading (a
+          // free thread takes another object's job meanwhile), not under the cache's lock in the
+          // first plan, where the object's next plans would wait for them.
+          if (ws->object && ws->hand)
+            makeSearchWorld(*ws, request_.plan.search.useConvexPieces);
+          slot.ws = ws;
         }
         catch (const Error& e)
         {

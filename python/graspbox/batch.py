@@ -135,8 +135,17 @@ def _client(scheduler, workers):
     distributed = _distributed()
 
     if scheduler == "local":
-        cluster = distributed.LocalCluster(n_workers=max(1, workers), threads_per_worker=1,
-                                           processes=True, dashboard_address=None)
+        import dask
+
+        # Dask's nanny starts workers with MALLOC_TRIM_THRESHOLD_=65536 (to give memory back to
+        # the system): glibc then trims and regrows the heap on every large free, and loading a
+        # workspace (meshes, BVHs) takes about 6x longer (0.29 s -> 1.84 s for a YCB mug on the
+        # iiwa7 + Allegro, docs/PERFORMANCE.md). Our own cluster's workers keep glibc's default.
+        environ = dict(dask.config.get("distributed.nanny.pre-spawn-environ", {}))
+        environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+        with dask.config.set({"distributed.nanny.pre-spawn-environ": environ}):
+            cluster = distributed.LocalCluster(n_workers=max(1, workers), threads_per_worker=1,
+                                               processes=True, dashboard_address=None)
         return distributed.Client(cluster), cluster
     try:
         return distributed.Client(scheduler, timeout="10s"), None
