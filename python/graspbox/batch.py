@@ -108,7 +108,13 @@ def _write_in_order(out, futures, progress, result_of):
     ready, next_future = {}, 0
     index = {f: i for i, f in enumerate(futures)}
     for f in result_of(futures):
-        ready[index[f]] = f.result()
+        try:
+            ready[index[f]] = f.result()
+        except Error:
+            raise
+        except Exception as e:  # a task that failed on a worker, e.g. graspbox not installed there
+            raise Error(f"a planning task failed on a worker: {type(e).__name__}: {e} (lines "
+                        f"written so far stay; every worker needs graspbox installed)") from None
         while next_future in ready:
             for line in ready.pop(next_future):
                 out.append_line(line)
