@@ -66,6 +66,8 @@ public:
 
   BatchRunResult operator()()
   {
+    if (!jobs_.empty())
+      base(); // its LoadError ends the batch before any thread starts
     const int n = std::max(1, std::min<int>(request_.threads, static_cast<int>(jobs_.size())));
     std::vector<std::thread> threads;
     for (int t = 1; t < n; ++t)
@@ -132,6 +134,21 @@ private:
     return chosen;
   }
 
+  // The robot, hand and environment without an object, loaded once for every object (the
+  // first thread to need it loads it; a bad scene or robot ends the batch with its error).
+  const Workspace& base()
+  {
+    std::call_once(baseLoaded_,
+      [&]
+      {
+        WorkspaceRequest r = request_.models;
+        r.objectFile.clear();
+        r.noObject = true;
+        base_ = loadWorkspace(r);
+      });
+    return base_;
+  }
+
   const Workspace* workspace(int object)
   {
     ObjectSlot& slot = slots_[object];
@@ -142,7 +159,7 @@ private:
         r.objectFile = request_.objects[object];
         try
         {
-          auto ws = std::make_shared<const Workspace>(loadWorkspace(r));
+          auto ws = std::make_shared<const Workspace>(withObject(base(), r));
           // The object's OCPs and collision geometry now, while the object counts as loading (a
           // free thread takes another object's job meanwhile), not under the cache's lock in the
           // first plan, where the object's next plans would wait for them.
@@ -218,6 +235,8 @@ private:
   std::vector<Job> jobs_;
   std::vector<ObjectSlot> slots_;
   std::vector<std::optional<Line>> lines_;
+  std::once_flag baseLoaded_;
+  Workspace base_;
   std::mutex pickMutex_;
   std::vector<bool> claimed_;
   std::size_t firstUnclaimed_ = 0;

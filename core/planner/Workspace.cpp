@@ -193,8 +193,9 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
     }
   }
 
-  ws.objectFile = !request.objectFile.empty() ? request.objectFile
-                                              : (useSceneExtras ? scene.objectFile : std::string());
+  ws.objectFile = !request.objectFile.empty()      ? request.objectFile
+    : (useSceneExtras && !request.noObject) ? scene.objectFile
+                                            : std::string();
   if (!ws.objectFile.empty())
   {
     ObjectLoadOptions objectOptions;
@@ -222,6 +223,43 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   }
   ws.initialPosture = q;
   ws.cache = std::make_shared<WorkspaceCache>();
+  return ws;
+}
+
+namespace
+{
+const CollisionWorld& cachedRobotWorld(const Workspace& ws, WorkspaceCache& c);
+}
+
+Workspace withObject(const Workspace& base, const WorkspaceRequest& request)
+{
+  if (!base.robot)
+    throw InvalidArgument("withObject: the base workspace has no robot");
+  if (request.objectFile.empty())
+    throw InvalidArgument("withObject: no object file");
+  Workspace ws = base;
+  ws.objectFile = request.objectFile;
+  ws.placement.reset();
+  ObjectLoadOptions objectOptions;
+  objectOptions.mass = request.mass;
+  objectOptions.unitScale = request.unitScale;
+  objectOptions.packagePaths = request.packagePaths;
+  ws.object = loadObject(ws.objectFile, objectOptions);
+  SceneDescription scene;
+  const bool haveScene = !base.sceneFile.empty();
+  if (haveScene)
+    scene = loadSceneFile(base.sceneFile);
+  placeObject(ws, request, haveScene ? &scene : nullptr);
+  // A cache of its own (the object's OCPs and world), with base's robot world cloned into it.
+  ws.cache = std::make_shared<WorkspaceCache>();
+  if (base.cache)
+  {
+    std::lock_guard<std::mutex> lock(base.cache->mutex);
+    const CollisionWorld& robotWorld = cachedRobotWorld(base, *base.cache);
+    ws.cache->robotWorld = std::make_unique<CollisionWorld>(robotWorld.clone());
+    ws.cache->robot = base.cache->robot;
+    ws.cache->environment = base.cache->environment;
+  }
   return ws;
 }
 

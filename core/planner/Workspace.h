@@ -69,6 +69,8 @@ struct WorkspaceRequest
   std::optional<Eigen::Isometry3d> basePose;
   /// Drop the scene's object/environment (e.g. `info --robot X` alone).
   bool noEnvironment = false;
+  /// Keep the scene's environment but not its object (a base for withObject).
+  bool noObject = false;
   std::optional<double> mass;      ///< overrides the object's mass (kg)
   std::optional<double> unitScale; ///< object mesh units -> metres
   /// The object frame in the world (overrides the file's pose and the placement).
@@ -84,6 +86,14 @@ std::string defaultSceneFile();
 
 /// Loads what the request names. Throws LoadError naming the faulty file.
 Workspace loadWorkspace(const WorkspaceRequest& request);
+
+/// `base` (its robot, hand, environment and posture, shared) with the object of
+/// `object.objectFile` loaded and placed as loadWorkspace places it (object.mass, unitScale,
+/// objectPose, objectRest and packagePaths apply; the support from base's scene file). The robot's
+/// collision world (BVHs, self-collision filter) is shared with base's cache: many objects on one
+/// robot load it once. The result plans exactly as loadWorkspace of base's request with the
+/// object would. Throws LoadError naming the object file.
+Workspace withObject(const Workspace& base, const WorkspaceRequest& object);
 
 } // namespace graspbox
 

@@ -45,7 +45,7 @@ __version__ = _graspbox.__version__
 
 _MODEL_KEYS = (
     "scene", "robot", "hand", "object", "arm", "mount", "mount_xyz", "mount_rpy", "base_xyz",
-    "base_rpy", "mass", "scale", "object_pose", "object_rest", "package_paths",
+    "base_rpy", "mass", "scale", "object_pose", "object_rest", "package_paths", "no_object",
 )
 _SEARCH_KEYS = (
     "seed", "count", "style", "samples", "time_ms", "final_test", "prefilter", "styles",
@@ -82,8 +82,13 @@ class Workspace:
     package_paths. No option: the built-in scene. Its methods may be called from several threads
     at once."""
 
-    def __init__(self, scene=None, robot=None, hand=None, object=None, **options):
+    def __init__(self, scene=None, robot=None, hand=None, object=None, no_object=False,
+                 **options):
+        """no_object: the scene's robot, hand and environment without its object (a base for
+        with_object)."""
         options.update(scene=scene, robot=robot, hand=hand, object=object)
+        if no_object:
+            options["no_object"] = True
         self._ws = _graspbox.Workspace(
             _fill(_graspbox.ModelArgs(), _MODEL_KEYS, options, "Workspace"))
 
@@ -104,6 +109,20 @@ class Workspace:
         start = None if start is None else _os.fspath(start)
         return _json.loads(self._ws.path_json(
             _search_args(options, "path"), grasp_json, planner, float(time), start))
+
+    def with_object(self, object, **options):
+        """This workspace's robot, hand and environment (shared, not loaded again) with another
+        object, placed as a fresh Workspace(object=...) would place it: plans are the same.
+        Options: mass, scale, object_pose, object_rest, package_paths."""
+        options.update(object=object)
+        for key in options:
+            if key not in ("object", "mass", "scale", "object_pose", "object_rest",
+                           "package_paths"):
+                raise TypeError(f"with_object: unexpected keyword argument '{key}'")
+        other = Workspace.__new__(Workspace)
+        other._ws = self._ws.with_object(
+            _fill(_graspbox.ModelArgs(), _MODEL_KEYS, options, "with_object"))
+        return other
 
     def info(self):
         """The ``info --json`` dict."""

@@ -34,15 +34,32 @@ _WORKSPACES_KEPT = 4
 _WORKSPACES_LOCK = threading.Lock()
 
 
+_BASES = {}  # models -> the robot, hand and environment without an object (or its Error)
+
+
+def _base(models, key):
+    if key not in _BASES:
+        try:
+            _BASES[key] = Workspace(no_object=True, **models)
+        except Error as e:
+            _BASES[key] = e
+    return _BASES[key]
+
+
 def _workspace(models, obj):
-    """The cached Workspace of (models, object), or the Error its loading raised."""
-    key = (json.dumps(models, sort_keys=True), obj)
+    """The cached Workspace of (models, object), or the Error its loading raised. The robot is
+    loaded once per worker (Workspace.with_object)."""
+    models_key = json.dumps(models, sort_keys=True)
+    key = (models_key, obj)
     with _WORKSPACES_LOCK:
         if key in _WORKSPACES:
             _WORKSPACES.move_to_end(key)
             return _WORKSPACES[key]
+        base = _base(models, models_key)
         try:
-            ws = Workspace(object=obj, **models)
+            if isinstance(base, Error):
+                raise base
+            ws = base.with_object(obj)
         except Error as e:
             ws = e
         _WORKSPACES[key] = ws
@@ -195,6 +212,12 @@ def run(objects, seeds, out, models=None, search=None, scheduler=None, workers=1
     f = _graspbox.BatchFile(str(out))
     jobs = _jobs(f, [str(o) for o in objects], [int(s) for s in seeds])
     progress = _Progress(len(jobs), progress_stream)
+    if jobs:
+        # A scene or robot that cannot be loaded ends the batch here, as graspbox-cli batch does,
+        # instead of giving every line its error.
+        base = _base(models, json.dumps(models, sort_keys=True))
+        if isinstance(base, Error):
+            raise base
     if scheduler is None:
         _run_in_process(models, jobs, search, with_timing, workers, f, progress)
     else:

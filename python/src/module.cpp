@@ -58,6 +58,7 @@ struct ModelArgs
   std::optional<std::vector<double>> objectPose;
   std::optional<int> objectRest;
   std::vector<std::string> packagePaths;
+  bool noObject = false;
 
   WorkspaceRequest request() const
   {
@@ -88,6 +89,7 @@ struct ModelArgs
         std::vector<double>(objectPose->begin() + 3, objectPose->end()), "object_pose");
     r.objectRest = objectRest;
     r.packagePaths = packagePaths;
+    r.noObject = noObject;
     return r;
   }
 };
@@ -184,11 +186,26 @@ struct Interruptible
 class PyWorkspace
 {
 public:
+  explicit PyWorkspace(std::shared_ptr<const Workspace> ws)
+    : ws_(std::move(ws))
+  {
+  }
+
   explicit PyWorkspace(const ModelArgs& args)
   {
     const WorkspaceRequest r = args.request();
     py::gil_scoped_release release;
     ws_ = std::make_shared<const Workspace>(loadWorkspace(r));
+  }
+
+  /// This workspace's robot, hand and environment with another object (core's withObject).
+  PyWorkspace withObjectOf(const ModelArgs& args) const
+  {
+    if (!args.object)
+      throw InvalidArgument("with_object needs an object file");
+    const WorkspaceRequest r = args.request();
+    py::gil_scoped_release release;
+    return PyWorkspace(std::make_shared<const Workspace>(withObject(*ws_, r)));
   }
 
   std::string info() const
@@ -330,7 +347,8 @@ PYBIND11_MODULE(_graspbox, m)
     .def_readwrite("scale", &ModelArgs::scale)
     .def_readwrite("object_pose", &ModelArgs::objectPose)
     .def_readwrite("object_rest", &ModelArgs::objectRest)
-    .def_readwrite("package_paths", &ModelArgs::packagePaths);
+    .def_readwrite("package_paths", &ModelArgs::packagePaths)
+    .def_readwrite("no_object", &ModelArgs::noObject);
 
   py::class_<SearchArgs>(m, "SearchArgs")
     .def(py::init<>())
@@ -354,6 +372,7 @@ PYBIND11_MODULE(_graspbox, m)
   py::class_<PyWorkspace>(m, "Workspace")
     .def(py::init<const ModelArgs&>())
     .def("info_json", &PyWorkspace::info)
+    .def("with_object", &PyWorkspace::withObjectOf)
     .def("plan_json", &PyWorkspace::plan)
     .def("path_json", &PyWorkspace::path, py::arg("search"), py::arg("grasp_json"),
       py::arg("planner"), py::arg("time"), py::arg("start_scene"))

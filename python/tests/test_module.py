@@ -156,3 +156,15 @@ def test_threads_plan_at_once_with_the_gil_released():
     assert results == alone
     # Planning took some 100 ms or more; a held GIL would have frozen the ticker meanwhile.
     assert len(ticks) > 10
+
+
+def test_with_object_shares_the_robot_and_plans_as_a_fresh_workspace():
+    base = graspbox.Workspace(no_object=True)
+    assert "object" not in base.info()
+    for obj in (PHONE, os.path.join(RESOURCES, "objects", "vase.object.yaml")):
+        added = base.with_object(obj)
+        fresh = graspbox.Workspace(object=obj)
+        assert without_timing(added.plan(seed=2, samples=30)) == without_timing(
+            fresh.plan(seed=2, samples=30))
+    with pytest.raises(graspbox.Error, match="no such file"):
+        base.with_object("/no/such.stl")

@@ -9,6 +9,7 @@
 #include "model/Kinematics.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
+#include "util/Error.h"
 #include "util/Random.h"
 
 #include <cstdlib>
@@ -135,4 +136,39 @@ TEST(Workspace, SearchWorldFollowsTheObjectsPose)
   EXPECT_DOUBLE_EQ(a.world->linkObjectDistance(palm, exact).distance, before);
   // Without convex pieces on request.
   EXPECT_EQ(makeSearchWorld(ws, false).world->objectPieceCount(), 0);
+}
+
+TEST(Workspace, WithObjectPlansAsLoadingTheObjectAnew)
+{
+  // A base without an object and each object added to it give the plans of a workspace loaded
+  // with that object from the start: a sidecar with its pose and a plain mesh put at rest on the
+  // table. The robot's collision world is shared, not rebuilt.
+  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
+  WorkspaceRequest baseRequest;
+  baseRequest.noObject = true;
+  const Workspace base = loadWorkspace(baseRequest);
+  ASSERT_FALSE(base.object);
+  ASSERT_FALSE(base.environment.empty());
+  for (const std::string name : { "cellular_phone.object.yaml", "box.stl" })
+  {
+    WorkspaceRequest r;
+    r.objectFile = test::resources() + "/objects/" + name;
+    if (name == "box.stl")
+      r.mass = 0.2;
+    const Workspace fresh = loadWorkspace(r);
+    const Workspace added = withObject(base, r);
+    ASSERT_TRUE(added.object);
+    EXPECT_EQ(added.robot, base.robot); // shared, not reloaded
+    EXPECT_TRUE(added.object->pose.isApprox(fresh.object->pose, 0.0)) << name;
+    EXPECT_EQ(added.placement.has_value(), fresh.placement.has_value()) << name;
+    PlanRequest pr = test::testPlanRequest();
+    pr.search.maxSamples = 30;
+    EXPECT_EQ(planResultToJson(added, test::planGraspBounded(added, pr), false),
+      planResultToJson(fresh, test::planGraspBounded(fresh, pr), false))
+      << name;
+  }
+  WorkspaceRequest missing;
+  missing.objectFile = "/no/such/object.stl";
+  EXPECT_THROW(withObject(base, missing), LoadError);
+  EXPECT_THROW(withObject(base, WorkspaceRequest{}), InvalidArgument);
 }
