@@ -116,8 +116,12 @@ Commands::Commands(CLI::App& app)
   plan->add_option("--seed", plan_.seed, "seed of every random choice (same seed, same result)");
   plan->add_option("--count", plan_.count, "find up to N grasps, ranked by epsilon")
     ->check(CLI::PositiveNumber);
-  plan->add_option("--samples", plan_.maxSamples, "palm sample budget")->check(CLI::PositiveNumber);
-  plan->add_option("--time", plan_.timeBudgetMs, "time budget in ms")->check(CLI::PositiveNumber);
+  plan->add_option("--samples", plan_.maxSamples, "palm sample budget")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
+  plan->add_option("--time", plan_.timeBudgetMs, "time budget in ms")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
   addClosureOptions(plan);
   plan->add_option("--trace", plan_.trace, "write every step of the search to this JSON file");
   plan->add_flag("--json", json_, "print one JSON object (keys in docs/cli.md)");
@@ -133,7 +137,9 @@ Commands::Commands(CLI::App& app)
     "--start", path_.start, "start posture: a scene file whose initial_posture is used");
   path->add_option("--planner", path_.planner, "prm, lazyprm or rrtconnect")
     ->check(CLI::IsMember({ "prm", "lazyprm", "rrtconnect" }));
-  path->add_option("--time", path_.time, "planning time limit in s")->check(CLI::PositiveNumber);
+  path->add_option("--time", path_.time, "planning time limit in s")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
   path->add_option("--seed", plan_.seed, "seed of the grasp search and the path planner");
   path->add_option("--style", plan_.style, "force a grasp style");
   addClosureOptions(path);

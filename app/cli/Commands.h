@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of graspbox-cli, each a small function over core.
 #include "closure/WrenchSpace.h"
+#include "path/ApproachPlanner.h"
 #include "planner/MoveItExport.h"
 #include "planner/Workspace.h"
 #include "search/GraspSearch.h"
@@ -97,11 +98,12 @@ private:
   std::string closureFinalTest_; ///< "" = the contacts file's final_test
   struct PlanOptions
   {
-    std::uint64_t seed = 1;
+    // The defaults are the request structs' own (search/GraspSearch.h, path/ApproachPlanner.h).
+    std::uint64_t seed = SearchRequest{}.seed;
     std::optional<int> style;
-    int count = 1;
-    int maxSamples = 400;
-    double timeBudgetMs = 10000;
+    int count = SearchRequest{}.count;
+    int maxSamples = SearchRequest{}.maxSamples;
+    double timeBudgetMs = SearchRequest{}.timeBudgetMs;
     std::string trace;
     std::string finalTest = "fast";
     std::string prefilter = "none";
@@ -114,7 +116,7 @@ private:
   struct PathOptions
   {
     std::string planner = "prm";
-    double time = 2.0;
+    double time = PathRequest{}.timeLimit;
     std::string grasp, trajectory, start;
   } path_;
   std::vector<std::pair<CLI::App*, std::function<int()>>> handlers_;

@@ -1,6 +1,7 @@
 #include "path/ApproachPlanner.h"
 
 #include "collision/CollisionWorld.h"
+#include "collision/SphereBroadPhase.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "util/Error.h"
@@ -109,136 +110,23 @@ void installOmplLog()
 
 // ---- the robot seen by the planner ----
 
-struct Sphere
-{
-  int link = -1;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero(); // link frame
-  double radius = 0.0;
-};
-
-// Bounding spheres of a link's collision geometries (link frame), a little inflated.
-std::vector<Sphere> linkSpheres(const RobotModel& robot, int link)
-{
-  std::vector<Sphere> out;
-  for (const Geometry& g : robot.link(link).collisions)
-  {
-    Sphere s;
-    s.link = link;
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    double r = 0.0;
-    switch (g.kind)
-    {
-      case Geometry::Kind::Box:
-        r = 0.5 * g.size.norm();
-        break;
-      case Geometry::Kind::Cylinder:
-        r = std::hypot(g.radius, 0.5 * g.length);
-        break;
-      case Geometry::Kind::Sphere:
-        r = g.radius;
-        break;
-      case Geometry::Kind::Mesh:
-        if (g.mesh && !g.mesh->vertices.empty())
-        {
-          Eigen::Vector3d lo = g.mesh->vertices.front(), hi = lo;
-          for (const auto& v : g.mesh->vertices)
-            lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
-          c = 0.5 * (lo + hi);
-          for (const auto& v : g.mesh->vertices)
-            r = std::max(r, (v - c).norm());
-        }
-        else
-          r = std::numeric_limits<double>::infinity();
-        break;
-    }
-    s.center = g.origin * c;
-    s.radius = r * 1.01 + 1e-3;
-    out.push_back(s);
-  }
-  return out;
-}
-
-// The robot seen by the planner: joint vectors of the planned variables, and a collision check
-// equal to CollisionWorld::checkRobot's verdict (self with the allowed pairs, environment, object
-// with exclusions), with link-link and link-object pairs whose bounding spheres are apart skipped.
+// The robot seen by the planner: joint vectors of the planned variables, and the collision check
+// (collision/SphereBroadPhase: CollisionWorld::checkRobot's verdict with far pairs skipped).
 struct Context
 {
   const RobotModel& robot;
   CollisionWorld& world;
-  std::vector<int> planned; // q indices of the planned (independent arm and hand) variables
+  std::vector<int> planned; // q indices of the planned (independent arm and hand variables)
   Eigen::VectorXd base;     // values of the variables that are not planned (the start's)
-  long checks = 0;
-  std::vector<std::vector<Sphere>> spheres; // per link
-  std::vector<std::pair<int, int>> selfPairs;
-  bool haveObjectBounds = false;
-  std::vector<Eigen::AlignedBox3d> objectBoxes; // object frame
-  Eigen::Isometry3d objectPoseInverse = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d objectCenter = Eigen::Vector3d::Zero(); // object frame, with objectRadius a bound
-  double objectRadius = 0.0;
+  SphereBroadPhase broadPhase;
 
   Context(
     const RobotModel& r, CollisionWorld& w, const Eigen::VectorXd& start, const ObjectModel* object)
     : robot(r)
     , world(w)
     , base(start)
+    , broadPhase(r, w, object)
   {
-    const int nl = static_cast<int>(robot.links().size());
-    for (int l = 0; l < nl; ++l)
-      spheres.push_back(world.linkHasGeometry(l) ? linkSpheres(robot, l) : std::vector<Sphere>{});
-    for (int a = 0; a < nl; ++a)
-      for (int b = a + 1; b < nl; ++b)
-        if (!spheres[a].empty() && !spheres[b].empty() && !world.isAllowed(a, b))
-          selfPairs.emplace_back(a, b);
-    if (object && !object->mesh.vertices.empty() && world.hasObject())
-    {
-      // Slabs across the longest extent of the object's box (object frame); each slab's box holds
-      // the vertices of every triangle reaching into it, so it holds the surface there and hence
-      // the solid's cross-section (a closed surface surrounds it).
-      const Mesh& mesh = object->mesh;
-      Eigen::AlignedBox3d all;
-      for (const auto& v : mesh.vertices)
-        all.extend(v);
-      int axis = 0;
-      all.sizes().maxCoeff(&axis);
-      const double lo = all.min()[axis], extent = std::max(all.sizes()[axis], 1e-9);
-      const int slabs = std::clamp(static_cast<int>(std::ceil(extent / 0.03)), 1, 32);
-      objectBoxes.assign(slabs, Eigen::AlignedBox3d());
-      for (const auto& t : mesh.triangles)
-      {
-        double tmin = std::numeric_limits<double>::infinity(), tmax = -tmin;
-        for (int c = 0; c < 3; ++c)
-        {
-          tmin = std::min(tmin, mesh.vertices[t[c]][axis]);
-          tmax = std::max(tmax, mesh.vertices[t[c]][axis]);
-        }
-        const int a =
-          std::clamp(static_cast<int>(std::floor((tmin - lo) / extent * slabs)), 0, slabs - 1);
-        const int b =
-          std::clamp(static_cast<int>(std::floor((tmax - lo) / extent * slabs)), 0, slabs - 1);
-        for (int k = a; k <= b; ++k)
-          for (int c = 0; c < 3; ++c)
-            objectBoxes[k].extend(mesh.vertices[t[c]]);
-      }
-      for (auto& box : objectBoxes)
-        if (!box.isEmpty())
-          box = Eigen::AlignedBox3d(box.min().array() - 1e-3, box.max().array() + 1e-3);
-      objectPoseInverse = object->pose.inverse();
-      objectCenter = all.center();
-      objectRadius = 0.5 * all.sizes().norm() + 1e-3;
-      haveObjectBounds = true;
-    }
-  }
-
-  // Whether a sphere (world frame) can touch the object's solid.
-  bool nearObject(const Eigen::Vector3d& center, double radius) const
-  {
-    const Eigen::Vector3d c = objectPoseInverse * center;
-    if ((c - objectCenter).norm() > radius + objectRadius)
-      return false;
-    for (const auto& box : objectBoxes)
-      if (!box.isEmpty() && box.squaredExteriorDistance(c) <= radius * radius)
-        return true;
-    return false;
   }
 
   Eigen::VectorXd toFull(const double* x) const
@@ -255,64 +143,17 @@ struct Context
     for (std::size_t i = 0; i < planned.size(); ++i)
       x[i] = q[planned[i]];
   }
-  // True when q is in collision.
   bool collides(const Eigen::VectorXd& q, const std::vector<int>& excluded = {})
   {
-    ++checks;
-    const auto poses = forwardKinematics(robot, q);
-    world.setRobotState(poses);
-    std::vector<std::vector<Eigen::Vector3d>> centers(spheres.size());
-    for (std::size_t l = 0; l < spheres.size(); ++l)
-      for (const auto& s : spheres[l])
-        centers[l].push_back(poses[l] * s.center);
-    auto near = [&](int a, int b)
-    {
-      for (std::size_t i = 0; i < spheres[a].size(); ++i)
-        for (std::size_t j = 0; j < spheres[b].size(); ++j)
-          if ((centers[a][i] - centers[b][j]).norm() <= spheres[a][i].radius + spheres[b][j].radius)
-            return true;
-      return false;
-    };
-    CollisionCheckRequest env;
-    env.self = false;
-    env.object = false;
-    env.stopAtFirst = true;
-    if (world.checkRobot(env).inCollision)
-      return true;
-    for (const auto& [a, b] : selfPairs)
-      if (near(a, b) && world.linksCollide(a, b))
-        return true;
-    if (!world.hasObject())
-      return false;
-    if (!haveObjectBounds)
-    {
-      CollisionCheckRequest obj;
-      obj.self = false;
-      obj.environment = false;
-      obj.objectExcludedLinks = excluded;
-      obj.stopAtFirst = true;
-      return world.checkRobot(obj).inCollision;
-    }
-    for (std::size_t l = 0; l < spheres.size(); ++l)
-    {
-      if (spheres[l].empty() ||
-        std::find(excluded.begin(), excluded.end(), static_cast<int>(l)) != excluded.end())
-        continue;
-      bool close = false;
-      for (std::size_t i = 0; i < spheres[l].size() && !close; ++i)
-        close = nearObject(centers[l][i], spheres[l][i].radius);
-      if (close && world.linkCollidesObject(static_cast<int>(l)))
-        return true;
-    }
-    return false;
+    return broadPhase.collides(q, excluded);
   }
-  // Every colliding pair, for a reason text (CollisionWorld::checkRobot itself).
   CollisionReport report(const Eigen::VectorXd& q, const std::vector<int>& excluded = {})
   {
-    world.setJointValues(q);
-    CollisionCheckRequest request;
-    request.objectExcludedLinks = excluded;
-    return world.checkRobot(request);
+    return broadPhase.report(q, excluded);
+  }
+  long checks() const
+  {
+    return broadPhase.checks();
   }
 };
 
@@ -667,7 +508,7 @@ private:
   {
     result_.status = f.status;
     result_.reason = f.reason;
-    result_.stats.collisionChecks = ctx_.checks;
+    result_.stats.collisionChecks = ctx_.checks();
     result_.stats.totalMs = msSince(t0_);
     event("", f.status == PathStatus::Found ? "done" : "failed",
       std::string(pathStatusName(f.status)) + (f.reason.empty() ? "" : ": " + f.reason));

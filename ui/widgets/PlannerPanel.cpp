@@ -42,7 +42,7 @@ PlannerPanel::PlannerPanel(Document* doc, SceneView* view, QWidget* parent)
   samples_ = new QSpinBox(this);
   samples_->setObjectName("samples");
   samples_->setRange(1, 100000);
-  samples_->setValue(400);
+  samples_->setValue(SearchRequest{}.maxSamples); // the request's default, as the CLI's
   style_ = new QComboBox(this);
   style_->setObjectName("style");
   form->addRow("Seed", seed_);
