@@ -4,6 +4,7 @@
 #include "GuiTestSupport.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
+#include "planner/Workspace.h"
 #include "scene/GraspScene.h"
 #include "scene/PalmTargetWidget.h"
 #include "widgets/Document.h"
@@ -313,12 +314,14 @@ private slots:
       qPrintable(QString::number(size.x())));
     QCOMPARE(w->document()->objectMass().value_or(0.0), 0.25);
     QCOMPARE(w->document()->objectUnitScale().value_or(0.0), 0.001);
-    // Inches.
+    // Inches (a 2-inch cube: the object is put at rest on the table, so it must fit there).
+    const QString inchMesh = dir.filePath("cube_inch.stl");
+    writeCube(inchMesh, 2.0);
     shown = answerUnits(1.5, "inch", true);
-    QVERIFY(w->openObject(mesh));
+    QVERIFY(w->openObject(inchMesh));
     QVERIFY(*shown);
     QVERIFY((w->document()->workspace().object->mesh.bounds().sizes() -
-              Eigen::Vector3d::Constant(60 * 0.0254))
+              Eigen::Vector3d::Constant(2 * 0.0254))
               .norm() < 1e-6);
     QCOMPARE(w->document()->workspace().object->mass, 1.5);
   }
@@ -359,6 +362,16 @@ private slots:
       (w->document()->workspace().object->mesh.bounds().sizes() - Eigen::Vector3d::Constant(0.05))
         .norm() < 1e-6);
     QVERIFY(!w->document()->objectMass());
+    // Without a pose it rests on the table, where core's loadWorkspace puts it (not at the origin
+    // inside the robot's pedestal).
+    WorkspaceRequest fresh;
+    fresh.objectFile = mesh.toStdString();
+    const Workspace expected = loadWorkspace(fresh);
+    const ObjectModel& o = *w->document()->workspace().object;
+    QVERIFY(expected.placement.has_value());
+    QVERIFY(w->document()->workspace().placement.has_value());
+    QVERIFY(o.pose.isApprox(expected.object->pose, 1e-12));
+    QVERIFY(o.pose.translation().z() > 0.5); // on the table top, not at the origin
   }
 
   void cleanupTestCase()

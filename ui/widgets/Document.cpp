@@ -53,12 +53,15 @@ void Document::reload()
 void Document::loadObject(
   const QString& file, std::optional<double> mass, std::optional<double> unitScale)
 {
-  ObjectLoadOptions options;
-  options.mass = mass;
-  options.unitScale = unitScale;
-  ObjectModel object = graspbox::loadObject(file.toStdString(), options);
-  ws_.object = std::move(object);
-  ws_.objectFile = file.toStdString();
+  // Core loads and places it as loadWorkspace would (a pose-less object at rest on the scene's
+  // support, not at the world origin), on the loaded robot (planner/Workspace.h withObject).
+  WorkspaceRequest r = request_;
+  r.objectFile = file.toStdString();
+  r.mass = mass;
+  r.unitScale = unitScale;
+  r.objectPose.reset();
+  r.objectRest.reset();
+  ws_ = withObject(ws_, r);
   request_.objectFile = ws_.objectFile;
   request_.mass = mass;
   request_.unitScale = unitScale;

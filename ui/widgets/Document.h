@@ -59,8 +59,9 @@ public:
   /// load().
   void reload();
   /// Replaces only the object; `mass` (kg) and `unitScale` (mesh units -> m) override the file's
-  /// (WorkspaceRequest mass, unitScale) and are kept for reload(). Throws on failure, keeping the
-  /// current one.
+  /// (WorkspaceRequest mass, unitScale) and are kept for reload(). An object without a pose is put
+  /// at rest on the scene's support, as loadWorkspace puts it (core's withObject). Throws on
+  /// failure, keeping the current one.
   void loadObject(
     const QString& file, std::optional<double> mass = {}, std::optional<double> unitScale = {});
   /// The mass and unit scale the object was loaded with (none: the files').
