@@ -46,17 +46,6 @@ void ModelOptions::add(CLI::App* cmd)
     "--package-path", packagePaths, "folder searched for package://NAME/... (repeatable)");
 }
 
-Eigen::Isometry3d poseOption(
-  const std::vector<double>& xyz, const std::vector<double>& rpy, const char* what)
-{
-  const Eigen::Isometry3d T = poseFromXyzRpy(
-    xyz.size() == 3 ? Eigen::Vector3d(xyz[0], xyz[1], xyz[2]) : Eigen::Vector3d::Zero(),
-    rpy.size() == 3 ? Eigen::Vector3d(rpy[0], rpy[1], rpy[2]) : Eigen::Vector3d::Zero());
-  if (!T.matrix().allFinite())
-    throw InvalidArgument(std::string(what) + ": the values must be finite");
-  return T;
-}
-
 WorkspaceRequest ModelOptions::request() const
 {
   WorkspaceRequest r;
@@ -68,9 +57,9 @@ WorkspaceRequest ModelOptions::request() const
     throw InvalidArgument("--base-xyz and --base-rpy need --robot");
   r.armFile = arm;
   r.mount.link = mountLink;
-  r.mount.transform = poseOption(mountXyz, mountRpy, "--mount-xyz/--mount-rpy");
+  r.mount.transform = poseFromValues(mountXyz, mountRpy, "--mount-xyz/--mount-rpy");
   if (!baseXyz.empty() || !baseRpy.empty())
-    r.basePose = poseOption(baseXyz, baseRpy, "--base-xyz/--base-rpy");
+    r.basePose = poseFromValues(baseXyz, baseRpy, "--base-xyz/--base-rpy");
   r.sceneFile = scene;
   r.robotFile = robot;
   r.handFile = hand;
@@ -79,7 +68,7 @@ WorkspaceRequest ModelOptions::request() const
   r.unitScale = scale;
   r.packagePaths = packagePaths;
   if (objectPose.size() == 6)
-    r.objectPose = poseOption({ objectPose.begin(), objectPose.begin() + 3 },
+    r.objectPose = poseFromValues({ objectPose.begin(), objectPose.begin() + 3 },
       { objectPose.begin() + 3, objectPose.end() }, "--object-pose");
   r.objectRest = objectRest;
   return r;
@@ -138,6 +127,10 @@ Commands::Commands(CLI::App& app)
   path->add_option("--planner", path_.planner, "prm, lazyprm or rrtconnect")
     ->check(CLI::IsMember({ "prm", "lazyprm", "rrtconnect" }));
   path->add_option("--time", path_.time, "planning time limit in s")
+    ->check(CLI::PositiveNumber)
+    ->capture_default_str();
+  path->add_option("--simplify-time", path_.simplifyTime,
+        "time limit of the path simplification in s (it ends earlier when nothing improves)")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
   path->add_option("--seed", plan_.seed, "seed of the grasp search and the path planner");
@@ -309,6 +302,7 @@ int Commands::path()
   PathRequest request;
   request.planner = parsePlanner(path_.planner);
   request.timeLimit = path_.time;
+  request.simplifyTimeLimit = path_.simplifyTime;
   request.seed = plan_.seed;
   const PathResult result = planGraspPath(ws, grasp, start, request);
   if (!path_.trajectory.empty())

@@ -17,11 +17,6 @@ namespace graspbox::cli
 {
 
 /// Options shared by every command that loads models.
-/// The pose of an xyz and an rpy option, each 3 values or empty (zero); throws InvalidArgument
-/// naming `what` for non-finite values.
-Eigen::Isometry3d poseOption(
-  const std::vector<double>& xyz, const std::vector<double>& rpy, const char* what);
-
 struct ModelOptions
 {
   std::string scene, robot, hand, object;
@@ -117,6 +112,7 @@ private:
   {
     std::string planner = "prm";
     double time = PathRequest{}.timeLimit;
+    double simplifyTime = PathRequest{}.simplifyTimeLimit;
     std::string grasp, trajectory, start;
   } path_;
   std::vector<std::pair<CLI::App*, std::function<int()>>> handlers_;

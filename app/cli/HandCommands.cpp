@@ -1,5 +1,6 @@
 // graspbox-cli hand init | suggest-grc (docs/hand-file.md, "A first hand file").
 #include "Commands.h"
+#include "geometry/Rpy.h"
 #include "hand/HandStarter.h"
 #include "io/HandFile.h"
 #include "io/UrdfLoader.h"
@@ -58,7 +59,7 @@ int Commands::handInit()
     if (o.mount.empty())
       throw InvalidArgument("--arm needs --mount LINK");
     robot = composeRobots(loadUrdf(o.arm), o.arm, hand, o.robot,
-      { o.mount, poseOption(o.mountXyz, o.mountRpy, "--mount-xyz/--mount-rpy") });
+      { o.mount, poseFromValues(o.mountXyz, o.mountRpy, "--mount-xyz/--mount-rpy") });
   }
   HandStarterRequest request;
   request.palmLink = o.palm;

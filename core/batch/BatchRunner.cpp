@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 namespace graspbox
@@ -30,7 +31,7 @@ struct ObjectSlot
   std::shared_ptr<const Workspace> ws;
   std::string error;
   std::atomic<int> pending{ 0 };
-  bool claimed = false;            ///< a job of it was handed out (Run::pickMutex_)
+  bool claimed = false;             ///< a job of it was handed out (Run::pickMutex_)
   std::atomic<bool> ready{ false }; ///< loaded (or failed to load)
 };
 
@@ -49,9 +50,12 @@ public:
     , slots_(request.objects.size())
     , start_(std::chrono::steady_clock::now())
   {
+    // A pair listed twice (the same object or seed named twice) is planned once.
+    std::set<std::pair<std::string, std::uint64_t>> queued;
     for (std::size_t o = 0; o < request.objects.size(); ++o)
       for (std::uint64_t seed : request.seeds)
-        if (!out.written(request.objects[o], seed) && !queued(static_cast<int>(o), seed))
+        if (!out.written(request.objects[o], seed) &&
+          queued.insert({ request.objects[o], seed }).second)
         {
           jobs_.push_back({ static_cast<int>(o), seed });
           ++slots_[o].pending;
@@ -82,15 +86,6 @@ public:
   }
 
 private:
-  // A pair listed twice (the same object or seed named twice) is planned once.
-  bool queued(int object, std::uint64_t seed) const
-  {
-    for (const Job& j : jobs_)
-      if (request_.objects[j.object] == request_.objects[object] && j.seed == seed)
-        return true;
-    return false;
-  }
-
   bool stopped() const
   {
     return failed_ || (request_.cancelled && request_.cancelled());

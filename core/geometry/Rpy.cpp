@@ -1,5 +1,7 @@
 #include "geometry/Rpy.h"
 
+#include "util/Error.h"
+
 #include <cmath>
 
 namespace graspbox
@@ -27,6 +29,20 @@ Eigen::Isometry3d poseFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = xyz;
   T.linear() = rotationFromRpy(rpy);
+  return T;
+}
+
+Eigen::Isometry3d poseFromValues(
+  const std::vector<double>& xyz, const std::vector<double>& rpy, const std::string& what)
+{
+  for (const std::vector<double>* v : { &xyz, &rpy })
+    if (!v->empty() && v->size() != 3)
+      throw InvalidArgument(what + ": xyz and rpy take 3 values each");
+  auto vec = [](const std::vector<double>& v)
+  { return v.empty() ? Eigen::Vector3d::Zero().eval() : Eigen::Vector3d(v[0], v[1], v[2]); };
+  const Eigen::Isometry3d T = poseFromXyzRpy(vec(xyz), vec(rpy));
+  if (!T.matrix().allFinite())
+    throw InvalidArgument(what + ": the values must be finite");
   return T;
 }
 

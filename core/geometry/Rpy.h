@@ -5,6 +5,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <string>
+#include <vector>
+
 namespace graspbox
 {
 
@@ -17,5 +20,11 @@ Eigen::Vector3d rpyFromRotation(const Eigen::Matrix3d& R);
 
 /// The pose translation `xyz`, rotation rotationFromRpy(rpy).
 Eigen::Isometry3d poseFromXyzRpy(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy);
+
+/// poseFromXyzRpy from value lists as the command line and the Python module take them: each
+/// empty (zero) or 3 values. Throws InvalidArgument naming `what` for another count or a
+/// non-finite value.
+Eigen::Isometry3d poseFromValues(
+  const std::vector<double>& xyz, const std::vector<double>& rpy, const std::string& what);
 
 } // namespace graspbox

@@ -519,7 +519,16 @@ private:
   Outcome translateSegment();
   /// One hand pre-shape of the translation: the sweep from the touch pose to the final palm pose
   /// by arm IK, or why it is blocked (`blocked`); a hard failure (no IK, a jump) as the Outcome.
-  Outcome sweepWithPreshape(double lambda, bool& done, std::string& blocked);
+  /// The palm's straight motion of segment 2: from the touch pose (p0, r0) to the final palm pose
+  /// (p1, r1), n + 1 waypoints.
+  struct Sweep
+  {
+    Eigen::Vector3d p0, p1;
+    Eigen::Quaterniond r0, r1;
+    double length = 0.0;
+    int n = 0;
+  };
+  Outcome sweepWithPreshape(const Sweep& sweep, double lambda, bool& done, std::string& blocked);
   Outcome closeSegment();
   Outcome approachSegment();
   Outcome planWithOmpl(
@@ -610,32 +619,38 @@ ApproachRun::Outcome ApproachRun::translateSegment()
         " rad from the palm pose of the final posture");
   }
   qPreshape_ = qFinalOpen_; // the hand during the translation
+  Sweep sweep;
+  sweep.p0 = problem_.touchPalmPose.translation();
+  sweep.p1 = finalPalm.translation();
+  sweep.r0 = Eigen::Quaterniond(problem_.touchPalmPose.linear());
+  sweep.r1 = Eigen::Quaterniond(finalPalm.linear());
+  sweep.length = (sweep.p1 - sweep.p0).norm();
+  const double angle = sweep.r0.angularDistance(sweep.r1);
+  sweep.n = std::max(static_cast<int>(std::ceil(sweep.length / request_.translationStep - 1e-12)),
+    static_cast<int>(std::ceil(angle / request_.resolution - 1e-12)));
+  event("translate", "segment",
+    "palm " + fmt(sweep.length * 1e3, 1) + " mm along the approach" +
+      (angle > 1e-9 ? ", turning " + fmt(angle, 4) + " rad" : "") + ", " +
+      std::to_string(sweep.n + 1) + " waypoints");
   const int preshapes = request_.preshapeFallback ? 10 : 1;
   std::string blocked;
   bool done = false;
   for (int step = 0; step < preshapes && !done; ++step)
-    if (Outcome f = sweepWithPreshape(step / 10.0, done, blocked))
+    if (Outcome f = sweepWithPreshape(sweep, step / 10.0, done, blocked))
       return f;
   if (!done)
     return Failure{ PathStatus::InvalidGoal, blocked };
   return std::nullopt;
 }
 
-ApproachRun::Outcome ApproachRun::sweepWithPreshape(double lambda, bool& done, std::string& blocked)
+ApproachRun::Outcome ApproachRun::sweepWithPreshape(
+  const Sweep& sw, double lambda, bool& done, std::string& blocked)
 {
   const std::string seg = "translate";
-  const Eigen::Isometry3d finalPalm = linkPose(robot_, qFinalOpen_, hand_.palmLinkIndex);
-  const Eigen::Vector3d p0 = problem_.touchPalmPose.translation(), p1 = finalPalm.translation();
-  const Eigen::Quaterniond r0(problem_.touchPalmPose.linear()), r1(finalPalm.linear());
-  const double length = (p1 - p0).norm();
-  const double angle = r0.angularDistance(r1);
-  const int n = std::max(static_cast<int>(std::ceil(length / request_.translationStep - 1e-12)),
-    static_cast<int>(std::ceil(angle / request_.resolution - 1e-12)));
-  if (lambda == 0.0)
-    event(seg, "segment",
-      "palm " + fmt(length * 1e3, 1) + " mm along the approach" +
-        (angle > 1e-9 ? ", turning " + fmt(angle, 4) + " rad" : "") + ", " + std::to_string(n + 1) +
-        " waypoints");
+  const Eigen::Vector3d &p0 = sw.p0, &p1 = sw.p1;
+  const Eigen::Quaterniond &r0 = sw.r0, &r1 = sw.r1;
+  const double length = sw.length;
+  const int n = sw.n;
   // Hand posture open + λ (final - open).
   Eigen::VectorXd qEnd = qFinalOpen_;
   for (int v : hand_.handVariables())

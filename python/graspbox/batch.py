@@ -89,9 +89,9 @@ class _Progress:
 
     def line_written(self, line):
         self.done += 1
-        self.found += '"found":true' in line
         if not self.active:
             return
+        self.found += bool(json.loads(line).get("plan", {}).get("found", False))
         elapsed = time.monotonic() - self.start
         rate = self.done / elapsed if elapsed > 0 else 0.0
         eta = (self.total - self.done) / rate if rate > 0 else 0.0

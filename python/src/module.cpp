@@ -15,15 +15,14 @@
 #include "util/Error.h"
 #include "util/Version.h"
 
-#include <pybind11/eigen.h>
-#include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
-
 #include <atomic>
 #include <cmath>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <pybind11/eigen.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
 #include <string>
 #include <vector>
 
@@ -38,15 +37,8 @@ using Triple = std::optional<std::vector<double>>;
 
 Eigen::Isometry3d poseOf(const Triple& xyz, const Triple& rpy, const char* what)
 {
-  for (const Triple* v : { &xyz, &rpy })
-    if (*v && (*v)->size() != 3)
-      throw InvalidArgument(std::string(what) + ": xyz and rpy take 3 values each");
-  const Eigen::Vector3d p = xyz ? Eigen::Vector3d((*xyz)[0], (*xyz)[1], (*xyz)[2]) : Eigen::Vector3d::Zero();
-  const Eigen::Vector3d r = rpy ? Eigen::Vector3d((*rpy)[0], (*rpy)[1], (*rpy)[2]) : Eigen::Vector3d::Zero();
-  const Eigen::Isometry3d T = poseFromXyzRpy(p, r);
-  if (!T.matrix().allFinite())
-    throw InvalidArgument(std::string(what) + ": the values must be finite");
-  return T;
+  return poseFromValues(
+    xyz.value_or(std::vector<double>{}), rpy.value_or(std::vector<double>{}), what);
 }
 
 // The model options of graspbox-cli (ModelOptions), by keyword.
@@ -230,13 +222,14 @@ public:
   }
 
   std::string path(const SearchArgs& args, const OptStr& graspJson, const std::string& planner,
-    double timeS, const OptStr& startScene) const
+    double timeS, double simplifyS, const OptStr& startScene) const
   {
-    if (!(timeS > 0))
-      throw InvalidArgument("time must be > 0");
+    if (!(timeS > 0) || !(simplifyS > 0))
+      throw InvalidArgument("time and simplify_time must be > 0");
     PathRequest request;
     request.planner = parsePlanner(planner);
     request.timeLimit = timeS;
+    request.simplifyTimeLimit = simplifyS;
     request.seed = args.seed;
     PlanRequest planRequest;
     planRequest.search = args.request();
@@ -304,8 +297,8 @@ private:
     {
       const PlanResult plan = planGrasp(*ws_, planRequest);
       if (!plan.search.found())
-        throw Error(std::string("no grasp found (") + statusName(plan.search.status) +
-          "), so no path");
+        throw Error(
+          std::string("no grasp found (") + statusName(plan.search.status) + "), so no path");
       grasp = plan.search.grasps.front();
     }
     return pathResultToJson(*ws_->robot, planGraspPath(*ws_, grasp, start, request), true);
@@ -375,7 +368,7 @@ PYBIND11_MODULE(_graspbox, m)
     .def("with_object", &PyWorkspace::withObjectOf)
     .def("plan_json", &PyWorkspace::plan)
     .def("path_json", &PyWorkspace::path, py::arg("search"), py::arg("grasp_json"),
-      py::arg("planner"), py::arg("time"), py::arg("start_scene"))
+      py::arg("planner"), py::arg("time"), py::arg("simplify_time"), py::arg("start_scene"))
     .def("plan_line", &PyWorkspace::planLine, py::arg("object"), py::arg("search"),
       py::arg("with_timing"))
     .def_property_readonly("joint_names", &PyWorkspace::jointNames)
@@ -386,10 +379,11 @@ PYBIND11_MODULE(_graspbox, m)
     .def("written", &BatchFile::written)
     .def("append_line", &BatchFile::appendLine)
     .def_property_readonly("resumed_lines", &BatchFile::resumedLines)
-    .def("summary_text", [](const BatchFile& f, const std::vector<std::string>& objects)
+    .def("summary_text",
+      [](const BatchFile& f, const std::vector<std::string>& objects)
       { return batchSummaryText(f.summary(objects)); });
-  m.def("batch_error_line", &batchErrorLine, py::arg("object"), py::arg("seed"),
-    py::arg("message"));
+  m.def(
+    "batch_error_line", &batchErrorLine, py::arg("object"), py::arg("seed"), py::arg("message"));
 
   m.def("closure_json", &closureJson, py::arg("contacts_json"), py::arg("final_test"));
 }

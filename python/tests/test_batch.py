@@ -13,14 +13,16 @@ CLI = os.environ["GRASPBOX_CLI"]
 OBJECTS = [os.path.join(os.environ["GRASPBOX_DATA_DIR"], "objects", name)
            for name in ("vase.object.yaml", "cellular_phone.object.yaml")]
 SEEDS = [1, 2]
-SEARCH = {"samples": 30}
+# Bounded by samples; the time budget is a far safety net (no verdict depends on speed).
+SEARCH = {"samples": 30, "time_ms": 900000}
 
 
 @pytest.fixture(scope="module")
 def cli_lines(tmp_path_factory):
     out = tmp_path_factory.mktemp("cli") / "cli.jsonl"
     run = subprocess.run([CLI, "batch", "--objects", *OBJECTS, "/no/such.stl", "--seeds",
-                          *map(str, SEEDS), "--samples", "30", "--out", str(out)],
+                          *map(str, SEEDS), "--samples", "30", "--time", "900000", "--out",
+                          str(out)],
                          capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
     text = out.read_text()

@@ -3,9 +3,10 @@ released while planning, and the CLI's errors as exceptions."""
 
 import json
 import os
+import signal
 import subprocess
+import sys
 import threading
-import time
 
 import numpy
 import pytest
@@ -15,6 +16,10 @@ import graspbox
 CLI = os.environ["GRASPBOX_CLI"]
 RESOURCES = os.environ["GRASPBOX_DATA_DIR"]
 PHONE = os.path.join(RESOURCES, "objects", "cellular_phone.object.yaml")
+# Plans are bounded by their sample budget; the wall-clock budgets are a far safety net (as in
+# tests/unit/BoundedRequests.h), so that no verdict depends on the machine's speed.
+NET_MS = 900000
+NET_S = 900
 
 
 def cli_json(*args):
@@ -35,8 +40,8 @@ def without_timing(doc):
 
 def test_plan_equals_cli_plan_json():
     for seed in (1, 2):
-        expected = cli_json("plan", "--seed", str(seed), "--samples", "40")
-        got = graspbox.plan(seed=seed, samples=40)
+        expected = cli_json("plan", "--seed", str(seed), "--samples", "40", "--time", str(NET_MS))
+        got = graspbox.plan(seed=seed, samples=40, time_ms=NET_MS)
         assert set(got) == set(expected)
         assert without_timing(got) == without_timing(expected)
     assert expected["found"], "the comparison should cover a found grasp"
@@ -44,10 +49,11 @@ def test_plan_equals_cli_plan_json():
 
 def test_plan_options_reach_the_search_as_on_the_cli():
     args = ["--object", PHONE, "--seed", "3", "--samples", "30", "--count", "2", "--final-test",
-            "hull", "--mu", "0.7", "--k", "6", "--styles", "best", "--palm-candidates", "paper"]
+            "hull", "--mu", "0.7", "--k", "6", "--styles", "best", "--palm-candidates", "paper",
+            "--time", str(NET_MS)]
     expected = cli_json("plan", *args)
     got = graspbox.plan(object=PHONE, seed=3, samples=30, count=2, final_test="hull", mu=0.7, k=6,
-                        styles="best", palm_candidates="paper")
+                        styles="best", palm_candidates="paper", time_ms=NET_MS)
     assert without_timing(got) == without_timing(expected)
     assert got["closure_parameters"]["mu"] == pytest.approx(0.7)
     assert got["closure_parameters"]["k"] == 6
@@ -56,18 +62,21 @@ def test_plan_options_reach_the_search_as_on_the_cli():
 def test_workspace_plans_repeatedly_as_fresh_loads():
     ws = graspbox.Workspace()
     for seed in (4, 5):
-        assert without_timing(ws.plan(seed=seed, samples=30)) == without_timing(
-            graspbox.plan(seed=seed, samples=30))
+        assert without_timing(ws.plan(seed=seed, samples=30, time_ms=NET_MS)) == without_timing(
+            graspbox.plan(seed=seed, samples=30, time_ms=NET_MS))
 
 
 def test_path_equals_cli_path_json(tmp_path):
-    grasp = graspbox.plan(seed=1, samples=40)
+    grasp = graspbox.plan(seed=1, samples=40, time_ms=NET_MS)
     assert grasp["found"]
     grasp_file = tmp_path / "grasp.json"
     grasp_file.write_text(json.dumps(grasp))
+    # RRT-Connect ends when it connects (its seed decides the tree); the simplifier when nothing
+    # improves: both limits are the safety net.
     expected = cli_json("path", "--grasp", str(grasp_file), "--seed", "2", "--planner",
-                        "rrtconnect", "--time", "20")
-    got = graspbox.Workspace().path(grasp=grasp, seed=2, planner="rrtconnect", time=20)
+                        "rrtconnect", "--time", str(NET_S), "--simplify-time", str(NET_S))
+    got = graspbox.Workspace().path(grasp=grasp, seed=2, planner="rrtconnect", time=NET_S,
+                                    simplify_time=NET_S)
     assert got["status"] == expected["status"] == "found"
     assert without_timing(got) == without_timing(expected)
 
@@ -98,7 +107,7 @@ def test_info_equals_cli_info_json():
 
 def test_numpy_views_of_a_plan():
     ws = graspbox.Workspace()
-    plan = ws.plan(seed=1, samples=40)
+    plan = ws.plan(seed=1, samples=40, time_ms=NET_MS)
     q = ws.q_array(plan["joints"])
     assert isinstance(q, numpy.ndarray) and q.shape == (len(ws.joint_names),)
     for name, value in plan["joints"].items():
@@ -128,34 +137,57 @@ def test_errors_carry_the_cli_message(tmp_path):
         graspbox.plan(sampels=3)
 
 
-def test_threads_plan_at_once_with_the_gil_released():
+def test_threads_plan_at_once_as_one_thread_would():
     ws = graspbox.Workspace()
     seeds = [1, 2, 3, 4]
-    alone = [without_timing(ws.plan(seed=s, samples=40)) for s in seeds]
+    alone = [without_timing(ws.plan(seed=s, samples=40, time_ms=NET_MS)) for s in seeds]
     results = [None] * len(seeds)
-    ticks = []
-    stop = threading.Event()
-
-    def ticker():  # runs Python code only while the planning threads do not hold the GIL
-        while not stop.is_set():
-            ticks.append(time.monotonic())
-            time.sleep(0.001)
 
     def work(i):
-        results[i] = without_timing(ws.plan(seed=seeds[i], samples=40))
+        results[i] = without_timing(ws.plan(seed=seeds[i], samples=40, time_ms=NET_MS))
 
-    t = threading.Thread(target=ticker)
-    t.start()
     workers = [threading.Thread(target=work, args=(i,)) for i in range(len(seeds))]
     for w in workers:
         w.start()
     for w in workers:
         w.join()
-    stop.set()
-    t.join()
     assert results == alone
-    # Planning took some 100 ms or more; a held GIL would have frozen the ticker meanwhile.
-    assert len(ticks) > 10
+
+
+def test_the_gil_is_released_while_planning_and_ctrl_c_cancels():
+    """Another Python thread runs while a plan is in C++, and its Ctrl-C (SIGINT) ends the plan.
+    With a switch interval of 100 s Python never takes the GIL from a thread by itself: the helper
+    thread can run during the plan only if the plan released the GIL. If it did not, the plan would
+    run to its end and return, the helper would find it ended and send nothing, and the test
+    fails."""
+    # A long search (the iiwa7 + Allegro's mesh arm, every grasp it can find: some 20 s), so that
+    # the helper always finds it running.
+    ws = graspbox.Workspace(scene=os.path.join(RESOURCES, "scenes", "iiwa7_allegro.scene.yaml"))
+    in_plan = threading.Event()
+    sent = []
+
+    def interrupt():
+        in_plan.wait()
+        if in_plan.is_set() and planning[0]:
+            sent.append(True)
+            os.kill(os.getpid(), signal.SIGINT)
+
+    planning = [False]
+    helper = threading.Thread(target=interrupt)
+    helper.start()
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(100.0)
+    try:
+        planning[0] = True
+        in_plan.set()
+        with pytest.raises(KeyboardInterrupt):
+            ws.plan(seed=1, samples=10**6, count=10**6, time_ms=NET_MS)
+        planning[0] = False
+    finally:
+        planning[0] = False
+        sys.setswitchinterval(old)
+        helper.join()
+    assert sent == [True]
 
 
 def test_with_object_shares_the_robot_and_plans_as_a_fresh_workspace():
@@ -164,7 +196,7 @@ def test_with_object_shares_the_robot_and_plans_as_a_fresh_workspace():
     for obj in (PHONE, os.path.join(RESOURCES, "objects", "vase.object.yaml")):
         added = base.with_object(obj)
         fresh = graspbox.Workspace(object=obj)
-        assert without_timing(added.plan(seed=2, samples=30)) == without_timing(
-            fresh.plan(seed=2, samples=30))
+        assert without_timing(added.plan(seed=2, samples=30, time_ms=NET_MS)) == without_timing(
+            fresh.plan(seed=2, samples=30, time_ms=NET_MS))
     with pytest.raises(graspbox.Error, match="no such file"):
         base.with_object("/no/such.stl")

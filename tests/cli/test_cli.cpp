@@ -559,7 +559,7 @@ TEST(CliBatch, WritesOneLinePerPairResumesAndSummarises)
   fs::remove(out);
   const std::string vase = resources() + "/objects/vase.object.yaml";
   const std::string args = "batch --objects " + vase + " /no/such.stl --seeds 1 2 --samples 30 " +
-    "--threads 2 --out " + out.string();
+    "--time 900000 --threads 2 --out " + out.string();
   const CliRun r = run(args);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("4 plans written, 0 already in"), std::string::npos) << r.out;
@@ -584,7 +584,7 @@ TEST(CliBatch, WritesOneLinePerPairResumesAndSummarises)
 
 TEST(CliExport, PlanAndBatchFilesBecomeMoveItGraspYaml)
 {
-  const CliRun p = run("plan --json --seed 1 --samples 40");
+  const CliRun p = run("plan --json --seed 1 --samples 40 --time 900000");
   ASSERT_EQ(p.code, 0) << p.err;
   const std::string plan = write("export_plan.json", p.out);
   const fs::path yaml = scratch() / "grasps.yaml";
