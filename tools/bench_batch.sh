@@ -12,17 +12,18 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 export PYTHONPATH=$build/python GRASPBOX_DATA_DIR=$root/resources
 r=$root/resources/objects
+elapsed() { python3 -c "import sys, time; print(round(time.time() - float(sys.argv[1]), 2))" "$1"; }
 run_set() { # name scene seeds samples objects...
   local name=$1 scene=$2 seeds=$3 samples=$4; shift 4
   local common=(--scene "$scene" --objects "$@" --seeds $seeds --samples "$samples")
   for t in 1 2; do
     local s=$(date +%s.%N)
     "$build/bin/graspbox-cli" batch "${common[@]}" --threads $t --out "$out/$name.$t.jsonl" 2>/dev/null | tail -1
-    echo "$name: graspbox-cli batch --threads $t: $(echo "$(date +%s.%N) - $s" | bc) s"
+    echo "$name: graspbox-cli batch --threads $t: $(elapsed "$s") s"
   done
   local s=$(date +%s.%N)
   /usr/bin/python3 -m graspbox.batch "${common[@]}" --scheduler local --workers 2 --out "$out/$name.dask.jsonl" 2>/dev/null | tail -1
-  echo "$name: python3 -m graspbox.batch --scheduler local --workers 2: $(echo "$(date +%s.%N) - $s" | bc) s (cluster start included)"
+  echo "$name: python3 -m graspbox.batch --scheduler local --workers 2: $(elapsed "$s") s (cluster start included)"
   cmp "$out/$name.1.jsonl" "$out/$name.2.jsonl" && cmp "$out/$name.1.jsonl" "$out/$name.dask.jsonl" \
     && echo "$name: the three files are identical"
 }
