@@ -1,6 +1,7 @@
 // Splitting a surface into OCP regions: by given planes, or by recursive minimum-volume cuts.
 #include "geometry/ObjectSplitter.h"
 
+#include "geometry/CutSweep.h"
 #include "util/Error.h"
 
 #include <algorithm>
@@ -73,6 +74,7 @@ struct TriangleData
   std::vector<Eigen::Vector3d> centroid;
   std::vector<Eigen::Vector3d> normal; // unnormalised, length = 2 x area
   std::vector<double> area;
+  std::vector<SurfaceMoments> moments; // about the centre of the mesh's bounds (CutSweep)
 };
 
 TriangleData triangleData(const Mesh& mesh)
@@ -99,6 +101,14 @@ TriangleData triangleData(const Mesh& mesh)
   return d;
 }
 
+void addMoments(const Mesh& mesh, TriangleData& d)
+{
+  const Eigen::Vector3d ref = mesh.bounds().center();
+  d.moments.resize(mesh.triangles.size());
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i)
+    d.moments[i] = triangleMoments(mesh, static_cast<int>(i), ref);
+}
+
 struct Region
 {
   std::vector<int> tris;
@@ -117,6 +127,39 @@ struct Cut
   ObjectConvexPolygon lowOcp, highOcp;
 };
 
+/// The search's state over all candidate cuts of one region: each distinct cut's fast verdict
+/// (CutSweep) and, where a decision needed it, its exact OCPs (Cut); the best so far overall and
+/// along the current axis. Decisions are those of evaluating every cut exactly (computeOcp of
+/// both halves): a comparison the fast volumes decide by less than `margin` (far above their
+/// rounding) or an uncertain verdict is taken on the exact OCPs instead.
+struct CutTrials
+{
+  struct Entry
+  {
+    int axis = 0;     // OCP axis of the region
+    double position = 0.0; // of the cut along it
+    CutSweep::Verdict fast;
+    bool exact = false;
+    Cut exactCut; // valid once exact: exactCut.found says whether the cut passes the split's rules
+  };
+  std::vector<Entry> entries;
+  std::map<std::pair<int, double>, int> index; // (axis, cut position) -> entry
+  int best = -1;                               // entry of the best cut overall
+  int axisBest = -1;                           // entry of the best cut along the current axis
+  double axisBestT = std::numeric_limits<double>::quiet_NaN();
+
+  bool valid(int e) const
+  {
+    return entries[e].exact ? entries[e].exactCut.found : entries[e].fast.valid;
+  }
+  double volume(int e) const
+  {
+    if (!valid(e))
+      return std::numeric_limits<double>::infinity();
+    return entries[e].exact ? entries[e].exactCut.volume : entries[e].fast.volume;
+  }
+};
+
 class AutoSplitter
 {
 public:
@@ -126,73 +169,132 @@ public:
     , data_(triangleData(mesh))
   {
     totalArea_ = std::accumulate(data_.area.begin(), data_.area.end(), 0.0);
+    addMoments(mesh, data_);
   }
 
+  /// The best of the candidate cuts along the region's three OCP axes (docs/geometry.md), or no
+  /// cut when the best does not pass acceptRatio.
   Cut bestCut(const Region& r) const
   {
-    Cut best;
     const double parentV = r.ocp.volume();
     if (!(parentV > 0.0))
-      return best;
+      return Cut();
+    CutTrials trials;
     for (int k = 0; k < 3; ++k)
-    {
-      const Eigen::Vector3d axis = r.ocp.R_o.col(k);
-      std::vector<double> proj;
-      proj.reserve(r.tris.size());
-      for (int t : r.tris)
-        proj.push_back(axis.dot(data_.centroid[t]));
-      std::vector<double> sorted = proj;
-      std::sort(sorted.begin(), sorted.end());
-      sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
-      if (sorted.size() < 2)
-        continue;
-      const double lo = sorted.front(), hi = sorted.back();
-      const int K = opt_.candidates;
-      // Coarse pass over the whole extent, then a fine pass around the best coarse position.
-      double bestT = std::numeric_limits<double>::quiet_NaN();
-      double bestV = std::numeric_limits<double>::infinity();
-      const double step = (hi - lo) / (K + 1);
-      for (int pass = 0; pass < 2; ++pass)
-      {
-        double from = lo, width = hi - lo;
-        if (pass == 1)
-        {
-          if (!std::isfinite(bestT))
-            break;
-          from = bestT - step;
-          width = 2.0 * step;
-        }
-        for (int i = 0; i < K; ++i)
-        {
-          const double t = from + width * (i + 1) / (K + 1);
-          const auto up = std::lower_bound(sorted.begin(), sorted.end(), t);
-          if (up == sorted.begin() || up == sorted.end())
-            continue;
-          const double cut = 0.5 * (*(up - 1) + *up); // midway between two centroid levels
-          Cut c;
-          if (!evaluate(r, proj, axis, cut, c))
-            continue;
-          if (c.volume < bestV - 1e-12 * parentV)
-          {
-            bestV = c.volume;
-            bestT = t;
-          }
-          if (c.volume < best.volume - 1e-12 * parentV)
-            best = std::move(c);
-        }
-      }
-    }
+      searchAxis(r, k, trials);
+    if (trials.best < 0)
+      return Cut();
+    makeExact(r, trials, trials.best);
+    Cut& best = trials.entries[trials.best].exactCut;
     if (best.found && best.volume <= opt_.acceptRatio * parentV)
-      return best;
+      return std::move(best);
     return Cut();
   }
 
-  const TriangleData& data() const
+private:
+  /// Along axis k: `candidates` positions evenly over the centroids' range, then as many around
+  /// the best of them; each snapped midway between two centroid levels.
+  void searchAxis(const Region& r, int k, CutTrials& trials) const
   {
-    return data_;
+    const Eigen::Vector3d axis = r.ocp.R_o.col(k);
+    std::vector<double> proj;
+    proj.reserve(r.tris.size());
+    for (int t : r.tris)
+      proj.push_back(axis.dot(data_.centroid[t]));
+    const CutSweep sweep(mesh_, r.tris, proj, data_.moments, r.ocp.R_o);
+    std::vector<double> sorted = sweep.sortedProjections();
+    sorted.erase(std::unique(sorted.begin(), sorted.end()), sorted.end());
+    if (sorted.size() < 2)
+      return;
+    const double lo = sorted.front(), hi = sorted.back();
+    const int K = opt_.candidates;
+    const double step = (hi - lo) / (K + 1);
+    trials.axisBest = -1;
+    trials.axisBestT = std::numeric_limits<double>::quiet_NaN();
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      double from = lo, width = hi - lo;
+      if (pass == 1)
+      {
+        if (!std::isfinite(trials.axisBestT))
+          break;
+        from = trials.axisBestT - step;
+        width = 2.0 * step;
+      }
+      for (int i = 0; i < K; ++i)
+      {
+        const double t = from + width * (i + 1) / (K + 1);
+        const auto up = std::lower_bound(sorted.begin(), sorted.end(), t);
+        if (up == sorted.begin() || up == sorted.end())
+          continue;
+        const double cut = 0.5 * (*(up - 1) + *up); // midway between two centroid levels
+        const int e = trial(r, sweep, k, cut, trials);
+        if (!trials.valid(e))
+          continue;
+        if (improves(r, trials, e, trials.axisBest))
+        {
+          trials.axisBest = e;
+          trials.axisBestT = t;
+        }
+        if (improves(r, trials, e, trials.best))
+          trials.best = e;
+      }
+    }
   }
 
-private:
+  /// The entry of the cut at `cut` along axis k, evaluated by the sweep when new (exactly when the
+  /// sweep is unsure of it).
+  int trial(const Region& r, const CutSweep& sweep, int k, double cut, CutTrials& trials) const
+  {
+    const auto key = std::make_pair(k, cut);
+    const auto it = trials.index.find(key);
+    if (it != trials.index.end())
+      return it->second;
+    CutTrials::Entry entry;
+    entry.axis = k;
+    entry.position = cut;
+    entry.fast = sweep.evaluate(cut, opt_.minTriangles, opt_.minAreaFraction * totalArea_);
+    trials.entries.push_back(std::move(entry));
+    const int e = static_cast<int>(trials.entries.size()) - 1;
+    trials.index.emplace(key, e);
+    if (trials.entries[e].fast.uncertain)
+      makeExact(r, trials, e);
+    return e;
+  }
+
+  /// Entry e's volume below the holder's by more than 1e-12 of the region's (no holder: any valid
+  /// cut), decided on exact OCPs when the fast volumes are within the margin of the threshold.
+  bool improves(const Region& r, CutTrials& trials, int e, int holder) const
+  {
+    if (holder < 0)
+      return trials.valid(e);
+    const double parentV = r.ocp.volume();
+    const double tol = 1e-12 * parentV, margin = 1e-8 * parentV;
+    const bool bothExact = trials.entries[e].exact && trials.entries[holder].exact;
+    if (!bothExact && std::abs(trials.volume(e) - (trials.volume(holder) - tol)) <= margin)
+    {
+      makeExact(r, trials, e);
+      makeExact(r, trials, holder);
+    }
+    return trials.volume(e) < trials.volume(holder) - tol;
+  }
+
+  void makeExact(const Region& r, CutTrials& trials, int e) const
+  {
+    CutTrials::Entry& entry = trials.entries[e];
+    if (entry.exact)
+      return;
+    entry.exact = true;
+    const Eigen::Vector3d axis = r.ocp.R_o.col(entry.axis);
+    std::vector<double> proj;
+    proj.reserve(r.tris.size());
+    for (int t : r.tris)
+      proj.push_back(axis.dot(data_.centroid[t]));
+    if (!evaluate(r, proj, axis, entry.position, entry.exactCut))
+      entry.exactCut.found = false;
+  }
+
+  /// The cut's two halves and their OCPs (computeOcp); false when a half breaks the split's rules.
   bool evaluate(const Region& r, const std::vector<double>& proj, const Eigen::Vector3d& axis,
     double cut, Cut& c) const
   {

@@ -4,6 +4,7 @@
 #include "planner/MissReport.h"
 #include "util/Error.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iomanip>
 #include <nlohmann/json.hpp>
@@ -96,7 +97,7 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   result.styleOrder =
     request.search.style ? SearchRequest::StyleOrder::Best : request.search.styleOrder;
   // The world with the object and its convex pieces, and the OCPs: built once per object and
-  // cloned after that. Its time is the plan's too (under OCPs in timing_ms).
+  // cloned after that. Its time is the plan's too (timing_ms: robot_world, ocp, object_world).
   const auto t0 = std::chrono::steady_clock::now();
   SearchWorld sw = makeSearchWorld(ws, request.search.useConvexPieces);
   const double setupMs =
@@ -114,8 +115,12 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   if (request.cancelled)
     search.cancelled = request.cancelled;
   result.search = searchGrasp(problem, search);
-  result.search.timing.ocpMs += setupMs;
-  result.search.timing.totalMs += setupMs;
+  StageTimes& t = result.search.timing;
+  t.robotWorldMs += sw.robotWorldMs;
+  t.ocpMs += sw.ocpMs;
+  // The object's world, and what setting up took beyond its named parts (the cache's lock).
+  t.objectWorldMs += std::max(0.0, setupMs - sw.robotWorldMs - sw.ocpMs);
+  t.totalMs += setupMs;
   return result;
 }
 
@@ -226,7 +231,8 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   if (withTiming)
   {
     const StageTimes& t = s.timing;
-    j["timing_ms"] = { { "total", t.totalMs }, { "ocp", t.ocpMs }, { "style", t.styleMs },
+    j["timing_ms"] = { { "total", t.totalMs }, { "ocp", t.ocpMs },
+      { "robot_world", t.robotWorldMs }, { "object_world", t.objectWorldMs }, { "style", t.styleMs },
       { "palm_pose", t.palmPoseMs }, { "ik", t.ikMs }, { "finger", t.fingerMs },
       { "collision", t.collisionMs }, { "ellipsoid", t.ellipsoidMs }, { "final_test", t.finalMs } };
   }
@@ -276,7 +282,8 @@ std::string planResultToText(const Workspace& ws, const PlanResult& result)
       o << "  (" << s.grasps.size() << " grasps found, ranked by epsilon)\n";
   }
   const StageTimes& t = s.timing;
-  o << "time: total " << t.totalMs << " ms (OCP " << t.ocpMs << ", style " << t.styleMs
+  o << "time: total " << t.totalMs << " ms (OCP " << t.ocpMs << ", robot world " << t.robotWorldMs
+    << ", object world " << t.objectWorldMs << ", style " << t.styleMs
     << ", palm pose " << t.palmPoseMs << ", IK " << t.ikMs << ", fingers " << t.fingerMs
     << ", collision " << t.collisionMs << ", ellipsoid " << t.ellipsoidMs << ", final " << t.finalMs
     << ")\n";

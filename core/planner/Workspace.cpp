@@ -14,6 +14,7 @@
 #include "util/Paths.h"
 #include "util/Random.h"
 
+#include <chrono>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -336,32 +337,50 @@ SearchWorld makeSearchWorld(const Workspace& ws, bool useConvexPieces)
   if (!ws.object)
     throw InvalidArgument("makeSearchWorld: the workspace has no object");
   const ObjectModel& object = *ws.object;
-  auto build = [&](std::unique_ptr<CollisionWorld> world)
+  using Clock = std::chrono::steady_clock;
+  auto msSince = [](Clock::time_point t0)
+  { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
+  auto build = [&](std::unique_ptr<CollisionWorld> world, SearchWorld& sw)
   {
-    SearchWorld sw;
+    auto t0 = Clock::now();
     sw.ocps = objectOcps(object);
+    sw.ocpMs = msSince(t0);
+    t0 = Clock::now();
     world->setObject(object.mesh,
       useConvexPieces ? objectConvexPieces(object, sw.ocps) : std::vector<Mesh>{}, object.pose);
     sw.world = std::move(world);
-    return sw;
+    sw.objectWorldMs = msSince(t0);
   };
+  SearchWorld sw;
   if (!ws.cache)
-    return build(makeCollisionWorld(ws, false));
+  {
+    const auto t0 = Clock::now();
+    std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws, false);
+    sw.robotWorldMs = msSince(t0);
+    build(std::move(world), sw);
+    return sw;
+  }
   std::lock_guard<std::mutex> lock(ws.cache->mutex);
   WorkspaceCache& c = *ws.cache;
+  auto t0 = Clock::now();
   const CollisionWorld& robotWorld = cachedRobotWorld(ws, c);
+  sw.robotWorldMs = msSince(t0); // about 0 when the cache had it
   if (!c.objectWorld || !c.object || c.pieces != useConvexPieces || !sameObject(*c.object, object))
   {
-    SearchWorld sw = build(std::make_unique<CollisionWorld>(robotWorld.clone()));
+    SearchWorld made;
+    build(std::make_unique<CollisionWorld>(robotWorld.clone()), made);
+    sw.ocpMs = made.ocpMs;
+    sw.objectWorldMs = made.objectWorldMs;
     c.object = object;
     c.pieces = useConvexPieces;
-    c.ocps = sw.ocps;
-    c.objectWorld = std::move(sw.world);
+    c.ocps = made.ocps;
+    c.objectWorld = std::move(made.world);
   }
-  SearchWorld sw;
+  t0 = Clock::now();
   sw.world = std::make_unique<CollisionWorld>(c.objectWorld->clone());
   sw.world->setJointValues(ws.initialPosture);
   sw.ocps = c.ocps;
+  sw.objectWorldMs += msSince(t0);
   return sw;
 }
 

@@ -119,6 +119,9 @@ struct SearchWorld
 {
   std::unique_ptr<CollisionWorld> world;
   std::vector<ObjectConvexPolygon> ocps;
+  /// What making it cost, ms (StageTimes): the robot's world (0 when cached), the OCPs (0 when
+  /// cached), the object's collision geometry and the clone of the cached world.
+  double robotWorldMs = 0, ocpMs = 0, objectWorldMs = 0;
 };
 SearchWorld makeSearchWorld(const Workspace& ws, bool useConvexPieces);
 

@@ -68,7 +68,7 @@ void putObjectInWorld(const SearchProblem& problem, const SearchRequest& request
 {
   if (problem.worldHasObject)
     return;
-  StageTimer timer(res.timing.ocpMs);
+  StageTimer timer(res.timing.objectWorldMs);
   const ObjectModel& object = *problem.object;
   problem.world->setObject(object.mesh,
     request.useConvexPieces ? objectConvexPieces(object, res.ocps) : std::vector<Mesh>{},
@@ -199,10 +199,20 @@ std::vector<Mesh> objectConvexPieces(
   std::vector<Mesh> pieces;
   for (const ObjectConvexPolygon& o : ocps)
   {
+    // Each vertex of the region once (a mesh vertex is shared by about six triangles): the same
+    // hull from a sixth of the points.
     std::vector<Eigen::Vector3d> pts;
+    std::vector<char> seen(object.mesh.vertices.size(), 0);
     for (int t : o.triangles)
       for (int i = 0; i < 3; ++i)
-        pts.push_back(object.mesh.vertices[object.mesh.triangles[t][i]]);
+      {
+        const int v = object.mesh.triangles[t][i];
+        if (!seen[v])
+        {
+          seen[v] = 1;
+          pts.push_back(object.mesh.vertices[v]);
+        }
+      }
     try
     {
       pieces.push_back(convexHull(pts));

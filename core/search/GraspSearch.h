@@ -43,10 +43,14 @@ struct Rejections
   int qhull = 0;     ///< samples rejected by the final test
 };
 
+/// Wall-clock milliseconds per stage. ocpMs: the OCPs (split included) and the object's mass
+/// properties; robotWorldMs: the robot's and the environment's collision world when it is built
+/// for this plan (about 0 when a workspace cache had it); objectWorldMs: the object's collision geometry
+/// (its mesh's BVH and the convex pieces of its OCP regions).
 struct StageTimes
 {
-  double ocpMs = 0, styleMs = 0, palmPoseMs = 0, ikMs = 0, fingerMs = 0, collisionMs = 0,
-         ellipsoidMs = 0, finalMs = 0, totalMs = 0;
+  double ocpMs = 0, robotWorldMs = 0, objectWorldMs = 0, styleMs = 0, palmPoseMs = 0, ikMs = 0,
+         fingerMs = 0, collisionMs = 0, ellipsoidMs = 0, finalMs = 0, totalMs = 0;
 };
 
 /// One grasp found.

@@ -15,3 +15,7 @@ target_link_libraries(graspbox_bench_search PRIVATE graspbox::core)
 # Arm IK on the built-in arm (docs/PERFORMANCE.md): success rate and time per solve.
 add_executable(graspbox_bench_ik bench_ik.cpp)
 target_link_libraries(graspbox_bench_ik PRIVATE graspbox::core)
+
+# The object's OCPs and convex pieces (docs/PERFORMANCE.md, "OCPs of scanned meshes").
+add_executable(graspbox_bench_ocp bench_ocp.cpp)
+target_link_libraries(graspbox_bench_ocp PRIVATE graspbox::core)

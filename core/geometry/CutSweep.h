@@ -1,0 +1,130 @@
+#pragma once
+// The two halves' OCP volumes of many parallel cuts of one region, by one sweep along the cut
+// axis (the automatic split's candidate cuts, docs/geometry.md "Splitting").
+#include "geometry/Mesh.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace graspbox
+{
+
+/// Surface moments of a set of triangles about a fixed reference point: area, first moment and
+/// second moment (the exact integrals over the triangles, as surfaceCovariance sums them).
+struct SurfaceMoments
+{
+  double area = 0.0;
+  Eigen::Vector3d m1 = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d m2 = Eigen::Matrix3d::Zero();
+
+  SurfaceMoments& operator+=(const SurfaceMoments& o)
+  {
+    area += o.area;
+    m1 += o.m1;
+    m2 += o.m2;
+    return *this;
+  }
+  SurfaceMoments& operator-=(const SurfaceMoments& o)
+  {
+    area -= o.area;
+    m1 -= o.m1;
+    m2 -= o.m2;
+    return *this;
+  }
+  /// The area-weighted covariance (zero area: the zero matrix).
+  Eigen::Matrix3d covariance() const;
+};
+
+/// Triangle t's moments about `ref`.
+SurfaceMoments triangleMoments(const Mesh& mesh, int t, const Eigen::Vector3d& ref);
+
+/// Points that join a set one after another (each with the step at which it joins), kept so that
+/// the box of the set after any step along any three axes costs far less than a pass over its
+/// points: in groups of consecutive joins, each group clustered into small blocks, groups and
+/// blocks with their bounding boxes; a query scans only the blocks whose box (and whose group's
+/// box) reaches beyond the extremes found so far (exact: a skipped block cannot hold an extreme),
+/// and the one group the step cuts point by point.
+class JoinedPoints
+{
+public:
+  JoinedPoints() = default;
+  /// `points` in joining order, `steps` ascending.
+  JoinedPoints(std::vector<Eigen::Vector3d> points, std::vector<int> steps);
+  /// The extents (max - min) along the columns of `axes` of the points that joined before `step`.
+  Eigen::Vector3d extents(const Eigen::Matrix3d& axes, int step) const;
+  std::size_t size() const
+  {
+    return steps_.size();
+  }
+
+private:
+  struct Block
+  {
+    int begin, end; // rows
+    Eigen::Vector3d centre, half;
+  };
+  void scan(int begin, int end, const Eigen::Matrix3d& axes, Eigen::Vector3d& lo,
+    Eigen::Vector3d& hi) const;
+
+  std::vector<Eigen::Vector3d> points_; // group by group, clustered inside each group
+  std::vector<int> steps_;              // joining step of each row (ascending before clustering)
+  std::vector<int> sortedSteps_;        // the steps in joining order (for counting)
+  std::vector<Block> groups_, blocks_;
+  std::vector<int> groupBlocks_; // groupBlocks_[g]: first block of group g (one past the end last)
+  mutable std::vector<double> bounds_; // scratch: per group, its interval along each axis
+};
+
+/// Cuts of a region (a list of triangles) by planes axis . x = cut, the triangles split by their
+/// centroid's projection `proj` (the lower half: proj < cut), as the automatic split makes them.
+/// Built once per region and axis: the triangles are sorted by projection; prefix sums of their
+/// surface moments (every 64 triangles, the rest added on demand) give each half's covariance,
+/// hence its PCA axes (pcaAxesOf); each half's box comes from its vertices (in `frame`) as
+/// JoinedPoints (a vertex joins the lower half at its first triangle in the sorted order, the
+/// upper half at its last, counted from the top). A cut then costs a fraction of one pass over the region's
+/// vertices instead of two OCPs of the region's triangles.
+/// The volumes equal computeOcp's up to rounding; `uncertain` marks a cut whose verdict rounding
+/// could change (a half's eigenvalue gaps near the 1e-7 rule of pcaAxes, an area at its limit), for
+/// which the caller computes the OCPs themselves.
+class CutSweep
+{
+public:
+  /// `tris`: the region's triangles; `proj[i]`: the projection of tris[i]'s centroid on the axis;
+  /// `moments[t]`: triangle t's own moments (triangleMoments, about one point for all);
+  /// `frame`: a rotation whose axes follow the region's shape (its OCP's R_o), in which the
+  /// vertices' blocks are boxed tightly (any rotation gives the same volumes).
+  CutSweep(const Mesh& mesh, const std::vector<int>& tris, const std::vector<double>& proj,
+    const std::vector<SurfaceMoments>& moments,
+    const Eigen::Matrix3d& frame = Eigen::Matrix3d::Identity());
+
+  struct Verdict
+  {
+    bool valid = false;     ///< both halves have minTriangles and minArea
+    bool uncertain = false; ///< rounding could change `valid` or the volume's order of magnitude
+    double volume = 0.0;    ///< sum of the two halves' OCP box volumes, m^3
+  };
+  /// The cut at `cut`: halves with fewer than minTriangles triangles or less than minArea (m^2)
+  /// are not valid; a half whose area is at most 1e-14 x its extent squared neither (computeOcp's
+  /// zero-area rule).
+  Verdict evaluate(double cut, int minTriangles, double minArea) const;
+  /// The projections, ascending.
+  const std::vector<double>& sortedProjections() const
+  {
+    return sortedProj_;
+  }
+
+private:
+  /// The moments of the first m triangles in sorted order.
+  SurfaceMoments prefix(int m) const;
+
+  const std::vector<SurfaceMoments>& moments_;
+  Eigen::Matrix3d frame_;
+  std::vector<int> sortedTris_;             // mesh triangle of each rank
+  std::vector<double> sortedProj_;          // ascending
+  std::vector<SurfaceMoments> blockPrefix_; // [b]: the first 64 b triangles
+  SurfaceMoments total_;
+  JoinedPoints low_, high_;
+  double extent2_ = 0.0; // squared diagonal of the region's bounds
+};
+
+} // namespace graspbox
