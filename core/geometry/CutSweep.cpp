@@ -40,8 +40,8 @@ SurfaceMoments triangleMoments(const Mesh& mesh, int t, const Eigen::Vector3d& r
 namespace
 {
 
-constexpr int kGroup = 64;      // joins per group
-constexpr int kBlock = 8;        // points per block, at most
+constexpr int kGroup = 128;      // joins per group
+constexpr int kBlock = 16;       // points per block, at most
 constexpr int kPrefixEvery = 64; // triangles between stored prefix sums
 
 /// Gaps (relative to the largest eigenvalue) in this band make pcaAxes depend on rounding: near its
@@ -64,12 +64,13 @@ bool atLeast(double x, double limit, bool& uncertain)
 
 } // namespace
 
-JoinedPoints::JoinedPoints(std::vector<Eigen::Vector3d> points, std::vector<int> steps)
-  : sortedSteps_(steps)
+RankedPoints::RankedPoints(
+  std::vector<Eigen::Vector3d> points, std::vector<int> first, std::vector<int> last)
 {
   const int n = static_cast<int>(points.size());
   points_.reserve(n);
-  steps_.reserve(n);
+  first_.reserve(n);
+  last_.reserve(n);
   // Inside a group the order is free: median splits along the longest side make compact blocks.
   std::vector<int> perm(n);
   std::iota(perm.begin(), perm.end(), 0);
@@ -83,7 +84,8 @@ JoinedPoints::JoinedPoints(std::vector<Eigen::Vector3d> points, std::vector<int>
       for (int i = begin; i < end; ++i)
       {
         points_.push_back(points[perm[i]]);
-        steps_.push_back(steps[perm[i]]);
+        first_.push_back(first[perm[i]]);
+        last_.push_back(last[perm[i]]);
       }
       blocks_.push_back({ row, row + (end - begin), box.center(), 0.5 * box.sizes() });
       return;
@@ -99,17 +101,26 @@ JoinedPoints::JoinedPoints(std::vector<Eigen::Vector3d> points, std::vector<int>
   for (int g0 = 0; g0 < n; g0 += kGroup)
   {
     const int g1 = std::min(n, g0 + kGroup);
-    groupBlocks_.push_back(static_cast<int>(blocks_.size()));
+    Group g;
+    g.firstBlock = static_cast<int>(blocks_.size());
     Eigen::AlignedBox3d box;
+    g.minFirst = g.minLast = std::numeric_limits<int>::max();
+    g.maxFirst = g.maxLast = std::numeric_limits<int>::min();
     for (int i = g0; i < g1; ++i)
+    {
       box.extend(points[i]);
-    groups_.push_back({ g0, g1, box.center(), 0.5 * box.sizes() });
+      g.minFirst = std::min(g.minFirst, first[i]);
+      g.maxFirst = std::max(g.maxFirst, first[i]);
+      g.minLast = std::min(g.minLast, last[i]);
+      g.maxLast = std::max(g.maxLast, last[i]);
+    }
+    g.box = { g0, g1, box.center(), 0.5 * box.sizes() };
+    groups_.push_back(g);
     cluster(cluster, g0, g1);
   }
-  groupBlocks_.push_back(static_cast<int>(blocks_.size()));
 }
 
-void JoinedPoints::scan(int begin, int end, const Eigen::Matrix3d& axes, Eigen::Vector3d& lo,
+void RankedPoints::scan(int begin, int end, const Eigen::Matrix3d& axes, Eigen::Vector3d& lo,
   Eigen::Vector3d& hi) const
 {
   const double* a = axes.data(); // column-major: column i is a[3i..3i+2]
@@ -129,6 +140,22 @@ void JoinedPoints::scan(int begin, int end, const Eigen::Matrix3d& axes, Eigen::
   }
   lo = Eigen::Vector3d(lo0, lo1, lo2);
   hi = Eigen::Vector3d(hi0, hi1, hi2);
+}
+
+void RankedPoints::scanHeld(int begin, int end, int m, bool lower, const Eigen::Matrix3d& axes,
+  Eigen::Vector3d& lo, Eigen::Vector3d& hi) const
+{
+  const double* a = axes.data();
+  for (int r = begin; r < end; ++r)
+  {
+    if (lower ? first_[r] >= m : last_[r] < m)
+      continue;
+    const Eigen::Vector3d& p = points_[r];
+    const Eigen::Vector3d q(a[0] * p.x() + a[1] * p.y() + a[2] * p.z(),
+      a[3] * p.x() + a[4] * p.y() + a[5] * p.z(), a[6] * p.x() + a[7] * p.y() + a[8] * p.z());
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
 }
 
 namespace
@@ -156,37 +183,45 @@ inline bool widens(const double* bd, const Eigen::Vector3d& lo, const Eigen::Vec
 
 } // namespace
 
-Eigen::Vector3d JoinedPoints::extents(const Eigen::Matrix3d& axes, int step) const
+Eigen::Vector3d RankedPoints::extents(const Eigen::Matrix3d& axes, int m, bool lower) const
 {
-  const int count = static_cast<int>(
-    std::lower_bound(sortedSteps_.begin(), sortedSteps_.end(), step) - sortedSteps_.begin());
-  if (count == 0)
-    return Eigen::Vector3d::Zero();
-  const int n = static_cast<int>(steps_.size());
-  const int full = count / kGroup; // groups wholly joined
+  const int ng = static_cast<int>(groups_.size());
   const Eigen::Matrix3d absAxes = axes.cwiseAbs();
   const double *a = axes.data(), *absA = absAxes.data();
-  // The groups' intervals, and per extreme (min, max along each axis) the most promising group.
-  bounds_.resize(static_cast<std::size_t>(full) * 6);
-  int seed[6] = { 0, 0, 0, 0, 0, 0 };
-  for (int g = 0; g < full; ++g)
+  // Which groups the half holds wholly or in part; the wholly held ones' intervals, and per
+  // extreme (min, max along each axis) the most promising of them.
+  bounds_.resize(static_cast<std::size_t>(ng) * 6);
+  state_.assign(ng, 0);
+  int seed[6] = { -1, -1, -1, -1, -1, -1 };
+  for (int g = 0; g < ng; ++g)
   {
+    const Group& G = groups_[g];
+    const bool all = lower ? G.maxFirst < m : G.minLast >= m;
+    const bool none = lower ? G.minFirst >= m : G.maxLast < m;
+    state_[g] = all ? 2 : none ? 0 : 1;
+    if (!all)
+      continue;
     double* bd = &bounds_[6 * g];
-    intervals(groups_[g].centre, groups_[g].half, a, absA, bd);
+    intervals(G.box.centre, G.box.half, a, absA, bd);
     for (int k = 0; k < 6; ++k)
-      if ((k % 2 == 0) ? bd[k] < bounds_[6 * seed[k] + k] : bd[k] > bounds_[6 * seed[k] + k])
+      if (seed[k] < 0 ||
+        ((k % 2 == 0) ? bd[k] < bounds_[6 * seed[k] + k] : bd[k] > bounds_[6 * seed[k] + k]))
         seed[k] = g;
   }
   const double inf = std::numeric_limits<double>::infinity();
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(inf), hi = Eigen::Vector3d::Constant(-inf);
   double bd[6];
-  // First, in each seed group, the block that promises most for its extreme; then the group the
-  // step cuts, point by point; then every block of a group that could still widen the box.
-  for (int k = 0; k < 6 && full > 0; ++k)
+  // First, in each seed group, the block that promises most for its extreme; then the partly
+  // held groups, point by point; then every block of a held group that could still widen the box.
+  for (int k = 0; k < 6; ++k)
   {
+    if (seed[k] < 0)
+      continue;
+    const int end = seed[k] + 1 < ng ? groups_[seed[k] + 1].firstBlock
+                                     : static_cast<int>(blocks_.size());
     int best = -1;
     double bestValue = 0.0;
-    for (int b = groupBlocks_[seed[k]]; b < groupBlocks_[seed[k] + 1]; ++b)
+    for (int b = groups_[seed[k]].firstBlock; b < end; ++b)
     {
       intervals(blocks_[b].centre, blocks_[b].half, a, absA, bd);
       if (best < 0 || ((k % 2 == 0) ? bd[k] < bestValue : bd[k] > bestValue))
@@ -197,20 +232,24 @@ Eigen::Vector3d JoinedPoints::extents(const Eigen::Matrix3d& axes, int step) con
     }
     scan(blocks_[best].begin, blocks_[best].end, axes, lo, hi);
   }
-  for (int r = full * kGroup; r < std::min(n, (full + 1) * kGroup); ++r)
-    if (steps_[r] < step)
-      scan(r, r + 1, axes, lo, hi);
-  for (int g = 0; g < full; ++g)
+  for (int g = 0; g < ng; ++g)
+    if (state_[g] == 1)
+      scanHeld(groups_[g].box.begin, groups_[g].box.end, m, lower, axes, lo, hi);
+  for (int g = 0; g < ng; ++g)
   {
-    if (!widens(&bounds_[6 * g], lo, hi))
+    if (state_[g] != 2 || !widens(&bounds_[6 * g], lo, hi))
       continue;
-    for (int b = groupBlocks_[g]; b < groupBlocks_[g + 1]; ++b)
+    const int end =
+      g + 1 < ng ? groups_[g + 1].firstBlock : static_cast<int>(blocks_.size());
+    for (int b = groups_[g].firstBlock; b < end; ++b)
     {
       intervals(blocks_[b].centre, blocks_[b].half, a, absA, bd);
       if (widens(bd, lo, hi))
         scan(blocks_[b].begin, blocks_[b].end, axes, lo, hi);
     }
   }
+  if (!(hi[0] >= lo[0]))
+    return Eigen::Vector3d::Zero(); // no point in the half
   return (hi - lo).cwiseMax(0.0);
 }
 
@@ -237,34 +276,29 @@ CutSweep::CutSweep(const Mesh& mesh, const std::vector<int>& tris, const std::ve
     if ((r + 1) % kPrefixEvery == 0)
       blockPrefix_.push_back(total_);
   }
-  // A vertex joins the lower half at its first triangle in the sorted order (step = rank), the
-  // upper half at its last one counted from the top (step = n - 1 - rank).
-  std::vector<char> seen(mesh.vertices.size(), 0);
-  std::vector<Eigen::Vector3d> lowPts, highPts;
-  std::vector<int> lowSteps, highSteps;
-  auto take = [&](int r, int step, std::vector<Eigen::Vector3d>& pts, std::vector<int>& steps,
-                char mark) {
+  // Each vertex the region uses, in the order of its first triangle, with its last one's rank.
+  std::vector<int> lastOf(mesh.vertices.size(), -1);
+  for (int r = 0; r < n; ++r)
+    for (int k = 0; k < 3; ++k)
+      lastOf[mesh.triangles[sortedTris_[r]][k]] = r;
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<int> first, last;
+  Eigen::AlignedBox3d box;
+  for (int r = 0; r < n; ++r)
     for (int k = 0; k < 3; ++k)
     {
       const int v = mesh.triangles[sortedTris_[r]][k];
-      if (seen[v] == mark)
-        continue;
-      seen[v] = mark;
+      if (lastOf[v] < 0)
+        continue; // taken already
       const Eigen::Vector3d& p = mesh.vertices[v];
       pts.emplace_back(frame.col(0).dot(p), frame.col(1).dot(p), frame.col(2).dot(p));
-      steps.push_back(step);
+      box.extend(p);
+      first.push_back(r);
+      last.push_back(lastOf[v]);
+      lastOf[v] = -1;
     }
-  };
-  for (int r = 0; r < n; ++r)
-    take(r, r, lowPts, lowSteps, 1);
-  for (int r = n - 1; r >= 0; --r)
-    take(r, n - 1 - r, highPts, highSteps, 2);
-  Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3d& p : lowPts)
-    box.extend(p);
-  extent2_ = lowPts.empty() ? 0.0 : box.diagonal().squaredNorm();
-  low_ = JoinedPoints(std::move(lowPts), std::move(lowSteps));
-  high_ = JoinedPoints(std::move(highPts), std::move(highSteps));
+  extent2_ = pts.empty() ? 0.0 : box.diagonal().squaredNorm();
+  points_ = RankedPoints(std::move(pts), std::move(first), std::move(last));
 }
 
 SurfaceMoments CutSweep::prefix(int m) const
@@ -302,7 +336,7 @@ CutSweep::Verdict CutSweep::evaluate(double cut, int minTriangles, double minAre
     if (axesUncertain(pca.gaps))
       v.uncertain = true;
     const Eigen::Matrix3d axes = frame_.transpose() * pca.axes; // in the points' frame
-    v.volume += (half == 0 ? low_.extents(axes, m) : high_.extents(axes, n - m)).prod();
+    v.volume += points_.extents(axes, m, half == 0).prod();
   }
   return v;
 }

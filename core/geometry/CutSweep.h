@@ -39,24 +39,24 @@ struct SurfaceMoments
 /// Triangle t's moments about `ref`.
 SurfaceMoments triangleMoments(const Mesh& mesh, int t, const Eigen::Vector3d& ref);
 
-/// Points that join a set one after another (each with the step at which it joins), kept so that
-/// the box of the set after any step along any three axes costs far less than a pass over its
-/// points: in groups of consecutive joins, each group clustered into small blocks, groups and
-/// blocks with their bounding boxes; a query scans only the blocks whose box (and whose group's
-/// box) reaches beyond the extremes found so far (exact: a skipped block cannot hold an extreme),
-/// and the one group the step cuts point by point.
-class JoinedPoints
+/// A region's vertices for the sweep's box queries: each vertex with the first and the last rank
+/// of its triangles in the sorted order, so that the lower half of the cut at rank m holds the
+/// vertices whose first rank is below m and the upper half those whose last rank is at least m.
+/// Kept so that a half's box along any three axes costs far less than a pass over its vertices:
+/// in groups of consecutive first ranks (a vertex's two ranks are close, its triangles being
+/// neighbours, so a cut leaves only the groups around it partly in a half), each group clustered
+/// into small blocks, groups and blocks with their bounding boxes; a query scans only the blocks
+/// whose box (and whose group's box) reaches beyond the extremes found so far (exact: a skipped
+/// block cannot hold an extreme), and the partly included groups point by point.
+class RankedPoints
 {
 public:
-  JoinedPoints() = default;
-  /// `points` in joining order, `steps` ascending.
-  JoinedPoints(std::vector<Eigen::Vector3d> points, std::vector<int> steps);
-  /// The extents (max - min) along the columns of `axes` of the points that joined before `step`.
-  Eigen::Vector3d extents(const Eigen::Matrix3d& axes, int step) const;
-  std::size_t size() const
-  {
-    return steps_.size();
-  }
+  RankedPoints() = default;
+  /// `points` by ascending `first`; last[i] >= first[i].
+  RankedPoints(std::vector<Eigen::Vector3d> points, std::vector<int> first, std::vector<int> last);
+  /// The extents (max - min) along the columns of `axes` of the lower (first rank < m) or upper
+  /// (last rank >= m) half's points.
+  Eigen::Vector3d extents(const Eigen::Matrix3d& axes, int m, bool lower) const;
 
 private:
   struct Block
@@ -64,24 +64,32 @@ private:
     int begin, end; // rows
     Eigen::Vector3d centre, half;
   };
+  struct Group
+  {
+    Block box;          // its rows and their bounding box
+    int firstBlock = 0; // its blocks: [firstBlock, next group's firstBlock)
+    int minFirst, maxFirst, minLast, maxLast;
+  };
   void scan(int begin, int end, const Eigen::Matrix3d& axes, Eigen::Vector3d& lo,
     Eigen::Vector3d& hi) const;
+  /// scan over the rows the half holds.
+  void scanHeld(int begin, int end, int m, bool lower, const Eigen::Matrix3d& axes,
+    Eigen::Vector3d& lo, Eigen::Vector3d& hi) const;
 
   std::vector<Eigen::Vector3d> points_; // group by group, clustered inside each group
-  std::vector<int> steps_;              // joining step of each row (ascending before clustering)
-  std::vector<int> sortedSteps_;        // the steps in joining order (for counting)
-  std::vector<Block> groups_, blocks_;
-  std::vector<int> groupBlocks_; // groupBlocks_[g]: first block of group g (one past the end last)
+  std::vector<int> first_, last_;       // ranks of each row
+  std::vector<Block> blocks_;
+  std::vector<Group> groups_;
   mutable std::vector<double> bounds_; // scratch: per group, its interval along each axis
+  mutable std::vector<char> state_;    // scratch: per group, 0 out, 1 partly in, 2 wholly in
 };
 
 /// Cuts of a region (a list of triangles) by planes axis . x = cut, the triangles split by their
 /// centroid's projection `proj` (the lower half: proj < cut), as the automatic split makes them.
 /// Built once per region and axis: the triangles are sorted by projection; prefix sums of their
 /// surface moments (every 64 triangles, the rest added on demand) give each half's covariance,
-/// hence its PCA axes (pcaAxesOf); each half's box comes from its vertices (in `frame`) as
-/// JoinedPoints (a vertex joins the lower half at its first triangle in the sorted order, the
-/// upper half at its last, counted from the top). A cut then costs a fraction of one pass over the region's
+/// hence its PCA axes (pcaAxesOf); each half's box comes from the region's vertices (in `frame`)
+/// as RankedPoints. A cut then costs a fraction of one pass over the region's
 /// vertices instead of two OCPs of the region's triangles.
 /// The volumes equal computeOcp's up to rounding; `uncertain` marks a cut whose verdict rounding
 /// could change (a half's eigenvalue gaps near the 1e-7 rule of pcaAxes, an area at its limit), for
@@ -123,7 +131,7 @@ private:
   std::vector<double> sortedProj_;          // ascending
   std::vector<SurfaceMoments> blockPrefix_; // [b]: the first 64 b triangles
   SurfaceMoments total_;
-  JoinedPoints low_, high_;
+  RankedPoints points_;
   double extent2_ = 0.0; // squared diagonal of the region's bounds
 };
 
