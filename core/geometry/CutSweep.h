@@ -89,8 +89,9 @@ private:
 /// Built once per region and axis: the triangles are sorted by projection; prefix sums of their
 /// surface moments (every 64 triangles, the rest added on demand) give each half's covariance,
 /// hence its PCA axes (pcaAxesOf); each half's box comes from the region's vertices (in `frame`)
-/// as RankedPoints. A cut then costs a fraction of one pass over the region's
-/// vertices instead of two OCPs of the region's triangles.
+/// as RankedPoints. A cut then costs a fraction of one pass over the region's vertices instead of
+/// two OCPs of the region's triangles. Per-call state: evaluate uses scratch space, so one sweep
+/// serves one thread.
 /// The volumes equal computeOcp's up to rounding; `uncertain` marks a cut whose verdict rounding
 /// could change (a half's eigenvalue gaps near the 1e-7 rule of pcaAxes, an area at its limit), for
 /// which the caller computes the OCPs themselves.
@@ -108,7 +109,7 @@ public:
   struct Verdict
   {
     bool valid = false;     ///< both halves have minTriangles and minArea
-    bool uncertain = false; ///< rounding could change `valid` or the volume's order of magnitude
+    bool uncertain = false; ///< rounding could change `valid` or a half's PCA axes
     double volume = 0.0;    ///< sum of the two halves' OCP box volumes, m^3
   };
   /// The cut at `cut`: halves with fewer than minTriangles triangles or less than minArea (m^2)
