@@ -204,8 +204,10 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
     pairs.push_back({ { "links", { pair.first, pair.second } }, { "poses", n } });
   j["rejections"]["palm_pose_causes"] = { { "touching_face", causes.touchingFace },
     { "containment", causes.containment }, { "arm_ik", causes.armIk },
-    { "closest_ik_residual", causes.closestIkResidual }, { "collision", causes.collision },
-    { "collision_pairs", pairs } };
+    { "closest_ik_residual", causes.closestIkResidual },
+    { "closest_containment",
+      { { "grc_edge", causes.closestGrcEdge }, { "ocp_extent", causes.closestOcpExtent } } },
+    { "collision", causes.collision }, { "collision_pairs", pairs } };
   if (!s.found())
     j["why"] = whyNoGrasp(s);
   if (s.found())

@@ -21,6 +21,12 @@ PalmPoseCauses palmPoseCauses(const SearchResult& result, int styleId)
         break;
       case PalmCandidate::Rejection::Containment:
         ++c.containment;
+        if (c.closestGrcEdge < 0.0 ||
+          p.ocpExtent - p.grcEdge < c.closestOcpExtent - c.closestGrcEdge)
+        {
+          c.closestGrcEdge = p.grcEdge;
+          c.closestOcpExtent = p.ocpExtent;
+        }
         break;
       case PalmCandidate::Rejection::ArmIk:
         ++c.armIk;
@@ -49,6 +55,9 @@ std::string palmPoseSentence(const SearchResult& r, int styleId)
     std::to_string(c.containment) + " where the GRC cannot contain the OCP, " +
     std::to_string(c.armIk) + " without arm IK, " + std::to_string(c.collision) +
     " in collision)";
+  if (c.containment > 0)
+    s += "; the closest containment miss needs a GRC edge > " + formatNumber(c.closestOcpExtent, 4) +
+      " m (the OCP's extent), the GRC has " + formatNumber(c.closestGrcEdge, 4) + " m";
   if (c.armIk > 0)
     s += "; the closest arm IK misses the palm pose by " + formatNumber(c.closestIkResidual, 3) +
       " m";

@@ -18,6 +18,9 @@ struct PalmPoseCauses
   int armIk = 0;
   int collision = 0;
   double closestIkResidual = -1.0; ///< m, over the ArmIk rejections; -1 when none
+  /// The Containment rejection that missed by least: its GRC edge and the OCP extent that edge
+  /// must exceed, m; -1 when none.
+  double closestGrcEdge = -1.0, closestOcpExtent = -1.0;
   std::map<std::pair<std::string, std::string>, int> collisionPairs; ///< pair -> nominal poses
 };
 
@@ -26,8 +29,8 @@ PalmPoseCauses palmPoseCauses(const SearchResult& result, int styleId = -1);
 
 /// One sentence on why `result` found no grasp ("" when it found one): the style selection's
 /// verdict when no style was kept, else per style searched the nominal palm poses' causes with the
-/// closest arm IK residual and the most frequent collision pair, or the stage that rejected its
-/// samples most.
+/// closest containment miss, the closest arm IK residual and the most frequent collision pair, or
+/// the stage that rejected its samples most.
 std::string whyNoGrasp(const SearchResult& result);
 
 } // namespace graspbox

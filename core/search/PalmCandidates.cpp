@@ -5,9 +5,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace graspbox
 {
+
+namespace
+{
+
+/// Whether GRC edges exceed the OCP extents `need` along the GRC's axes (a negative need is not
+/// checked); for a miss, the edge that falls shortest and its extent.
+void checkContainment(
+  PalmCandidate& c, const Eigen::Vector3d& grcEdges, const Eigen::Vector3d& need)
+{
+  c.contains = true;
+  double worst = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i)
+  {
+    if (need[i] < 0.0)
+      continue;
+    c.contains = c.contains && grcEdges[i] > need[i];
+    if (need[i] - grcEdges[i] > worst)
+    {
+      worst = need[i] - grcEdges[i];
+      c.grcEdge = grcEdges[i];
+      c.ocpExtent = need[i];
+    }
+  }
+}
+
+} // namespace
 
 std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
   const HandDescription& hand, const GraspStyle& style, const ObjectModel& object,
@@ -59,8 +86,11 @@ std::vector<PalmCandidate> nominalPalmCandidates(const RobotModel& robot,
       R.col(gc) = R.col(ga).cross(R.col(gb));
       const double eB = (k % 2 == 0) ? ocp.e_o[ob] : ocp.e_o[oc];
       const double eC = (k % 2 == 0) ? ocp.e_o[oc] : ocp.e_o[ob];
-      c.contains = grc.edges[gb] > eB && grc.edges[gc] > eC &&
-        (style.type == GraspType::Fingertip || grc.edges[ga] > ocp.e_o[a]);
+      Eigen::Vector3d need;
+      need[ga] = style.type == GraspType::Fingertip ? -1.0 : ocp.e_o[a];
+      need[gb] = eB;
+      need[gc] = eC;
+      checkContainment(c, grc.edges, need);
       c.grcPose.linear() = R;
       c.grcPose.translation() = pw;
       c.palmPose = c.grcPose * grcToPalm;
@@ -114,10 +144,12 @@ void completeVariant(PalmCandidate& v, const Eigen::Isometry3d& grc, const Robot
   Eigen::Isometry3d touch = grc;
   touch.translation() -= dr * 0.5 * (g.edges[ga] + extentAlong(ocpAxes, ocpEdges, dr));
   v.touchPalmPose = touch * g.pose().inverse();
-  v.contains = true;
+  Eigen::Vector3d need;
   for (int i = 0; i < 3; ++i)
-    if (i != ga || style.type == GraspType::Enveloping)
-      v.contains = v.contains && g.edges[i] > extentAlong(ocpAxes, ocpEdges, grc.linear().col(i));
+    need[i] = i != ga || style.type == GraspType::Enveloping
+      ? extentAlong(ocpAxes, ocpEdges, grc.linear().col(i))
+      : -1.0;
+  checkContainment(v, g.edges, need);
   v.ikSolved = false;
   if (!v.contains)
   {

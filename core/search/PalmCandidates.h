@@ -59,6 +59,9 @@ struct PalmCandidate
     Collision     ///< the robot at the nominal pose hits the environment or itself
   } rejection = Rejection::None;
   double ikError = 0.0; ///< ArmIk: the IK's closest position residual, m
+  /// Containment: the GRC edge that falls shortest of the OCP extent it must exceed (the largest
+  /// extent minus edge over the GRC's checked axes), and that extent, m.
+  double grcEdge = 0.0, ocpExtent = 0.0;
   std::pair<std::string, std::string> collisionPair; ///< Collision: the first pair found
 };
 

@@ -268,6 +268,17 @@ TEST(CliPlan, ANoGraspSaysWhyWithThePalmPosesCauses)
   const std::string why = j["why"];
   EXPECT_NE(why.find("style 229"), std::string::npos) << why;
   EXPECT_NE(why.find("the closest arm IK misses the palm pose by"), std::string::npos) << why;
+  // The vase's neck (0.22 x 0.067 x 0.067 m) does not fit 229's GRC (0.5 x 0.07 x 0.07 m) where
+  // a quarter turn or the tilted variant puts more than 0.07 m along a short edge: the closest
+  // miss names such an edge.
+  ASSERT_GT(c["containment"].get<int>(), 0);
+  const double grcEdge = c["closest_containment"]["grc_edge"];
+  const double ocpExtent = c["closest_containment"]["ocp_extent"];
+  EXPECT_EQ(grcEdge, 0.07);
+  EXPECT_GT(ocpExtent, grcEdge);
+  EXPECT_NE(why.find("the closest containment miss needs a GRC edge > 0."), std::string::npos)
+    << why;
+  EXPECT_NE(why.find(" m (the OCP's extent), the GRC has 0.07 m"), std::string::npos) << why;
   // The text form says the same.
   const CliRun t = run("plan --samples 20 --object-pose 2.5 0 0.75 0 0 0");
   EXPECT_NE(t.out.find("why: " + why), std::string::npos) << t.out;

@@ -128,3 +128,59 @@ TEST(PalmCandidates, ThePapersCandidatesComeFirstAndItsGraspsStayTheSame)
       }
   }
 }
+
+TEST(PalmCandidates, AContainmentMissNamesTheGrcEdgeThatFallsShortest)
+{
+  // Every nominal candidate of every built-in style on the phone, checked against the OCP's
+  // corners put into the GRC's frame by hand: the extent each GRC edge must exceed, and for a
+  // containment miss the edge with the largest shortfall.
+  const Workspace ws = phone();
+  const std::vector<ObjectConvexPolygon> ocps = objectOcps(*ws.object);
+  int misses = 0, held = 0;
+  for (const GraspStyle& style : ws.hand->styles)
+  {
+    Random rng(1);
+    const std::vector<PalmCandidate> cands = nominalPalmCandidates(
+      *ws.robot, *ws.hand, style, *ws.object, ocps[0], 0, ws.initialPosture, rng);
+    const int ga = style.grc.approachAxis();
+    for (const PalmCandidate& c : cands)
+    {
+      if (c.rejection == PalmCandidate::Rejection::TouchingFace)
+        continue;
+      double worst = -1e9, worstEdge = 0.0, worstExtent = 0.0;
+      bool fits = true;
+      for (int i = 0; i < 3; ++i)
+      {
+        if (i == ga && style.type == GraspType::Fingertip)
+          continue; // a fingertip GRC need not hold the OCP's depth
+        double lo = 1e9, hi = -1e9;
+        for (const Eigen::Vector3d& p : corners(*ws.object, ocps[0]))
+        {
+          const double q = c.grcPose.linear().col(i).dot(p - c.grcPose.translation());
+          lo = std::min(lo, q);
+          hi = std::max(hi, q);
+        }
+        const double need = hi - lo;
+        fits = fits && style.grc.edges[i] > need + 1e-12;
+        if (need - style.grc.edges[i] > worst)
+        {
+          worst = need - style.grc.edges[i];
+          worstEdge = style.grc.edges[i];
+          worstExtent = need;
+        }
+      }
+      EXPECT_EQ(c.contains, fits) << "style " << style.id;
+      if (c.rejection != PalmCandidate::Rejection::Containment)
+      {
+        held += fits ? 1 : 0;
+        continue;
+      }
+      ++misses;
+      EXPECT_EQ(c.grcEdge, worstEdge) << "style " << style.id;
+      EXPECT_NEAR(c.ocpExtent, worstExtent, 1e-12) << "style " << style.id;
+    }
+  }
+  // The phone (0.1 x 0.045 x 0.0125 m) fits some styles' GRCs in some rotations only.
+  EXPECT_GT(misses, 0);
+  EXPECT_GT(held, 0);
+}
