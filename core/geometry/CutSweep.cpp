@@ -13,30 +13,6 @@
 namespace graspbox
 {
 
-Eigen::Matrix3d SurfaceMoments::covariance() const
-{
-  if (!(area > 0.0))
-    return Eigen::Matrix3d::Zero();
-  const Eigen::Vector3d mu = m1 / area;
-  Eigen::Matrix3d cov = m2 / area - mu * mu.transpose();
-  return 0.5 * (cov + cov.transpose());
-}
-
-SurfaceMoments triangleMoments(const Mesh& mesh, int t, const Eigen::Vector3d& ref)
-{
-  const Eigen::Vector3i& tri = mesh.triangles[t];
-  const Eigen::Vector3d a = mesh.vertices[tri[0]] - ref;
-  const Eigen::Vector3d b = mesh.vertices[tri[1]] - ref;
-  const Eigen::Vector3d c = mesh.vertices[tri[2]] - ref;
-  const Eigen::Vector3d s = a + b + c;
-  SurfaceMoments m;
-  m.area = 0.5 * (b - a).cross(c - a).norm();
-  m.m1 = m.area * s / 3.0;
-  m.m2 = m.area / 12.0 *
-    (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
-  return m;
-}
-
 namespace
 {
 
@@ -115,8 +91,9 @@ RankedPoints::RankedPoints(
       g.maxLast = std::max(g.maxLast, last[i]);
     }
     g.box = { g0, g1, box.center(), 0.5 * box.sizes() };
-    groups_.push_back(g);
     cluster(cluster, g0, g1);
+    g.endBlock = static_cast<int>(blocks_.size());
+    groups_.push_back(g);
   }
 }
 
@@ -217,11 +194,9 @@ Eigen::Vector3d RankedPoints::extents(const Eigen::Matrix3d& axes, int m, bool l
   {
     if (seed[k] < 0)
       continue;
-    const int end = seed[k] + 1 < ng ? groups_[seed[k] + 1].firstBlock
-                                     : static_cast<int>(blocks_.size());
     int best = -1;
     double bestValue = 0.0;
-    for (int b = groups_[seed[k]].firstBlock; b < end; ++b)
+    for (int b = groups_[seed[k]].firstBlock; b < groups_[seed[k]].endBlock; ++b)
     {
       intervals(blocks_[b].centre, blocks_[b].half, a, absA, bd);
       if (best < 0 || ((k % 2 == 0) ? bd[k] < bestValue : bd[k] > bestValue))
@@ -239,9 +214,7 @@ Eigen::Vector3d RankedPoints::extents(const Eigen::Matrix3d& axes, int m, bool l
   {
     if (state_[g] != 2 || !widens(&bounds_[6 * g], lo, hi))
       continue;
-    const int end =
-      g + 1 < ng ? groups_[g + 1].firstBlock : static_cast<int>(blocks_.size());
-    for (int b = groups_[g].firstBlock; b < end; ++b)
+    for (int b = groups_[g].firstBlock; b < groups_[g].endBlock; ++b)
     {
       intervals(blocks_[b].centre, blocks_[b].half, a, absA, bd);
       if (widens(bd, lo, hi))

@@ -2,6 +2,7 @@
 // The two halves' OCP volumes of many parallel cuts of one region, by one sweep along the cut
 // axis (the automatic split's candidate cuts, docs/geometry.md "Splitting").
 #include "geometry/Mesh.h"
+#include "geometry/SurfaceMoments.h"
 
 #include <Eigen/Core>
 
@@ -9,35 +10,6 @@
 
 namespace graspbox
 {
-
-/// Surface moments of a set of triangles about a fixed reference point: area, first moment and
-/// second moment (the exact integrals over the triangles, as surfaceCovariance sums them).
-struct SurfaceMoments
-{
-  double area = 0.0;
-  Eigen::Vector3d m1 = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d m2 = Eigen::Matrix3d::Zero();
-
-  SurfaceMoments& operator+=(const SurfaceMoments& o)
-  {
-    area += o.area;
-    m1 += o.m1;
-    m2 += o.m2;
-    return *this;
-  }
-  SurfaceMoments& operator-=(const SurfaceMoments& o)
-  {
-    area -= o.area;
-    m1 -= o.m1;
-    m2 -= o.m2;
-    return *this;
-  }
-  /// The area-weighted covariance (zero area: the zero matrix).
-  Eigen::Matrix3d covariance() const;
-};
-
-/// Triangle t's moments about `ref`.
-SurfaceMoments triangleMoments(const Mesh& mesh, int t, const Eigen::Vector3d& ref);
 
 /// A region's vertices for the sweep's box queries: each vertex with the first and the last rank
 /// of its triangles in the sorted order, so that the lower half of the cut at rank m holds the
@@ -67,7 +39,7 @@ private:
   struct Group
   {
     Block box;          // its rows and their bounding box
-    int firstBlock = 0; // its blocks: [firstBlock, next group's firstBlock)
+    int firstBlock = 0, endBlock = 0; // its blocks
     int minFirst, maxFirst, minLast, maxLast;
   };
   void scan(int begin, int end, const Eigen::Matrix3d& axes, Eigen::Vector3d& lo,

@@ -2,6 +2,7 @@
 #include "geometry/ObjectConvexPolygon.h"
 
 #include "geometry/PcaAxes.h"
+#include "geometry/SurfaceMoments.h"
 #include "util/Error.h"
 
 #include <algorithm>
@@ -73,30 +74,18 @@ void surfaceCovariance(
     ref += mesh.vertices[mesh.triangles[t][0]];
   ref /= static_cast<double>(triangles.size());
 
-  double area = 0.0;
   double extent = 0.0;
-  Eigen::Vector3d m1 = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d m2 = Eigen::Matrix3d::Zero();
+  SurfaceMoments m;
   for (int t : triangles)
   {
-    const Eigen::Vector3i& tri = mesh.triangles[t];
-    const Eigen::Vector3d a = mesh.vertices[tri[0]] - ref;
-    const Eigen::Vector3d b = mesh.vertices[tri[1]] - ref;
-    const Eigen::Vector3d c = mesh.vertices[tri[2]] - ref;
-    extent = std::max({ extent, a.norm(), b.norm(), c.norm() });
-    const double A = 0.5 * (b - a).cross(c - a).norm();
-    const Eigen::Vector3d s = a + b + c;
-    area += A;
-    m1 += A * s / 3.0;
-    // Exact: integral of x x^T over a triangle = A/12 (a a^T + b b^T + c c^T + s s^T).
-    m2 +=
-      A / 12.0 * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose());
+    for (int k = 0; k < 3; ++k)
+      extent = std::max(extent, (mesh.vertices[mesh.triangles[t][k]] - ref).norm());
+    m += triangleMoments(mesh, t, ref);
   }
-  if (!(area > 1e-14 * extent * extent) || !(extent > 0.0))
+  if (!(m.area > 1e-14 * extent * extent) || !(extent > 0.0))
     throw GeometryError("OCP: the region's triangles have zero area");
-  const Eigen::Vector3d mu = m1 / area;
-  cov = m2 / area - mu * mu.transpose();
-  cov = 0.5 * (cov + cov.transpose()).eval();
+  const Eigen::Vector3d mu = m.m1 / m.area;
+  cov = m.covariance();
   mean = ref + mu;
 }
 
