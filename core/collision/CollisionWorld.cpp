@@ -13,7 +13,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <set>
+#include <tuple>
 
 namespace graspbox
 {
@@ -23,14 +26,43 @@ namespace
 
 using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 
+std::shared_ptr<Bvh> makeBvh(const Mesh& mesh);
+
+/// The BVH of a convex shape's triangles, built on the first mesh-mesh distance that needs it:
+/// collide() and convex-convex distances use the FCL shape, so most links of an arm never need
+/// theirs, and building every one took most of a cold plan (about 40 ms of the built-in robot's
+/// 50 ms). Shared by a world's clones; std::call_once makes the first use on any thread build it
+/// exactly once.
+class LazyBvh
+{
+public:
+  explicit LazyBvh(std::shared_ptr<const Mesh> mesh) : mesh_(std::move(mesh)) {}
+  /// One already built (a mesh shape's BVH is its collide() geometry too).
+  explicit LazyBvh(std::shared_ptr<Bvh> built)
+  {
+    std::call_once(once_, [&] { bvh_ = std::move(built); });
+  }
+  const Bvh* get() const
+  {
+    std::call_once(once_, [this] { bvh_ = makeBvh(*mesh_); });
+    return bvh_.get();
+  }
+
+private:
+  std::shared_ptr<const Mesh> mesh_;
+  mutable std::once_flag once_;
+  mutable std::shared_ptr<Bvh> bvh_;
+};
+
 /// One piece of geometry in its owner's frame (a link, an obstacle, the object).
 struct Shape
 {
   std::shared_ptr<fcl::CollisionGeometryd> native;         // FCL shape or BVH, for collide()
   bool primitive = false;                                  // native is convex: signed GJK distance
-  std::shared_ptr<Bvh> bvh;                                // triangle mesh of the geometry
+  std::shared_ptr<const LazyBvh> bvh;                      // triangle mesh of the geometry
   Mesh mesh;                                               // the same triangles, geometry frame
   bool closed = false;                                     // mesh bounds a solid (inside tests)
+  Eigen::AlignedBox3d bounds;                              // of mesh, when closed (inside tests)
   Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); // geometry frame in owner frame
 };
 
@@ -66,15 +98,24 @@ Shape meshShape(const Mesh& mesh, const std::string& what)
   requireMesh(mesh, what);
   Shape s;
   s.mesh = mesh;
-  s.bvh = makeBvh(mesh);
-  s.native = s.bvh;
+  auto bvh = makeBvh(mesh);
+  s.bvh = std::make_shared<const LazyBvh>(bvh);
+  s.native = bvh;
   s.closed = isClosed(mesh);
+  if (s.closed)
+    s.bounds = mesh.bounds();
   return s;
 }
 
 Shape convexShape(const Mesh& mesh, const std::string& what)
 {
-  Shape s = meshShape(mesh, what);
+  requireMesh(mesh, what);
+  Shape s;
+  s.mesh = mesh;
+  s.bvh = std::make_shared<LazyBvh>(std::make_shared<const Mesh>(mesh));
+  s.closed = isClosed(mesh);
+  if (s.closed)
+    s.bounds = mesh.bounds();
   auto verts =
     std::make_shared<std::vector<fcl::Vector3d>>(mesh.vertices.begin(), mesh.vertices.end());
   auto faces = std::make_shared<std::vector<int>>();
@@ -88,6 +129,28 @@ Shape convexShape(const Mesh& mesh, const std::string& what)
   s.native->computeLocalAABB();
   s.primitive = true;
   return s;
+}
+
+/// The lazy BVH of a primitive's tessellation, one per distinct primitive in the process: the
+/// tessellation and so its BVH depend only on the kind and the dimensions (the origin is kept
+/// apart), and a hand's fingers repeat the same few spheres and cylinders. Entries live as long
+/// as a shape holds them.
+std::shared_ptr<const LazyBvh> primitiveBvh(const Geometry& g, const Mesh& tessellation)
+{
+  using Key = std::tuple<int, double, double, double, double, double>;
+  static std::mutex mutex;
+  static std::map<Key, std::weak_ptr<const LazyBvh>> shared;
+  const Key key{ static_cast<int>(g.kind), g.size.x(), g.size.y(), g.size.z(), g.radius,
+    g.length };
+  std::lock_guard<std::mutex> lock(mutex);
+  std::weak_ptr<const LazyBvh>& slot = shared[key];
+  std::shared_ptr<const LazyBvh> bvh = slot.lock();
+  if (!bvh)
+  {
+    bvh = std::make_shared<const LazyBvh>(std::make_shared<const Mesh>(tessellation));
+    slot = bvh;
+  }
+  return bvh;
 }
 
 /// Primitive geometries become FCL shapes (and a tessellation for mesh-mesh distances).
@@ -114,8 +177,9 @@ Shape geometryShape(const Geometry& g, const std::string& what)
   }
   s.mesh = g.toMesh();
   requireMesh(s.mesh, what);
-  s.bvh = makeBvh(s.mesh);
+  s.bvh = primitiveBvh(g, s.mesh);
   s.closed = true;
+  s.bounds = s.mesh.bounds();
   s.primitive = true;
   s.native->computeLocalAABB();
   s.local = g.origin;
@@ -215,7 +279,9 @@ bool containedIn(
 {
   if (!outer.closed || inner.mesh.vertices.empty())
     return false;
-  return insideMesh(outer.mesh, To.inverse() * (Ti * inner.mesh.vertices.front()));
+  const Eigen::Vector3d p = To.inverse() * (Ti * inner.mesh.vertices.front());
+  // A point outside the closed mesh's bounds is outside it; only points within need the count.
+  return outer.bounds.contains(p) && insideMesh(outer.mesh, p);
 }
 
 struct Raw
@@ -274,7 +340,7 @@ Raw pairDistance(
   }
   fcl::DistanceRequestd req(true, false);
   fcl::DistanceResultd res;
-  fcl::distance(a.bvh.get(), Ta, b.bvh.get(), Tb, req, res);
+  fcl::distance(a.bvh->get(), Ta, b.bvh->get(), Tb, req, res);
   r.d = std::max(0.0, res.min_distance);
   r.pa = res.nearest_points[0];
   r.pb = res.nearest_points[1];

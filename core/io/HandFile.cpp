@@ -516,7 +516,35 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
   return std::string("# Graspbox hand description (docs/hand-file.md)\n") + out.c_str() + "\n";
 }
 
+/// A hand file's robot path resolved against the file's folder.
+std::string robotPathOf(const std::string& handFile, const std::string& robot)
+{
+  const fs::path p(robot);
+  if (p.is_absolute())
+    return robot;
+  return (fs::path(handFile).parent_path() / p).lexically_normal().string();
+}
+
 } // namespace
+
+HandFileDraft readHandFile(const std::string& file)
+{
+  const YAML::Node root = parseFile(file);
+  const Reader r{ file };
+  HandFileDraft draft;
+  draft.file = file;
+  try
+  {
+    draft.hand = parseHand(r, root);
+  }
+  catch (const YAML::Exception& e)
+  {
+    r.fail(std::string("malformed hand file: ") + e.what());
+  }
+  draft.floating = !root["arm"].IsDefined();
+  draft.robotPath = robotPathOf(file, draft.hand.robotFile);
+  return draft;
+}
 
 bool handFileIsFloating(const std::string& handFile)
 {
@@ -527,26 +555,19 @@ std::string handFileRobotPath(const std::string& handFile)
 {
   const YAML::Node root = parseFile(handFile);
   Reader r{ handFile };
-  const std::string robot = r.str(r.need(root, "robot", ""), "robot");
-  const fs::path p(robot);
-  if (p.is_absolute())
-    return robot;
-  return (fs::path(handFile).parent_path() / p).lexically_normal().string();
+  return robotPathOf(handFile, r.str(r.need(root, "robot", ""), "robot"));
 }
 
 HandDescription loadHandFile(const std::string& file, const RobotModel& robot)
 {
-  const YAML::Node root = parseFile(file);
+  return loadHandFile(readHandFile(file), robot);
+}
+
+HandDescription loadHandFile(const HandFileDraft& draft, const RobotModel& robot)
+{
+  const std::string& file = draft.file;
   const Reader r{ file };
-  HandDescription hand;
-  try
-  {
-    hand = parseHand(r, root);
-  }
-  catch (const YAML::Exception& e)
-  {
-    r.fail(std::string("malformed hand file: ") + e.what());
-  }
+  HandDescription hand = draft.hand;
   hand.sourceFile = file;
   try
   {

@@ -8,6 +8,23 @@
 namespace graspbox
 {
 
+/// A hand file read and parsed but not yet checked against a robot: what a workspace needs to
+/// know before its robot is loaded (which URDF, whether the hand floats), so that the file is
+/// parsed once for all three uses (yaml-cpp takes about 4 ms for the built-in hand's 7.6 kB,
+/// a third of a cold plan's loading).
+struct HandFileDraft
+{
+  std::string file;
+  std::string robotPath; ///< as handFileRobotPath gives it
+  bool floating = false; ///< as handFileIsFloating gives it
+  HandDescription hand;  ///< parsed, unresolved
+};
+/// Reads and parses a hand file; throws LoadError as loadHandFile does for a missing or malformed
+/// file or a missing or mistyped key (the checks against the robot come with loadHandFile).
+HandFileDraft readHandFile(const std::string& file);
+/// loadHandFile of a draft: resolves it against `robot`, with the same checks and warnings.
+HandDescription loadHandFile(const HandFileDraft& draft, const RobotModel& robot);
+
 /// The robot URDF a hand file names (its `robot` key), resolved against the hand file's folder
 /// (lexically normalised; an absolute path is returned as it is), so that a caller can load the
 /// URDF before the hand file. Throws LoadError when the file cannot be read, is not YAML or has no

@@ -20,8 +20,17 @@ struct Eval
   Eigen::VectorXd error; // 6 (or 3): position error then rotation-vector error, world frame
   double position = 0.0;
   double orientation = 0.0;
-  double cost = 0.0; // squared norm of the error
-  std::vector<Eigen::Isometry3d> poses;
+  double cost = 0.0;                   // squared norm of the error
+  std::vector<Eigen::Isometry3d> poses; // of the tip's chain (chainKinematics)
+};
+
+/// One movable joint of the tip's chain as the Jacobian over the solver's variables sees it: its
+/// column (jointJacobianColumn) times `multiplier` goes to the column of its leader.
+struct JacobianTerm
+{
+  int chainIndex = 0; // into Eval::poses
+  int column = -1;    // of the leader among the solver's variables; -1: not one of them
+  double multiplier = 1.0;
 };
 
 class Solver
@@ -31,14 +40,28 @@ public:
     : model_(model)
     , req_(req)
     , vars_(std::move(vars))
+    , chain_(chainJoints(model, req.tipLink))
   {
+    // The terms in linkJacobian's order (root to tip), so that each column sums the same
+    // products in the same order as the full Jacobian's did.
+    for (int i = 0; i < static_cast<int>(chain_.size()); ++i)
+    {
+      const Joint& j = model_.joint(chain_[i]);
+      if (!j.movable())
+        continue;
+      const MimicSource src = resolveMimic(model_, j.variable);
+      const auto it = std::find(vars_.begin(), vars_.end(), src.leader);
+      terms_.push_back({ i, it == vars_.end() ? -1 : static_cast<int>(it - vars_.begin()),
+        src.multiplier });
+    }
   }
 
   Eval evaluate(const Eigen::VectorXd& q) const
   {
     Eval e;
-    e.poses = forwardKinematics(model_, q);
-    const Eigen::Isometry3d& tip = e.poses[req_.tipLink];
+    // Only the tip's chain: the error and the Jacobian read no other link.
+    chainKinematics(model_, q, chain_, e.poses);
+    const Eigen::Isometry3d tip = tipPose(e);
     const Eigen::Vector3d dp = req_.target.translation() - tip * req_.pointInTip;
     e.position = dp.norm();
     if (req_.positionOnly)
@@ -54,6 +77,19 @@ public:
     }
     e.cost = e.error.squaredNorm();
     return e;
+  }
+
+  /// linkJacobian's columns of the solver's variables (rows: position, then rotation).
+  Eigen::MatrixXd jacobian(const Eval& e, int rows) const
+  {
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(vars_.size()));
+    const Eigen::Vector3d p = tipPose(e) * req_.pointInTip;
+    for (const JacobianTerm& t : terms_)
+      if (t.column >= 0)
+        J.col(t.column) += (t.multiplier *
+          jointJacobianColumn(model_.joint(chain_[t.chainIndex]), e.poses[t.chainIndex], p))
+                             .head(rows);
+    return J;
   }
 
   bool converged(const Eval& e) const
@@ -73,10 +109,7 @@ public:
     for (int it = 0; it < req_.maxIterations && !converged(cur); ++it)
     {
       ++iterations;
-      const Eigen::MatrixXd Jfull = linkJacobian(model_, cur.poses, req_.tipLink, req_.pointInTip);
-      Eigen::MatrixXd J(rows, n);
-      for (int c = 0; c < n; ++c)
-        J.col(c) = Jfull.col(vars_[c]).head(rows);
+      const Eigen::MatrixXd J = jacobian(cur, rows);
       // dq = J^T (J J^T + lambda^2 I)^-1 e, over the variables not pinned at a limit: a variable
       // at a bound that the step would push further out is frozen and the step solved again, so
       // the others can still slide along the limit instead of the clamp swallowing the step.
@@ -139,9 +172,16 @@ public:
   }
 
 private:
+  Eigen::Isometry3d tipPose(const Eval& e) const
+  {
+    return e.poses.empty() ? Eigen::Isometry3d::Identity() : e.poses.back();
+  }
+
   const RobotModel& model_;
   const IkRequest& req_;
   std::vector<int> vars_;
+  std::vector<int> chain_;
+  std::vector<JacobianTerm> terms_;
 };
 
 double wrapAngle(double a)

@@ -65,6 +65,29 @@ std::vector<Eigen::Isometry3d> forwardKinematics(
   return poses;
 }
 
+std::vector<int> chainJoints(const RobotModel& model, int link)
+{
+  checkLink(model, link, "chainJoints");
+  std::vector<int> chain;
+  for (int l = link; model.link(l).parentJoint >= 0;
+       l = model.joint(model.link(l).parentJoint).parentLink)
+    chain.push_back(model.link(l).parentJoint);
+  return { chain.rbegin(), chain.rend() };
+}
+
+void chainKinematics(const RobotModel& model, const Eigen::VectorXd& q,
+  const std::vector<int>& joints, std::vector<Eigen::Isometry3d>& poses,
+  const Eigen::Isometry3d& base)
+{
+  checkQ(model, q, "chainKinematics");
+  poses.resize(joints.size());
+  for (std::size_t i = 0; i < joints.size(); ++i)
+  {
+    const Joint& j = model.joint(joints[i]);
+    poses[i] = (i == 0 ? base : poses[i - 1]) * jointTransform(j, jointValue(j, q));
+  }
+}
+
 Eigen::Isometry3d linkPose(
   const RobotModel& model, const Eigen::VectorXd& q, int link, const Eigen::Isometry3d& base)
 {
@@ -114,25 +137,30 @@ Eigen::MatrixXd linkJacobian(const RobotModel& model, const std::vector<Eigen::I
   for (int ji : model.jointsBetween(model.rootLink(), link))
   {
     const Joint& j = model.joint(ji);
-    const Eigen::Isometry3d& child = poses[j.childLink];
-    // The joint's own motion leaves its axis fixed, so the child's rotation maps it to the world.
-    const Eigen::Vector3d axis = child.linear() * j.axis;
-    Eigen::Matrix<double, 6, 1> col;
-    if (j.type == JointType::Prismatic)
-    {
-      col.head<3>() = axis;
-      col.tail<3>().setZero();
-    }
-    else
-    {
-      // Rotation about the axis through the joint frame's origin, which is the child's origin.
-      col.head<3>() = axis.cross(p - child.translation());
-      col.tail<3>() = axis;
-    }
     const MimicSource s = resolveMimic(model, j.variable);
-    J.col(s.leader) += s.multiplier * col;
+    J.col(s.leader) += s.multiplier * jointJacobianColumn(j, poses[j.childLink], p);
   }
   return J;
+}
+
+Eigen::Matrix<double, 6, 1> jointJacobianColumn(
+  const Joint& j, const Eigen::Isometry3d& child, const Eigen::Vector3d& p)
+{
+  // The joint's own motion leaves its axis fixed, so the child's rotation maps it to the world.
+  const Eigen::Vector3d axis = child.linear() * j.axis;
+  Eigen::Matrix<double, 6, 1> col;
+  if (j.type == JointType::Prismatic)
+  {
+    col.head<3>() = axis;
+    col.tail<3>().setZero();
+  }
+  else
+  {
+    // Rotation about the axis through the joint frame's origin, which is the child's origin.
+    col.head<3>() = axis.cross(p - child.translation());
+    col.tail<3>() = axis;
+  }
+  return col;
 }
 
 Eigen::MatrixXd linkJacobian(const RobotModel& model, const Eigen::VectorXd& q, int link,

@@ -24,6 +24,24 @@ namespace graspbox
 std::vector<Eigen::Isometry3d> forwardKinematics(const RobotModel& model, const Eigen::VectorXd& q,
   const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
 
+/// The joints from the root to `link`, root first, fixed ones included: the chain that
+/// chainKinematics walks. Throws InvalidArgument on a bad link index.
+std::vector<int> chainJoints(const RobotModel& model, int link);
+
+/// The world poses of the child links of `joints` (a chain from the root, root first, as
+/// chainJoints gives it): poses[i] for joints[i], resized to fit, each the same product, bit for
+/// bit, as forwardKinematics gives it. For loops that need one chain only (IK's tip and Jacobian).
+/// Throws InvalidArgument on a bad q.
+void chainKinematics(const RobotModel& model, const Eigen::VectorXd& q,
+  const std::vector<int>& joints, std::vector<Eigen::Isometry3d>& poses,
+  const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
+
+/// The Jacobian column of one movable joint for the world point p, given the pose of the joint's
+/// child link: what linkJacobian adds (times the mimic multiplier) to the column of the joint's
+/// leader.
+Eigen::Matrix<double, 6, 1> jointJacobianColumn(
+  const Joint& joint, const Eigen::Isometry3d& child, const Eigen::Vector3d& p);
+
 /// World pose of one link (same conventions as forwardKinematics; only its chain is evaluated).
 /// Throws InvalidArgument on a bad q or link index.
 Eigen::Isometry3d linkPose(const RobotModel& model, const Eigen::VectorXd& q, int link,

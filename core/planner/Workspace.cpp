@@ -71,7 +71,8 @@ void requireAboveSupport(const Workspace& ws, const SceneDescription* scene)
 /// The robot of the workspace's files: one URDF, or the arm and the hand composed by `mount`; at
 /// `basePose` in the world; with a floating base when the hand file has no arm.
 RobotModel loadRobot(const Workspace& ws, const RobotMount& mount,
-  const std::optional<Eigen::Isometry3d>& basePose, const UrdfLoadOptions& options)
+  const std::optional<Eigen::Isometry3d>& basePose, const UrdfLoadOptions& options,
+  bool floatingHand)
 {
   RobotModel robot = loadUrdf(ws.robotFile, options);
   const std::string where = !ws.sceneFile.empty() ? ws.sceneFile : ws.robotFile;
@@ -82,7 +83,7 @@ RobotModel loadRobot(const Workspace& ws, const RobotMount& mount,
         basePose.value_or(Eigen::Isometry3d::Identity()));
     else if (basePose)
       robot = placeRobot(robot, *basePose);
-    if (!ws.handFile.empty() && handFileIsFloating(ws.handFile))
+    if (floatingHand)
     {
       if (!ws.armFile.empty())
         throw InvalidArgument("the hand file has no arm, but the robot is composed with one");
@@ -152,6 +153,7 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
     haveScene = true;
   }
 
+  std::optional<HandFileDraft> handDraft;
   RobotMount mount = scene.mount;
   std::optional<Eigen::Isometry3d> basePose = scene.basePose;
   ws.armFile = scene.armFile;
@@ -168,7 +170,8 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
     // A hand file alone brings its own robot (its `robot` key); the scene's environment and
     // object stay, its initial posture (of the scene's robot) does not.
     ws.handFile = request.handFile;
-    ws.robotFile = handFileRobotPath(request.handFile);
+    handDraft = readHandFile(ws.handFile);
+    ws.robotFile = handDraft->robotPath;
     ws.armFile.clear();
     basePose.reset();
   }
@@ -177,9 +180,13 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
     ws.robotFile = scene.robotFile;
     ws.handFile = scene.handFile;
   }
-  ws.robot = std::make_shared<const RobotModel>(loadRobot(ws, mount, basePose, urdfOptions));
-  if (!ws.handFile.empty())
-    ws.hand = std::make_shared<const HandDescription>(loadHandFile(ws.handFile, *ws.robot));
+  // The hand file is parsed once: which robot, whether it floats, then its checks on the robot.
+  if (!ws.handFile.empty() && !handDraft)
+    handDraft = readHandFile(ws.handFile);
+  ws.robot = std::make_shared<const RobotModel>(
+    loadRobot(ws, mount, basePose, urdfOptions, handDraft && handDraft->floating));
+  if (handDraft)
+    ws.hand = std::make_shared<const HandDescription>(loadHandFile(*handDraft, *ws.robot));
 
   const bool useSceneExtras = haveScene && !request.noEnvironment && request.robotFile.empty();
   if (useSceneExtras)
