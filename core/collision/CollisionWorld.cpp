@@ -12,7 +12,10 @@
 #include <fcl/fcl.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <future>
 #include <map>
 #include <mutex>
 #include <set>
@@ -28,36 +31,59 @@ using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 
 std::shared_ptr<Bvh> makeBvh(const Mesh& mesh);
 
-/// The BVH of a convex shape's triangles, built on the first mesh-mesh distance that needs it:
-/// collide() and convex-convex distances use the FCL shape, so most links of an arm never need
-/// theirs, and building every one took most of a cold plan (about 40 ms of the built-in robot's
-/// 50 ms). Shared by a world's clones; std::call_once makes the first use on any thread build it
-/// exactly once.
+/// A BVH built on first use: a primitive's tessellation (collide() and convex-convex distances use
+/// the FCL shape, so most links of an arm never need theirs; building every one took most of a
+/// cold plan, about 40 ms of the built-in robot's 50 ms) and the object's exact mesh (built on a
+/// background thread while the search solves its first IK, CollisionWorld::prebuildDistanceGeometry).
+/// Shared by a world's clones; std::call_once makes the first use on any thread build it exactly
+/// once, and a use while another thread builds it waits for that.
 class LazyBvh
 {
 public:
   explicit LazyBvh(std::shared_ptr<const Mesh> mesh) : mesh_(std::move(mesh)) {}
-  /// One already built (a mesh shape's BVH is its collide() geometry too).
+  /// One already built.
   explicit LazyBvh(std::shared_ptr<Bvh> built)
   {
     std::call_once(once_, [&] { bvh_ = std::move(built); });
+    ready_ = true;
   }
   const Bvh* get() const
   {
     std::call_once(once_, [this] { bvh_ = makeBvh(*mesh_); });
+    ready_ = true;
     return bvh_.get();
+  }
+  bool ready() const
+  {
+    return ready_;
   }
 
 private:
   std::shared_ptr<const Mesh> mesh_;
   mutable std::once_flag once_;
   mutable std::shared_ptr<Bvh> bvh_;
+  mutable std::atomic<bool> ready_{ false };
+};
+
+/// Background builds a world started (prebuildDistanceGeometry); a clone starts with none, and
+/// destroying the world waits for them (std::async's futures do).
+struct BackgroundBuilds
+{
+  std::vector<std::future<void>> tasks;
+  BackgroundBuilds() = default;
+  BackgroundBuilds(const BackgroundBuilds&) {}
+  BackgroundBuilds& operator=(const BackgroundBuilds&)
+  {
+    return *this;
+  }
+  BackgroundBuilds(BackgroundBuilds&&) = default;
+  BackgroundBuilds& operator=(BackgroundBuilds&&) = default;
 };
 
 /// One piece of geometry in its owner's frame (a link, an obstacle, the object).
 struct Shape
 {
-  std::shared_ptr<fcl::CollisionGeometryd> native;         // FCL shape or BVH, for collide()
+  std::shared_ptr<fcl::CollisionGeometryd> native;         // FCL shape or BVH; null: bvh's
   bool primitive = false;                                  // native is convex: signed GJK distance
   std::shared_ptr<const LazyBvh> bvh;                      // triangle mesh of the geometry
   Mesh mesh;                                               // the same triangles, geometry frame
@@ -93,14 +119,20 @@ void requireMesh(const Mesh& mesh, const std::string& what)
       throw InvalidArgument("CollisionWorld: " + what + " has a triangle index out of range");
 }
 
-Shape meshShape(const Mesh& mesh, const std::string& what)
+/// A triangle mesh; its BVH built now, or on first use when `lazy`.
+Shape meshShape(const Mesh& mesh, const std::string& what, bool lazy = false)
 {
   requireMesh(mesh, what);
   Shape s;
   s.mesh = mesh;
-  auto bvh = makeBvh(mesh);
-  s.bvh = std::make_shared<const LazyBvh>(bvh);
-  s.native = bvh;
+  if (lazy)
+    s.bvh = std::make_shared<const LazyBvh>(std::make_shared<const Mesh>(mesh));
+  else
+  {
+    auto bvh = makeBvh(mesh);
+    s.bvh = std::make_shared<const LazyBvh>(bvh);
+    s.native = bvh;
+  }
   s.closed = isClosed(mesh);
   if (s.closed)
     s.bounds = mesh.bounds();
@@ -350,12 +382,18 @@ Raw pairDistance(
   return r;
 }
 
+/// The geometry collide() takes: the FCL shape, or the mesh's BVH (built if it is not yet).
+const fcl::CollisionGeometryd* collisionGeometry(const Shape& s)
+{
+  return s.native ? s.native.get() : s.bvh->get();
+}
+
 bool pairCollides(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b,
   const Eigen::Isometry3d& Tb, bool containment)
 {
   fcl::CollisionRequestd req;
   fcl::CollisionResultd res;
-  fcl::collide(a.native.get(), Ta, b.native.get(), Tb, req, res);
+  fcl::collide(collisionGeometry(a), Ta, collisionGeometry(b), Tb, req, res);
   if (res.isCollision())
     return true;
   // Two convex shapes cannot contain one another without GJK seeing it; meshes can.
@@ -398,6 +436,7 @@ struct CollisionWorld::Impl
   std::vector<Shape> objectPieces;
   Eigen::Isometry3d objectPose = Eigen::Isometry3d::Identity();
   std::set<std::pair<int, int>> allowed;
+  BackgroundBuilds background;
 
   void checkLink(int link, const char* fn) const
   {
@@ -581,7 +620,7 @@ void CollisionWorld::setObject(
 {
   if (!pose.matrix().allFinite())
     throw InvalidArgument("CollisionWorld::setObject: non-finite pose");
-  Shape exact = meshShape(mesh, "object mesh");
+  Shape exact = meshShape(mesh, "object mesh", true);
   std::vector<Shape> pieces;
   for (std::size_t i = 0; i < convexPieces.size(); ++i)
     pieces.push_back(convexShape(convexPieces[i], "object convex piece " + std::to_string(i)));
@@ -613,6 +652,39 @@ void CollisionWorld::clearObject()
   impl_->hasObject = false;
   impl_->objectMesh = Shape{};
   impl_->objectPieces.clear();
+}
+
+void CollisionWorld::prebuildDistanceGeometry(const std::vector<int>& links)
+{
+  std::vector<std::shared_ptr<const LazyBvh>> todo;
+  if (impl_->hasObject && !impl_->objectMesh.bvh->ready())
+    todo.push_back(impl_->objectMesh.bvh);
+  for (int l : links)
+  {
+    impl_->checkLink(l, "prebuildDistanceGeometry");
+    for (const Shape& s : impl_->linkShapes[l])
+      if (s.bvh && !s.bvh->ready() &&
+        std::find(todo.begin(), todo.end(), s.bvh) == todo.end())
+        todo.push_back(s.bvh);
+  }
+  if (todo.empty())
+    return;
+  auto& tasks = impl_->background.tasks;
+  tasks.erase(std::remove_if(tasks.begin(), tasks.end(),
+                [](const std::future<void>& f)
+                { return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready; }),
+    tasks.end());
+  try
+  {
+    tasks.push_back(std::async(std::launch::async, [todo] {
+      for (const std::shared_ptr<const LazyBvh>& b : todo)
+        b->get();
+    }));
+  }
+  catch (const std::system_error&)
+  {
+    // No thread to be had: the queries build what they need themselves.
+  }
 }
 
 DistanceResult CollisionWorld::linkObjectDistance(int link, const DistanceRequest& request) const

@@ -123,6 +123,14 @@ public:
   int objectPieceCount() const;
   void clearObject();
 
+  /// Starts building, on one background thread, the BVHs that distance and collision queries
+  /// between these links and the object will use and that are not built yet (the object's exact
+  /// mesh, the links' primitives' tessellations), so that they are ready when the queries come:
+  /// each is built once, by whichever thread comes first, and a query that needs one the thread
+  /// is building waits for it. Only when the time is spent changes, never a result. Destroying
+  /// the world waits for the thread. Throws InvalidArgument on a bad link index.
+  void prebuildDistanceGeometry(const std::vector<int>& links);
+
   /// Smallest distance between the link's collision geometries and the object.
   DistanceResult linkObjectDistance(int link, const DistanceRequest& request = {}) const;
   /// Whether the link's geometry touches or penetrates the object's exact mesh (a link wholly

@@ -21,6 +21,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QUndoStack>
 #include <QSlider>
 #include <QSpinBox>
 #include <QSurfaceFormat>
@@ -90,14 +91,20 @@ private slots:
     PlannerPanel* p = w->plannerPanel();
     QSignalSpy done(p, &PlannerPanel::planFinished);
     p->findChild<QSpinBox*>("samples")->setValue(100000);
-    // Fingertips only: with the built-in hand the search then finds no grasp and runs on until
-    // it is cancelled (docs/search.md).
-    auto* palm = p->findChild<QCheckBox*>("palmContact");
-    palm->setChecked(false);
+    // A search that cannot end by itself, however fast the machine: with f_max = 0.1 mN per contact
+    // no candidate can hold the 0.5 kg vase against gravity, so every one fails the final test's
+    // hold LP and the search draws samples until it is cancelled (a fast plan would otherwise be
+    // over before the cancel: the built-in hand grasps the vase on its first sample).
+    Document* doc = w->document();
+    std::vector<GraspStyle> weak = doc->workspace().hand->styles;
+    for (GraspStyle& s : weak)
+      s.closure.fMax = 1e-4;
+    doc->editStyles(weak, "test: contacts too weak to hold");
     p->findChild<QPushButton*>("planButton")->click();
     QVERIFY(p->running());
     // The window stays responsive while the worker runs: events are processed.
     QTest::qWait(50);
+    QVERIFY(p->running());
     p->findChild<QPushButton*>("cancelButton")->click();
     QVERIFY(done.wait(20000));
     QVERIFY(!p->running());
@@ -105,7 +112,9 @@ private slots:
     // Cancelled long before 100000 samples.
     QVERIFY(p->result()->search.samples < 100000);
     QCOMPARE(p->result()->search.status, SearchStatus::Timeout);
-    palm->setChecked(true);
+    QVERIFY(p->result()->search.grasps.empty());
+    doc->undoStack()->undo();
+    QVERIFY(!doc->workspace().hand->styles.front().closure.fMax);
   }
 
   void planShowsStyleTableAndStepsThroughTheTrace()

@@ -9,7 +9,9 @@
 
 #include <cmath>
 #include <gtest/gtest.h>
+#include <limits>
 #include <memory>
+#include <thread>
 
 using namespace graspbox;
 using test::isApprox;
@@ -259,6 +261,68 @@ TEST(CollisionWorld, PenetrationAndContainmentOfTheObject)
   EXPECT_FALSE(w.checkRobot().inCollision);
   w.clearObject();
   EXPECT_FALSE(w.linkObjectDistance(1).valid());
+}
+
+TEST(CollisionWorld, LazyAndBackgroundBuiltBvhsGiveTheBruteForceDistance)
+{
+  // A sphere link (its 960-triangle tessellation's BVH is built on first use) above a box object
+  // (its BVH too), each pose within the top face's footprint: the exact distance is the lowest
+  // tessellation vertex's height above the top face, computed here vertex by vertex.
+  const double r = 0.03;
+  const Mesh cube = makeBox(Eigen::Vector3d(0.2, 0.2, 0.1));
+  const Mesh ball = makeSphere(r);
+  std::vector<Eigen::Isometry3d> poses;
+  std::vector<double> expected;
+  Random rng(21);
+  for (int k = 0; k < 12; ++k)
+  {
+    Eigen::Isometry3d T = at(Eigen::Vector3d(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05),
+      0.05 + r + rng.uniform(0.005, 0.05)));
+    T.rotate(Eigen::AngleAxisd(rng.uniform(0, M_PI),
+      Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized()));
+    double low = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& v : ball.vertices)
+      low = std::min(low, (T * v).z());
+    poses.push_back(T);
+    expected.push_back(low - 0.05);
+  }
+  DistanceRequest exact;
+  exact.useConvexPieces = false;
+  auto distances = [&](const CollisionWorld& world, std::size_t from, std::size_t step)
+  {
+    CollisionWorld w = world.clone();
+    std::vector<double> d(poses.size(), -1.0);
+    for (std::size_t k = from; k < poses.size(); k += step)
+    {
+      placeProbe(w, poses[k]);
+      d[k] = w.linkObjectDistance(1, exact).distance;
+    }
+    return d;
+  };
+  // Built on first use by the query.
+  CollisionWorld lazy(probe(sphere(r)));
+  lazy.setObject(cube, {}, Eigen::Isometry3d::Identity());
+  const std::vector<double> a = distances(lazy, 0, 1);
+  // Built by the background thread (or by a query that overtakes it).
+  CollisionWorld early(probe(sphere(r)));
+  early.setObject(cube, {}, Eigen::Isometry3d::Identity());
+  early.prebuildDistanceGeometry({ 1 });
+  const std::vector<double> b = distances(early, 0, 1);
+  // Two threads on clones of a fresh world, both asking for the same BVHs first.
+  CollisionWorld shared(probe(sphere(r)));
+  shared.setObject(cube, {}, Eigen::Isometry3d::Identity());
+  std::vector<double> c0, c1;
+  std::thread t0([&] { c0 = distances(shared, 0, 2); });
+  std::thread t1([&] { c1 = distances(shared, 1, 2); });
+  t0.join();
+  t1.join();
+  for (std::size_t k = 0; k < poses.size(); ++k)
+  {
+    EXPECT_NEAR(a[k], expected[k], 1e-9) << "pose " << k;
+    EXPECT_EQ(b[k], a[k]) << "pose " << k;
+    EXPECT_EQ(k % 2 == 0 ? c0[k] : c1[k], a[k]) << "pose " << k;
+  }
+  EXPECT_THROW(early.prebuildDistanceGeometry({ 5 }), InvalidArgument);
 }
 
 TEST(CollisionWorld, LinksWithoutGeometryAreSkipped)

@@ -209,6 +209,32 @@ TEST(HandFile, RobotPathIsResolvedAgainstTheHandFile)
   EXPECT_THROW(handFileRobotPath(dir.file("norobot.yaml")), LoadError);
 }
 
+TEST(HandFile, ADraftReadOnceGivesWhatTheFileFunctionsGive)
+{
+  // What a workspace reads once (readHandFile) against the three calls it replaces.
+  TempDir dir;
+  fs::create_directories(dir.path() / "sub");
+  writeText(
+    dir.file("sub/hand.yaml"), replaced(kTinyHand, "robot: tiny.urdf", "robot: ../tiny.urdf"));
+  const std::string file = dir.file("sub/hand.yaml");
+  const HandFileDraft draft = readHandFile(file);
+  EXPECT_EQ(draft.file, file);
+  EXPECT_EQ(draft.robotPath, handFileRobotPath(file));
+  EXPECT_EQ(draft.robotPath, (dir.path() / "tiny.urdf").string());
+  EXPECT_EQ(draft.floating, handFileIsFloating(file));
+  EXPECT_FALSE(draft.floating);
+  const RobotModel robot = tinyRobot();
+  EXPECT_TRUE(loadHandFile(draft, robot) == loadHandFile(file, robot));
+  EXPECT_EQ(loadHandFile(draft, robot).sourceFile, file);
+  // A fault of the file itself comes with the read, one of the robot's with the load.
+  writeText(dir.file("sub/bad.yaml"), replaced(kTinyHand, "robot: tiny.urdf", "robot: [1, 2]"));
+  EXPECT_THROW(readHandFile(dir.file("sub/bad.yaml")), LoadError);
+  writeText(dir.file("sub/ghost.yaml"),
+    replaced(replaced(kTinyHand, "robot: tiny.urdf", "robot: ../tiny.urdf"), "f_abd", "ghost"));
+  const HandFileDraft ghost = readHandFile(dir.file("sub/ghost.yaml"));
+  EXPECT_THROW(loadHandFile(ghost, robot), LoadError);
+}
+
 struct BadCase
 {
   const char* from;

@@ -1,6 +1,7 @@
 // Forward kinematics and Jacobians against hand-computed poses and finite differences.
 #include "ModelBuilders.h"
 #include "TestSupport.h"
+#include "io/UrdfLoader.h"
 #include "model/Kinematics.h"
 #include "model/RobotModel.h"
 #include "util/Error.h"
@@ -220,4 +221,43 @@ TEST(Jacobian, PosesOverloadAgreesWithJointVectorOverload)
   EXPECT_TRUE(isApprox(linkJacobian(m, forwardKinematics(m, q), 4, Eigen::Vector3d(1, 0, 0)),
     linkJacobian(m, q, 4, Eigen::Vector3d(1, 0, 0)), 0.0));
   EXPECT_THROW(linkJacobian(m, std::vector<Eigen::Isometry3d>(2), 4), InvalidArgument);
+}
+
+TEST(ForwardKinematics, ChainKinematicsIsForwardKinematicsAlongTheChainBitForBit)
+{
+  // The built-in arm and hand: every link's chain, at random postures and a moved base, gives the
+  // very poses of forwardKinematics (the IK relies on this to take the same steps).
+  const RobotModel robot = loadUrdf(test::resources() + "/robots/graspbox_arm_hand/arm_hand.urdf");
+  Random rng(5);
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translate(Eigen::Vector3d(0.1, -0.2, 0.3));
+  base.rotate(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
+  for (int trial = 0; trial < 5; ++trial)
+  {
+    Eigen::VectorXd q = robot.neutral();
+    for (int v = 0; v < robot.dof(); ++v)
+    {
+      const Joint& j = robot.joint(robot.variableJoint(v));
+      q[v] = rng.uniform(j.lower, j.upper);
+    }
+    robot.applyMimic(q);
+    const std::vector<Eigen::Isometry3d> fk = forwardKinematics(robot, q, base);
+    for (int link = 0; link < static_cast<int>(robot.links().size()); ++link)
+    {
+      const std::vector<int> chain = chainJoints(robot, link);
+      // Root first, each joint's child the next one's parent, the last one's child the link.
+      ASSERT_EQ(chain.empty(), link == robot.rootLink());
+      for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+        ASSERT_EQ(robot.joint(chain[i]).childLink, robot.joint(chain[i + 1]).parentLink);
+      std::vector<Eigen::Isometry3d> poses;
+      chainKinematics(robot, q, chain, poses, base);
+      ASSERT_EQ(poses.size(), chain.size());
+      for (std::size_t i = 0; i < chain.size(); ++i)
+        EXPECT_TRUE(poses[i].matrix() == fk[robot.joint(chain[i]).childLink].matrix())
+          << "link " << robot.link(link).name << " joint " << i;
+    }
+  }
+  std::vector<Eigen::Isometry3d> poses;
+  EXPECT_THROW(chainJoints(robot, -1), InvalidArgument);
+  EXPECT_THROW(chainKinematics(robot, Eigen::VectorXd::Zero(2), {}, poses), InvalidArgument);
 }
