@@ -57,12 +57,18 @@ public:
   {
     return ready_;
   }
+  /// True for the first caller only: that prebuild queues it, later ones leave it to that one.
+  bool claim() const
+  {
+    return !queued_.exchange(true);
+  }
 
 private:
   std::shared_ptr<const Mesh> mesh_;
   mutable std::once_flag once_;
   mutable std::shared_ptr<Bvh> bvh_;
   mutable std::atomic<bool> ready_{ false };
+  mutable std::atomic<bool> queued_{ false };
 };
 
 /// Background builds a world started (prebuildDistanceGeometry); a clone starts with none, and
@@ -657,16 +663,20 @@ void CollisionWorld::clearObject()
 void CollisionWorld::prebuildDistanceGeometry(const std::vector<int>& links)
 {
   std::vector<std::shared_ptr<const LazyBvh>> todo;
-  if (impl_->hasObject && !impl_->objectMesh.bvh->ready())
-    todo.push_back(impl_->objectMesh.bvh);
   for (int l : links)
-  {
     impl_->checkLink(l, "prebuildDistanceGeometry");
+  // The object first (the palm poses' collision checks need it before the fingers close); each
+  // BVH queued by one prebuild only, so that a clone's or a second call's do not compete.
+  auto add = [&todo](const std::shared_ptr<const LazyBvh>& b)
+  {
+    if (b && !b->ready() && b->claim())
+      todo.push_back(b);
+  };
+  if (impl_->hasObject)
+    add(impl_->objectMesh.bvh);
+  for (int l : links)
     for (const Shape& s : impl_->linkShapes[l])
-      if (s.bvh && !s.bvh->ready() &&
-        std::find(todo.begin(), todo.end(), s.bvh) == todo.end())
-        todo.push_back(s.bvh);
-  }
+      add(s.bvh);
   if (todo.empty())
     return;
   auto& tasks = impl_->background.tasks;

@@ -34,6 +34,15 @@ std::vector<int> HandDescription::handVariables() const
   return v;
 }
 
+std::vector<int> HandDescription::handLinks(const RobotModel& robot) const
+{
+  std::vector<int> links{ palmLinkIndex };
+  for (const FingerDescription& f : fingers)
+    for (int j : f.jointIndices)
+      links.push_back(robot.joint(j).childLink);
+  return links;
+}
+
 std::map<std::string, double> HandDescription::openPostureOf(const GraspStyle& style) const
 {
   std::map<std::string, double> posture = openPosture;

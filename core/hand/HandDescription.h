@@ -72,6 +72,9 @@ struct HandDescription
   const GraspStyle* style(int id) const;
   /// q indices of every finger joint (mimic ones included), finger by finger.
   std::vector<int> handVariables() const;
+  /// The palm and every link a finger joint moves (the links the search measures against the
+  /// object), as `robot`'s link indices; needs a resolved description.
+  std::vector<int> handLinks(const RobotModel& robot) const;
   /// The style's contact model: its own, else the hand's, else `fallback`.
   ContactModel contactModelOf(const GraspStyle& style, ContactModel fallback) const;
   /// The style's closure defaults: each field its own, else the hand's (unset when neither).

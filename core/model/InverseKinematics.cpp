@@ -4,10 +4,13 @@
 #include "model/Kinematics.h"
 #include "util/Error.h"
 
+#include <Eigen/Cholesky>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 namespace graspbox
 {
@@ -59,6 +62,13 @@ public:
   Eval evaluate(const Eigen::VectorXd& q) const
   {
     Eval e;
+    evaluate(q, e);
+    return e;
+  }
+
+  /// The error at q, into e (its buffers reused).
+  void evaluate(const Eigen::VectorXd& q, Eval& e) const
+  {
     // Only the tip's chain: the error and the Jacobian read no other link.
     chainKinematics(model_, q, chain_, e.poses);
     const Eigen::Isometry3d tip = tipPose(e);
@@ -76,20 +86,18 @@ public:
       e.error << dp, aa.angle() * aa.axis();
     }
     e.cost = e.error.squaredNorm();
-    return e;
   }
 
-  /// linkJacobian's columns of the solver's variables (rows: position, then rotation).
-  Eigen::MatrixXd jacobian(const Eval& e, int rows) const
+  /// linkJacobian's columns of the solver's variables (rows: position, then rotation), into J.
+  void jacobian(const Eval& e, int rows, Eigen::MatrixXd& J) const
   {
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(vars_.size()));
+    J.setZero(rows, static_cast<Eigen::Index>(vars_.size()));
     const Eigen::Vector3d p = tipPose(e) * req_.pointInTip;
     for (const JacobianTerm& t : terms_)
       if (t.column >= 0)
         J.col(t.column) += (t.multiplier *
           jointJacobianColumn(model_.joint(chain_[t.chainIndex]), e.poses[t.chainIndex], p))
                              .head(rows);
-    return J;
   }
 
   bool converged(const Eval& e) const
@@ -99,63 +107,36 @@ public:
   }
 
   /// One attempt from q; returns the best point reached and adds the iterations used.
-  Eigen::VectorXd run(Eigen::VectorXd q, Eval& best, int& iterations) const
+  Eigen::VectorXd run(Eigen::VectorXd q, Eval& best, int& iterations)
   {
     const int rows = req_.positionOnly ? 3 : 6;
     const int n = static_cast<int>(vars_.size());
     Eval cur = evaluate(q);
+    Eval next;
     double lambda = req_.damping;
     int stalls = 0;
     for (int it = 0; it < req_.maxIterations && !converged(cur); ++it)
     {
       ++iterations;
-      const Eigen::MatrixXd J = jacobian(cur, rows);
-      // dq = J^T (J J^T + lambda^2 I)^-1 e, over the variables not pinned at a limit: a variable
-      // at a bound that the step would push further out is frozen and the step solved again, so
-      // the others can still slide along the limit instead of the clamp swallowing the step.
-      Eigen::VectorXd dq = Eigen::VectorXd::Zero(n);
-      std::vector<char> frozen(n, 0);
-      for (int pass = 0; pass <= n; ++pass)
-      {
-        Eigen::MatrixXd Ja = J;
-        for (int c = 0; c < n; ++c)
-          if (frozen[c])
-            Ja.col(c).setZero();
-        Eigen::MatrixXd A = Ja * Ja.transpose();
-        A.diagonal().array() += lambda * lambda;
-        dq = Ja.transpose() * A.ldlt().solve(cur.error);
-        bool changed = false;
-        for (int c = 0; c < n; ++c)
-        {
-          const Joint& j = model_.joint(model_.variableJoint(vars_[c]));
-          if (frozen[c] || j.type == JointType::Continuous)
-            continue;
-          const double x = q[vars_[c]];
-          if ((x <= j.lower + 1e-12 && dq[c] < 0.0) || (x >= j.upper - 1e-12 && dq[c] > 0.0))
-          {
-            frozen[c] = 1;
-            changed = true;
-          }
-        }
-        if (!changed)
-          break;
-      }
+      step(q, cur, rows, lambda);
       // Bound the step so a near-singular configuration cannot throw the arm far away.
+      Eigen::VectorXd& dq = scratch_.dq;
       const double maxStep = 0.5;
       const double biggest = dq.cwiseAbs().maxCoeff();
       if (biggest > maxStep)
         dq *= maxStep / biggest;
-      Eigen::VectorXd cand = q;
+      Eigen::VectorXd& cand = scratch_.cand;
+      cand = q;
       for (int c = 0; c < n; ++c)
         cand[vars_[c]] += dq[c];
       cand = model_.clamp(cand);
       model_.applyMimic(cand);
-      Eval next = evaluate(cand);
+      evaluate(cand, next);
       if (next.cost < cur.cost)
       {
         const bool small = cur.cost - next.cost < 1e-12 * (1.0 + cur.cost);
         q = cand;
-        cur = std::move(next);
+        std::swap(cur, next);
         lambda = std::max(lambda * 0.5, 1e-6);
         stalls = small ? stalls + 1 : 0;
       }
@@ -171,6 +152,46 @@ public:
     return q;
   }
 
+  /// The damped least-squares step from q into scratch_.dq: dq = J^T (J J^T + lambda^2 I)^-1 e,
+  /// over the variables not pinned at a limit: a variable at a bound that the step would push
+  /// further out is frozen and the step solved again, so the others can still slide along the
+  /// limit instead of the clamp swallowing the step. The buffers are reused from step to step
+  /// (the same operations as with fresh matrices, so the same steps to the bit).
+  void step(const Eigen::VectorXd& q, const Eval& cur, int rows, double lambda)
+  {
+    const int n = static_cast<int>(vars_.size());
+    Scratch& s = scratch_;
+    jacobian(cur, rows, s.J);
+    s.frozen.assign(n, 0);
+    for (int pass = 0; pass <= n; ++pass)
+    {
+      s.Ja = s.J;
+      for (int c = 0; c < n; ++c)
+        if (s.frozen[c])
+          s.Ja.col(c).setZero();
+      s.A.noalias() = s.Ja * s.Ja.transpose();
+      s.A.diagonal().array() += lambda * lambda;
+      s.ldlt.compute(s.A);
+      s.rhs = s.ldlt.solve(cur.error);
+      s.dq.noalias() = s.Ja.transpose() * s.rhs;
+      bool changed = false;
+      for (int c = 0; c < n; ++c)
+      {
+        const Joint& j = model_.joint(model_.variableJoint(vars_[c]));
+        if (s.frozen[c] || j.type == JointType::Continuous)
+          continue;
+        const double x = q[vars_[c]];
+        if ((x <= j.lower + 1e-12 && s.dq[c] < 0.0) || (x >= j.upper - 1e-12 && s.dq[c] > 0.0))
+        {
+          s.frozen[c] = 1;
+          changed = true;
+        }
+      }
+      if (!changed)
+        break;
+    }
+  }
+
 private:
   Eigen::Isometry3d tipPose(const Eval& e) const
   {
@@ -182,6 +203,14 @@ private:
   std::vector<int> vars_;
   std::vector<int> chain_;
   std::vector<JacobianTerm> terms_;
+  /// Per-call buffers of the step (the solver serves one solveIk call).
+  struct Scratch
+  {
+    Eigen::MatrixXd J, Ja, A;
+    Eigen::LDLT<Eigen::MatrixXd> ldlt;
+    Eigen::VectorXd rhs, dq, cand;
+    std::vector<char> frozen;
+  } scratch_;
 };
 
 double wrapAngle(double a)

@@ -349,12 +349,18 @@ SearchWorld makeSearchWorld(const Workspace& ws, bool useConvexPieces)
   { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
   auto build = [&](std::unique_ptr<CollisionWorld> world, SearchWorld& sw)
   {
+    // The hand's and then the object's distance BVHs on a second core, started as early as they
+    // can be (CollisionWorld::prebuildDistanceGeometry): while the OCPs, the convex pieces and the
+    // first style's palm poses are computed.
+    if (ws.hand)
+      world->prebuildDistanceGeometry(ws.hand->handLinks(*ws.robot));
     auto t0 = Clock::now();
     sw.ocps = objectOcps(object);
     sw.ocpMs = msSince(t0);
     t0 = Clock::now();
     world->setObject(object.mesh,
       useConvexPieces ? objectConvexPieces(object, sw.ocps) : std::vector<Mesh>{}, object.pose);
+    world->prebuildDistanceGeometry({});
     sw.world = std::move(world);
     sw.objectWorldMs = msSince(t0);
   };

@@ -75,17 +75,6 @@ void putObjectInWorld(const SearchProblem& problem, const SearchRequest& request
     object.pose);
 }
 
-/// The palm and every link a finger joint moves: the links whose distances to the object the
-/// search asks for.
-std::vector<int> handLinks(const RobotModel& robot, const HandDescription& hand)
-{
-  std::vector<int> links{ hand.palmLinkIndex };
-  for (const FingerDescription& f : hand.fingers)
-    for (int j : f.jointIndices)
-      links.push_back(robot.joint(j).childLink);
-  return links;
-}
-
 /// The generator of the k-th style searched: the seed's own for the first, so that its search is
 /// the same as when it is searched alone.
 Random styleGenerator(std::uint64_t seed, int k)
@@ -258,7 +247,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   putObjectInWorld(problem, request, res);
   // The distance BVHs of the hand and the object, built on a second core while the first style's
   // palm poses are solved (a cold plan's largest single cost; nothing else changes).
-  problem.world->prebuildDistanceGeometry(handLinks(*problem.robot, *problem.hand));
+  problem.world->prebuildDistanceGeometry(problem.hand->handLinks(*problem.robot));
   StyleSearch search(problem, request, tracer, t0);
   const int n = static_cast<int>(order.size());
   std::vector<Random> rngs;
