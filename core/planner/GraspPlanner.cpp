@@ -78,6 +78,18 @@ json graspJson(const RobotModel& robot, const Grasp& g, bool withTiming)
   return j;
 }
 
+/// The nominal palm pose whose arm IK missed by least: where it is and by how much (null when no
+/// pose failed its IK).
+json closestIkJson(const SearchResult& s, const PalmPoseCauses& causes)
+{
+  if (causes.closestIkCandidate < 0)
+    return nullptr;
+  const PalmCandidate& c = s.palmCandidates[causes.closestIkCandidate];
+  return { { "candidate", causes.closestIkCandidate }, { "style", c.styleId }, { "ocp", c.ocp },
+    { "face", ocpFaceName(c.face) }, { "rotation", c.rotation },
+    { "variant", variantName(c.variant) }, { "residual", c.ikError } };
+}
+
 } // namespace
 
 PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
@@ -183,10 +195,7 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   j["palm_candidates"] = json::array();
   for (const PalmCandidate& c : s.palmCandidates)
     j["palm_candidates"].push_back({ { "style", c.styleId }, { "ocp", c.ocp },
-      { "variant",
-        c.variant == PalmCandidate::Variant::Centred  ? "centred"
-          : c.variant == PalmCandidate::Variant::Slid ? "slid"
-                                                      : "tilted" },
+      { "variant", variantName(c.variant) },
       { "palm_pose", pose(c.palmPose) },
       { "approach",
         vec(c.grcPose.linear().col(ws.hand->style(c.styleId)->grc.approachAxis()) *
@@ -205,6 +214,7 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   j["rejections"]["palm_pose_causes"] = { { "touching_face", causes.touchingFace },
     { "containment", causes.containment }, { "arm_ik", causes.armIk },
     { "closest_ik_residual", causes.closestIkResidual },
+    { "closest_ik", closestIkJson(s, causes) },
     { "closest_containment",
       { { "grc_edge", causes.closestGrcEdge }, { "ocp_extent", causes.closestOcpExtent } } },
     { "collision", causes.collision }, { "collision_pairs", pairs } };

@@ -8,10 +8,32 @@
 namespace graspbox
 {
 
+const char* ocpFaceName(int face)
+{
+  static const char* const names[] = { "+x", "-x", "+y", "-y", "+z", "-z" };
+  return face >= 0 && face < 6 ? names[face] : "?";
+}
+
+const char* variantName(PalmCandidate::Variant variant)
+{
+  switch (variant)
+  {
+    case PalmCandidate::Variant::Slid:
+      return "slid";
+    case PalmCandidate::Variant::Tilted:
+      return "tilted";
+    case PalmCandidate::Variant::Centred:
+      break;
+  }
+  return "centred";
+}
+
 PalmPoseCauses palmPoseCauses(const SearchResult& result, int styleId)
 {
   PalmPoseCauses c;
-  for (const PalmCandidate& p : result.palmCandidates)
+  for (std::size_t i = 0; i < result.palmCandidates.size(); ++i)
+  {
+    const PalmCandidate& p = result.palmCandidates[i];
     switch (styleId >= 0 && p.styleId != styleId ? PalmCandidate::Rejection::None : p.rejection)
     {
       case PalmCandidate::Rejection::None:
@@ -31,13 +53,17 @@ PalmPoseCauses palmPoseCauses(const SearchResult& result, int styleId)
       case PalmCandidate::Rejection::ArmIk:
         ++c.armIk;
         if (c.closestIkResidual < 0.0 || p.ikError < c.closestIkResidual)
+        {
           c.closestIkResidual = p.ikError;
+          c.closestIkCandidate = static_cast<int>(i);
+        }
         break;
       case PalmCandidate::Rejection::Collision:
         ++c.collision;
         ++c.collisionPairs[p.collisionPair];
         break;
     }
+  }
   return c;
 }
 
@@ -59,8 +85,13 @@ std::string palmPoseSentence(const SearchResult& r, int styleId)
     s += "; the closest containment miss needs a GRC edge > " + formatNumber(c.closestOcpExtent, 4) +
       " m (the OCP's extent), the GRC has " + formatNumber(c.closestGrcEdge, 4) + " m";
   if (c.armIk > 0)
-    s += "; the closest arm IK misses the palm pose by " + formatNumber(c.closestIkResidual, 3) +
-      " m";
+  {
+    const PalmCandidate& p = r.palmCandidates[c.closestIkCandidate];
+    s += "; the closest arm IK miss is the palm pose on face " + std::string(ocpFaceName(p.face)) +
+      " of OCP " + std::to_string(p.ocp) + " (rotation " + std::to_string(p.rotation) + ", " +
+      variantName(p.variant) + "): the IK's best posture leaves the palm " +
+      formatNumber(c.closestIkResidual, 3) + " m from it";
+  }
   if (!c.collisionPairs.empty())
   {
     const auto most = std::max_element(c.collisionPairs.begin(), c.collisionPairs.end(),

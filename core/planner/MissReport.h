@@ -18,11 +18,19 @@ struct PalmPoseCauses
   int armIk = 0;
   int collision = 0;
   double closestIkResidual = -1.0; ///< m, over the ArmIk rejections; -1 when none
+  /// The ArmIk rejection with that residual: its index in SearchResult::palmCandidates; -1 when
+  /// none.
+  int closestIkCandidate = -1;
   /// The Containment rejection that missed by least: its GRC edge and the OCP extent that edge
   /// must exceed, m; -1 when none.
   double closestGrcEdge = -1.0, closestOcpExtent = -1.0;
   std::map<std::pair<std::string, std::string>, int> collisionPairs; ///< pair -> nominal poses
 };
+
+/// "+x", "-x", "+y", "-y", "+z" or "-z": an OCP face as PalmCandidate::face numbers it.
+const char* ocpFaceName(int face);
+/// "centred", "slid" or "tilted".
+const char* variantName(PalmCandidate::Variant variant);
 
 /// The palm candidates' rejections of `result`, by cause; with `styleId`, of that style's only.
 PalmPoseCauses palmPoseCauses(const SearchResult& result, int styleId = -1);

@@ -1,11 +1,13 @@
 // graspbox-cli end to end: exit codes, one-line errors naming the file, and the documented JSON
 // keys.
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -267,7 +269,40 @@ TEST(CliPlan, ANoGraspSaysWhyWithThePalmPosesCauses)
     static_cast<int>(j["palm_candidates"].size()));
   const std::string why = j["why"];
   EXPECT_NE(why.find("style 229"), std::string::npos) << why;
-  EXPECT_NE(why.find("the closest arm IK misses the palm pose by"), std::string::npos) << why;
+  // The closest IK miss is named: recomputed here from the candidates' own reasons ("arm IK has
+  // no solution (position error X m)"), the smallest X and where its pose is.
+  double smallest = std::numeric_limits<double>::infinity();
+  const std::string prefix = "arm IK has no solution (position error ";
+  for (const json& p : j["palm_candidates"])
+  {
+    const std::string reason = p["reason"];
+    if (reason.rfind(prefix, 0) == 0)
+      smallest = std::min(smallest, std::stod(reason.substr(prefix.size())));
+  }
+  const json& miss = c["closest_ik"];
+  ASSERT_TRUE(miss.is_object()) << c.dump();
+  const json& named = j["palm_candidates"][miss["candidate"].get<std::size_t>()];
+  const std::string namedReason = named["reason"];
+  ASSERT_EQ(namedReason.rfind(prefix, 0), 0u) << namedReason;
+  EXPECT_EQ(std::stod(namedReason.substr(prefix.size())), smallest);
+  // The reasons carry two significant digits.
+  EXPECT_NEAR(miss["residual"].get<double>(), smallest, 0.03 * smallest);
+  for (const json& p : j["palm_candidates"])
+    if (p["reason"].get<std::string>().rfind(prefix, 0) == 0)
+      EXPECT_GE(std::stod(p["reason"].get<std::string>().substr(prefix.size())),
+        std::stod(namedReason.substr(prefix.size())));
+  EXPECT_EQ(miss["residual"], c["closest_ik_residual"]);
+  const char* faces[] = { "+x", "-x", "+y", "-y", "+z", "-z" };
+  EXPECT_EQ(miss["face"], faces[named["face"].get<int>()]);
+  EXPECT_EQ(miss["rotation"], named["rotation"]);
+  EXPECT_EQ(miss["variant"], named["variant"]);
+  EXPECT_EQ(miss["ocp"], named["ocp"]);
+  EXPECT_EQ(miss["style"], named["style"]);
+  const std::string where = "the closest arm IK miss is the palm pose on face " +
+    miss["face"].get<std::string>() + " of OCP " + std::to_string(miss["ocp"].get<int>()) +
+    " (rotation " + std::to_string(miss["rotation"].get<int>()) + ", " +
+    miss["variant"].get<std::string>() + "): the IK's best posture leaves the palm ";
+  EXPECT_NE(why.find(where), std::string::npos) << why;
   // The vase's neck (0.22 x 0.067 x 0.067 m) does not fit 229's GRC (0.5 x 0.07 x 0.07 m) where
   // a quarter turn or the tilted variant puts more than 0.07 m along a short edge: the closest
   // miss names such an edge.
