@@ -35,7 +35,7 @@ namespace graspbox
 /// scenario runs) and the camera position, absolute or as an offset from the focal point.
 struct ScenarioCamera
 {
-  std::string preset;                        ///< "front", "top", "side", "iso", "fit"; "" explicit
+  std::string preset; ///< "front", "top", "side", "iso", "fit", "hand"; "" explicit
   std::optional<Eigen::Vector3d> position;   ///< world, m (explicit view)
   std::optional<Eigen::Vector3d> offset;     ///< position - focal point, m (explicit view)
   std::optional<Eigen::Vector3d> focalPoint; ///< world, m

@@ -13,6 +13,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QLabel>
+#include <QPushButton>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QUndoStack>
@@ -178,6 +179,45 @@ private slots:
     QCOMPARE(r.name, std::string("229"));
     QVERIFY((r.boxEdges - s.grc.edges).norm() < 1e-12);
     doc->setSelectedStyle(-1);
+  }
+
+  void viewHandFramesThePalmTheFingersAndTheGrc()
+  {
+    Document* doc = w->document();
+    int i = -1;
+    for (int k = 0; k < static_cast<int>(doc->hand()->styles.size()); ++k)
+      if (doc->hand()->styles[k].id == 221)
+        i = k;
+    doc->setSelectedStyle(i);
+    w->findChild<QPushButton*>("viewHand")->click();
+    // Every corner of the palm's, the fingers' and 221's GRC's box (poses computed here) is in the
+    // window, and the box fills a good part of it: the whole robot and table ("fit") would leave
+    // the hand a few dozen pixels wide.
+    const Eigen::Isometry3d palm =
+      linkPose(*ws().robot, doc->posture(), doc->hand()->palmLinkIndex);
+    Eigen::AlignedBox3d box;
+    box.extend(palm.translation());
+    for (const FingerDescription& f : doc->hand()->fingers)
+      for (int l : f.contactLinkIndices)
+        box.extend(linkPose(*ws().robot, doc->posture(), l).translation());
+    const GraspStyle& s = doc->hand()->styles[i];
+    const Eigen::Vector3d h = 0.5 * s.grc.edges;
+    for (int c = 0; c < 8; ++c)
+      box.extend(palm * s.grc.pose() *
+        Eigen::Vector3d(c & 1 ? h.x() : -h.x(), c & 2 ? h.y() : -h.y(), c & 4 ? h.z() : -h.z()));
+    const int* size = w->sceneView()->vtkWindow()->renderWindow()->GetSize();
+    Eigen::AlignedBox2d shown;
+    for (int c = 0; c < 8; ++c)
+    {
+      const Eigen::Vector2d d = scene().worldToDisplay(box.corner(Eigen::AlignedBox3d::CornerType(c)));
+      QVERIFY2(d.x() >= 0 && d.x() <= size[0] && d.y() >= 0 && d.y() <= size[1],
+        qPrintable(QString("corner %1 at %2, %3").arg(c).arg(d.x()).arg(d.y())));
+      shown.extend(d);
+    }
+    QVERIFY(shown.sizes().maxCoeff() > 0.5 * std::min(size[0], size[1]));
+    QVERIFY(w->screenshot().save(shot("view_hand_221.png")));
+    doc->setSelectedStyle(-1);
+    w->sceneView()->setCamera(CameraPreset::Iso);
   }
 
   void aLeftDragOrbitsWithoutMultisamplingUntilItStops()

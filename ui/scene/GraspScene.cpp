@@ -138,11 +138,20 @@ Layer layerFromName(const std::string& name)
   return Layer::Count;
 }
 
+namespace
+{
+/// The iso view's direction from the focal point towards the camera.
+Eigen::Vector3d isoDirection()
+{
+  return Eigen::Vector3d(1.0, -0.8, 0.6).normalized();
+}
+} // namespace
+
 CameraPreset cameraPresetFromName(const std::string& name)
 {
   static const std::map<std::string, CameraPreset> names = { { "front", CameraPreset::Front },
     { "top", CameraPreset::Top }, { "side", CameraPreset::Side }, { "iso", CameraPreset::Iso },
-    { "fit", CameraPreset::FitAll } };
+    { "fit", CameraPreset::FitAll }, { "hand", CameraPreset::Hand } };
   const auto it = names.find(name);
   if (it == names.end())
     throw InvalidArgument("unknown camera preset '" + name + "' (front, top, side, iso, fit)");
@@ -844,7 +853,8 @@ void GraspScene::setCamera(CameraPreset preset)
       break;
     case CameraPreset::Iso:
     case CameraPreset::FitAll:
-      dir = Eigen::Vector3d(1.0, -0.8, 0.6).normalized();
+    case CameraPreset::Hand:
+      dir = isoDirection();
       break;
   }
   cam->SetFocalPoint(c.data());
@@ -853,6 +863,27 @@ void GraspScene::setCamera(CameraPreset preset)
   cam->SetViewUp(up.data());
   cam->SetViewAngle(30.0);
   d_->renderer->ResetCamera();
+  d_->renderer->ResetCameraClippingRange();
+}
+
+void GraspScene::frameBox(const Eigen::AlignedBox3d& box)
+{
+  if (box.isEmpty())
+  {
+    setCamera(CameraPreset::Iso);
+    return;
+  }
+  vtkCamera* cam = d_->renderer->GetActiveCamera();
+  const Eigen::Vector3d c = box.center();
+  const Eigen::Vector3d pos = c + isoDirection();
+  cam->SetFocalPoint(c.data());
+  cam->SetPosition(pos.data());
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  cam->SetViewUp(up.data());
+  cam->SetViewAngle(30.0);
+  double b[6] = { box.min().x(), box.max().x(), box.min().y(), box.max().y(), box.min().z(),
+    box.max().z() };
+  d_->renderer->ResetCamera(b);
   d_->renderer->ResetCameraClippingRange();
 }
 

@@ -44,9 +44,11 @@ enum class CameraPreset
   Top,
   Side,
   Iso,
-  FitAll
+  FitAll,
+  Hand ///< the palm, the fingers and the selected style's GRC (frameBox on handBounds)
 };
-/// Preset by name ("front", "top", "side", "iso", "fit"); throws InvalidArgument when unknown.
+/// Preset by name ("front", "top", "side", "iso", "fit", "hand"); throws InvalidArgument when
+/// unknown.
 CameraPreset cameraPresetFromName(const std::string& name);
 
 /// An overlay box (an OCP or a GRC): world pose of its centre frame and its edge lengths.
@@ -134,7 +136,11 @@ public:
   void setLayerVisible(Layer layer, bool visible);
   bool layerVisible(Layer layer) const;
 
+  /// Looks at everything visible from the preset's direction. Hand needs a box to frame (the
+  /// scene does not know the hand): here it looks as Iso does; callers use frameBox.
   void setCamera(CameraPreset preset);
+  /// Looks at `box` (world) from the Iso direction, framing it; clipping still covers the scene.
+  void frameBox(const Eigen::AlignedBox3d& box);
   void setCamera(const Eigen::Vector3d& position, const Eigen::Vector3d& focalPoint,
     const Eigen::Vector3d& up, double viewAngleDeg);
   /// The visible link, object, OCP or GRC under display point (x, y) of the 3-D view (pixels, VTK

@@ -1,6 +1,7 @@
 #include "scene/ScenarioRunner.h"
 
 #include "collision/CollisionWorld.h"
+#include "hand/HandBounds.h"
 #include "hand/HandDescription.h"
 #include "model/Kinematics.h"
 #include "path/ApproachPlanner.h"
@@ -194,7 +195,14 @@ private:
   void applyCamera()
   {
     const ScenarioCamera& c = camera_;
-    if (!c.preset.empty())
+    if (c.preset == "hand" && ws_.hand && ws_.hand->palmLinkIndex >= 0)
+    {
+      // The palm, the fingers and the one GRC shown (a style step, or the planned style).
+      const GraspStyle* style =
+        grcStyles_.size() == 1 ? ws_.hand->style(grcStyles_.front()) : nullptr;
+      scene_.frameBox(handBounds(*ws_.robot, *ws_.hand, q_, style));
+    }
+    else if (!c.preset.empty())
     {
       scene_.setCamera(cameraPresetFromName(c.preset));
     }

@@ -159,6 +159,8 @@ void MainWindow::buildPanels()
   addDockWidget(Qt::RightDockWidgetArea, postureDock);
 
   styles_ = new StylePanel(doc_, this);
+  connect(styles_, &StylePanel::viewHandRequested, this,
+    [this] { view_->setCamera(CameraPreset::Hand); });
   auto* styleDock = styleDock_ = new QDockWidget("Grasp styles", this);
   styleDock->setObjectName("styleDock");
   styleDock->setWidget(styles_);
@@ -304,7 +306,7 @@ void MainWindow::buildEditAndViewMenus()
   QMenu* view = menuBar()->addMenu("&View");
   const std::pair<const char*, CameraPreset> presets[] = { { "&Front", CameraPreset::Front },
     { "&Top", CameraPreset::Top }, { "&Side", CameraPreset::Side }, { "&Iso", CameraPreset::Iso },
-    { "Fit &All", CameraPreset::FitAll } };
+    { "Fit &All", CameraPreset::FitAll }, { "&Hand", CameraPreset::Hand } };
   int key = 1;
   for (const auto& [name, preset] : presets)
   {

@@ -1,6 +1,7 @@
 #include "widgets/SceneView.h"
 
 #include "geometry/Rpy.h"
+#include "hand/HandBounds.h"
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
@@ -322,7 +323,18 @@ PickResult SceneView::pickAt(const QPoint& pos)
 
 void SceneView::setCamera(CameraPreset preset)
 {
-  scene_->setCamera(preset);
+  const HandDescription* hand = doc_->hand();
+  if (preset == CameraPreset::Hand && hand && doc_->hasWorkspace() &&
+    doc_->posture().size() == doc_->workspace().robot->dof())
+  {
+    // The palm, the fingers and the selected style's GRC (core's handBounds).
+    const int sel = doc_->selectedStyle();
+    const GraspStyle* style =
+      sel >= 0 && sel < static_cast<int>(hand->styles.size()) ? &hand->styles[sel] : nullptr;
+    scene_->frameBox(handBounds(*doc_->workspace().robot, *hand, doc_->posture(), style));
+  }
+  else
+    scene_->setCamera(preset);
   render();
 }
 

@@ -89,9 +89,13 @@ void StylePanel::buildStyleList(QVBoxLayout* layout)
   duplicate_->setObjectName("duplicateStyle");
   delete_ = new QPushButton("Delete", this);
   delete_->setObjectName("deleteStyle");
+  viewHand_ = new QPushButton("View hand", this);
+  viewHand_->setObjectName("viewHand");
+  viewHand_->setToolTip("Frame the palm, the fingers and this style's GRC (View > Hand)");
   buttons->addWidget(add_);
   buttons->addWidget(duplicate_);
   buttons->addWidget(delete_);
+  buttons->addWidget(viewHand_);
   layout->addLayout(buttons);
 }
 
@@ -169,6 +173,7 @@ void StylePanel::connectEdits()
   connect(add_, &QPushButton::clicked, this, &StylePanel::addStyle);
   connect(duplicate_, &QPushButton::clicked, this, &StylePanel::duplicateStyle);
   connect(delete_, &QPushButton::clicked, this, &StylePanel::deleteStyle);
+  connect(viewHand_, &QPushButton::clicked, this, &StylePanel::viewHandRequested);
   connect(list_, &QListWidget::currentRowChanged, this,
     [this](int row)
     {

@@ -48,6 +48,10 @@ public slots:
   /// Deletes the selected style.
   void deleteStyle();
 
+signals:
+  /// "View hand" was pressed: the window frames the hand and the selected style's GRC.
+  void viewHandRequested();
+
 private:
   void buildStyleList(QVBoxLayout* layout);
   void buildFields(QVBoxLayout* layout);
@@ -66,6 +70,7 @@ private:
   QPushButton* add_;
   QPushButton* duplicate_;
   QPushButton* delete_;
+  QPushButton* viewHand_;
   QWidget* fields_;
   QSpinBox* id_;
   QLineEdit* name_;
