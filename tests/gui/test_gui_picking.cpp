@@ -65,6 +65,15 @@ class GuiPickingTest : public QObject
   {
     return w->document()->workspace();
   }
+  /// The index of the style with Kapandji id `id` in the hand's list, -1 when none.
+  int styleIndex(int id) const
+  {
+    const std::vector<GraspStyle>& styles = w->document()->hand()->styles;
+    for (int k = 0; k < static_cast<int>(styles.size()); ++k)
+      if (styles[k].id == id)
+        return k;
+    return -1;
+  }
   QString shot(const QString& name) const
   {
     return graspbox::test::screenshotPath(name);
@@ -161,10 +170,7 @@ private slots:
   void clickOnAGrcEdgePicksTheGrc()
   {
     Document* doc = w->document();
-    int i = -1;
-    for (int k = 0; k < static_cast<int>(doc->hand()->styles.size()); ++k)
-      if (doc->hand()->styles[k].id == 229)
-        i = k;
+    const int i = styleIndex(229);
     doc->setSelectedStyle(i);
     w->sceneView()->render();
     const GraspStyle& s = doc->hand()->styles[i];
@@ -184,10 +190,7 @@ private slots:
   void viewHandFramesThePalmTheFingersAndTheGrc()
   {
     Document* doc = w->document();
-    int i = -1;
-    for (int k = 0; k < static_cast<int>(doc->hand()->styles.size()); ++k)
-      if (doc->hand()->styles[k].id == 221)
-        i = k;
+    const int i = styleIndex(221);
     doc->setSelectedStyle(i);
     w->findChild<QPushButton*>("viewHand")->click();
     // Every corner of the palm's, the fingers' and 221's GRC's box (poses computed here) is in the
