@@ -34,7 +34,7 @@ std::shared_ptr<Bvh> makeBvh(const Mesh& mesh);
 /// A BVH built on first use: a primitive's tessellation (collide() and convex-convex distances use
 /// the FCL shape, so most links of an arm never need theirs; building every one took most of a
 /// cold plan, about 40 ms of the built-in robot's 50 ms) and the object's exact mesh (built on a
-/// background thread while the search solves its first IK, CollisionWorld::prebuildDistanceGeometry).
+/// background thread from before the OCPs on, CollisionWorld::prebuildDistanceGeometry).
 /// Shared by a world's clones; std::call_once makes the first use on any thread build it exactly
 /// once, and a use while another thread builds it waits for that.
 class LazyBvh
@@ -147,13 +147,7 @@ Shape meshShape(const Mesh& mesh, const std::string& what, bool lazy = false)
 
 Shape convexShape(const Mesh& mesh, const std::string& what)
 {
-  requireMesh(mesh, what);
-  Shape s;
-  s.mesh = mesh;
-  s.bvh = std::make_shared<LazyBvh>(std::make_shared<const Mesh>(mesh));
-  s.closed = isClosed(mesh);
-  if (s.closed)
-    s.bounds = mesh.bounds();
+  Shape s = meshShape(mesh, what, true);
   auto verts =
     std::make_shared<std::vector<fcl::Vector3d>>(mesh.vertices.begin(), mesh.vertices.end());
   auto faces = std::make_shared<std::vector<int>>();

@@ -6,25 +6,6 @@
 namespace graspbox
 {
 
-namespace
-{
-
-void addGeometry(Eigen::AlignedBox3d& box, const Geometry& g, const Eigen::Isometry3d& link)
-{
-  const Eigen::Isometry3d T = link * g.origin;
-  if (g.kind == Geometry::Kind::Mesh)
-  {
-    if (g.mesh)
-      for (const Eigen::Vector3d& v : g.mesh->vertices)
-        box.extend(T * v);
-    return;
-  }
-  for (const Eigen::Vector3d& v : g.toMesh().vertices)
-    box.extend(T * v);
-}
-
-} // namespace
-
 Eigen::AlignedBox3d handBounds(const RobotModel& robot, const HandDescription& hand,
   const Eigen::VectorXd& q, const GraspStyle* style)
 {
@@ -32,22 +13,19 @@ Eigen::AlignedBox3d handBounds(const RobotModel& robot, const HandDescription& h
     throw InvalidArgument("handBounds: the hand description is not resolved against the robot");
   const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, q);
   Eigen::AlignedBox3d box;
+  auto add = [&box](const Mesh& m, const Eigen::Isometry3d& T)
+  {
+    if (!m.empty())
+      box.extend(m.transformed(T).bounds());
+  };
   for (int l : hand.handLinks(robot))
   {
     const Link& link = robot.link(l);
     for (const Geometry& g : link.visuals.empty() ? link.collisions : link.visuals)
-      addGeometry(box, g, poses[l]);
+      add(g.toMesh(), poses[l] * g.origin);
   }
   if (style)
-  {
-    const Eigen::Isometry3d grc = poses[hand.palmLinkIndex] * style->grc.pose();
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const Eigen::Vector3d sign(corner & 1 ? 1.0 : -1.0, corner & 2 ? 1.0 : -1.0,
-        corner & 4 ? 1.0 : -1.0);
-      box.extend(grc * (0.5 * sign.cwiseProduct(style->grc.edges)));
-    }
-  }
+    add(makeBox(style->grc.edges), poses[hand.palmLinkIndex] * style->grc.pose());
   return box;
 }
 

@@ -145,6 +145,24 @@ Eigen::Vector3d isoDirection()
 {
   return Eigen::Vector3d(1.0, -0.8, 0.6).normalized();
 }
+
+/// Looks at `c` from direction `dir` with `up`, 30 degrees wide, moved back to frame `bounds`
+/// (x0 x1 y0 y1 z0 z1), or everything visible when null; clipping covers everything visible.
+void aim(vtkRenderer* renderer, const Eigen::Vector3d& c, const Eigen::Vector3d& dir,
+  const Eigen::Vector3d& up, double* bounds)
+{
+  vtkCamera* cam = renderer->GetActiveCamera();
+  cam->SetFocalPoint(c.data());
+  const Eigen::Vector3d pos = c + dir;
+  cam->SetPosition(pos.data());
+  cam->SetViewUp(up.data());
+  cam->SetViewAngle(30.0);
+  if (bounds)
+    renderer->ResetCamera(bounds);
+  else
+    renderer->ResetCamera();
+  renderer->ResetCameraClippingRange();
+}
 } // namespace
 
 CameraPreset cameraPresetFromName(const std::string& name)
@@ -832,7 +850,6 @@ std::array<double, 6> GraspScene::visibleBounds() const
 
 void GraspScene::setCamera(CameraPreset preset)
 {
-  vtkCamera* cam = d_->renderer->GetActiveCamera();
   const auto b = visibleBounds();
   const bool valid = b[0] <= b[1];
   const Eigen::Vector3d c = valid
@@ -857,13 +874,7 @@ void GraspScene::setCamera(CameraPreset preset)
       dir = isoDirection();
       break;
   }
-  cam->SetFocalPoint(c.data());
-  const Eigen::Vector3d pos = c + dir;
-  cam->SetPosition(pos.data());
-  cam->SetViewUp(up.data());
-  cam->SetViewAngle(30.0);
-  d_->renderer->ResetCamera();
-  d_->renderer->ResetCameraClippingRange();
+  aim(d_->renderer, c, dir, up, nullptr);
 }
 
 void GraspScene::frameBox(const Eigen::AlignedBox3d& box)
@@ -873,18 +884,9 @@ void GraspScene::frameBox(const Eigen::AlignedBox3d& box)
     setCamera(CameraPreset::Iso);
     return;
   }
-  vtkCamera* cam = d_->renderer->GetActiveCamera();
-  const Eigen::Vector3d c = box.center();
-  const Eigen::Vector3d pos = c + isoDirection();
-  cam->SetFocalPoint(c.data());
-  cam->SetPosition(pos.data());
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  cam->SetViewUp(up.data());
-  cam->SetViewAngle(30.0);
   double b[6] = { box.min().x(), box.max().x(), box.min().y(), box.max().y(), box.min().z(),
     box.max().z() };
-  d_->renderer->ResetCamera(b);
-  d_->renderer->ResetCameraClippingRange();
+  aim(d_->renderer, box.center(), isoDirection(), Eigen::Vector3d::UnitZ(), b);
 }
 
 void GraspScene::setCamera(const Eigen::Vector3d& position, const Eigen::Vector3d& focalPoint,
