@@ -79,6 +79,42 @@ Eigen::Isometry3d readPose(const std::string& file, const YAML::Node& node, cons
   return poseFromXyzRpy(xyz, rpy);
 }
 
+/// A number > 0 and finite at `key` of `node`.
+double readPositive(const std::string& file, const YAML::Node& node, const std::string& key)
+{
+  const double v = node.as<double>();
+  if (!std::isfinite(v) || v <= 0.0)
+    throw LoadError(file, "'" + key + "' must be a number > 0");
+  return v;
+}
+
+/// `object: FILE` or `object: {file: FILE, pose: {xyz, rpy}, mass: KG, unit_scale: S}`.
+void readObject(
+  const std::string& file, const fs::path& dir, const YAML::Node& node, SceneDescription& scene)
+{
+  if (node.IsScalar())
+  {
+    scene.objectFile = resolve(file, dir, node.as<std::string>(), "object");
+    return;
+  }
+  if (!node.IsMap() || !node["file"])
+    throw LoadError(
+      file, "'object' must be an object file or a map {file, pose: {xyz, rpy}, mass, unit_scale}");
+  for (const auto& kv : node)
+  {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "file" && k != "pose" && k != "mass" && k != "unit_scale")
+      log::warn(file + ": unknown key 'object." + k + "' ignored");
+  }
+  scene.objectFile = resolve(file, dir, node["file"].as<std::string>(), "object.file");
+  if (node["pose"])
+    scene.objectPose = readPose(file, node["pose"], "object.pose");
+  if (node["mass"])
+    scene.objectMass = readPositive(file, node["mass"], "object.mass");
+  if (node["unit_scale"])
+    scene.objectUnitScale = readPositive(file, node["unit_scale"], "object.unit_scale");
+}
+
 /// `robot: FILE` or `robot: {urdf: FILE | arm: ARM, hand: HAND, mount: {...}, base: {...}}`.
 void readRobot(
   const std::string& file, const fs::path& dir, const YAML::Node& node, SceneDescription& scene)
@@ -154,7 +190,7 @@ SceneDescription loadSceneFile(const std::string& file)
     if (root["hand"] && !root["hand"].IsNull())
       scene.handFile = resolve(file, dir, root["hand"].as<std::string>(), "hand");
     if (root["object"] && !root["object"].IsNull())
-      scene.objectFile = resolve(file, dir, root["object"].as<std::string>(), "object");
+      readObject(file, dir, root["object"], scene);
     if (const YAML::Node env = root["environment"]; env && !env.IsNull())
     {
       if (!env.IsSequence())
@@ -216,7 +252,7 @@ std::string relativeTo(const fs::path& dir, const std::string& value)
 void writePose(YAML::Emitter& out, const Eigen::Isometry3d& T, const std::string* link = nullptr)
 {
   if (!T.matrix().allFinite())
-    throw InvalidArgument("saveSceneFile: a robot pose is not finite");
+    throw InvalidArgument("saveSceneFile: a pose is not finite");
   const Eigen::Vector3d rpy = rpyFromRotation(T.linear());
   out << YAML::Flow << YAML::BeginMap;
   if (link)
@@ -252,6 +288,34 @@ void writeRobot(YAML::Emitter& out, const fs::path& dir, const SceneDescription&
     out << YAML::Key << "base" << YAML::Value;
     writePose(out, *scene.basePose);
   }
+  out << YAML::EndMap;
+}
+
+/// `object: FILE`, or the map with the pose, mass and unit scale the scene gives.
+void writeObject(YAML::Emitter& out, const fs::path& dir, const SceneDescription& scene)
+{
+  out << YAML::Key << "object" << YAML::Value;
+  if (!scene.objectPose && !scene.objectMass && !scene.objectUnitScale)
+  {
+    out << relativeTo(dir, scene.objectFile);
+    return;
+  }
+  out << YAML::BeginMap << YAML::Key << "file" << YAML::Value << relativeTo(dir, scene.objectFile);
+  if (scene.objectPose)
+  {
+    out << YAML::Key << "pose" << YAML::Value;
+    writePose(out, *scene.objectPose);
+  }
+  const std::pair<const char*, const std::optional<double>*> numbers[] = {
+    { "mass", &scene.objectMass }, { "unit_scale", &scene.objectUnitScale }
+  };
+  for (const auto& [key, value] : numbers)
+    if (*value)
+    {
+      if (!std::isfinite(**value) || **value <= 0.0)
+        throw InvalidArgument(std::string("saveSceneFile: object.") + key + " must be > 0");
+      out << YAML::Key << key << YAML::Value << formatExact(**value);
+    }
   out << YAML::EndMap;
 }
 
@@ -293,7 +357,7 @@ void saveSceneFile(const SceneDescription& scene, const std::string& file)
     out << YAML::EndSeq;
   }
   if (!scene.objectFile.empty())
-    out << YAML::Key << "object" << YAML::Value << relativeTo(dir, scene.objectFile);
+    writeObject(out, dir, scene);
   if (!scene.initialPosture.empty())
   {
     out << YAML::Key << "initial_posture" << YAML::Value << YAML::Flow << YAML::BeginMap;

@@ -6,6 +6,7 @@
 #include "util/Format.h"
 
 #include <cmath>
+#include <limits>
 
 namespace graspbox
 {
@@ -77,26 +78,76 @@ Eigen::Vector3d restingCenterOfMass(const Mesh& mesh)
   return computeMassProperties(convexHull(mesh.vertices)).centerOfMass;
 }
 
+ObjectPlacement supportAndRests(const ObjectModel& object,
+  const std::vector<EnvironmentModel>& environment, const std::string& supportLink,
+  const RestPoseOptions& options)
+{
+  ObjectPlacement p;
+  const std::optional<SupportSurface> support = findSupportSurface(environment, supportLink);
+  if (!support)
+    throw InvalidArgument(supportLink.empty()
+        ? "placing the object: the environment has no horizontal surface to rest it on"
+        : "placing the object: support link '" + supportLink +
+          "' has no upward-facing horizontal face (or does not exist)");
+  p.support = *support;
+  p.centerOfMass = restingCenterOfMass(object.mesh);
+  p.rests = stableRestPoses(object.mesh, p.centerOfMass, options);
+  if (p.rests.empty())
+    throw InvalidArgument("placing the object: '" + object.name + "' has no stable resting pose");
+  p.pose = object.pose;
+  return p;
+}
+
+int nearestRest(const std::vector<RestPose>& rests, const Eigen::Matrix3d& rotation)
+{
+  int best = -1;
+  double bestDown = -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < static_cast<int>(rests.size()); ++i)
+  {
+    const double down = -(rotation * rests[i].faceNormal).z();
+    if (down > bestDown)
+    {
+      bestDown = down;
+      best = i;
+    }
+  }
+  return best;
+}
+
+Eigen::Isometry3d settleOnSupport(
+  const ObjectPlacement& placement, const Eigen::Isometry3d& pose, int rest)
+{
+  const int n = static_cast<int>(placement.rests.size());
+  if (rest < 0)
+    rest = nearestRest(placement.rests, pose.linear());
+  if (rest < 0 || rest >= n)
+    throw InvalidArgument("settling the object: rest " + std::to_string(rest) +
+      " does not exist (" + std::to_string(n) + " stable rests)");
+  const RestPose& r = placement.rests[rest];
+  const Eigen::Vector3d com = pose * placement.centerOfMass;
+  const Eigen::Isometry3d resting =
+    restingPose(r, placement.centerOfMass, placement.support.z, com.head<2>());
+  // The z rotation Rz(yaw) nearest M = R_pose R_rest^T maximises trace(Rz^T M).
+  const Eigen::Matrix3d M = pose.linear() * r.rotation.transpose();
+  const double yaw = std::atan2(M(1, 0) - M(0, 1), M(0, 0) + M(1, 1));
+  // Turning about the vertical through the centre of mass keeps every height, so the lowest hull
+  // point stays on the surface.
+  const Eigen::Vector3d pivot = resting * placement.centerOfMass;
+  Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+  turn.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  turn.translation() = pivot - turn.linear() * pivot;
+  return turn * resting;
+}
+
 ObjectPlacement placeOnSupport(const ObjectModel& object,
   const std::vector<EnvironmentModel>& environment, const Eigen::Vector3d& robotBase,
   const ObjectPlacementRequest& request)
 {
-  ObjectPlacement p;
-  const std::optional<SupportSurface> support = findSupportSurface(environment, request.supportLink);
-  if (!support)
-    throw InvalidArgument(request.supportLink.empty()
-        ? "placing the object: the environment has no horizontal surface to rest it on"
-        : "placing the object: support link '" + request.supportLink +
-          "' has no upward-facing horizontal face (or does not exist)");
-  p.support = *support;
+  ObjectPlacement p = supportAndRests(object, environment, request.supportLink, request.restOptions);
   p.spot = request.spot ? *request.spot : reachableSpot(p.support, robotBase);
   if (!p.support.extent.contains(p.spot))
     throw InvalidArgument("placing the object: spot (" + formatNumber(p.spot.x(), 3) + ", " +
       formatNumber(p.spot.y(), 3) + ") lies off the support surface of " + p.support.link);
-  p.centerOfMass = restingCenterOfMass(object.mesh);
-  p.rests = stableRestPoses(object.mesh, p.centerOfMass, request.restOptions);
-  if (p.rests.empty())
-    throw InvalidArgument("placing the object: '" + object.name + "' has no stable resting pose");
   p.restIndex = request.rest < 0 ? defaultRestIndex(p.rests) : request.rest;
   if (p.restIndex >= static_cast<int>(p.rests.size()))
     throw InvalidArgument("placing the object: rest " + std::to_string(request.rest) +

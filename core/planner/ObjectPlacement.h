@@ -58,6 +58,27 @@ struct ObjectPlacement
 /// hull's (open scans). Throws GeometryError for a mesh that bounds no solid.
 Eigen::Vector3d restingCenterOfMass(const Mesh& mesh);
 
+/// The support surface (`supportLink` as in ObjectPlacementRequest) and the object's stable rests,
+/// without placing the object: restIndex -1, spot (0, 0), pose the object's. Throws
+/// InvalidArgument with the reason when there is no support surface or no stable rest.
+ObjectPlacement supportAndRests(const ObjectModel& object,
+  const std::vector<EnvironmentModel>& environment, const std::string& supportLink = "",
+  const RestPoseOptions& options = {});
+
+/// The rest of `rests` nearest the object frame's world orientation `rotation`: the one whose
+/// support face `rotation` turns most nearly to world -z (ties: the lower index); -1 when `rests`
+/// is empty.
+int nearestRest(const std::vector<RestPose>& rests, const Eigen::Matrix3d& rotation);
+
+/// `pose` (the object frame in the world) brought to rest on placement's support in rest `rest`
+/// (-1: the rest nearest pose's orientation): turned about the vertical by the yaw that best
+/// matches pose's orientation (the z rotation nearest, in the Frobenius norm, to pose's rotation
+/// times the rest's inverse), its centre of mass above pose's centre of mass, its lowest hull point
+/// on the surface. What "Place on support" and a drag that keeps the object resting do. Throws
+/// InvalidArgument when `rest` is out of range or there are no rests.
+Eigen::Isometry3d settleOnSupport(
+  const ObjectPlacement& placement, const Eigen::Isometry3d& pose, int rest = -1);
+
 /// Places `object` at rest on the support (see the header comment). Throws InvalidArgument with
 /// the reason when there is no support surface, the object has no stable rest, `rest` is out of
 /// range, the spot lies off the surface, or the resting object's footprint does not fit on it.

@@ -97,6 +97,15 @@ RobotModel loadRobot(const Workspace& ws, const RobotMount& mount,
   return robot;
 }
 
+/// Where the arm's base is (the root of a robot without a hand file; the world origin for a floating
+/// hand).
+Eigen::Vector3d armBase(const Workspace& ws)
+{
+  const int baseLink =
+    ws.hand && ws.hand->arm.baseLinkIndex >= 0 ? ws.hand->arm.baseLinkIndex : ws.robot->rootLink();
+  return linkPose(*ws.robot, ws.robot->neutral(), baseLink).translation();
+}
+
 /// The object's pose: the caller's, else the file's, else at rest on the environment's support
 /// (planner/ObjectPlacement.h), as the scene's `support` key says; objectRest asks for a rest
 /// even when the file gives a pose. An object with no environment to rest on keeps its file pose.
@@ -120,13 +129,9 @@ void placeObject(Workspace& ws, const WorkspaceRequest& request, const SceneDesc
     placement.spot = scene->supportSpot;
   }
   placement.rest = request.objectRest.value_or(-1);
-  // The arm's base (the root of a robot without a hand file; the world origin for a floating hand).
-  const int baseLink =
-    ws.hand && ws.hand->arm.baseLinkIndex >= 0 ? ws.hand->arm.baseLinkIndex : ws.robot->rootLink();
-  const Eigen::Vector3d base = linkPose(*ws.robot, ws.robot->neutral(), baseLink).translation();
   try
   {
-    ws.placement = placeOnSupport(object, ws.environment, base, placement);
+    ws.placement = placeOnSupport(object, ws.environment, armBase(ws), placement);
   }
   catch (const Error& e)
   {
@@ -201,17 +206,27 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
     }
   }
 
-  ws.objectFile = !request.objectFile.empty()      ? request.objectFile
-    : (useSceneExtras && !request.noObject) ? scene.objectFile
-                                            : std::string();
+  const bool sceneObject = request.objectFile.empty() && useSceneExtras && !request.noObject;
+  ws.objectFile = !request.objectFile.empty() ? request.objectFile
+    : sceneObject                             ? scene.objectFile
+                                              : std::string();
   if (!ws.objectFile.empty())
   {
+    // The scene's object keys stand in for the request's where it names none.
+    WorkspaceRequest objectRequest = request;
+    if (sceneObject)
+    {
+      objectRequest.mass = request.mass ? request.mass : scene.objectMass;
+      objectRequest.unitScale = request.unitScale ? request.unitScale : scene.objectUnitScale;
+      if (!request.objectPose && !request.objectRest)
+        objectRequest.objectPose = scene.objectPose;
+    }
     ObjectLoadOptions objectOptions;
-    objectOptions.mass = request.mass;
-    objectOptions.unitScale = request.unitScale;
+    objectOptions.mass = objectRequest.mass;
+    objectOptions.unitScale = objectRequest.unitScale;
     objectOptions.packagePaths = request.packagePaths;
     ws.object = loadObject(ws.objectFile, objectOptions);
-    placeObject(ws, request, haveScene ? &scene : nullptr);
+    placeObject(ws, objectRequest, haveScene ? &scene : nullptr);
   }
 
   Eigen::VectorXd q = ws.robot->neutral();
@@ -232,6 +247,20 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   ws.initialPosture = q;
   ws.cache = std::make_shared<WorkspaceCache>();
   return ws;
+}
+
+ObjectPlacement objectSupport(const Workspace& ws)
+{
+  if (!ws.object)
+    throw InvalidArgument("the workspace has no object");
+  if (ws.placement)
+    return *ws.placement;
+  const std::string supportLink =
+    ws.sceneFile.empty() ? std::string() : loadSceneFile(ws.sceneFile).supportLink;
+  ObjectPlacement p = supportAndRests(*ws.object, ws.environment, supportLink);
+  p.restIndex = nearestRest(p.rests, ws.object->pose.linear());
+  p.spot = (ws.object->pose * p.centerOfMass).head<2>();
+  return p;
 }
 
 namespace

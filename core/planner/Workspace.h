@@ -71,9 +71,9 @@ struct WorkspaceRequest
   bool noEnvironment = false;
   /// Keep the scene's environment but not its object (a base for withObject).
   bool noObject = false;
-  std::optional<double> mass;      ///< overrides the object's mass (kg)
-  std::optional<double> unitScale; ///< object mesh units -> metres
-  /// The object frame in the world (overrides the file's pose and the placement).
+  std::optional<double> mass;      ///< overrides the object's mass (kg; the scene's, the file's)
+  std::optional<double> unitScale; ///< object mesh units -> metres (overrides the scene's too)
+  /// The object frame in the world (overrides the scene's and the file's pose, and the placement).
   std::optional<Eigen::Isometry3d> objectPose;
   /// Rest the object on its support in its N-th stable rest (ObjectPlacement::rests), even when
   /// the file gives a pose.
@@ -94,6 +94,14 @@ Workspace loadWorkspace(const WorkspaceRequest& request);
 /// robot load it once. The result plans exactly as loadWorkspace of base's request with the
 /// object would. Throws LoadError naming the object file.
 Workspace withObject(const Workspace& base, const WorkspaceRequest& object);
+
+/// The support under the workspace's object and the object's stable rests, for moving it on the
+/// support (the window's "Place on support", a drag that keeps it resting): ws.placement when core
+/// placed the object, else the scene's support surface (its `support.link`) and the rests of the
+/// object as it stands (restIndex: the rest nearest its orientation; spot: its centre of mass's
+/// x-y; pose: its pose). Throws InvalidArgument without an object, and with core's reason when
+/// there is no support surface or no stable rest.
+ObjectPlacement objectSupport(const Workspace& ws);
 
 } // namespace graspbox
 

@@ -3,6 +3,7 @@
 #include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "io/ObjectLoader.h"
+#include "io/SceneFile.h"
 #include "planner/ObjectPlacement.h"
 #include "planner/Workspace.h"
 #include "util/Error.h"
@@ -116,4 +117,115 @@ TEST(ObjectPlacement, ImpossiblePlacementsAreClearErrors)
   req.spot = Eigen::Vector2d(5.0, 0.0);
   EXPECT_THROW(placeOnSupport(box, ws.environment, Eigen::Vector3d::Zero(), req), InvalidArgument);
   EXPECT_THROW(placeOnSupport(box, {}, Eigen::Vector3d::Zero()), InvalidArgument);
+}
+
+namespace
+{
+Eigen::Isometry3d rotationPose(const Eigen::Matrix3d& R, const Eigen::Vector3d& t)
+{
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R;
+  T.translation() = t;
+  return T;
+}
+Eigen::Matrix3d rz(double a)
+{
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+} // namespace
+
+TEST(ObjectPlacement, SettlingKeepsTheDraggedYawAndCentreAndLaysTheBoxFlat)
+{
+  const Workspace ws = defaultWorkspace();
+  ObjectModel box;
+  box.name = "box";
+  box.mesh = makeBox({ 0.05, 0.08, 0.2 }); // centred: the centre of mass is the origin
+  box.mass = 0.3;
+  const ObjectPlacement p = supportAndRests(box, ws.environment);
+  ASSERT_EQ(p.rests.size(), 6u);
+  EXPECT_EQ(p.restIndex, -1);
+  EXPECT_NEAR(p.support.z, 0.75, 1e-12);
+
+  // Dragged upright but tilted by 0.2 rad about x, turned by 0.7 about z, its centre at
+  // (0.5, -0.2, 0.9): the upright rest, the tilt gone, the yaw and the centre's x-y kept, the
+  // centre 0.1 m (half the 0.2 m edge) above the table.
+  const Eigen::Matrix3d tilt = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Isometry3d dragged = rotationPose(rz(0.7) * tilt, { 0.5, -0.2, 0.9 });
+  const int upright = nearestRest(p.rests, dragged.linear());
+  ASSERT_GE(upright, 0);
+  EXPECT_TRUE(p.rests[upright].faceNormal.isApprox(-Eigen::Vector3d::UnitZ(), 1e-12));
+  const Eigen::Isometry3d settled = settleOnSupport(p, dragged);
+  EXPECT_TRUE(settled.linear().isApprox(rz(0.7), 1e-12)) << settled.linear();
+  EXPECT_NEAR((settled.translation() - Eigen::Vector3d(0.5, -0.2, 0.85)).norm(), 0.0, 1e-12);
+
+  // On its +x face (0.05 m thick) and turned by 0.4: Rz(0.4) Ry(pi/2) turns +x to -z; the centre
+  // 0.025 m above the table. Asked for by index, and found as the nearest rest.
+  const Eigen::Matrix3d onX =
+    rz(0.4) * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Isometry3d side = rotationPose(onX, { 0.6, 0.0, 1.3 });
+  const int xRest = nearestRest(p.rests, onX);
+  ASSERT_GE(xRest, 0);
+  EXPECT_TRUE(p.rests[xRest].faceNormal.isApprox(Eigen::Vector3d::UnitX(), 1e-12));
+  for (const Eigen::Isometry3d& s : { settleOnSupport(p, side), settleOnSupport(p, side, xRest) })
+  {
+    EXPECT_TRUE(s.linear().isApprox(onX, 1e-12)) << s.linear();
+    EXPECT_NEAR((s.translation() - Eigen::Vector3d(0.6, 0.0, 0.775)).norm(), 0.0, 1e-12);
+  }
+  // Asked for the upright rest instead: stood up, the yaw that best matches (0.4 about z, then a
+  // quarter turn about y: no z part to keep but the 0.4), every vertex on or above the table.
+  const Eigen::Isometry3d up = settleOnSupport(p, side, upright);
+  double lowest = 1e9;
+  for (const auto& v : box.mesh.vertices)
+    lowest = std::min(lowest, (up * v).z());
+  EXPECT_NEAR(lowest, 0.75, 1e-12);
+  EXPECT_NEAR(up.linear()(2, 2), 1.0, 1e-12);
+  // Settling a settled pose changes nothing.
+  EXPECT_TRUE(settleOnSupport(p, settled).isApprox(settled, 1e-12));
+  EXPECT_THROW(settleOnSupport(p, side, 6), InvalidArgument);
+  EXPECT_THROW(settleOnSupport(ObjectPlacement{}, side), InvalidArgument);
+}
+
+TEST(ObjectPlacement, APosedObjectStillHasItsSupportAndRests)
+{
+  // The default scene gives the vase its pose by hand, so core did not place it; objectSupport
+  // finds the table under it, the upright rest it stands in, and settling leaves it where it is.
+  const Workspace ws = defaultWorkspace();
+  ASSERT_FALSE(ws.placement.has_value());
+  const ObjectPlacement p = objectSupport(ws);
+  EXPECT_EQ(p.support.link, "table/table");
+  ASSERT_GE(p.restIndex, 0);
+  EXPECT_TRUE(p.rests[p.restIndex].upright);
+  EXPECT_NEAR((p.spot - Eigen::Vector2d(0.45, -0.28)).norm(), 0.0, 1e-6);
+  EXPECT_TRUE(settleOnSupport(p, ws.object->pose).isApprox(ws.object->pose, 1e-6));
+  Workspace none = ws;
+  none.object.reset();
+  EXPECT_THROW(objectSupport(none), InvalidArgument);
+}
+
+TEST(ObjectPlacement, AScenesObjectPoseMassAndUnitsAreTheWorkspaces)
+{
+  // The default scene saved elsewhere with the vase moved, heavier, in its own units: loading the
+  // saved scene gives the vase that pose and mass; a request's own values still win.
+  test::TempDir dir;
+  SceneDescription scene = loadSceneFile(defaultSceneFile());
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = rz(0.25);
+  pose.translation() = Eigen::Vector3d(0.5, -0.1, 0.75);
+  scene.objectPose = pose;
+  scene.objectMass = 0.9;
+  scene.objectUnitScale = 1.0;
+  saveSceneFile(scene, dir.path("moved.scene.yaml"));
+  WorkspaceRequest request;
+  request.sceneFile = dir.path("moved.scene.yaml");
+  const Workspace ws = loadWorkspace(request);
+  ASSERT_TRUE(ws.object.has_value());
+  EXPECT_TRUE(ws.object->pose.isApprox(pose, 1e-15));
+  EXPECT_TRUE(ws.object->poseGiven);
+  EXPECT_EQ(ws.object->mass, 0.9);
+  request.mass = 0.2;
+  request.objectRest = objectSupport(ws).restIndex; // upright on the table, the pose set aside
+  const Workspace rested = loadWorkspace(request);
+  EXPECT_EQ(rested.object->mass, 0.2);
+  ASSERT_TRUE(rested.placement.has_value());
+  EXPECT_FALSE(rested.object->pose.isApprox(pose, 1e-6));
 }

@@ -133,3 +133,69 @@ TEST(SceneFile, SaveRefusesWhatCannotBeReadBackAndLeavesNothingBehind)
     ++entries;
   EXPECT_EQ(entries, 1u) << "only robot.urdf";
 }
+
+TEST(SceneFile, TheObjectsPoseMassAndUnitsSurviveASave)
+{
+  test::TempDir dir;
+  SceneDescription scene;
+  scene.robotFile = dir.write("robot.urdf", "<robot name='r'/>");
+  scene.objectFile = dir.write("objects/mug.object.yaml", "mesh: mug.stl\n");
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(0.1 + 0.2, -1.0 / 3.0, 0.75);
+  scene.objectPose = pose;
+  scene.objectMass = 0.37;
+  scene.objectUnitScale = 0.001;
+  saveSceneFile(scene, dir.path("a.scene.yaml"));
+  const std::string text = readText(dir.path("a.scene.yaml"));
+  EXPECT_NE(text.find("object:\n  file: objects/mug.object.yaml\n  pose: {xyz: [0.30000000000000004"),
+    std::string::npos)
+    << text;
+  const SceneDescription back = loadSceneFile(dir.path("a.scene.yaml"));
+  expectSameScene(back, scene);
+  ASSERT_TRUE(back.objectPose.has_value());
+  EXPECT_EQ(back.objectPose->translation(), pose.translation()); // shortest exact decimals
+  EXPECT_TRUE(back.objectPose->linear().isApprox(pose.linear(), 1e-15));
+  EXPECT_EQ(back.objectMass, 0.37);
+  EXPECT_EQ(back.objectUnitScale, 0.001);
+
+  // Only a pose: the map, without mass and units.
+  scene.objectMass.reset();
+  scene.objectUnitScale.reset();
+  saveSceneFile(scene, dir.path("b.scene.yaml"));
+  const SceneDescription b = loadSceneFile(dir.path("b.scene.yaml"));
+  EXPECT_TRUE(b.objectPose.has_value());
+  EXPECT_FALSE(b.objectMass || b.objectUnitScale);
+  scene.objectMass = -1.0;
+  EXPECT_THROW(saveSceneFile(scene, dir.path("c.scene.yaml")), InvalidArgument);
+  EXPECT_FALSE(fs::exists(dir.path("c.scene.yaml")));
+}
+
+TEST(SceneFile, BadObjectKeysAreClearErrors)
+{
+  test::TempDir dir;
+  dir.write("robot.urdf", "<robot name='r'/>");
+  dir.write("mug.object.yaml", "mesh: mug.stl\n");
+  const std::pair<const char*, const char*> cases[] = {
+    { "object: {pose: {xyz: [0, 0, 0]}}", "'object' must be an object file or a map" },
+    { "object: {file: mug.object.yaml, mass: 0}", "'object.mass' must be a number > 0" },
+    { "object: {file: mug.object.yaml, unit_scale: -2}", "'object.unit_scale' must be a number > 0" },
+    { "object: {file: mug.object.yaml, mass: .nan}", "'object.mass' must be a number > 0" },
+    { "object: {file: mug.object.yaml, pose: {xyz: [0, 0]}}", "'object.pose.xyz' must be 3 numbers" },
+    { "object: {file: nope.object.yaml}", "'object.file' names a missing file" },
+  };
+  for (const auto& [line, fault] : cases)
+  {
+    const std::string file = dir.write("s.scene.yaml", std::string("graspbox_scene: 1\nrobot: robot.urdf\n") + line + "\n");
+    try
+    {
+      loadSceneFile(file);
+      ADD_FAILURE() << line << ": no error";
+    }
+    catch (const LoadError& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(fault), std::string::npos) << line << ": " << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind(file, 0), 0u) << e.what();
+    }
+  }
+}
