@@ -1,7 +1,9 @@
 // graspbox: the desktop application; `graspbox --headless SCENARIO` renders screenshots offscreen.
 #include "Headless.h"
 #include "scene/GraspScene.h"
+#include "scene/ObjectMoveWidget.h"
 #include "util/Version.h"
+#include "widgets/Document.h"
 #include "widgets/GraspSetPanel.h"
 #include "widgets/MainWindow.h"
 #include "widgets/PlannerPanel.h"
@@ -17,6 +19,7 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QUndoStack>
 #include <QVTKOpenGLWindow.h>
 #include <vtkRenderWindow.h>
 
@@ -45,8 +48,8 @@ void usage(std::ostream& out)
          "selected style's GRC).\n"
          "--grasps FILE opens a plan JSON or batch JSON-lines file in the grasp-set panel; "
          "--grasp-row N shows its N-th row (from 0).\n"
-         "--measure prints the window's opening time, orbit frame rate and stepper redraw time, "
-         "then exits.\n"
+         "--measure prints the window's opening time, orbit frame rate, object drag frame time and "
+         "stepper redraw time, then exits.\n"
          "Opens the Graspbox window on the built-in scene (or FILE). --headless renders the "
          "scenario's\n"
          "screenshots without a window and exits (docs/headless.md).\n";
@@ -220,6 +223,45 @@ int measureStepper(graspbox::ui::MainWindow& window, FrameCounter& frames)
   return 0;
 }
 
+// Object drag: the object's transform widget dragged in 60 steps (1 mm and 0.01 rad each, out and
+// back) while kept resting on the support, each step timed until its frame is on screen (moving
+// frames: no multisampling); then the drag's one edit undone.
+void measureObjectDrag(graspbox::ui::MainWindow& window, FrameCounter& frames)
+{
+  using graspbox::ui::SceneView;
+  SceneView* view = window.sceneView();
+  graspbox::ui::Document* doc = window.document();
+  if (!doc->workspace().object)
+  {
+    std::cout << "object drag: no object\n";
+    return;
+  }
+  view->setKeepOnSupport(true);
+  view->setObjectWidgetEnabled(true);
+  graspbox::ui::ObjectMoveWidget& widget = view->objectWidget();
+  const Eigen::Isometry3d start = doc->workspace().object->pose;
+  std::vector<double> ms;
+  widget.beginInteraction();
+  for (int i = 1; i <= 60; ++i)
+  {
+    const int k = i <= 30 ? i : 60 - i;
+    Eigen::Isometry3d p = start;
+    p.translation() += Eigen::Vector3d(0.001 * k, 0.0005 * k, 0.0);
+    p.linear() = Eigen::AngleAxisd(0.01 * k, Eigen::Vector3d::UnitZ()) * start.linear();
+    const int before = frames.swapped();
+    QElapsedTimer t;
+    t.start();
+    widget.interactTo(p);
+    frames.waitPast(before);
+    ms.push_back(t.nsecsElapsed() / 1e6);
+  }
+  widget.endInteraction();
+  doc->undoStack()->undo();
+  view->setObjectWidgetEnabled(false);
+  std::cout << "object drag, kept on the support: 60 moves, " << medianMax(ms)
+            << " per move (object settled, its actor, OCPs and widget moved, frame on screen)\n";
+}
+
 int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
 {
   using graspbox::ui::SceneView;
@@ -237,6 +279,7 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
 
   const int saved = view->multiSamples();
   measureOrbit(view, frames);
+  measureObjectDrag(window, frames);
   const int status = measureStepper(window, frames);
   view->setMultiSamples(saved);
   return status;

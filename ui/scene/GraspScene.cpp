@@ -499,6 +499,13 @@ void GraspScene::setObject(const ObjectModel& object)
   d_->add(Layer::Object, actor, { PickResult::Kind::Object, 0, object.name });
 }
 
+void GraspScene::setObjectPose(const Eigen::Isometry3d& pose)
+{
+  for (const vtkSmartPointer<vtkProp>& prop : d_->props[static_cast<size_t>(Layer::Object)])
+    if (auto* actor = vtkActor::SafeDownCast(prop))
+      setPose(actor, pose);
+}
+
 void GraspScene::setOcps(const std::vector<SceneBox>& boxes)
 {
   d_->boxes(Layer::Ocps, boxes, true);

@@ -114,6 +114,8 @@ public:
   void addEnvironment(const RobotModel& model, const std::vector<Eigen::Isometry3d>& linkPoses);
   void clearEnvironment();
   void setObject(const ObjectModel& object);
+  /// Moves the object's actor to world `pose` (its mesh as setObject was given it).
+  void setObjectPose(const Eigen::Isometry3d& pose);
   void setOcps(const std::vector<SceneBox>& boxes);
   void setGrcs(const std::vector<SceneBox>& boxes);
   /// Contacts with normals; cones are drawn as k-sided polyhedral cones of half-angle atan(mu).

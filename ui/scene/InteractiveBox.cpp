@@ -8,6 +8,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkTransform.h>
@@ -169,6 +170,25 @@ void InteractiveBox::place(const Eigen::Isometry3d& pose, const Eigen::Vector3d&
   auto t = vtkSmartPointer<vtkTransform>::New();
   t->SetMatrix(m);
   rep_->SetTransform(t);
+}
+
+void InteractiveBox::makeRigid()
+{
+  rep_->GetOutlineProperty()->SetLineWidth(2.0);
+  rep_->GetFaceProperty()->SetOpacity(0.25);
+  rep_->GetSelectedFaceProperty()->SetOpacity(0.4);
+  rep_->SetHandleSize(6.0);
+  widget_->SetScalingEnabled(0);
+  widget_->SetMoveFacesEnabled(0);
+  widget_->SetTranslationEnabled(1);
+  widget_->SetRotationEnabled(1);
+}
+
+void InteractiveBox::setColour(const Eigen::Vector3d& c)
+{
+  for (vtkProperty* p : { rep_->GetOutlineProperty(), rep_->GetSelectedOutlineProperty(),
+         rep_->GetFaceProperty(), rep_->GetSelectedFaceProperty(), rep_->GetHandleProperty() })
+    p->SetColor(c.x(), c.y(), c.z());
 }
 
 } // namespace graspbox::ui

@@ -56,6 +56,10 @@ public:
   Eigen::Isometry3d pose() const;
   /// Edge lengths along those axes (m).
   Eigen::Vector3d edges() const;
+  /// A box that moves and turns but keeps its size (scaling and face moves off), its outline,
+  /// faces and handles in `rgb`: the palm target's and the object's.
+  void makeRigid();
+  void setColour(const Eigen::Vector3d& rgb);
   /// Moves the placed cube to `pose`, its edges scaled by `scale` along its own axes.
   void place(const Eigen::Isometry3d& pose, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
 

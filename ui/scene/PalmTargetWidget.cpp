@@ -2,9 +2,6 @@
 
 #include "scene/InteractiveBox.h"
 
-#include <vtkBoxRepresentation.h>
-#include <vtkBoxWidget2.h>
-#include <vtkProperty.h>
 
 namespace graspbox::ui
 {
@@ -18,17 +15,8 @@ struct PalmTargetWidget::Impl
   explicit Impl(double size)
     : box(size)
   {
-    vtkBoxRepresentation& rep = box.representation();
-    rep.GetOutlineProperty()->SetLineWidth(2.0);
-    rep.GetFaceProperty()->SetOpacity(0.25);
-    rep.GetSelectedFaceProperty()->SetOpacity(0.4);
-    rep.SetHandleSize(6.0);
+    box.makeRigid();
     colour();
-    vtkBoxWidget2& widget = box.widget();
-    widget.SetScalingEnabled(0);
-    widget.SetMoveFacesEnabled(0);
-    widget.SetTranslationEnabled(1);
-    widget.SetRotationEnabled(1);
     box.setListener(
       [this](InteractiveBox::Phase phase)
       {
@@ -42,14 +30,7 @@ struct PalmTargetWidget::Impl
 
   void colour()
   {
-    const double normal[3] = { 0.1, 0.75, 0.85 }, red[3] = { 0.9, 0.1, 0.1 };
-    const double* c = unreachable ? red : normal;
-    vtkBoxRepresentation& rep = box.representation();
-    rep.GetOutlineProperty()->SetColor(c[0], c[1], c[2]);
-    rep.GetSelectedOutlineProperty()->SetColor(c[0], c[1], c[2]);
-    rep.GetFaceProperty()->SetColor(c[0], c[1], c[2]);
-    rep.GetSelectedFaceProperty()->SetColor(c[0], c[1], c[2]);
-    rep.GetHandleProperty()->SetColor(c[0], c[1], c[2]);
+    box.setColour(unreachable ? Eigen::Vector3d(0.9, 0.1, 0.1) : Eigen::Vector3d(0.1, 0.75, 0.85));
   }
 };
 

@@ -2,11 +2,14 @@
 
 #include "io/HandFile.h"
 #include "io/ObjectLoader.h"
+#include "io/SceneFile.h"
 #include "util/Error.h"
 #include "widgets/UndoCommands.h"
 
 #include <QUndoStack>
 
+#include <cmath>
+#include <filesystem>
 #include <set>
 
 namespace graspbox::ui
@@ -27,7 +30,9 @@ void Document::load(const WorkspaceRequest& request)
   q_ = ws_.initialPosture;
   savedStyles_ = ws_.hand ? ws_.hand->styles : std::vector<GraspStyle>{};
   selected_ = -1;
+  ++meshGeneration_;
   undo_->clear();
+  markSceneSaved();
   updateModified();
   emit workspaceChanged();
   emit postureChanged();
@@ -65,6 +70,12 @@ void Document::loadObject(
   request_.objectFile = ws_.objectFile;
   request_.mass = mass;
   request_.unitScale = unitScale;
+  request_.objectPose.reset();
+  request_.objectRest.reset();
+  ++meshGeneration_;
+  // Another object is not an edit of this one: its edits leave the stack, and it is the saved one.
+  undo_->clear();
+  markSceneSaved();
   emit workspaceChanged();
 }
 
@@ -213,6 +224,219 @@ void Document::saveHand(const QString& file)
   request_.handFile = f;
   savedStyles_ = ws_.hand->styles;
   updateModified();
+}
+
+// ------------------------------------------------------------------------------------ the object
+
+ObjectState Document::objectState() const
+{
+  return ObjectState{ ws_.object, ws_.placement, request_.mass, request_.unitScale };
+}
+
+void Document::applyObject(const ObjectState& state)
+{
+  const bool reshaped = state.object.has_value() != ws_.object.has_value() ||
+    (state.object && state.object->mesh.vertices != ws_.object->mesh.vertices);
+  ws_.object = state.object;
+  ws_.placement = state.placement;
+  request_.mass = state.mass;
+  request_.unitScale = state.unitScale;
+  // reload() keeps the object where the user put it; a placed one is placed again.
+  if (ws_.object && !ws_.placement)
+    request_.objectPose = ws_.object->pose;
+  else
+    request_.objectPose.reset();
+  request_.objectRest.reset();
+  if (reshaped)
+    ++meshGeneration_;
+  updateSceneModified();
+  emit objectChanged(reshaped);
+}
+
+void Document::setObjectPose(const Eigen::Isometry3d& pose)
+{
+  if (!ws_.object)
+    return;
+  ObjectState s = objectState();
+  s.object->pose = pose;
+  s.object->poseGiven = true;
+  s.placement.reset(); // the user's pose, no longer core's placement
+  applyObject(s);
+}
+
+void Document::commitObject(const ObjectState& before, const QString& text)
+{
+  const ObjectState after = objectState();
+  const bool same = before.object.has_value() == after.object.has_value() &&
+    (!after.object ||
+      (before.object->pose.matrix() == after.object->pose.matrix() &&
+        before.object->mass == after.object->mass &&
+        before.object->mesh.vertices == after.object->mesh.vertices)) &&
+    before.mass == after.mass && before.unitScale == after.unitScale;
+  if (same)
+    return;
+  undo_->push(new ObjectCommand(this, before, after, text, {}));
+}
+
+void Document::moveObject(const Eigen::Isometry3d& pose, const QString& text, const QString& mergeKey)
+{
+  if (!ws_.object || pose.matrix() == ws_.object->pose.matrix())
+    return;
+  const ObjectState before = objectState();
+  ObjectState after = before;
+  after.object->pose = pose;
+  after.object->poseGiven = true;
+  after.placement.reset();
+  undo_->push(new ObjectCommand(this, before, std::move(after), text, mergeKey));
+}
+
+void Document::setObjectMass(double mass, const QString& mergeKey)
+{
+  if (!ws_.object)
+    return;
+  if (!std::isfinite(mass) || mass <= 0.0)
+    throw InvalidArgument("the object's mass must be > 0 kg");
+  if (mass == ws_.object->mass)
+    return;
+  const ObjectState before = objectState();
+  ObjectState after = before;
+  after.object->mass = mass;
+  after.mass = mass;
+  undo_->push(new ObjectCommand(this, before, std::move(after), "Set object mass", mergeKey));
+}
+
+void Document::setObjectUnitScale(std::optional<double> unitScale)
+{
+  if (!ws_.object || unitScale == request_.unitScale)
+    return;
+  WorkspaceRequest r = request_;
+  r.objectFile = ws_.objectFile;
+  r.unitScale = unitScale;
+  r.objectPose.reset();
+  r.objectRest.reset();
+  const Workspace w = withObject(ws_, r); // throws before anything changes
+  const ObjectState before = objectState();
+  ObjectState after{ w.object, w.placement, request_.mass, unitScale };
+  undo_->push(new ObjectCommand(this, before, std::move(after), "Set object units", {}));
+}
+
+const ObjectPlacement* Document::objectSupport(QString* reason) const
+{
+  if (!ws_.object)
+  {
+    if (reason)
+      *reason = "no object";
+    return nullptr;
+  }
+  if (supportGeneration_ != meshGeneration_)
+  {
+    supportGeneration_ = meshGeneration_;
+    support_.reset();
+    supportError_.clear();
+    try
+    {
+      support_ = graspbox::objectSupport(ws_);
+    }
+    catch (const std::exception& e)
+    {
+      supportError_ = e.what();
+    }
+  }
+  if (!support_ && reason)
+    *reason = supportError_;
+  return support_ ? &*support_ : nullptr;
+}
+
+Eigen::Isometry3d Document::settledPose(const Eigen::Isometry3d& pose, int rest) const
+{
+  const ObjectPlacement* support = objectSupport();
+  if (!support || rest >= static_cast<int>(support->rests.size()))
+    return pose;
+  return settleOnSupport(*support, pose, rest);
+}
+
+void Document::placeObjectOnSupport(int rest)
+{
+  QString reason;
+  const ObjectPlacement* support = objectSupport(&reason);
+  if (!support)
+    throw InvalidArgument(reason.toStdString());
+  const Eigen::Isometry3d pose = settleOnSupport(*support, ws_.object->pose, rest); // may throw
+  moveObject(pose, rest < 0 ? QString("Place object on support")
+                            : QString("Place object on support (rest %1)").arg(rest));
+}
+
+void Document::markSceneSaved()
+{
+  savedObjectPose_.reset();
+  if (ws_.object)
+    savedObjectPose_ = ws_.object->pose;
+  savedMass_ = request_.mass;
+  savedUnitScale_ = request_.unitScale;
+  updateSceneModified();
+}
+
+void Document::updateSceneModified()
+{
+  const std::optional<Eigen::Isometry3d> pose =
+    ws_.object ? std::optional<Eigen::Isometry3d>(ws_.object->pose) : std::nullopt;
+  const bool m = pose.has_value() != savedObjectPose_.has_value() ||
+    (pose && pose->matrix() != savedObjectPose_->matrix()) || request_.mass != savedMass_ ||
+    request_.unitScale != savedUnitScale_;
+  if (m == sceneModified_)
+    return;
+  sceneModified_ = m;
+  emit sceneModifiedChanged(m);
+}
+
+void Document::saveScene(const QString& file)
+{
+  if (!ws_.robot)
+    throw InvalidArgument("no scene to save");
+  // The loaded scene's keys (support, initial posture) stay; the parts are the workspace's.
+  SceneDescription s = ws_.sceneFile.empty() ? SceneDescription{} : loadSceneFile(ws_.sceneFile);
+  if (!request_.robotFile.empty())
+  {
+    s.armFile = request_.armFile;
+    s.mount = request_.mount;
+    s.basePose = request_.basePose;
+    s.initialPosture.clear();
+  }
+  else if (!request_.handFile.empty())
+  {
+    s.armFile.clear();
+    s.basePose.reset();
+    s.initialPosture.clear();
+  }
+  s.robotFile = ws_.robotFile;
+  s.handFile = ws_.handFile;
+  s.environmentFiles.clear();
+  for (const EnvironmentModel& e : ws_.environment)
+    s.environmentFiles.push_back(e.sourceFile);
+  // The scene's own mass and units stay with its object unless the user changed them.
+  if (request_.objectFile.empty() && s.objectFile == ws_.objectFile)
+  {
+    s.objectMass = request_.mass ? request_.mass : s.objectMass;
+    s.objectUnitScale = request_.unitScale ? request_.unitScale : s.objectUnitScale;
+  }
+  else
+  {
+    s.objectMass = request_.mass;
+    s.objectUnitScale = request_.unitScale;
+  }
+  s.objectFile = ws_.objectFile;
+  s.objectPose.reset();
+  if (ws_.object)
+    s.objectPose = ws_.object->pose;
+  const std::string f = file.toStdString();
+  saveSceneFile(s, f); // atomic; throws, leaving the file as it was
+  ws_.sceneFile = std::filesystem::absolute(f).lexically_normal().string();
+  // What reload() loads now: the saved scene, as written.
+  WorkspaceRequest r;
+  r.sceneFile = ws_.sceneFile;
+  r.packagePaths = request_.packagePaths;
+  request_ = r;
+  markSceneSaved();
 }
 
 } // namespace graspbox::ui

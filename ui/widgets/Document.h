@@ -1,6 +1,7 @@
 #pragma once
 // The GUI's document: owns core's Workspace, the current posture and the undo stack of the user's
-// edits (joint moves, grasp style edits), and tells views when they change. Views subscribe to its
+// edits (joint moves, grasp style edits, moves of the object and its mass and units), and tells
+// views when they change. Views subscribe to its
 // signals; they never own models. Edits of the hand description are validated by core
 // (resolveHandDescription) before they reach the stack.
 #include "planner/Workspace.h"
@@ -9,6 +10,7 @@
 #include <QObject>
 #include <QString>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -20,6 +22,15 @@ namespace graspbox::ui
 
 class PostureCommand;
 class StylesCommand;
+class ObjectCommand;
+
+/// What an object edit changes (ObjectCommand keeps one before and one after).
+struct ObjectState
+{
+  std::optional<ObjectModel> object;
+  std::optional<ObjectPlacement> placement;
+  std::optional<double> mass, unitScale; ///< the overrides of the file's (WorkspaceRequest)
+};
 
 class Document : public QObject
 {
@@ -106,6 +117,54 @@ public:
   /// posture taken from the posture editor holds. Empty without a hand.
   std::map<std::string, double> handPosture() const;
 
+  // ---- the object: moves, mass and units as undoable edits; the scene they are saved in
+
+  /// The object as it is now (what an object edit starts from).
+  ObjectState objectState() const;
+  /// Shows the object at world `pose` without recording an edit (during a drag; commitObject
+  /// records it at the end). No-op without an object.
+  void setObjectPose(const Eigen::Isometry3d& pose);
+  /// Records the change from `before` to the object as it is now (the end of a drag) as one
+  /// undoable edit named `text`. No-op when nothing changed.
+  void commitObject(const ObjectState& before, const QString& text);
+  /// Moves the object to `pose` as one undoable edit; consecutive moves with the same non-empty
+  /// `mergeKey` (one pose field's spin box) merge.
+  void moveObject(const Eigen::Isometry3d& pose, const QString& text, const QString& mergeKey = {});
+  /// Sets the object's mass (kg) as one undoable edit (merging like moveObject). Throws
+  /// InvalidArgument unless mass is finite and > 0.
+  void setObjectMass(double mass, const QString& mergeKey = {});
+  /// Loads the object again with mesh units `unitScale` (m per unit; nullopt: the file's) and puts
+  /// it at rest on the support as core places a pose-less object, as one undoable edit. Throws
+  /// (core's LoadError) and changes nothing when core cannot load or place it.
+  void setObjectUnitScale(std::optional<double> unitScale);
+  /// The support under the object and its stable rests (core's objectSupport), computed once per
+  /// object mesh; nullptr when there is none (no object, no support surface, no stable rest), with
+  /// core's reason in *reason.
+  const ObjectPlacement* objectSupport(QString* reason = nullptr) const;
+  /// `pose` brought to rest on the support in rest `rest` (-1: the nearest), its yaw and its centre
+  /// of mass's x-y kept (core's settleOnSupport); `pose` itself when there is no support.
+  Eigen::Isometry3d settledPose(const Eigen::Isometry3d& pose, int rest = -1) const;
+  /// Puts the object at rest on its support (settledPose of its pose) as one undoable edit.
+  /// Throws InvalidArgument with core's reason when there is no support or no such rest.
+  void placeObjectOnSupport(int rest = -1);
+
+  /// The scene file the workspace was loaded from or last saved to ("" when none).
+  QString sceneFile() const
+  {
+    return QString::fromStdString(ws_.sceneFile);
+  }
+  /// True when the object's pose, mass or units differ from those last loaded or saved (undoing
+  /// back to them makes it unmodified again). Loading another object is not an edit.
+  bool isSceneModified() const
+  {
+    return sceneModified_;
+  }
+  /// Writes the scene (core's atomic saveSceneFile): the robot (composition and base), hand file,
+  /// environment, the object with its pose, mass and units, the scene's initial posture and
+  /// support; then makes it the document's scene file, unmodified. Throws graspbox::Error on
+  /// failure, changing nothing.
+  void saveScene(const QString& file);
+
   /// The hand file the description was loaded from or last saved to ("" when none).
   QString handFile() const
   {
@@ -125,11 +184,20 @@ signals:
   void handChanged();
   void selectedStyleChanged(int index);
   void modifiedChanged(bool modified);
+  /// The object was moved, or its mass or units changed (an edit, an undo, a redo, a drag);
+  /// `reshaped`: its mesh changed too (new units), so its OCPs and rests did.
+  void objectChanged(bool reshaped);
+  void sceneModifiedChanged(bool modified);
 
 private:
   friend class PostureCommand;
   friend class StylesCommand;
+  friend class ObjectCommand;
   void applyPosture(const Eigen::VectorXd& q);
+  void applyObject(const ObjectState& state);
+  /// Marks the object as it is now as the saved one (after a load or a save).
+  void markSceneSaved();
+  void updateSceneModified();
   void applyStyles(const std::vector<GraspStyle>& styles);
   /// The styles resolved against the robot (core's checks); throws InvalidArgument.
   std::vector<GraspStyle> resolvedStyles(std::vector<GraspStyle> styles) const;
@@ -142,6 +210,14 @@ private:
   std::vector<GraspStyle> savedStyles_;
   bool modified_ = false;
   int selected_ = -1;
+  std::optional<Eigen::Isometry3d> savedObjectPose_;
+  std::optional<double> savedMass_, savedUnitScale_;
+  bool sceneModified_ = false;
+  /// Counts the object meshes the document has shown (a load, new units, their undo).
+  std::uint64_t meshGeneration_ = 1;
+  mutable std::optional<ObjectPlacement> support_; ///< objectSupport's, for supportGeneration_
+  mutable QString supportError_;
+  mutable std::uint64_t supportGeneration_ = 0; ///< the mesh support_ belongs to
 };
 
 } // namespace graspbox::ui

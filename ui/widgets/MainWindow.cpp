@@ -8,6 +8,7 @@
 #include "widgets/Document.h"
 #include "widgets/FileKind.h"
 #include "widgets/GraspSetPanel.h"
+#include "widgets/ObjectPanel.h"
 #include "widgets/ObjectUnitsDialog.h"
 #include "widgets/PathPlayer.h"
 #include "widgets/PickInfo.h"
@@ -118,6 +119,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(doc_, &Document::workspaceChanged, this, &MainWindow::watchWorkspaceFiles);
   setAcceptDrops(true);
   connect(doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(doc_, &Document::sceneModifiedChanged, this, &MainWindow::updateTitle);
   connect(doc_, &Document::workspaceChanged, this, &MainWindow::updateTitle);
 
   buildMenus();
@@ -167,6 +169,20 @@ void MainWindow::buildPanels()
   addDockWidget(Qt::RightDockWidgetArea, styleDock);
   tabifyDockWidget(postureDock, styleDock);
   postureDock->raise();
+
+  objectPanel_ = new ObjectPanel(doc_, view_, this);
+  auto* objectDock = new QDockWidget("Object", this);
+  objectDock->setObjectName("objectDock");
+  objectDock->setWidget(objectPanel_);
+  addDockWidget(Qt::RightDockWidgetArea, objectDock);
+  tabifyDockWidget(styleDock, objectDock);
+  postureDock->raise();
+  connect(objectPanel_, &ObjectPanel::message, this,
+    [this](const QString& m)
+    {
+      appendLog(static_cast<int>(log::Level::Warn), m);
+      statusBar()->showMessage(m, 10000);
+    });
 
   auto* history = new QUndoView(doc_->undoStack(), this);
   history->setObjectName("undoHistory");
@@ -273,6 +289,16 @@ void MainWindow::buildFileMenu()
         saveHandAs(f);
     });
   saveAs->setShortcut(QKeySequence::SaveAs);
+  QAction* saveScene = file->addAction("Save S&cene", this, [this] { this->saveScene(); });
+  saveScene->setObjectName("saveSceneAction");
+  saveScene->setShortcut(QKeySequence("Ctrl+Alt+S"));
+  file->addAction("Save Scene As...", this,
+    [this]
+    {
+      const QString f = askSceneFile();
+      if (!f.isEmpty())
+        saveSceneAs(f);
+    });
   file->addSeparator();
   recentMenu_ = file->addMenu("Recent Files");
   updateRecentMenu();
@@ -490,6 +516,56 @@ bool MainWindow::saveHandAs(const QString& file)
   return true;
 }
 
+bool MainWindow::sceneSaveNeedsName() const
+{
+  // The built-in scenes are installed resources, not the user's files.
+  const QString scene = doc_->sceneFile();
+  const QString builtIn = QFileInfo(QString::fromStdString(defaultSceneFile())).absolutePath();
+  return scene.isEmpty() || QFileInfo(scene).absolutePath() == builtIn ||
+    !QFileInfo(scene).isWritable();
+}
+
+QString MainWindow::askSceneFile()
+{
+  const QString start = sceneSaveNeedsName() ? QSettings().value("lastFolder").toString() + "/my.scene.yaml"
+                                             : doc_->sceneFile();
+  return QFileDialog::getSaveFileName(
+    this, "Save scene", start, "Scene files (*.scene.yaml);;All files (*)");
+}
+
+bool MainWindow::saveScene()
+{
+  if (sceneSaveNeedsName())
+  {
+    const QString f = askSceneFile();
+    return !f.isEmpty() && saveSceneAs(f);
+  }
+  return saveSceneAs(doc_->sceneFile());
+}
+
+bool MainWindow::saveSceneAs(const QString& file)
+{
+  if (!doc_->hasWorkspace())
+  {
+    showError("Cannot save", "Nothing is loaded.");
+    return false;
+  }
+  try
+  {
+    doc_->saveScene(file);
+  }
+  catch (const std::exception& e)
+  {
+    showError("Cannot save scene", e.what());
+    return false;
+  }
+  rememberFile(file);
+  watchWorkspaceFiles(); // the scene may be a new file; its new content is the window's own
+  updateTitle();
+  statusBar()->showMessage("Saved " + file, 5000);
+  return true;
+}
+
 bool MainWindow::selectStyle(int id)
 {
   if (!doc_->hand())
@@ -507,14 +583,23 @@ bool MainWindow::selectStyle(int id)
 
 bool MainWindow::maybeSave()
 {
-  if (!doc_->isModified())
-    return true;
-  const auto answer = QMessageBox::warning(this, "Unsaved changes",
-    "The grasp styles have unsaved changes. Save them to the hand file?",
-    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-  if (answer == QMessageBox::Save)
-    return saveHand();
-  return answer == QMessageBox::Discard;
+  if (doc_->isModified())
+  {
+    const auto answer = QMessageBox::warning(this, "Unsaved changes",
+      "The grasp styles have unsaved changes. Save them to the hand file?",
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveHand()))
+      return false;
+  }
+  if (doc_->isSceneModified())
+  {
+    const auto answer = QMessageBox::warning(this, "Unsaved changes",
+      "The object's pose, mass or units have unsaved changes. Save them in a scene file?",
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveScene()))
+      return false;
+  }
+  return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)
@@ -530,7 +615,7 @@ void MainWindow::updateTitle()
   const QString hand = doc_->handFile();
   setWindowTitle(QString("%1[*] - Graspbox")
                    .arg(hand.isEmpty() ? QString("untitled") : QFileInfo(hand).fileName()));
-  setWindowModified(doc_->isModified());
+  setWindowModified(doc_->isModified() || doc_->isSceneModified());
 }
 
 namespace
@@ -607,13 +692,12 @@ void MainWindow::onFilesChanged()
       statusBar()->showMessage(names + " changed on disk: reloaded", 10000);
     return;
   }
-  if (doc_->isModified())
+  if (doc_->isModified() || doc_->isSceneModified())
   {
     asking_ = true;
     const auto answer = QMessageBox::question(this, "File changed on disk",
-      QString(
-        "%1 changed on disk. Reload it? The unsaved changes of the grasp styles are then lost.")
-        .arg(names),
+      QString("%1 changed on disk. Reload it? The unsaved changes of the %2 are then lost.")
+        .arg(names, doc_->isModified() ? "grasp styles" : "object's pose, mass or units"),
       QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
     asking_ = false;
     if (answer != QMessageBox::Yes)

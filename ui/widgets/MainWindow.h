@@ -29,6 +29,7 @@ namespace graspbox::ui
 class Document;
 class GraspScene;
 class GraspSetPanel;
+class ObjectPanel;
 class PathPlayer;
 class PlannerPanel;
 class PosturePanel;
@@ -53,6 +54,10 @@ public:
   PosturePanel* posturePanel() const
   {
     return posture_;
+  }
+  ObjectPanel* objectPanel() const
+  {
+    return objectPanel_;
   }
   PlannerPanel* plannerPanel() const
   {
@@ -94,9 +99,15 @@ public:
   bool saveHand();
   /// Saves the hand file as `file` and makes it the document's hand file; like saveHand().
   bool saveHandAs(const QString& file);
+  /// Saves the scene where it was loaded from (Save As when it is a built-in scene, not writable,
+  /// or none). On failure shows an error dialog, keeps the edits and returns false.
+  bool saveScene();
+  /// Saves the scene (robot, hand file, environment, the object with its pose, mass and units) as
+  /// `file` and makes it the document's scene file; like saveScene().
+  bool saveSceneAs(const QString& file);
   /// Selects the grasp style with this id and shows its editor; false when there is none.
   bool selectStyle(int id);
-  /// When the styles are unsaved, asks Save / Discard / Cancel. True when the caller may go on
+  /// When the styles or the object's edits are unsaved, asks Save / Discard / Cancel for each. True when the caller may go on
   /// (saved, discarded or nothing to save), false on Cancel or a failed save.
   bool maybeSave();
 
@@ -114,6 +125,9 @@ private:
   void buildFileMenu();
   void buildEditAndViewMenus();
   void updateTitle();
+  /// Save Scene must ask for a file: no scene file, a built-in one, or one not writable.
+  bool sceneSaveNeedsName() const;
+  QString askSceneFile();
   /// Watches the workspace's files, remembering their contents to tell real changes from touches
   /// and from the window's own saves.
   void watchWorkspaceFiles();
@@ -131,6 +145,7 @@ private:
   SceneView* view_ = nullptr;
   PosturePanel* posture_ = nullptr;
   PlannerPanel* planner_ = nullptr;
+  ObjectPanel* objectPanel_ = nullptr;
   PathPlayer* path_ = nullptr;
   GraspSetPanel* graspSet_ = nullptr;
   QDockWidget* graspSetDock_ = nullptr;

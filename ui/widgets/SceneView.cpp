@@ -6,6 +6,7 @@
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
 #include "scene/GrcBoxWidget.h"
+#include "scene/ObjectMoveWidget.h"
 #include "scene/PalmTargetWidget.h"
 #include "scene/WindowCapture.h"
 #include "scene/WorkspaceScene.h"
@@ -35,6 +36,7 @@ SceneView::SceneView(Document* doc, QWidget* parent)
   , scene_(std::make_unique<GraspScene>())
   , box_(std::make_unique<GrcBoxWidget>())
   , target_(std::make_unique<PalmTargetWidget>())
+  , objectWidget_(std::make_unique<ObjectMoveWidget>())
 {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -103,6 +105,28 @@ SceneView::SceneView(Document* doc, QWidget* parent)
       setMoving(Motion::Widget, false);
     });
   box_->setDragCallback([this](bool dragging) { setMoving(Motion::Widget, dragging); });
+  objectWidget_->attach(window_->interactor(), scene_->renderer());
+  objectWidget_->setCallbacks(
+    [this](const Eigen::Isometry3d&)
+    {
+      objectDragStart_ = std::make_unique<ObjectState>(doc_->objectState());
+      const ObjectPlacement* support = doc_->objectSupport();
+      dragRest_ = support && doc_->workspace().object
+        ? nearestRest(support->rests, doc_->workspace().object->pose.linear())
+        : -1;
+      setMoving(Motion::Widget, true);
+    },
+    [this](const Eigen::Isometry3d& pose) { doc_->setObjectPose(draggedObjectPose(pose)); },
+    [this](const Eigen::Isometry3d& pose)
+    {
+      doc_->setObjectPose(draggedObjectPose(pose));
+      if (objectDragStart_)
+        doc_->commitObject(*objectDragStart_, "Move object");
+      objectDragStart_.reset();
+      placeObjectWidget();
+      setMoving(Motion::Widget, false);
+    });
+  connect(doc_, &Document::objectChanged, this, &SceneView::onObjectChanged);
   window_->installEventFilter(this);
   box_->setCallback([this](const Eigen::Isometry3d& pose, const Eigen::Vector3d& edges)
     { onWidgetMoved(pose, edges); });
@@ -127,19 +151,81 @@ SceneView::~SceneView() = default;
 void SceneView::onWorkspaceChanged()
 {
   showWorkspace(*scene_, doc_->workspace());
-  try
-  {
-    showOcps(*scene_, doc_->workspace(), workspaceOcps(doc_->workspace()));
-  }
-  catch (const std::exception&)
-  {
-    scene_->setOcps({}); // an object that cannot be split: no OCPs to show
-  }
+  showObjectOcps(true);
   scene_->setContacts({});
   showSelectedGrc();
   placePalmTarget();
+  placeObjectWidget();
   scene_->setCamera(CameraPreset::Iso);
   render();
+}
+
+void SceneView::showObjectOcps(bool recompute)
+{
+  const Workspace& ws = doc_->workspace();
+  if (recompute)
+  {
+    ocps_.clear();
+    try
+    {
+      if (ws.object)
+        ocps_ = workspaceOcps(ws);
+    }
+    catch (const std::exception&)
+    {
+      // an object that cannot be split: no OCPs to show
+    }
+  }
+  if (ws.object)
+    showOcps(*scene_, ws, ocps_);
+  else
+    scene_->setOcps({});
+}
+
+void SceneView::onObjectChanged(bool reshaped)
+{
+  const Workspace& ws = doc_->workspace();
+  if (reshaped || !ws.object)
+  {
+    if (ws.object)
+      scene_->setObject(*ws.object);
+    else
+      scene_->setObject(ObjectModel{});
+  }
+  else
+    scene_->setObjectPose(ws.object->pose);
+  showObjectOcps(reshaped);
+  scene_->setContacts({}); // a grasp shown was on the object where it stood
+  placeObjectWidget();
+  requestRender();
+}
+
+void SceneView::setObjectWidgetEnabled(bool enabled)
+{
+  objectWidgetWanted_ = enabled;
+  placeObjectWidget();
+  render();
+}
+
+void SceneView::placeObjectWidget()
+{
+  const std::optional<ObjectModel>& object = doc_->workspace().object;
+  if (!objectWidgetWanted_ || !object)
+  {
+    objectWidget_->setEnabled(false);
+    return;
+  }
+  if (!objectWidget_->interacting())
+  {
+    objectWidget_->setMesh(object->mesh);
+    objectWidget_->setObjectPose(object->pose);
+  }
+  objectWidget_->setEnabled(true);
+}
+
+Eigen::Isometry3d SceneView::draggedObjectPose(const Eigen::Isometry3d& pose) const
+{
+  return keepOnSupport_ && dragRest_ >= 0 ? doc_->settledPose(pose, dragRest_) : pose;
 }
 
 void SceneView::onPostureChanged()

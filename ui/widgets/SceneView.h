@@ -5,14 +5,19 @@
 // OpenGL cost more than drawing the scene (docs/PERFORMANCE.md, "GUI"). The
 // selected grasp style's GRC is drawn on the palm with a box widget that moves and resizes it; the
 // widget's changes go to the Document as undoable edits (palm frame), and the Document's changes
-// move the widget. A palm target (PalmTargetWidget) moves the arm through core's IK. A click (press
-// and release without a drag) picks what is under the mouse.
+// move the widget. A palm target (PalmTargetWidget) moves the arm through core's IK. The object's
+// transform widget (ObjectMoveWidget) moves and turns the object, one undoable edit per drag,
+// resting on its support while dragged when asked (core's settleOnSupport). A click (press and
+// release without a drag) picks what is under the mouse.
+#include "geometry/ObjectConvexPolygon.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <QImage>
 #include <QWidget>
 
 #include <memory>
+#include <vector>
 
 class QVTKOpenGLWindow;
 class QTimer;
@@ -25,6 +30,8 @@ class GraspScene;
 struct PickResult;
 class GrcBoxWidget;
 class PalmTargetWidget;
+class ObjectMoveWidget;
+struct ObjectState;
 enum class CameraPreset;
 enum class Layer;
 
@@ -56,6 +63,28 @@ public:
   bool palmTargetEnabled() const
   {
     return targetWanted_;
+  }
+  /// The object's transform widget (world frame): a drag moves and turns the object, one undoable
+  /// edit per drag.
+  ObjectMoveWidget& objectWidget()
+  {
+    return *objectWidget_;
+  }
+  /// Shows the object's transform widget (needs an object), or hides it.
+  void setObjectWidgetEnabled(bool enabled);
+  bool objectWidgetEnabled() const
+  {
+    return objectWidgetWanted_;
+  }
+  /// While dragged, the object stays at rest on its support in the rest it started in (its yaw and
+  /// x-y follow the drag; core's settleOnSupport). On by default; without a support it is ignored.
+  void setKeepOnSupport(bool keep)
+  {
+    keepOnSupport_ = keep;
+  }
+  bool keepOnSupport() const
+  {
+    return keepOnSupport_;
   }
   void setCamera(CameraPreset preset);
   void setLayerVisible(Layer layer, bool visible);
@@ -136,12 +165,25 @@ private:
   /// The palm target was dragged to world `pose`: the arm IK, the posture shown when it succeeds.
   void onPalmTargetMoved(const Eigen::Isometry3d& pose);
   void onPalmTargetEnded(const Eigen::Isometry3d& pose);
+  /// The object moved, or its units changed (`reshaped`): its actor, OCPs and widget follow.
+  void onObjectChanged(bool reshaped);
+  /// The OCPs of the object (object frame) drawn at its pose; recomputed when `recompute`.
+  void showObjectOcps(bool recompute);
+  void placeObjectWidget();
+  /// The object pose for a drag of the widget to `pose` (settled on the support when kept there).
+  Eigen::Isometry3d draggedObjectPose(const Eigen::Isometry3d& pose) const;
 
   Document* doc_;
   std::unique_ptr<GraspScene> scene_;
   std::unique_ptr<GrcBoxWidget> box_;
   std::unique_ptr<PalmTargetWidget> target_;
   bool targetWanted_ = false;
+  std::unique_ptr<ObjectMoveWidget> objectWidget_;
+  bool objectWidgetWanted_ = false;
+  bool keepOnSupport_ = true;
+  std::unique_ptr<ObjectState> objectDragStart_; ///< the object when its drag began
+  int dragRest_ = -1;                            ///< the rest it is kept in during the drag
+  std::vector<ObjectConvexPolygon> ocps_;        ///< the object's OCPs, object frame
   Eigen::VectorXd dragStart_; ///< the posture when the palm-target drag began
   QVTKOpenGLWindow* window_ = nullptr;
   QWidget* container_ = nullptr;

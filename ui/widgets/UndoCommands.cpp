@@ -64,4 +64,33 @@ bool StylesCommand::mergeWith(const QUndoCommand* other)
   return true;
 }
 
+ObjectCommand::ObjectCommand(Document* doc, ObjectState before, ObjectState after,
+  const QString& text, const QString& mergeKey)
+  : doc_(doc)
+  , before_(std::move(before))
+  , after_(std::move(after))
+  , mergeKey_(mergeKey)
+{
+  setText(text);
+}
+
+void ObjectCommand::undo()
+{
+  doc_->applyObject(before_);
+}
+
+void ObjectCommand::redo()
+{
+  doc_->applyObject(after_);
+}
+
+bool ObjectCommand::mergeWith(const QUndoCommand* other)
+{
+  const auto* o = dynamic_cast<const ObjectCommand*>(other);
+  if (!o || mergeKey_.isEmpty() || o->mergeKey_ != mergeKey_)
+    return false;
+  after_ = o->after_;
+  return true;
+}
+
 } // namespace graspbox::ui

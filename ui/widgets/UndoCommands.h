@@ -1,8 +1,9 @@
 #pragma once
-// The undoable edits of the Document: a posture change (joint moves) and a replacement of the grasp
-// styles. Each keeps the state before and after; consecutive commands of the same kind and key
+// The undoable edits of the Document: a posture change (joint moves), a replacement of the grasp
+// styles, and an edit of the object (its pose, mass or units). Each keeps the state before and after; consecutive commands of the same kind and key
 // merge (QUndoCommand::mergeWith) when the second starts where the first ended.
 #include "hand/GraspStyle.h"
+#include "widgets/Document.h"
 
 #include <Eigen/Core>
 #include <QString>
@@ -13,7 +14,6 @@
 namespace graspbox::ui
 {
 
-class Document;
 
 /// Moves the robot from posture `before` to `after`; merges with the next move of the same joint
 /// variable. A negative variable (a move of several joints, e.g. a palm-target drag) never merges.
@@ -61,6 +61,28 @@ public:
 private:
   Document* doc_;
   std::vector<GraspStyle> before_, after_;
+  QString mergeKey_;
+};
+
+/// Changes the object from `before` to `after` (pose, mass, units; Document::objectState); merges
+/// with the next command of the same non-empty key.
+class ObjectCommand : public QUndoCommand
+{
+public:
+  ObjectCommand(Document* doc, ObjectState before, ObjectState after, const QString& text,
+    const QString& mergeKey);
+  void undo() override;
+  void redo() override;
+  int id() const override
+  {
+    return mergeKey_.isEmpty() ? -1 : 3;
+  }
+  /// Takes over `other`'s end state when its key is the same.
+  bool mergeWith(const QUndoCommand* other) override;
+
+private:
+  Document* doc_;
+  ObjectState before_, after_;
   QString mergeKey_;
 };
 
