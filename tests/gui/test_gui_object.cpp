@@ -12,13 +12,18 @@
 #include "widgets/Document.h"
 #include "widgets/MainWindow.h"
 #include "widgets/ObjectPanel.h"
+#include "widgets/ReachabilityOverlay.h"
+#include "scene/GraspScene.h"
+#include "planner/Reachability.h"
 #include "widgets/SceneView.h"
+#include "widgets/StylePanel.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
+#include <QLabel>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QUndoStack>
@@ -273,6 +278,83 @@ private slots:
     QVERIFY(w->openScene());
     QVERIFY(discard->shown);
     QVERIFY(!w->isWindowModified());
+  }
+
+  void theReachabilityViewShowsCoresVerdictOnEveryNominalPalmPose()
+  {
+    // A style that reaches the vase where it stands, by core's own map.
+    const Workspace& ws = doc()->workspace();
+    int index = -1;
+    for (int i = 0; index < 0 && i < static_cast<int>(ws.hand->styles.size()); ++i)
+      if (reachability(ws, ws.hand->styles[i].id, ws.initialPosture).counts[0] > 0)
+        index = i;
+    QVERIFY(index >= 0);
+    doc()->setSelectedStyle(index);
+    auto* check = w->stylePanel()->findChild<QCheckBox*>("reachabilityCheck");
+    QVERIFY(check);
+    check->setChecked(true);
+    ReachabilityOverlay* overlay = w->reachability();
+    QTRY_VERIFY_WITH_TIMEOUT(!overlay->busy() && overlay->map(), 20000);
+    // The marks are core's map, mark by mark: the palm pose and the outcome's colour.
+    const ReachabilityMap expected =
+      reachability(doc()->workspace(), ws.hand->styles[index].id, ws.initialPosture);
+    const std::vector<ScenePalmMark>& marks = w->sceneView()->scene().palmMarks();
+    QCOMPARE(marks.size(), expected.candidates.size());
+    int ok = 0;
+    for (std::size_t i = 0; i < marks.size(); ++i)
+    {
+      const PalmCandidate& c = expected.candidates[i];
+      QVERIFY(marks[i].pose.isApprox(c.palmPose, 1e-12));
+      QVERIFY(marks[i].color == ReachabilityOverlay::outcomeColor(palmOutcome(c)));
+      QVERIFY(QString::fromStdString(marks[i].label).contains(
+        c.reason.empty() ? QString("ok") : QString::fromStdString(c.reason)));
+      ok += palmOutcome(c) == PalmOutcome::Ok;
+    }
+    QVERIFY(ok > 0);
+    auto* summary = w->stylePanel()->findChild<QLabel*>("reachabilitySummary");
+    QVERIFY(summary->text().contains(QString("ok: %1").arg(ok)));
+    // A click on a mark names its verdict.
+    w->sceneView()->render();
+    bool picked = false;
+    for (std::size_t i = 0; i < marks.size() && !picked; ++i)
+    {
+      const Eigen::Vector2d p = w->sceneView()->scene().worldToDisplay(marks[i].pose.translation());
+      const PickResult r = w->sceneView()->scene().pick(p.x(), p.y());
+      if (r.kind == PickResult::Kind::PalmPose)
+      {
+        picked = true;
+        QCOMPARE(r.name, marks[r.index].label);
+      }
+    }
+    QVERIFY2(picked, "no mark could be picked");
+    QTest::qWait(200);
+    // Looked at: the marks around the vase, framed, with the legend.
+    find<QCheckBox>("objectWidgetCheck")->setChecked(false);
+    w->findChild<QDockWidget*>("styleDock")->raise();
+    Eigen::AlignedBox3d box;
+    for (const ScenePalmMark& m : marks)
+      box.extend(m.pose.translation());
+    w->sceneView()->scene().frameBox(box);
+    w->sceneView()->render();
+    QTest::qWait(200);
+    QVERIFY(w->screenshot().save(shot("reachability.png")));
+
+    // The object moved 3 m away, beyond the arm: the view follows, nothing is reachable.
+    const Eigen::Isometry3d start = object().pose;
+    Eigen::Isometry3d far = start;
+    far.translation().x() += 3.0;
+    doc()->moveObject(far, "Move object");
+    QTRY_VERIFY_WITH_TIMEOUT(!overlay->busy() && overlay->map() &&
+        overlay->map()->candidates.front().palmPose.translation().x() > 2.0,
+      20000);
+    QCOMPARE(overlay->map()->counts[static_cast<int>(PalmOutcome::Ok)], 0);
+    QVERIFY(overlay->map()->counts[static_cast<int>(PalmOutcome::ArmIk)] > 0);
+    doc()->undoStack()->undo();
+    QTRY_VERIFY_WITH_TIMEOUT(!overlay->busy() && overlay->map() &&
+        overlay->map()->counts[static_cast<int>(PalmOutcome::Ok)] == ok,
+      20000);
+    check->setChecked(false);
+    QVERIFY(w->sceneView()->scene().palmMarks().empty());
   }
 
   void cleanupTestCase()

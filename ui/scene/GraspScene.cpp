@@ -10,6 +10,7 @@
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCellPicker.h>
 #include <vtkCubeSource.h>
 #include <vtkFloatArray.h>
@@ -30,6 +31,7 @@
 #include <vtkTextProperty.h>
 #include <vtkTransform.h>
 #include <vtkTranslucentPass.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <array>
@@ -44,7 +46,7 @@ namespace
 {
 
 const char* const kLayerNames[] = { "robot", "object", "environment", "ocps", "grcs", "contacts",
-  "cones", "ellipsoids", "collisions", "roadmap", "axes", "wrench" };
+  "cones", "ellipsoids", "collisions", "roadmap", "axes", "wrench", "reachability" };
 
 vtkSmartPointer<vtkActor> meshActor(const vtkSmartPointer<vtkPolyData>& poly)
 {
@@ -207,6 +209,7 @@ struct GraspScene::Impl
   };
   std::map<vtkProp*, Owner> owners;
   std::array<bool, static_cast<size_t>(Layer::Count)> visible{};
+  std::vector<ScenePalmMark> palmMarks;
 
   Impl()
   {
@@ -504,6 +507,52 @@ void GraspScene::setObjectPose(const Eigen::Isometry3d& pose)
   for (const vtkSmartPointer<vtkProp>& prop : d_->props[static_cast<size_t>(Layer::Object)])
     if (auto* actor = vtkActor::SafeDownCast(prop))
       setPose(actor, pose);
+}
+
+void GraspScene::setPalmMarks(const std::vector<ScenePalmMark>& marks)
+{
+  Impl& d = *d_;
+  d.clear(Layer::Reachability);
+  d.palmMarks = marks;
+  if (marks.empty())
+    return;
+  constexpr double cube = 0.012, axis = 0.04; // m
+  auto cubePoly = toPolyData(makeBox(Eigen::Vector3d::Constant(cube)), false);
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetNumberOfComponents(3);
+  for (int i = 0; i < static_cast<int>(marks.size()); ++i)
+  {
+    const ScenePalmMark& m = marks[i];
+    auto actor = meshActor(cubePoly);
+    setColor(actor, m.color);
+    setPose(actor, m.pose);
+    d.add(Layer::Reachability, actor, { PickResult::Kind::PalmPose, i, m.label, m.pose });
+    const Eigen::Vector3d o = m.pose.translation();
+    for (int a = 0; a < 3; ++a)
+    {
+      const Eigen::Vector3d tip = o + axis * m.pose.linear().col(a);
+      const vtkIdType ids[2] = { points->InsertNextPoint(o.data()),
+        points->InsertNextPoint(tip.data()) };
+      lines->InsertNextCell(2, ids);
+      const unsigned char c[3] = { static_cast<unsigned char>(255 * m.color.x()),
+        static_cast<unsigned char>(255 * m.color.y()), static_cast<unsigned char>(255 * m.color.z()) };
+      colors->InsertNextTypedTuple(c);
+    }
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  poly->GetCellData()->SetScalars(colors);
+  auto triads = meshActor(poly);
+  triads->GetProperty()->SetLineWidth(2.0);
+  d.add(Layer::Reachability, triads);
+}
+
+const std::vector<ScenePalmMark>& GraspScene::palmMarks() const
+{
+  return d_->palmMarks;
 }
 
 void GraspScene::setOcps(const std::vector<SceneBox>& boxes)
@@ -810,6 +859,8 @@ const char* pickKindName(PickResult::Kind kind)
       return "grc";
     case PickResult::Kind::Environment:
       return "environment";
+    case PickResult::Kind::PalmPose:
+      return "palm_pose";
   }
   return "none";
 }

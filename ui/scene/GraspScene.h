@@ -32,6 +32,7 @@ enum class Layer
   Roadmap,
   Axes,
   Wrench, ///< the wrench view (Fig. 10(d)), in an inset of the window
+  Reachability, ///< the selected style's nominal palm poses coloured by outcome
   Count
 };
 const char* layerName(Layer layer);
@@ -69,6 +70,16 @@ struct SceneContact
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< inward unit normal (into the object)
 };
 
+/// A nominal palm pose of the reachability view: a small frame at the palm pose (a cube at its
+/// origin, its x, y and z axes as short lines), all in the outcome's colour; `label` is what a pick
+/// reports (PickResult::name).
+struct ScenePalmMark
+{
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d color = Eigen::Vector3d::Ones();
+  std::string label;
+};
+
 /// What a click in the view hit (GraspScene::pick).
 struct PickResult
 {
@@ -80,6 +91,7 @@ struct PickResult
     Ocp,         ///< an OCP box: index into the boxes given to setOcps
     Grc,         ///< a GRC box: index into the boxes given to setGrcs
     Environment, ///< a link of an environment model (e.g. the table)
+    PalmPose,    ///< a mark of the reachability view: index into the marks given to setPalmMarks
   };
   Kind kind = Kind::None;
   int index = -1;
@@ -89,7 +101,7 @@ struct PickResult
   Eigen::Isometry3d boxPose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d boxEdges = Eigen::Vector3d::Zero();
 };
-/// "none", "link", "object", "ocp", "grc", "environment".
+/// "none", "link", "object", "ocp", "grc", "environment", "palm_pose".
 const char* pickKindName(PickResult::Kind kind);
 
 class GraspScene
@@ -120,6 +132,10 @@ public:
   void setGrcs(const std::vector<SceneBox>& boxes);
   /// Contacts with normals; cones are drawn as k-sided polyhedral cones of half-angle atan(mu).
   void setContacts(const std::vector<SceneContact>& contacts, double mu = 0.5, int k = 8);
+  /// The reachability view's marks (Layer::Reachability); empty clears it.
+  void setPalmMarks(const std::vector<ScenePalmMark>& marks);
+  /// The marks shown (as given to setPalmMarks).
+  const std::vector<ScenePalmMark>& palmMarks() const;
   /// Links drawn in red (collisions).
   void setHighlightedLinks(const std::vector<int>& links);
   /// Roadmap: vertex points and edges (pairs of vertex indices), and a highlighted path.

@@ -14,6 +14,7 @@
 #include "widgets/PickInfo.h"
 #include "widgets/PlannerPanel.h"
 #include "widgets/PosturePanel.h"
+#include "widgets/ReachabilityOverlay.h"
 #include "widgets/SceneView.h"
 #include "widgets/StylePanel.h"
 
@@ -163,6 +164,9 @@ void MainWindow::buildPanels()
   styles_ = new StylePanel(doc_, this);
   connect(styles_, &StylePanel::viewHandRequested, this,
     [this] { view_->setCamera(CameraPreset::Hand); });
+  reachability_ = new ReachabilityOverlay(doc_, view_, this);
+  connect(styles_, &StylePanel::reachabilityToggled, reachability_, &ReachabilityOverlay::setEnabled);
+  connect(reachability_, &ReachabilityOverlay::updated, styles_, &StylePanel::setReachabilitySummary);
   auto* styleDock = styleDock_ = new QDockWidget("Grasp styles", this);
   styleDock->setObjectName("styleDock");
   styleDock->setWidget(styles_);

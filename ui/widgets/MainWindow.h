@@ -33,6 +33,7 @@ class ObjectPanel;
 class PathPlayer;
 class PlannerPanel;
 class PosturePanel;
+class ReachabilityOverlay;
 class SceneView;
 class StylePanel;
 
@@ -62,6 +63,10 @@ public:
   PlannerPanel* plannerPanel() const
   {
     return planner_;
+  }
+  ReachabilityOverlay* reachability() const
+  {
+    return reachability_;
   }
   StylePanel* stylePanel() const
   {
@@ -146,6 +151,7 @@ private:
   PosturePanel* posture_ = nullptr;
   PlannerPanel* planner_ = nullptr;
   ObjectPanel* objectPanel_ = nullptr;
+  ReachabilityOverlay* reachability_ = nullptr;
   PathPlayer* path_ = nullptr;
   GraspSetPanel* graspSet_ = nullptr;
   QDockWidget* graspSetDock_ = nullptr;

@@ -39,6 +39,8 @@ QString pickSummary(const PickResult& pick)
       return "GRC of style " + name;
     case PickResult::Kind::Environment:
       return "environment link " + name;
+    case PickResult::Kind::PalmPose:
+      return "nominal palm pose: " + name;
   }
   return {};
 }
@@ -99,6 +101,9 @@ QString pickDetails(const PickResult& pick, const Workspace& ws, const Eigen::Ve
                      .arg(s->m_max);
       break;
     }
+    case PickResult::Kind::PalmPose:
+      lines << "palm at " + vec(pick.boxPose.translation()) + " m";
+      break;
     case PickResult::Kind::Environment:
     case PickResult::Kind::None:
       break;

@@ -3,6 +3,7 @@
 #include "hand/HandDescription.h"
 #include "widgets/Document.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -165,6 +166,28 @@ void StylePanel::buildFields(QVBoxLayout* layout)
   error_->setStyleSheet("color: #b00020");
   error_->hide();
   layout->addWidget(error_);
+  auto* reach = new QCheckBox("Reachability: the nominal palm poses on the object", this);
+  reach->setObjectName("reachabilityCheck");
+  reach->setToolTip("This style's GRC on every face of every OCP in four rotations (Fig. 5), "
+                    "coloured by what the search makes of each; click one for the reason");
+  layout->addWidget(reach);
+  reachability_ = new QLabel(this);
+  reachability_->setObjectName("reachabilitySummary");
+  reachability_->setWordWrap(true);
+  reachability_->setTextFormat(Qt::RichText);
+  reachability_->hide();
+  layout->addWidget(reachability_);
+  connect(reach, &QCheckBox::toggled, this,
+    [this](bool on)
+    {
+      reachability_->setVisible(on);
+      emit reachabilityToggled(on);
+    });
+}
+
+void StylePanel::setReachabilitySummary(const QString& text)
+{
+  reachability_->setText(text);
 }
 
 // Every field's edit becomes one of the document's undoable style edits.

@@ -47,10 +47,14 @@ public slots:
   void duplicateStyle();
   /// Deletes the selected style.
   void deleteStyle();
+  /// The reachability view's legend and counts (ReachabilityOverlay::updated).
+  void setReachabilitySummary(const QString& text);
 
 signals:
   /// "View hand" was pressed: the window frames the hand and the selected style's GRC.
   void viewHandRequested();
+  /// "Reachability" was switched on or off.
+  void reachabilityToggled(bool on);
 
 private:
   void buildStyleList(QVBoxLayout* layout);
@@ -71,6 +75,7 @@ private:
   QPushButton* duplicate_;
   QPushButton* delete_;
   QPushButton* viewHand_;
+  QLabel* reachability_ = nullptr;
   QWidget* fields_;
   QSpinBox* id_;
   QLineEdit* name_;
