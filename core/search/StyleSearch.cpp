@@ -92,20 +92,23 @@ void applyClosureDefaults(
 }
 } // namespace
 
-void StyleSearch::applyContactModel(
-  const HandDescription& hand, const GraspStyle& style, ClosureParameters& params) const
+ClosureParameters styleClosureParameters(
+  const HandDescription& hand, const GraspStyle& style, const SearchRequest& request)
 {
+  ClosureParameters params = request.closure;
   const ContactModel fallback = params.contactModel == ClosureParameters::ContactModel::SoftFinger
     ? ContactModel::SoftFinger
     : ContactModel::Point;
-  const bool soft = request_.contactModel
-    ? *request_.contactModel == ClosureParameters::ContactModel::SoftFinger
+  const bool soft = request.contactModel
+    ? *request.contactModel == ClosureParameters::ContactModel::SoftFinger
     : hand.contactModelOf(style, fallback) == ContactModel::SoftFinger;
   params.contactModel =
     soft ? ClosureParameters::ContactModel::SoftFinger : ClosureParameters::ContactModel::Point;
-  params.torsionalFriction = request_.torsionalFriction
-    ? *request_.torsionalFriction
+  params.torsionalFriction = request.torsionalFriction
+    ? *request.torsionalFriction
     : hand.torsionalFrictionOf(style, params.torsionalFriction);
+  applyClosureDefaults(hand.closureOf(style), request.closureGiven, params);
+  return params;
 }
 
 StyleAttempt StyleSearch::prepare(const StyleVerdict& verdict, Random& rng, SearchResult& res)
@@ -140,8 +143,7 @@ void StyleSearch::sample(StyleAttempt& a, const StyleShare& share, Random& rng, 
   for (const StyleFinger& sf : style.fingers)
     s.objectExcluded.insert(
       s.objectExcluded.end(), sf.contactLinkIndices.begin(), sf.contactLinkIndices.end());
-  applyContactModel(hand, style, s.params);
-  applyClosureDefaults(hand.closureOf(style), request_.closureGiven, s.params);
+  s.params = styleClosureParameters(hand, style, request_);
   s.params.mass = problem_.object->mass;
   s.params.centerOfMass = res.centerOfMass;
   s.params.rho = res.rho;

@@ -16,6 +16,13 @@ struct StyleShare
   double deadlineMs = 0.0; ///< since the search started
 };
 
+/// The closure parameters the search tests a style's grasps with: the request's, with the style's
+/// contact model and gamma (the request's when it names them, else the hand file's) and the hand
+/// file's closure defaults for every field the request did not set on purpose. Mass, centre of
+/// mass and rho are left for the caller.
+ClosureParameters styleClosureParameters(
+  const HandDescription& hand, const GraspStyle& style, const SearchRequest& request);
+
 class StyleSearch
 {
 public:
@@ -36,9 +43,6 @@ private:
   struct Sampling; // the per-style state of the sampling loop
   /// Nominal candidates of the style appended to res.palmCandidates; returns the usable count.
   int placeCandidates(const GraspStyle& style, int ocpIndex, Random& rng, SearchResult& res);
-  /// The style's contact model and gamma into `params`: the request's, else the hand file's.
-  void applyContactModel(
-    const HandDescription& hand, const GraspStyle& style, ClosureParameters& params) const;
   SearchStatus samplingLoop(
     Sampling& s, StyleAttempt& a, const StyleShare& share, Random& rng, SearchResult& res);
   /// One palm sample from candidate `ci`; true when it gave a grasp.

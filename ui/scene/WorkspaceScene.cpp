@@ -64,7 +64,7 @@ void showOcps(GraspScene& scene, const Workspace& ws, const std::vector<ObjectCo
 }
 
 void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
-  const std::vector<int>& styleIds)
+  const std::vector<int>& styleIds, const GraspRectangularConvex* ghost)
 {
   std::vector<SceneBox> boxes;
   if (!ws.hand || !ws.robot || ws.hand->palmLinkIndex < 0)
@@ -83,6 +83,16 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
     b.color = Eigen::Vector3d(0.95, 0.55, 0.05);
     b.label = std::to_string(s.id);
     b.arrow = b.pose.linear() * s.grc.approach * 0.06;
+    boxes.push_back(b);
+  }
+  if (ghost)
+  {
+    SceneBox b;
+    b.pose = palm * ghost->pose();
+    b.edges = ghost->edges;
+    b.color = Eigen::Vector3d(0.75, 0.75, 0.80);
+    b.label = "suggested";
+    b.arrow = b.pose.linear() * ghost->approach * 0.06;
     boxes.push_back(b);
   }
   scene.setGrcs(boxes);

@@ -25,9 +25,10 @@ void showOcps(GraspScene& scene, const Workspace& ws, const std::vector<ObjectCo
 /// The OCPs core computes for the workspace's object (hand-made split planes, else automatic).
 std::vector<ObjectConvexPolygon> workspaceOcps(const Workspace& ws);
 /// The GRC of each listed style (all styles when `styleIds` is empty) on the palm at posture q,
-/// as wireframe boxes with the approach vector d_r as an arrow.
+/// as wireframe boxes with the approach vector d_r as an arrow; with `ghost` (palm frame), a
+/// suggested GRC too, in grey, labelled "suggested".
 void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
-  const std::vector<int>& styleIds = {});
+  const std::vector<int>& styleIds = {}, const GraspRectangularConvex* ghost = nullptr);
 
 /// The wrench view of a grasp (the force or the torque part of the set its contacts can apply, with
 /// the holding wrench), computed by core (closure/WrenchProjection) with the search's mass, c and

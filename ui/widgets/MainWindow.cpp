@@ -17,6 +17,7 @@
 #include "widgets/ReachabilityOverlay.h"
 #include "widgets/SceneView.h"
 #include "widgets/StylePanel.h"
+#include "widgets/StyleTools.h"
 
 #include <QAction>
 #include <QApplication>
@@ -45,6 +46,7 @@
 #include <QUndoStack>
 #include <QUndoView>
 #include <QUrl>
+#include <QVBoxLayout>
 
 namespace graspbox::ui
 {
@@ -167,9 +169,15 @@ void MainWindow::buildPanels()
   reachability_ = new ReachabilityOverlay(doc_, view_, this);
   connect(styles_, &StylePanel::reachabilityToggled, reachability_, &ReachabilityOverlay::setEnabled);
   connect(reachability_, &ReachabilityOverlay::updated, styles_, &StylePanel::setReachabilitySummary);
+  styleTools_ = new StyleTools(doc_, view_, this);
+  auto* styleBox = new QWidget(this);
+  auto* styleLayout = new QVBoxLayout(styleBox);
+  styleLayout->setContentsMargins(0, 0, 0, 0);
+  styleLayout->addWidget(styles_, 1);
+  styleLayout->addWidget(styleTools_);
   auto* styleDock = styleDock_ = new QDockWidget("Grasp styles", this);
   styleDock->setObjectName("styleDock");
-  styleDock->setWidget(styles_);
+  styleDock->setWidget(styleBox);
   addDockWidget(Qt::RightDockWidgetArea, styleDock);
   tabifyDockWidget(postureDock, styleDock);
   postureDock->raise();

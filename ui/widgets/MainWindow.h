@@ -36,6 +36,7 @@ class PosturePanel;
 class ReachabilityOverlay;
 class SceneView;
 class StylePanel;
+class StyleTools;
 
 class MainWindow : public QMainWindow
 {
@@ -71,6 +72,10 @@ public:
   StylePanel* stylePanel() const
   {
     return styles_;
+  }
+  StyleTools* styleTools() const
+  {
+    return styleTools_;
   }
   PathPlayer* pathPlayer() const
   {
@@ -156,6 +161,7 @@ private:
   GraspSetPanel* graspSet_ = nullptr;
   QDockWidget* graspSetDock_ = nullptr;
   StylePanel* styles_ = nullptr;
+  StyleTools* styleTools_ = nullptr;
   QPlainTextEdit* log_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QDockWidget* styleDock_ = nullptr;

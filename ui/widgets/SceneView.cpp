@@ -248,7 +248,7 @@ void SceneView::showSelectedGrc()
     return;
   }
   const GraspStyle& s = hand->styles[sel];
-  showGrcs(*scene_, doc_->workspace(), doc_->posture(), { s.id });
+  showGrcs(*scene_, doc_->workspace(), doc_->posture(), { s.id }, ghost_ ? &*ghost_ : nullptr);
   if (!box_->interacting())
   {
     const Eigen::Isometry3d palm =
@@ -285,6 +285,13 @@ void SceneView::onWidgetMoved(const Eigen::Isometry3d& pose, const Eigen::Vector
   {
     emit message(QString("GRC not changed: %1").arg(e.what()));
   }
+}
+
+void SceneView::setGhostGrc(const std::optional<GraspRectangularConvex>& grc)
+{
+  ghost_ = grc;
+  showSelectedGrc();
+  requestRender();
 }
 
 void SceneView::setPalmTargetEnabled(bool enabled)

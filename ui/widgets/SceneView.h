@@ -10,6 +10,7 @@
 // resting on its support while dragged when asked (core's settleOnSupport). A click (press and
 // release without a drag) picks what is under the mouse.
 #include "geometry/ObjectConvexPolygon.h"
+#include "hand/GraspStyle.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -17,6 +18,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QVTKOpenGLWindow;
@@ -85,6 +87,13 @@ public:
   bool keepOnSupport() const
   {
     return keepOnSupport_;
+  }
+  /// A suggested GRC (palm frame) drawn in grey beside the selected style's, before it is applied;
+  /// nullopt removes it.
+  void setGhostGrc(const std::optional<GraspRectangularConvex>& grc);
+  const std::optional<GraspRectangularConvex>& ghostGrc() const
+  {
+    return ghost_;
   }
   void setCamera(CameraPreset preset);
   void setLayerVisible(Layer layer, bool visible);
@@ -184,6 +193,7 @@ private:
   std::unique_ptr<ObjectState> objectDragStart_; ///< the object when its drag began
   int dragRest_ = -1;                            ///< the rest it is kept in during the drag
   std::vector<ObjectConvexPolygon> ocps_;        ///< the object's OCPs, object frame
+  std::optional<GraspRectangularConvex> ghost_;  ///< a suggested GRC, palm frame
   Eigen::VectorXd dragStart_; ///< the posture when the palm-target drag began
   QVTKOpenGLWindow* window_ = nullptr;
   QWidget* container_ = nullptr;
