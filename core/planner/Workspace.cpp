@@ -249,6 +249,39 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   return ws;
 }
 
+Workspace withNewHand(
+  const Workspace& base, const WorkspaceRequest& robotRequest, HandDescription hand)
+{
+  if (robotRequest.robotFile.empty())
+    throw InvalidArgument("a new hand needs a robot URDF");
+  WorkspaceRequest r;
+  r.robotFile = robotRequest.robotFile;
+  r.armFile = robotRequest.armFile;
+  r.mount = robotRequest.mount;
+  r.basePose = robotRequest.basePose;
+  r.packagePaths = robotRequest.packagePaths;
+  r.noEnvironment = true;
+  const Workspace parts = loadWorkspace(r);
+  RobotModel robot = *parts.robot;
+  if (hand.floating)
+    robot = floatingRobot(robot);
+  resolveHandDescription(hand, robot);
+  Workspace ws;
+  ws.robotFile = parts.robotFile;
+  ws.armFile = parts.armFile;
+  ws.robot = std::make_shared<const RobotModel>(std::move(robot));
+  ws.hand = std::make_shared<const HandDescription>(std::move(hand));
+  ws.environment = base.environment;
+  ws.object = base.object;
+  ws.objectFile = base.objectFile;
+  ws.placement = base.placement;
+  Eigen::VectorXd q = applyPosture(*ws.robot, ws.robot->neutral(), ws.hand->openPosture);
+  ws.initialPosture = ws.robot->clamp(q);
+  ws.robot->applyMimic(ws.initialPosture);
+  ws.cache = std::make_shared<WorkspaceCache>();
+  return ws;
+}
+
 ObjectPlacement objectSupport(const Workspace& ws)
 {
   if (!ws.object)

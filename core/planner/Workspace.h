@@ -95,6 +95,17 @@ Workspace loadWorkspace(const WorkspaceRequest& request);
 /// object would. Throws LoadError naming the object file.
 Workspace withObject(const Workspace& base, const WorkspaceRequest& object);
 
+/// `base`'s environment and object with another robot and a new hand description: what the
+/// window's File > New Hand opens. The robot is what loadWorkspace(robotRequest) loads (its robot,
+/// arm, mount and base pose; no scene, no hand file), floated (floatingRobot) when `hand.floating`;
+/// `hand` is resolved against it (resolveHandDescription). The result names the robot's URDFs and no
+/// hand file (the hand is unsaved); its posture is the robot's neutral one with the hand's open
+/// posture. Throws LoadError or InvalidArgument with core's one-line reason (robotRequest names no
+/// robot file, a URDF that fails to load, a mount that cannot be composed, a hand that does not
+/// resolve).
+Workspace withNewHand(
+  const Workspace& base, const WorkspaceRequest& robotRequest, HandDescription hand);
+
 /// The support under the workspace's object and the object's stable rests, for moving it on the
 /// support (the window's "Place on support", a drag that keeps it resting): ws.placement when core
 /// placed the object, else the scene's support surface (its `support.link`) and the rests of the

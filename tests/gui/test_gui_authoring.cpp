@@ -8,10 +8,27 @@
 #include "scene/GraspScene.h"
 #include "widgets/Document.h"
 #include "widgets/MainWindow.h"
+#include "widgets/NewHandWizard.h"
+#include "io/UrdfLoader.h"
+#include "geometry/Rpy.h"
+#include "hand/HandStarter.h"
+#include "model/RobotComposition.h"
+#include "planner/Workspace.h"
+#include "util/Paths.h"
 #include "widgets/SceneView.h"
 #include "widgets/StyleTools.h"
 
+#include <QCoreApplication>
+#include <QComboBox>
 #include <QDockWidget>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLineEdit>
+#include <QProcess>
+#include <QTableWidget>
+#include <QTemporaryDir>
 #include <QLabel>
 #include <QPushButton>
 #include <QUndoStack>
@@ -124,6 +141,114 @@ private slots:
     QTest::qWait(200);
     QVERIFY(w->screenshot().save(graspbox::test::screenshotPath("try_on_a_box.png")));
     doc()->setPosture(start);
+  }
+
+  void theNewHandWizardTurnsIiwa7AndAllegroIntoAnUnsavedHand()
+  {
+    QTemporaryDir tmp;
+    QVERIFY(tmp.isValid());
+    const QString robots = QString::fromStdString(resourcePath("robots/iiwa7_allegro"));
+    const QString arm = robots + "/iiwa7/iiwa7.urdf";
+    const QString hand = robots + "/allegro_hand/allegro_hand_right.urdf";
+    const QString broken = tmp.filePath("broken.urdf");
+    QFile f(broken);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("<robot name='x'><link name='a'/><joint name='j' type='revolute'>");
+    f.close();
+    // The iiwa7 on the project's pedestal, the Allegro on its flange (resources/scenes/iiwa7_allegro).
+    const Eigen::Vector3d mountXyz(0.095, 0, 0), mountRpy(0, 90, 0), baseXyz(0.1, -0.15, 0.752);
+    QStringList errors;
+    int fingerRows = 0;
+    const bool ok = w->runNewHandWizard(
+      [&](NewHandWizard& wz)
+      {
+        // Bad input: core's one-line reason beside the fields, the fields kept.
+        wz.setComposed(arm, broken, "ee_link", mountXyz, mountRpy, baseXyz);
+        wz.next();
+        errors << wz.errorText();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
+        QCOMPARE(wz.findChild<QLineEdit*>("handUrdf")->text(), broken);
+        wz.setComposed(arm, hand, "no_such_link", mountXyz, mountRpy, baseXyz);
+        wz.next();
+        errors << wz.errorText();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
+        wz.setComposed(arm, arm, "ee_link", mountXyz, mountRpy, baseXyz); // every name clashes
+        wz.next();
+        errors << wz.errorText();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
+        QTest::qWait(50);
+        QVERIFY(wz.grab().save(graspbox::test::screenshotPath("new_hand_robot_error.png")));
+        wz.setComposed(arm, hand, "ee_link", mountXyz, mountRpy, baseXyz);
+        wz.next();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::PalmPage));
+        // A palm with no finger below it: a fingertip.
+        QVERIFY(wz.setPalmLink("link_3.0_tip"));
+        wz.next();
+        errors << wz.errorText();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::PalmPage));
+        QVERIFY(wz.setPalmLink("base_link"));
+        wz.next();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::FingersPage));
+        fingerRows = wz.fingerTable()->rowCount();
+        // An edit of what core found: the ring finger closes the other way.
+        QTableWidget* table = wz.fingerTable();
+        for (int r = 0; r < table->rowCount(); ++r)
+          if (table->item(r, 0)->text() == "ring")
+            qobject_cast<QComboBox*>(table->cellWidget(r, 4))->setCurrentIndex(1);
+        QTest::qWait(50);
+        QVERIFY(wz.grab().save(graspbox::test::screenshotPath("new_hand_fingers.png")));
+        wz.accept();
+      });
+    QVERIFY(ok);
+    QCOMPARE(errors.size(), 4);
+    QVERIFY2(errors[0].contains(broken), qPrintable(errors[0]));
+    QVERIFY2(errors[1].contains("no_such_link"), qPrintable(errors[1]));
+    QVERIFY2(!errors[2].isEmpty(), "a robot composed with itself is refused");
+    QVERIFY2(errors[3].contains("link_3.0_tip"), qPrintable(errors[3]));
+    QCOMPARE(fingerRows, 4); // thumb, index, middle, ring
+
+    // What the window opened is core's starter hand on the composed robot, unsaved.
+    QVERIFY(w->isWindowModified());
+    QVERIFY(doc()->handFile().isEmpty());
+    const RobotModel composed = composeRobots(loadUrdf(arm.toStdString()), arm.toStdString(),
+      loadUrdf(hand.toStdString()), hand.toStdString(),
+      { "ee_link", poseFromXyzRpy(mountXyz, mountRpy * M_PI / 180) },
+      poseFromXyzRpy(baseXyz, Eigen::Vector3d::Zero()));
+    HandStarterRequest req;
+    req.palmLink = "base_link";
+    HandStarter expected = startHand(composed, req);
+    for (GraspStyle& st : expected.hand.styles)
+      for (StyleFinger& sf : st.fingers)
+        if (sf.finger == "ring")
+          sf.closingSign = -sf.closingSign; // the edit made in the table
+    QVERIFY(*doc()->hand() == expected.hand);
+    QCOMPARE(doc()->workspace().robot->dof(), composed.dof());
+    QVERIFY(!doc()->workspace().environment.empty()); // the scene's table stays
+
+    // Saved as a hand file and a scene, which the CLI accepts and plans with.
+    const QString handFile = tmp.filePath("allegro.hand.yaml");
+    const QString scene = tmp.filePath("allegro.scene.yaml");
+    QVERIFY(w->saveHandAs(handFile));
+    QVERIFY(!doc()->isModified());
+    QVERIFY(w->saveSceneAs(scene));
+    QVERIFY(!w->isWindowModified());
+    const QString cli = QCoreApplication::applicationDirPath() + "/graspbox-cli";
+    QProcess info;
+    info.start(cli, { "info", "--scene", scene });
+    QVERIFY(info.waitForFinished(60000));
+    QCOMPARE(info.exitCode(), 0);
+    QVERIFY(info.readAllStandardOutput().contains("joint_12.0"));
+    QProcess plan;
+    plan.start(cli, { "plan", "--scene", scene, "--object",
+                      QString::fromStdString(resourcePath("objects/cylinder.object.yaml")), "--seed",
+                      "1", "--samples", "40", "--json" });
+    QVERIFY(plan.waitForFinished(120000));
+    QVERIFY2(plan.exitCode() == 0 || plan.exitCode() == 3, plan.readAllStandardError().constData());
+    const QJsonObject result = QJsonDocument::fromJson(plan.readAllStandardOutput()).object();
+    QVERIFY(result.contains("found"));
+    qInfo("the starter hand on the cylinder: found %s; %s",
+      result.value("found").toBool() ? "yes" : "no",
+      qPrintable(result.value("why").toString().left(200)));
   }
 
   void cleanupTestCase()

@@ -40,6 +40,35 @@ void Document::load(const WorkspaceRequest& request)
   emit selectedStyleChanged(selected_);
 }
 
+void Document::adoptNewHand(const WorkspaceRequest& robot, HandDescription hand)
+{
+  Workspace ws = withNewHand(ws_, robot, std::move(hand)); // throws before anything changes
+  ws_ = std::move(ws);
+  WorkspaceRequest r;
+  r.robotFile = robot.robotFile;
+  r.armFile = robot.armFile;
+  r.mount = robot.mount;
+  r.basePose = robot.basePose;
+  r.packagePaths = robot.packagePaths;
+  r.objectFile = ws_.objectFile;
+  r.mass = request_.mass;
+  r.unitScale = request_.unitScale;
+  if (ws_.object)
+    r.objectPose = ws_.object->pose;
+  request_ = r;
+  q_ = ws_.initialPosture;
+  savedStyles_.clear(); // never saved: modified while it has styles
+  selected_ = ws_.hand->styles.empty() ? -1 : 0;
+  undo_->clear();
+  markSceneSaved();
+  modified_ = false;
+  updateModified();
+  emit workspaceChanged();
+  emit postureChanged();
+  emit handChanged();
+  emit selectedStyleChanged(selected_);
+}
+
 void Document::reload()
 {
   std::vector<std::string> joints;
@@ -189,7 +218,7 @@ bool Document::isModified() const
 
 void Document::updateModified()
 {
-  const bool m = ws_.hand && ws_.hand->styles != savedStyles_;
+  const bool m = ws_.hand && (ws_.hand->styles != savedStyles_ || ws_.handFile.empty());
   if (m == modified_)
     return;
   modified_ = m;
@@ -214,7 +243,15 @@ void Document::saveHand(const QString& file)
   if (!ws_.hand || !ws_.robot)
     throw InvalidArgument("no hand description to save");
   const std::string f = file.toStdString();
-  saveHandFile(*ws_.hand, f); // atomic; throws, leaving the file as it was
+  HandDescription toSave = *ws_.hand;
+  if (toSave.sourceFile.empty())
+  {
+    // A new hand: its robot key names the (hand's) URDF relative to the new file.
+    const std::filesystem::path dir = std::filesystem::absolute(f).parent_path();
+    toSave.robotFile =
+      std::filesystem::absolute(ws_.robotFile).lexically_normal().lexically_relative(dir).string();
+  }
+  saveHandFile(toSave, f); // atomic; throws, leaving the file as it was
   // Read back what was written: the robot path is now relative to the new file's folder.
   HandDescription h = loadHandFile(f, *ws_.robot);
   h.styles = ws_.hand->styles;

@@ -69,6 +69,11 @@ public:
   /// file changed on disk; the posture is kept when the robot has the same joints. Throws like
   /// load().
   void reload();
+  /// Makes a new hand the current workspace (core's withNewHand: the robot `robot` names, with the
+  /// current environment and object), unsaved: no hand file, isModified() true until it is saved;
+  /// the undo stack cleared, the first style selected. Throws with core's one-line reason,
+  /// changing nothing.
+  void adoptNewHand(const WorkspaceRequest& robot, HandDescription hand);
   /// Replaces only the object; `mass` (kg) and `unitScale` (mesh units -> m) override the file's
   /// (WorkspaceRequest mass, unitScale) and are kept for reload(). An object without a pose is put
   /// at rest on the scene's support, as loadWorkspace puts it (core's withObject). Throws on

@@ -8,6 +8,7 @@
 #include "widgets/Document.h"
 #include "widgets/FileKind.h"
 #include "widgets/GraspSetPanel.h"
+#include "widgets/NewHandWizard.h"
 #include "widgets/ObjectPanel.h"
 #include "widgets/ObjectUnitsDialog.h"
 #include "widgets/PathPlayer.h"
@@ -259,6 +260,9 @@ void MainWindow::buildFileMenu()
         this->openScene(f);
     });
   openScene->setShortcut(QKeySequence::Open);
+  QAction* newHand = file->addAction("&New Hand...", this, [this] { runNewHandWizard(); });
+  newHand->setObjectName("newHandAction");
+  newHand->setShortcut(QKeySequence::New);
   file->addAction("Open &Robot (URDF)...", this,
     [this]
     {
@@ -525,6 +529,42 @@ bool MainWindow::saveHandAs(const QString& file)
   watchWorkspaceFiles(); // the hand file may be a new one; its new content is the window's own
   updateTitle();
   statusBar()->showMessage("Saved " + file, 5000);
+  return true;
+}
+
+bool MainWindow::runNewHandWizard(const std::function<void(NewHandWizard&)>& drive)
+{
+  if (!maybeSave())
+    return false;
+  NewHandWizard wizard(this);
+  if (drive)
+  {
+    // Driven (tests, scripted): the wizard steps through without a modal loop of its own.
+    wizard.show();
+    drive(wizard);
+    if (wizard.result() != QDialog::Accepted)
+      return false;
+  }
+  else if (wizard.exec() != QDialog::Accepted)
+    return false;
+  return openNewHand(wizard.request(), wizard.hand());
+}
+
+bool MainWindow::openNewHand(const WorkspaceRequest& robot, const HandDescription& hand)
+{
+  try
+  {
+    doc_->adoptNewHand(robot, hand);
+  }
+  catch (const std::exception& e)
+  {
+    showError("Cannot open the new hand", e.what());
+    return false;
+  }
+  styleDock_->show();
+  styleDock_->raise();
+  statusBar()->showMessage(
+    "New hand: check the styles' m_max and postures, then File > Save Hand File As", 10000);
   return true;
 }
 

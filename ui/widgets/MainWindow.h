@@ -8,6 +8,7 @@
 #include <QMainWindow>
 #include <QSet>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -23,12 +24,19 @@ class QMenu;
 class QPixmap;
 class QPlainTextEdit;
 
+namespace graspbox
+{
+struct HandDescription;
+struct WorkspaceRequest;
+} // namespace graspbox
+
 namespace graspbox::ui
 {
 
 class Document;
 class GraspScene;
 class GraspSetPanel;
+class NewHandWizard;
 class ObjectPanel;
 class PathPlayer;
 class PlannerPanel;
@@ -109,6 +117,12 @@ public:
   bool saveHand();
   /// Saves the hand file as `file` and makes it the document's hand file; like saveHand().
   bool saveHandAs(const QString& file);
+  /// File > New Hand...: the wizard (NewHandWizard), then its hand opened as the current
+  /// workspace, unsaved. With `drive`, the wizard is shown and `drive` steps it (next(), accept())
+  /// instead of a modal loop. False when cancelled or core refused (a dialog says why).
+  bool runNewHandWizard(const std::function<void(NewHandWizard&)>& drive = {});
+  /// Opens a new hand description on the robot `robot` names as the current workspace, unsaved.
+  bool openNewHand(const WorkspaceRequest& robot, const HandDescription& hand);
   /// Saves the scene where it was loaded from (Save As when it is a built-in scene, not writable,
   /// or none). On failure shows an error dialog, keeps the edits and returns false.
   bool saveScene();

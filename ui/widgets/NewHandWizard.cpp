@@ -1,0 +1,480 @@
+#include "widgets/NewHandWizard.h"
+
+#include "geometry/Rpy.h"
+#include "hand/HandStarter.h"
+#include "io/UrdfLoader.h"
+#include "model/RobotComposition.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace graspbox::ui
+{
+
+namespace
+{
+const char* const kKinds[3] = { "power", "pinch", "tripod" };
+const char* const kKindLabels[3] = { "power (229: every finger and the palm)",
+  "pinch (213: thumb and index, soft fingers)", "tripod (221: thumb, index and middle)" };
+
+QLabel* errorLabel(QWidget* parent, const char* name)
+{
+  auto* l = new QLabel(parent);
+  l->setObjectName(name);
+  l->setWordWrap(true);
+  l->setStyleSheet("color: #b00020");
+  l->hide();
+  return l;
+}
+
+/// A line edit with a "..." button that picks a URDF.
+QWidget* fileRow(QWidget* parent, QLineEdit*& edit, const char* name)
+{
+  auto* row = new QWidget(parent);
+  auto* h = new QHBoxLayout(row);
+  h->setContentsMargins(0, 0, 0, 0);
+  edit = new QLineEdit(row);
+  edit->setObjectName(name);
+  auto* browse = new QPushButton("...", row);
+  h->addWidget(edit, 1);
+  h->addWidget(browse);
+  QLineEdit* e = edit;
+  QObject::connect(browse, &QPushButton::clicked, row,
+    [row, e]
+    {
+      const QString f =
+        QFileDialog::getOpenFileName(row, "Choose a URDF", e->text(), "URDF (*.urdf);;All files (*)");
+      if (!f.isEmpty())
+      {
+        e->setText(f);
+        emit e->editingFinished();
+      }
+    });
+  return row;
+}
+
+/// Six spin boxes (x, y, z in m; roll, pitch, yaw in degrees) in a row.
+QWidget* poseRow(QWidget* parent, QDoubleSpinBox* boxes[6], const QString& name)
+{
+  auto* row = new QWidget(parent);
+  auto* g = new QGridLayout(row);
+  g->setContentsMargins(0, 0, 0, 0);
+  for (int i = 0; i < 6; ++i)
+  {
+    auto* b = boxes[i] = new QDoubleSpinBox(row);
+    b->setObjectName(QString("%1_%2").arg(name).arg(i));
+    b->setDecimals(i < 3 ? 4 : 2);
+    b->setRange(i < 3 ? -10.0 : -180.0, i < 3 ? 10.0 : 180.0);
+    b->setSuffix(i < 3 ? " m" : " deg");
+    g->addWidget(b, i / 3, i % 3);
+  }
+  return row;
+}
+
+Eigen::Isometry3d poseOf(QDoubleSpinBox* const boxes[6])
+{
+  Eigen::Vector3d xyz, rpy;
+  for (int i = 0; i < 3; ++i)
+  {
+    xyz[i] = boxes[i]->value();
+    rpy[i] = boxes[i + 3]->value() * M_PI / 180.0;
+  }
+  return poseFromXyzRpy(xyz, rpy);
+}
+
+void setPose(QDoubleSpinBox* boxes[6], const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpyDeg)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    boxes[i]->setValue(xyz[i]);
+    boxes[i + 3]->setValue(rpyDeg[i]);
+  }
+}
+
+QStringList names(const std::vector<std::string>& v)
+{
+  QStringList out;
+  for (const std::string& s : v)
+    out << QString::fromStdString(s);
+  return out;
+}
+} // namespace
+
+NewHandWizard::NewHandWizard(QWidget* parent)
+  : QWizard(parent)
+{
+  setWindowTitle("New Hand");
+  setObjectName("newHandWizard");
+  setOption(QWizard::NoBackButtonOnStartPage);
+  resize(820, 620); // the fingers table's five columns and core's reasons in full
+  setPage(RobotPage, buildRobotPage());
+  setPage(PalmPage, buildPalmPage());
+  setPage(FingersPage, buildFingersPage());
+  connect(this, &QWizard::currentIdChanged, this,
+    [this](int id)
+    {
+      if (id == PalmPage)
+        fillPalmPage();
+      else if (id == FingersPage)
+        fillFingersPage();
+    });
+}
+
+NewHandWizard::~NewHandWizard() = default;
+
+QWizardPage* NewHandWizard::buildRobotPage()
+{
+  auto* page = new QWizardPage(this);
+  page->setTitle("The robot");
+  page->setSubTitle("One URDF of the arm with its hand, or an arm URDF and a hand URDF mounted on "
+                    "one of the arm's links.");
+  auto* form = new QFormLayout(page);
+  single_ = new QRadioButton("One URDF", page);
+  composed_ = new QRadioButton("An arm and a hand", page);
+  single_->setObjectName("singleUrdf");
+  composed_->setObjectName("composedUrdf");
+  composed_->setChecked(true);
+  form->addRow(single_, fileRow(page, robotFile_, "robotUrdf"));
+  form->addRow(composed_);
+  form->addRow("Arm URDF", fileRow(page, armFile_, "armUrdf"));
+  form->addRow("Hand URDF", fileRow(page, handFile_, "handUrdf"));
+  mountLink_ = new QComboBox(page);
+  mountLink_->setObjectName("mountLink");
+  mountLink_->setToolTip("The arm link the hand's root link is mounted on");
+  form->addRow("Mounted on", mountLink_);
+  form->addRow("Mount (parent frame)", poseRow(page, mount_, "mount"));
+  form->addRow("Arm base (world)", poseRow(page, base_, "base"));
+  robotError_ = errorLabel(page, "robotError");
+  form->addRow(robotError_);
+  connect(armFile_, &QLineEdit::editingFinished, this, &NewHandWizard::fillArmLinks);
+  return page;
+}
+
+QWizardPage* NewHandWizard::buildPalmPage()
+{
+  auto* page = new QWizardPage(this);
+  page->setTitle("The palm");
+  page->setSubTitle("The palm link (its frame is the GRCs' frame) and the grasp styles to start "
+                    "with; core finds the fingers below the palm.");
+  auto* layout = new QVBoxLayout(page);
+  links_ = new QListWidget(page);
+  links_->setObjectName("palmLinks");
+  layout->addWidget(links_, 1);
+  for (int i = 0; i < 3; ++i)
+  {
+    kinds_[i] = new QCheckBox(kKindLabels[i], page);
+    kinds_[i]->setObjectName(QString("kind_%1").arg(kKinds[i]));
+    kinds_[i]->setChecked(true);
+    layout->addWidget(kinds_[i]);
+  }
+  palmError_ = errorLabel(page, "palmError");
+  layout->addWidget(palmError_);
+  return page;
+}
+
+QWizardPage* NewHandWizard::buildFingersPage()
+{
+  auto* page = new QWizardPage(this);
+  page->setTitle("What core found");
+  page->setSubTitle("The arm joints, the fingers with their contact links, closing joints and "
+                    "signs. Edit what is wrong; Finish opens the hand, unsaved.");
+  auto* layout = new QVBoxLayout(page);
+  armInfo_ = new QLabel(page);
+  armInfo_->setObjectName("armInfo");
+  armInfo_->setWordWrap(true);
+  layout->addWidget(armInfo_);
+  fingers_ = new QTableWidget(0, 5, page);
+  fingers_->setObjectName("fingerTable");
+  fingers_->setHorizontalHeaderLabels(
+    { "Finger", "Joints", "Contact links", "Closing joint", "Sign" });
+  fingers_->horizontalHeader()->setStretchLastSection(true);
+  layout->addWidget(fingers_, 1);
+  notes_ = new QPlainTextEdit(page);
+  notes_->setObjectName("starterNotes");
+  notes_->setReadOnly(true);
+  notes_->setMaximumHeight(110);
+  layout->addWidget(notes_);
+  fingersError_ = errorLabel(page, "fingersError");
+  layout->addWidget(fingersError_);
+  return page;
+}
+
+void NewHandWizard::fillArmLinks()
+{
+  const QString keep = mountLink_->currentText();
+  mountLink_->clear();
+  robotError_->hide();
+  if (armFile_->text().isEmpty())
+    return;
+  try
+  {
+    const RobotModel arm = loadUrdf(armFile_->text().toStdString());
+    for (const Link& l : arm.links())
+      mountLink_->addItem(QString::fromStdString(l.name));
+    // The link farthest down the chain is the usual flange: the last one listed.
+    const int k = mountLink_->findText(keep);
+    mountLink_->setCurrentIndex(k >= 0 ? k : mountLink_->count() - 1);
+  }
+  catch (const std::exception& e)
+  {
+    showError(robotError_, e.what());
+  }
+}
+
+void NewHandWizard::setSingleUrdf(const QString& urdf)
+{
+  single_->setChecked(true);
+  robotFile_->setText(urdf);
+}
+
+void NewHandWizard::setComposed(const QString& arm, const QString& hand, const QString& mountLink,
+  const Eigen::Vector3d& mountXyz, const Eigen::Vector3d& mountRpyDeg,
+  const Eigen::Vector3d& baseXyz, const Eigen::Vector3d& baseRpyDeg)
+{
+  composed_->setChecked(true);
+  armFile_->setText(arm);
+  handFile_->setText(hand);
+  fillArmLinks();
+  const int k = mountLink_->findText(mountLink);
+  if (k >= 0)
+    mountLink_->setCurrentIndex(k);
+  else
+  {
+    mountLink_->addItem(mountLink); // core will say it is not an arm link
+    mountLink_->setCurrentIndex(mountLink_->count() - 1);
+  }
+  setPose(mount_, mountXyz, mountRpyDeg);
+  setPose(base_, baseXyz, baseRpyDeg);
+}
+
+bool NewHandWizard::setPalmLink(const QString& link)
+{
+  const auto items = links_->findItems(link, Qt::MatchExactly);
+  if (items.isEmpty())
+    return false;
+  links_->setCurrentItem(items.front());
+  return true;
+}
+
+void NewHandWizard::setStyleKinds(const QStringList& kinds)
+{
+  for (int i = 0; i < 3; ++i)
+    kinds_[i]->setChecked(kinds.contains(kKinds[i]));
+}
+
+QString NewHandWizard::errorText() const
+{
+  for (QLabel* l : { robotError_, palmError_, fingersError_ })
+    if (!l->isHidden() && !l->text().isEmpty() && currentPage() && currentPage()->isAncestorOf(l))
+      return l->text();
+  return {};
+}
+
+bool NewHandWizard::validateCurrentPage()
+{
+  switch (currentId())
+  {
+    case RobotPage:
+      return loadRobot();
+    case PalmPage:
+      return startHand();
+    case FingersPage:
+      return applyTable();
+    default:
+      return true;
+  }
+}
+
+void NewHandWizard::showError(QLabel* label, const QString& text)
+{
+  label->setText(text);
+  label->setVisible(!text.isEmpty());
+}
+
+bool NewHandWizard::loadRobot()
+{
+  WorkspaceRequest r;
+  if (single_->isChecked())
+    r.robotFile = robotFile_->text().toStdString();
+  else
+  {
+    r.armFile = armFile_->text().toStdString();
+    r.robotFile = handFile_->text().toStdString();
+    r.mount.link = mountLink_->currentText().toStdString();
+    r.mount.transform = poseOf(mount_);
+    r.basePose = poseOf(base_);
+    if (r.armFile.empty())
+    {
+      showError(robotError_, "Choose the arm's URDF (or One URDF).");
+      return false;
+    }
+  }
+  if (r.robotFile.empty())
+  {
+    showError(robotError_, single_->isChecked() ? "Choose the robot's URDF." : "Choose the hand's URDF.");
+    return false;
+  }
+  r.noEnvironment = true;
+  try
+  {
+    robot_ = loadWorkspace(r).robot; // core composes and places it
+  }
+  catch (const std::exception& e)
+  {
+    showError(robotError_, e.what());
+    return false;
+  }
+  r.noEnvironment = false;
+  request_ = r;
+  showError(robotError_, {});
+  return true;
+}
+
+void NewHandWizard::fillPalmPage()
+{
+  const QString keep = links_->currentItem() ? links_->currentItem()->text() : QString();
+  links_->clear();
+  showError(palmError_, {});
+  if (!robot_)
+    return;
+  for (const Link& l : robot_->links())
+    links_->addItem(QString::fromStdString(l.name));
+  // A hand URDF's root is usually its palm.
+  QString guess = keep;
+  if (guess.isEmpty() && !request_.armFile.empty())
+    try
+    {
+      guess = QString::fromStdString(loadUrdf(request_.robotFile).link(0).name);
+    }
+    catch (const std::exception&)
+    {
+    }
+  if (!guess.isEmpty())
+    setPalmLink(guess);
+}
+
+bool NewHandWizard::startHand()
+{
+  if (!robot_ || !links_->currentItem())
+  {
+    showError(palmError_, "Choose the palm link.");
+    return false;
+  }
+  HandStarterRequest req;
+  req.palmLink = links_->currentItem()->text().toStdString();
+  req.styles.clear();
+  for (int i = 0; i < 3; ++i)
+    if (kinds_[i]->isChecked())
+      req.styles.push_back(kKinds[i]);
+  try
+  {
+    const HandStarter st = graspbox::startHand(*robot_, req);
+    hand_ = st.hand;
+    palmNormal_ = st.palmNormal;
+    QStringList notes;
+    for (const std::string& n : st.notes)
+      notes << QString::fromStdString(n);
+    notes_->setPlainText(notes.join("\n"));
+  }
+  catch (const std::exception& e)
+  {
+    showError(palmError_, e.what());
+    return false;
+  }
+  showError(palmError_, {});
+  return true;
+}
+
+void NewHandWizard::fillFingersPage()
+{
+  showError(fingersError_, {});
+  armInfo_->setText(hand_.floating
+      ? QString("No arm joints above the palm: a free-floating hand.")
+      : QString("Arm: %1 joints from %2 (%3); wrist %4.")
+          .arg(hand_.arm.joints.size())
+          .arg(QString::fromStdString(hand_.arm.baseLink))
+          .arg(names(hand_.arm.joints).join(", "))
+          .arg(names(hand_.arm.wristJoints).join(", ")));
+  fingers_->setRowCount(static_cast<int>(hand_.fingers.size()));
+  for (int r = 0; r < static_cast<int>(hand_.fingers.size()); ++r)
+  {
+    const FingerDescription& f = hand_.fingers[r];
+    fingers_->setItem(r, 0, new QTableWidgetItem(QString::fromStdString(f.name)));
+    auto* joints = new QTableWidgetItem(names(f.joints).join(", "));
+    joints->setFlags(joints->flags() & ~Qt::ItemIsEditable);
+    fingers_->setItem(r, 1, joints);
+    fingers_->setItem(r, 2, new QTableWidgetItem(names(f.contactLinks).join(", ")));
+    auto* closing = new QComboBox(fingers_);
+    closing->addItems(names(f.joints));
+    closing->setCurrentText(QString::fromStdString(f.closingJoint));
+    fingers_->setCellWidget(r, 3, closing);
+    auto* sign = new QComboBox(fingers_);
+    sign->addItems({ "+1", "-1" });
+    double s = 1.0;
+    for (const GraspStyle& st : hand_.styles)
+      for (const StyleFinger& sf : st.fingers)
+        if (sf.finger == f.name)
+          s = sf.closingSign;
+    sign->setCurrentIndex(s < 0 ? 1 : 0);
+    fingers_->setCellWidget(r, 4, sign);
+  }
+  fingers_->resizeColumnsToContents();
+}
+
+bool NewHandWizard::applyTable()
+{
+  HandDescription h = hand_;
+  for (int r = 0; r < fingers_->rowCount() && r < static_cast<int>(h.fingers.size()); ++r)
+  {
+    FingerDescription& f = h.fingers[r];
+    const std::string old = f.name;
+    f.name = fingers_->item(r, 0)->text().trimmed().toStdString();
+    const std::vector<std::string> oldLinks = f.contactLinks;
+    f.contactLinks.clear();
+    for (const QString& l : fingers_->item(r, 2)->text().split(',', Qt::SkipEmptyParts))
+      f.contactLinks.push_back(l.trimmed().toStdString());
+    f.closingJoint = qobject_cast<QComboBox*>(fingers_->cellWidget(r, 3))->currentText().toStdString();
+    const double sign =
+      qobject_cast<QComboBox*>(fingers_->cellWidget(r, 4))->currentIndex() == 1 ? -1.0 : 1.0;
+    for (GraspStyle& st : h.styles)
+      for (StyleFinger& sf : st.fingers)
+        if (sf.finger == old)
+        {
+          sf.finger = f.name;
+          if (sf.contactLinks == oldLinks)
+            sf.contactLinks = f.contactLinks;
+          sf.closingJoint = f.closingJoint;
+          sf.closingSign = sign;
+        }
+  }
+  try
+  {
+    resolveHandDescription(h, h.floating ? floatingRobot(*robot_) : *robot_);
+  }
+  catch (const std::exception& e)
+  {
+    showError(fingersError_, e.what());
+    return false;
+  }
+  hand_ = std::move(h);
+  showError(fingersError_, {});
+  return true;
+}
+
+} // namespace graspbox::ui

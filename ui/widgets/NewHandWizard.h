@@ -1,0 +1,117 @@
+#pragma once
+// File > New Hand...: a wizard from URDFs to a first hand description, calling core for every
+// step (the window never re-implements them): the robot (one URDF, or an arm URDF and a hand URDF
+// with the mount's parent link from a list, its transform and the arm base's pose in fields;
+// core's loadWorkspace composes them), the palm link from the robot's links and the style kinds to
+// start with (core's startHand, as `graspbox-cli hand init`), then what core found (fingers,
+// contact links, closing joints and signs) in an editable table checked by core's
+// resolveHandDescription. A step core refuses shows core's one-line reason beside its fields and
+// keeps what the user entered. The result (request() and hand()) is opened by the window as an
+// unsaved workspace (Document::adoptNewHand).
+#include "hand/HandDescription.h"
+#include "planner/Workspace.h"
+
+#include <QWizard>
+
+#include <memory>
+#include <optional>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QListWidget;
+class QPlainTextEdit;
+class QRadioButton;
+class QTableWidget;
+
+namespace graspbox::ui
+{
+
+class NewHandWizard : public QWizard
+{
+  Q_OBJECT
+public:
+  enum Page
+  {
+    RobotPage,
+    PalmPage,
+    FingersPage
+  };
+  explicit NewHandWizard(QWidget* parent = nullptr);
+  ~NewHandWizard() override;
+
+  /// The robot as the user composed it (robotFile, armFile, mount, basePose), valid after the
+  /// first page.
+  const WorkspaceRequest& request() const
+  {
+    return request_;
+  }
+  /// The hand description with the user's edits, valid after the last page (resolved against the
+  /// robot).
+  const HandDescription& hand() const
+  {
+    return hand_;
+  }
+  /// The robot loaded for the first page (composed, floated when the hand has no arm joints).
+  const RobotModel* robot() const
+  {
+    return robot_.get();
+  }
+  /// The reason core gave on the current page ("" when none).
+  QString errorText() const;
+
+  // The fields, for tests and for the window's own defaults.
+  void setSingleUrdf(const QString& urdf);
+  void setComposed(const QString& arm, const QString& hand, const QString& mountLink,
+    const Eigen::Vector3d& mountXyz, const Eigen::Vector3d& mountRpyDeg,
+    const Eigen::Vector3d& baseXyz = Eigen::Vector3d::Zero(),
+    const Eigen::Vector3d& baseRpyDeg = Eigen::Vector3d::Zero());
+  /// Selects the palm link by name; false when the robot has no such link.
+  bool setPalmLink(const QString& link);
+  void setStyleKinds(const QStringList& kinds);
+  /// The fingers table (one row per finger: name, joints, contact links, closing joint, sign).
+  QTableWidget* fingerTable() const
+  {
+    return fingers_;
+  }
+
+  bool validateCurrentPage() override;
+
+private:
+  QWizardPage* buildRobotPage();
+  QWizardPage* buildPalmPage();
+  QWizardPage* buildFingersPage();
+  void fillArmLinks();
+  void fillPalmPage();
+  void fillFingersPage();
+  bool loadRobot();
+  bool startHand();
+  bool applyTable();
+  void showError(QLabel* label, const QString& text);
+
+  QRadioButton* single_ = nullptr;
+  QRadioButton* composed_ = nullptr;
+  QLineEdit* robotFile_ = nullptr;
+  QLineEdit* armFile_ = nullptr;
+  QLineEdit* handFile_ = nullptr;
+  QComboBox* mountLink_ = nullptr;
+  QDoubleSpinBox* mount_[6] = {}; ///< x, y, z (m), roll, pitch, yaw (deg)
+  QDoubleSpinBox* base_[6] = {};
+  QLabel* robotError_ = nullptr;
+  QListWidget* links_ = nullptr;
+  QCheckBox* kinds_[3] = {};
+  QLabel* palmError_ = nullptr;
+  QTableWidget* fingers_ = nullptr;
+  QLabel* armInfo_ = nullptr;
+  QPlainTextEdit* notes_ = nullptr;
+  QLabel* fingersError_ = nullptr;
+
+  WorkspaceRequest request_;
+  std::shared_ptr<const RobotModel> robot_;
+  HandDescription hand_;
+  Eigen::Vector3d palmNormal_ = Eigen::Vector3d::UnitZ();
+};
+
+} // namespace graspbox::ui
