@@ -2,10 +2,12 @@
 #include "Headless.h"
 #include "scene/GraspScene.h"
 #include "scene/ObjectMoveWidget.h"
+#include "util/Paths.h"
 #include "util/Version.h"
 #include "widgets/Document.h"
 #include "widgets/GraspSetPanel.h"
 #include "widgets/MainWindow.h"
+#include "widgets/NewHandWizard.h"
 #include "widgets/PlannerPanel.h"
 #include "widgets/SceneView.h"
 
@@ -48,8 +50,8 @@ void usage(std::ostream& out)
          "selected style's GRC).\n"
          "--grasps FILE opens a plan JSON or batch JSON-lines file in the grasp-set panel; "
          "--grasp-row N shows its N-th row (from 0).\n"
-         "--measure prints the window's opening time, orbit frame rate, object drag frame time and "
-         "stepper redraw time, then exits.\n"
+         "--measure prints the window's opening time, orbit frame rate, object drag frame time, "
+         "stepper redraw time and the New Hand wizard's step times, then exits.\n"
          "Opens the Graspbox window on the built-in scene (or FILE). --headless renders the "
          "scenario's\n"
          "screenshots without a window and exits (docs/headless.md).\n";
@@ -262,6 +264,47 @@ void measureObjectDrag(graspbox::ui::MainWindow& window, FrameCounter& frames)
             << " per move (object settled, its actor, OCPs and widget moved, frame on screen)\n";
 }
 
+// New Hand wizard: the shipped iiwa7 + Allegro composed (the robot page's Next: core loads and
+// composes the URDFs), the palm chosen (Next: core's startHand), the table checked (Finish: core's
+// resolveHandDescription), then the hand opened in the window until its frame is on screen; each
+// step timed. The window's workspace is the new hand afterwards, so this runs last.
+void measureNewHandWizard(graspbox::ui::MainWindow& window, FrameCounter& frames)
+{
+  const std::string robots = graspbox::resourcePath("robots/iiwa7_allegro");
+  std::vector<std::pair<std::string, double>> steps;
+  QElapsedTimer t;
+  int before = 0;
+  const bool ok = window.runNewHandWizard(
+    [&](graspbox::ui::NewHandWizard& wz)
+    {
+      wz.setComposed(QString::fromStdString(robots + "/iiwa7/iiwa7.urdf"),
+        QString::fromStdString(robots + "/allegro_hand/allegro_hand_right.urdf"), "ee_link",
+        Eigen::Vector3d(0.095, 0, 0), Eigen::Vector3d(0, 90, 0), Eigen::Vector3d(0.1, -0.15, 0.752));
+      t.start();
+      wz.next();
+      steps.push_back({ "robot page (load and compose the URDFs)", t.nsecsElapsed() / 1e6 });
+      wz.setPalmLink("base_link");
+      t.restart();
+      wz.next();
+      steps.push_back({ "palm page (core's startHand)", t.nsecsElapsed() / 1e6 });
+      before = frames.swapped();
+      t.restart();
+      wz.accept();
+    });
+  if (!ok)
+  {
+    std::cout << "new hand wizard: did not finish\n";
+    return;
+  }
+  frames.waitPast(before);
+  steps.push_back({ "finish (check the table, open the hand, its first frame on screen)",
+    t.nsecsElapsed() / 1e6 });
+  std::cout << "new hand wizard (iiwa7 + Allegro):";
+  for (const auto& [name, ms] : steps)
+    std::cout << " " << name << " " << ms << " ms;";
+  std::cout << "\n";
+}
+
 int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
 {
   using graspbox::ui::SceneView;
@@ -281,6 +324,7 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
   measureOrbit(view, frames);
   measureObjectDrag(window, frames);
   const int status = measureStepper(window, frames);
+  measureNewHandWizard(window, frames);
   view->setMultiSamples(saved);
   return status;
 }

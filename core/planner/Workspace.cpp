@@ -249,19 +249,29 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   return ws;
 }
 
-Workspace withNewHand(
-  const Workspace& base, const WorkspaceRequest& robotRequest, HandDescription hand)
+Workspace withNewHand(const Workspace& base, const WorkspaceRequest& robotRequest,
+  HandDescription hand, std::shared_ptr<const RobotModel> loaded)
 {
   if (robotRequest.robotFile.empty())
     throw InvalidArgument("a new hand needs a robot URDF");
-  WorkspaceRequest r;
-  r.robotFile = robotRequest.robotFile;
-  r.armFile = robotRequest.armFile;
-  r.mount = robotRequest.mount;
-  r.basePose = robotRequest.basePose;
-  r.packagePaths = robotRequest.packagePaths;
-  r.noEnvironment = true;
-  const Workspace parts = loadWorkspace(r);
+  Workspace parts;
+  if (loaded)
+  {
+    parts.robot = std::move(loaded);
+    parts.robotFile = robotRequest.robotFile;
+    parts.armFile = robotRequest.armFile;
+  }
+  else
+  {
+    WorkspaceRequest r;
+    r.robotFile = robotRequest.robotFile;
+    r.armFile = robotRequest.armFile;
+    r.mount = robotRequest.mount;
+    r.basePose = robotRequest.basePose;
+    r.packagePaths = robotRequest.packagePaths;
+    r.noEnvironment = true;
+    parts = loadWorkspace(r);
+  }
   RobotModel robot = *parts.robot;
   if (hand.floating)
     robot = floatingRobot(robot);

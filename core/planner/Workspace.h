@@ -102,9 +102,10 @@ Workspace withObject(const Workspace& base, const WorkspaceRequest& object);
 /// hand file (the hand is unsaved); its posture is the robot's neutral one with the hand's open
 /// posture. Throws LoadError or InvalidArgument with core's one-line reason (robotRequest names no
 /// robot file, a URDF that fails to load, a mount that cannot be composed, a hand that does not
-/// resolve).
-Workspace withNewHand(
-  const Workspace& base, const WorkspaceRequest& robotRequest, HandDescription hand);
+/// resolve). `loaded`, when given, is that robot as loadWorkspace(robotRequest) loaded it before
+/// (not floated): it is used instead of loading the URDFs again.
+Workspace withNewHand(const Workspace& base, const WorkspaceRequest& robotRequest,
+  HandDescription hand, std::shared_ptr<const RobotModel> loaded = nullptr);
 
 /// The support under the workspace's object and the object's stable rests, for moving it on the
 /// support (the window's "Place on support", a drag that keeps it resting): ws.placement when core

@@ -40,9 +40,11 @@ void Document::load(const WorkspaceRequest& request)
   emit selectedStyleChanged(selected_);
 }
 
-void Document::adoptNewHand(const WorkspaceRequest& robot, HandDescription hand)
+void Document::adoptNewHand(const WorkspaceRequest& robot, HandDescription hand,
+  std::shared_ptr<const RobotModel> loaded)
 {
-  Workspace ws = withNewHand(ws_, robot, std::move(hand)); // throws before anything changes
+  // Throws before anything changes.
+  Workspace ws = withNewHand(ws_, robot, std::move(hand), std::move(loaded));
   ws_ = std::move(ws);
   WorkspaceRequest r;
   r.robotFile = robot.robotFile;

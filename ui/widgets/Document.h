@@ -73,7 +73,9 @@ public:
   /// current environment and object), unsaved: no hand file, isModified() true until it is saved;
   /// the undo stack cleared, the first style selected. Throws with core's one-line reason,
   /// changing nothing.
-  void adoptNewHand(const WorkspaceRequest& robot, HandDescription hand);
+  /// `loaded`: the robot already loaded for `robot` (core's withNewHand then skips the URDFs).
+  void adoptNewHand(const WorkspaceRequest& robot, HandDescription hand,
+    std::shared_ptr<const RobotModel> loaded = nullptr);
   /// Replaces only the object; `mass` (kg) and `unitScale` (mesh units -> m) override the file's
   /// (WorkspaceRequest mass, unitScale) and are kept for reload(). An object without a pose is put
   /// at rest on the scene's support, as loadWorkspace puts it (core's withObject). Throws on

@@ -547,14 +547,15 @@ bool MainWindow::runNewHandWizard(const std::function<void(NewHandWizard&)>& dri
   }
   else if (wizard.exec() != QDialog::Accepted)
     return false;
-  return openNewHand(wizard.request(), wizard.hand());
+  return openNewHand(wizard.request(), wizard.hand(), wizard.robot());
 }
 
-bool MainWindow::openNewHand(const WorkspaceRequest& robot, const HandDescription& hand)
+bool MainWindow::openNewHand(const WorkspaceRequest& robot, const HandDescription& hand,
+  std::shared_ptr<const RobotModel> loaded)
 {
   try
   {
-    doc_->adoptNewHand(robot, hand);
+    doc_->adoptNewHand(robot, hand, std::move(loaded));
   }
   catch (const std::exception& e)
   {

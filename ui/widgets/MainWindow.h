@@ -26,6 +26,7 @@ class QPlainTextEdit;
 
 namespace graspbox
 {
+class RobotModel;
 struct HandDescription;
 struct WorkspaceRequest;
 } // namespace graspbox
@@ -121,8 +122,10 @@ public:
   /// workspace, unsaved. With `drive`, the wizard is shown and `drive` steps it (next(), accept())
   /// instead of a modal loop. False when cancelled or core refused (a dialog says why).
   bool runNewHandWizard(const std::function<void(NewHandWizard&)>& drive = {});
-  /// Opens a new hand description on the robot `robot` names as the current workspace, unsaved.
-  bool openNewHand(const WorkspaceRequest& robot, const HandDescription& hand);
+  /// Opens a new hand description on the robot `robot` names as the current workspace, unsaved
+  /// (`loaded`: that robot already loaded, not floated).
+  bool openNewHand(const WorkspaceRequest& robot, const HandDescription& hand,
+    std::shared_ptr<const RobotModel> loaded = nullptr);
   /// Saves the scene where it was loaded from (Save As when it is a built-in scene, not writable,
   /// or none). On failure shows an error dialog, keeps the edits and returns false.
   bool saveScene();

@@ -55,9 +55,9 @@ public:
     return hand_;
   }
   /// The robot loaded for the first page (composed, floated when the hand has no arm joints).
-  const RobotModel* robot() const
+  const std::shared_ptr<const RobotModel>& robot() const
   {
-    return robot_.get();
+    return robot_;
   }
   /// The reason core gave on the current page ("" when none).
   QString errorText() const;
