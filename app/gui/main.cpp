@@ -1,5 +1,6 @@
 // graspbox: the desktop application; `graspbox --headless SCENARIO` renders screenshots offscreen.
 #include "Headless.h"
+#include "planner/Reachability.h"
 #include "scene/GraspScene.h"
 #include "scene/ObjectMoveWidget.h"
 #include "util/Paths.h"
@@ -264,6 +265,25 @@ void measureObjectDrag(graspbox::ui::MainWindow& window, FrameCounter& frames)
             << " per move (object settled, its actor, OCPs and widget moved, frame on screen)\n";
 }
 
+// Reachability: core's map of every style of the scene's hand on its object (what the view's
+// worker thread computes), each timed; the first includes the search world's build.
+void measureReachability(graspbox::ui::MainWindow& window)
+{
+  const graspbox::Workspace& ws = window.document()->workspace();
+  if (!ws.hand || !ws.object)
+    return;
+  std::cout << "reachability (core, per style):";
+  for (const graspbox::GraspStyle& s : ws.hand->styles)
+  {
+    QElapsedTimer t;
+    t.start();
+    const graspbox::ReachabilityMap map = graspbox::reachability(ws, s.id, ws.initialPosture);
+    std::cout << " " << s.id << " " << t.nsecsElapsed() / 1e6 << " ms (" << map.candidates.size()
+              << " poses);";
+  }
+  std::cout << "\n";
+}
+
 // New Hand wizard: the shipped iiwa7 + Allegro composed (the robot page's Next: core loads and
 // composes the URDFs), the palm chosen (Next: core's startHand), the table checked (Finish: core's
 // resolveHandDescription), then the hand opened in the window until its frame is on screen; each
@@ -324,6 +344,7 @@ int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)
   measureOrbit(view, frames);
   measureObjectDrag(window, frames);
   const int status = measureStepper(window, frames);
+  measureReachability(window);
   measureNewHandWizard(window, frames);
   view->setMultiSamples(saved);
   return status;
