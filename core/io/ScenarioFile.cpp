@@ -31,6 +31,8 @@ const char* scenarioActionName(ScenarioAction action)
       return "style";
     case ScenarioAction::Joints:
       return "joints";
+    case ScenarioAction::Reachability:
+      return "reachability";
   }
   return "?";
 }
@@ -270,7 +272,8 @@ public:
     if (!n.IsMap())
       fail(n, "a step must be a mapping (e.g. '- plan: {seed: 1}')");
     onlyKeys(n,
-      { "plan", "search_event", "path_time", "style", "joints", "camera", "layers", "screenshot" },
+      { "plan", "search_event", "path_time", "style", "joints", "reachability", "camera", "layers",
+        "screenshot" },
       "a step");
     ScenarioStep s;
     s.line = n.Mark().line + 1;
@@ -323,6 +326,12 @@ public:
       s.action = ScenarioAction::Style;
       s.style = text(st, "style");
     }
+    if (const YAML::Node r = n["reachability"])
+    {
+      ++actions;
+      s.action = ScenarioAction::Reachability;
+      s.style = text(r, "reachability");
+    }
     if (const YAML::Node j = n["joints"])
     {
       ++actions;
@@ -335,7 +344,7 @@ public:
           number(kv.second, "joint '" + kv.first.Scalar() + "'");
     }
     if (actions > 1)
-      fail(n, "a step does one thing: plan, search_event, path_time, style or joints");
+      fail(n, "a step does one thing: plan, search_event, path_time, style, joints or reachability");
     if (n["camera"])
       s.camera = camera(n["camera"]);
     if (n["layers"])

@@ -52,9 +52,10 @@ enum class ScenarioAction
   SearchEvent, ///< show event K of the last plan's trace
   PathTime,    ///< show the approach path of the last plan at time T
   Style,       ///< show one style's GRC, the hand in that style's reference posture
-  Joints       ///< set joint values
+  Joints,      ///< set joint values
+  Reachability ///< show one style's reachability map (planner/Reachability.h) on the object
 };
-/// "show", "plan", "search_event", "path_time", "style", "joints".
+/// "show", "plan", "search_event", "path_time", "style", "joints", "reachability".
 const char* scenarioActionName(ScenarioAction action);
 
 struct ScenarioStep
@@ -70,7 +71,7 @@ struct ScenarioStep
 
   int event = 0;     ///< search_event: index into the trace; negative counts from the end
   double time = 0.0; ///< path_time: seconds along the approach path
-  std::string style; ///< style: a Kapandji id ("229") or a style name
+  std::string style; ///< style, reachability: a Kapandji id ("229") or a style name
   /// joints: name -> value as written: degrees for revolute/continuous joints, metres for
   /// prismatic ones.
   std::map<std::string, double> joints;

@@ -249,6 +249,17 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   return ws;
 }
 
+WorkspaceRequest robotRequestOf(const WorkspaceRequest& request)
+{
+  WorkspaceRequest r;
+  r.robotFile = request.robotFile;
+  r.armFile = request.armFile;
+  r.mount = request.mount;
+  r.basePose = request.basePose;
+  r.packagePaths = request.packagePaths;
+  return r;
+}
+
 Workspace withNewHand(const Workspace& base, const WorkspaceRequest& robotRequest,
   HandDescription hand, std::shared_ptr<const RobotModel> loaded)
 {
@@ -263,12 +274,7 @@ Workspace withNewHand(const Workspace& base, const WorkspaceRequest& robotReques
   }
   else
   {
-    WorkspaceRequest r;
-    r.robotFile = robotRequest.robotFile;
-    r.armFile = robotRequest.armFile;
-    r.mount = robotRequest.mount;
-    r.basePose = robotRequest.basePose;
-    r.packagePaths = robotRequest.packagePaths;
+    WorkspaceRequest r = robotRequestOf(robotRequest);
     r.noEnvironment = true;
     parts = loadWorkspace(r);
   }

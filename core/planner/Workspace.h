@@ -95,6 +95,10 @@ Workspace loadWorkspace(const WorkspaceRequest& request);
 /// object would. Throws LoadError naming the object file.
 Workspace withObject(const Workspace& base, const WorkspaceRequest& object);
 
+/// The robot part of `request`: its robot and arm files, mount, base pose and package paths; the
+/// rest (scene, hand, object, overrides) left empty.
+WorkspaceRequest robotRequestOf(const WorkspaceRequest& request);
+
 /// `base`'s environment and object with another robot and a new hand description: what the
 /// window's File > New Hand opens. The robot is what loadWorkspace(robotRequest) loads (its robot,
 /// arm, mount and base pose; no scene, no hand file), floated (floatingRobot) when `hand.floating`;

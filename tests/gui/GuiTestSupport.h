@@ -2,6 +2,7 @@
 // Shared by the QTest executables in tests/gui: where screenshots go, a window shown with the
 // default scene, answering message boxes, and the main() that runs a test object under a display
 // (Xvfb in CI).
+#include "hand/HandDescription.h"
 #include "widgets/MainWindow.h"
 
 #include <QAbstractButton>
@@ -20,6 +21,15 @@
 
 namespace graspbox::test
 {
+
+/// The index of the style with Kapandji id `id` in the hand's list, -1 when none.
+inline int styleIndex(const graspbox::HandDescription& hand, int id)
+{
+  for (int k = 0; k < static_cast<int>(hand.styles.size()); ++k)
+    if (hand.styles[k].id == id)
+      return k;
+  return -1;
+}
 
 /// Path for a screenshot named `name`: in $GRASPBOX_GUI_SCREENSHOTS (created), else the temp
 /// folder.

@@ -68,11 +68,7 @@ class GuiEditingTest : public QObject
   }
   int styleIndex(int id) const
   {
-    const auto& styles = doc()->hand()->styles;
-    for (int i = 0; i < static_cast<int>(styles.size()); ++i)
-      if (styles[i].id == id)
-        return i;
-    return -1;
+    return graspbox::test::styleIndex(*w->document()->hand(), id);
   }
   template<class T>
   T* find(const char* name) const

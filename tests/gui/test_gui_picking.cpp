@@ -65,14 +65,9 @@ class GuiPickingTest : public QObject
   {
     return w->document()->workspace();
   }
-  /// The index of the style with Kapandji id `id` in the hand's list, -1 when none.
   int styleIndex(int id) const
   {
-    const std::vector<GraspStyle>& styles = w->document()->hand()->styles;
-    for (int k = 0; k < static_cast<int>(styles.size()); ++k)
-      if (styles[k].id == id)
-        return k;
-    return -1;
+    return graspbox::test::styleIndex(*w->document()->hand(), id);
   }
   QString shot(const QString& name) const
   {

@@ -310,6 +310,9 @@ private:
       case ScenarioAction::Joints:
         joints(s);
         break;
+      case ScenarioAction::Reachability:
+        reachabilityOf(s);
+        break;
     }
   }
 
@@ -455,24 +458,42 @@ private:
     scene_.setContacts(list, mu_, coneEdges_);
   }
 
-  void style(const ScenarioStep& s)
+  /// The hand's style named by s.style (a Kapandji id or a name); fails naming the ids.
+  const GraspStyle& findStyle(const ScenarioStep& s, const char* action)
   {
     if (!ws_.hand)
-      fail(s.line, "style: the robot has no hand description");
-    const GraspStyle* found = nullptr;
+      fail(s.line, std::string(action) + ": the robot has no hand description");
     for (const GraspStyle& st : ws_.hand->styles)
       if (std::to_string(st.id) == s.style || st.name == s.style)
-        found = &st;
-    if (!found)
-    {
-      std::vector<std::string> ids;
-      for (const GraspStyle& st : ws_.hand->styles)
-        ids.push_back(std::to_string(st.id));
-      fail(s.line, "style '" + s.style + "' is not a style of the hand (ids: " + joined(ids) + ")");
-    }
-    q_ = applyPosture(*ws_.robot, q_, found->referencePosture);
-    grcStyles_ = { found->id };
+        return st;
+    std::vector<std::string> ids;
+    for (const GraspStyle& st : ws_.hand->styles)
+      ids.push_back(std::to_string(st.id));
+    fail(s.line, std::string(action) + " '" + s.style + "' is not a style of the hand (ids: " +
+        joined(ids) + ")");
+  }
+
+  void style(const ScenarioStep& s)
+  {
+    const GraspStyle& found = findStyle(s, "style");
+    q_ = applyPosture(*ws_.robot, q_, found.referencePosture);
+    grcStyles_ = { found.id };
     showContacts({});
+  }
+
+  void reachabilityOf(const ScenarioStep& s)
+  {
+    const GraspStyle& found = findStyle(s, "reachability");
+    if (!ws_.object)
+      fail(s.line, "reachability: the scenario has no object");
+    try
+    {
+      showReachability(scene_, reachability(ws_, found.id, ws_.initialPosture));
+    }
+    catch (const Error& e)
+    {
+      fail(s.line, std::string("reachability: ") + e.what());
+    }
   }
 
   void joints(const ScenarioStep& s)

@@ -3,6 +3,8 @@
 #include "closure/WrenchProjection.h"
 #include "geometry/ObjectSplitter.h"
 #include "model/Kinematics.h"
+#include "planner/MissReport.h"
+#include "util/Format.h"
 
 #include <algorithm>
 #include <string>
@@ -96,6 +98,41 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
     boxes.push_back(b);
   }
   scene.setGrcs(boxes);
+}
+
+Eigen::Vector3d palmOutcomeColor(PalmOutcome o)
+{
+  switch (o)
+  {
+    case PalmOutcome::Ok:
+      return { 0.10, 0.70, 0.20 };
+    case PalmOutcome::TouchingFace:
+      return { 0.55, 0.55, 0.55 };
+    case PalmOutcome::Containment:
+      return { 0.95, 0.60, 0.05 };
+    case PalmOutcome::ArmIk:
+      return { 0.85, 0.10, 0.10 };
+    case PalmOutcome::Collision:
+      return { 0.60, 0.15, 0.80 };
+  }
+  return Eigen::Vector3d::Ones();
+}
+
+std::string palmMarkLabel(const PalmCandidate& c)
+{
+  const std::string where = "OCP " + std::to_string(c.ocp) + ", face " + ocpFaceName(c.face) +
+    ", rotation " + std::to_string(c.rotation);
+  if (c.reason.empty())
+    return where + ": ok, wrist norm " + formatNumber(c.wristNorm, 3);
+  return where + ": " + c.reason;
+}
+
+void showReachability(GraspScene& scene, const ReachabilityMap& map)
+{
+  std::vector<ScenePalmMark> marks;
+  for (const PalmCandidate& c : map.candidates)
+    marks.push_back({ c.palmPose, palmOutcomeColor(palmOutcome(c)), palmMarkLabel(c) });
+  scene.setPalmMarks(marks);
 }
 
 void showWrenchView(GraspScene& scene, const Workspace& ws, const SearchResult& result,

@@ -3,6 +3,7 @@
 #include "closure/WrenchProjection.h"
 #include "closure/WrenchSpace.h"
 #include "geometry/ObjectConvexPolygon.h"
+#include "planner/Reachability.h"
 #include "planner/Workspace.h"
 #include "scene/GraspScene.h"
 #include "search/GraspSearch.h"
@@ -29,6 +30,15 @@ std::vector<ObjectConvexPolygon> workspaceOcps(const Workspace& ws);
 /// suggested GRC too, in grey, labelled "suggested".
 void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
   const std::vector<int>& styleIds = {}, const GraspRectangularConvex* ghost = nullptr);
+
+/// The colour of a nominal palm pose's outcome in the reachability view: green ok, orange
+/// containment, red arm IK, purple collision, grey a face touching another OCP.
+Eigen::Vector3d palmOutcomeColor(PalmOutcome outcome);
+/// "OCP 1, face -z, rotation 2: REASON" ("...: ok, wrist norm W" when usable).
+std::string palmMarkLabel(const PalmCandidate& candidate);
+/// The reachability map's nominal palm poses as the scene's palm marks (Layer::Reachability),
+/// coloured by outcome and labelled with the reason.
+void showReachability(GraspScene& scene, const ReachabilityMap& map);
 
 /// The wrench view of a grasp (the force or the torque part of the set its contacts can apply, with
 /// the holding wrench), computed by core (closure/WrenchProjection) with the search's mass, c and

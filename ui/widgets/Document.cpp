@@ -46,12 +46,7 @@ void Document::adoptNewHand(const WorkspaceRequest& robot, HandDescription hand,
   // Throws before anything changes.
   Workspace ws = withNewHand(ws_, robot, std::move(hand), std::move(loaded));
   ws_ = std::move(ws);
-  WorkspaceRequest r;
-  r.robotFile = robot.robotFile;
-  r.armFile = robot.armFile;
-  r.mount = robot.mount;
-  r.basePose = robot.basePose;
-  r.packagePaths = robot.packagePaths;
+  WorkspaceRequest r = robotRequestOf(robot);
   r.objectFile = ws_.objectFile;
   r.mass = request_.mass;
   r.unitScale = request_.unitScale;

@@ -1,8 +1,7 @@
 #include "widgets/ReachabilityOverlay.h"
 
-#include "planner/MissReport.h"
 #include "scene/GraspScene.h"
-#include "util/Format.h"
+#include "scene/WorkspaceScene.h"
 #include "widgets/Document.h"
 #include "widgets/SceneView.h"
 
@@ -57,32 +56,7 @@ ReachabilityOverlay::~ReachabilityOverlay()
 
 Eigen::Vector3d ReachabilityOverlay::outcomeColor(PalmOutcome o)
 {
-  switch (o)
-  {
-    case PalmOutcome::Ok:
-      return { 0.10, 0.70, 0.20 };
-    case PalmOutcome::TouchingFace:
-      return { 0.55, 0.55, 0.55 };
-    case PalmOutcome::Containment:
-      return { 0.95, 0.60, 0.05 };
-    case PalmOutcome::ArmIk:
-      return { 0.85, 0.10, 0.10 };
-    case PalmOutcome::Collision:
-      return { 0.60, 0.15, 0.80 };
-  }
-  return Eigen::Vector3d::Ones();
-}
-
-QString ReachabilityOverlay::markLabel(const PalmCandidate& c)
-{
-  const QString where = QString("OCP %1, face %2, rotation %3")
-                          .arg(c.ocp)
-                          .arg(ocpFaceName(c.face))
-                          .arg(c.rotation);
-  if (c.reason.empty())
-    return QString("%1: ok, wrist norm %2")
-      .arg(where, QString::fromStdString(formatNumber(c.wristNorm, 3)));
-  return QString("%1: %2").arg(where, QString::fromStdString(c.reason));
+  return palmOutcomeColor(o);
 }
 
 void ReachabilityOverlay::setEnabled(bool enabled)
@@ -182,11 +156,7 @@ void ReachabilityOverlay::onFinished(std::shared_ptr<ReachabilityMap> map, const
 
 void ReachabilityOverlay::show()
 {
-  std::vector<ScenePalmMark> marks;
-  if (map_)
-    for (const PalmCandidate& c : map_->candidates)
-      marks.push_back({ c.palmPose, outcomeColor(palmOutcome(c)), markLabel(c).toStdString() });
-  view_->scene().setPalmMarks(marks);
+  showReachability(view_->scene(), map_ ? *map_ : ReachabilityMap{});
   view_->requestRender();
 }
 

@@ -43,10 +43,8 @@ public:
   {
     return worker_ != nullptr || dirty_;
   }
-  /// The colour of each outcome in the view (and the legend).
+  /// The colour of each outcome in the view and the legend (palmOutcomeColor).
   static Eigen::Vector3d outcomeColor(PalmOutcome outcome);
-  /// "OCP 1, face -z, rotation 2: REASON" (or "... : ok, wrist norm W").
-  static QString markLabel(const PalmCandidate& candidate);
 
 public slots:
   /// Shows (computing it) or hides the view.
