@@ -357,6 +357,30 @@ private slots:
     QVERIFY(w->sceneView()->scene().palmMarks().empty());
   }
 
+  void anotherObjectLeavesTheOldObjectsEditsInertAndTheStyleEditsUndoable()
+  {
+    QUndoStack* undo = doc()->undoStack();
+    std::vector<GraspStyle> styles = doc()->hand()->styles;
+    const double mMax = styles[0].m_max;
+    styles[0].m_max = mMax + 1.0;
+    doc()->editStyles(styles, "Set m_max");
+    doc()->moveObject(pose(Eigen::Matrix3d::Identity(),
+                        object().pose.translation() + Eigen::Vector3d(0.03, 0, 0)),
+      "Move object");
+    const QString cylinder = QFileInfo(QString::fromStdString(defaultSceneFile())).absolutePath() +
+      "/../objects/cylinder.object.yaml";
+    QVERIFY(w->openObject(cylinder));
+    QCOMPARE(QString::fromStdString(object().name), QString("cylinder"));
+    QVERIFY(!doc()->isSceneModified());
+    const Eigen::Isometry3d placed = object().pose;
+    undo->undo(); // the vase's move: inert, the cylinder stays where it was put
+    QCOMPARE(QString::fromStdString(object().name), QString("cylinder"));
+    QVERIFY(object().pose.isApprox(placed, 0.0));
+    undo->undo(); // the style edit still undoes
+    QCOMPARE(doc()->hand()->styles[0].m_max, mMax);
+    QVERIFY(!doc()->isModified());
+  }
+
   void cleanupTestCase()
   {
     delete w;

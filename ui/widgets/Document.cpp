@@ -31,6 +31,7 @@ void Document::load(const WorkspaceRequest& request)
   savedStyles_ = ws_.hand ? ws_.hand->styles : std::vector<GraspStyle>{};
   selected_ = -1;
   ++meshGeneration_;
+  ++objectIdentity_;
   undo_->clear();
   markSceneSaved();
   updateModified();
@@ -56,6 +57,7 @@ void Document::adoptNewHand(const WorkspaceRequest& robot, HandDescription hand,
   q_ = ws_.initialPosture;
   savedStyles_.clear(); // never saved: modified while it has styles
   selected_ = ws_.hand->styles.empty() ? -1 : 0;
+  ++objectIdentity_;
   undo_->clear();
   markSceneSaved();
   modified_ = false;
@@ -99,8 +101,9 @@ void Document::loadObject(
   request_.objectPose.reset();
   request_.objectRest.reset();
   ++meshGeneration_;
-  // Another object is not an edit of this one: its edits leave the stack, and it is the saved one.
-  undo_->clear();
+  // Another object is not an edit of this one: the edits of the old one on the stack become inert
+  // (the style edits stay undoable), and the new one counts as saved.
+  ++objectIdentity_;
   markSceneSaved();
   emit workspaceChanged();
 }

@@ -128,6 +128,11 @@ public:
 
   /// The object as it is now (what an object edit starts from).
   ObjectState objectState() const;
+  /// Which loaded object the object edits apply to (see objectIdentity_).
+  std::uint64_t objectIdentity() const
+  {
+    return objectIdentity_;
+  }
   /// Shows the object at world `pose` without recording an edit (during a drag; commitObject
   /// records it at the end). No-op without an object.
   void setObjectPose(const Eigen::Isometry3d& pose);
@@ -220,6 +225,9 @@ private:
   std::optional<Eigen::Isometry3d> savedObjectPose_;
   std::optional<double> savedMass_, savedUnitScale_;
   bool sceneModified_ = false;
+  /// Changes when another object replaces the current one (a load, Open Object, New Hand): an
+  /// object edit made before does nothing when undone or redone after that (ObjectCommand).
+  std::uint64_t objectIdentity_ = 1;
   /// Counts the object meshes the document has shown (a load, new units, their undo).
   std::uint64_t meshGeneration_ = 1;
   mutable std::optional<ObjectPlacement> support_; ///< objectSupport's, for supportGeneration_

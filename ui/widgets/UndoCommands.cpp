@@ -70,24 +70,27 @@ ObjectCommand::ObjectCommand(Document* doc, ObjectState before, ObjectState afte
   , before_(std::move(before))
   , after_(std::move(after))
   , mergeKey_(mergeKey)
+  , identity_(doc->objectIdentity())
 {
   setText(text);
 }
 
 void ObjectCommand::undo()
 {
-  doc_->applyObject(before_);
+  if (doc_->objectIdentity() == identity_)
+    doc_->applyObject(before_);
 }
 
 void ObjectCommand::redo()
 {
-  doc_->applyObject(after_);
+  if (doc_->objectIdentity() == identity_)
+    doc_->applyObject(after_);
 }
 
 bool ObjectCommand::mergeWith(const QUndoCommand* other)
 {
   const auto* o = dynamic_cast<const ObjectCommand*>(other);
-  if (!o || mergeKey_.isEmpty() || o->mergeKey_ != mergeKey_)
+  if (!o || mergeKey_.isEmpty() || o->mergeKey_ != mergeKey_ || o->identity_ != identity_)
     return false;
   after_ = o->after_;
   return true;

@@ -65,7 +65,8 @@ private:
 };
 
 /// Changes the object from `before` to `after` (pose, mass, units; Document::objectState); merges
-/// with the next command of the same non-empty key.
+/// with the next command of the same non-empty key. Inert (undo and redo do nothing) once another
+/// object has replaced the one it was made on (Document::objectIdentity).
 class ObjectCommand : public QUndoCommand
 {
 public:
@@ -84,6 +85,7 @@ private:
   Document* doc_;
   ObjectState before_, after_;
   QString mergeKey_;
+  std::uint64_t identity_;
 };
 
 } // namespace graspbox::ui
