@@ -14,6 +14,7 @@
 #include "widgets/ObjectPanel.h"
 #include "widgets/ReachabilityOverlay.h"
 #include "scene/GraspScene.h"
+#include "scene/WorkspaceScene.h"
 #include "planner/Reachability.h"
 #include "widgets/SceneView.h"
 #include "widgets/StylePanel.h"
@@ -305,7 +306,7 @@ private slots:
     {
       const PalmCandidate& c = expected.candidates[i];
       QVERIFY(marks[i].pose.isApprox(c.palmPose, 1e-12));
-      QVERIFY(marks[i].color == ReachabilityOverlay::outcomeColor(palmOutcome(c)));
+      QVERIFY(marks[i].color == palmOutcomeColor(palmOutcome(c)));
       QVERIFY(QString::fromStdString(marks[i].label).contains(
         c.reason.empty() ? QString("ok") : QString::fromStdString(c.reason)));
       ok += palmOutcome(c) == PalmOutcome::Ok;

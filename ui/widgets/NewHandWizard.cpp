@@ -4,6 +4,7 @@
 #include "hand/HandStarter.h"
 #include "io/UrdfLoader.h"
 #include "model/RobotComposition.h"
+#include "widgets/ErrorLabel.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -32,16 +33,6 @@ namespace
 const char* const kKinds[3] = { "power", "pinch", "tripod" };
 const char* const kKindLabels[3] = { "power (229: every finger and the palm)",
   "pinch (213: thumb and index, soft fingers)", "tripod (221: thumb, index and middle)" };
-
-QLabel* errorLabel(QWidget* parent, const char* name)
-{
-  auto* l = new QLabel(parent);
-  l->setObjectName(name);
-  l->setWordWrap(true);
-  l->setStyleSheet("color: #b00020");
-  l->hide();
-  return l;
-}
 
 /// A line edit with a "..." button that picks a URDF.
 QWidget* fileRow(QWidget* parent, QLineEdit*& edit, const char* name)
@@ -160,7 +151,7 @@ QWizardPage* NewHandWizard::buildRobotPage()
   form->addRow("Mounted on", mountLink_);
   form->addRow("Mount (parent frame)", poseRow(page, mount_, "mount"));
   form->addRow("Arm base (world)", poseRow(page, base_, "base"));
-  robotError_ = errorLabel(page, "robotError");
+  robotError_ = makeErrorLabel(page, "robotError");
   form->addRow(robotError_);
   connect(armFile_, &QLineEdit::editingFinished, this, &NewHandWizard::fillArmLinks);
   return page;
@@ -183,7 +174,7 @@ QWizardPage* NewHandWizard::buildPalmPage()
     kinds_[i]->setChecked(true);
     layout->addWidget(kinds_[i]);
   }
-  palmError_ = errorLabel(page, "palmError");
+  palmError_ = makeErrorLabel(page, "palmError");
   layout->addWidget(palmError_);
   return page;
 }
@@ -210,7 +201,7 @@ QWizardPage* NewHandWizard::buildFingersPage()
   notes_->setReadOnly(true);
   notes_->setMaximumHeight(110);
   layout->addWidget(notes_);
-  fingersError_ = errorLabel(page, "fingersError");
+  fingersError_ = makeErrorLabel(page, "fingersError");
   layout->addWidget(fingersError_);
   return page;
 }

@@ -2,6 +2,7 @@
 
 #include "geometry/Rpy.h"
 #include "widgets/Document.h"
+#include "widgets/ErrorLabel.h"
 #include "widgets/SceneView.h"
 
 #include <QCheckBox>
@@ -75,11 +76,7 @@ ObjectPanel::ObjectPanel(Document* doc, SceneView* view, QWidget* parent)
   layout->addWidget(keep_);
   connect(widget_, &QCheckBox::toggled, view_, &SceneView::setObjectWidgetEnabled);
   connect(keep_, &QCheckBox::toggled, view_, &SceneView::setKeepOnSupport);
-  error_ = new QLabel(this);
-  error_->setObjectName("objectError");
-  error_->setWordWrap(true);
-  error_->setStyleSheet("color: #b00020");
-  error_->hide();
+  error_ = makeErrorLabel(this, "objectError");
   layout->addWidget(error_);
   layout->addStretch(1);
   connect(doc_, &Document::workspaceChanged, this,

@@ -1,6 +1,7 @@
 #include "widgets/PosturePanel.h"
 
 #include "widgets/Document.h"
+#include "widgets/ErrorLabel.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -47,11 +48,7 @@ PosturePanel::PosturePanel(Document* doc, QWidget* parent)
   applyButton_->setToolTip(
     "Sets the selected grasp style's reference posture to the hand joints shown (undoable)");
   outer->addWidget(applyButton_);
-  error_ = new QLabel(this);
-  error_->setObjectName("postureError");
-  error_->setWordWrap(true);
-  error_->setStyleSheet("color: #b00020");
-  error_->hide();
+  error_ = makeErrorLabel(this, "postureError");
   outer->addWidget(error_);
   connect(applyButton_, &QPushButton::clicked, this,
     [this]

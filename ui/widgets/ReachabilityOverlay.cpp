@@ -54,11 +54,6 @@ ReachabilityOverlay::~ReachabilityOverlay()
   }
 }
 
-Eigen::Vector3d ReachabilityOverlay::outcomeColor(PalmOutcome o)
-{
-  return palmOutcomeColor(o);
-}
-
 void ReachabilityOverlay::setEnabled(bool enabled)
 {
   if (enabled == enabled_)
@@ -140,7 +135,7 @@ void ReachabilityOverlay::onFinished(std::shared_ptr<ReachabilityMap> map, const
   QStringList parts;
   for (PalmOutcome o : kOutcomes)
   {
-    const Eigen::Vector3d c = outcomeColor(o) * 255.0;
+    const Eigen::Vector3d c = palmOutcomeColor(o) * 255.0;
     parts << QString("<span style=\"color: rgb(%1, %2, %3)\">&#9632;</span> %4: %5")
                .arg(static_cast<int>(c.x()))
                .arg(static_cast<int>(c.y()))

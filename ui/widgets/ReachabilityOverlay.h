@@ -43,8 +43,6 @@ public:
   {
     return worker_ != nullptr || dirty_;
   }
-  /// The colour of each outcome in the view and the legend (palmOutcomeColor).
-  static Eigen::Vector3d outcomeColor(PalmOutcome outcome);
 
 public slots:
   /// Shows (computing it) or hides the view.

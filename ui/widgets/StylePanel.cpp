@@ -2,6 +2,7 @@
 
 #include "hand/HandDescription.h"
 #include "widgets/Document.h"
+#include "widgets/ErrorLabel.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -160,11 +161,7 @@ void StylePanel::buildFields(QVBoxLayout* layout)
   approach_->setToolTip("d_r: the GRC face that meets the object first");
   form->addRow("Approach d_r", approach_);
   layout->addWidget(fields_);
-  error_ = new QLabel(this);
-  error_->setObjectName("styleError");
-  error_->setWordWrap(true);
-  error_->setStyleSheet("color: #b00020");
-  error_->hide();
+  error_ = makeErrorLabel(this, "styleError");
   layout->addWidget(error_);
   auto* reach = new QCheckBox("Reachability: the nominal palm poses on the object", this);
   reach->setObjectName("reachabilityCheck");

@@ -6,6 +6,7 @@
 #include "scene/WorkspaceScene.h"
 #include "util/Format.h"
 #include "widgets/Document.h"
+#include "widgets/ErrorLabel.h"
 #include "widgets/SceneView.h"
 
 #include <QHBoxLayout>
@@ -71,11 +72,7 @@ StyleTools::StyleTools(Document* doc, SceneView* view, QWidget* parent)
   report_->setWordWrap(true);
   report_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   layout->addWidget(report_);
-  error_ = new QLabel(this);
-  error_->setObjectName("styleToolsError");
-  error_->setWordWrap(true);
-  error_->setStyleSheet("color: #b00020");
-  error_->hide();
+  error_ = makeErrorLabel(this, "styleToolsError");
   layout->addWidget(error_);
   connect(suggest_, &QPushButton::clicked, this, [this] { suggest(); });
   connect(try_, &QPushButton::clicked, this, [this] { tryOnBox(); });
