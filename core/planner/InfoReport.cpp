@@ -58,8 +58,7 @@ void addRests(const Workspace& ws, ObjectInfo& oi)
   {
     try
     {
-      p = placeOnSupport(*ws.object, ws.environment,
-        linkPose(*ws.robot, ws.robot->neutral(), ws.robot->rootLink()).translation());
+      p = placeOnSupport(*ws.object, ws.environment, armBasePosition(ws));
     }
     catch (const Error&)
     {

@@ -20,7 +20,8 @@ bool linkMatches(const std::string& wanted, const std::string& model, const std:
   return wanted.empty() || wanted == link || wanted == model + "/" + link;
 }
 
-/// Folds the upward-facing horizontal triangles of one world-frame mesh into `best`.
+/// Folds the upward-facing horizontal triangles of one world-frame mesh into `best`, the topmost
+/// face of one link.
 void foldTopFaces(const Mesh& m, const std::string& name, std::optional<SupportSurface>& best)
 {
   const double cosMax = std::cos(M_PI / 180.0);
@@ -40,10 +41,26 @@ void foldTopFaces(const Mesh& m, const std::string& name, std::optional<SupportS
   }
 }
 
+/// Whether the robot's base stands on `s`: above its extent, less than 5 cm over it.
+bool carriesRobot(const SupportSurface& s, const std::optional<Eigen::Vector3d>& robotBase)
+{
+  constexpr double kStandHeight = 0.05; // m
+  return robotBase && s.extent.contains(robotBase->head<2>()) &&
+    robotBase->z() > s.z - kFlatTolerance && robotBase->z() < s.z + kStandHeight;
+}
+
+/// Whether `a` is the better support: higher, or as high and larger.
+bool betterSupport(const SupportSurface& a, const SupportSurface& b)
+{
+  if (std::abs(a.z - b.z) > kFlatTolerance)
+    return a.z > b.z;
+  return a.extent.volume() > b.extent.volume();
+}
+
 } // namespace
 
-std::optional<SupportSurface> findSupportSurface(
-  const std::vector<EnvironmentModel>& environment, const std::string& link)
+std::optional<SupportSurface> findSupportSurface(const std::vector<EnvironmentModel>& environment,
+  const std::string& link, const std::optional<Eigen::Vector3d>& robotBase)
 {
   std::optional<SupportSurface> best;
   for (const EnvironmentModel& env : environment)
@@ -52,9 +69,12 @@ std::optional<SupportSurface> findSupportSurface(
       const Link& L = env.model->link(l);
       if (!linkMatches(link, env.model->name(), L.name))
         continue;
+      std::optional<SupportSurface> top;
       for (const Geometry& g : L.collisions)
         foldTopFaces(g.toMesh().transformed(env.linkPoses[l] * g.origin),
-          env.model->name() + "/" + L.name, best);
+          env.model->name() + "/" + L.name, top);
+      if (top && !carriesRobot(*top, robotBase) && (!best || betterSupport(*top, *best)))
+        best = top;
     }
   return best;
 }
@@ -80,10 +100,11 @@ Eigen::Vector3d restingCenterOfMass(const Mesh& mesh)
 
 ObjectPlacement supportAndRests(const ObjectModel& object,
   const std::vector<EnvironmentModel>& environment, const std::string& supportLink,
-  const RestPoseOptions& options)
+  const RestPoseOptions& options, const std::optional<Eigen::Vector3d>& robotBase)
 {
   ObjectPlacement p;
-  const std::optional<SupportSurface> support = findSupportSurface(environment, supportLink);
+  const std::optional<SupportSurface> support =
+    findSupportSurface(environment, supportLink, robotBase);
   if (!support)
     throw InvalidArgument(supportLink.empty()
         ? "placing the object: the environment has no horizontal surface to rest it on"
@@ -143,7 +164,8 @@ ObjectPlacement placeOnSupport(const ObjectModel& object,
   const std::vector<EnvironmentModel>& environment, const Eigen::Vector3d& robotBase,
   const ObjectPlacementRequest& request)
 {
-  ObjectPlacement p = supportAndRests(object, environment, request.supportLink, request.restOptions);
+  ObjectPlacement p =
+    supportAndRests(object, environment, request.supportLink, request.restOptions, robotBase);
   p.spot = request.spot ? *request.spot : reachableSpot(p.support, robotBase);
   if (!p.support.extent.contains(p.spot))
     throw InvalidArgument("placing the object: spot (" + formatNumber(p.spot.x(), 3) + ", " +

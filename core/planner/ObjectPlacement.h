@@ -25,11 +25,13 @@ struct SupportSurface
   Eigen::AlignedBox2d extent; ///< world x-y bounds of the face
 };
 
-/// The topmost upward-facing horizontal face (normal within 1 degree of +z) of the environment's
-/// collision geometry; with `link` ("<model>/<link>" or just "<link>"), of that link only.
-/// nullopt when there is none.
-std::optional<SupportSurface> findSupportSurface(
-  const std::vector<EnvironmentModel>& environment, const std::string& link = "");
+/// The support surface: of each environment link (or only of `link`, "<model>/<link>" or just
+/// "<link>"), its topmost upward-facing horizontal face (normal within 1 degree of +z, the x-y
+/// bounds of that link's faces at that height); of those, the highest, and at equal height the
+/// larger. A face the robot stands on (`robotBase` above its extent, less than 5 cm over it: a
+/// pedestal) is not a support. nullopt when there is none.
+std::optional<SupportSurface> findSupportSurface(const std::vector<EnvironmentModel>& environment,
+  const std::string& link = "", const std::optional<Eigen::Vector3d>& robotBase = std::nullopt);
 
 /// The centre of the half of `support` nearer `robotBase` (x-y), split across the axis along which
 /// the base lies farther from the surface's centre: the part of the surface an arm standing at
@@ -59,11 +61,13 @@ struct ObjectPlacement
 Eigen::Vector3d restingCenterOfMass(const Mesh& mesh);
 
 /// The support surface (`supportLink` as in ObjectPlacementRequest) and the object's stable rests,
-/// without placing the object: restIndex -1, spot (0, 0), pose the object's. Throws
-/// InvalidArgument with the reason when there is no support surface or no stable rest.
+/// without placing the object: restIndex -1, spot (0, 0), pose the object's; `robotBase` as in
+/// findSupportSurface. Throws InvalidArgument with the reason when there is no support surface or no
+/// stable rest.
 ObjectPlacement supportAndRests(const ObjectModel& object,
   const std::vector<EnvironmentModel>& environment, const std::string& supportLink = "",
-  const RestPoseOptions& options = {});
+  const RestPoseOptions& options = {},
+  const std::optional<Eigen::Vector3d>& robotBase = std::nullopt);
 
 /// The rest of `rests` nearest the object frame's world orientation `rotation`: the one whose
 /// support face `rotation` turns most nearly to world -z (ties: the lower index); -1 when `rests`

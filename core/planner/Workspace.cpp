@@ -15,6 +15,7 @@
 #include "util/Random.h"
 
 #include <chrono>
+#include <filesystem>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -45,12 +46,21 @@ std::string defaultSceneFile()
 namespace
 {
 
+/// Whether two paths name the same file (either may be relative to the working directory).
+bool sameFile(const std::string& a, const std::string& b)
+{
+  std::error_code ea, eb;
+  const std::filesystem::path ca = std::filesystem::weakly_canonical(a, ea);
+  const std::filesystem::path cb = std::filesystem::weakly_canonical(b, eb);
+  return !ea && !eb && ca == cb;
+}
+
 /// A given pose must not sink the object into the support surface (by more than 1 mm): the
 /// object crossing the surface's plane above its extent has no vertex below it there.
 void requireAboveSupport(const Workspace& ws, const SceneDescription* scene)
 {
   const std::optional<SupportSurface> support =
-    findSupportSurface(ws.environment, scene ? scene->supportLink : std::string());
+    findSupportSurface(ws.environment, scene ? scene->supportLink : std::string(), armBasePosition(ws));
   if (!support)
     return;
   double depth = 0.0, top = -std::numeric_limits<double>::infinity();
@@ -97,15 +107,6 @@ RobotModel loadRobot(const Workspace& ws, const RobotMount& mount,
   return robot;
 }
 
-/// Where the arm's base is (the root of a robot without a hand file; the world origin for a floating
-/// hand).
-Eigen::Vector3d armBase(const Workspace& ws)
-{
-  const int baseLink =
-    ws.hand && ws.hand->arm.baseLinkIndex >= 0 ? ws.hand->arm.baseLinkIndex : ws.robot->rootLink();
-  return linkPose(*ws.robot, ws.robot->neutral(), baseLink).translation();
-}
-
 /// The object's pose: the caller's, else the file's, else at rest on the environment's support
 /// (planner/ObjectPlacement.h), as the scene's `support` key says; objectRest asks for a rest
 /// even when the file gives a pose. An object with no environment to rest on keeps its file pose.
@@ -131,7 +132,7 @@ void placeObject(Workspace& ws, const WorkspaceRequest& request, const SceneDesc
   placement.rest = request.objectRest.value_or(-1);
   try
   {
-    ws.placement = placeOnSupport(object, ws.environment, armBase(ws), placement);
+    ws.placement = placeOnSupport(object, ws.environment, armBasePosition(ws), placement);
   }
   catch (const Error& e)
   {
@@ -173,12 +174,18 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   else if (!request.handFile.empty())
   {
     // A hand file alone brings its own robot (its `robot` key); the scene's environment and
-    // object stay, its initial posture (of the scene's robot) does not.
+    // object stay, its initial posture (of the scene's robot) does not. A hand file of the scene's
+    // own robot (or hand URDF) keeps the scene's composition, base and initial posture.
     ws.handFile = request.handFile;
     handDraft = readHandFile(ws.handFile);
     ws.robotFile = handDraft->robotPath;
-    ws.armFile.clear();
-    basePose.reset();
+    if (!haveScene || !sameFile(ws.robotFile, scene.robotFile))
+    {
+      ws.armFile.clear();
+      basePose.reset();
+    }
+    else
+      ws.robotFile = scene.robotFile;
   }
   else
   {
@@ -298,6 +305,13 @@ Workspace withNewHand(const Workspace& base, const WorkspaceRequest& robotReques
   return ws;
 }
 
+Eigen::Vector3d armBasePosition(const Workspace& ws)
+{
+  const int baseLink =
+    ws.hand && ws.hand->arm.baseLinkIndex >= 0 ? ws.hand->arm.baseLinkIndex : ws.robot->rootLink();
+  return linkPose(*ws.robot, ws.robot->neutral(), baseLink).translation();
+}
+
 ObjectPlacement objectSupport(const Workspace& ws)
 {
   if (!ws.object)
@@ -306,7 +320,7 @@ ObjectPlacement objectSupport(const Workspace& ws)
     return *ws.placement;
   const std::string supportLink =
     ws.sceneFile.empty() ? std::string() : loadSceneFile(ws.sceneFile).supportLink;
-  ObjectPlacement p = supportAndRests(*ws.object, ws.environment, supportLink);
+  ObjectPlacement p = supportAndRests(*ws.object, ws.environment, supportLink, {}, armBasePosition(ws));
   p.restIndex = nearestRest(p.rests, ws.object->pose.linear());
   p.spot = (ws.object->pose * p.centerOfMass).head<2>();
   return p;

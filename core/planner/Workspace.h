@@ -119,6 +119,11 @@ Workspace withNewHand(const Workspace& base, const WorkspaceRequest& robotReques
 /// there is no support surface or no stable rest.
 ObjectPlacement objectSupport(const Workspace& ws);
 
+/// Where the arm's base stands in the world (the hand file's arm base link at the neutral posture;
+/// the robot's root without an arm): what the object's placement keeps its spot near and the
+/// support it does not take (findSupportSurface).
+Eigen::Vector3d armBasePosition(const Workspace& ws);
+
 } // namespace graspbox
 
 namespace graspbox

@@ -37,6 +37,37 @@ TEST(ObjectPlacement, TheTableTopIsTheSupport)
   EXPECT_NEAR(side.y(), 0.075, 1e-9);
 }
 
+TEST(ObjectPlacement, APedestalAsHighAsTheTableIsNotTheSupport)
+{
+  // The iiwa7 scene: the pedestal (resources/scenes/pedestal.urdf: a 0.2 x 0.2 m box centred at
+  // (0.1, -0.15), top z = 0.75) beside the table (top z = 0.75, x 0.30..0.95). Faces of different
+  // links are not merged: the support is the table's top alone, and the object's spot lies on it.
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
+  wr.noObject = true;
+  const Workspace ws = loadWorkspace(wr);
+  for (const std::optional<Eigen::Vector3d>& base :
+    { std::optional<Eigen::Vector3d>(), std::optional<Eigen::Vector3d>(armBasePosition(ws)) })
+  {
+    const auto s = findSupportSurface(ws.environment, "", base);
+    ASSERT_TRUE(s.has_value());
+    EXPECT_EQ(s->link, "table/table");
+    EXPECT_NEAR(s->extent.min().x(), 0.30, 1e-9);
+    EXPECT_NEAR(s->extent.max().x(), 0.95, 1e-9);
+  }
+  // The arm stands at (0.1, -0.15, 0.752): the table's near half, x 0.30..0.625.
+  const Eigen::Vector2d spot =
+    reachableSpot(*findSupportSurface(ws.environment, "", armBasePosition(ws)), armBasePosition(ws));
+  EXPECT_NEAR(spot.x(), 0.4625, 1e-9);
+  EXPECT_NEAR(spot.y(), -0.15, 1e-9);
+  // A robot standing on the table: the pedestal is what is left.
+  const auto ped = findSupportSurface(ws.environment, "", Eigen::Vector3d(0.6, -0.15, 0.76));
+  ASSERT_TRUE(ped.has_value());
+  EXPECT_EQ(ped->link, "pedestal/pedestal");
+  EXPECT_NEAR(ped->extent.min().x(), 0.0, 1e-9);
+  EXPECT_NEAR(ped->extent.max().y(), -0.05, 1e-9);
+}
+
 TEST(ObjectPlacement, TheVaseStandsUprightOnTheSpot)
 {
   const Workspace ws = defaultWorkspace();
@@ -90,6 +121,23 @@ TEST(ObjectPlacement, ARealScanRestsOnTheTable)
   EXPECT_GE(p.rests.size(), 1u);
   // The centre of mass is above the table, inside the stable face: above the support by its height.
   EXPECT_GT((p.pose * p.centerOfMass).z(), 0.75);
+}
+
+TEST(ObjectPlacement, AScanOnTheIiwaSceneStandsOnTheTableNotOverTheGap)
+{
+  // Before faces were kept per link, the pedestal's and the table's tops made one 0..0.95 m
+  // "surface" and the bottle was put at x = 0.24, over the gap between them.
+  GRASPBOX_REQUIRE_SHARED(shared);
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
+  wr.objectFile = shared + "/models/objects/ycb/ycb/mustard_bottle.urdf";
+  const Workspace ws = loadWorkspace(wr);
+  Eigen::AlignedBox3d box;
+  for (const auto& v : ws.object->mesh.vertices)
+    box.extend(ws.object->pose * v);
+  EXPECT_NEAR(box.min().z(), 0.75, 1e-9);
+  EXPECT_GE(box.min().x(), 0.30);
+  EXPECT_NEAR((ws.object->pose * ws.placement->centerOfMass).x(), 0.4625, 1e-9);
 }
 
 TEST(ObjectPlacement, ImpossiblePlacementsAreClearErrors)

@@ -153,6 +153,27 @@ TEST(RobotComposition, TheShippedSceneComposesTheIiwaAndTheAllegroAndSavesBackTh
   EXPECT_LT((back.basePose->matrix() - scene.basePose->matrix()).norm(), 1e-12);
 }
 
+TEST(RobotComposition, AHandFileOfTheScenesHandKeepsTheComposition)
+{
+  // --hand with a scene that composes the same hand URDF: the arm, its base and the scene's
+  // initial posture stay (a user trying an edited copy of the hand file).
+  const std::string dir = test::resources() + "/robots/iiwa7_allegro";
+  const std::string copy = dir + "/graspbox-test-copy.hand.yaml";
+  std::filesystem::copy_file(dir + "/iiwa7_allegro.hand.yaml", copy,
+    std::filesystem::copy_options::overwrite_existing);
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
+  wr.handFile = copy;
+  const Workspace ws = loadWorkspace(wr);
+  std::filesystem::remove(copy);
+  EXPECT_EQ(ws.armFile, std::filesystem::path(kArm).lexically_normal().string());
+  EXPECT_EQ(ws.robot->dof(), 7 + 16);
+  EXPECT_NEAR(ws.initialPosture[ws.robot->joint(ws.robot->jointIndex("A2")).variable], 0.5, 1e-12);
+  const Eigen::Vector3d p0 =
+    linkPose(*ws.robot, ws.initialPosture, ws.robot->linkIndex("link_0")).translation();
+  EXPECT_LT((p0 - Eigen::Vector3d(0.1, -0.15, 0.752)).norm(), 1e-12);
+}
+
 TEST(RobotComposition, ASubtreeKeepsItsLinksJointsAndMimics)
 {
   const RobotModel builtIn =
