@@ -1,5 +1,6 @@
 # The KUKA iiwa7 with the Allegro right hand, composed by resources/scenes/iiwa7_allegro.scene.yaml,
-# grasping the project's cylinder (seed 1): the power style from the far side of the cylinder.
+# grasping the project's cylinder (seed 1): the tripod style (221; its GRC fits the cylinder more
+# closely than the power style's), thumb behind the cylinder, index and middle in front.
 graspbox_scenario: 1
 scene: ../scenes/iiwa7_allegro.scene.yaml
 image: {width: 400, height: 300}

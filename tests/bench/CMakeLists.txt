@@ -19,3 +19,8 @@ target_link_libraries(graspbox_bench_ik PRIVATE graspbox::core)
 # The object's OCPs and convex pieces (docs/PERFORMANCE.md, "OCPs of scanned meshes").
 add_executable(graspbox_bench_ocp bench_ocp.cpp)
 target_link_libraries(graspbox_bench_ocp PRIVATE graspbox::core)
+
+# Real hands on the YCB objects of ../shared/models (docs/PERFORMANCE.md, "YCB objects and real
+# hands"): a plain main with its own loop over scenes, objects and seeds.
+add_executable(graspbox_bench_objects bench_objects.cpp)
+target_link_libraries(graspbox_bench_objects PRIVATE graspbox::core)

@@ -1,6 +1,7 @@
 // Robots made of parts (model/RobotComposition.h, docs/scenes.md): an arm and a hand URDF
 // composed by a mount, a base pose, a hand cut from a combined URDF, and free-floating hands,
 // checked against forward kinematics of the parts computed on their own.
+#include "../bench/MeshDistance.h"
 #include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "collision/CollisionWorld.h"
@@ -283,7 +284,7 @@ TEST(FloatingHand, TheShippedFloatingAllegroWrapsTheCylinder)
 TEST(RobotComposition, TheShippedIiwaWithTheAllegroGraspsTheCylinder)
 {
   // The composed robot plans like a single URDF: arm IK over the iiwa's seven joints, the
-  // Allegro's power style, both tests; its contacts on the analytic cylinder.
+  // Allegro's best-fitting style (the tripod), both tests; its contacts on the analytic cylinder.
   WorkspaceRequest wr;
   wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
   const Workspace ws = loadWorkspace(wr);
@@ -302,6 +303,32 @@ TEST(RobotComposition, TheShippedIiwaWithTheAllegroGraspsTheCylinder)
               Eigen::Vector3d(0.1, -0.15, 0.752))
               .norm(),
     1e-12);
+}
+
+TEST(RobotComposition, TheShippedIiwaWithTheAllegroGraspsYcbObjectsPlacedOnTheTable)
+{
+  // Two YCB scans without a pose, put at rest on the table by core: each grasped within 100 palm
+  // samples, both tests passed, every contact on the 16k-triangle mesh (within 2 mm, by brute force
+  // over its triangles), the palm's style one of the hand file's three.
+  GRASPBOX_REQUIRE_SHARED(shared);
+  for (const char* name : { "tomato_soup_can", "mustard_bottle" })
+  {
+    WorkspaceRequest wr;
+    wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
+    wr.objectFile = shared + "/models/objects/ycb/ycb/" + name + ".urdf";
+    const Workspace ws = loadWorkspace(wr);
+    PlanRequest req = test::testPlanRequest();
+    req.search.maxSamples = 100;
+    const PlanResult r = test::planGraspBounded(ws, req);
+    ASSERT_TRUE(r.search.found()) << name << ": " << whyNoGrasp(r.search);
+    const Grasp& g = r.search.grasps.front();
+    EXPECT_TRUE(g.closure.forceClosure && g.closure.holds) << name;
+    EXPECT_TRUE(g.styleId == 229 || g.styleId == 221 || g.styleId == 213) << g.styleId;
+    EXPECT_GE(g.contacts.size(), 2u);
+    for (const Contact& c : g.contacts)
+      EXPECT_LT(bench::distanceToMesh(*ws.object, c.position), 2e-3)
+        << name << ": contact on " << ws.robot->link(c.link).name;
+  }
 }
 
 TEST(FloatingHand, TheFloatingAllegroHasAnApproachPathToItsGrasp)
