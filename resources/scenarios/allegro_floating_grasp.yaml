@@ -1,6 +1,6 @@
 # A free-floating Allegro right hand (no arm) grasping the project's cylinder on the table
-# (resources/scenes/allegro_floating.scene.yaml, seed 1): style 229's power grasp, the three
-# fingertips and the thumb on the surface with their friction cones, seen from the fingers' side.
+# (resources/scenes/allegro_floating.scene.yaml, seed 1): style 221's tripod from above, the thumb
+# tip against the index and middle tips near the cylinder's top, with their friction cones.
 graspbox_scenario: 1
 scene: ../scenes/allegro_floating.scene.yaml
 image: {width: 400, height: 300}
