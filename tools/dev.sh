@@ -35,8 +35,11 @@ case "$cmd" in
     # static core, and the code is what the golden images were rendered with.
     configure_and_build "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -DNDEBUG"
     # Render and GUI tests need an X server: run the whole suite under Xvfb (Mesa llvmpipe).
+    # -noreset: by default the server resets whenever its last client leaves, and a test that
+    # connects during the reset aborts ("bad X server connection"; 9 of 10 runs of one render
+    # test with both cores busy, none with -noreset).
     status=0
-    xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir "$build" --output-on-failure -j "$jobs" || status=$?
+    xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --test-dir "$build" --output-on-failure -j "$jobs" || status=$?
     if [[ ${GRASPBOX_SKIP_ASAN:-0} != 1 ]]; then
       # Core and its unit tests again, under AddressSanitizer + UndefinedBehaviorSanitizer.
       configure_and_build "$build-asan" -DGRASPBOX_SANITIZE=ON -DGRASPBOX_BUILD_UI=OFF \

@@ -109,7 +109,9 @@ std::string findOnPath(const std::string& program)
   return {};
 }
 
-/// A private X server for this run: `Xvfb -displayfd FD -screen 0 1280x1024x24 -nolisten tcp`.
+/// A private X server for this run: `Xvfb -displayfd FD -screen 0 1280x1024x24 -nolisten tcp
+/// -noreset` (-noreset: the server does not reset when its last client leaves; a window opened
+/// during such a reset fails, "bad X server connection", on a busy machine).
 class PrivateXvfb
 {
 public:
@@ -170,7 +172,7 @@ public:
       }
       const std::string fd = std::to_string(fds[1]);
       ::execl(exe.c_str(), "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x1024x24",
-        "-nolisten", "tcp", static_cast<char*>(nullptr));
+        "-nolisten", "tcp", "-noreset", static_cast<char*>(nullptr));
       ::_exit(127);
     }
     ::close(fds[1]);

@@ -6,8 +6,9 @@
 #                            <build>/Testing/Temporary/render/<scenario>/
 #   test_scene_update        overlays updated in place draw the image of a scene built fresh
 #   render_private_xvfb      the default scene with DISPLAY unset: the headless mode's own Xvfb
-# They need an X server: ctest runs under `xvfb-run -a -s "-screen 0 1280x1024x24"` (tools/dev.sh
-# test), or the headless mode starts Xvfb itself. Where neither works they are skipped (exit 77),
+# They need an X server: ctest runs under `xvfb-run -a -s "-screen 0 1280x1024x24 -noreset"`
+# (tools/dev.sh test; -noreset, else a window opened while the server resets after its last client
+# left fails on a busy machine), or the headless mode starts Xvfb itself. Where neither works they are skipped (exit 77),
 # except with CI=true, where that is a failure.
 #
 # After an intended change of the pictures: `cmake --build BUILD --target update-baselines`, look at
