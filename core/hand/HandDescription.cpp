@@ -301,11 +301,28 @@ void resolveStyle(const RobotModel& robot, const HandDescription& hand, GraspSty
   checkPosture(robot, hand.openPostureOf(s), handJoints, what + ": open_posture");
 }
 
+/// The file's `mimic` couplings are the robot's: each joint follows its leader with the same
+/// multiplier and offset (the robot was built with withMimics).
+void checkDeclaredMimics(const RobotModel& robot, const HandDescription& hand)
+{
+  for (const MimicCoupling& c : hand.mimics)
+  {
+    const int j = robot.jointIndex(c.joint);
+    const int leader = robot.jointIndex(c.leader);
+    const bool same = j >= 0 && leader >= 0 && robot.joint(j).mimicJoint == leader &&
+      robot.joint(j).mimicMultiplier == c.multiplier && robot.joint(j).mimicOffset == c.offset;
+    if (!same)
+      throw InvalidArgument("mimic: joint " + quoted(c.joint) + " does not follow " +
+        quoted(c.leader) + " in the robot (it must be loaded with the hand file's couplings)");
+  }
+}
+
 } // namespace
 
 void resolveHandDescription(HandDescription& hand, const RobotModel& robot)
 {
   hand.palmLinkIndex = needLink(robot, hand.palmLink, "palm_link");
+  checkDeclaredMimics(robot, hand);
   const std::set<int> armJoints = resolveArm(hand, robot);
   if (hand.fingers.empty())
     throw InvalidArgument("fingers: none given");

@@ -5,6 +5,7 @@
 // RobotModel indices they resolve to, so a description can be written back (io/HandFile.h).
 // File format: docs/hand-file.md.
 #include "hand/GraspStyle.h"
+#include "model/RobotComposition.h"
 #include "model/RobotModel.h"
 
 #include <Eigen/Core>
@@ -61,6 +62,9 @@ struct HandDescription
   std::optional<ContactModel> contactModel;
   std::optional<double> torsionalFriction;
   ClosureDefaults closure; ///< defaults of the styles' closure parameters
+  /// Couplings the URDF lacks (the file's `mimic` key); the robot must carry them (withMimics,
+  /// as loadWorkspace applies them), which resolveHandDescription checks.
+  std::vector<MimicCoupling> mimics;
 
   int palmLinkIndex = -1;
   /// Names of the hand's mimic joints (filled by resolveHandDescription).

@@ -292,11 +292,43 @@ void warnUnclosableStyles(const std::string& file, const HandDescription& hand)
   }
 }
 
+/// `mimic: {FOLLOWER: LEADER}` or `{FOLLOWER: {joint: LEADER, multiplier: M, offset: O}}`.
+std::vector<MimicCoupling> parseMimics(const Reader& r, const YAML::Node& n)
+{
+  std::vector<MimicCoupling> out;
+  if (!n.IsDefined() || n.IsNull())
+    return out;
+  if (!n.IsMap())
+    r.fail("mimic must be a map joint: leader, or joint: {joint, multiplier, offset}");
+  r.bound(n, r.limits.maxListItems, "mimic", "maxListItems");
+  for (const auto& kv : n)
+  {
+    MimicCoupling c;
+    c.joint = r.str(kv.first, "mimic: joint name");
+    const std::string w = "mimic: " + c.joint + ": ";
+    if (kv.second.IsScalar())
+      c.leader = kv.second.Scalar();
+    else if (kv.second.IsMap())
+    {
+      r.warnUnknown(kv.second, { "joint", "multiplier", "offset" }, w);
+      c.leader = r.str(r.need(kv.second, "joint", w), w + "joint");
+      if (kv.second["multiplier"].IsDefined())
+        c.multiplier = r.num(kv.second["multiplier"], w + "multiplier");
+      if (kv.second["offset"].IsDefined())
+        c.offset = r.num(kv.second["offset"], w + "offset");
+    }
+    else
+      r.fail(w + "must be a leader joint's name or a map {joint, multiplier, offset}");
+    out.push_back(c);
+  }
+  return out;
+}
+
 HandDescription parseHand(const Reader& r, const YAML::Node& root)
 {
   HandDescription hand;
   r.warnUnknown(root,
-    { "graspbox_hand", "robot", "palm_link", "arm", "fingers", "open_posture", "styles",
+    { "graspbox_hand", "robot", "palm_link", "arm", "mimic", "fingers", "open_posture", "styles",
       "contact_model", "torsional_friction", "closure" },
     "");
   readContactModel(r, root, "", hand.contactModel, hand.torsionalFriction);
@@ -329,6 +361,8 @@ HandDescription parseHand(const Reader& r, const YAML::Node& root)
     if (arm["wrist_joints"].IsDefined())
       hand.arm.wristJoints = r.names(arm["wrist_joints"], "arm: wrist_joints");
   }
+
+  hand.mimics = parseMimics(r, root["mimic"]);
 
   const YAML::Node fingers = r.need(root, "fingers", "");
   if (!fingers.IsSequence())
@@ -436,6 +470,19 @@ std::string emitHand(const HandDescription& hand, const std::string& robotFile)
     out << YAML::Key << "base_link" << YAML::Value << hand.arm.baseLink;
     out << YAML::Key << "joints" << YAML::Value << YAML::Flow << hand.arm.joints;
     out << YAML::Key << "wrist_joints" << YAML::Value << YAML::Flow << hand.arm.wristJoints;
+    out << YAML::EndMap;
+  }
+  if (!hand.mimics.empty())
+  {
+    out << YAML::Key << "mimic" << YAML::Value << YAML::BeginMap;
+    for (const MimicCoupling& c : hand.mimics)
+    {
+      out << YAML::Key << c.joint << YAML::Value << YAML::Flow << YAML::BeginMap;
+      out << YAML::Key << "joint" << YAML::Value << c.leader;
+      out << YAML::Key << "multiplier" << YAML::Value << number(c.multiplier);
+      out << YAML::Key << "offset" << YAML::Value << number(c.offset);
+      out << YAML::EndMap;
+    }
     out << YAML::EndMap;
   }
   out << YAML::Key << "fingers" << YAML::Value << YAML::BeginSeq;

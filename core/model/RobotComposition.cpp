@@ -183,6 +183,49 @@ const std::vector<std::string>& floatingJointNames()
   return names;
 }
 
+RobotModel withMimics(const RobotModel& robot, const std::vector<MimicCoupling>& couplings)
+{
+  std::vector<Link> links;
+  std::vector<Joint> joints;
+  appendParts(robot, links, joints);
+  auto movable = [&](const std::string& name, const std::string& what)
+  {
+    const int j = robot.jointIndex(name);
+    if (j < 0)
+      throw InvalidArgument("mimic: unknown " + what + " '" + name + "'");
+    if (robot.joint(j).type == JointType::Fixed)
+      throw InvalidArgument("mimic: " + what + " '" + name + "' is a fixed joint");
+    return j;
+  };
+  for (const MimicCoupling& c : couplings)
+  {
+    const int j = movable(c.joint, "joint");
+    const int leader = movable(c.leader, "leader of '" + c.joint + "'");
+    if (j == leader)
+      throw InvalidArgument("mimic: joint '" + c.joint + "' cannot follow itself");
+    if (joints[j].mimicJoint >= 0)
+      throw InvalidArgument("mimic: joint '" + c.joint + "' already follows '" +
+        robot.joint(joints[j].mimicJoint).name + "'");
+    if (!std::isfinite(c.multiplier) || !std::isfinite(c.offset))
+      throw InvalidArgument("mimic: joint '" + c.joint + "': multiplier and offset must be finite");
+    joints[j].mimicJoint = leader;
+    joints[j].mimicMultiplier = c.multiplier;
+    joints[j].mimicOffset = c.offset;
+  }
+  // A chain of leaders longer than the number of joints runs in a circle.
+  for (const MimicCoupling& c : couplings)
+  {
+    int at = robot.jointIndex(c.joint);
+    for (std::size_t steps = 0; at >= 0 && joints[at].mimicJoint >= 0; ++steps)
+    {
+      if (steps > joints.size())
+        throw InvalidArgument("mimic: joint '" + c.joint + "' is part of a cycle of mimic joints");
+      at = joints[at].mimicJoint;
+    }
+  }
+  return RobotModel(robot.name(), std::move(links), std::move(joints));
+}
+
 RobotModel floatingRobot(const RobotModel& hand, double reach)
 {
   for (const std::string& n : floatingJointNames())

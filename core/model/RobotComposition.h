@@ -22,6 +22,21 @@ struct RobotMount
   Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
 };
 
+/// A coupling a URDF lacks (e.g. the BarrettHand's distal joints following their medial ones),
+/// as a URDF <mimic>: q[joint] = multiplier * q[leader] + offset (rad or m).
+struct MimicCoupling
+{
+  std::string joint;  ///< the follower
+  std::string leader; ///< the joint it follows
+  double multiplier = 1.0;
+  double offset = 0.0;
+};
+
+/// The robot with `couplings` added as mimic relations. Throws InvalidArgument, naming the joint,
+/// for an unknown or fixed joint or leader, a joint that follows itself, one that is already a
+/// mimic joint (in the URDF or twice in `couplings`), or relations that form a cycle.
+RobotModel withMimics(const RobotModel& robot, const std::vector<MimicCoupling>& couplings);
+
 /// The name of the fixed joint composeRobots adds between the arm and the hand.
 constexpr const char* kMountJointName = "graspbox_mount";
 /// The root link a base pose or a floating base adds above the robot.

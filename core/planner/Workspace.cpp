@@ -79,12 +79,25 @@ void requireAboveSupport(const Workspace& ws, const SceneDescription* scene)
 }
 
 /// The robot of the workspace's files: one URDF, or the arm and the hand composed by `mount`; at
-/// `basePose` in the world; with a floating base when the hand file has no arm.
+/// `basePose` in the world; with the hand file's mimic couplings; with a floating base when the hand
+/// file has no arm.
 RobotModel loadRobot(const Workspace& ws, const RobotMount& mount,
   const std::optional<Eigen::Isometry3d>& basePose, const UrdfLoadOptions& options,
-  bool floatingHand)
+  const HandFileDraft* hand)
 {
+  const bool floatingHand = hand && hand->floating;
   RobotModel robot = loadUrdf(ws.robotFile, options);
+  if (hand && !hand->hand.mimics.empty())
+  {
+    try
+    {
+      robot = withMimics(robot, hand->hand.mimics);
+    }
+    catch (const InvalidArgument& e)
+    {
+      throw LoadError(ws.handFile, e.what());
+    }
+  }
   const std::string where = !ws.sceneFile.empty() ? ws.sceneFile : ws.robotFile;
   try
   {
@@ -196,7 +209,7 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
   if (!ws.handFile.empty() && !handDraft)
     handDraft = readHandFile(ws.handFile);
   ws.robot = std::make_shared<const RobotModel>(
-    loadRobot(ws, mount, basePose, urdfOptions, handDraft && handDraft->floating));
+    loadRobot(ws, mount, basePose, urdfOptions, handDraft ? &*handDraft : nullptr));
   if (handDraft)
     ws.hand = std::make_shared<const HandDescription>(loadHandFile(*handDraft, *ws.robot));
 

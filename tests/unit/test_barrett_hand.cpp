@@ -1,0 +1,186 @@
+// Couplings a URDF lacks, declared in the hand file (`mimic`, model/RobotComposition.h's
+// withMimics), on the shipped BarrettHand BH8-280 + iiwa7 (resources/scenes/iiwa7_barrett.scene.yaml):
+// the joints they couple, the postures they produce, their errors, and grasps whose final posture
+// keeps them, checked against the numbers of the hand file and the URDF.
+#include "BoundedRequests.h"
+#include "TestSupport.h"
+#include "io/HandFile.h"
+#include "io/UrdfLoader.h"
+#include "model/Kinematics.h"
+#include "model/RobotComposition.h"
+#include "planner/GraspPlanner.h"
+#include "planner/MissReport.h"
+#include "planner/Workspace.h"
+#include "util/Error.h"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+using namespace graspbox;
+
+namespace
+{
+
+const std::string kScene = test::resources() + "/scenes/iiwa7_barrett.scene.yaml";
+const std::string kHandFile = test::resources() + "/robots/iiwa7_barrett/iiwa7_barrett.hand.yaml";
+const std::string kHandUrdf =
+  test::resources() + "/robots/iiwa7_barrett/barrett_hand/bhand_model.urdf";
+
+Workspace barrett()
+{
+  WorkspaceRequest wr;
+  wr.sceneFile = kScene;
+  return loadWorkspace(wr);
+}
+
+double value(const RobotModel& r, const Eigen::VectorXd& q, const std::string& joint)
+{
+  return q[r.joint(r.jointIndex(joint)).variable];
+}
+
+/// Whether q keeps the real hand's couplings: finger 2's spread mirrors finger 1's, each distal
+/// joint is 0.3217 of its medial one (the hand file's numbers).
+void expectCoupled(const RobotModel& r, const Eigen::VectorXd& q)
+{
+  EXPECT_NEAR(value(r, q, "finger_2_prox_joint"), -value(r, q, "finger_1_prox_joint"), 1e-12);
+  for (const char* f : { "finger_1", "finger_2", "finger_3" })
+    EXPECT_NEAR(value(r, q, std::string(f) + "_dist_joint"),
+      0.3217 * value(r, q, std::string(f) + "_med_joint"), 1e-12)
+      << f;
+}
+
+} // namespace
+
+TEST(BarrettHand, TheHandFilesCouplingsAreTheRobotsMimicJoints)
+{
+  const Workspace ws = barrett();
+  const RobotModel& r = *ws.robot;
+  // The URDF has none: 7 arm joints + 8 hand joints, of which 4 follow others.
+  EXPECT_TRUE(loadUrdf(kHandUrdf).joint(loadUrdf(kHandUrdf).jointIndex("finger_1_dist_joint"))
+                .mimicJoint < 0);
+  EXPECT_EQ(r.dof(), 15);
+  EXPECT_EQ(static_cast<int>(r.independentVariables().size()), 11);
+  const Joint& spread = r.joint(r.jointIndex("finger_2_prox_joint"));
+  EXPECT_EQ(spread.mimicJoint, r.jointIndex("finger_1_prox_joint"));
+  EXPECT_EQ(spread.mimicMultiplier, -1.0);
+  const Joint& dist = r.joint(r.jointIndex("finger_3_dist_joint"));
+  EXPECT_EQ(dist.mimicJoint, r.jointIndex("finger_3_med_joint"));
+  EXPECT_EQ(dist.mimicMultiplier, 0.3217);
+  EXPECT_EQ(ws.hand->mimicJoints.size(), 4u);
+  // A posture naming the leaders only: the followers are derived.
+  Eigen::VectorXd q = applyPosture(r, ws.initialPosture,
+    { { "finger_1_prox_joint", -0.5 }, { "finger_1_med_joint", -1.0 },
+      { "finger_2_med_joint", -2.0 }, { "finger_3_med_joint", -0.3 } });
+  r.applyMimic(q);
+  EXPECT_NEAR(value(r, q, "finger_2_prox_joint"), 0.5, 1e-12);
+  EXPECT_NEAR(value(r, q, "finger_2_dist_joint"), -0.6434, 1e-12);
+  expectCoupled(r, q);
+  // Every style's reference posture keeps them.
+  for (const GraspStyle& s : ws.hand->styles)
+  {
+    SCOPED_TRACE(s.id);
+    Eigen::VectorXd p = applyPosture(r, ws.initialPosture, s.referencePosture);
+    r.applyMimic(p);
+    expectCoupled(r, p);
+  }
+}
+
+TEST(BarrettHand, BadCouplingsAreOneLineErrorsNamingTheFileAndTheJoint)
+{
+  namespace fs = std::filesystem;
+  std::ifstream in(kHandFile);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "  finger_3_dist_joint: {joint: finger_3_med_joint, multiplier: 0.3217}";
+  ASSERT_NE(text.find(from), std::string::npos);
+  const fs::path file = fs::path(kHandFile).parent_path() / "graspbox-test-broken.hand.yaml";
+  auto expectError = [&](const std::string& to, const std::string& what)
+  {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    std::ofstream(file) << t;
+    WorkspaceRequest wr;
+    wr.sceneFile = kScene;
+    wr.handFile = file.string();
+    try
+    {
+      loadWorkspace(wr);
+      ADD_FAILURE() << "accepted: " << to;
+    }
+    catch (const LoadError& e)
+    {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(file.string()), std::string::npos) << m;
+      EXPECT_NE(m.find(what), std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+  };
+  expectError("  finger_3_dist_joint: {joint: no_such_joint}", "unknown leader");
+  expectError("  no_such_joint: finger_3_med_joint", "unknown joint 'no_such_joint'");
+  expectError("  finger_3_dist_joint: finger_3_dist_joint", "cannot follow itself");
+  expectError("  finger_3_dist_joint: {joint: finger_3_med_joint}\n"
+              "  finger_3_med_joint: finger_3_dist_joint",
+    "cycle");
+  expectError("  finger_3_dist_joint: {joint: finger_3_med_joint, multiplier: .nan}", "finite");
+  expectError("  finger_3_dist_joint: [1, 2]", "mimic: finger_3_dist_joint");
+  fs::remove(file);
+
+  // A robot loaded without the couplings does not take the hand file.
+  const RobotModel uncoupled =
+    composeRobots(loadUrdf(test::resources() + "/robots/iiwa7_allegro/iiwa7/iiwa7.urdf"), "arm",
+      loadUrdf(kHandUrdf), "hand", RobotMount{ "ee_link", Eigen::Isometry3d::Identity() });
+  try
+  {
+    loadHandFile(kHandFile, uncoupled);
+    ADD_FAILURE() << "a robot without the couplings took the hand file";
+  }
+  catch (const LoadError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("mimic: joint 'finger_2_prox_joint' does not follow"),
+      std::string::npos)
+      << e.what();
+  }
+}
+
+TEST(BarrettHand, SavingKeepsTheCouplings)
+{
+  const Workspace ws = barrett();
+  const std::string copy = std::filesystem::path(kHandFile).parent_path().string() +
+    "/graspbox-test-saved.hand.yaml";
+  saveHandFile(*ws.hand, copy);
+  const HandFileDraft back = readHandFile(copy);
+  std::filesystem::remove(copy);
+  ASSERT_EQ(back.hand.mimics.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i)
+  {
+    EXPECT_EQ(back.hand.mimics[i].joint, ws.hand->mimics[i].joint);
+    EXPECT_EQ(back.hand.mimics[i].leader, ws.hand->mimics[i].leader);
+    EXPECT_EQ(back.hand.mimics[i].multiplier, ws.hand->mimics[i].multiplier);
+    EXPECT_EQ(back.hand.mimics[i].offset, ws.hand->mimics[i].offset);
+  }
+}
+
+TEST(BarrettHand, TheIiwaWithTheBarrettGraspsTheCylinderKeepingTheCouplings)
+{
+  // The project's cylinder (r 0.03 m, h 0.15 m, standing at (0.45, -0.25) on the table): a grasp
+  // within 100 palm samples, both tests, every contact on the analytic cylinder, and the final
+  // posture (closed by the medial joints) with every follower where its leader puts it.
+  const Workspace ws = barrett();
+  PlanRequest req = test::testPlanRequest();
+  req.search.maxSamples = 100;
+  const PlanResult r = test::planGraspBounded(ws, req);
+  ASSERT_TRUE(r.search.found()) << whyNoGrasp(r.search);
+  const Grasp& g = r.search.grasps.front();
+  EXPECT_TRUE(g.closure.forceClosure && g.closure.holds);
+  ASSERT_GE(g.contacts.size(), 3u);
+  for (const Contact& c : g.contacts)
+  {
+    const double radial = (c.position.head<2>() - Eigen::Vector2d(0.45, -0.25)).norm();
+    const bool onSide = std::abs(radial - 0.03) < 2e-3 && c.position.z() > 0.749 &&
+      c.position.z() < 0.901;
+    const bool onTop = std::abs(c.position.z() - 0.90) < 2e-3 && radial < 0.031;
+    EXPECT_TRUE(onSide || onTop) << c.position.transpose();
+  }
+  expectCoupled(*ws.robot, g.q);
+  EXPECT_LT(value(*ws.robot, g.q, "finger_3_med_joint"), 0.0); // closed: negative
+}
