@@ -1,7 +1,7 @@
 // Benchmark of real hands on real objects ("your hand, your object", docs/PERFORMANCE.md, "YCB
 // objects and real hands"): the ten YCB objects of ../shared/models, each placed at rest on the
 // scene's support by core (planner/ObjectPlacement.h), on each scene (default: the built-in robot,
-// iiwa7 + Allegro, the floating Allegro), N seeds each, one confirmed grasp per plan. Per (scene,
+// iiwa7 + Allegro, iiwa7 + BarrettHand, the floating Allegro), N seeds each, one confirmed grasp per plan. Per (scene,
 // object): grasps found / seeds, the styles of the grasps, median and p95 ms of a plan that found
 // one (timing_ms.total; the workspace warmed by one untimed plan), whether every grasp passed both
 // tests, the largest distance from a contact to the object's mesh (brute force over its
@@ -129,7 +129,7 @@ int main(int argc, char** argv)
     return 2;
   }
   if (scenes.empty())
-    for (const char* s : { "default", "iiwa7_allegro", "allegro_floating" })
+    for (const char* s : { "default", "iiwa7_allegro", "iiwa7_barrett", "allegro_floating" })
       scenes.push_back(resourcePath(std::string("scenes/") + s + ".scene.yaml"));
   if (objects.empty())
     objects = { "mustard_bottle", "cracker_box", "sugar_box", "gelatin_box", "tomato_soup_can",

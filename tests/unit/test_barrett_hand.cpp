@@ -2,6 +2,7 @@
 // withMimics), on the shipped BarrettHand BH8-280 + iiwa7 (resources/scenes/iiwa7_barrett.scene.yaml):
 // the joints they couple, the postures they produce, their errors, and grasps whose final posture
 // keeps them, checked against the numbers of the hand file and the URDF.
+#include "../bench/MeshDistance.h"
 #include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "io/HandFile.h"
@@ -183,4 +184,31 @@ TEST(BarrettHand, TheIiwaWithTheBarrettGraspsTheCylinderKeepingTheCouplings)
   }
   expectCoupled(*ws.robot, g.q);
   EXPECT_LT(value(*ws.robot, g.q, "finger_3_med_joint"), 0.0); // closed: negative
+}
+
+TEST(BarrettHand, TheIiwaWithTheBarrettGraspsYcbObjectsPlacedOnTheTable)
+{
+  // The flat gelatin box (from above) and the soup can, put at rest on the scene's spot by core:
+  // each grasped within 100 palm samples, both tests, every contact within 2 mm of the 16k-triangle
+  // mesh (brute force over its triangles), the couplings kept.
+  GRASPBOX_REQUIRE_SHARED(shared);
+  for (const char* name : { "gelatin_box", "tomato_soup_can" })
+  {
+    WorkspaceRequest wr;
+    wr.sceneFile = kScene;
+    wr.objectFile = shared + "/models/objects/ycb/ycb/" + name + ".urdf";
+    const Workspace ws = loadWorkspace(wr);
+    EXPECT_NEAR((ws.object->pose * ws.placement->centerOfMass).x(), 0.55, 1e-9) << name;
+    PlanRequest req = test::testPlanRequest();
+    req.search.maxSamples = 100;
+    const PlanResult r = test::planGraspBounded(ws, req);
+    ASSERT_TRUE(r.search.found()) << name << ": " << whyNoGrasp(r.search);
+    const Grasp& g = r.search.grasps.front();
+    EXPECT_TRUE(g.closure.forceClosure && g.closure.holds) << name;
+    EXPECT_GE(g.contacts.size(), 3u) << name;
+    for (const Contact& c : g.contacts)
+      EXPECT_LT(bench::distanceToMesh(*ws.object, c.position), 2e-3)
+        << name << ": contact on " << ws.robot->link(c.link).name;
+    expectCoupled(*ws.robot, g.q);
+  }
 }
