@@ -353,6 +353,40 @@ TEST(FloatingHand, TheFloatingAllegroHasAnApproachPathToItsGrasp)
   EXPECT_LT((last - g.q).cwiseAbs().maxCoeff(), 1e-6);
 }
 
+TEST(RobotComposition, TheIiwaScenesHaveAnApproachPathToTheirGrasp)
+{
+  // Both composed iiwa7 robots (Allegro, BarrettHand with its couplings): a roadmap around the
+  // table and the pedestal from the scene's initial posture to the touch pose, the approach along
+  // d_r, the closing; from the start to the grasp's posture, every point within the joint limits
+  // and keeping the mimic relations.
+  for (const char* scene : { "iiwa7_allegro", "iiwa7_barrett" })
+  {
+    SCOPED_TRACE(scene);
+    WorkspaceRequest wr;
+    wr.sceneFile = test::resources() + "/scenes/" + scene + ".scene.yaml";
+    const Workspace ws = loadWorkspace(wr);
+    PlanRequest req = test::testPlanRequest();
+    req.search.maxSamples = 100;
+    const PlanResult plan = test::planGraspBounded(ws, req);
+    ASSERT_TRUE(plan.search.found()) << whyNoGrasp(plan.search);
+    const Grasp& g = plan.search.grasps.front();
+    std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws);
+    const PathResult path = test::planApproachBounded(
+      pathProblemFor(ws, g, ws.initialPosture, *world), test::testPathRequest());
+    ASSERT_TRUE(path.found()) << path.reason;
+    ASSERT_FALSE(path.trajectory.empty());
+    EXPECT_LT((path.trajectory.front().q - ws.initialPosture).cwiseAbs().maxCoeff(), 1e-6);
+    EXPECT_LT((path.trajectory.back().q - g.q).cwiseAbs().maxCoeff(), 1e-6);
+    for (const auto& point : path.trajectory)
+    {
+      EXPECT_TRUE(ws.robot->withinLimits(point.q));
+      Eigen::VectorXd coupled = point.q;
+      ws.robot->applyMimic(coupled);
+      EXPECT_LT((coupled - point.q).cwiseAbs().maxCoeff(), 1e-9);
+    }
+  }
+}
+
 TEST(FloatingHand, AFingerMustBeAChainBelowThePalm)
 {
   // The floating Allegro hand file, broken two ways: a finger's contact link on another finger,
