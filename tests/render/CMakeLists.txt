@@ -1,6 +1,7 @@
 # Render tests, label "render" (docs/headless.md):
 #   test_render_support      the scenario format, the image comparison and the headless mode's edges
-#   render_<scenario>        every resources/scenarios/*.yaml rendered by `graspbox --headless` and
+#   render_<scenario>        every resources/scenarios/*.yaml and tests/render/scenarios/*.yaml (real
+#                            hands on YCB scans from tests/data/ycb) rendered by `graspbox --headless` and
 #                            compared with tests/baselines/<screenshot>.png (8/255 per channel, at
 #                            most 0.5% of the pixels); actual and diff images of a failure are left in
 #                            <build>/Testing/Temporary/render/<scenario>/
@@ -16,7 +17,8 @@
 
 set(GRASPBOX_BASELINE_DIR ${PROJECT_SOURCE_DIR}/tests/baselines)
 set(GRASPBOX_RENDER_OUTPUT ${CMAKE_BINARY_DIR}/Testing/Temporary/render)
-file(GLOB GRASPBOX_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/scenarios/*.yaml)
+file(GLOB GRASPBOX_SCENARIOS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/scenarios/*.yaml
+  ${PROJECT_SOURCE_DIR}/tests/render/scenarios/*.yaml)
 
 add_executable(test_render_support test_render_support.cpp)
 target_link_libraries(test_render_support PRIVATE graspbox_scene GTest::gtest_main)

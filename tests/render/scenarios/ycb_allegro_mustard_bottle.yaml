@@ -1,0 +1,12 @@
+# The iiwa7 with the Allegro hand (resources/scenes/iiwa7_allegro.scene.yaml) grasping the YCB
+# mustard bottle (tests/data/ycb), put at rest on the table by core, seed 1; framed by the "hand"
+# camera.
+graspbox_scenario: 1
+scene: ../../../resources/scenes/iiwa7_allegro.scene.yaml
+object: ../../data/ycb/ycb/mustard_bottle.urdf
+image: {width: 400, height: 300}
+camera: hand
+layers: [robot, object, environment, contacts, cones]
+steps:
+  - plan: {seed: 1}
+    screenshot: ycb_allegro_mustard_bottle.png
