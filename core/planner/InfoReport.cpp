@@ -1,10 +1,9 @@
 #include "planner/InfoReport.h"
 
-#include "model/RobotComposition.h"
-
 #include "collision/CollisionWorld.h"
 #include "geometry/Mesh.h"
 #include "model/Kinematics.h"
+#include "model/RobotComposition.h"
 #include "planner/ObjectPlacement.h"
 #include "util/Error.h"
 

@@ -3,6 +3,7 @@
 #include "util/Format.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace graspbox
@@ -76,14 +77,14 @@ std::string palmPoseSentence(const SearchResult& r, int styleId)
   const auto count = std::count_if(r.palmCandidates.begin(), r.palmCandidates.end(),
     [&](const PalmCandidate& p) { return p.styleId == styleId; });
   std::string s = "style " + std::to_string(styleId) + ": none of its " + std::to_string(count) +
-    " nominal palm poses is usable (" +
-    std::to_string(c.touchingFace) + " on a face touching another OCP, " +
-    std::to_string(c.containment) + " where the GRC cannot contain the OCP, " +
-    std::to_string(c.armIk) + " without arm IK, " + std::to_string(c.collision) +
-    " in collision)";
+    " nominal palm poses is usable (" + std::to_string(c.touchingFace) +
+    " on a face touching another OCP, " + std::to_string(c.containment) +
+    " where the GRC cannot contain the OCP, " + std::to_string(c.armIk) + " without arm IK, " +
+    std::to_string(c.collision) + " in collision)";
   if (c.containment > 0)
-    s += "; the closest containment miss needs a GRC edge > " + formatNumber(c.closestOcpExtent, 4) +
-      " m (the OCP's extent), the GRC has " + formatNumber(c.closestGrcEdge, 4) + " m";
+    s += "; the closest containment miss needs a GRC edge > " +
+      formatNumber(c.closestOcpExtent, 4) + " m (the OCP's extent), the GRC has " +
+      formatNumber(c.closestGrcEdge, 4) + " m";
   if (c.armIk > 0)
   {
     const PalmCandidate& p = r.palmCandidates[c.closestIkCandidate];
@@ -110,10 +111,44 @@ std::string rejectionSentence(const SearchResult& r)
     { j.finger, "a finger finding no contact" }, { j.collision, "collisions" },
     { r.ellipsoidPrefilter ? j.ellipsoid : 0, "the ellipsoid test" },
     { j.qhull, "the final test" } };
-  const auto most = std::max_element(stages.begin(), stages.end(),
-    [](const auto& a, const auto& b) { return a.first < b.first; });
-  return std::string("most were rejected by ") + most->second + " (" +
-    std::to_string(most->first) + ")";
+  const auto most = std::max_element(
+    stages.begin(), stages.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  return std::string("most were rejected by ") + most->second + " (" + std::to_string(most->first) +
+    ")";
+}
+
+/// No style kept: the GRC that missed an OCP by the least (its reason), then the styles the
+/// object's mass rules out; a forced style's other styles are not reasons.
+std::string noStyleSentence(const StyleSelection& selection)
+{
+  const StyleVerdict* closest = nullptr;
+  double closestB = -std::numeric_limits<double>::infinity();
+  std::string heavy;
+  for (const StyleVerdict& v : selection.verdicts)
+  {
+    if (v.reason.rfind("not the forced style", 0) == 0)
+      continue;
+    if (v.reason.rfind("object mass", 0) == 0)
+    {
+      heavy += (heavy.empty() ? "" : ", ") + std::to_string(v.styleId);
+      continue;
+    }
+    double b = -std::numeric_limits<double>::infinity();
+    for (const StyleFit& f : v.fits)
+      b = std::max(b, f.b.minCoeff());
+    if (!closest || b > closestB)
+    {
+      closest = &v;
+      closestB = b;
+    }
+  }
+  std::string s = "no style fits";
+  if (closest)
+    s += ": style " + std::to_string(closest->styleId) + " " + closest->reason;
+  if (!heavy.empty())
+    s += std::string(closest ? "; " : ": ") + "the object's mass exceeds the m_max of style" +
+      (heavy.find(',') != std::string::npos ? "s " : " ") + heavy;
+  return closest || !heavy.empty() ? s : "no style fits the object";
 }
 
 } // namespace
@@ -123,12 +158,7 @@ std::string whyNoGrasp(const SearchResult& result)
   if (result.found())
     return "";
   if (result.status == SearchStatus::NoStyle)
-  {
-    for (const StyleVerdict& v : result.selection.verdicts)
-      if (!v.reason.empty())
-        return "no style fits: style " + std::to_string(v.styleId) + " " + v.reason;
-    return "no style fits the object";
-  }
+    return noStyleSentence(result.selection);
   std::string why;
   bool sampled = false;
   for (const StyleAttempt& a : result.attempts)

@@ -20,8 +20,8 @@ struct EnvironmentModel; // planner/Workspace.h
 /// An upward-facing horizontal face of the environment's collision geometry.
 struct SupportSurface
 {
-  std::string link;          ///< "<environment model>/<link>"
-  double z = 0.0;            ///< world height of the surface, m
+  std::string link;           ///< "<environment model>/<link>"
+  double z = 0.0;             ///< world height of the surface, m
   Eigen::AlignedBox2d extent; ///< world x-y bounds of the face
 };
 
@@ -40,7 +40,7 @@ Eigen::Vector2d reachableSpot(const SupportSurface& support, const Eigen::Vector
 
 struct ObjectPlacementRequest
 {
-  std::string supportLink;            ///< "" : the topmost horizontal surface
+  std::string supportLink;             ///< "" : the topmost horizontal surface
   std::optional<Eigen::Vector2d> spot; ///< world x-y of the centre of mass; default reachableSpot
   int rest = -1;                       ///< index into the stable rests; -1: defaultRestIndex
   RestPoseOptions restOptions;
@@ -62,8 +62,8 @@ Eigen::Vector3d restingCenterOfMass(const Mesh& mesh);
 
 /// The support surface (`supportLink` as in ObjectPlacementRequest) and the object's stable rests,
 /// without placing the object: restIndex -1, spot (0, 0), pose the object's; `robotBase` as in
-/// findSupportSurface. Throws InvalidArgument with the reason when there is no support surface or no
-/// stable rest.
+/// findSupportSurface. Throws InvalidArgument with the reason when there is no support surface or
+/// no stable rest.
 ObjectPlacement supportAndRests(const ObjectModel& object,
   const std::vector<EnvironmentModel>& environment, const std::string& supportLink = "",
   const RestPoseOptions& options = {},

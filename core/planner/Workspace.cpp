@@ -59,8 +59,8 @@ bool sameFile(const std::string& a, const std::string& b)
 /// object crossing the surface's plane above its extent has no vertex below it there.
 void requireAboveSupport(const Workspace& ws, const SceneDescription* scene)
 {
-  const std::optional<SupportSurface> support =
-    findSupportSurface(ws.environment, scene ? scene->supportLink : std::string(), armBasePosition(ws));
+  const std::optional<SupportSurface> support = findSupportSurface(
+    ws.environment, scene ? scene->supportLink : std::string(), armBasePosition(ws));
   if (!support)
     return;
   double depth = 0.0, top = -std::numeric_limits<double>::infinity();
@@ -79,8 +79,8 @@ void requireAboveSupport(const Workspace& ws, const SceneDescription* scene)
 }
 
 /// The robot of the workspace's files: one URDF, or the arm and the hand composed by `mount`; at
-/// `basePose` in the world; with the hand file's mimic couplings; with a floating base when the hand
-/// file has no arm.
+/// `basePose` in the world; with the hand file's mimic couplings; with a floating base when the
+/// hand file has no arm.
 RobotModel loadRobot(const Workspace& ws, const RobotMount& mount,
   const std::optional<Eigen::Isometry3d>& basePose, const UrdfLoadOptions& options,
   const HandFileDraft* hand)
@@ -333,7 +333,8 @@ ObjectPlacement objectSupport(const Workspace& ws)
     return *ws.placement;
   const std::string supportLink =
     ws.sceneFile.empty() ? std::string() : loadSceneFile(ws.sceneFile).supportLink;
-  ObjectPlacement p = supportAndRests(*ws.object, ws.environment, supportLink, {}, armBasePosition(ws));
+  ObjectPlacement p =
+    supportAndRests(*ws.object, ws.environment, supportLink, {}, armBasePosition(ws));
   p.restIndex = nearestRest(p.rests, ws.object->pose.linear());
   p.spot = (ws.object->pose * p.centerOfMass).head<2>();
   return p;

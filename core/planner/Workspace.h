@@ -102,8 +102,8 @@ WorkspaceRequest robotRequestOf(const WorkspaceRequest& request);
 /// `base`'s environment and object with another robot and a new hand description: what the
 /// window's File > New Hand opens. The robot is what loadWorkspace(robotRequest) loads (its robot,
 /// arm, mount and base pose; no scene, no hand file), floated (floatingRobot) when `hand.floating`;
-/// `hand` is resolved against it (resolveHandDescription). The result names the robot's URDFs and no
-/// hand file (the hand is unsaved); its posture is the robot's neutral one with the hand's open
+/// `hand` is resolved against it (resolveHandDescription). The result names the robot's URDFs and
+/// no hand file (the hand is unsaved); its posture is the robot's neutral one with the hand's open
 /// posture. Throws LoadError or InvalidArgument with core's one-line reason (robotRequest names no
 /// robot file, a URDF that fails to load, a mount that cannot be composed, a hand that does not
 /// resolve). `loaded`, when given, is that robot as loadWorkspace(robotRequest) loaded it before

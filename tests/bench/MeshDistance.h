@@ -48,8 +48,8 @@ inline double distanceToMesh(const ObjectModel& object, const Eigen::Vector3d& p
   double best = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3i& t : object.mesh.triangles)
   {
-    const Eigen::Vector3d q = closestOnTriangle(local, object.mesh.vertices[t[0]],
-      object.mesh.vertices[t[1]], object.mesh.vertices[t[2]]);
+    const Eigen::Vector3d q = closestOnTriangle(
+      local, object.mesh.vertices[t[0]], object.mesh.vertices[t[1]], object.mesh.vertices[t[2]]);
     best = std::min(best, (q - local).norm());
   }
   return best;

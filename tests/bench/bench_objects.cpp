@@ -1,12 +1,12 @@
 // Benchmark of real hands on real objects ("your hand, your object", docs/PERFORMANCE.md, "YCB
 // objects and real hands"): the ten YCB objects of ../shared/models, each placed at rest on the
 // scene's support by core (planner/ObjectPlacement.h), on each scene (default: the built-in robot,
-// iiwa7 + Allegro, iiwa7 + BarrettHand, the floating Allegro), N seeds each, one confirmed grasp per plan. Per (scene,
-// object): grasps found / seeds, the styles of the grasps, median and p95 ms of a plan that found
-// one (timing_ms.total; the workspace warmed by one untimed plan), whether every grasp passed both
-// tests, the largest distance from a contact to the object's mesh (brute force over its
-// triangles, written here, not the planner's distance), and for the seeds without a grasp the
-// first one's reason. Not a test: it asserts nothing.
+// iiwa7 + Allegro, iiwa7 + BarrettHand, the floating Allegro), N seeds each, one confirmed grasp
+// per plan. Per (scene, object): grasps found / seeds, the styles of the grasps, median and p95 ms
+// of a plan that found one (timing_ms.total; the workspace warmed by one untimed plan), whether
+// every grasp passed both tests, the largest distance from a contact to the object's mesh (brute
+// force over its triangles, written here, not the planner's distance), and for the seeds without a
+// grasp the first one's reason. Not a test: it asserts nothing.
 //
 //   graspbox_bench_objects [--seeds N] [--samples N] [--scene FILE]... [--object NAME]...
 //                          [--models DIR]
@@ -82,9 +82,9 @@ void print(const std::string& scene, const std::string& object, const PairFigure
   for (const auto& [id, n] : f.styles)
     styles += (styles.empty() ? "" : " ") + std::to_string(id) + "x" + std::to_string(n);
   std::printf("%-16s %-16s %3d/%-3d %-14s %8.0f %8.0f %-5s %6.2f  %s\n", scene.c_str(),
-    object.c_str(), f.found, f.runs, styles.empty() ? "-" : styles.c_str(),
-    quantile(f.ms, 0.5), quantile(f.ms, 0.95), f.found ? (f.bothTests ? "yes" : "NO") : "-",
-    f.worstContact * 1e3, f.miss.substr(0, 160).c_str());
+    object.c_str(), f.found, f.runs, styles.empty() ? "-" : styles.c_str(), quantile(f.ms, 0.5),
+    quantile(f.ms, 0.95), f.found ? (f.bothTests ? "yes" : "NO") : "-", f.worstContact * 1e3,
+    f.miss.substr(0, 160).c_str());
 }
 
 std::string stem(const std::string& path)
@@ -140,8 +140,8 @@ int main(int argc, char** argv)
               "workspace);\ntests: every grasp passed force closure and holds; contact: the "
               "largest contact-to-mesh distance, mm\n\n",
     seeds, samples);
-  std::printf("%-16s %-16s %7s %-14s %8s %8s %-5s %6s  %s\n", "scene", "object", "found",
-    "styles", "median", "p95", "tests", "contact", "first miss");
+  std::printf("%-16s %-16s %7s %-14s %8s %8s %-5s %6s  %s\n", "scene", "object", "found", "styles",
+    "median", "p95", "tests", "contact", "first miss");
   for (const std::string& scene : scenes)
     for (const std::string& name : objects)
     {

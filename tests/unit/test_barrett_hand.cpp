@@ -1,7 +1,8 @@
 // Couplings a URDF lacks, declared in the hand file (`mimic`, model/RobotComposition.h's
-// withMimics), on the shipped BarrettHand BH8-280 + iiwa7 (resources/scenes/iiwa7_barrett.scene.yaml):
-// the joints they couple, the postures they produce, their errors, and grasps whose final posture
-// keeps them, checked against the numbers of the hand file and the URDF.
+// withMimics), on the shipped BarrettHand BH8-280 + iiwa7
+// (resources/scenes/iiwa7_barrett.scene.yaml): the joints they couple, the postures they produce,
+// their errors, and grasps whose final posture keeps them, checked against the numbers of the hand
+// file and the URDF.
 #include "../bench/MeshDistance.h"
 #include "BoundedRequests.h"
 #include "TestSupport.h"
@@ -58,8 +59,9 @@ TEST(BarrettHand, TheHandFilesCouplingsAreTheRobotsMimicJoints)
   const Workspace ws = barrett();
   const RobotModel& r = *ws.robot;
   // The URDF has none: 7 arm joints + 8 hand joints, of which 4 follow others.
-  EXPECT_TRUE(loadUrdf(kHandUrdf).joint(loadUrdf(kHandUrdf).jointIndex("finger_1_dist_joint"))
-                .mimicJoint < 0);
+  EXPECT_TRUE(
+    loadUrdf(kHandUrdf).joint(loadUrdf(kHandUrdf).jointIndex("finger_1_dist_joint")).mimicJoint <
+    0);
   EXPECT_EQ(r.dof(), 15);
   EXPECT_EQ(static_cast<int>(r.independentVariables().size()), 11);
   const Joint& spread = r.joint(r.jointIndex("finger_2_prox_joint"));
@@ -146,8 +148,8 @@ TEST(BarrettHand, BadCouplingsAreOneLineErrorsNamingTheFileAndTheJoint)
 TEST(BarrettHand, SavingKeepsTheCouplings)
 {
   const Workspace ws = barrett();
-  const std::string copy = std::filesystem::path(kHandFile).parent_path().string() +
-    "/graspbox-test-saved.hand.yaml";
+  const std::string copy =
+    std::filesystem::path(kHandFile).parent_path().string() + "/graspbox-test-saved.hand.yaml";
   saveHandFile(*ws.hand, copy);
   const HandFileDraft back = readHandFile(copy);
   std::filesystem::remove(copy);
@@ -177,8 +179,8 @@ TEST(BarrettHand, TheIiwaWithTheBarrettGraspsTheCylinderKeepingTheCouplings)
   for (const Contact& c : g.contacts)
   {
     const double radial = (c.position.head<2>() - Eigen::Vector2d(0.45, -0.25)).norm();
-    const bool onSide = std::abs(radial - 0.03) < 2e-3 && c.position.z() > 0.749 &&
-      c.position.z() < 0.901;
+    const bool onSide =
+      std::abs(radial - 0.03) < 2e-3 && c.position.z() > 0.749 && c.position.z() < 0.901;
     const bool onTop = std::abs(c.position.z() - 0.90) < 2e-3 && radial < 0.031;
     EXPECT_TRUE(onSide || onTop) << c.position.transpose();
   }

@@ -56,8 +56,8 @@ TEST(ObjectPlacement, APedestalAsHighAsTheTableIsNotTheSupport)
     EXPECT_NEAR(s->extent.max().x(), 0.95, 1e-9);
   }
   // The arm stands at (0.1, -0.15, 0.752): the table's near half, x 0.30..0.625.
-  const Eigen::Vector2d spot =
-    reachableSpot(*findSupportSurface(ws.environment, "", armBasePosition(ws)), armBasePosition(ws));
+  const Eigen::Vector2d spot = reachableSpot(
+    *findSupportSurface(ws.environment, "", armBasePosition(ws)), armBasePosition(ws));
   EXPECT_NEAR(spot.x(), 0.4625, 1e-9);
   EXPECT_NEAR(spot.y(), -0.15, 1e-9);
   // A robot standing on the table: the pedestal is what is left.
@@ -77,8 +77,8 @@ TEST(ObjectPlacement, TheVaseStandsUprightOnTheSpot)
   ObjectPlacementRequest req;
   req.spot = Eigen::Vector2d(0.45, -0.28);
   const ObjectPlacement p = placeOnSupport(vase, ws.environment, Eigen::Vector3d::Zero(), req);
-  // The vase's frame is its bottom centre on its axis of revolution: upright at (0.45, -0.28, 0.75),
-  // the pose the default scene gives it by hand.
+  // The vase's frame is its bottom centre on its axis of revolution: upright at (0.45, -0.28,
+  // 0.75), the pose the default scene gives it by hand.
   EXPECT_TRUE(p.rests[p.restIndex].upright);
   EXPECT_TRUE(p.pose.linear().isApprox(Eigen::Matrix3d::Identity(), 1e-12));
   EXPECT_NEAR((p.pose.translation() - Eigen::Vector3d(0.45, -0.28, 0.75)).norm(), 0.0, 1e-6);

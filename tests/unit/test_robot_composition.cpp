@@ -160,8 +160,8 @@ TEST(RobotComposition, AHandFileOfTheScenesHandKeepsTheComposition)
   // initial posture stay (a user trying an edited copy of the hand file).
   const std::string dir = test::resources() + "/robots/iiwa7_allegro";
   const std::string copy = dir + "/graspbox-test-copy.hand.yaml";
-  std::filesystem::copy_file(dir + "/iiwa7_allegro.hand.yaml", copy,
-    std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(
+    dir + "/iiwa7_allegro.hand.yaml", copy, std::filesystem::copy_options::overwrite_existing);
   WorkspaceRequest wr;
   wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
   wr.handFile = copy;

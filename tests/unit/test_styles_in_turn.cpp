@@ -238,3 +238,34 @@ TEST(ClosureDefaults, AStylesHandFileValuesApplyUnlessTheRequestSetsThem)
   EXPECT_EQ(b.search.grasps.front().mu, 0.6);
   EXPECT_EQ(b.search.grasps.front().fMax, 7.0);
 }
+
+TEST(StylesInTurn, WithNoStyleKeptTheWhyNamesTheClosestGrcMissAndTheStylesTooWeak)
+{
+  // The built-in hand's m_max (hand.yaml): 213 and 214 0.3 kg, 217 0.2, 221 0.5, 228 1, 229 3.
+  // The vase at 4 kg: every style is too weak and there is no GRC miss to name.
+  WorkspaceRequest wr;
+  wr.mass = 4.0;
+  const Workspace heavy = loadWorkspace(wr);
+  const PlanResult h = test::planGraspBounded(heavy, test::testPlanRequest());
+  ASSERT_EQ(h.search.status, SearchStatus::NoStyle);
+  EXPECT_EQ(whyNoGrasp(h.search),
+    "no style fits: the object's mass exceeds the m_max of styles 213, 214, 217, 221, 228, 229");
+  // The mustard bottle (0.603 kg) on the table: the four light styles too weak, and of the two
+  // power styles 229's GRC comes closest (min b -0.0259 m against 228's -0.0277 m): named, not the
+  // first style of the file.
+  GRASPBOX_REQUIRE_SHARED(shared);
+  wr.mass.reset();
+  wr.objectFile = shared + "/models/objects/ycb/ycb/mustard_bottle.urdf";
+  const Workspace ws = loadWorkspace(wr);
+  const PlanResult r = test::planGraspBounded(ws, test::testPlanRequest());
+  ASSERT_EQ(r.search.status, SearchStatus::NoStyle);
+  const std::string why = whyNoGrasp(r.search);
+  EXPECT_EQ(
+    why.rfind(
+      "no style fits: style 229 GRC does not contain any OCP (closest: OCP 0, min b = -0.02", 0),
+    0u)
+    << why;
+  EXPECT_NE(why.find("; the object's mass exceeds the m_max of styles 213, 214, 217, 221"),
+    std::string::npos)
+    << why;
+}
