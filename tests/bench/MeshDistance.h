@@ -12,33 +12,35 @@
 namespace graspbox::bench
 {
 
-/// The closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
-inline Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+/// Distance from p to segment ab.
+inline double distanceToSegment(
+  const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const Eigen::Vector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+/// Distance from p to triangle abc: to its plane when p projects inside it (barycentric
+/// coordinates all >= 0), else to the nearest of its three edges. (A formulation of its own, not
+/// the Voronoi-region walk the collision code uses.)
+inline double distanceToTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0)
-    return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3)
-    return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0)
-    return a + ab * (d1 / (d1 - d3));
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6)
-    return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0)
-    return a + ac * (d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double area2 = n.squaredNorm();
+  if (area2 > 0.0)
+  {
+    const Eigen::Vector3d q = p - n * (n.dot(p - a) / area2); // p projected on the plane
+    const double u = (c - b).cross(q - b).dot(n) / area2;
+    const double v = (a - c).cross(q - c).dot(n) / area2;
+    const double w = 1.0 - u - v;
+    if (u >= 0.0 && v >= 0.0 && w >= 0.0)
+      return (q - p).norm();
+  }
+  return std::min(
+    { distanceToSegment(p, a, b), distanceToSegment(p, b, c), distanceToSegment(p, c, a) });
 }
 
 /// Distance from world point p to the object's mesh at its pose.
@@ -48,9 +50,9 @@ inline double distanceToMesh(const ObjectModel& object, const Eigen::Vector3d& p
   double best = std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3i& t : object.mesh.triangles)
   {
-    const Eigen::Vector3d q = closestOnTriangle(
-      local, object.mesh.vertices[t[0]], object.mesh.vertices[t[1]], object.mesh.vertices[t[2]]);
-    best = std::min(best, (q - local).norm());
+    best = std::min(best,
+      distanceToTriangle(
+        local, object.mesh.vertices[t[0]], object.mesh.vertices[t[1]], object.mesh.vertices[t[2]]));
   }
   return best;
 }
