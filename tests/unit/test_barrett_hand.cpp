@@ -6,6 +6,7 @@
 #include "../bench/MeshDistance.h"
 #include "BoundedRequests.h"
 #include "TestSupport.h"
+#include "hand/HandStarter.h"
 #include "io/HandFile.h"
 #include "io/UrdfLoader.h"
 #include "model/Kinematics.h"
@@ -212,5 +213,40 @@ TEST(BarrettHand, TheIiwaWithTheBarrettGraspsYcbObjectsPlacedOnTheTable)
       EXPECT_LT(bench::distanceToMesh(*ws.object, c.position), 2e-3)
         << name << ": contact on " << ws.robot->link(c.link).name;
     expectCoupled(*ws.robot, g.q);
+  }
+}
+
+TEST(BarrettHand, HandInitFindsTheShippedFilesFingersClosingJointsAndPalmSide)
+{
+  // `hand init` on the composed iiwa7 + BarrettHand (no couplings: it reads the URDF's tree):
+  // the shipped file keeps what it finds - each finger's joints, contact link, closing joint and
+  // sign, the arm, and the palm normal +z (d_r of both styles) - and renames the fingers.
+  const RobotModel robot =
+    composeRobots(loadUrdf(test::resources() + "/robots/iiwa7_allegro/iiwa7/iiwa7.urdf"), "arm",
+      loadUrdf(kHandUrdf), "hand",
+      RobotMount{
+        "ee_link", Eigen::Isometry3d(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY())) });
+  HandStarterRequest req;
+  req.palmLink = "base_link";
+  req.styles = { "power" };
+  const HandStarter s = startHand(robot, req);
+  const Workspace ws = barrett();
+  EXPECT_EQ(s.palmNormal, Eigen::Vector3d::UnitZ());
+  EXPECT_EQ(s.hand.arm.joints, ws.hand->arm.joints);
+  ASSERT_EQ(s.hand.fingers.size(), 3u);
+  for (const FingerDescription& found : s.hand.fingers)
+  {
+    const auto shipped = std::find_if(ws.hand->fingers.begin(), ws.hand->fingers.end(),
+      [&](const FingerDescription& f) { return f.contactLinks == found.contactLinks; });
+    ASSERT_NE(shipped, ws.hand->fingers.end()) << found.name;
+    EXPECT_EQ(shipped->joints, found.joints) << found.name;
+    EXPECT_EQ(shipped->closingJoint, found.closingJoint) << found.name;
+  }
+  for (const GraspStyle& st : ws.hand->styles)
+  {
+    EXPECT_EQ(st.grc.approachAxis(), 2) << st.id;
+    EXPECT_EQ(st.grc.approachSign(), 1.0) << st.id;
+    for (const StyleFinger& f : st.fingers)
+      EXPECT_EQ(f.closingSign, s.hand.styles.front().fingers.front().closingSign) << st.id;
   }
 }
