@@ -3,36 +3,40 @@
 // undoable edit (undone and redone here), or discards it; "Try on a box" shows core's trial (the
 // closed fingers, their contacts, the final test's verdicts). Needs an X display.
 #include "GuiTestSupport.h"
-#include "hand/HandStarter.h"
-#include "planner/StyleTrial.h"
-#include "scene/GraspScene.h"
-#include "widgets/Document.h"
-#include "widgets/MainWindow.h"
-#include "widgets/NewHandWizard.h"
-#include "io/UrdfLoader.h"
 #include "geometry/Rpy.h"
 #include "hand/HandStarter.h"
+#include "io/UrdfLoader.h"
 #include "model/RobotComposition.h"
+#include "planner/StyleTrial.h"
 #include "planner/Workspace.h"
+#include "scene/GraspScene.h"
 #include "util/Paths.h"
+#include "widgets/Document.h"
+#include "widgets/HandPreview.h"
+#include "widgets/MainWindow.h"
+#include "widgets/NewHandWizard.h"
 #include "widgets/SceneView.h"
 #include "widgets/StyleTools.h"
 
-#include <QCoreApplication>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDockWidget>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
 #include <QLineEdit>
+#include <QListWidget>
+#include <QPainter>
 #include <QProcess>
+#include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
-#include <QLabel>
-#include <QPushButton>
 #include <QUndoStack>
 #include <QtTest>
+
+#include <algorithm>
 
 using namespace graspbox;
 using namespace graspbox::ui;
@@ -50,7 +54,7 @@ class GuiAuthoringTest : public QObject
   {
     return graspbox::test::styleIndex(*w->document()->hand(), id);
   }
-  template <class T>
+  template<class T>
   T* find(const char* name) const
   {
     return w->styleTools()->findChild<T*>(name);
@@ -73,8 +77,8 @@ private slots:
     const GraspRectangularConvex before = doc()->hand()->styles[i].grc;
     // What core suggests for the style, computed here the way the button asks for it.
     const RobotModel& robot = *doc()->workspace().robot;
-    const GraspRectangularConvex expected =
-      suggestGrc(robot, *doc()->hand(), doc()->hand()->styles[i], detectPalmNormal(robot, *doc()->hand()));
+    const GraspRectangularConvex expected = suggestGrc(
+      robot, *doc()->hand(), doc()->hand()->styles[i], detectPalmNormal(robot, *doc()->hand()));
     QVERIFY(!(expected == before)); // a suggestion that changes something
     QUndoStack* undo = doc()->undoStack();
     const int count = undo->count();
@@ -121,15 +125,15 @@ private slots:
     const int i = styleIndex(229);
     doc()->setSelectedStyle(i);
     const Eigen::VectorXd start = doc()->posture();
-    const StyleTrial t =
-      tryStyleOnBox(doc()->workspace().robot, *doc()->hand(), 229, start);
+    const StyleTrial t = tryStyleOnBox(doc()->workspace().robot, *doc()->hand(), 229, start);
     find<QPushButton>("tryOnBoxButton")->click();
     const QString report = w->styleTools()->trialReport();
     for (const StyleTrial::Finger& f : t.fingers)
       QVERIFY2(report.contains(QString::fromStdString(f.finger) +
                  (f.touched ? " touches with " + QString::fromStdString(f.link) : ": no contact")),
         qPrintable(report));
-    QVERIFY(report.contains(QString("force closure: %1").arg(t.closure.forceClosure ? "yes" : "no")));
+    QVERIFY(
+      report.contains(QString("force closure: %1").arg(t.closure.forceClosure ? "yes" : "no")));
     QVERIFY(report.contains(QString("holds the box: %1").arg(t.closure.holds ? "yes" : "no")));
     // The closed fingers are shown, not recorded as an edit.
     QVERIFY(doc()->posture().isApprox(t.q, 1e-12));
@@ -151,7 +155,8 @@ private slots:
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("<robot name='x'><link name='a'/><joint name='j' type='revolute'>");
     f.close();
-    // The iiwa7 on the project's pedestal, the Allegro on its flange (resources/scenes/iiwa7_allegro).
+    // The iiwa7 on the project's pedestal, the Allegro on its flange
+    // (resources/scenes/iiwa7_allegro).
     const Eigen::Vector3d mountXyz(0.095, 0, 0), mountRpy(0, 90, 0), baseXyz(0.1, -0.15, 0.752);
     QStringList errors;
     int fingerRows = 0;
@@ -183,16 +188,60 @@ private slots:
         errors << wz.errorText();
         QCOMPARE(wz.currentId(), int(NewHandWizard::PalmPage));
         QVERIFY(wz.setPalmLink("base_link"));
+        // The preview shows the composed robot with the palm link highlighted; a link reported
+        // by a click in it becomes the palm link (then back to base_link).
+        const int palm = wz.robot()->linkIndex("base_link");
+        QCOMPARE(wz.preview()->highlightedLinks(), std::vector<int>{ palm });
+        emit wz.preview()->linkPicked(wz.robot()->linkIndex("link_9.0"));
+        QCOMPARE(
+          wz.findChild<QListWidget*>("palmLinks")->currentItem()->text(), QString("link_9.0"));
+        QCOMPARE(
+          wz.preview()->highlightedLinks(), std::vector<int>{ wz.robot()->linkIndex("link_9.0") });
+        emit wz.preview()->linkPicked(palm);
+        QTest::qWait(50);
+        QVERIFY(wz.grab().save(graspbox::test::screenshotPath("new_hand_palm.png")));
+        const QImage view = wz.preview()->frameImage();
+        QVERIFY(!view.isNull());
+        QVERIFY(view.save(graspbox::test::screenshotPath("new_hand_palm_preview.png")));
+        // A real click: the view is framed on the palm's origin, where the palm's mesh is.
+        const int hit = wz.preview()->pickAt(wz.preview()->rect().center());
+        QVERIFY2(hit >= 0, "the click at the palm hit no link");
+        QCOMPARE(wz.findChild<QListWidget*>("palmLinks")->currentItem()->text(),
+          QString::fromStdString(wz.robot()->link(hit).name));
+        qInfo("a click at the view's centre picked %s", wz.robot()->link(hit).name.c_str());
+        emit wz.preview()->linkPicked(palm);
         wz.next();
         QCOMPARE(wz.currentId(), int(NewHandWizard::FingersPage));
         fingerRows = wz.fingerTable()->rowCount();
+        // Selecting a finger's row highlights the links its joints move and its contact link.
+        int thumbRow = -1;
+        for (int r = 0; r < wz.fingerTable()->rowCount(); ++r)
+          if (wz.fingerTable()->item(r, 0)->text() == "thumb")
+            thumbRow = r;
+        QVERIFY(thumbRow >= 0);
+        wz.fingerTable()->setCurrentCell(thumbRow, 0);
+        std::vector<int> thumbLinks;
+        for (const char* l :
+          { "link_12.0", "link_13.0", "link_14.0", "link_15.0", "link_15.0_tip" })
+          thumbLinks.push_back(wz.robot()->linkIndex(l));
+        std::vector<int> lit = wz.preview()->highlightedLinks();
+        std::sort(lit.begin(), lit.end());
+        std::sort(thumbLinks.begin(), thumbLinks.end());
+        QCOMPARE(lit, thumbLinks);
+        QVERIFY(wz.preview()->frameImage().save(
+          graspbox::test::screenshotPath("new_hand_thumb_preview.png")));
         // An edit of what core found: the ring finger closes the other way.
         QTableWidget* table = wz.fingerTable();
         for (int r = 0; r < table->rowCount(); ++r)
           if (table->item(r, 0)->text() == "ring")
             qobject_cast<QComboBox*>(table->cellWidget(r, 4))->setCurrentIndex(1);
         QTest::qWait(50);
-        QVERIFY(wz.grab().save(graspbox::test::screenshotPath("new_hand_fingers.png")));
+        // The window's grab leaves the preview's native GL window blank: its frame drawn in.
+        QImage shot = wz.grab().toImage();
+        QPainter painter(&shot);
+        painter.drawImage(wz.preview()->mapTo(&wz, QPoint(0, 0)), wz.preview()->frameImage());
+        painter.end();
+        QVERIFY(shot.save(graspbox::test::screenshotPath("new_hand_fingers.png")));
         wz.accept();
       });
     QVERIFY(ok);
@@ -206,10 +255,10 @@ private slots:
     // What the window opened is core's starter hand on the composed robot, unsaved.
     QVERIFY(w->isWindowModified());
     QVERIFY(doc()->handFile().isEmpty());
-    const RobotModel composed = composeRobots(loadUrdf(arm.toStdString()), arm.toStdString(),
-      loadUrdf(hand.toStdString()), hand.toStdString(),
-      { "ee_link", poseFromXyzRpy(mountXyz, mountRpy * M_PI / 180) },
-      poseFromXyzRpy(baseXyz, Eigen::Vector3d::Zero()));
+    const RobotModel composed =
+      composeRobots(loadUrdf(arm.toStdString()), arm.toStdString(), loadUrdf(hand.toStdString()),
+        hand.toStdString(), { "ee_link", poseFromXyzRpy(mountXyz, mountRpy * M_PI / 180) },
+        poseFromXyzRpy(baseXyz, Eigen::Vector3d::Zero()));
     HandStarterRequest req;
     req.palmLink = "base_link";
     HandStarter expected = startHand(composed, req);
@@ -235,9 +284,10 @@ private slots:
     QCOMPARE(info.exitCode(), 0);
     QVERIFY(info.readAllStandardOutput().contains("joint_12.0"));
     QProcess plan;
-    plan.start(cli, { "plan", "--scene", scene, "--object",
-                      QString::fromStdString(resourcePath("objects/cylinder.object.yaml")), "--seed",
-                      "1", "--samples", "40", "--json" });
+    plan.start(cli,
+      { "plan", "--scene", scene, "--object",
+        QString::fromStdString(resourcePath("objects/cylinder.object.yaml")), "--seed", "1",
+        "--samples", "40", "--json" });
     QVERIFY(plan.waitForFinished(120000));
     QVERIFY2(plan.exitCode() == 0 || plan.exitCode() == 3, plan.readAllStandardError().constData());
     const QJsonObject result = QJsonDocument::fromJson(plan.readAllStandardOutput()).object();

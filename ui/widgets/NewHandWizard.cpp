@@ -5,6 +5,7 @@
 #include "io/UrdfLoader.h"
 #include "model/RobotComposition.h"
 #include "widgets/ErrorLabel.h"
+#include "widgets/HandPreview.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -23,6 +24,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace graspbox::ui
@@ -49,8 +51,8 @@ QWidget* fileRow(QWidget* parent, QLineEdit*& edit, const char* name)
   QObject::connect(browse, &QPushButton::clicked, row,
     [row, e]
     {
-      const QString f =
-        QFileDialog::getOpenFileName(row, "Choose a URDF", e->text(), "URDF (*.urdf);;All files (*)");
+      const QString f = QFileDialog::getOpenFileName(
+        row, "Choose a URDF", e->text(), "URDF (*.urdf);;All files (*)");
       if (!f.isEmpty())
       {
         e->setText(f);
@@ -113,10 +115,12 @@ NewHandWizard::NewHandWizard(QWidget* parent)
   setWindowTitle("New Hand");
   setObjectName("newHandWizard");
   setOption(QWizard::NoBackButtonOnStartPage);
-  resize(820, 620); // the fingers table's five columns and core's reasons in full
+  resize(1100, 620); // the preview, the fingers table's five columns and core's reasons in full
   setPage(RobotPage, buildRobotPage());
   setPage(PalmPage, buildPalmPage());
   setPage(FingersPage, buildFingersPage());
+  preview_ = new HandPreview(this);
+  setSideWidget(preview_);
   connect(this, &QWizard::currentIdChanged, this,
     [this](int id)
     {
@@ -125,6 +129,43 @@ NewHandWizard::NewHandWizard(QWidget* parent)
       else if (id == FingersPage)
         fillFingersPage();
     });
+  connect(links_, &QListWidget::currentRowChanged, this, [this] { highlightPalm(); });
+  connect(
+    fingers_, &QTableWidget::currentCellChanged, this, [this](int row) { highlightFinger(row); });
+  connect(preview_, &HandPreview::linkPicked, this, &NewHandWizard::takePickedLink);
+}
+
+void NewHandWizard::highlightPalm()
+{
+  const int link = robot_ && links_->currentItem()
+    ? robot_->linkIndex(links_->currentItem()->text().toStdString())
+    : -1;
+  preview_->setHighlightedLinks(link >= 0 ? std::vector<int>{ link } : std::vector<int>{});
+}
+
+void NewHandWizard::highlightFinger(int row)
+{
+  // The links the finger's joints move (its phalanges) and its contact links, as core found them.
+  std::vector<int> links;
+  if (robot_ && row >= 0 && row < static_cast<int>(hand_.fingers.size()))
+  {
+    const FingerDescription& f = hand_.fingers[row];
+    for (int j : f.jointIndices)
+      links.push_back(robot_->joint(j).childLink);
+    for (const std::string& name : f.contactLinks)
+      if (const int l = robot_->linkIndex(name);
+          l >= 0 && std::find(links.begin(), links.end(), l) == links.end())
+        links.push_back(l);
+  }
+  preview_->setHighlightedLinks(links);
+}
+
+void NewHandWizard::takePickedLink(int link)
+{
+  if (currentId() != PalmPage || !robot_ || link < 0 ||
+    link >= static_cast<int>(robot_->links().size()))
+    return;
+  setPalmLink(QString::fromStdString(robot_->link(link).name));
 }
 
 NewHandWizard::~NewHandWizard() = default;
@@ -318,13 +359,15 @@ bool NewHandWizard::loadRobot()
   }
   if (r.robotFile.empty())
   {
-    showError(robotError_, single_->isChecked() ? "Choose the robot's URDF." : "Choose the hand's URDF.");
+    showError(
+      robotError_, single_->isChecked() ? "Choose the robot's URDF." : "Choose the hand's URDF.");
     return false;
   }
   r.noEnvironment = true;
   try
   {
     robot_ = loadWorkspace(r).robot; // core composes and places it
+    preview_->setRobot(robot_);
   }
   catch (const std::exception& e)
   {
@@ -395,13 +438,12 @@ bool NewHandWizard::startHand()
 void NewHandWizard::fillFingersPage()
 {
   showError(fingersError_, {});
-  armInfo_->setText(hand_.floating
-      ? QString("No arm joints above the palm: a free-floating hand.")
-      : QString("Arm: %1 joints from %2 (%3); wrist %4.")
-          .arg(hand_.arm.joints.size())
-          .arg(QString::fromStdString(hand_.arm.baseLink))
-          .arg(names(hand_.arm.joints).join(", "))
-          .arg(names(hand_.arm.wristJoints).join(", ")));
+  armInfo_->setText(hand_.floating ? QString("No arm joints above the palm: a free-floating hand.")
+                                   : QString("Arm: %1 joints from %2 (%3); wrist %4.")
+                                       .arg(hand_.arm.joints.size())
+                                       .arg(QString::fromStdString(hand_.arm.baseLink))
+                                       .arg(names(hand_.arm.joints).join(", "))
+                                       .arg(names(hand_.arm.wristJoints).join(", ")));
   fingers_->setRowCount(static_cast<int>(hand_.fingers.size()));
   for (int r = 0; r < static_cast<int>(hand_.fingers.size()); ++r)
   {
@@ -440,7 +482,8 @@ bool NewHandWizard::applyTable()
     f.contactLinks.clear();
     for (const QString& l : fingers_->item(r, 2)->text().split(',', Qt::SkipEmptyParts))
       f.contactLinks.push_back(l.trimmed().toStdString());
-    f.closingJoint = qobject_cast<QComboBox*>(fingers_->cellWidget(r, 3))->currentText().toStdString();
+    f.closingJoint =
+      qobject_cast<QComboBox*>(fingers_->cellWidget(r, 3))->currentText().toStdString();
     const double sign =
       qobject_cast<QComboBox*>(fingers_->cellWidget(r, 4))->currentIndex() == 1 ? -1.0 : 1.0;
     for (GraspStyle& st : h.styles)

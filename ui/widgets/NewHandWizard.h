@@ -6,8 +6,9 @@
 // start with (core's startHand, as `graspbox-cli hand init`), then what core found (fingers,
 // contact links, closing joints and signs) in an editable table checked by core's
 // resolveHandDescription. A step core refuses shows core's one-line reason beside its fields and
-// keeps what the user entered. The result (request() and hand()) is opened by the window as an
-// unsaved workspace (Document::adoptNewHand).
+// keeps what the user entered. Beside the pages a HandPreview shows the robot, the palm link and
+// the selected finger highlighted; a click on a link picks the palm. The result (request() and
+// hand()) is opened by the window as an unsaved workspace (Document::adoptNewHand).
 #include "hand/HandDescription.h"
 #include "planner/Workspace.h"
 
@@ -28,6 +29,8 @@ class QTableWidget;
 
 namespace graspbox::ui
 {
+
+class HandPreview;
 
 class NewHandWizard : public QWizard
 {
@@ -76,6 +79,12 @@ public:
   {
     return fingers_;
   }
+  /// The view of the robot beside the pages: the palm link and the selected finger highlighted,
+  /// a click on a link selects it as the palm link (on the palm page).
+  HandPreview* preview() const
+  {
+    return preview_;
+  }
 
   bool validateCurrentPage() override;
 
@@ -90,6 +99,9 @@ private:
   bool startHand();
   bool applyTable();
   void showError(QLabel* label, const QString& text);
+  void highlightPalm();
+  void highlightFinger(int row);
+  void takePickedLink(int link);
 
   QRadioButton* single_ = nullptr;
   QRadioButton* composed_ = nullptr;
@@ -107,6 +119,7 @@ private:
   QLabel* armInfo_ = nullptr;
   QPlainTextEdit* notes_ = nullptr;
   QLabel* fingersError_ = nullptr;
+  HandPreview* preview_ = nullptr;
 
   WorkspaceRequest request_;
   std::shared_ptr<const RobotModel> robot_;
