@@ -2,7 +2,7 @@
 
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
-#include "scene/WindowCapture.h"
+#include "widgets/FrameImage.h"
 
 #include <QEvent>
 #include <QMouseEvent>
@@ -105,12 +105,7 @@ QImage HandPreview::frameImage()
   if (!window_->isExposed())
     return {};
   window_->renderWindow()->Render();
-  const RgbImage frame = captureWindow(window_->renderWindow());
-  if (frame.width <= 0)
-    return {};
-  return QImage(frame.rgb.data(), frame.width, frame.height, 3 * frame.width,
-    QImage::Format_RGB888)
-    .copy(); // own the pixels
+  return frameOf(window_->renderWindow());
 }
 
 void HandPreview::redraw()

@@ -11,6 +11,7 @@
 #include "scene/WindowCapture.h"
 #include "scene/WorkspaceScene.h"
 #include "widgets/Document.h"
+#include "widgets/FrameImage.h"
 
 #include <QApplication>
 #include <QMouseEvent>
@@ -513,12 +514,7 @@ void SceneView::render()
 QImage SceneView::frameImage()
 {
   render();
-  const RgbImage frame = captureWindow(window_->renderWindow());
-  if (frame.width <= 0)
-    return {};
-  return QImage(frame.rgb.data(), frame.width, frame.height, 3 * frame.width,
-    QImage::Format_RGB888)
-    .copy(); // own the pixels
+  return frameOf(window_->renderWindow());
 }
 
 bool SceneView::grab(const QString& file, QString* error)
