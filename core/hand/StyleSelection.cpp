@@ -52,11 +52,13 @@ StyleSelection selectStyle(const HandDescription& hand,
     if (forcedStyle && *forcedStyle != style.id)
     {
       v.reason = "not the forced style " + std::to_string(*forcedStyle);
+      v.rejection = StyleVerdict::Rejection::NotForced;
     }
     else if (style.m_max < mass)
     {
       v.reason = "object mass " + formatNumber(mass) + " kg exceeds m_max " +
         formatNumber(style.m_max) + " kg";
+      v.rejection = StyleVerdict::Rejection::Mass;
     }
     else if (!best)
     {
@@ -67,6 +69,7 @@ StyleSelection selectStyle(const HandDescription& hand,
           closest = &f;
       v.reason = std::string(style.type == GraspType::Enveloping ? "GRC" : "GRC approach face") +
         " does not contain any OCP";
+      v.rejection = StyleVerdict::Rejection::NoFit;
       if (closest)
         v.reason += " (closest: OCP " + std::to_string(closest->ocp) +
           ", min b = " + formatNumber(closest->b.minCoeff()) + " m)";
@@ -83,6 +86,7 @@ StyleSelection selectStyle(const HandDescription& hand,
     {
       v.reason = "forced, although " + v.reason;
       v.kept = true;
+      v.rejection = StyleVerdict::Rejection::None;
       if (best)
       {
         v.score = best->score;

@@ -34,7 +34,16 @@ struct StyleVerdict
 {
   int styleId = 0;
   std::string name;
-  bool kept = false;          ///< fits at least one OCP and the mass is within m_max
+  bool kept = false; ///< fits at least one OCP and the mass is within m_max
+  /// Why it was rejected (None when kept): not the forced style, the mass above m_max, or no OCP
+  /// inside its GRC (eq. 1).
+  enum class Rejection
+  {
+    None,
+    NotForced,
+    Mass,
+    NoFit
+  } rejection = Rejection::None;
   std::string reason;         ///< why kept or rejected, one line
   double score = 0.0;         ///< best (smallest) ||b_ij|| over the fitting OCPs
   int bestOcp = -1;           ///< the OCP of that score

@@ -118,7 +118,7 @@ std::string rejectionSentence(const SearchResult& r)
 }
 
 /// No style kept: the GRC that missed an OCP by the least (its reason), then the styles the
-/// object's mass rules out; a forced style's other styles are not reasons.
+/// object's mass rules out.
 std::string noStyleSentence(const StyleSelection& selection)
 {
   const StyleVerdict* closest = nullptr;
@@ -126,13 +126,10 @@ std::string noStyleSentence(const StyleSelection& selection)
   std::string heavy;
   for (const StyleVerdict& v : selection.verdicts)
   {
-    if (v.reason.rfind("not the forced style", 0) == 0)
-      continue;
-    if (v.reason.rfind("object mass", 0) == 0)
-    {
+    if (v.rejection == StyleVerdict::Rejection::Mass)
       heavy += (heavy.empty() ? "" : ", ") + std::to_string(v.styleId);
+    if (v.rejection != StyleVerdict::Rejection::NoFit)
       continue;
-    }
     double b = -std::numeric_limits<double>::infinity();
     for (const StyleFit& f : v.fits)
       b = std::max(b, f.b.minCoeff());

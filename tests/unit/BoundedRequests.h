@@ -73,6 +73,14 @@ inline PlanResult planGraspBounded(const Workspace& ws, const PlanRequest& reque
   return r;
 }
 
+/// planGraspBounded of the default request (testPlanRequest) with at most `samples` palm samples.
+inline PlanResult planWithSamples(const Workspace& ws, int samples)
+{
+  PlanRequest request = testPlanRequest();
+  request.search.maxSamples = samples;
+  return planGraspBounded(ws, request);
+}
+
 /// planApproach that fails the test when the safety net ended the segment-1 planner.
 inline PathResult planApproachBounded(const PathProblem& problem, const PathRequest& request)
 {

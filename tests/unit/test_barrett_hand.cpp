@@ -170,9 +170,7 @@ TEST(BarrettHand, TheIiwaWithTheBarrettGraspsTheCylinderKeepingTheCouplings)
   // within 100 palm samples, both tests, every contact on the analytic cylinder, and the final
   // posture (closed by the medial joints) with every follower where its leader puts it.
   const Workspace ws = barrett();
-  PlanRequest req = test::testPlanRequest();
-  req.search.maxSamples = 100;
-  const PlanResult r = test::planGraspBounded(ws, req);
+  const PlanResult r = test::planWithSamples(ws, 100);
   ASSERT_TRUE(r.search.found()) << whyNoGrasp(r.search);
   const Grasp& g = r.search.grasps.front();
   EXPECT_TRUE(g.closure.forceClosure && g.closure.holds);
@@ -202,9 +200,7 @@ TEST(BarrettHand, TheIiwaWithTheBarrettGraspsYcbObjectsPlacedOnTheTable)
     wr.objectFile = shared + "/models/objects/ycb/ycb/" + name + ".urdf";
     const Workspace ws = loadWorkspace(wr);
     EXPECT_NEAR((ws.object->pose * ws.placement->centerOfMass).x(), 0.55, 1e-9) << name;
-    PlanRequest req = test::testPlanRequest();
-    req.search.maxSamples = 100;
-    const PlanResult r = test::planGraspBounded(ws, req);
+    const PlanResult r = test::planWithSamples(ws, 100);
     ASSERT_TRUE(r.search.found()) << name << ": " << whyNoGrasp(r.search);
     const Grasp& g = r.search.grasps.front();
     EXPECT_TRUE(g.closure.forceClosure && g.closure.holds) << name;

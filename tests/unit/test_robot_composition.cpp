@@ -267,9 +267,7 @@ TEST(FloatingHand, TheShippedFloatingAllegroWrapsTheCylinder)
   wr.sceneFile = test::resources() + "/scenes/allegro_floating.scene.yaml";
   const Workspace ws = loadWorkspace(wr);
   ASSERT_TRUE(ws.hand->floating);
-  PlanRequest req = test::testPlanRequest();
-  req.search.maxSamples = 100;
-  const PlanResult r = test::planGraspBounded(ws, req);
+  const PlanResult r = test::planWithSamples(ws, 100);
   ASSERT_TRUE(r.search.found()) << whyNoGrasp(r.search);
   const Grasp& g = r.search.grasps.front();
   EXPECT_EQ(g.styleId, 229);
@@ -288,9 +286,7 @@ TEST(RobotComposition, TheShippedIiwaWithTheAllegroGraspsTheCylinder)
   WorkspaceRequest wr;
   wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
   const Workspace ws = loadWorkspace(wr);
-  PlanRequest req = test::testPlanRequest();
-  req.search.maxSamples = 100;
-  const PlanResult r = test::planGraspBounded(ws, req);
+  const PlanResult r = test::planWithSamples(ws, 100);
   ASSERT_TRUE(r.search.found()) << whyNoGrasp(r.search);
   const Grasp& g = r.search.grasps.front();
   EXPECT_TRUE(g.closure.forceClosure && g.closure.holds);
@@ -317,9 +313,7 @@ TEST(RobotComposition, TheShippedIiwaWithTheAllegroGraspsYcbObjectsPlacedOnTheTa
     wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
     wr.objectFile = shared + "/models/objects/ycb/ycb/" + name + ".urdf";
     const Workspace ws = loadWorkspace(wr);
-    PlanRequest req = test::testPlanRequest();
-    req.search.maxSamples = 100;
-    const PlanResult r = test::planGraspBounded(ws, req);
+    const PlanResult r = test::planWithSamples(ws, 100);
     ASSERT_TRUE(r.search.found()) << name << ": " << whyNoGrasp(r.search);
     const Grasp& g = r.search.grasps.front();
     EXPECT_TRUE(g.closure.forceClosure && g.closure.holds) << name;
@@ -338,9 +332,7 @@ TEST(FloatingHand, TheFloatingAllegroHasAnApproachPathToItsGrasp)
   WorkspaceRequest wr;
   wr.sceneFile = test::resources() + "/scenes/allegro_floating.scene.yaml";
   const Workspace ws = loadWorkspace(wr);
-  PlanRequest req = test::testPlanRequest();
-  req.search.maxSamples = 100;
-  const PlanResult plan = test::planGraspBounded(ws, req);
+  const PlanResult plan = test::planWithSamples(ws, 100);
   ASSERT_TRUE(plan.search.found());
   const Grasp& g = plan.search.grasps.front();
   std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws);
@@ -365,9 +357,7 @@ TEST(RobotComposition, TheIiwaScenesHaveAnApproachPathToTheirGrasp)
     WorkspaceRequest wr;
     wr.sceneFile = test::resources() + "/scenes/" + scene + ".scene.yaml";
     const Workspace ws = loadWorkspace(wr);
-    PlanRequest req = test::testPlanRequest();
-    req.search.maxSamples = 100;
-    const PlanResult plan = test::planGraspBounded(ws, req);
+    const PlanResult plan = test::planWithSamples(ws, 100);
     ASSERT_TRUE(plan.search.found()) << whyNoGrasp(plan.search);
     const Grasp& g = plan.search.grasps.front();
     std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws);

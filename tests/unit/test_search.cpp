@@ -20,9 +20,7 @@ using graspbox::test::defaultWorkspace;
 TEST(NominalPalmPose, PalmClearsTheObjectAtTheNominalPose)
 {
   const Workspace ws = defaultWorkspace();
-  PlanRequest req = test::testPlanRequest();
-  req.search.maxSamples = 1;
-  const PlanResult r = test::planGraspBounded(ws, req);
+  const PlanResult r = test::planWithSamples(ws, 1);
   ASSERT_FALSE(r.search.palmCandidates.empty());
   auto world = makeCollisionWorld(ws);
   for (const PalmCandidate& c : r.search.palmCandidates)
