@@ -22,6 +22,9 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/util/Version.h.in ${CMAKE_CURRENT_BIN
 # build/include/graspbox/<path> with their includes rewritten to <graspbox/...>; the umbrella
 # <graspbox/graspbox.h> includes them all.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/public-headers.txt _lines)
+# A header added to or taken from the list re-runs CMake (the copies and the umbrella follow it).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/public-headers.txt)
 set(GRASPBOX_PUBLIC_HEADERS)
 foreach(l ${_lines})
   if(NOT l MATCHES "^#" AND NOT l STREQUAL "")

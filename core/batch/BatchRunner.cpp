@@ -159,7 +159,7 @@ private:
           // free thread takes another object's job meanwhile), not under the cache's lock in the
           // first plan, where the object's next plans would wait for them.
           if (ws->object && ws->hand)
-            makeSearchWorld(*ws, request_.plan.search.useConvexPieces);
+            makeSearchModel(*ws, request_.plan.search.useConvexPieces);
           slot.ws = ws;
         }
         catch (const Error& e)

@@ -1,794 +1,83 @@
-// CollisionWorld on FCL 0.7.
-//
-// FCL 0.7's mesh-versus-primitive distance is not used: its nearest points come back in the
-// pair's own order (mesh first) and, for spheres, in local frames, and penetration leaves the
-// distance uninitialised. So a distance query is either primitive-primitive (signed, GJK/EPA) or
-// mesh-mesh (the primitive tessellated), whose results FCL gives in world frame and argument order.
 #include "collision/CollisionWorld.h"
 
 #include "model/Kinematics.h"
 #include "util/Error.h"
 
-#include <fcl/fcl.h>
-
-#include <algorithm>
-#include <atomic>
-#include <chrono>
-#include <cmath>
-#include <future>
-#include <map>
-#include <mutex>
-#include <set>
-#include <tuple>
-
 namespace graspbox
 {
 
-namespace
+CollisionWorld::CollisionWorld(std::shared_ptr<const CollisionModel> model)
+  : model_(std::move(model))
 {
-
-using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
-
-std::shared_ptr<Bvh> makeBvh(const Mesh& mesh);
-
-/// A BVH built on first use: a primitive's tessellation (collide() and convex-convex distances use
-/// the FCL shape, so most links of an arm never need theirs; building every one took most of a
-/// cold plan, about 40 ms of the built-in robot's 50 ms) and the object's exact mesh (built on a
-/// background thread from before the OCPs on, CollisionWorld::prebuildDistanceGeometry).
-/// Shared by a world's clones; std::call_once makes the first use on any thread build it exactly
-/// once, and a use while another thread builds it waits for that.
-class LazyBvh
-{
-public:
-  explicit LazyBvh(std::shared_ptr<const Mesh> mesh) : mesh_(std::move(mesh)) {}
-  /// One already built.
-  explicit LazyBvh(std::shared_ptr<Bvh> built)
-  {
-    std::call_once(once_, [&] { bvh_ = std::move(built); });
-    ready_ = true;
-  }
-  const Bvh* get() const
-  {
-    std::call_once(once_, [this] { bvh_ = makeBvh(*mesh_); });
-    ready_ = true;
-    return bvh_.get();
-  }
-  bool ready() const
-  {
-    return ready_;
-  }
-  /// True for the first caller only: that prebuild queues it, later ones leave it to that one.
-  bool claim() const
-  {
-    return !queued_.exchange(true);
-  }
-
-private:
-  std::shared_ptr<const Mesh> mesh_;
-  mutable std::once_flag once_;
-  mutable std::shared_ptr<Bvh> bvh_;
-  mutable std::atomic<bool> ready_{ false };
-  mutable std::atomic<bool> queued_{ false };
-};
-
-/// Background builds a world started (prebuildDistanceGeometry); a clone starts with none, and
-/// destroying the world waits for them (std::async's futures do).
-struct BackgroundBuilds
-{
-  std::vector<std::future<void>> tasks;
-  BackgroundBuilds() = default;
-  BackgroundBuilds(const BackgroundBuilds&) {}
-  BackgroundBuilds& operator=(const BackgroundBuilds&)
-  {
-    return *this;
-  }
-  BackgroundBuilds(BackgroundBuilds&&) = default;
-  BackgroundBuilds& operator=(BackgroundBuilds&&) = default;
-};
-
-/// One piece of geometry in its owner's frame (a link, an obstacle, the object).
-struct Shape
-{
-  std::shared_ptr<fcl::CollisionGeometryd> native;         // FCL shape or BVH; null: bvh's
-  bool primitive = false;                                  // native is convex: signed GJK distance
-  std::shared_ptr<const LazyBvh> bvh;                      // triangle mesh of the geometry
-  Mesh mesh;                                               // the same triangles, geometry frame
-  bool closed = false;                                     // mesh bounds a solid (inside tests)
-  Eigen::AlignedBox3d bounds;                              // of mesh, when closed (inside tests)
-  Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); // geometry frame in owner frame
-};
-
-std::shared_ptr<Bvh> makeBvh(const Mesh& mesh)
-{
-  std::vector<fcl::Vector3d> pts(mesh.vertices.begin(), mesh.vertices.end());
-  std::vector<fcl::Triangle> tris;
-  tris.reserve(mesh.triangles.size());
-  for (const Eigen::Vector3i& t : mesh.triangles)
-    tris.emplace_back(t[0], t[1], t[2]);
-  auto bvh = std::make_shared<Bvh>();
-  bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(pts.size()));
-  bvh->addSubModel(pts, tris);
-  bvh->endModel();
-  bvh->computeLocalAABB();
-  return bvh;
+  if (!model_)
+    throw InvalidArgument("CollisionWorld: null collision model");
+  poses_.assign(model_->linkCount(), Eigen::Isometry3d::Identity());
 }
 
-void requireMesh(const Mesh& mesh, const std::string& what)
-{
-  if (mesh.empty())
-    throw InvalidArgument("CollisionWorld: " + what + " has no triangles");
-  if (!mesh.allFinite())
-    throw InvalidArgument("CollisionWorld: " + what + " has non-finite vertices");
-  const int n = static_cast<int>(mesh.vertices.size());
-  for (const Eigen::Vector3i& t : mesh.triangles)
-    if ((t.array() < 0).any() || (t.array() >= n).any())
-      throw InvalidArgument("CollisionWorld: " + what + " has a triangle index out of range");
-}
-
-/// A triangle mesh; its BVH built now, or on first use when `lazy`.
-Shape meshShape(const Mesh& mesh, const std::string& what, bool lazy = false)
-{
-  requireMesh(mesh, what);
-  Shape s;
-  s.mesh = mesh;
-  if (lazy)
-    s.bvh = std::make_shared<const LazyBvh>(std::make_shared<const Mesh>(mesh));
-  else
-  {
-    auto bvh = makeBvh(mesh);
-    s.bvh = std::make_shared<const LazyBvh>(bvh);
-    s.native = bvh;
-  }
-  s.closed = isClosed(mesh);
-  if (s.closed)
-    s.bounds = mesh.bounds();
-  return s;
-}
-
-Shape convexShape(const Mesh& mesh, const std::string& what)
-{
-  Shape s = meshShape(mesh, what, true);
-  auto verts =
-    std::make_shared<std::vector<fcl::Vector3d>>(mesh.vertices.begin(), mesh.vertices.end());
-  auto faces = std::make_shared<std::vector<int>>();
-  faces->reserve(4 * mesh.triangles.size());
-  for (const Eigen::Vector3i& t : mesh.triangles)
-  {
-    faces->push_back(3);
-    faces->insert(faces->end(), { t[0], t[1], t[2] });
-  }
-  s.native = std::make_shared<fcl::Convexd>(verts, static_cast<int>(mesh.triangles.size()), faces);
-  s.native->computeLocalAABB();
-  s.primitive = true;
-  return s;
-}
-
-/// The lazy BVH of a primitive's tessellation, one per distinct primitive in the process: the
-/// tessellation and so its BVH depend only on the kind and the dimensions (the origin is kept
-/// apart), and a hand's fingers repeat the same few spheres and cylinders. Entries live as long
-/// as a shape holds them.
-std::shared_ptr<const LazyBvh> primitiveBvh(const Geometry& g, const Mesh& tessellation)
-{
-  using Key = std::tuple<int, double, double, double, double, double>;
-  static std::mutex mutex;
-  static std::map<Key, std::weak_ptr<const LazyBvh>> shared;
-  const Key key{ static_cast<int>(g.kind), g.size.x(), g.size.y(), g.size.z(), g.radius,
-    g.length };
-  std::lock_guard<std::mutex> lock(mutex);
-  std::weak_ptr<const LazyBvh>& slot = shared[key];
-  std::shared_ptr<const LazyBvh> bvh = slot.lock();
-  if (!bvh)
-  {
-    bvh = std::make_shared<const LazyBvh>(std::make_shared<const Mesh>(tessellation));
-    slot = bvh;
-  }
-  return bvh;
-}
-
-/// Primitive geometries become FCL shapes (and a tessellation for mesh-mesh distances).
-Shape geometryShape(const Geometry& g, const std::string& what)
-{
-  Shape s;
-  switch (g.kind)
-  {
-    case Geometry::Kind::Box:
-      s.native = std::make_shared<fcl::Boxd>(g.size.x(), g.size.y(), g.size.z());
-      break;
-    case Geometry::Kind::Cylinder:
-      s.native = std::make_shared<fcl::Cylinderd>(g.radius, g.length);
-      break;
-    case Geometry::Kind::Sphere:
-      s.native = std::make_shared<fcl::Sphered>(g.radius);
-      break;
-    case Geometry::Kind::Mesh:
-      if (!g.mesh)
-        throw InvalidArgument("CollisionWorld: " + what + " is a mesh geometry without a mesh");
-      s = meshShape(*g.mesh, what);
-      s.local = g.origin;
-      return s;
-  }
-  s.mesh = g.toMesh();
-  requireMesh(s.mesh, what);
-  s.bvh = primitiveBvh(g, s.mesh);
-  s.closed = true;
-  s.bounds = s.mesh.bounds();
-  s.primitive = true;
-  s.native->computeLocalAABB();
-  s.local = g.origin;
-  return s;
-}
-
-Eigen::Vector3d triangleNormal(const Mesh& m, int t)
-{
-  const Eigen::Vector3i& f = m.triangles[t];
-  const Eigen::Vector3d n =
-    (m.vertices[f[1]] - m.vertices[f[0]]).cross(m.vertices[f[2]] - m.vertices[f[0]]);
-  const double len = n.norm();
-  return len > 0.0 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
-}
-
-// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
-Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-  const Eigen::Vector3d& b, const Eigen::Vector3d& c)
-{
-  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0)
-    return a;
-  const Eigen::Vector3d bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3)
-    return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0)
-    return a + ab * (d1 / (d1 - d3));
-  const Eigen::Vector3d cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6)
-    return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0)
-    return a + ac * (d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
-/// Triangle of m nearest to p (geometry frame); brute force.
-int nearestTriangle(const Mesh& m, const Eigen::Vector3d& p)
-{
-  int best = -1;
-  double bestD = std::numeric_limits<double>::infinity();
-  for (std::size_t t = 0; t < m.triangles.size(); ++t)
-  {
-    const Eigen::Vector3i& f = m.triangles[t];
-    const double d =
-      (closestOnTriangle(p, m.vertices[f[0]], m.vertices[f[1]], m.vertices[f[2]]) - p)
-        .squaredNorm();
-    if (d < bestD)
-    {
-      bestD = d;
-      best = static_cast<int>(t);
-    }
-  }
-  return best;
-}
-
-/// Ray-parity inside test of point p (geometry frame) against a closed mesh.
-bool insideMesh(const Mesh& m, const Eigen::Vector3d& p)
-{
-  const Eigen::Vector3d dir = Eigen::Vector3d(0.5477, 0.3163, 0.7746).normalized();
-  int hits = 0;
-  for (const Eigen::Vector3i& f : m.triangles)
-  {
-    const Eigen::Vector3d& a = m.vertices[f[0]];
-    const Eigen::Vector3d e1 = m.vertices[f[1]] - a, e2 = m.vertices[f[2]] - a;
-    const Eigen::Vector3d h = dir.cross(e2);
-    const double det = e1.dot(h);
-    if (std::abs(det) < 1e-14)
-      continue;
-    const double inv = 1.0 / det;
-    const Eigen::Vector3d s = p - a;
-    const double u = s.dot(h) * inv;
-    if (u < 0.0 || u > 1.0)
-      continue;
-    const Eigen::Vector3d qv = s.cross(e1);
-    const double v = dir.dot(qv) * inv;
-    if (v < 0.0 || u + v > 1.0)
-      continue;
-    if (e2.dot(qv) * inv > 0.0)
-      ++hits;
-  }
-  return hits % 2 == 1;
-}
-
-/// Whether the solid of `inner` (at Ti) lies inside the closed mesh of `outer` (at To), judged by
-/// one vertex; meaningful only when their surfaces do not intersect.
-bool containedIn(
-  const Shape& inner, const Eigen::Isometry3d& Ti, const Shape& outer, const Eigen::Isometry3d& To)
-{
-  if (!outer.closed || inner.mesh.vertices.empty())
-    return false;
-  const Eigen::Vector3d p = To.inverse() * (Ti * inner.mesh.vertices.front());
-  // A point outside the closed mesh's bounds is outside it; only points within need the count.
-  return outer.bounds.contains(p) && insideMesh(outer.mesh, p);
-}
-
-struct Raw
-{
-  double d = std::numeric_limits<double>::infinity();
-  Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
-  int triB = -1;
-};
-
-/// Distance between shape a at Ta and shape b at Tb (world poses of the geometry frames).
-Raw pairDistance(
-  const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b, const Eigen::Isometry3d& Tb)
-{
-  Raw r;
-  if (a.primitive && b.primitive)
-  {
-    // Geometry + transform queries, not fcl::CollisionObject: constructing one recomputes the
-    // geometry's local AABB every time (a third of a path plan's collision time).
-    const auto* ga = a.native.get();
-    const auto* gb = b.native.get();
-    // Unsigned GJK first: libccd's EPA (used for signed distances) can trip an assertion inside
-    // Debian's FCL 0.7 on penetrating convex pairs and abort the process. Only when the shapes
-    // overlap is the penetration depth asked for, from FCL's own GJK/EPA solver (GST_INDEP).
-    fcl::DistanceRequestd req(true, false);
-    // libccd's GJK stops early at the default 1e-6 (errors of ~1e-4 m on a 482-vertex hull).
-    req.distance_tolerance = 1e-9;
-    fcl::DistanceResultd res;
-    fcl::distance(ga, Ta, gb, Tb, req, res);
-    if (!(res.min_distance > 0.0))
-    {
-      // Overlapping: the depth and contact point from a collision query (libccd's MPR).
-      fcl::CollisionRequestd creq(1, true);
-      fcl::CollisionResultd cres;
-      fcl::collide(ga, Ta, gb, Tb, creq, cres);
-      if (cres.numContacts() > 0)
-      {
-        const fcl::Contactd& c = cres.getContact(0);
-        const double depth = std::max(c.penetration_depth, 1e-12);
-        r.d = -depth;
-        // FCL's contact normal points from a to b; the deepest points lie half a depth either side.
-        r.pa = c.pos + 0.5 * depth * c.normal;
-        r.pb = c.pos - 0.5 * depth * c.normal;
-      }
-      else
-      {
-        r.d = -1e-12; // touching: never report a gap
-        r.pa = res.nearest_points[0];
-        r.pb = res.nearest_points[1];
-      }
-      return r;
-    }
-    r.d = res.min_distance;
-    r.pa = res.nearest_points[0];
-    r.pb = res.nearest_points[1];
-    return r;
-  }
-  fcl::DistanceRequestd req(true, false);
-  fcl::DistanceResultd res;
-  fcl::distance(a.bvh->get(), Ta, b.bvh->get(), Tb, req, res);
-  r.d = std::max(0.0, res.min_distance);
-  r.pa = res.nearest_points[0];
-  r.pb = res.nearest_points[1];
-  r.triB = static_cast<int>(res.b2);
-  if (r.d > 0.0 && (containedIn(a, Ta, b, Tb) || containedIn(b, Tb, a, Ta)))
-    r.d = -r.d;
-  return r;
-}
-
-/// The geometry collide() takes: the FCL shape, or the mesh's BVH (built if it is not yet).
-const fcl::CollisionGeometryd* collisionGeometry(const Shape& s)
-{
-  return s.native ? s.native.get() : s.bvh->get();
-}
-
-bool pairCollides(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b,
-  const Eigen::Isometry3d& Tb, bool containment)
-{
-  fcl::CollisionRequestd req;
-  fcl::CollisionResultd res;
-  fcl::collide(collisionGeometry(a), Ta, collisionGeometry(b), Tb, req, res);
-  if (res.isCollision())
-    return true;
-  // Two convex shapes cannot contain one another without GJK seeing it; meshes can.
-  if (containment && !(a.primitive && b.primitive))
-    return containedIn(a, Ta, b, Tb) || containedIn(b, Tb, a, Ta);
-  return false;
-}
-
-/// Outward normal of b's surface at the nearest point (world), per the header's rule.
-Eigen::Vector3d surfaceNormal(const Shape& b, const Eigen::Isometry3d& Tb, const Raw& r)
-{
-  if (r.triB >= 0 && r.triB < static_cast<int>(b.mesh.triangles.size()))
-    return Tb.linear() * triangleNormal(b.mesh, r.triB);
-  const Eigen::Vector3d diff = r.pa - r.pb;
-  const double len = diff.norm();
-  if (len > 1e-9)
-    return r.d >= 0.0 ? Eigen::Vector3d(diff / len) : Eigen::Vector3d(-diff / len);
-  const int t = nearestTriangle(b.mesh, Tb.inverse() * r.pb);
-  return t >= 0 ? Eigen::Vector3d(Tb.linear() * triangleNormal(b.mesh, t))
-                : Eigen::Vector3d::Zero();
-}
-
-struct Obstacle
-{
-  std::string name;
-  Shape shape;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity(); // owner frame in the world
-};
-
-} // namespace
-
-struct CollisionWorld::Impl
-{
-  std::shared_ptr<const RobotModel> model;
-  std::vector<std::vector<Shape>> linkShapes;
-  std::vector<Eigen::Isometry3d> poses;
-  std::vector<Obstacle> obstacles;
-  bool hasObject = false;
-  Shape objectMesh;
-  std::vector<Shape> objectPieces;
-  Eigen::Isometry3d objectPose = Eigen::Isometry3d::Identity();
-  std::set<std::pair<int, int>> allowed;
-  BackgroundBuilds background;
-
-  void checkLink(int link, const char* fn) const
-  {
-    if (link < 0 || link >= static_cast<int>(linkShapes.size()))
-      throw InvalidArgument(std::string("CollisionWorld::") + fn + ": link index " +
-        std::to_string(link) + " out of range");
-  }
-
-  Eigen::Isometry3d linkGeomPose(int link, int g) const
-  {
-    return poses[link] * linkShapes[link][g].local;
-  }
-
-  /// Smallest distance from the link to a set of shapes sharing one owner pose.
-  DistanceResult distanceTo(int link, const std::vector<const Shape*>& targets,
-    const Eigen::Isometry3d& ownerPose, bool pieces) const
-  {
-    DistanceResult best;
-    for (std::size_t g = 0; g < linkShapes[link].size(); ++g)
-    {
-      const Shape& ls = linkShapes[link][g];
-      const Eigen::Isometry3d Ta = linkGeomPose(link, static_cast<int>(g));
-      for (std::size_t k = 0; k < targets.size(); ++k)
-      {
-        const Shape& ts = *targets[k];
-        const Eigen::Isometry3d Tb = ownerPose * ts.local;
-        const Raw r = pairDistance(ls, Ta, ts, Tb);
-        if (!(r.d < best.distance))
-          continue;
-        best.distance = r.d;
-        best.pointOnLink = r.pa;
-        best.pointOnObject = r.pb;
-        best.objectNormal = surfaceNormal(ts, Tb, r);
-        best.linkGeometry = static_cast<int>(g);
-        best.objectPiece = pieces ? static_cast<int>(k) : -1;
-        best.objectTriangle = r.triB;
-      }
-    }
-    return best;
-  }
-
-  bool linkVsLink(int a, int b) const
-  {
-    for (std::size_t i = 0; i < linkShapes[a].size(); ++i)
-      for (std::size_t j = 0; j < linkShapes[b].size(); ++j)
-        if (pairCollides(linkShapes[a][i], linkGeomPose(a, static_cast<int>(i)), linkShapes[b][j],
-              linkGeomPose(b, static_cast<int>(j)), true))
-          return true;
-    return false;
-  }
-
-  bool linkVsObstacle(int link, const Obstacle& o) const
-  {
-    for (std::size_t i = 0; i < linkShapes[link].size(); ++i)
-      if (pairCollides(linkShapes[link][i], linkGeomPose(link, static_cast<int>(i)), o.shape,
-            o.pose * o.shape.local, true))
-        return true;
-    return false;
-  }
-
-  bool linkVsObject(int link) const
-  {
-    if (!hasObject)
-      return false;
-    for (std::size_t i = 0; i < linkShapes[link].size(); ++i)
-      if (pairCollides(linkShapes[link][i], linkGeomPose(link, static_cast<int>(i)), objectMesh,
-            objectPose * objectMesh.local, true))
-        return true;
-    return false;
-  }
-};
-
-CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> model)
-  : impl_(std::make_unique<Impl>())
-{
-  if (!model)
-    throw InvalidArgument("CollisionWorld: null robot model");
-  impl_->model = std::move(model);
-  const auto& links = impl_->model->links();
-  impl_->linkShapes.resize(links.size());
-  impl_->poses.assign(links.size(), Eigen::Isometry3d::Identity());
-  for (std::size_t l = 0; l < links.size(); ++l)
-    for (std::size_t g = 0; g < links[l].collisions.size(); ++g)
-      impl_->linkShapes[l].push_back(geometryShape(
-        links[l].collisions[g], "link '" + links[l].name + "' collision " + std::to_string(g)));
-}
-
-CollisionWorld CollisionWorld::clone() const
-{
-  CollisionWorld copy(*this, 0);
-  return copy;
-}
-
-CollisionWorld::CollisionWorld(const CollisionWorld& other, int)
-  : impl_(std::make_unique<Impl>(*other.impl_))
+CollisionWorld::CollisionWorld(std::shared_ptr<const RobotModel> robot)
+  : CollisionWorld(std::make_shared<const CollisionModel>(std::move(robot)))
 {
 }
 
-CollisionWorld::~CollisionWorld() = default;
-CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
-CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
+const CollisionModel& CollisionWorld::collisionModel() const
+{
+  return *model_;
+}
+
+const std::shared_ptr<const CollisionModel>& CollisionWorld::collisionModelPtr() const
+{
+  return model_;
+}
 
 const RobotModel& CollisionWorld::model() const
 {
-  return *impl_->model;
+  return model_->robot();
 }
 
-void CollisionWorld::setRobotState(const std::vector<Eigen::Isometry3d>& linkPoses)
+void CollisionWorld::setRobotState(const LinkPoses& linkPoses)
 {
-  if (linkPoses.size() != impl_->linkShapes.size())
+  if (linkPoses.size() != poses_.size())
     throw InvalidArgument("CollisionWorld::setRobotState: " + std::to_string(linkPoses.size()) +
-      " poses for " + std::to_string(impl_->linkShapes.size()) + " links");
+      " poses for " + std::to_string(poses_.size()) + " links");
   for (const Eigen::Isometry3d& T : linkPoses)
     if (!T.matrix().allFinite())
       throw InvalidArgument("CollisionWorld::setRobotState: non-finite link pose");
-  impl_->poses = linkPoses;
+  poses_ = linkPoses;
 }
 
 void CollisionWorld::setJointValues(const Eigen::VectorXd& q, const Eigen::Isometry3d& base)
 {
-  setRobotState(forwardKinematics(*impl_->model, q, base));
+  setRobotState(forwardKinematics(model_->robot(), q, base));
 }
 
-const std::vector<Eigen::Isometry3d>& CollisionWorld::linkPoses() const
+const LinkPoses& CollisionWorld::linkPoses() const
 {
-  return impl_->poses;
-}
-
-bool CollisionWorld::linkHasGeometry(int link) const
-{
-  impl_->checkLink(link, "linkHasGeometry");
-  return !impl_->linkShapes[link].empty();
-}
-
-int CollisionWorld::addObstacle(
-  const std::string& name, const Mesh& mesh, const Eigen::Isometry3d& pose)
-{
-  if (!pose.matrix().allFinite())
-    throw InvalidArgument("CollisionWorld::addObstacle: non-finite pose");
-  impl_->obstacles.push_back({ name, meshShape(mesh, "obstacle '" + name + "'"), pose });
-  return static_cast<int>(impl_->obstacles.size()) - 1;
-}
-
-int CollisionWorld::addObstacle(
-  const std::string& name, const Geometry& shape, const Eigen::Isometry3d& pose)
-{
-  if (!pose.matrix().allFinite() || !shape.origin.matrix().allFinite())
-    throw InvalidArgument("CollisionWorld::addObstacle: non-finite pose");
-  impl_->obstacles.push_back({ name, geometryShape(shape, "obstacle '" + name + "'"), pose });
-  return static_cast<int>(impl_->obstacles.size()) - 1;
-}
-
-void CollisionWorld::setObstaclePose(int obstacle, const Eigen::Isometry3d& pose)
-{
-  if (obstacle < 0 || obstacle >= obstacleCount())
-    throw InvalidArgument("CollisionWorld::setObstaclePose: obstacle index out of range");
-  if (!pose.matrix().allFinite())
-    throw InvalidArgument("CollisionWorld::setObstaclePose: non-finite pose");
-  impl_->obstacles[obstacle].pose = pose;
-}
-
-int CollisionWorld::obstacleCount() const
-{
-  return static_cast<int>(impl_->obstacles.size());
-}
-
-const std::string& CollisionWorld::obstacleName(int obstacle) const
-{
-  if (obstacle < 0 || obstacle >= obstacleCount())
-    throw InvalidArgument("CollisionWorld::obstacleName: obstacle index out of range");
-  return impl_->obstacles[obstacle].name;
-}
-
-void CollisionWorld::clearObstacles()
-{
-  impl_->obstacles.clear();
-}
-
-void CollisionWorld::setObject(
-  const Mesh& mesh, const std::vector<Mesh>& convexPieces, const Eigen::Isometry3d& pose)
-{
-  if (!pose.matrix().allFinite())
-    throw InvalidArgument("CollisionWorld::setObject: non-finite pose");
-  Shape exact = meshShape(mesh, "object mesh", true);
-  std::vector<Shape> pieces;
-  for (std::size_t i = 0; i < convexPieces.size(); ++i)
-    pieces.push_back(convexShape(convexPieces[i], "object convex piece " + std::to_string(i)));
-  impl_->objectMesh = std::move(exact);
-  impl_->objectPieces = std::move(pieces);
-  impl_->objectPose = pose;
-  impl_->hasObject = true;
-}
-
-void CollisionWorld::setObjectPose(const Eigen::Isometry3d& pose)
-{
-  if (!pose.matrix().allFinite())
-    throw InvalidArgument("CollisionWorld::setObjectPose: non-finite pose");
-  impl_->objectPose = pose;
-}
-
-bool CollisionWorld::hasObject() const
-{
-  return impl_->hasObject;
-}
-
-int CollisionWorld::objectPieceCount() const
-{
-  return impl_->hasObject ? static_cast<int>(impl_->objectPieces.size()) : 0;
-}
-
-void CollisionWorld::clearObject()
-{
-  impl_->hasObject = false;
-  impl_->objectMesh = Shape{};
-  impl_->objectPieces.clear();
-}
-
-void CollisionWorld::prebuildDistanceGeometry(const std::vector<int>& links)
-{
-  std::vector<std::shared_ptr<const LazyBvh>> todo;
-  for (int l : links)
-    impl_->checkLink(l, "prebuildDistanceGeometry");
-  // The object first (the palm poses' collision checks need it before the fingers close); each
-  // BVH queued by one prebuild only, so that a clone's or a second call's do not compete.
-  auto add = [&todo](const std::shared_ptr<const LazyBvh>& b)
-  {
-    if (b && !b->ready() && b->claim())
-      todo.push_back(b);
-  };
-  if (impl_->hasObject)
-    add(impl_->objectMesh.bvh);
-  for (int l : links)
-    for (const Shape& s : impl_->linkShapes[l])
-      add(s.bvh);
-  if (todo.empty())
-    return;
-  auto& tasks = impl_->background.tasks;
-  tasks.erase(std::remove_if(tasks.begin(), tasks.end(),
-                [](const std::future<void>& f)
-                { return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready; }),
-    tasks.end());
-  try
-  {
-    tasks.push_back(std::async(std::launch::async, [todo] {
-      for (const std::shared_ptr<const LazyBvh>& b : todo)
-        b->get();
-    }));
-  }
-  catch (const std::system_error&)
-  {
-    // No thread to be had: the queries build what they need themselves.
-  }
+  return poses_;
 }
 
 DistanceResult CollisionWorld::linkObjectDistance(int link, const DistanceRequest& request) const
 {
-  impl_->checkLink(link, "linkObjectDistance");
-  if (!impl_->hasObject)
-    return {};
-  std::vector<const Shape*> targets;
-  const bool pieces = request.useConvexPieces && !impl_->objectPieces.empty();
-  if (pieces)
-    for (const Shape& s : impl_->objectPieces)
-      targets.push_back(&s);
-  else
-    targets.push_back(&impl_->objectMesh);
-  return impl_->distanceTo(link, targets, impl_->objectPose, pieces);
+  return model_->linkObjectDistance(poses_, link, request);
 }
 
 bool CollisionWorld::linkCollidesObject(int link) const
 {
-  impl_->checkLink(link, "linkCollidesObject");
-  return impl_->linkVsObject(link);
+  return model_->linkCollidesObject(poses_, link);
 }
 
 DistanceResult CollisionWorld::linkObstacleDistance(int link, int obstacle) const
 {
-  impl_->checkLink(link, "linkObstacleDistance");
-  if (obstacle < 0 || obstacle >= obstacleCount())
-    throw InvalidArgument("CollisionWorld::linkObstacleDistance: obstacle index out of range");
-  const Obstacle& o = impl_->obstacles[obstacle];
-  return impl_->distanceTo(link, { &o.shape }, o.pose, false);
+  return model_->linkObstacleDistance(poses_, link, obstacle);
 }
 
 bool CollisionWorld::linksCollide(int a, int b) const
 {
-  impl_->checkLink(a, "linksCollide");
-  impl_->checkLink(b, "linksCollide");
-  if (a == b)
-    return false;
-  return impl_->linkVsLink(a, b);
-}
-
-void CollisionWorld::setAllowedPairs(const std::vector<std::pair<int, int>>& pairs)
-{
-  std::set<std::pair<int, int>> next;
-  for (const auto& [a, b] : pairs)
-  {
-    impl_->checkLink(a, "setAllowedPairs");
-    impl_->checkLink(b, "setAllowedPairs");
-    next.emplace(std::min(a, b), std::max(a, b));
-  }
-  impl_->allowed = std::move(next);
-}
-
-void CollisionWorld::allowPair(int a, int b)
-{
-  impl_->checkLink(a, "allowPair");
-  impl_->checkLink(b, "allowPair");
-  impl_->allowed.emplace(std::min(a, b), std::max(a, b));
-}
-
-bool CollisionWorld::isAllowed(int a, int b) const
-{
-  return impl_->allowed.count({ std::min(a, b), std::max(a, b) }) > 0;
+  return model_->linksCollide(poses_, a, b);
 }
 
 CollisionReport CollisionWorld::checkRobot(const CollisionCheckRequest& request) const
 {
-  CollisionReport report;
-  const auto& links = impl_->model->links();
-  const int nl = static_cast<int>(links.size());
-  auto hit = [&](const std::string& a, const std::string& b)
-  {
-    report.inCollision = true;
-    report.pairs.emplace_back(a, b);
-    return request.stopAtFirst;
-  };
-  if (request.self)
-    for (int a = 0; a < nl; ++a)
-      for (int b = a + 1; b < nl; ++b)
-      {
-        if (impl_->linkShapes[a].empty() || impl_->linkShapes[b].empty() || isAllowed(a, b))
-          continue;
-        if (impl_->linkVsLink(a, b) && hit(links[a].name, links[b].name))
-          return report;
-      }
-  if (request.environment)
-    for (int l = 0; l < nl; ++l)
-      for (const Obstacle& o : impl_->obstacles)
-        if (!impl_->linkShapes[l].empty() && impl_->linkVsObstacle(l, o) &&
-          hit(links[l].name, o.name))
-          return report;
-  if (request.object && impl_->hasObject)
-  {
-    std::set<int> excluded(request.objectExcludedLinks.begin(), request.objectExcludedLinks.end());
-    for (int l = 0; l < nl; ++l)
-      if (!excluded.count(l) && !impl_->linkShapes[l].empty() && impl_->linkVsObject(l) &&
-        hit(links[l].name, "object"))
-        return report;
-  }
-  return report;
+  return model_->checkRobot(poses_, request);
 }
 
 } // namespace graspbox

@@ -1,160 +1,46 @@
 #pragma once
-// Collision and distance queries between a robot's links, environment obstacles (a table) and
-// the grasped object, on FCL (kept private to the .cpp). Request in, result out, as in FCL.
-//
-// The world holds one robot state at a time (link poses from forwardKinematics). Links with no
-// collision geometry are skipped by every query. Primitives (box, cylinder along local z, sphere)
-// are FCL shapes; mesh geometry is a BVH of the mesh in Geometry::mesh.
-//
-// Distances (metres):
-// - Between two primitives or a primitive and a convex piece of the object: FCL's signed distance
-//   (GJK/EPA through libccd): > 0 separated, < 0 the negated penetration depth.
-// - When a triangle mesh is involved (mesh link, mesh obstacle, or the object's exact mesh):
-//   the distance between the two surfaces, primitives tessellated into meshes (a sphere with 16
-//   rings x 32 segments, a cylinder with 32 segments: up to about 1% of the radius too far).
-//   Intersecting surfaces give 0 (FCL computes no penetration depth for meshes); a link lying
-//   wholly inside the object mesh (or the object inside the link) gives minus the distance
-//   between the surfaces, found by a ray-parity inside test.
-// A query that has nothing to measure (link without geometry, no object) returns distance
-// +infinity and valid() false.
-#include "geometry/Mesh.h"
-#include "model/RobotModel.h"
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
-#include <limits>
-#include <memory>
-#include <string>
-#include <utility>
-#include <vector>
+// The per-call state of collision queries: one robot state (link poses) over a shared, immutable
+// CollisionModel (collision/CollisionModel.h), in the Model/Data style of Pinocchio. A world is
+// cheap to make (one pose per link); each plan, search or path makes its own and changes only
+// its own, so that any number of them can query one model on as many threads.
+#include "collision/CollisionModel.h"
 
 namespace graspbox
 {
 
-struct DistanceRequest
-{
-  /// Measure against the object's convex pieces (fast, signed) instead of its exact mesh. Falls
-  /// back to the exact mesh when the object has no pieces.
-  bool useConvexPieces = true;
-};
-
-struct DistanceResult
-{
-  double distance = std::numeric_limits<double>::infinity(); ///< m; see the header comment
-  Eigen::Vector3d pointOnLink = Eigen::Vector3d::Zero();     ///< world frame
-  Eigen::Vector3d pointOnObject = Eigen::Vector3d::Zero();   ///< world frame (or obstacle)
-  /// Outward unit normal of the object's (obstacle's) surface at pointOnObject, world frame.
-  /// Exact mesh: the normal of the nearest triangle (FCL's primitive index). Convex pieces and
-  /// primitives: the direction pointOnLink - pointOnObject when separated, its opposite when
-  /// penetrating, and the normal of the nearest face when the two points coincide.
-  Eigen::Vector3d objectNormal = Eigen::Vector3d::Zero();
-  int linkGeometry = -1;   ///< index into Link::collisions of the nearest geometry
-  int objectPiece = -1;    ///< convex piece used, -1 for the exact mesh (or an obstacle)
-  int objectTriangle = -1; ///< triangle of the object's (obstacle's) mesh, -1 when none
-  bool valid() const
-  {
-    return distance < std::numeric_limits<double>::infinity();
-  }
-};
-
-struct CollisionCheckRequest
-{
-  bool self = true;        ///< link-link pairs, except the allowed ones
-  bool environment = true; ///< link-obstacle pairs
-  bool object = true;      ///< link-object pairs (exact mesh)
-  /// Links not checked against the object (the fingers meant to touch it).
-  std::vector<int> objectExcludedLinks;
-  bool stopAtFirst = false; ///< return after the first colliding pair
-};
-
-struct CollisionReport
-{
-  bool inCollision = false;
-  /// Names of the colliding pairs: (link, link), (link, obstacle name) or (link, "object").
-  std::vector<std::pair<std::string, std::string>> pairs;
-};
-
 class CollisionWorld
 {
 public:
-  /// Builds the FCL geometry of every link's collision geometries. Robot at the zero pose (every
-  /// link at identity) until setRobotState. Throws InvalidArgument for a null model.
-  explicit CollisionWorld(std::shared_ptr<const RobotModel> model);
-  ~CollisionWorld();
-  CollisionWorld(CollisionWorld&&) noexcept;
-  CollisionWorld& operator=(CollisionWorld&&) noexcept;
-  CollisionWorld(const CollisionWorld&) = delete;
-  CollisionWorld& operator=(const CollisionWorld&) = delete;
-  /// An independent copy (robot state, obstacles, object, allowed pairs) that shares the built,
-  /// immutable FCL geometry (BVHs, convex shapes) with this world: cheap, and changes to one
-  /// world's state do not affect the other.
-  CollisionWorld clone() const;
+  /// The robot at the zero pose (every link at identity) until setRobotState. Throws
+  /// InvalidArgument for a null model.
+  explicit CollisionWorld(std::shared_ptr<const CollisionModel> model);
+  /// A world over a model of the robot alone (no obstacle, no object, no allowed pair).
+  explicit CollisionWorld(std::shared_ptr<const RobotModel> robot);
 
+  /// The model: its facts (links with geometry, obstacles, object, allowed pairs) are read there.
+  const CollisionModel& collisionModel() const;
+  const std::shared_ptr<const CollisionModel>& collisionModelPtr() const;
+  /// The robot of the collision model.
   const RobotModel& model() const;
+
   /// World pose of every link (as forwardKinematics returns them). Throws InvalidArgument on a
   /// size mismatch or non-finite pose.
-  void setRobotState(const std::vector<Eigen::Isometry3d>& linkPoses);
+  void setRobotState(const LinkPoses& linkPoses);
   /// forwardKinematics(model, q, base) then setRobotState. q taken as given (apply mimic first).
   void setJointValues(
     const Eigen::VectorXd& q, const Eigen::Isometry3d& base = Eigen::Isometry3d::Identity());
-  const std::vector<Eigen::Isometry3d>& linkPoses() const;
-  /// True when the link has at least one collision geometry.
-  bool linkHasGeometry(int link) const;
+  const LinkPoses& linkPoses() const;
 
-  /// An environment obstacle: a triangle mesh (in its own frame) placed at `pose`; returns its
-  /// index. Throws InvalidArgument for an empty or non-finite mesh.
-  int addObstacle(const std::string& name, const Mesh& mesh, const Eigen::Isometry3d& pose);
-  /// An obstacle of primitive or mesh geometry, placed at pose * shape.origin.
-  int addObstacle(const std::string& name, const Geometry& shape, const Eigen::Isometry3d& pose);
-  void setObstaclePose(int obstacle, const Eigen::Isometry3d& pose);
-  int obstacleCount() const;
-  const std::string& obstacleName(int obstacle) const;
-  void clearObstacles();
-
-  /// The grasped object: its exact mesh (a BVH) and optional convex pieces (each a closed convex
-  /// mesh, e.g. convex hulls of its parts), all in the object frame, placed at `pose`. Replaces
-  /// any previous object. Throws InvalidArgument for an empty or non-finite mesh or piece.
-  void setObject(
-    const Mesh& mesh, const std::vector<Mesh>& convexPieces, const Eigen::Isometry3d& pose);
-  void setObjectPose(const Eigen::Isometry3d& pose);
-  bool hasObject() const;
-  /// Number of the object's convex pieces (0 without an object).
-  int objectPieceCount() const;
-  void clearObject();
-
-  /// Starts building, on one background thread, the BVHs that distance and collision queries
-  /// between these links and the object will use and that are not built yet (the object's exact
-  /// mesh, the links' primitives' tessellations), so that they are ready when the queries come:
-  /// each is built once, by whichever thread comes first, and a query that needs one the thread
-  /// is building waits for it. Only when the time is spent changes, never a result. Destroying
-  /// the world waits for the thread. Throws InvalidArgument on a bad link index.
-  void prebuildDistanceGeometry(const std::vector<int>& links);
-
-  /// Smallest distance between the link's collision geometries and the object.
+  // The model's queries (collision/CollisionModel.h) at this world's robot state.
   DistanceResult linkObjectDistance(int link, const DistanceRequest& request = {}) const;
-  /// Whether the link's geometry touches or penetrates the object's exact mesh (a link wholly
-  /// inside it counts). False for a link without geometry or without an object.
   bool linkCollidesObject(int link) const;
-  /// Smallest distance between the link and one obstacle (pointOnObject, objectNormal and
-  /// objectTriangle then refer to the obstacle).
   DistanceResult linkObstacleDistance(int link, int obstacle) const;
-  /// Whether two links' geometries touch (ignores the allowed pairs).
   bool linksCollide(int a, int b) const;
-
-  /// Link pairs never checked for self-collision (order within a pair irrelevant). Replaces the
-  /// previous set. Throws InvalidArgument on a bad index.
-  void setAllowedPairs(const std::vector<std::pair<int, int>>& pairs);
-  void allowPair(int a, int b);
-  bool isAllowed(int a, int b) const;
-
-  /// The checks the request asks for, on the current state.
   CollisionReport checkRobot(const CollisionCheckRequest& request = {}) const;
 
 private:
-  CollisionWorld(const CollisionWorld& other, int); // clone()
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::shared_ptr<const CollisionModel> model_;
+  LinkPoses poses_;
 };
 
 } // namespace graspbox

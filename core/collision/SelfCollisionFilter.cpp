@@ -81,7 +81,8 @@ std::vector<std::pair<int, int>> computeAlwaysIgnoredPairs(
   std::vector<std::pair<int, int>> candidates;
   for (int a = 0; a < nl; ++a)
     for (int b = a + 1; b < nl; ++b)
-      if (world.linkHasGeometry(a) && world.linkHasGeometry(b) && !ignored.count({ a, b }))
+      if (world.collisionModel().linkHasGeometry(a) && world.collisionModel().linkHasGeometry(b) &&
+        !ignored.count({ a, b }))
         candidates.emplace_back(a, b);
 
   // A pair stays a candidate while it has collided in every posture so far.

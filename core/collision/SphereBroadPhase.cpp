@@ -59,12 +59,13 @@ SphereBroadPhase::SphereBroadPhase(
 {
   const int nl = static_cast<int>(robot.links().size());
   for (int l = 0; l < nl; ++l)
-    spheres.push_back(world.linkHasGeometry(l) ? linkSpheres(robot, l) : std::vector<Sphere>{});
+    spheres.push_back(
+      world.collisionModel().linkHasGeometry(l) ? linkSpheres(robot, l) : std::vector<Sphere>{});
   for (int a = 0; a < nl; ++a)
     for (int b = a + 1; b < nl; ++b)
-      if (!spheres[a].empty() && !spheres[b].empty() && !world.isAllowed(a, b))
+      if (!spheres[a].empty() && !spheres[b].empty() && !world.collisionModel().isAllowed(a, b))
         selfPairs.emplace_back(a, b);
-  if (object && !object->mesh.vertices.empty() && world.hasObject())
+  if (object && !object->mesh.vertices.empty() && world.collisionModel().hasObject())
   {
     // Slabs across the longest extent of the object's box (object frame); each slab's box holds
     // the vertices of every triangle reaching into it, so it holds the surface there and hence
@@ -143,7 +144,7 @@ bool SphereBroadPhase::collides(const Eigen::VectorXd& q, const std::vector<int>
   for (const auto& [a, b] : selfPairs)
     if (near(a, b) && world.linksCollide(a, b))
       return true;
-  if (!world.hasObject())
+  if (!world.collisionModel().hasObject())
     return false;
   if (!haveObjectBounds)
   {

@@ -454,8 +454,10 @@ public:
     , hand_(*problem.hand)
     , t0_(t0)
     , rng_(request.seed)
-    , ctx_(robot_, *problem.world, problem.start, problem.object)
+    , world_(problem.collision)
+    , ctx_(robot_, world_, problem.start, problem.object)
   {
+    world_.setJointValues(problem.start);
   }
 
   /// Which variables are planned, the contact links; throws InvalidArgument like planApproach.
@@ -463,22 +465,6 @@ public:
 
   PathResult operator()()
   {
-    restore_ = problem_.world->linkPoses();
-    struct RestoreGuard
-    {
-      CollisionWorld& world;
-      const std::vector<Eigen::Isometry3d>& poses;
-      ~RestoreGuard()
-      {
-        try
-        {
-          world.setRobotState(poses);
-        }
-        catch (...)
-        {
-        }
-      }
-    } restore{ *problem_.world, restore_ };
     if (Outcome f = checkStart())
       return finish(*f);
     const auto tGoal = Clock::now();
@@ -546,9 +532,9 @@ private:
   const HandDescription& hand_;
   Clock::time_point t0_;
   Random rng_;
+  CollisionWorld world_; // the run's own robot state over the problem's collision model
   Context ctx_;
   PathResult result_;
-  std::vector<Eigen::Isometry3d> restore_;
   std::vector<int> contactLinks_;
   Eigen::VectorXd qStart_, qFinal_, qFinalOpen_, qPreshape_;
 };
@@ -730,7 +716,7 @@ ApproachRun::Outcome ApproachRun::closeSegment()
           pairsText(ctx_.report(states[k], contactLinks_)) };
     if (!reported && k + 1 < states.size())
       for (int l : contactLinks_)
-        if (problem_.world->linkCollidesObject(l))
+        if (world_.linkCollidesObject(l))
         {
           event(seg, "contact",
             "contact link '" + robot_.link(l).name +
@@ -972,8 +958,8 @@ void ApproachRun::timeTrajectory()
 // Throws InvalidArgument for a problem or request planApproach cannot start from.
 void validateProblem(const PathProblem& problem, const PathRequest& request)
 {
-  if (!problem.robot || !problem.hand || !problem.world)
-    throw InvalidArgument("path: the problem needs a robot, a hand and a collision world");
+  if (!problem.robot || !problem.hand || !problem.collision)
+    throw InvalidArgument("path: the problem needs a robot, a hand and a collision model");
   checkRequest(request);
   const RobotModel& robot = *problem.robot;
   const HandDescription& hand = *problem.hand;
@@ -986,8 +972,10 @@ void validateProblem(const PathProblem& problem, const PathRequest& request)
   if (hand.palmLinkIndex < 0 || hand.palmLinkIndex >= static_cast<int>(robot.links().size()) ||
     hand.arm.variables.empty())
     throw InvalidArgument("path: the hand description is not resolved against the robot");
-  if (&problem.world->model() != &robot)
-    log::debug("path: the collision world's model is another RobotModel object");
+  if (&problem.collision->robot() != &robot)
+    log::debug("path: the collision model's robot is another RobotModel object");
+  if (problem.collision->linkCount() != static_cast<int>(robot.links().size()))
+    throw InvalidArgument("path: the collision model's robot has another number of links");
 }
 
 } // namespace

@@ -26,7 +26,7 @@
 namespace graspbox
 {
 
-class CollisionWorld;
+class CollisionModel;
 
 struct PathRequest
 {
@@ -82,14 +82,14 @@ const char* plannerName(PathRequest::Planner planner);
 /// InvalidArgument for another name.
 PathRequest::Planner parsePlanner(const std::string& name);
 
-/// What the planner needs. The world must hold the environment (table), the object at its pose and
-/// the robot's allowed self-collision pairs (planner/Workspace.h makeCollisionWorld does). Its
-/// robot state is restored to the start posture before planApproach returns.
+/// What the planner needs. The collision model must hold the environment (table), the object at
+/// its pose and the robot's allowed self-collision pairs (planner/Workspace.h makeCollisionModel
+/// does); it is only read, through a CollisionWorld of the planner's own.
 struct PathProblem
 {
   std::shared_ptr<const RobotModel> robot;
   std::shared_ptr<const HandDescription> hand; ///< resolved against robot
-  CollisionWorld* world = nullptr;
+  std::shared_ptr<const CollisionModel> collision;
   Eigen::VectorXd start;        ///< initial posture (every joint; mimic joints are re-derived)
   Eigen::VectorXd finalPosture; ///< final grasping posture (Grasp::q)
   /// Intermediate goal of the palm (Grasp::touchPalmPose), world frame.

@@ -108,10 +108,11 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   result.torsionalFriction = request.search.torsionalFriction;
   result.styleOrder =
     request.search.style ? SearchRequest::StyleOrder::Best : request.search.styleOrder;
-  // The world with the object and its convex pieces, and the OCPs: built once per object and
-  // cloned after that. Its time is the plan's too (timing_ms: robot_world, ocp, object_world).
+  // The collision model with the object and its convex pieces, and the OCPs: built once per
+  // object and shared after that. Its time is the plan's too (timing_ms: robot_world, ocp,
+  // object_world).
   const auto t0 = std::chrono::steady_clock::now();
-  SearchWorld sw = makeSearchWorld(ws, request.search.useConvexPieces);
+  SearchModel sw = makeSearchModel(ws, request.search.useConvexPieces);
   const double setupMs =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   SearchProblem problem;
@@ -119,9 +120,8 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   problem.hand = ws.hand;
   problem.object = &*ws.object;
   problem.start = ws.initialPosture;
-  problem.world = sw.world.get();
+  problem.collision = sw.collision;
   problem.ocps = std::move(sw.ocps);
-  problem.worldHasObject = true;
   SearchRequest search = request.search;
   search.trace = request.trace ? &result.trace : nullptr;
   if (request.cancelled)
@@ -130,7 +130,7 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   StageTimes& t = result.search.timing;
   t.robotWorldMs += sw.robotWorldMs;
   t.ocpMs += sw.ocpMs;
-  // The object's world, and what setting up took beyond its named parts (the cache's lock).
+  // The object's model, and what setting up took beyond its named parts (the cache's lock).
   t.objectWorldMs += std::max(0.0, setupMs - sw.robotWorldMs - sw.ocpMs);
   t.totalMs += setupMs;
   return result;
@@ -195,8 +195,7 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   j["palm_candidates"] = json::array();
   for (const PalmCandidate& c : s.palmCandidates)
     j["palm_candidates"].push_back({ { "style", c.styleId }, { "ocp", c.ocp },
-      { "variant", variantName(c.variant) },
-      { "palm_pose", pose(c.palmPose) },
+      { "variant", variantName(c.variant) }, { "palm_pose", pose(c.palmPose) },
       { "approach",
         vec(c.grcPose.linear().col(ws.hand->style(c.styleId)->grc.approachAxis()) *
           ws.hand->style(c.styleId)->grc.approachSign()) },
@@ -213,8 +212,7 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
     pairs.push_back({ { "links", { pair.first, pair.second } }, { "poses", n } });
   j["rejections"]["palm_pose_causes"] = { { "touching_face", causes.touchingFace },
     { "containment", causes.containment }, { "arm_ik", causes.armIk },
-    { "closest_ik_residual", causes.closestIkResidual },
-    { "closest_ik", closestIkJson(s, causes) },
+    { "closest_ik_residual", causes.closestIkResidual }, { "closest_ik", closestIkJson(s, causes) },
     { "closest_containment",
       { { "grc_edge", causes.closestGrcEdge }, { "ocp_extent", causes.closestOcpExtent } } },
     { "collision", causes.collision }, { "collision_pairs", pairs } };
@@ -244,9 +242,10 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
   {
     const StageTimes& t = s.timing;
     j["timing_ms"] = { { "total", t.totalMs }, { "ocp", t.ocpMs },
-      { "robot_world", t.robotWorldMs }, { "object_world", t.objectWorldMs }, { "style", t.styleMs },
-      { "palm_pose", t.palmPoseMs }, { "ik", t.ikMs }, { "finger", t.fingerMs },
-      { "collision", t.collisionMs }, { "ellipsoid", t.ellipsoidMs }, { "final_test", t.finalMs } };
+      { "robot_world", t.robotWorldMs }, { "object_world", t.objectWorldMs },
+      { "style", t.styleMs }, { "palm_pose", t.palmPoseMs }, { "ik", t.ikMs },
+      { "finger", t.fingerMs }, { "collision", t.collisionMs }, { "ellipsoid", t.ellipsoidMs },
+      { "final_test", t.finalMs } };
   }
   return j.dump(2) + "\n";
 }
@@ -295,10 +294,9 @@ std::string planResultToText(const Workspace& ws, const PlanResult& result)
   }
   const StageTimes& t = s.timing;
   o << "time: total " << t.totalMs << " ms (OCP " << t.ocpMs << ", robot world " << t.robotWorldMs
-    << ", object world " << t.objectWorldMs << ", style " << t.styleMs
-    << ", palm pose " << t.palmPoseMs << ", IK " << t.ikMs << ", fingers " << t.fingerMs
-    << ", collision " << t.collisionMs << ", ellipsoid " << t.ellipsoidMs << ", final " << t.finalMs
-    << ")\n";
+    << ", object world " << t.objectWorldMs << ", style " << t.styleMs << ", palm pose "
+    << t.palmPoseMs << ", IK " << t.ikMs << ", fingers " << t.fingerMs << ", collision "
+    << t.collisionMs << ", ellipsoid " << t.ellipsoidMs << ", final " << t.finalMs << ")\n";
   return o.str();
 }
 

@@ -1,6 +1,6 @@
 #include "planner/MotionPlanner.h"
 
-#include "collision/CollisionWorld.h"
+#include "collision/CollisionModel.h"
 #include "util/Error.h"
 
 #include <fstream>
@@ -10,15 +10,14 @@
 namespace graspbox
 {
 
-PathProblem pathProblemFor(
-  const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start, CollisionWorld& world)
+PathProblem pathProblemFor(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start)
 {
   if (!ws.hand)
     throw InvalidArgument("path planning needs a hand description");
   PathProblem problem;
   problem.robot = ws.robot;
   problem.hand = ws.hand;
-  problem.world = &world;
+  problem.collision = makeCollisionModel(ws);
   problem.start = start;
   problem.finalPosture = grasp.q;
   problem.touchPalmPose = grasp.touchPalmPose;
@@ -37,8 +36,7 @@ PathResult planGraspPath(
 {
   if (!ws.hand)
     throw InvalidArgument("path planning needs a hand description");
-  std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws);
-  return planApproach(pathProblemFor(ws, grasp, start, *world), request);
+  return planApproach(pathProblemFor(ws, grasp, start), request);
 }
 
 // planner/PoseJson.cpp

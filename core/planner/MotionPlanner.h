@@ -10,12 +10,11 @@
 namespace graspbox
 {
 
-/// The path problem of a grasp: robot, hand and `world` (which must hold the workspace's table and
-/// object, as makeCollisionWorld builds it), the start, the final posture Grasp::q, the touch and
+/// The path problem of a grasp: robot, hand, the workspace's collision model with its table and
+/// object (makeCollisionModel), the start, the final posture Grasp::q, the touch and
 /// final palm poses, the style's open posture (HandDescription::openPostureOf) and the grasp's
 /// contact links. Throws InvalidArgument when the workspace has no hand description.
-PathProblem pathProblemFor(
-  const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start, CollisionWorld& world);
+PathProblem pathProblemFor(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start);
 
 /// Plans from `start` to the grasp's final posture in the workspace (table, object).
 PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,

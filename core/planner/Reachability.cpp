@@ -62,8 +62,10 @@ ReachabilityMap reachability(
     throw InvalidArgument("the hand has no grasp style " + std::to_string(styleId));
   if (start.size() != ws.robot->dof())
     throw InvalidArgument("reachability: the posture has the wrong number of joints");
-  // The search's world and OCPs (built once per object, then cloned) and its IK seed.
-  SearchWorld sw = makeSearchWorld(ws, true);
+  // The search's collision model and OCPs (built once per object, then shared), a world of its
+  // own over them and its IK seed.
+  SearchModel sw = makeSearchModel(ws, true);
+  CollisionWorld world(sw.collision);
   const Eigen::VectorXd seedPosture = applyPosture(*ws.robot, start, style->referencePosture);
   Random rng(seed);
   ReachabilityMap map;
@@ -72,9 +74,10 @@ ReachabilityMap reachability(
   {
     std::vector<PalmCandidate> cands = nominalPalmCandidates(
       *ws.robot, *ws.hand, *style, *ws.object, sw.ocps[o], o, seedPosture, rng);
-    rankPalmCandidates(*sw.world, cands, ws.hand->palmLinkIndex);
+    rankPalmCandidates(world, cands, ws.hand->palmLinkIndex);
     // rankPalmCandidates puts the usable ones first; the map keeps nominalPalmCandidates' order.
-    std::stable_sort(cands.begin(), cands.end(), [](const PalmCandidate& a, const PalmCandidate& b)
+    std::stable_sort(cands.begin(), cands.end(),
+      [](const PalmCandidate& a, const PalmCandidate& b)
       { return a.face != b.face ? a.face < b.face : a.rotation < b.rotation; });
     map.candidates.insert(map.candidates.end(), cands.begin(), cands.end());
   }

@@ -58,8 +58,9 @@ StyleTrial tryStyleOnBox(const std::shared_ptr<const RobotModel>& robot,
   t.boxPose = linkPose(*robot, t.q, hand.palmLinkIndex) * style->grc.pose();
   t.boxEdges = style->grc.edges;
   t.mass = mass.value_or(style->m_max);
-  CollisionWorld world(robot);
-  world.setObject(makeBox(t.boxEdges), {}, t.boxPose);
+  auto box = std::make_shared<CollisionModel>(robot);
+  box->setObject(makeBox(t.boxEdges), {}, t.boxPose);
+  CollisionWorld world(std::shared_ptr<const CollisionModel>(std::move(box)));
   for (const StyleFinger& sf : style->fingers)
     t.fingers.push_back(closeOne(*robot, world, sf, request, t.q, t.contacts));
   ClosureParameters params = styleClosureParameters(hand, *style, request);

@@ -30,12 +30,12 @@ struct WorkspaceCache
   // their addresses stay unique while cached).
   std::shared_ptr<const RobotModel> robot;
   std::vector<std::shared_ptr<const RobotModel>> environment;
-  std::unique_ptr<CollisionWorld> robotWorld; // robot, environment, allowed pairs; no object
-  // The last object prepared for the search, its key and its world (robotWorld + object).
+  std::shared_ptr<const CollisionModel> robotModel; // robot, environment, allowed pairs; no object
+  // The last object prepared for the search, its key and its model (robotModel + object).
   std::optional<ObjectModel> object;
   bool pieces = false;
   std::vector<ObjectConvexPolygon> ocps;
-  std::unique_ptr<CollisionWorld> objectWorld;
+  std::shared_ptr<const CollisionModel> objectModel;
 };
 
 std::string defaultSceneFile()
@@ -342,7 +342,7 @@ ObjectPlacement objectSupport(const Workspace& ws)
 
 namespace
 {
-const CollisionWorld& cachedRobotWorld(const Workspace& ws, WorkspaceCache& c);
+std::shared_ptr<const CollisionModel> cachedRobotModel(const Workspace& ws, WorkspaceCache& c);
 }
 
 Workspace withObject(const Workspace& base, const WorkspaceRequest& request)
@@ -364,13 +364,12 @@ Workspace withObject(const Workspace& base, const WorkspaceRequest& request)
   if (haveScene)
     scene = loadSceneFile(base.sceneFile);
   placeObject(ws, request, haveScene ? &scene : nullptr);
-  // A cache of its own (the object's OCPs and world), with base's robot world cloned into it.
+  // A cache of its own (the object's OCPs and model), sharing base's robot model.
   ws.cache = std::make_shared<WorkspaceCache>();
   if (base.cache)
   {
     std::lock_guard<std::mutex> lock(base.cache->mutex);
-    const CollisionWorld& robotWorld = cachedRobotWorld(base, *base.cache);
-    ws.cache->robotWorld = std::make_unique<CollisionWorld>(robotWorld.clone());
+    ws.cache->robotModel = cachedRobotModel(base, *base.cache);
     ws.cache->robot = base.cache->robot;
     ws.cache->environment = base.cache->environment;
   }
@@ -380,9 +379,9 @@ Workspace withObject(const Workspace& base, const WorkspaceRequest& request)
 namespace
 {
 
-std::unique_ptr<CollisionWorld> makeRobotWorld(const Workspace& ws)
+std::shared_ptr<const CollisionModel> makeRobotModel(const Workspace& ws)
 {
-  auto world = std::make_unique<CollisionWorld>(ws.robot);
+  auto world = std::make_shared<CollisionModel>(ws.robot);
   for (const EnvironmentModel& env : ws.environment)
     for (int l = 0; l < static_cast<int>(env.model->links().size()); ++l)
       for (const Geometry& g : env.model->link(l).collisions)
@@ -396,21 +395,21 @@ std::unique_ptr<CollisionWorld> makeRobotWorld(const Workspace& ws)
 namespace
 {
 
-// The cached robot world (rebuilt when robot or environment changed). Caller holds the mutex.
-const CollisionWorld& cachedRobotWorld(const Workspace& ws, WorkspaceCache& c)
+// The cached robot model (rebuilt when robot or environment changed). Caller holds the mutex.
+std::shared_ptr<const CollisionModel> cachedRobotModel(const Workspace& ws, WorkspaceCache& c)
 {
   std::vector<std::shared_ptr<const RobotModel>> env;
   for (const EnvironmentModel& e : ws.environment)
     env.push_back(e.model);
-  if (!c.robotWorld || c.robot != ws.robot || c.environment != env)
+  if (!c.robotModel || c.robot != ws.robot || c.environment != env)
   {
-    c.robotWorld = makeRobotWorld(ws);
+    c.robotModel = makeRobotModel(ws);
     c.robot = ws.robot;
     c.environment = env;
     c.object.reset();
-    c.objectWorld.reset();
+    c.objectModel.reset();
   }
-  return *c.robotWorld;
+  return c.robotModel;
 }
 
 bool sameObject(const ObjectModel& a, const ObjectModel& b)
@@ -427,80 +426,100 @@ bool sameObject(const ObjectModel& a, const ObjectModel& b)
 
 } // namespace
 
-std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool withObject)
+std::shared_ptr<const CollisionModel> makeCollisionModel(const Workspace& ws, bool withObject)
 {
   if (!ws.robot)
-    throw InvalidArgument("makeCollisionWorld: the workspace has no robot");
-  std::unique_ptr<CollisionWorld> world;
+    throw InvalidArgument("makeCollisionModel: the workspace has no robot");
+  std::shared_ptr<const CollisionModel> robotModel;
   if (ws.cache)
   {
     std::lock_guard<std::mutex> lock(ws.cache->mutex);
-    world = std::make_unique<CollisionWorld>(cachedRobotWorld(ws, *ws.cache).clone());
+    robotModel = cachedRobotModel(ws, *ws.cache);
   }
   else
-    world = makeRobotWorld(ws);
-  if (ws.object && withObject)
-    world->setObject(ws.object->mesh, {}, ws.object->pose);
+    robotModel = makeRobotModel(ws);
+  if (!ws.object || !withObject)
+    return robotModel;
+  auto model = std::make_shared<CollisionModel>(*robotModel);
+  model->setObject(ws.object->mesh, {}, ws.object->pose);
+  return model;
+}
+
+std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool withObject)
+{
+  auto world = std::make_unique<CollisionWorld>(makeCollisionModel(ws, withObject));
   world->setJointValues(ws.initialPosture);
   return world;
 }
 
-SearchWorld makeSearchWorld(const Workspace& ws, bool useConvexPieces)
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// The robot model with the object and the OCPs: the hand's and then the object's distance BVHs
+/// on a second core, started as early as they can be (CollisionModel::prebuildDistanceGeometry):
+/// while the OCPs, the convex pieces and the first style's palm poses are computed.
+SearchModel buildSearchModel(
+  const Workspace& ws, const CollisionModel& robotModel, bool useConvexPieces)
+{
+  const ObjectModel& object = *ws.object;
+  SearchModel sm;
+  if (ws.hand)
+    robotModel.prebuildDistanceGeometry(ws.hand->handLinks(*ws.robot));
+  auto t0 = Clock::now();
+  sm.ocps = objectOcps(object);
+  sm.ocpMs = msSince(t0);
+  t0 = Clock::now();
+  auto model = std::make_shared<CollisionModel>(robotModel);
+  model->setObject(object.mesh,
+    useConvexPieces ? objectConvexPieces(object, sm.ocps) : std::vector<Mesh>{}, object.pose);
+  model->prebuildDistanceGeometry({});
+  sm.collision = std::move(model);
+  sm.objectWorldMs = msSince(t0);
+  return sm;
+}
+
+} // namespace
+
+SearchModel makeSearchModel(const Workspace& ws, bool useConvexPieces)
 {
   if (!ws.object)
-    throw InvalidArgument("makeSearchWorld: the workspace has no object");
-  const ObjectModel& object = *ws.object;
-  using Clock = std::chrono::steady_clock;
-  auto msSince = [](Clock::time_point t0)
-  { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); };
-  auto build = [&](std::unique_ptr<CollisionWorld> world, SearchWorld& sw)
-  {
-    // The hand's and then the object's distance BVHs on a second core, started as early as they
-    // can be (CollisionWorld::prebuildDistanceGeometry): while the OCPs, the convex pieces and the
-    // first style's palm poses are computed.
-    if (ws.hand)
-      world->prebuildDistanceGeometry(ws.hand->handLinks(*ws.robot));
-    auto t0 = Clock::now();
-    sw.ocps = objectOcps(object);
-    sw.ocpMs = msSince(t0);
-    t0 = Clock::now();
-    world->setObject(object.mesh,
-      useConvexPieces ? objectConvexPieces(object, sw.ocps) : std::vector<Mesh>{}, object.pose);
-    world->prebuildDistanceGeometry({});
-    sw.world = std::move(world);
-    sw.objectWorldMs = msSince(t0);
-  };
-  SearchWorld sw;
+    throw InvalidArgument("makeSearchModel: the workspace has no object");
   if (!ws.cache)
   {
     const auto t0 = Clock::now();
-    std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws, false);
-    sw.robotWorldMs = msSince(t0);
-    build(std::move(world), sw);
-    return sw;
+    std::shared_ptr<const CollisionModel> robotModel = makeCollisionModel(ws, false);
+    const double robotMs = msSince(t0);
+    SearchModel sm = buildSearchModel(ws, *robotModel, useConvexPieces);
+    sm.robotWorldMs = robotMs;
+    return sm;
   }
   std::lock_guard<std::mutex> lock(ws.cache->mutex);
   WorkspaceCache& c = *ws.cache;
-  auto t0 = Clock::now();
-  const CollisionWorld& robotWorld = cachedRobotWorld(ws, c);
-  sw.robotWorldMs = msSince(t0); // about 0 when the cache had it
-  if (!c.objectWorld || !c.object || c.pieces != useConvexPieces || !sameObject(*c.object, object))
+  const auto t0 = Clock::now();
+  const std::shared_ptr<const CollisionModel> robotModel = cachedRobotModel(ws, c);
+  SearchModel sm;
+  sm.robotWorldMs = msSince(t0); // about 0 when the cache had it
+  if (!c.objectModel || !c.object || c.pieces != useConvexPieces ||
+    !sameObject(*c.object, *ws.object))
   {
-    SearchWorld made;
-    build(std::make_unique<CollisionWorld>(robotWorld.clone()), made);
-    sw.ocpMs = made.ocpMs;
-    sw.objectWorldMs = made.objectWorldMs;
-    c.object = object;
+    SearchModel made = buildSearchModel(ws, *robotModel, useConvexPieces);
+    sm.ocpMs = made.ocpMs;
+    sm.objectWorldMs = made.objectWorldMs;
+    c.object = *ws.object;
     c.pieces = useConvexPieces;
-    c.ocps = made.ocps;
-    c.objectWorld = std::move(made.world);
+    c.ocps = std::move(made.ocps);
+    c.objectModel = std::move(made.collision);
   }
-  t0 = Clock::now();
-  sw.world = std::make_unique<CollisionWorld>(c.objectWorld->clone());
-  sw.world->setJointValues(ws.initialPosture);
-  sw.ocps = c.ocps;
-  sw.objectWorldMs += msSince(t0);
-  return sw;
+  sm.collision = c.objectModel;
+  sm.ocps = c.ocps;
+  return sm;
 }
 
 } // namespace graspbox

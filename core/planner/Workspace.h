@@ -128,31 +128,35 @@ Eigen::Vector3d armBasePosition(const Workspace& ws);
 
 namespace graspbox
 {
+class CollisionModel;
 class CollisionWorld;
 
-/// A collision world for the workspace's robot: the environment's collision geometry as
+/// The collision model of the workspace's robot: the environment's collision geometry as
 /// obstacles, the object (exact mesh, no convex pieces) at its pose, and the robot's always
 /// ignored link pairs (adjacent, or colliding in every one of 200 sampled postures; sampled with
-/// the fixed seed kSelfCollisionSeed: a property of the robot, the same for every plan). With a
-/// cache, the robot and environment part is built once per workspace and cloned
-/// (CollisionWorld::clone); the object is added to each world anew (withObject false: left out,
-/// for a caller that sets it itself, as the grasp search does with its convex pieces). Thread safe.
+/// the fixed seed kSelfCollisionSeed: a property of the robot, the same for every plan). Immutable
+/// and shared: with a cache, the robot and environment part is built once per workspace and
+/// shared by the models made from it (a copy with the object added; withObject false: left out,
+/// for a caller that adds its own, as the grasp search does with its convex pieces). Thread safe.
+std::shared_ptr<const CollisionModel> makeCollisionModel(
+  const Workspace& ws, bool withObject = true);
+/// Per-call state over makeCollisionModel(ws, withObject): the robot at ws.initialPosture.
 std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool withObject = true);
 
-/// What the grasp search starts from (SearchProblem::worldHasObject): a world as makeCollisionWorld
+/// What the grasp search starts from (SearchProblem::collision): a model as makeCollisionModel
 /// makes it, holding the object with its convex pieces (objectConvexPieces; none when
 /// useConvexPieces is false), and the object's OCPs (objectOcps). With a cache, OCPs and the
-/// object's collision geometry are built once per object (mesh, split planes, pose) and the world
-/// cloned: planning the same object again skips them. Throws InvalidArgument without an object.
-struct SearchWorld
+/// object's collision geometry are built once per object (mesh, split planes, pose) and then
+/// shared: planning the same object again skips them. Throws InvalidArgument without an object.
+struct SearchModel
 {
-  std::unique_ptr<CollisionWorld> world;
+  std::shared_ptr<const CollisionModel> collision;
   std::vector<ObjectConvexPolygon> ocps;
-  /// What making it cost, ms (StageTimes): the robot's world (0 when cached), the OCPs (0 when
-  /// cached), the object's collision geometry and the clone of the cached world.
+  /// What making it cost, ms (StageTimes): the robot's model (0 when cached), the OCPs (0 when
+  /// cached), the object's collision geometry.
   double robotWorldMs = 0, ocpMs = 0, objectWorldMs = 0;
 };
-SearchWorld makeSearchWorld(const Workspace& ws, bool useConvexPieces);
+SearchModel makeSearchModel(const Workspace& ws, bool useConvexPieces);
 
 /// Seed of the self-collision filter's posture samples.
 constexpr std::uint64_t kSelfCollisionSeed = 1;

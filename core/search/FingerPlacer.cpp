@@ -82,7 +82,8 @@ bool FingerPlacer::placeOne(int fi, const Eigen::Matrix3d& palmAxes, FingerPlace
     close.closingSign = sf.closingSign;
     close.contactLinks = sf.contactLinkIndices;
     close.contactTolerance = request_.contactTolerance;
-    close.useConvexPieces = request_.useConvexPieces && world_.objectPieceCount() > 0;
+    close.useConvexPieces =
+      request_.useConvexPieces && world_.collisionModel().objectPieceCount() > 0;
     close.openPosture = openPosture_;
     close.fingerVariables = finger.variables;
     close.fingerLinks = finger.otherLinks;

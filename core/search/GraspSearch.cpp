@@ -18,9 +18,9 @@ namespace
 
 void validate(const SearchProblem& problem, const SearchRequest& request)
 {
-  if (!problem.robot || !problem.hand || !problem.object || !problem.world)
+  if (!problem.robot || !problem.hand || !problem.object || !problem.collision)
     throw InvalidArgument(
-      "grasp search: robot, hand description, object and collision world are required");
+      "grasp search: robot, hand description, object and collision model are required");
   if (request.maxSamples < 1 || request.samplesPerCandidate < 1 || request.count < 1 ||
     request.fingerTries < 1)
     throw InvalidArgument("grasp search: sample budgets and count must be >= 1");
@@ -30,8 +30,9 @@ void validate(const SearchProblem& problem, const SearchRequest& request)
     throw InvalidArgument("grasp search: start posture has the wrong size");
   if (!(problem.object->mass > 0.0))
     throw InvalidArgument("grasp search: the object's mass must be > 0 kg");
-  if (problem.worldHasObject && problem.ocps.empty())
-    throw InvalidArgument("grasp search: worldHasObject needs the OCPs it was prepared with");
+  if (problem.collision->hasObject() && problem.ocps.empty())
+    throw InvalidArgument(
+      "grasp search: a collision model with the object needs the OCPs it was prepared with");
 }
 
 /// OCPs and the solid's centre of mass and radius rho (world frame).
@@ -62,17 +63,21 @@ std::vector<int> selectStyles(
   return res.selection.ranking;
 }
 
-/// The convex model of the object for the search's distance queries: the convex hull of each OCP
-/// region's surface (the real mesh is used once a finger reaches a hull).
-void putObjectInWorld(const SearchProblem& problem, const SearchRequest& request, SearchResult& res)
+/// The problem's collision model with the object, whose convex model serves the search's
+/// distance queries: the convex hull of each OCP region's surface (the real mesh is used once a
+/// finger reaches a hull). The problem's own when it holds the object already.
+std::shared_ptr<const CollisionModel> modelWithObject(
+  const SearchProblem& problem, const SearchRequest& request, SearchResult& res)
 {
-  if (problem.worldHasObject)
-    return;
+  if (problem.collision->hasObject())
+    return problem.collision;
   StageTimer timer(res.timing.objectWorldMs);
   const ObjectModel& object = *problem.object;
-  problem.world->setObject(object.mesh,
+  auto model = std::make_shared<CollisionModel>(*problem.collision);
+  model->setObject(object.mesh,
     request.useConvexPieces ? objectConvexPieces(object, res.ocps) : std::vector<Mesh>{},
     object.pose);
+  return model;
 }
 
 /// The generator of the k-th style searched: the seed's own for the first, so that its search is
@@ -244,11 +249,11 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
     return res;
   }
   res.styleId = res.selection.verdicts[order.front()].styleId;
-  putObjectInWorld(problem, request, res);
+  const std::shared_ptr<const CollisionModel> collision = modelWithObject(problem, request, res);
   // The distance BVHs of the hand and the object, built on a second core while the first style's
   // palm poses are solved (a cold plan's largest single cost; nothing else changes).
-  problem.world->prebuildDistanceGeometry(problem.hand->handLinks(*problem.robot));
-  StyleSearch search(problem, request, tracer, t0);
+  collision->prebuildDistanceGeometry(problem.hand->handLinks(*problem.robot));
+  StyleSearch search(problem, collision, request, tracer, t0);
   const int n = static_cast<int>(order.size());
   std::vector<Random> rngs;
   // Each style in turn, its palm poses computed when it is reached.

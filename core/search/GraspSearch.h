@@ -29,7 +29,7 @@
 namespace graspbox
 {
 
-class CollisionWorld;
+class CollisionModel;
 
 /// Per-stage rejection counts (what the CLI prints when nothing is found).
 struct Rejections
@@ -45,8 +45,8 @@ struct Rejections
 
 /// Wall-clock milliseconds per stage. ocpMs: the OCPs (split included) and the object's mass
 /// properties; robotWorldMs: the robot's and the environment's collision world when it is built
-/// for this plan (about 0 when a workspace cache had it); objectWorldMs: the object's collision geometry
-/// (its mesh's BVH and the convex pieces of its OCP regions).
+/// for this plan (about 0 when a workspace cache had it); objectWorldMs: the object's collision
+/// geometry (its mesh's BVH and the convex pieces of its OCP regions).
 struct StageTimes
 {
   double ocpMs = 0, robotWorldMs = 0, objectWorldMs = 0, styleMs = 0, palmPoseMs = 0, ikMs = 0,
@@ -205,21 +205,21 @@ struct SearchResult
   double rho = 0.0;
 };
 
-/// What the search needs of the workspace. The collision world must hold the environment and the
-/// robot's allowed pairs; the search sets its object (with convex pieces) itself.
+/// What the search needs of the workspace. The collision model must hold the environment and the
+/// robot's allowed pairs (planner/Workspace.h makeCollisionModel). Without an object the search
+/// makes a model of its own with the object and its convex pieces added; with one, the object must
+/// be `object` at its pose with the convex pieces objectConvexPieces(object, ocps) (the planner
+/// facade's makeSearchModel prepares such models, and `ocps` must then be given too). The model is
+/// only read: the search queries it through a CollisionWorld of its own.
 struct SearchProblem
 {
   std::shared_ptr<const RobotModel> robot;
   std::shared_ptr<const HandDescription> hand;
   const ObjectModel* object = nullptr;
   Eigen::VectorXd start; ///< seed posture for the arm IK
-  CollisionWorld* world = nullptr;
+  std::shared_ptr<const CollisionModel> collision;
   /// OCPs to use (object frame); empty: computed (objectOcps).
   std::vector<ObjectConvexPolygon> ocps;
-  /// true: `world` already holds `object` at its pose with the convex pieces
-  /// objectConvexPieces(object, ocps) (the planner facade's cache prepares such worlds, and
-  /// `ocps` must then be given too); the search does not set the object. false: it sets it.
-  bool worldHasObject = false;
 };
 
 /// The OCPs of an object, object frame: from its split planes, else by automatic splitting

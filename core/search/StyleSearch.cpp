@@ -23,13 +23,16 @@ struct StyleSearch::Sampling
   Wrench holding;
 };
 
-StyleSearch::StyleSearch(const SearchProblem& problem, const SearchRequest& request,
+StyleSearch::StyleSearch(const SearchProblem& problem,
+  std::shared_ptr<const CollisionModel> collision, const SearchRequest& request,
   SearchTracer& tracer, SearchClock::time_point start)
   : problem_(problem)
+  , world_(std::move(collision))
   , request_(request)
   , tracer_(tracer)
   , start_(start)
 {
+  world_.setJointValues(problem.start);
 }
 
 int StyleSearch::placeCandidates(
@@ -54,7 +57,7 @@ int StyleSearch::placeCandidates(
           cands, seed, variantRng, request_.ik.nominal, request_.tiltAngle);
       cands.insert(cands.end(), more.begin(), more.end());
     }
-    usable = rankPalmCandidates(*problem_.world, cands, problem_.hand->palmLinkIndex);
+    usable = rankPalmCandidates(world_, cands, problem_.hand->palmLinkIndex);
   }
   const int first = static_cast<int>(res.palmCandidates.size());
   for (int i = 0; i < static_cast<int>(cands.size()); ++i)
@@ -134,8 +137,8 @@ void StyleSearch::sample(StyleAttempt& a, const StyleShare& share, Random& rng, 
   const GraspStyle& style = *hand.style(a.styleId);
   tracer_.setStyle(a.styleId);
   a.sampleBudget += share.samples;
-  Sampling s{ style, PalmSampler(*problem_.robot, hand, style, *problem_.world, request_),
-    FingerPlacer(*problem_.robot, hand, style, *problem_.world, request_,
+  Sampling s{ style, PalmSampler(*problem_.robot, hand, style, world_, request_),
+    FingerPlacer(*problem_.robot, hand, style, world_, request_,
       applyPosture(*problem_.robot, problem_.start, hand.openPostureOf(style))),
     {}, request_.closure, {}, {} };
   if (s.palm.usesPalmContact())
@@ -283,11 +286,11 @@ bool StyleSearch::collisionFree(Sampling& s, const Eigen::VectorXd& q,
   CollisionReport rep;
   {
     StageTimer timer(res.timing.collisionMs);
-    problem_.world->setJointValues(q);
+    world_.setJointValues(q);
     CollisionCheckRequest creq;
     creq.objectExcludedLinks = s.objectExcluded;
     creq.stopAtFirst = true;
-    rep = problem_.world->checkRobot(creq);
+    rep = world_.checkRobot(creq);
   }
   if (rep.inCollision)
     ++res.rejections.collision;

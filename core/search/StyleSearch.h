@@ -3,6 +3,7 @@
 // samples (search/PalmSampler) in candidate order, fingers closed to contact
 // (search/FingerPlacer), the whole robot's collision check, the ellipsoid test (eq. 3) and the
 // final test (eq. 4-5), within the style's share of the search's budgets.
+#include "collision/CollisionWorld.h"
 #include "search/GraspSearch.h"
 #include "search/SearchTracer.h"
 
@@ -26,9 +27,11 @@ ClosureParameters styleClosureParameters(
 class StyleSearch
 {
 public:
-  /// `res` must hold the OCPs, centre of mass and rho of the object (searchGrasp's first stages).
-  StyleSearch(const SearchProblem& problem, const SearchRequest& request, SearchTracer& tracer,
-    SearchClock::time_point start);
+  /// `res` must hold the OCPs, centre of mass and rho of the object (searchGrasp's first stages);
+  /// `collision` the object with its convex pieces. Every stage queries it through the search's
+  /// own CollisionWorld (the robot's state of the moment).
+  StyleSearch(const SearchProblem& problem, std::shared_ptr<const CollisionModel> collision,
+    const SearchRequest& request, SearchTracer& tracer, SearchClock::time_point start);
 
   /// The style's nominal palm poses (Fig. 5), appended to res.palmCandidates; the attempt says
   /// how many are usable (status NoPalmPose until sample() runs).
@@ -54,6 +57,7 @@ private:
     const Eigen::Vector3d& dpp, EventSite site, ClosureReport& closure, SearchResult& res);
 
   const SearchProblem& problem_;
+  CollisionWorld world_;
   const SearchRequest& request_;
   SearchTracer& tracer_;
   SearchClock::time_point start_;

@@ -56,7 +56,6 @@ int main(int argc, char** argv)
   WorkspaceRequest wr;
   wr.sceneFile = scene;
   const Workspace ws = loadWorkspace(wr);
-  auto world = makeCollisionWorld(ws);
   PlanRequest plan;
   plan.search.seed = 1;
   const PlanResult planned = planGrasp(ws, plan);
@@ -65,8 +64,7 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "no grasp for the benchmark (%s)\n", statusName(planned.search.status));
     return 1;
   }
-  const PathProblem problem =
-    pathProblemFor(ws, planned.search.grasps.front(), ws.initialPosture, *world);
+  const PathProblem problem = pathProblemFor(ws, planned.search.grasps.front(), ws.initialPosture);
   std::printf(
     "scene %s, %d seeds, time limit 2 s, resolution 0.02 rad, one thread\n", scene.c_str(), seeds);
   std::printf("%-11s %8s %10s %10s %10s %10s %9s %9s\n", "planner", "success", "plan med",

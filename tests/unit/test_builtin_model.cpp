@@ -289,13 +289,14 @@ TEST(BuiltinModel, StyleDataSelectThePapersStyles)
 TEST(BuiltinModel, PosturesAreFreeOfSelfCollisionAndTheZeroPostureClearsTheTable)
 {
   auto model = std::make_shared<const RobotModel>(robot());
-  CollisionWorld world(model);
-  world.setAllowedPairs(adjacentLinkPairs(*model));
+  auto collision = std::make_shared<CollisionModel>(model);
+  collision->setAllowedPairs(adjacentLinkPairs(*model));
   const RobotModel table = loadUrdf(test::resources() + "/scenes/table.urdf");
   ASSERT_EQ(table.links().size(), 1u);
   for (const Geometry& g : table.link(0).collisions)
-    world.addObstacle("table", g, Eigen::Isometry3d::Identity());
-  EXPECT_EQ(world.obstacleCount(), 5); // top and four legs
+    collision->addObstacle("table", g, Eigen::Isometry3d::Identity());
+  CollisionWorld world{ std::shared_ptr<const CollisionModel>(collision) };
+  EXPECT_EQ(world.collisionModel().obstacleCount(), 5); // top and four legs
 
   world.setJointValues(Eigen::VectorXd::Zero(model->dof()));
   const CollisionReport zero = world.checkRobot();
@@ -416,15 +417,17 @@ TEST(BuiltinModel, FullPalmarPostureClearsACylinderOfItsGrcSizeWithTipsClose)
   // inscribed radius is within 0.05 mm of the nominal one.
   const GraspStyle& s = *hand().style(229);
   auto model = std::make_shared<const RobotModel>(robot());
-  CollisionWorld world(model);
   const double radius = 0.5 * std::min(s.grc.edges[1], s.grc.edges[2]);
   const Mesh cyl = makeCylinder(radius, s.grc.edges[0], 64); // axis z
-  world.setJointValues(applyPosture(*model, model->neutral(), s.referencePosture));
-  const auto poses = world.linkPoses();
+  const Eigen::VectorXd q = applyPosture(*model, model->neutral(), s.referencePosture);
+  const auto poses = forwardKinematics(*model, q);
   Eigen::Isometry3d axisToGrc = Eigen::Isometry3d::Identity();
   axisToGrc.linear() =
     Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(); // z -> GRC x
-  world.setObject(cyl, {}, poses[hand().palmLinkIndex] * s.grc.pose() * axisToGrc);
+  auto collision = std::make_shared<CollisionModel>(model);
+  collision->setObject(cyl, {}, poses[hand().palmLinkIndex] * s.grc.pose() * axisToGrc);
+  CollisionWorld world{ std::shared_ptr<const CollisionModel>(collision) };
+  world.setJointValues(q);
   DistanceRequest dr;
   dr.useConvexPieces = false;
   for (const FingerDescription& f : hand().fingers)

@@ -62,6 +62,11 @@ std::shared_ptr<RobotModel> probe(const Geometry& g)
     "probe", std::vector<Link>{ world, p }, std::vector<Joint>{ j });
 }
 
+std::shared_ptr<const CollisionModel> share(CollisionModel m)
+{
+  return std::make_shared<const CollisionModel>(std::move(m));
+}
+
 void placeProbe(CollisionWorld& w, const Eigen::Isometry3d& T)
 {
   w.setRobotState({ Eigen::Isometry3d::Identity(), T });
@@ -86,10 +91,11 @@ Eigen::Isometry3d tilted(const Eigen::Vector3d& p)
 
 TEST(CollisionWorld, SphereLinkToBoxObstacleIsCentreDistanceMinusRadius)
 {
-  CollisionWorld w(probe(sphere(0.05)));
+  CollisionModel m(probe(sphere(0.05)));
   const Eigen::Isometry3d boxPose = tilted(Eigen::Vector3d(1, 2, 0.5));
-  const int obs = w.addObstacle("table", box(Eigen::Vector3d(0.4, 0.4, 0.4)), boxPose);
-  EXPECT_EQ(w.obstacleName(obs), "table");
+  const int obs = m.addObstacle("table", box(Eigen::Vector3d(0.4, 0.4, 0.4)), boxPose);
+  CollisionWorld w(share(m));
+  EXPECT_EQ(w.collisionModel().obstacleName(obs), "table");
   // Sphere centre 0.3 in front of the box's +x face (which is at 0.2) -> d = 0.1 - 0.05.
   placeProbe(w, boxPose * at(Eigen::Vector3d(0.3, 0.1, 0.05)));
   const DistanceResult r = w.linkObstacleDistance(1, obs);
@@ -114,33 +120,58 @@ TEST(CollisionWorld, SphereLinkToBoxObstacleIsCentreDistanceMinusRadius)
   EXPECT_FALSE(w.checkRobot(noEnv).inCollision);
 }
 
-TEST(CollisionWorld, CloneIsAnIndependentCopyWithTheSameAnswers)
+TEST(CollisionWorld, WorldsOverOneModelKeepTheirOwnRobotState)
 {
-  CollisionWorld w(probe(sphere(0.05)));
-  const int obs = w.addObstacle("table", box(Eigen::Vector3d(0.4, 0.4, 0.4)), at({ 0, 0, 0 }));
+  CollisionModel m(probe(sphere(0.05)));
+  const int obs = m.addObstacle("table", box(Eigen::Vector3d(0.4, 0.4, 0.4)), at({ 0, 0, 0 }));
+  const auto model = share(m);
+  CollisionWorld w(model), c(model);
   placeProbe(w, at(Eigen::Vector3d(0.5, 0, 0))); // 0.3 from the +x face, minus the radius
-  CollisionWorld c = w.clone();
-  EXPECT_EQ(c.obstacleCount(), 1);
-  EXPECT_EQ(c.obstacleName(obs), "table");
+  placeProbe(c, at(Eigen::Vector3d(0.5, 0, 0)));
+  EXPECT_EQ(&c.collisionModel(), &w.collisionModel());
+  EXPECT_EQ(c.collisionModel().obstacleName(obs), "table");
   EXPECT_NEAR(c.linkObstacleDistance(1, obs).distance, 0.25, 1e-6);
-  // Moving the clone's probe and obstacle leaves the original's state alone, and back.
+  // Moving one world's probe leaves the other's state alone.
   placeProbe(c, at(Eigen::Vector3d(0.22, 0, 0)));
   EXPECT_TRUE(c.checkRobot().inCollision);
   EXPECT_FALSE(w.checkRobot().inCollision);
   EXPECT_NEAR(w.linkObstacleDistance(1, obs).distance, 0.25, 1e-6);
-  w.setObstaclePose(obs, at(Eigen::Vector3d(0, 1, 0)));
-  EXPECT_NEAR(c.linkObstacleDistance(1, obs).distance, -0.03, 1e-5);
-  // An object added to the clone only.
-  c.setObject(makeBox(Eigen::Vector3d(0.1, 0.1, 0.1)), {}, at(Eigen::Vector3d(0.5, 0, 0.5)));
-  EXPECT_TRUE(c.hasObject());
-  EXPECT_FALSE(w.hasObject());
+  // The model's queries take the poses: the same answers as the worlds holding them.
+  EXPECT_EQ(model->linkObstacleDistance(c.linkPoses(), 1, obs).distance,
+    c.linkObstacleDistance(1, obs).distance);
+  EXPECT_THROW(model->checkRobot({ Eigen::Isometry3d::Identity() }), InvalidArgument);
+}
+
+TEST(CollisionModel, ACopyBuiltOnFurtherLeavesTheOriginalAsItWas)
+{
+  CollisionModel m(probe(sphere(0.05)));
+  const int obs = m.addObstacle("table", box(Eigen::Vector3d(0.4, 0.4, 0.4)), at({ 0, 0, 0 }));
+  const auto original = share(m);
+  CollisionModel next(*original);
+  next.setObstaclePose(obs, at(Eigen::Vector3d(0, 1, 0)));
+  next.setObject(makeBox(Eigen::Vector3d(0.1, 0.1, 0.1)), {}, at(Eigen::Vector3d(0.5, 0, 0.5)));
+  next.allowPair(0, 1);
+  CollisionWorld w(original), c(share(next));
+  placeProbe(w, at(Eigen::Vector3d(0.5, 0, 0)));
+  placeProbe(c, at(Eigen::Vector3d(0.5, 0, 0)));
+  EXPECT_NEAR(w.linkObstacleDistance(1, obs).distance, 0.25, 1e-6);
+  // The moved table: its nearest point (0.2, 0.8, 0) is sqrt(0.3^2 + 0.8^2) from the probe.
+  EXPECT_NEAR(c.linkObstacleDistance(1, obs).distance, std::hypot(0.3, 0.8) - 0.05, 1e-6);
+  EXPECT_TRUE(c.collisionModel().hasObject());
+  EXPECT_FALSE(w.collisionModel().hasObject());
+  EXPECT_TRUE(c.collisionModel().isAllowed(1, 0));
+  EXPECT_FALSE(w.collisionModel().isAllowed(1, 0));
+  // The object 0.5 above the probe: 0.45 between the box's bottom face and the sphere's centre.
+  EXPECT_NEAR(c.linkObjectDistance(1).distance, 0.45 - 0.05, 1e-3);
+  EXPECT_FALSE(w.linkObjectDistance(1).valid());
 }
 
 TEST(CollisionWorld, SphereLinkToMeshObstacleUsesTheTriangleNormal)
 {
-  CollisionWorld w(probe(sphere(0.05)));
+  CollisionModel m(probe(sphere(0.05)));
   const Eigen::Isometry3d boxPose = tilted(Eigen::Vector3d(-1, 0, 0.2));
-  const int obs = w.addObstacle("crate", makeBox(Eigen::Vector3d(0.4, 0.4, 0.4)), boxPose);
+  const int obs = m.addObstacle("crate", makeBox(Eigen::Vector3d(0.4, 0.4, 0.4)), boxPose);
+  CollisionWorld w(share(m));
   placeProbe(w, boxPose * at(Eigen::Vector3d(0.03, -0.02, 0.3))); // above the +z face
   const DistanceResult r = w.linkObstacleDistance(1, obs);
   // The tessellated sphere is at most ~1% of its radius short of the true sphere.
@@ -153,9 +184,12 @@ TEST(CollisionWorld, SphereLinkToMeshObstacleUsesTheTriangleNormal)
 
 TEST(CollisionWorld, BoxToBoxDistancesFaceAndEdge)
 {
-  CollisionWorld w(probe(box(Eigen::Vector3d(0.1, 0.1, 0.1))));
+  CollisionModel m(probe(box(Eigen::Vector3d(0.1, 0.1, 0.1))));
   const int obs =
-    w.addObstacle("big", box(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
+    m.addObstacle("big", box(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
+  const int meshObs = m.addObstacle(
+    "bigmesh", makeBox(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
+  CollisionWorld w(share(m));
   placeProbe(w, at(Eigen::Vector3d(0.5, 0.05, 0.0)));
   EXPECT_NEAR(w.linkObstacleDistance(1, obs).distance, 0.25, 1e-6);
   // Turned 45 degrees about z: its vertical edge at x = 0.5 - 0.05 sqrt(2) is nearest.
@@ -165,18 +199,17 @@ TEST(CollisionWorld, BoxToBoxDistancesFaceAndEdge)
   EXPECT_NEAR(r.pointOnObject.x(), 0.2, 1e-6);
   EXPECT_NEAR(r.pointOnLink.x(), 0.5 - 0.05 * std::sqrt(2.0), 1e-6);
   // The same against the obstacle given as a mesh (mesh-mesh path).
-  const int meshObs = w.addObstacle(
-    "bigmesh", makeBox(Eigen::Vector3d(0.4, 0.4, 0.4)), Eigen::Isometry3d::Identity());
   EXPECT_NEAR(w.linkObstacleDistance(1, meshObs).distance, 0.3 - 0.05 * std::sqrt(2.0), 1e-9);
 }
 
 TEST(CollisionWorld, BoxMeshObjectNormalIsTheFaceNormal)
 {
-  CollisionWorld w(probe(box(Eigen::Vector3d(0.02, 0.02, 0.02))));
+  CollisionModel m(probe(box(Eigen::Vector3d(0.02, 0.02, 0.02))));
   const Mesh cube = makeBox(Eigen::Vector3d(0.2, 0.2, 0.2));
   const Eigen::Isometry3d objPose = tilted(Eigen::Vector3d(0.4, -0.3, 0.8));
-  w.setObject(cube, { cube }, objPose);
-  ASSERT_TRUE(w.hasObject());
+  m.setObject(cube, { cube }, objPose);
+  CollisionWorld w(share(m));
+  ASSERT_TRUE(w.collisionModel().hasObject());
   const Eigen::Vector3d faces[6] = { Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
     Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
     -Eigen::Vector3d::UnitZ() };
@@ -207,8 +240,9 @@ TEST(CollisionWorld, ConvexPieceDistanceEqualsMeshDistanceForAConvexObject)
   // A box object (8 vertices) and a tessellated sphere (482 vertices, FCL's edge-walking support).
   for (const Mesh& obj : { makeBox(Eigen::Vector3d(0.3, 0.1, 0.2)), makeSphere(0.1) })
   {
-    CollisionWorld w(probe(box(Eigen::Vector3d(0.03, 0.05, 0.02))));
-    w.setObject(obj, { obj }, tilted(Eigen::Vector3d(0.1, 0, 0)));
+    CollisionModel m(probe(box(Eigen::Vector3d(0.03, 0.05, 0.02))));
+    m.setObject(obj, { obj }, tilted(Eigen::Vector3d(0.1, 0, 0)));
+    CollisionWorld w(share(m));
     Random rng(8);
     int measured = 0;
     for (int k = 0; k < 60; ++k)
@@ -234,9 +268,10 @@ TEST(CollisionWorld, ConvexPieceDistanceEqualsMeshDistanceForAConvexObject)
 
 TEST(CollisionWorld, PenetrationAndContainmentOfTheObject)
 {
-  CollisionWorld w(probe(sphere(0.02)));
+  CollisionModel m(probe(sphere(0.02)));
   const Mesh cube = makeBox(Eigen::Vector3d(0.2, 0.2, 0.2));
-  w.setObject(cube, { cube }, Eigen::Isometry3d::Identity());
+  m.setObject(cube, { cube }, Eigen::Isometry3d::Identity());
+  CollisionWorld w(share(m));
   DistanceRequest exact;
   exact.useConvexPieces = false;
   // Crossing the +x face by 0.01.
@@ -259,8 +294,11 @@ TEST(CollisionWorld, PenetrationAndContainmentOfTheObject)
   placeProbe(w, at(Eigen::Vector3d(0.0, 0.3, 0)));
   EXPECT_FALSE(w.linkCollidesObject(1));
   EXPECT_FALSE(w.checkRobot().inCollision);
-  w.clearObject();
-  EXPECT_FALSE(w.linkObjectDistance(1).valid());
+  m.clearObject();
+  CollisionWorld bare(share(m));
+  placeProbe(bare, at(Eigen::Vector3d(0.05, 0, 0)));
+  EXPECT_FALSE(bare.linkObjectDistance(1).valid());
+  EXPECT_FALSE(bare.checkRobot().inCollision);
 }
 
 TEST(CollisionWorld, LazyAndBackgroundBuiltBvhsGiveTheBruteForceDistance)
@@ -276,8 +314,8 @@ TEST(CollisionWorld, LazyAndBackgroundBuiltBvhsGiveTheBruteForceDistance)
   Random rng(21);
   for (int k = 0; k < 12; ++k)
   {
-    Eigen::Isometry3d T = at(Eigen::Vector3d(rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05),
-      0.05 + r + rng.uniform(0.005, 0.05)));
+    Eigen::Isometry3d T = at(Eigen::Vector3d(
+      rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), 0.05 + r + rng.uniform(0.005, 0.05)));
     T.rotate(Eigen::AngleAxisd(rng.uniform(0, M_PI),
       Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized()));
     double low = std::numeric_limits<double>::infinity();
@@ -288,9 +326,10 @@ TEST(CollisionWorld, LazyAndBackgroundBuiltBvhsGiveTheBruteForceDistance)
   }
   DistanceRequest exact;
   exact.useConvexPieces = false;
-  auto distances = [&](const CollisionWorld& world, std::size_t from, std::size_t step)
+  auto distances =
+    [&](const std::shared_ptr<const CollisionModel>& model, std::size_t from, std::size_t step)
   {
-    CollisionWorld w = world.clone();
+    CollisionWorld w(model);
     std::vector<double> d(poses.size(), -1.0);
     for (std::size_t k = from; k < poses.size(); k += step)
     {
@@ -300,17 +339,21 @@ TEST(CollisionWorld, LazyAndBackgroundBuiltBvhsGiveTheBruteForceDistance)
     return d;
   };
   // Built on first use by the query.
-  CollisionWorld lazy(probe(sphere(r)));
-  lazy.setObject(cube, {}, Eigen::Isometry3d::Identity());
+  auto withCube = [&]
+  {
+    CollisionModel m(probe(sphere(r)));
+    m.setObject(cube, {}, Eigen::Isometry3d::Identity());
+    return share(m);
+  };
+  const auto lazy = withCube();
   const std::vector<double> a = distances(lazy, 0, 1);
   // Built by the background thread (or by a query that overtakes it).
-  CollisionWorld early(probe(sphere(r)));
-  early.setObject(cube, {}, Eigen::Isometry3d::Identity());
-  early.prebuildDistanceGeometry({ 1 });
+  const auto early = withCube();
+  early->prebuildDistanceGeometry({ 1 });
   const std::vector<double> b = distances(early, 0, 1);
-  // Two threads on clones of a fresh world, both asking for the same BVHs first.
-  CollisionWorld shared(probe(sphere(r)));
-  shared.setObject(cube, {}, Eigen::Isometry3d::Identity());
+  // Two threads with worlds of their own over one fresh model, both asking for the same BVHs
+  // first.
+  const auto shared = withCube();
   std::vector<double> c0, c1;
   std::thread t0([&] { c0 = distances(shared, 0, 2); });
   std::thread t1([&] { c1 = distances(shared, 1, 2); });
@@ -322,15 +365,16 @@ TEST(CollisionWorld, LazyAndBackgroundBuiltBvhsGiveTheBruteForceDistance)
     EXPECT_EQ(b[k], a[k]) << "pose " << k;
     EXPECT_EQ(k % 2 == 0 ? c0[k] : c1[k], a[k]) << "pose " << k;
   }
-  EXPECT_THROW(early.prebuildDistanceGeometry({ 5 }), InvalidArgument);
+  EXPECT_THROW(early->prebuildDistanceGeometry({ 5 }), InvalidArgument);
 }
 
 TEST(CollisionWorld, LinksWithoutGeometryAreSkipped)
 {
-  CollisionWorld w(probe(sphere(0.05)));
-  w.setObject(makeBox(Eigen::Vector3d(1, 1, 1)), {}, Eigen::Isometry3d::Identity());
-  w.addObstacle("floor", box(Eigen::Vector3d(2, 2, 2)), Eigen::Isometry3d::Identity());
-  EXPECT_FALSE(w.linkHasGeometry(0));
+  CollisionModel m(probe(sphere(0.05)));
+  m.setObject(makeBox(Eigen::Vector3d(1, 1, 1)), {}, Eigen::Isometry3d::Identity());
+  m.addObstacle("floor", box(Eigen::Vector3d(2, 2, 2)), Eigen::Isometry3d::Identity());
+  CollisionWorld w(share(m));
+  EXPECT_FALSE(w.collisionModel().linkHasGeometry(0));
   EXPECT_FALSE(w.linkObjectDistance(0).valid());
   EXPECT_FALSE(w.linkCollidesObject(0));
   // The probe is at the origin, inside both; the world link is not reported.
@@ -345,9 +389,10 @@ TEST(CollisionWorld, LinksWithoutGeometryAreSkipped)
 TEST(CollisionWorld, MeshLinkGeometry)
 {
   // A mesh link (a box mesh) against a primitive box obstacle goes through the mesh path.
-  CollisionWorld w(probe(meshGeometry(makeBox(Eigen::Vector3d(0.1, 0.1, 0.1)))));
+  CollisionModel m(probe(meshGeometry(makeBox(Eigen::Vector3d(0.1, 0.1, 0.1)))));
   const int obs =
-    w.addObstacle("b", box(Eigen::Vector3d(0.2, 0.2, 0.2)), at(Eigen::Vector3d(0, 0, -0.3)));
+    m.addObstacle("b", box(Eigen::Vector3d(0.2, 0.2, 0.2)), at(Eigen::Vector3d(0, 0, -0.3)));
+  CollisionWorld w(share(m));
   placeProbe(w, Eigen::Isometry3d::Identity());
   const DistanceResult r = w.linkObstacleDistance(1, obs);
   EXPECT_NEAR(r.distance, 0.3 - 0.05 - 0.1, 1e-9);
@@ -399,9 +444,10 @@ TEST(SelfCollisionFilter, IgnoresAdjacentAndAlwaysTouchingPairsOnly)
   EXPECT_EQ(ignored, expected);
 
   // arm-swing really collides sometimes: aligned yes, opposite no.
-  CollisionWorld w(m);
-  w.setAllowedPairs(ignored);
-  EXPECT_TRUE(w.isAllowed(2, 1));
+  CollisionModel cm(m);
+  cm.setAllowedPairs(ignored);
+  CollisionWorld w(share(cm));
+  EXPECT_TRUE(w.collisionModel().isAllowed(2, 1));
   Eigen::VectorXd q(3);
   q << 0.3, -1.0, 0.3;
   w.setJointValues(q);

@@ -55,7 +55,7 @@ inline std::unique_ptr<PathScene> makePathScene(const std::string& scene)
   if (!planned.search.found())
     return s;
   s->grasp = planned.search.grasps.front();
-  s->problem = pathProblemFor(s->ws, s->grasp, s->ws.initialPosture, *s->world);
+  s->problem = pathProblemFor(s->ws, s->grasp, s->ws.initialPosture);
   // The palm pose of the final posture (the search's palmPose is its IK target, within 0.1 mm).
   s->finalPalm = linkPose(*s->ws.robot, s->grasp.q, s->ws.hand->palmLinkIndex);
   const Eigen::Vector3d d = s->finalPalm.translation() - s->grasp.touchPalmPose.translation();

@@ -335,9 +335,8 @@ TEST(FloatingHand, TheFloatingAllegroHasAnApproachPathToItsGrasp)
   const PlanResult plan = test::planWithSamples(ws, 100);
   ASSERT_TRUE(plan.search.found());
   const Grasp& g = plan.search.grasps.front();
-  std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws);
-  const PathResult path = test::planApproachBounded(
-    pathProblemFor(ws, g, ws.initialPosture, *world), test::testPathRequest());
+  const PathResult path =
+    test::planApproachBounded(pathProblemFor(ws, g, ws.initialPosture), test::testPathRequest());
   ASSERT_TRUE(path.found()) << path.reason;
   ASSERT_FALSE(path.trajectory.empty());
   // It ends in the grasp's posture, the palm where the grasp put it.
@@ -360,9 +359,8 @@ TEST(RobotComposition, TheIiwaScenesHaveAnApproachPathToTheirGrasp)
     const PlanResult plan = test::planWithSamples(ws, 100);
     ASSERT_TRUE(plan.search.found()) << whyNoGrasp(plan.search);
     const Grasp& g = plan.search.grasps.front();
-    std::unique_ptr<CollisionWorld> world = makeCollisionWorld(ws);
-    const PathResult path = test::planApproachBounded(
-      pathProblemFor(ws, g, ws.initialPosture, *world), test::testPathRequest());
+    const PathResult path =
+      test::planApproachBounded(pathProblemFor(ws, g, ws.initialPosture), test::testPathRequest());
     ASSERT_TRUE(path.found()) << path.reason;
     ASSERT_FALSE(path.trajectory.empty());
     EXPECT_LT((path.trajectory.front().q - ws.initialPosture).cwiseAbs().maxCoeff(), 1e-6);

@@ -1,6 +1,6 @@
-// The planning workspace: the built-in scene loads whole, and the collision worlds made from it
-// (cached robot and environment geometry, cloned) answer like freshly built ones and follow a
-// replaced object or robot.
+// The planning workspace: the built-in scene loads whole, and the collision models and worlds made
+// from it (cached robot and environment geometry, shared) answer like freshly built ones and
+// follow a replaced object or robot.
 #include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "collision/CollisionWorld.h"
@@ -44,16 +44,16 @@ TEST(Workspace, CachedWorldsAreIndependentAndMatchAFreshBuild)
   ASSERT_FALSE(pairs.empty());
   for (const auto& [i, j] : pairs)
   {
-    EXPECT_TRUE(b->isAllowed(i, j));
-    EXPECT_TRUE(fresh->isAllowed(i, j));
+    EXPECT_TRUE(b->collisionModel().isAllowed(i, j));
+    EXPECT_TRUE(fresh->collisionModel().isAllowed(i, j));
   }
   const int n = static_cast<int>(ws.robot->links().size());
   int allowed = 0;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
     {
-      EXPECT_EQ(b->isAllowed(i, j), fresh->isAllowed(i, j));
-      allowed += b->isAllowed(i, j) ? 1 : 0;
+      EXPECT_EQ(b->collisionModel().isAllowed(i, j), fresh->collisionModel().isAllowed(i, j));
+      allowed += b->collisionModel().isAllowed(i, j) ? 1 : 0;
     }
   EXPECT_EQ(allowed, static_cast<int>(pairs.size()));
 
@@ -109,7 +109,8 @@ TEST(Workspace, CachedSearchWorldsGiveTheSamePlansAsFreshOnes)
   {
     PlanRequest req = test::testPlanRequest();
     req.search.seed = seed;
-    const std::string fresh = planResultToJson(uncached, test::planGraspBounded(uncached, req), false);
+    const std::string fresh =
+      planResultToJson(uncached, test::planGraspBounded(uncached, req), false);
     const std::string first = planResultToJson(ws, test::planGraspBounded(ws, req), false);
     const std::string again = planResultToJson(ws, test::planGraspBounded(ws, req), false);
     EXPECT_EQ(first, fresh);
@@ -117,25 +118,31 @@ TEST(Workspace, CachedSearchWorldsGiveTheSamePlansAsFreshOnes)
   }
 }
 
-TEST(Workspace, SearchWorldFollowsTheObjectsPose)
+TEST(Workspace, SearchModelFollowsTheObjectsPose)
 {
   Workspace ws = defaultWorkspace();
   const int palm = ws.hand->palmLinkIndex;
   DistanceRequest exact;
   exact.useConvexPieces = false;
-  SearchWorld a = makeSearchWorld(ws, true);
+  const SearchModel a = makeSearchModel(ws, true);
   EXPECT_EQ(a.ocps.size(), 3u); // the vase's three regions
-  EXPECT_EQ(a.world->objectPieceCount(), 3);
-  const double before = a.world->linkObjectDistance(palm, exact).distance;
-  // Moving the object 10 cm away along the palm-object line: a world made after that has it there.
-  const Eigen::Vector3d palmAt = a.world->linkPoses()[palm].translation();
+  EXPECT_EQ(a.collision->objectPieceCount(), 3);
+  CollisionWorld aw(a.collision);
+  aw.setJointValues(ws.initialPosture);
+  const double before = aw.linkObjectDistance(palm, exact).distance;
+  // Moving the object 10 cm away along the palm-object line: a model made after that has it there.
+  const Eigen::Vector3d palmAt = aw.linkPoses()[palm].translation();
   const Eigen::Vector3d dir = (ws.object->pose.translation() - palmAt).normalized();
   ws.object->pose.translation() += 0.1 * Eigen::Vector3d(dir.x(), dir.y(), 0.0).normalized();
-  SearchWorld b = makeSearchWorld(ws, true);
-  EXPECT_GT(b.world->linkObjectDistance(palm, exact).distance, before + 0.05);
-  EXPECT_DOUBLE_EQ(a.world->linkObjectDistance(palm, exact).distance, before);
+  const SearchModel b = makeSearchModel(ws, true);
+  CollisionWorld bw(b.collision);
+  bw.setJointValues(ws.initialPosture);
+  EXPECT_GT(bw.linkObjectDistance(palm, exact).distance, before + 0.05);
+  EXPECT_DOUBLE_EQ(aw.linkObjectDistance(palm, exact).distance, before);
+  // The same object again: the cached model itself, shared, not a rebuild.
+  EXPECT_EQ(makeSearchModel(ws, true).collision.get(), b.collision.get());
   // Without convex pieces on request.
-  EXPECT_EQ(makeSearchWorld(ws, false).world->objectPieceCount(), 0);
+  EXPECT_EQ(makeSearchModel(ws, false).collision->objectPieceCount(), 0);
 }
 
 TEST(Workspace, WithObjectPlansAsLoadingTheObjectAnew)

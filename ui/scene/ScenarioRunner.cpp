@@ -1,6 +1,6 @@
 #include "scene/ScenarioRunner.h"
 
-#include "collision/CollisionWorld.h"
+#include "collision/CollisionModel.h"
 #include "hand/HandBounds.h"
 #include "hand/HandDescription.h"
 #include "model/Kinematics.h"
@@ -399,8 +399,7 @@ private:
     if (!path_)
     {
       const Grasp& g = plan_->search.grasps.front();
-      auto world = makeCollisionWorld(ws_);
-      const PathProblem problem = pathProblemFor(ws_, g, ws_.initialPosture, *world);
+      const PathProblem problem = pathProblemFor(ws_, g, ws_.initialPosture);
       PathRequest req;
       req.seed = planSeed_;
       // Bounded by the roadmap size and the simplifier's rounds; the clock is only a safety net
@@ -469,8 +468,9 @@ private:
     std::vector<std::string> ids;
     for (const GraspStyle& st : ws_.hand->styles)
       ids.push_back(std::to_string(st.id));
-    fail(s.line, std::string(action) + " '" + s.style + "' is not a style of the hand (ids: " +
-        joined(ids) + ")");
+    fail(s.line,
+      std::string(action) + " '" + s.style + "' is not a style of the hand (ids: " + joined(ids) +
+        ")");
   }
 
   void style(const ScenarioStep& s)
