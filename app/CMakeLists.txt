@@ -5,7 +5,7 @@ target_link_libraries(graspbox-cli PRIVATE graspbox::core CLI11::CLI11 nlohmann_
 if(GRASPBOX_BUILD_UI)
   find_package(X11 REQUIRED)
   add_executable(graspbox gui/main.cpp gui/Headless.cpp)
-  target_link_libraries(graspbox PRIVATE graspbox_ui graspbox_scene X11::X11)
+  target_link_libraries(graspbox PRIVATE graspbox_ui graspbox_scene X11::X11 CLI11::CLI11)
   vtk_module_autoinit(TARGETS graspbox MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
     VTK::RenderingFreeType VTK::GUISupportQt)
 endif()

@@ -8,6 +8,7 @@
 #include "scene/ScenarioRunner.h"
 #include "util/Error.h"
 
+#include <CLI/CLI.hpp>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -38,27 +39,6 @@ constexpr int kExitFail = 1;
 constexpr int kExitUsage = 2;
 constexpr int kExitSkip = 77;
 constexpr int kXvfbStartSeconds = 15;
-
-void usage(std::ostream& out)
-{
-  out << "usage: graspbox --headless SCENARIO... [--output DIR] [--baseline-dir DIR] [--threshold "
-         "N]\n"
-         "                [--max-fraction F] [--update-baselines DIR] [--skip-without-display] "
-         "[--quiet]\n"
-         "Renders each scenario's screenshots into DIR (default: the current folder) without a "
-         "window.\n"
-         "  --baseline-dir DIR      compare every image with DIR/<name>.png; a mismatch writes\n"
-         "                          <name>.diff.png next to the actual image and fails\n"
-         "  --threshold N           a pixel differs when a channel differs by more than N (0..255, "
-         "default 8)\n"
-         "  --max-fraction F        images match when at most F of the pixels differ (default "
-         "0.005)\n"
-         "  --update-baselines DIR  copy every rendered image into DIR (after an intended change)\n"
-         "  --skip-without-display  exit 77 (a skip for ctest) when rendering is impossible, "
-         "unless CI=true\n"
-         "Without DISPLAY a private Xvfb is started for the run. Format and examples: "
-         "docs/headless.md\n";
-}
 
 /// Opens an X connection. Connecting to Xvfb fails now and then on a loaded machine (EAGAIN or a
 /// reset, seen in about one attempt in ten here), so it is tried up to 50 times, 20 ms apart.
@@ -282,17 +262,6 @@ struct Options
   bool quiet = false;
 };
 
-bool parseNumber(const std::string& text, double* out)
-{
-  char* end = nullptr;
-  errno = 0;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || errno != 0)
-    return false;
-  *out = v;
-  return true;
-}
-
 /// Exit code for "cannot render": a skip only when asked for and not in CI.
 int renderImpossible(const Options& opt, const std::string& why)
 {
@@ -317,84 +286,43 @@ namespace
 // A value that ends the run: the process's exit status.
 using Exit = std::optional<int>;
 
-Exit parseThresholdOption(const std::string& a, const std::string& v, Options& opt)
-{
-  double x = 0;
-  const bool threshold = a == "--threshold";
-  if (!parseNumber(v, &x) ||
-    (threshold ? (x < 0 || x > 255 || x != static_cast<int>(x)) : (x < 0 || x > 1)))
-  {
-    std::cerr << "graspbox: " << a << " must be "
-              << (threshold ? "an integer 0..255" : "a number 0..1") << ", not '" << v << "'\n";
-    return kExitUsage;
-  }
-  if (threshold)
-    opt.compare.threshold = static_cast<int>(x);
-  else
-    opt.compare.maxFraction = x;
-  return std::nullopt;
-}
-
-// argv after "--headless" into opt; an exit status for --help and usage errors.
+// argv after "--headless" into opt (CLI11, as graspbox-cli); an exit status for --help and usage
+// errors.
 Exit parseHeadlessOptions(int argc, char** argv, Options& opt)
 {
-  for (int i = 2; i < argc; ++i)
+  CLI::App app{ "Renders each scenario's screenshots into the output folder without a window, and "
+                "compares them with baselines when asked. Without DISPLAY a private Xvfb is "
+                "started for the run. Format and examples: docs/headless.md",
+    "graspbox --headless" };
+  app.add_option("scenarios", opt.scenarios, "scenario files (*.yaml)")->required();
+  app.add_option("-o,--output", opt.output, "folder of the rendered images")->capture_default_str();
+  CLI::Option* baseline = app.add_option("--baseline-dir", opt.baselineDir,
+    "compare every image with DIR/<name>.png; a mismatch writes <name>.diff.png next to the "
+    "actual image and fails");
+  CLI::Option* update = app.add_option("--update-baselines", opt.updateDir,
+    "copy every rendered image into DIR (after an intended change)");
+  baseline->excludes(update);
+  app
+    .add_option(
+      "--threshold", opt.compare.threshold, "a pixel differs when a channel differs by more than N")
+    ->check(CLI::Range(0, 255))
+    ->capture_default_str();
+  app
+    .add_option(
+      "--max-fraction", opt.compare.maxFraction, "images match when at most F of the pixels differ")
+    ->check(CLI::Range(0.0, 1.0))
+    ->capture_default_str();
+  app.add_flag("--skip-without-display", opt.skipWithoutDisplay,
+    "exit 77 (a skip for ctest) when rendering is impossible, unless CI=true");
+  app.add_flag("-q,--quiet", opt.quiet, "no progress lines on stdout (errors still on stderr)");
+  try
   {
-    const std::string a = argv[i];
-    std::string v;
-    auto value = [&](std::string* out)
-    {
-      if (i + 1 >= argc)
-      {
-        std::cerr << "graspbox: " << a << " needs a value\n";
-        return false;
-      }
-      *out = argv[++i];
-      return true;
-    };
-    if (a == "--help" || a == "-h")
-    {
-      usage(std::cout);
-      return 0;
-    }
-    if (a == "--output" || a == "-o" || a == "--baseline-dir" || a == "--update-baselines" ||
-      a == "--threshold" || a == "--max-fraction")
-    {
-      if (!value(&v))
-        return kExitUsage;
-      if (a == "--threshold" || a == "--max-fraction")
-      {
-        if (Exit e = parseThresholdOption(a, v, opt))
-          return e;
-      }
-      else
-        (a == "--baseline-dir"          ? opt.baselineDir
-            : a == "--update-baselines" ? opt.updateDir
-                                        : opt.output) = v;
-    }
-    else if (a == "--skip-without-display")
-      opt.skipWithoutDisplay = true;
-    else if (a == "--quiet" || a == "-q")
-      opt.quiet = true;
-    else if (!a.empty() && a[0] == '-')
-    {
-      std::cerr << "graspbox: unknown option '" << a << "' for --headless\n";
-      usage(std::cerr);
-      return kExitUsage;
-    }
-    else
-      opt.scenarios.push_back(a);
+    // argv[1] is "--headless": the rest are this mode's arguments.
+    app.parse(argc - 1, argv + 1);
   }
-  if (opt.scenarios.empty())
+  catch (const CLI::ParseError& e)
   {
-    std::cerr << "graspbox: --headless needs a scenario file\n";
-    usage(std::cerr);
-    return kExitUsage;
-  }
-  if (!opt.baselineDir.empty() && !opt.updateDir.empty())
-  {
-    std::cerr << "graspbox: give either --baseline-dir or --update-baselines, not both\n";
-    return kExitUsage;
+    return app.exit(e) == 0 ? 0 : kExitUsage;
   }
   return std::nullopt;
 }

@@ -26,6 +26,7 @@
 #include <QVTKOpenGLWindow.h>
 #include <vtkRenderWindow.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -37,26 +38,6 @@
 
 namespace
 {
-
-void usage(std::ostream& out)
-{
-  out << "usage: graspbox [--scene FILE] [--object FILE] [--grasps FILE [--grasp-row N]]\n"
-         "                [--grasp-style ID] [--camera PRESET]\n"
-         "       graspbox --headless SCENARIO [--output DIR]\n"
-         "       graspbox --version | --help\n"
-         "--screenshot PNG saves the window once it is shown, then exits.\n"
-         "--grasp-style ID selects that grasp style in the style editor (its GRC and box widget "
-         "are shown);\n"
-         "--camera front|top|side|iso|fit|hand sets the view (hand: the palm, the fingers and the\n"
-         "selected style's GRC).\n"
-         "--grasps FILE opens a plan JSON or batch JSON-lines file in the grasp-set panel; "
-         "--grasp-row N shows its N-th row (from 0).\n"
-         "--measure prints the window's opening time, orbit frame rate, object drag frame time, "
-         "stepper redraw time and the New Hand wizard's step times, then exits.\n"
-         "Opens the Graspbox window on the built-in scene (or FILE). --headless renders the "
-         "scenario's\n"
-         "screenshots without a window and exits (docs/headless.md).\n";
-}
 
 /// The OpenGL renderer's name, from VTK's capability report.
 std::string glRenderer(vtkRenderWindow* window)
@@ -299,7 +280,8 @@ void measureNewHandWizard(graspbox::ui::MainWindow& window, FrameCounter& frames
     {
       wz.setComposed(QString::fromStdString(robots + "/iiwa7/iiwa7.urdf"),
         QString::fromStdString(robots + "/allegro_hand/allegro_hand_right.urdf"), "ee_link",
-        Eigen::Vector3d(0.095, 0, 0), Eigen::Vector3d(0, 90, 0), Eigen::Vector3d(0.1, -0.15, 0.752));
+        Eigen::Vector3d(0.095, 0, 0), Eigen::Vector3d(0, 90, 0),
+        Eigen::Vector3d(0.1, -0.15, 0.752));
       t.start();
       wz.next();
       steps.push_back({ "robot page (load and compose the URDFs)", t.nsecsElapsed() / 1e6 });
@@ -359,45 +341,36 @@ struct WindowOptions
   bool measuring = false;
 };
 
-/// argv into opt; an exit status for --version, --help and usage errors.
+/// argv into opt (CLI11, as graspbox-cli and the headless mode); an exit status for --version,
+/// --help and usage errors.
 std::optional<int> parseWindowOptions(int argc, char** argv, WindowOptions& opt)
 {
-  for (int i = 1; i < argc; ++i)
+  CLI::App app{ "Opens the Graspbox window on the built-in scene (or --scene FILE). "
+                "`graspbox --headless SCENARIO... [--help]` renders scenarios' screenshots without "
+                "a window and exits (docs/headless.md).",
+    "graspbox" };
+  app.set_version_flag("--version", std::string("graspbox ") + graspbox::kVersion);
+  app.add_option("--scene", opt.scene, "scene file (*.scene.yaml)");
+  app.add_option("--object", opt.object, "object: mesh file, *.object.yaml sidecar or URDF");
+  app.add_option(
+    "--grasps", opt.grasps, "a plan JSON or batch JSON-lines file, opened in the grasp-set panel");
+  app.add_option("--grasp-row", opt.graspRow, "with --grasps: show its N-th row (from 0)")
+    ->check(CLI::NonNegativeNumber);
+  app.add_option("--grasp-style", opt.style,
+    "select that grasp style in the style editor (its GRC and box widget are shown)");
+  app.add_option("--camera", opt.camera,
+    "front, top, side, iso, fit or hand (the palm, the fingers and the selected style's GRC)");
+  app.add_option("--screenshot", opt.screenshot, "save the window once it is shown, then exit");
+  app.add_flag("--measure", opt.measuring,
+    "print the window's opening time, orbit frame rate, object drag frame time, stepper redraw "
+    "time and the New Hand wizard's step times, then exit");
+  try
   {
-    const std::string a = argv[i];
-    if (a == "--version")
-    {
-      std::cout << "graspbox " << graspbox::kVersion << "\n";
-      return 0;
-    }
-    if (a == "--help" || a == "-h")
-    {
-      usage(std::cout);
-      return 0;
-    }
-    if (a == "--measure")
-    {
-      opt.measuring = true;
-      continue;
-    }
-    std::string* text = a == "--screenshot" ? &opt.screenshot
-      : a == "--camera"                     ? &opt.camera
-      : a == "--grasps"                     ? &opt.grasps
-      : a == "--scene"                      ? &opt.scene
-      : a == "--object"                     ? &opt.object
-                                            : nullptr;
-    int* number = a == "--grasp-style" ? &opt.style : a == "--grasp-row" ? &opt.graspRow : nullptr;
-    if ((text || number) && i + 1 < argc)
-    {
-      if (text)
-        *text = argv[++i];
-      else
-        *number = std::atoi(argv[++i]);
-      continue;
-    }
-    std::cerr << "graspbox: unknown argument '" << a << "'\n";
-    usage(std::cerr);
-    return 2;
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError& e)
+  {
+    return app.exit(e) == 0 ? 0 : 2;
   }
   return std::nullopt;
 }

@@ -1,7 +1,7 @@
 #include "planner/GraspPlanner.h"
 
 #include "collision/CollisionWorld.h"
-#include "planner/MissReport.h"
+#include "search/MissReport.h"
 #include "util/Error.h"
 
 #include <algorithm>
@@ -217,7 +217,7 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
       { { "grc_edge", causes.closestGrcEdge }, { "ocp_extent", causes.closestOcpExtent } } },
     { "collision", causes.collision }, { "collision_pairs", pairs } };
   if (!s.found())
-    j["why"] = whyNoGrasp(s);
+    j["why"] = s.reason;
   if (s.found())
   {
     const Grasp& g = s.grasps.front();
@@ -272,7 +272,7 @@ std::string planResultToText(const Workspace& ws, const PlanResult& result)
     << ", finger contact " << r.finger << ", collision " << r.collision << ", ellipsoid "
     << r.ellipsoid << ", qhull " << r.qhull << "\n";
   if (!s.found())
-    o << "why: " << whyNoGrasp(s) << "\n";
+    o << "why: " << s.reason << "\n";
   if (s.found())
   {
     const Grasp& g = s.grasps.front();

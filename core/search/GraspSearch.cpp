@@ -3,6 +3,7 @@
 #include "collision/CollisionWorld.h"
 #include "geometry/ConvexHull.h"
 #include "geometry/ObjectSplitter.h"
+#include "search/MissReport.h"
 #include "search/SearchTracer.h"
 #include "search/StyleSearch.h"
 #include "util/Error.h"
@@ -245,6 +246,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   {
     res.status = SearchStatus::NoStyle;
     tracer.emit(SearchStage::Style, false, "no grasp style fits the object");
+    res.reason = whyNoGrasp(res);
     res.timing.totalMs = msSince(t0);
     return res;
   }
@@ -275,6 +277,7 @@ SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& requ
   if (!res.grasps.empty())
     res.styleId = res.grasps.front().styleId;
   res.status = overallStatus(res);
+  res.reason = whyNoGrasp(res);
   res.timing.totalMs = msSince(t0);
   return res;
 }

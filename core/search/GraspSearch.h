@@ -184,6 +184,10 @@ struct StyleAttempt
 struct SearchResult
 {
   SearchStatus status = SearchStatus::NoStyle;
+  /// One sentence on what ended a search that found nothing ("" when it found a grasp), as
+  /// search/MissReport.h whyNoGrasp composes it from this result: the style selection's verdict,
+  /// or per style searched what rejected its palm poses or its samples.
+  std::string reason;
   bool found() const
   {
     return !grasps.empty();

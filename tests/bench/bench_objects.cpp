@@ -14,7 +14,7 @@
 #include "MeshDistance.h"
 #include "Quantile.h"
 #include "planner/GraspPlanner.h"
-#include "planner/MissReport.h"
+#include "search/MissReport.h"
 #include "planner/Workspace.h"
 #include "util/Error.h"
 #include "util/Paths.h"

@@ -352,6 +352,16 @@ TEST(Headless, BadScenarioFailsWithOneLineNamingFileAndLine)
   EXPECT_NE(missing.output.find("none.yaml: no such file"), std::string::npos) << missing.output;
   const Outcome usage = headless("--threshold 300 '" + (dir / "bad.yaml").string() + "'");
   EXPECT_EQ(usage.code, 2);
+  EXPECT_NE(usage.output.find("300 not in range 0 to 255"), std::string::npos) << usage.output;
+  // The other usage errors: no scenario, an unknown option, both baseline options; --help is 0.
+  EXPECT_EQ(headless("--output '" + dir.string() + "'").code, 2);
+  EXPECT_EQ(headless("--bogus '" + (dir / "bad.yaml").string() + "'").code, 2);
+  EXPECT_EQ(
+    headless("'" + (dir / "bad.yaml").string() + "' --baseline-dir a --update-baselines b").code,
+    2);
+  const Outcome help = headless("--help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.output.find("--max-fraction"), std::string::npos) << help.output;
   fs::remove_all(dir);
 }
 

@@ -12,7 +12,7 @@
 #include "model/Kinematics.h"
 #include "model/RobotComposition.h"
 #include "planner/GraspPlanner.h"
-#include "planner/MissReport.h"
+#include "search/MissReport.h"
 #include "planner/Workspace.h"
 #include "util/Error.h"
 

@@ -5,7 +5,7 @@
 #include "TestSupport.h"
 #include "closure/ClosureTest.h"
 #include "planner/GraspPlanner.h"
-#include "planner/MissReport.h"
+#include "search/MissReport.h"
 #include "planner/Workspace.h"
 
 #include <algorithm>
@@ -73,12 +73,15 @@ TEST(StylesInTurn, TheNextStyleIsSearchedWhenTheBestHasNoReachablePalmPose)
   EXPECT_FALSE(best.search.found());
   EXPECT_EQ(best.search.status, SearchStatus::NoPalmPose);
   ASSERT_EQ(best.search.attempts.size(), 1u);
+  // Its reason names the style whose palm poses all failed.
+  EXPECT_EQ(best.search.reason.rfind("style 221: ", 0), 0u) << best.search.reason;
 
   const PlanResult turn = test::planGraspBounded(ws, request(SearchRequest::StyleOrder::InTurn));
   std::string tried;
   for (const StyleAttempt& a : turn.search.attempts)
     tried += " " + std::to_string(a.styleId) + ": " + a.reason + ";";
-  ASSERT_TRUE(turn.search.found()) << whyNoGrasp(turn.search) << " (tried" << tried << ")";
+  ASSERT_TRUE(turn.search.found()) << turn.search.reason << " (tried" << tried << ")";
+  EXPECT_EQ(turn.search.reason, ""); // found: nothing to explain
   ASSERT_GE(turn.search.attempts.size(), 2u);
   EXPECT_EQ(turn.search.attempts[0].styleId, 221);
   EXPECT_EQ(turn.search.attempts[0].status, SearchStatus::NoPalmPose);
@@ -248,7 +251,8 @@ TEST(StylesInTurn, WithNoStyleKeptTheWhyNamesTheClosestGrcMissAndTheStylesTooWea
   const Workspace heavy = loadWorkspace(wr);
   const PlanResult h = test::planGraspBounded(heavy, test::testPlanRequest());
   ASSERT_EQ(h.search.status, SearchStatus::NoStyle);
-  EXPECT_EQ(whyNoGrasp(h.search),
+  // The result carries the sentence itself (SearchResult::reason), as the plan JSON's "why" does.
+  EXPECT_EQ(h.search.reason,
     "no style fits: the object's mass exceeds the m_max of styles 213, 214, 217, 221, 228, 229");
   // The mustard bottle (0.603 kg) on the table: the four light styles too weak, and of the two
   // power styles 229's GRC comes closest (min b -0.0259 m against 228's -0.0277 m): named, not the
@@ -259,7 +263,7 @@ TEST(StylesInTurn, WithNoStyleKeptTheWhyNamesTheClosestGrcMissAndTheStylesTooWea
   const Workspace ws = loadWorkspace(wr);
   const PlanResult r = test::planGraspBounded(ws, test::testPlanRequest());
   ASSERT_EQ(r.search.status, SearchStatus::NoStyle);
-  const std::string why = whyNoGrasp(r.search);
+  const std::string why = r.search.reason;
   EXPECT_EQ(
     why.rfind(
       "no style fits: style 229 GRC does not contain any OCP (closest: OCP 0, min b = -0.02", 0),

@@ -3,7 +3,7 @@
 #include "closure/WrenchProjection.h"
 #include "geometry/ObjectSplitter.h"
 #include "model/Kinematics.h"
-#include "planner/MissReport.h"
+#include "search/MissReport.h"
 #include "util/Format.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "planner/MissReport.h"
+#include "search/MissReport.h"
 
 #include "util/Format.h"
 
