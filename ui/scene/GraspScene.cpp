@@ -1,5 +1,6 @@
 #include "scene/GraspScene.h"
 
+#include "scene/Palette.h"
 #include "scene/VtkMesh.h"
 #include "scene/WindowCapture.h"
 #include "util/Error.h"
@@ -218,10 +219,10 @@ struct GraspScene::Impl
     visible[static_cast<size_t>(Layer::Axes)] = false;
     visible[static_cast<size_t>(Layer::Wrench)] = false;
     wrench->SetViewport(0.66, 0.02, 0.98, 0.42);
-    wrench->SetBackground(0.16, 0.18, 0.22);
+    wrench->SetBackground(palette::kWrenchBackground.vec().data());
     wrench->SetDraw(false);
-    renderer->SetBackground(0.93, 0.94, 0.96);
-    renderer->SetBackground2(0.70, 0.74, 0.80);
+    renderer->SetBackground(palette::kBackgroundTop.vec().data());
+    renderer->SetBackground2(palette::kBackgroundBottom.vec().data());
     renderer->GradientBackgroundOn();
     // FXAA off: llvmpipe renders it, but it blurs thin lines and labels.
     // Translucent overlays (OCP boxes, marked faces) by plain alpha blending in VTK's standard
@@ -412,7 +413,7 @@ struct GraspScene::Impl
         face->SetCenter(c.data());
         face->Update();
         auto fa = meshActor(face->GetOutput());
-        setColor(fa, Eigen::Vector3d(1.0, 0.55, 0.1), 0.55);
+        setColor(fa, palette::kMarkedFace.vec(), 0.55);
         add(layer, fa);
         actors.faces.push_back(fa);
       }
@@ -431,7 +432,7 @@ struct GraspScene::Impl
         actors.text = vtkSmartPointer<vtkBillboardTextActor3D>::New();
         actors.text->SetInput(b.label.c_str());
         actors.text->GetTextProperty()->SetFontSize(14);
-        actors.text->GetTextProperty()->SetColor(0.05, 0.05, 0.1);
+        actors.text->GetTextProperty()->SetColor(palette::kBoxLabel.vec().data());
         actors.text->GetTextProperty()->SetBold(true);
         add(layer, actors.text);
       }
@@ -447,7 +448,7 @@ struct GraspScene::Impl
         setPose(la.actor, robotPoses[la.link] * la.origin);
       const bool red =
         std::find(highlighted.begin(), highlighted.end(), la.link) != highlighted.end();
-      setColor(la.actor, red ? Eigen::Vector3d(0.9, 0.1, 0.1) : la.color);
+      setColor(la.actor, red ? palette::kHighlightedLink.vec() : la.color);
     }
   }
 };
@@ -495,7 +496,7 @@ void GraspScene::setObject(const ObjectModel& object)
   if (object.mesh.empty())
     return;
   auto actor = meshActor(toPolyData(object.mesh));
-  setColor(actor, Eigen::Vector3d(0.85, 0.62, 0.35));
+  setColor(actor, palette::kObject.vec());
   actor->GetProperty()->SetSpecular(0.4);
   actor->GetProperty()->SetSpecularPower(30);
   setPose(actor, object.pose);
@@ -537,7 +538,8 @@ void GraspScene::setPalmMarks(const std::vector<ScenePalmMark>& marks)
         points->InsertNextPoint(tip.data()) };
       lines->InsertNextCell(2, ids);
       const unsigned char c[3] = { static_cast<unsigned char>(255 * m.color.x()),
-        static_cast<unsigned char>(255 * m.color.y()), static_cast<unsigned char>(255 * m.color.z()) };
+        static_cast<unsigned char>(255 * m.color.y()),
+        static_cast<unsigned char>(255 * m.color.z()) };
       colors->InsertNextTypedTuple(c);
     }
   }
@@ -621,18 +623,18 @@ void GraspScene::setContacts(const std::vector<SceneContact>& contacts, double m
     {
       Impl::ContactActors actors;
       actors.dot = meshActor(d.dotPoly);
-      setColor(actors.dot, Eigen::Vector3d(0.9, 0.1, 0.1));
+      setColor(actors.dot, palette::kContact.vec());
       d.add(Layer::Contacts, actors.dot);
       actors.cone = meshActor(cone);
-      setColor(actors.cone, Eigen::Vector3d(0.1, 0.7, 0.3), 0.35);
+      setColor(actors.cone, palette::kFrictionCone.vec(), 0.35);
       d.add(Layer::FrictionCones, actors.cone);
       actors.ellipsoid = meshActor(d.ellipsoidPoly);
-      setColor(actors.ellipsoid, Eigen::Vector3d(0.6, 0.3, 0.8), 0.3);
+      setColor(actors.ellipsoid, palette::kForceEllipsoid.vec(), 0.3);
       d.add(Layer::Ellipsoids, actors.ellipsoid);
       d.contactActors.push_back(actors);
     }
     d.normalsActor = meshActor(vtkSmartPointer<vtkPolyData>::New());
-    setColor(d.normalsActor, Eigen::Vector3d(0.8, 0.0, 0.0));
+    setColor(d.normalsActor, palette::kContactNormal.vec());
     d.normalsActor->GetProperty()->SetLineWidth(3.0);
     d.normalsActor->GetProperty()->LightingOff();
     d.add(Layer::Contacts, d.normalsActor);
@@ -684,7 +686,7 @@ void GraspScene::setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
   if (!segs.empty())
   {
     auto ea = meshActor(lines(segs));
-    setColor(ea, Eigen::Vector3d(0.4, 0.4, 0.5), 0.6);
+    setColor(ea, palette::kRoadmapEdge.vec(), 0.6);
     ea->GetProperty()->LightingOff();
     d_->add(Layer::Roadmap, ea);
   }
@@ -733,7 +735,7 @@ void GraspScene::setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
     if (sphereNormals)
       merged->GetPointData()->SetNormals(normals);
     auto a = meshActor(merged);
-    setColor(a, Eigen::Vector3d(0.2, 0.2, 0.3));
+    setColor(a, palette::kRoadmapVertex.vec());
     d_->add(Layer::Roadmap, a);
   }
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> psegs;
@@ -742,7 +744,7 @@ void GraspScene::setRoadmap(const std::vector<Eigen::Vector3d>& vertices,
   if (!psegs.empty())
   {
     auto pa = meshActor(lines(psegs));
-    setColor(pa, Eigen::Vector3d(1.0, 0.5, 0.0));
+    setColor(pa, palette::kPath.vec());
     pa->GetProperty()->SetLineWidth(4.0);
     pa->GetProperty()->LightingOff();
     d_->add(Layer::Roadmap, pa);
@@ -773,10 +775,10 @@ void GraspScene::setWrenchView(
   if (!d_->wrenchHasData)
     return;
   auto fill = meshActor(toPolyData(hull, false));
-  setColor(fill, Eigen::Vector3d(0.3, 0.7, 1.0), 0.45);
+  setColor(fill, palette::kWrenchHull.vec(), 0.45);
   d_->wrench->AddViewProp(fill);
   auto edges = meshActor(toPolyData(hull, false));
-  setColor(edges, Eigen::Vector3d(0.8, 0.9, 1.0));
+  setColor(edges, palette::kWrenchHullEdges.vec());
   edges->GetProperty()->SetRepresentationToWireframe();
   edges->GetProperty()->LightingOff();
   d_->wrench->AddViewProp(edges);
@@ -789,7 +791,7 @@ void GraspScene::setWrenchView(
   dot->SetPhiResolution(12);
   dot->Update();
   auto da = meshActor(dot->GetOutput());
-  setColor(da, Eigen::Vector3d(1.0, 0.15, 0.1));
+  setColor(da, palette::kWrenchOrigin.vec());
   d_->wrench->AddViewProp(da);
   auto origin = vtkSmartPointer<vtkAxesActor>::New();
   origin->SetTotalLength(0.25 * size, 0.25 * size, 0.25 * size);
@@ -799,7 +801,7 @@ void GraspScene::setWrenchView(
   text->SetInput(title.c_str());
   text->SetPosition(b.min().x(), b.min().y(), b.max().z());
   text->GetTextProperty()->SetFontSize(12);
-  text->GetTextProperty()->SetColor(1, 1, 1);
+  text->GetTextProperty()->SetColor(palette::kWrenchTitle.vec().data());
   d_->wrench->AddViewProp(text);
   vtkCamera* cam = d_->wrench->GetActiveCamera();
   const Eigen::Vector3d c = 0.5 * (b.min() + b.max());

@@ -4,6 +4,7 @@
 // (offscreen screenshots) both show this same scene.
 #include "geometry/ObjectModel.h"
 #include "model/RobotModel.h"
+#include "scene/Palette.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -31,7 +32,7 @@ enum class Layer
   Collisions,
   Roadmap,
   Axes,
-  Wrench, ///< the wrench view (Fig. 10(d)), in an inset of the window
+  Wrench,       ///< the wrench view (Fig. 10(d)), in an inset of the window
   Reachability, ///< the selected style's nominal palm poses coloured by outcome
   Count
 };
@@ -57,7 +58,7 @@ struct SceneBox
 {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d edges = Eigen::Vector3d::Zero();
-  Eigen::Vector3d color{ 0.2, 0.6, 1.0 };
+  Eigen::Vector3d color = palette::kBox.vec();
   std::string label;
   std::vector<int> markedFaces; ///< faces (+x,-x,+y,-y,+z,-z) drawn in a warning colour
   Eigen::Vector3d arrow = Eigen::Vector3d::Zero(); ///< world direction from the centre; 0: none

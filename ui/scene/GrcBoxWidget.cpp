@@ -1,6 +1,7 @@
 #include "scene/GrcBoxWidget.h"
 
 #include "scene/InteractiveBox.h"
+#include "scene/Palette.h"
 
 #include <vtkBoxRepresentation.h>
 #include <vtkProperty.h>
@@ -24,11 +25,11 @@ struct GrcBoxWidget::Impl
   Impl()
   {
     vtkBoxRepresentation& rep = box.representation();
-    rep.GetOutlineProperty()->SetColor(0.95, 0.55, 0.05);
+    rep.GetOutlineProperty()->SetColor(palette::kGrc.vec().data());
     rep.GetOutlineProperty()->SetLineWidth(1.5);
-    rep.GetSelectedOutlineProperty()->SetColor(1.0, 0.8, 0.2);
-    rep.GetHandleProperty()->SetColor(0.95, 0.55, 0.05);
-    rep.GetSelectedHandleProperty()->SetColor(1.0, 0.2, 0.1);
+    rep.GetSelectedOutlineProperty()->SetColor(palette::kGrcSelectedOutline.vec().data());
+    rep.GetHandleProperty()->SetColor(palette::kGrc.vec().data());
+    rep.GetSelectedHandleProperty()->SetColor(palette::kGrcSelectedHandle.vec().data());
     rep.GetFaceProperty()->SetOpacity(0.0);
     rep.SetHandleSize(12.0);
     box.setListener(

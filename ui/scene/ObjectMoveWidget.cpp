@@ -1,6 +1,7 @@
 #include "scene/ObjectMoveWidget.h"
 
 #include "scene/InteractiveBox.h"
+#include "scene/Palette.h"
 
 namespace graspbox::ui
 {
@@ -12,7 +13,7 @@ constexpr double kMargin = 0.001; // m on every side of the object's bounds
 
 // A unit cube, scaled to the bounds when placed.
 ObjectMoveWidget::ObjectMoveWidget()
-  : RigidBoxWidget(1.0, Eigen::Vector3d(0.95, 0.75, 0.2))
+  : RigidBoxWidget(1.0, palette::kObjectMover.vec())
   , edges_(Eigen::Vector3d::Constant(2 * kMargin))
 {
 }

@@ -1,13 +1,15 @@
 #include "scene/PalmTargetWidget.h"
 
 #include "scene/InteractiveBox.h"
+#include "scene/Palette.h"
 
 namespace graspbox::ui
 {
 
 namespace
 {
-const Eigen::Vector3d kNormal(0.1, 0.75, 0.85), kRed(0.9, 0.1, 0.1);
+const Eigen::Vector3d kNormal = palette::kPalmTarget.vec(),
+                      kRed = palette::kPalmTargetUnreachable.vec();
 } // namespace
 
 PalmTargetWidget::PalmTargetWidget(double size)

@@ -3,6 +3,7 @@
 #include "closure/WrenchProjection.h"
 #include "geometry/ObjectSplitter.h"
 #include "model/Kinematics.h"
+#include "scene/Palette.h"
 #include "search/MissReport.h"
 #include "util/Format.h"
 
@@ -53,9 +54,7 @@ void showOcps(GraspScene& scene, const Workspace& ws, const std::vector<ObjectCo
     local.translation() = o.p_o;
     b.pose = T * local;
     b.edges = o.e_o;
-    b.color = i % 3 == 0
-      ? Eigen::Vector3d(0.15, 0.45, 0.95)
-      : (i % 3 == 1 ? Eigen::Vector3d(0.1, 0.7, 0.45) : Eigen::Vector3d(0.75, 0.3, 0.8));
+    b.color = palette::kOcp[i % 3].vec();
     b.label = std::string(1, static_cast<char>('A' + (i % 26)));
     for (int f = 0; f < 6; ++f)
       if (o.faceTouchesOther[f])
@@ -82,7 +81,7 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
     SceneBox b;
     b.pose = palm * s.grc.pose();
     b.edges = s.grc.edges;
-    b.color = Eigen::Vector3d(0.95, 0.55, 0.05);
+    b.color = palette::kGrc.vec();
     b.label = std::to_string(s.id);
     b.arrow = b.pose.linear() * s.grc.approach * 0.06;
     boxes.push_back(b);
@@ -92,7 +91,7 @@ void showGrcs(GraspScene& scene, const Workspace& ws, const Eigen::VectorXd& q,
     SceneBox b;
     b.pose = palm * ghost->pose();
     b.edges = ghost->edges;
-    b.color = Eigen::Vector3d(0.75, 0.75, 0.80);
+    b.color = palette::kSuggestedGrc.vec();
     b.label = "suggested";
     b.arrow = b.pose.linear() * ghost->approach * 0.06;
     boxes.push_back(b);
@@ -105,15 +104,15 @@ Eigen::Vector3d palmOutcomeColor(PalmOutcome o)
   switch (o)
   {
     case PalmOutcome::Ok:
-      return { 0.10, 0.70, 0.20 };
+      return palette::kReachOk.vec();
     case PalmOutcome::TouchingFace:
-      return { 0.55, 0.55, 0.55 };
+      return palette::kReachTouchingFace.vec();
     case PalmOutcome::Containment:
-      return { 0.95, 0.60, 0.05 };
+      return palette::kReachContainment.vec();
     case PalmOutcome::ArmIk:
-      return { 0.85, 0.10, 0.10 };
+      return palette::kReachArmIk.vec();
     case PalmOutcome::Collision:
-      return { 0.60, 0.15, 0.80 };
+      return palette::kReachCollision.vec();
   }
   return Eigen::Vector3d::Ones();
 }

@@ -1,5 +1,7 @@
 #include "widgets/EllipsoidPlot.h"
 
+#include "widgets/PaletteQt.h"
+
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -103,7 +105,7 @@ void EllipsoidPlot::paintEvent(QPaintEvent*)
   p.drawText(QRectF(0, a.top(), kLeft - 4, 14), Qt::AlignRight | Qt::AlignTop, hiText);
   p.drawText(QRectF(0, a.bottom() - 14, kLeft - 4, 14), Qt::AlignRight | Qt::AlignBottom, loText);
   // δ_f: tests below the line were rejected.
-  QPen dashed(QColor(200, 40, 40), 1.0, Qt::DashLine);
+  QPen dashed(palette::qcolor(palette::kPlotFail), 1.0, Qt::DashLine);
   p.setPen(dashed);
   const double yd = yOf(deltaF_);
   p.drawLine(QPointF(a.left(), yd), QPointF(a.right(), yd));
@@ -124,20 +126,20 @@ void EllipsoidPlot::paintEvent(QPaintEvent*)
     line.moveTo(xOf(0), yOf(values_[0]));
     for (int i = 1; i < pointCount(); ++i)
       line.lineTo(xOf(i), yOf(values_[i]));
-    p.setPen(QPen(QColor(120, 120, 140), 1.0));
+    p.setPen(QPen(palette::qcolor(palette::kPlotLine), 1.0));
     p.drawPath(line);
   }
   for (int i = 0; i < pointCount(); ++i)
   {
     const bool pass = values_[i] >= deltaF_;
     p.setPen(Qt::NoPen);
-    p.setBrush(pass ? QColor(30, 140, 60) : QColor(200, 40, 40));
+    p.setBrush(palette::qcolor(pass ? palette::kPlotPass : palette::kPlotFail));
     p.drawEllipse(QPointF(xOf(i), yOf(values_[i])), 3.0, 3.0);
   }
   if (current_ >= 0)
   {
     p.setBrush(Qt::NoBrush);
-    p.setPen(QPen(QColor(255, 140, 0), 2.0));
+    p.setPen(QPen(palette::qcolor(palette::kPlotCurrent), 2.0));
     p.drawEllipse(QPointF(xOf(current_), yOf(values_[current_])), 6.5, 6.5);
     p.drawLine(QPointF(xOf(current_), a.top()), QPointF(xOf(current_), a.bottom()));
   }

@@ -1,5 +1,7 @@
 #include "widgets/ErrorLabel.h"
 
+#include "widgets/PaletteQt.h"
+
 #include <QLabel>
 
 namespace graspbox::ui
@@ -10,7 +12,7 @@ QLabel* makeErrorLabel(QWidget* parent, const QString& objectName)
   auto* label = new QLabel(parent);
   label->setObjectName(objectName);
   label->setWordWrap(true);
-  label->setStyleSheet("color: #b00020");
+  label->setStyleSheet("color: " + palette::qcolor(palette::kErrorText).name());
   label->hide();
   return label;
 }
