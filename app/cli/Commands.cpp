@@ -2,6 +2,8 @@
 
 #include "geometry/Rpy.h"
 #include "io/ContactsFile.h"
+#include "io/PathJson.h"
+#include "io/TraceJson.h"
 #include "planner/GraspPlanner.h"
 #include "planner/InfoReport.h"
 #include "planner/MotionPlanner.h"
@@ -129,8 +131,9 @@ Commands::Commands(CLI::App& app)
   path->add_option("--time", path_.time, "planning time limit in s")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
-  path->add_option("--simplify-time", path_.simplifyTime,
-        "time limit of the path simplification in s (it ends earlier when nothing improves)")
+  path
+    ->add_option("--simplify-time", path_.simplifyTime,
+      "time limit of the path simplification in s (it ends earlier when nothing improves)")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
   path->add_option("--seed", plan_.seed, "seed of the grasp search and the path planner");
@@ -259,7 +262,7 @@ int Commands::plan()
   request.trace = !plan_.trace.empty();
   const PlanResult result = planGrasp(ws, request);
   if (!plan_.trace.empty())
-    writeFileOrThrow(plan_.trace, traceToJson(ws, result.trace, true));
+    writeFileOrThrow(plan_.trace, traceToJson(*ws.robot, result.trace, true));
   std::cout << (json_ ? planResultToJson(ws, result, true) : planResultToText(ws, result));
   if (!result.search.found())
   {

@@ -1,6 +1,7 @@
 #include "io/ContactsFile.h"
 
 #include "io/JsonBounds.h"
+#include "io/JsonValues.h"
 #include "util/Error.h"
 
 #include <cmath>
@@ -56,11 +57,6 @@ struct Reader
 const char* finalTestName(ClosureParameters::FinalTest t)
 {
   return t == ClosureParameters::FinalTest::FastExact ? "fast" : "combination";
-}
-
-OrderedJson vecJson(const Eigen::Vector3d& v)
-{
-  return OrderedJson::array({ v.x(), v.y(), v.z() });
 }
 
 /// The "contacts" array: each {position, normal, link?}, the normal made a unit vector.
@@ -240,8 +236,8 @@ std::string contactsProblemToJson(const ContactsProblem& prob)
   for (const Contact& c : prob.contacts)
   {
     OrderedJson jc;
-    jc["position"] = vecJson(c.position);
-    jc["normal"] = vecJson(c.normal);
+    jc["position"] = vectorJson<OrderedJson>(c.position);
+    jc["normal"] = vectorJson<OrderedJson>(c.normal);
     if (c.link >= 0)
       jc["link"] = c.link;
     contacts.push_back(jc);
@@ -254,9 +250,9 @@ std::string contactsProblemToJson(const ContactsProblem& prob)
   root["alpha"] = p.alpha;
   root["delta_f"] = p.delta_f;
   root["rho"] = p.rho;
-  root["center_of_mass"] = vecJson(p.centerOfMass);
+  root["center_of_mass"] = vectorJson<OrderedJson>(p.centerOfMass);
   root["mass"] = p.mass;
-  root["gravity"] = vecJson(p.gravity);
+  root["gravity"] = vectorJson<OrderedJson>(p.gravity);
   root["final_test"] = finalTestName(p.finalTest);
   if (p.contactModel == ClosureParameters::ContactModel::SoftFinger)
   {

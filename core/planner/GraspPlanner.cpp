@@ -1,21 +1,14 @@
 #include "planner/GraspPlanner.h"
 
 #include "collision/CollisionWorld.h"
+#include "io/JsonValues.h"
 #include "search/MissReport.h"
 #include "util/Error.h"
 
 #include <algorithm>
 #include <chrono>
 #include <iomanip>
-#include <nlohmann/json.hpp>
 #include <sstream>
-
-namespace graspbox
-{
-// planner/PoseJson.cpp
-nlohmann::json vectorJson(const Eigen::Vector3d& v);
-nlohmann::json poseJson(const Eigen::Isometry3d& T);
-} // namespace graspbox
 
 namespace graspbox
 {
@@ -30,34 +23,12 @@ json vec(const Eigen::Vector3d& v)
   return vectorJson(v);
 }
 
-json pose(const Eigen::Isometry3d& T)
-{
-  return poseJson(T);
-}
-
-json joints(const RobotModel& robot, const Eigen::VectorXd& q)
-{
-  json j = json::object();
-  for (int v = 0; v < robot.dof() && v < q.size(); ++v)
-    j[robot.joint(robot.variableJoint(v)).name] = q[v];
-  return j;
-}
-
-json contacts(const RobotModel& robot, const std::vector<Contact>& cs)
-{
-  json a = json::array();
-  for (const Contact& c : cs)
-    a.push_back({ { "position", vec(c.position) }, { "normal", vec(c.normal) },
-      { "link", c.link >= 0 ? robot.link(c.link).name : std::string() } });
-  return a;
-}
-
 json graspJson(const RobotModel& robot, const Grasp& g, bool withTiming)
 {
   json j = { { "style", g.styleId }, { "ocp", g.ocp }, { "face", g.face },
     { "rotation", g.rotation }, { "sample", g.sample }, { "delta_p_p", vec(g.deltaPalm) },
-    { "palm_pose", pose(g.palmPose) }, { "intermediate_palm_pose", pose(g.touchPalmPose) },
-    { "joints", joints(robot, g.q) }, { "contacts", contacts(robot, g.contacts) },
+    { "palm_pose", poseJson(g.palmPose) }, { "intermediate_palm_pose", poseJson(g.touchPalmPose) },
+    { "joints", jointMapJson(robot, g.q) }, { "contacts", contactsJson(robot, g.contacts) },
     { "ellipsoid", { { "value", g.closure.ellipsoid.value }, { "ok", g.closure.ellipsoid.ok } } },
     { "force_closure", g.closure.forceClosure }, { "holds", g.closure.holds },
     { "epsilon", g.closure.epsilon }, { "hull_facets", g.closure.hullFacets },
@@ -190,12 +161,12 @@ std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool
       result.torsionalFriction ? json(*result.torsionalFriction) : json(nullptr) } };
   j["center_of_mass"] = vec(s.centerOfMass);
   if (ws.object)
-    j["object_pose"] = pose(ws.object->pose);
+    j["object_pose"] = poseJson(ws.object->pose);
   j["rho"] = s.rho;
   j["palm_candidates"] = json::array();
   for (const PalmCandidate& c : s.palmCandidates)
     j["palm_candidates"].push_back({ { "style", c.styleId }, { "ocp", c.ocp },
-      { "variant", variantName(c.variant) }, { "palm_pose", pose(c.palmPose) },
+      { "variant", variantName(c.variant) }, { "palm_pose", poseJson(c.palmPose) },
       { "approach",
         vec(c.grcPose.linear().col(ws.hand->style(c.styleId)->grc.approachAxis()) *
           ws.hand->style(c.styleId)->grc.approachSign()) },
@@ -298,25 +269,6 @@ std::string planResultToText(const Workspace& ws, const PlanResult& result)
     << t.palmPoseMs << ", IK " << t.ikMs << ", fingers " << t.fingerMs << ", collision "
     << t.collisionMs << ", ellipsoid " << t.ellipsoidMs << ", final " << t.finalMs << ")\n";
   return o.str();
-}
-
-std::string traceToJson(const Workspace& ws, const SearchTrace& trace, bool withTiming)
-{
-  const RobotModel& robot = *ws.robot;
-  json events = json::array();
-  for (const SearchEvent& e : trace)
-  {
-    json j = { { "stage", stageName(e.stage) }, { "style", e.style }, { "ok", e.ok },
-      { "reason", e.reason }, { "sample", e.sample }, { "candidate", e.candidate },
-      { "finger", e.finger }, { "delta", vec(e.delta) }, { "value", e.value } };
-    if (e.q.size() > 0)
-      j["q"] = joints(robot, e.q);
-    j["contacts"] = contacts(robot, e.contacts);
-    if (withTiming)
-      j["time_ms"] = e.timeMs;
-    events.push_back(j);
-  }
-  return json{ { "events", events } }.dump(1) + "\n";
 }
 
 } // namespace graspbox

@@ -43,8 +43,6 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request);
 std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool withTiming);
 /// Human-readable summary of the plan.
 std::string planResultToText(const Workspace& ws, const PlanResult& result);
-/// The trace as JSON: {"events": [{stage, ok, reason, sample, candidate, finger, delta, q,
-/// contacts, value, time_ms}, ...]} (q as name to angle).
-std::string traceToJson(const Workspace& ws, const SearchTrace& trace, bool withTiming);
+/// The trace's document: io/TraceJson.h traceToJson(*ws.robot, result.trace, withTiming).
 
 } // namespace graspbox

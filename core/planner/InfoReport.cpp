@@ -2,6 +2,7 @@
 
 #include "collision/CollisionWorld.h"
 #include "geometry/Mesh.h"
+#include "io/JsonValues.h"
 #include "model/Kinematics.h"
 #include "model/RobotComposition.h"
 #include "planner/ObjectPlacement.h"
@@ -10,13 +11,6 @@
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <sstream>
-
-namespace graspbox
-{
-// planner/PoseJson.cpp
-nlohmann::json vectorJson(const Eigen::Vector3d& v);
-nlohmann::json poseJson(const Eigen::Isometry3d& T);
-} // namespace graspbox
 
 namespace graspbox
 {
@@ -37,10 +31,6 @@ const char* jointTypeName(JointType t)
       return "fixed";
   }
   return "?";
-}
-nlohmann::json vec(const Eigen::Vector3d& v)
-{
-  return nlohmann::json::array({ v.x(), v.y(), v.z() });
 }
 } // namespace
 
@@ -172,8 +162,8 @@ std::string toJson(const InfoReport& r)
     const ObjectInfo& o = *r.object;
     j["object"] = { { "name", o.name }, { "triangles", o.triangles }, { "area", o.area },
       { "volume", o.volume }, { "mass", o.mass }, { "closed", o.closed },
-      { "center_of_mass", vec(o.centerOfMass) },
-      { "bounds", { { "min", vec(o.boundsMin) }, { "max", vec(o.boundsMax) } } },
+      { "center_of_mass", vectorJson(o.centerOfMass) },
+      { "bounds", { { "min", vectorJson(o.boundsMin) }, { "max", vectorJson(o.boundsMax) } } },
       { "pose", poseJson(o.pose) }, { "placed_on_support", o.placed } };
     if (!o.support.empty())
     {

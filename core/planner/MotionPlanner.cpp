@@ -1,6 +1,7 @@
 #include "planner/MotionPlanner.h"
 
 #include "collision/CollisionModel.h"
+#include "io/JsonValues.h"
 #include "util/Error.h"
 
 #include <fstream>
@@ -38,9 +39,6 @@ PathResult planGraspPath(
     throw InvalidArgument("path planning needs a hand description");
   return planApproach(pathProblemFor(ws, grasp, start), request);
 }
-
-// planner/PoseJson.cpp
-Eigen::Isometry3d poseFromJson(const nlohmann::json& j);
 
 Grasp loadGraspJson(const std::string& file, const Workspace& ws)
 {

@@ -1,5 +1,6 @@
 #include "planner/MoveItExport.h"
 
+#include "io/JsonValues.h"
 #include "util/Error.h"
 
 #include <algorithm>
@@ -9,9 +10,6 @@
 
 namespace graspbox
 {
-
-// planner/PoseJson.cpp
-Eigen::Isometry3d poseFromJson(const nlohmann::json& j);
 
 namespace
 {

@@ -7,6 +7,8 @@
 #include "closure/ClosureTest.h"
 #include "geometry/Rpy.h"
 #include "io/ContactsFile.h"
+#include "io/PathJson.h"
+#include "io/TraceJson.h"
 #include "planner/GraspPlanner.h"
 #include "planner/InfoReport.h"
 #include "planner/MotionPlanner.h"

@@ -18,7 +18,7 @@ const std::map<std::string, int>& layerRanks()
 {
   static const std::map<std::string, int> ranks = { { "util", 0 }, { "geometry", 1 },
     { "model", 2 }, { "collision", 3 }, { "hand", 4 }, { "closure", 4 }, { "search", 5 },
-    { "path", 5 }, { "io", 5 }, { "planner", 6 }, { "batch", 7 } };
+    { "path", 5 }, { "io", 6 }, { "planner", 7 }, { "batch", 8 } };
   return ranks;
 }
 
@@ -98,8 +98,29 @@ TEST(Architecture, CoreIncludesPointOnlyDownTheLayers)
   }
 }
 
+namespace
+{
+
+/// The headers core/public-headers.txt lists (relative to core/).
+std::set<std::string> publicHeaders()
+{
+  std::ifstream in(fs::path(graspbox::test::sourceDir()) / "core" / "public-headers.txt");
+  std::set<std::string> listed;
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] != '#')
+      listed.insert(line);
+  return listed;
+}
+
+} // namespace
+
 TEST(Architecture, ThirdPartyLibrariesStayInTheirModules)
 {
+  // A public header never includes a third-party header (an outside project would need it); an
+  // implementation header of the folder that owns the library may (io/JsonValues.h: the JSON
+  // helpers every document writer shares).
+  const std::set<std::string> listed = publicHeaders();
+  ASSERT_FALSE(listed.empty());
   // Which core folders may include which third-party headers (by include prefix).
   const std::vector<std::pair<std::string, std::set<std::string>>> allowed = { { "fcl/",
                                                                                  { "collision" } },
@@ -110,9 +131,9 @@ TEST(Architecture, ThirdPartyLibrariesStayInTheirModules)
     for (const auto& [prefix, folders] : allowed)
       if (inc.target.rfind(prefix, 0) == 0)
       {
-        const bool header = inc.file.size() > 2 && inc.file.substr(inc.file.size() - 2) == ".h";
         EXPECT_TRUE(folders.count(topFolder(inc.file))) << inc.file << " includes " << inc.target;
-        EXPECT_FALSE(header) << "public header " << inc.file << " leaks " << inc.target;
+        EXPECT_FALSE(listed.count(inc.file))
+          << "public header " << inc.file << " leaks " << inc.target;
       }
 }
 
@@ -130,12 +151,7 @@ TEST(Architecture, PublicHeadersIncludeOnlyPublicHeaders)
 {
   // core/public-headers.txt is what `cmake --install` puts under include/graspbox/: a public
   // header that includes an unlisted one would not compile for an outside project.
-  std::ifstream in(fs::path(graspbox::test::sourceDir()) / "core" / "public-headers.txt");
-  ASSERT_TRUE(in);
-  std::set<std::string> listed;
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] != '#')
-      listed.insert(line);
+  const std::set<std::string> listed = publicHeaders();
   EXPECT_GT(listed.size(), 30u);
   EXPECT_TRUE(listed.count("planner/GraspPlanner.h"));
   for (const std::string& h : listed)

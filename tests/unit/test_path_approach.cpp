@@ -1,6 +1,7 @@
 // The approach path of Sec. V on the built-in scenes: collision freedom re-checked independently at
 // a finer resolution, the ends, the translation along the approach, the table-edge detour (Fig.
 // 12), error statuses, velocity limits, mimic joints, determinism, outputs.
+#include "io/PathJson.h"
 #include "test_path_support.h"
 
 #include <cmath>
@@ -291,9 +292,11 @@ TEST(ApproachPath, SameSeedGivesTheSameResult)
     req.planner = planner;
     req.seed = 7;
     auto s1 = makePathScene("table_edge.scene.yaml");
-    const std::string a = pathResultToJson(*s1->ws.robot, test::planApproachBounded(s1->problem, req), false);
+    const std::string a =
+      pathResultToJson(*s1->ws.robot, test::planApproachBounded(s1->problem, req), false);
     auto s2 = makePathScene("table_edge.scene.yaml");
-    const std::string b = pathResultToJson(*s2->ws.robot, test::planApproachBounded(s2->problem, req), false);
+    const std::string b =
+      pathResultToJson(*s2->ws.robot, test::planApproachBounded(s2->problem, req), false);
     EXPECT_TRUE(a == b) << plannerName(planner);
     EXPECT_NE(a.find("\"found\": true"), std::string::npos);
   }
@@ -312,7 +315,8 @@ TEST(ApproachPath, ObjectBoundsOnlySpeedUpTheChecks)
   const PathResult r1 = test::planApproachBounded(s1->problem, req);
   ASSERT_TRUE(r1.found()) << r1.reason;
   const std::string a = pathResultToJson(*s1->ws.robot, r1, false);
-  const std::string b = pathResultToJson(*s2->ws.robot, test::planApproachBounded(s2->problem, req), false);
+  const std::string b =
+    pathResultToJson(*s2->ws.robot, test::planApproachBounded(s2->problem, req), false);
   EXPECT_TRUE(a == b);
 }
 

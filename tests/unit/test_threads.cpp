@@ -4,6 +4,7 @@
 // other on a workspace of their own. CI also runs this file under ThreadSanitizer
 // (tools/dev.sh test, the TSan tree), which reports any data race the threads reach.
 #include "BoundedRequests.h"
+#include "io/PathJson.h"
 #include "path/ApproachPlanner.h"
 #include "planner/GraspPlanner.h"
 #include "planner/MotionPlanner.h"

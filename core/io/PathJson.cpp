@@ -1,35 +1,12 @@
-// JSON and CSV writers of path/ApproachPlanner.h (formats: docs/path.md, "Outputs").
-#include "path/ApproachPlanner.h"
+#include "io/PathJson.h"
+
+#include "io/JsonValues.h"
 
 #include <cstdio>
-#include <cstdlib>
-#include <nlohmann/json.hpp>
 #include <string>
 
 namespace graspbox
 {
-
-namespace
-{
-
-// Values rounded to 12 significant digits, as the project's other writers do, so that the text is
-// stable across platforms' last-bit differences.
-double round12(double v)
-{
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
-  return std::strtod(buf, nullptr);
-}
-
-nlohmann::json jointMap(const RobotModel& robot, const Eigen::VectorXd& q)
-{
-  nlohmann::json out = nlohmann::json::object();
-  for (int v = 0; v < robot.dof() && v < q.size(); ++v)
-    out[robot.joint(robot.variableJoint(v)).name] = round12(q[v]);
-  return out;
-}
-
-} // namespace
 
 std::string pathResultToJson(const RobotModel& robot, const PathResult& result, bool withTiming)
 {
@@ -43,10 +20,11 @@ std::string pathResultToJson(const RobotModel& robot, const PathResult& result, 
     segments.push_back({ { "name", s.name }, { "waypoints", s.waypoints.size() } });
   j["segments"] = segments;
   if (result.intermediateGoal.size() == robot.dof())
-    j["intermediate_goal"] = jointMap(robot, result.intermediateGoal);
+    j["intermediate_goal"] = jointMapJson(robot, result.intermediateGoal, JointDigits::Twelve);
   nlohmann::json trajectory = nlohmann::json::array();
   for (const auto& p : result.trajectory)
-    trajectory.push_back({ { "t", round12(p.t) }, { "q", jointMap(robot, p.q) } });
+    trajectory.push_back(
+      { { "t", round12(p.t) }, { "q", jointMapJson(robot, p.q, JointDigits::Twelve) } });
   j["trajectory"] = trajectory;
   nlohmann::json vertices = nlohmann::json::array(), edges = nlohmann::json::array();
   for (const auto& p : result.roadmap.palmPositions)

@@ -1,18 +1,19 @@
-// JSON of a pose and a vector, shared by the plan and the info reports, and a pose read back. No header: nlohmann's types
-// stay out of the public headers (tests/unit/test_architecture.cpp); the .cpp files of planner/
-// that write JSON declare these two functions themselves.
-#include <Eigen/Geometry>
-#include <nlohmann/json.hpp>
+#include "io/JsonValues.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 
 namespace graspbox
 {
 
-nlohmann::json vectorJson(const Eigen::Vector3d& v)
+double round12(double v)
 {
-  return nlohmann::json::array({ v.x(), v.y(), v.z() });
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return std::strtod(buf, nullptr);
 }
 
-/// {"position": [x, y, z], "rotation": [[3 x 3 rows]], "quaternion_wxyz": [w, x, y, z]}
 nlohmann::json poseJson(const Eigen::Isometry3d& T)
 {
   const Eigen::Quaterniond qt(T.linear());
@@ -23,8 +24,6 @@ nlohmann::json poseJson(const Eigen::Isometry3d& T)
     { "quaternion_wxyz", nlohmann::json::array({ qt.w(), qt.x(), qt.y(), qt.z() }) } };
 }
 
-/// The pose of poseJson (its position and quaternion_wxyz). Throws nlohmann's exceptions on a
-/// missing or mistyped key (callers turn them into LoadError).
 Eigen::Isometry3d poseFromJson(const nlohmann::json& j)
 {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -37,6 +36,24 @@ Eigen::Isometry3d poseFromJson(const nlohmann::json& j)
                  .normalized()
                  .toRotationMatrix();
   return T;
+}
+
+nlohmann::json jointMapJson(const RobotModel& robot, const Eigen::VectorXd& q, JointDigits digits)
+{
+  nlohmann::json out = nlohmann::json::object();
+  for (int v = 0; v < robot.dof() && v < q.size(); ++v)
+    out[robot.joint(robot.variableJoint(v)).name] =
+      digits == JointDigits::Twelve ? round12(q[v]) : q[v];
+  return out;
+}
+
+nlohmann::json contactsJson(const RobotModel& robot, const std::vector<Contact>& contacts)
+{
+  nlohmann::json a = nlohmann::json::array();
+  for (const Contact& c : contacts)
+    a.push_back({ { "position", vectorJson(c.position) }, { "normal", vectorJson(c.normal) },
+      { "link", c.link >= 0 ? robot.link(c.link).name : std::string() } });
+  return a;
 }
 
 } // namespace graspbox
