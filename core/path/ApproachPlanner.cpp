@@ -5,6 +5,7 @@
 #include "model/InverseKinematics.h"
 #include "model/Kinematics.h"
 #include "util/Error.h"
+#include "util/EventTrace.h"
 #include "util/Log.h"
 #include "util/Random.h"
 
@@ -45,12 +46,7 @@ namespace graspbox
 namespace
 {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = TraceClock;
 
 std::string fmt(double v, int digits = 3)
 {
@@ -69,8 +65,8 @@ std::string pairsText(const CollisionReport& report)
 
 // ---- OMPL's log, forwarded to util/Log.h (and, during a plan, to its trace) ----
 
-thread_local std::vector<PathEvent>* tlTrace = nullptr;
-thread_local Clock::time_point tlStart;
+// The trace of the path being planned on this thread (planApproach sets it for its run).
+thread_local EventTrace<PathEvent>* tlTrace = nullptr;
 
 class OmplLogForwarder : public ompl::msg::OutputHandler
 {
@@ -92,7 +88,7 @@ public:
     }
     log::write(out, "ompl: " + text);
     if (tlTrace && !reseed && level >= ompl::msg::LOG_INFO)
-      tlTrace->push_back({ msSince(tlStart), "approach", "ompl", text });
+      tlTrace->add({ 0.0, "approach", "ompl", text });
   }
 };
 
@@ -479,15 +475,16 @@ public:
     return finish({ PathStatus::Found, "" });
   }
 
-  PathResult& result()
+  /// The run's trace (the result's), which OMPL's messages join while the run plans.
+  EventTrace<PathEvent>& trace()
   {
-    return result_;
+    return trace_;
   }
 
 private:
   void event(const std::string& segment, const std::string& kind, const std::string& msg)
   {
-    result_.trace.push_back({ msSince(t0_), segment, kind, msg });
+    trace_.add({ 0.0, segment, kind, msg });
     log::debug("path: [" + segment + "] " + kind + ": " + msg);
   }
   PathResult finish(const Failure& f)
@@ -535,6 +532,7 @@ private:
   CollisionWorld world_; // the run's own robot state over the problem's collision model
   Context ctx_;
   PathResult result_;
+  EventTrace<PathEvent> trace_{ &result_.trace, t0_ };
   std::vector<int> contactLinks_;
   Eigen::VectorXd qStart_, qFinal_, qFinalOpen_, qPreshape_;
 };
@@ -994,8 +992,7 @@ PathResult planApproach(const PathProblem& problem, const PathRequest& request)
   std::uint32_t seed32 = static_cast<std::uint32_t>(request.seed ^ (request.seed >> 32));
   ompl::RNG::setSeed(seed32 == 0 ? 1u : seed32);
   ApproachRun run(problem, request, t0);
-  tlTrace = &run.result().trace; // OMPL's messages join this run's trace
-  tlStart = t0;
+  tlTrace = &run.trace(); // OMPL's messages join this run's trace
   struct TraceGuard
   {
     ~TraceGuard()

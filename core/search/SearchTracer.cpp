@@ -3,11 +3,6 @@
 namespace graspbox
 {
 
-double msSince(SearchClock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(SearchClock::now() - start).count();
-}
-
 SearchTracer::Event& SearchTracer::Event::delta(const Eigen::Vector3d& d)
 {
   if (e_)
@@ -39,7 +34,7 @@ SearchTracer::Event& SearchTracer::Event::value(double v)
 SearchTracer::Event SearchTracer::emit(
   SearchStage stage, bool ok, std::string reason, EventSite site)
 {
-  if (!trace_)
+  if (!trace_.enabled())
     return Event(nullptr);
   SearchEvent e;
   e.stage = stage;
@@ -49,9 +44,7 @@ SearchTracer::Event SearchTracer::emit(
   e.sample = site.sample;
   e.candidate = site.candidate;
   e.finger = site.finger;
-  e.timeMs = msSince(start_);
-  trace_->push_back(std::move(e));
-  return Event(&trace_->back());
+  return Event(trace_.add(std::move(e)));
 }
 
 } // namespace graspbox

@@ -1,8 +1,10 @@
 #pragma once
 // The clock and the trace of one grasp search: stage timers that add their time to a StageTimes
-// field, and a tracer that appends SearchEvents (nothing at all when the trace is null; an event's
-// optional parts are set on the handle that emit() returns).
+// field, and a tracer that appends SearchEvents through util/EventTrace.h, the planners' one
+// tracing mechanism (nothing at all when the trace is null; an event's optional parts are set on
+// the handle that emit() returns).
 #include "search/SearchTrace.h"
+#include "util/EventTrace.h"
 
 #include <chrono>
 #include <string>
@@ -11,10 +13,7 @@
 namespace graspbox
 {
 
-using SearchClock = std::chrono::steady_clock;
-
-/// Milliseconds from `start` to now.
-double msSince(SearchClock::time_point start);
+using SearchClock = TraceClock;
 
 /// Adds the time from its construction to its destruction to `acc`, ms.
 class StageTimer
@@ -66,13 +65,12 @@ public:
   };
 
   SearchTracer(SearchTrace* trace, SearchClock::time_point start)
-    : trace_(trace)
-    , start_(start)
+    : trace_(trace, start)
   {
   }
   bool enabled() const
   {
-    return trace_ != nullptr;
+    return trace_.enabled();
   }
   /// The style whose search the next events belong to.
   void setStyle(int styleId)
@@ -82,8 +80,7 @@ public:
   Event emit(SearchStage stage, bool ok, std::string reason, EventSite site = {});
 
 private:
-  SearchTrace* trace_;
-  SearchClock::time_point start_;
+  EventTrace<SearchEvent> trace_;
   int style_ = 0;
 };
 
