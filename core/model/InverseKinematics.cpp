@@ -3,6 +3,7 @@
 
 #include "model/Kinematics.h"
 #include "util/Error.h"
+#include "util/Format.h"
 
 #include <Eigen/Cholesky>
 
@@ -23,7 +24,7 @@ struct Eval
   Eigen::VectorXd error; // 6 (or 3): position error then rotation-vector error, world frame
   double position = 0.0;
   double orientation = 0.0;
-  double cost = 0.0;                   // squared norm of the error
+  double cost = 0.0;                    // squared norm of the error
   std::vector<Eigen::Isometry3d> poses; // of the tip's chain (chainKinematics)
 };
 
@@ -54,8 +55,8 @@ public:
         continue;
       const MimicSource src = resolveMimic(model_, j.variable);
       const auto it = std::find(vars_.begin(), vars_.end(), src.leader);
-      terms_.push_back({ i, it == vars_.end() ? -1 : static_cast<int>(it - vars_.begin()),
-        src.multiplier });
+      terms_.push_back(
+        { i, it == vars_.end() ? -1 : static_cast<int>(it - vars_.begin()), src.multiplier });
     }
   }
 
@@ -312,6 +313,13 @@ IkResult solveIk(
   result.positionError = bestEval.position;
   result.orientationError = request.positionOnly ? 0.0 : bestEval.orientation;
   result.iterations = iterations;
+  if (!result.success)
+    result.reason = "no converged solution in " + std::to_string(1 + request.restarts) +
+      " attempt(s), " + std::to_string(iterations) + " iterations: the best is " +
+      formatNumber(result.positionError, 4) + " m" +
+      (request.positionOnly ? std::string()
+                            : " and " + formatNumber(result.orientationError, 4) + " rad") +
+      " from the target";
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <string>
 #include <vector>
 
 namespace graspbox
@@ -40,6 +41,8 @@ struct IkResult
   double positionError = 0.0;    ///< m, of the returned q
   double orientationError = 0.0; ///< rad, of the returned q (0 in position-only mode)
   int iterations = 0;            ///< total over all attempts
+  /// "" on success; else one line: the attempts made and how far the best one is from the target.
+  std::string reason;
 };
 
 /// Solves for q with the tip point at the target (and the tip orientation, unless positionOnly).

@@ -65,6 +65,7 @@ TEST(InverseKinematics, SolvesReachablePoseTargetsOfASevenDofArm)
     const IkResult r = solveIk(m, m.neutral(), req, solverRng);
     ASSERT_EQ(r.q.size(), m.dof());
     EXPECT_TRUE(m.withinLimits(r.q));
+    EXPECT_EQ(r.reason.empty(), r.success) << r.reason; // a reason exactly when it failed
     if (!r.success)
       continue;
     ++successes;
@@ -118,6 +119,14 @@ TEST(InverseKinematics, UnreachableTargetFailsWithinTheIterationBound)
   EXPECT_GT(r.positionError, 2.0);
   EXPECT_LT(r.positionError, 2.5);
   EXPECT_TRUE(std::isfinite(r.orientationError));
+  // The reason says as much: the attempts, the iterations, the best error (4 digits, printed here).
+  char pos[32];
+  std::snprintf(pos, sizeof pos, "%.4g", r.positionError);
+  EXPECT_EQ(r.reason.rfind("no converged solution in 4 attempt(s), " +
+                std::to_string(r.iterations) + " iterations: the best is " + pos + " m and ",
+              0),
+    0u)
+    << r.reason;
 }
 
 TEST(InverseKinematics, PositionOnlyFingertipWithMimicDistalJoint)
