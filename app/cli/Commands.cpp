@@ -280,6 +280,7 @@ int Commands::path()
   {
     WorkspaceRequest sr;
     sr.sceneFile = path_.start;
+    sr.buildModels = false; // only its posture is taken
     start = loadWorkspace(sr).initialPosture;
     if (start.size() != ws.robot->dof())
       throw Error(path_.start + ": its robot does not match");

@@ -47,6 +47,7 @@ int Commands::exportGrasps()
     throw InvalidArgument("export needs --plan FILE or --batch FILE");
   WorkspaceRequest wr = exportModels_.request();
   wr.noEnvironment = true; // the hand is all the export needs; the poses are in the plans
+  wr.buildModels = false;
   const Workspace ws = loadWorkspace(wr);
   MoveItExportRequest r = export_.request;
   r.frame = export_.frame == "object" ? MoveItExportRequest::Frame::Object

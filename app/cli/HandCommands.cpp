@@ -83,7 +83,9 @@ int Commands::handInit()
 
 int Commands::handSuggestGrc()
 {
-  const Workspace ws = loadWorkspace(handModels_.request());
+  WorkspaceRequest wr = handModels_.request();
+  wr.buildModels = false; // the hand's styles and postures are all it reads
+  const Workspace ws = loadWorkspace(wr);
   if (!ws.hand)
     throw InvalidArgument("suggest-grc needs a hand file (--hand FILE or a scene with one)");
   const GraspStyle* style = ws.hand->style(handInit_.style);

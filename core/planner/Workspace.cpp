@@ -23,17 +23,16 @@
 namespace graspbox
 {
 
-struct WorkspaceCache
+struct WorkspaceModels
 {
-  std::mutex mutex;
-  // The key of `robotWorld`: the robot and environment models it was built from (held, so that
-  // their addresses stay unique while cached).
+  // The key: the robot and environment models they were built from (held, so that their
+  // addresses stay unique while these live).
   std::shared_ptr<const RobotModel> robot;
   std::vector<std::shared_ptr<const RobotModel>> environment;
   std::shared_ptr<const CollisionModel> robotModel; // robot, environment, allowed pairs; no object
-  // The last object prepared for the search, its key and its model (robotModel + object).
+  // With an object: the object as it was (its mesh and split planes are the key), its OCPs and
+  // its collision model (robotModel + the object with its convex pieces, at object->pose).
   std::optional<ObjectModel> object;
-  bool pieces = false;
   std::vector<ObjectConvexPolygon> ocps;
   std::shared_ptr<const CollisionModel> objectModel;
 };
@@ -265,7 +264,8 @@ Workspace loadWorkspace(const WorkspaceRequest& request)
       throw LoadError(ws.sceneFile, "initial_posture is outside the joint limits");
   }
   ws.initialPosture = q;
-  ws.cache = std::make_shared<WorkspaceCache>();
+  if (request.buildModels)
+    buildModels(ws);
   return ws;
 }
 
@@ -296,6 +296,7 @@ Workspace withNewHand(const Workspace& base, const WorkspaceRequest& robotReques
   {
     WorkspaceRequest r = robotRequestOf(robotRequest);
     r.noEnvironment = true;
+    r.buildModels = false; // only the robot is taken, and it is floated or not below
     parts = loadWorkspace(r);
   }
   RobotModel robot = *parts.robot;
@@ -314,7 +315,7 @@ Workspace withNewHand(const Workspace& base, const WorkspaceRequest& robotReques
   Eigen::VectorXd q = applyPosture(*ws.robot, ws.robot->neutral(), ws.hand->openPosture);
   ws.initialPosture = ws.robot->clamp(q);
   ws.robot->applyMimic(ws.initialPosture);
-  ws.cache = std::make_shared<WorkspaceCache>();
+  buildModels(ws);
   return ws;
 }
 
@@ -342,7 +343,7 @@ ObjectPlacement objectSupport(const Workspace& ws)
 
 namespace
 {
-std::shared_ptr<const CollisionModel> cachedRobotModel(const Workspace& ws, WorkspaceCache& c);
+std::shared_ptr<const WorkspaceModels> modelsFor(const Workspace& ws, const WorkspaceModels* base);
 }
 
 Workspace withObject(const Workspace& base, const WorkspaceRequest& request)
@@ -364,15 +365,8 @@ Workspace withObject(const Workspace& base, const WorkspaceRequest& request)
   if (haveScene)
     scene = loadSceneFile(base.sceneFile);
   placeObject(ws, request, haveScene ? &scene : nullptr);
-  // A cache of its own (the object's OCPs and model), sharing base's robot model.
-  ws.cache = std::make_shared<WorkspaceCache>();
-  if (base.cache)
-  {
-    std::lock_guard<std::mutex> lock(base.cache->mutex);
-    ws.cache->robotModel = cachedRobotModel(base, *base.cache);
-    ws.cache->robot = base.cache->robot;
-    ws.cache->environment = base.cache->environment;
-  }
+  // Models of its own (the object's OCPs and collision model), sharing base's robot model.
+  ws.models = request.buildModels ? modelsFor(ws, base.models.get()) : nullptr;
   return ws;
 }
 
@@ -395,27 +389,24 @@ std::shared_ptr<const CollisionModel> makeRobotModel(const Workspace& ws)
 namespace
 {
 
-// The cached robot model (rebuilt when robot or environment changed). Caller holds the mutex.
-std::shared_ptr<const CollisionModel> cachedRobotModel(const Workspace& ws, WorkspaceCache& c)
+std::vector<std::shared_ptr<const RobotModel>> environmentKey(const Workspace& ws)
 {
   std::vector<std::shared_ptr<const RobotModel>> env;
   for (const EnvironmentModel& e : ws.environment)
     env.push_back(e.model);
-  if (!c.robotModel || c.robot != ws.robot || c.environment != env)
-  {
-    c.robotModel = makeRobotModel(ws);
-    c.robot = ws.robot;
-    c.environment = env;
-    c.object.reset();
-    c.objectModel.reset();
-  }
-  return c.robotModel;
+  return env;
 }
 
-bool sameObject(const ObjectModel& a, const ObjectModel& b)
+bool robotMatches(const WorkspaceModels* m, const Workspace& ws)
+{
+  return m && m->robot == ws.robot && m->environment == environmentKey(ws);
+}
+
+/// Same mesh and split planes: the same OCPs and collision geometry, in the object frame.
+bool sameShape(const ObjectModel& a, const ObjectModel& b)
 {
   if (a.mesh.vertices != b.mesh.vertices || a.mesh.triangles != b.mesh.triangles ||
-    !a.pose.isApprox(b.pose, 0.0) || a.splitPlanes.size() != b.splitPlanes.size())
+    a.splitPlanes.size() != b.splitPlanes.size())
     return false;
   for (std::size_t i = 0; i < a.splitPlanes.size(); ++i)
     if (a.splitPlanes[i].normal != b.splitPlanes[i].normal ||
@@ -424,36 +415,10 @@ bool sameObject(const ObjectModel& a, const ObjectModel& b)
   return true;
 }
 
-} // namespace
-
-std::shared_ptr<const CollisionModel> makeCollisionModel(const Workspace& ws, bool withObject)
+bool objectMatches(const WorkspaceModels* m, const Workspace& ws)
 {
-  if (!ws.robot)
-    throw InvalidArgument("makeCollisionModel: the workspace has no robot");
-  std::shared_ptr<const CollisionModel> robotModel;
-  if (ws.cache)
-  {
-    std::lock_guard<std::mutex> lock(ws.cache->mutex);
-    robotModel = cachedRobotModel(ws, *ws.cache);
-  }
-  else
-    robotModel = makeRobotModel(ws);
-  if (!ws.object || !withObject)
-    return robotModel;
-  auto model = std::make_shared<CollisionModel>(*robotModel);
-  model->setObject(ws.object->mesh, {}, ws.object->pose);
-  return model;
+  return robotMatches(m, ws) && m->objectModel && ws.object && sameShape(*m->object, *ws.object);
 }
-
-std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool withObject)
-{
-  auto world = std::make_unique<CollisionWorld>(makeCollisionModel(ws, withObject));
-  world->setJointValues(ws.initialPosture);
-  return world;
-}
-
-namespace
-{
 
 using Clock = std::chrono::steady_clock;
 
@@ -485,40 +450,84 @@ SearchModel buildSearchModel(
   return sm;
 }
 
+/// ws's models, sharing base's robot part when it was built for the same robot and environment.
+/// An object whose OCPs or collision geometry cannot be built is left out: planning it then
+/// builds them itself and reports the fault as it always did.
+std::shared_ptr<const WorkspaceModels> modelsFor(const Workspace& ws, const WorkspaceModels* base)
+{
+  auto m = std::make_shared<WorkspaceModels>();
+  m->robot = ws.robot;
+  m->environment = environmentKey(ws);
+  m->robotModel = robotMatches(base, ws) ? base->robotModel : makeRobotModel(ws);
+  if (!ws.object)
+    return m;
+  try
+  {
+    SearchModel sm = buildSearchModel(ws, *m->robotModel, true);
+    m->object = *ws.object;
+    m->ocps = std::move(sm.ocps);
+    m->objectModel = std::move(sm.collision);
+  }
+  catch (const Error&)
+  {
+  }
+  return m;
+}
+
 } // namespace
+
+void buildModels(Workspace& ws)
+{
+  if (!ws.robot)
+    throw InvalidArgument("buildModels: the workspace has no robot");
+  ws.models = modelsFor(ws, ws.models.get());
+}
+
+std::shared_ptr<const CollisionModel> makeCollisionModel(const Workspace& ws, bool withObject)
+{
+  if (!ws.robot)
+    throw InvalidArgument("makeCollisionModel: the workspace has no robot");
+  const std::shared_ptr<const CollisionModel> robotModel =
+    robotMatches(ws.models.get(), ws) ? ws.models->robotModel : makeRobotModel(ws);
+  if (!ws.object || !withObject)
+    return robotModel;
+  auto model = std::make_shared<CollisionModel>(*robotModel);
+  model->setObject(ws.object->mesh, {}, ws.object->pose);
+  return model;
+}
+
+std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool withObject)
+{
+  auto world = std::make_unique<CollisionWorld>(makeCollisionModel(ws, withObject));
+  world->setJointValues(ws.initialPosture);
+  return world;
+}
 
 SearchModel makeSearchModel(const Workspace& ws, bool useConvexPieces)
 {
   if (!ws.object)
     throw InvalidArgument("makeSearchModel: the workspace has no object");
-  if (!ws.cache)
+  const WorkspaceModels* m = ws.models.get();
+  if (useConvexPieces && objectMatches(m, ws))
   {
-    const auto t0 = Clock::now();
-    std::shared_ptr<const CollisionModel> robotModel = makeCollisionModel(ws, false);
-    const double robotMs = msSince(t0);
-    SearchModel sm = buildSearchModel(ws, *robotModel, useConvexPieces);
-    sm.robotWorldMs = robotMs;
+    SearchModel sm;
+    sm.ocps = m->ocps;
+    if (m->object->pose.isApprox(ws.object->pose, 0.0))
+      sm.collision = m->objectModel;
+    else
+    {
+      // Moved: the same built geometry at the new pose.
+      auto moved = std::make_shared<CollisionModel>(*m->objectModel);
+      moved->setObjectPose(ws.object->pose);
+      sm.collision = std::move(moved);
+    }
     return sm;
   }
-  std::lock_guard<std::mutex> lock(ws.cache->mutex);
-  WorkspaceCache& c = *ws.cache;
   const auto t0 = Clock::now();
-  const std::shared_ptr<const CollisionModel> robotModel = cachedRobotModel(ws, c);
-  SearchModel sm;
-  sm.robotWorldMs = msSince(t0); // about 0 when the cache had it
-  if (!c.objectModel || !c.object || c.pieces != useConvexPieces ||
-    !sameObject(*c.object, *ws.object))
-  {
-    SearchModel made = buildSearchModel(ws, *robotModel, useConvexPieces);
-    sm.ocpMs = made.ocpMs;
-    sm.objectWorldMs = made.objectWorldMs;
-    c.object = *ws.object;
-    c.pieces = useConvexPieces;
-    c.ocps = std::move(made.ocps);
-    c.objectModel = std::move(made.collision);
-  }
-  sm.collision = c.objectModel;
-  sm.ocps = c.ocps;
+  const std::shared_ptr<const CollisionModel> robotModel = makeCollisionModel(ws, false);
+  const double robotMs = robotMatches(m, ws) ? 0.0 : msSince(t0);
+  SearchModel sm = buildSearchModel(ws, *robotModel, useConvexPieces);
+  sm.robotWorldMs = robotMs;
   return sm;
 }
 

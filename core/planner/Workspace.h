@@ -30,7 +30,7 @@ struct EnvironmentModel
 };
 
 /// Derived data of a workspace that no seed changes, computed on first use (Workspace.cpp).
-struct WorkspaceCache;
+struct WorkspaceModels;
 
 struct Workspace
 {
@@ -47,10 +47,15 @@ struct Workspace
   /// the support surface, the stable rests and the one chosen. nullopt when the pose was given.
   std::optional<ObjectPlacement> placement;
   Eigen::VectorXd initialPosture; ///< within limits, mimic joints derived
-  /// Shared by copies; makeCollisionWorld keeps the robot's and the environment's collision
-  /// geometry and the self-collision filter here (rebuilt when robot or environment change).
-  /// Null is fine (nothing cached); loadWorkspace sets one.
-  std::shared_ptr<WorkspaceCache> cache;
+  /// What planning derives from the parts, built once by loadWorkspace, withObject and
+  /// withNewHand (or buildModels) and immutable from then on, shared by copies: the robot's and
+  /// the environment's collision model with the self-collision filter and, with an object, the
+  /// object's OCPs and collision model (its convex pieces). It is keyed by what it was built from:
+  /// the robot and environment instances, the object's mesh and split planes (not its pose: a
+  /// moved object shares the built geometry at its new pose). A workspace edited after (another
+  /// robot, another mesh) no longer matches; makeCollisionModel and makeSearchModel then build
+  /// what the call needs and keep nothing. Null: nothing built.
+  std::shared_ptr<const WorkspaceModels> models;
 };
 
 struct WorkspaceRequest
@@ -79,6 +84,9 @@ struct WorkspaceRequest
   /// the file gives a pose.
   std::optional<int> objectRest;
   std::vector<std::string> packagePaths;
+  /// Build the workspace's models (Workspace::models) while loading; off for a caller that only
+  /// reads the parts (a start posture, a robot for a wizard, an export).
+  bool buildModels = true;
 };
 
 /// The built-in default scene file (resources/scenes/default.scene.yaml).
@@ -119,6 +127,10 @@ Workspace withNewHand(const Workspace& base, const WorkspaceRequest& robotReques
 /// there is no support surface or no stable rest.
 ObjectPlacement objectSupport(const Workspace& ws);
 
+/// ws's models built for its parts as they are now (Workspace::models): for a workspace whose
+/// robot, environment or object was replaced by hand. Thread safe on distinct workspaces.
+void buildModels(Workspace& ws);
+
 /// Where the arm's base stands in the world (the hand file's arm base link at the neutral posture;
 /// the robot's root without an arm): what the object's placement keeps its spot near and the
 /// support it does not take (findSupportSurface).
@@ -135,8 +147,8 @@ class CollisionWorld;
 /// obstacles, the object (exact mesh, no convex pieces) at its pose, and the robot's always
 /// ignored link pairs (adjacent, or colliding in every one of 200 sampled postures; sampled with
 /// the fixed seed kSelfCollisionSeed: a property of the robot, the same for every plan). Immutable
-/// and shared: with a cache, the robot and environment part is built once per workspace and
-/// shared by the models made from it (a copy with the object added; withObject false: left out,
+/// and shared: the workspace's models' (Workspace::models) when they match its robot and
+/// environment, else built for this call; withObject adds the object to a copy (false: left out,
 /// for a caller that adds its own, as the grasp search does with its convex pieces). Thread safe.
 std::shared_ptr<const CollisionModel> makeCollisionModel(
   const Workspace& ws, bool withObject = true);
@@ -145,15 +157,16 @@ std::unique_ptr<CollisionWorld> makeCollisionWorld(const Workspace& ws, bool wit
 
 /// What the grasp search starts from (SearchProblem::collision): a model as makeCollisionModel
 /// makes it, holding the object with its convex pieces (objectConvexPieces; none when
-/// useConvexPieces is false), and the object's OCPs (objectOcps). With a cache, OCPs and the
-/// object's collision geometry are built once per object (mesh, split planes, pose) and then
-/// shared: planning the same object again skips them. Throws InvalidArgument without an object.
+/// useConvexPieces is false), and the object's OCPs (objectOcps). The workspace's models' when
+/// they match its object (mesh and split planes; at another pose a copy that shares their
+/// geometry), with convex pieces; otherwise built for this call. Throws InvalidArgument without an
+/// object.
 struct SearchModel
 {
   std::shared_ptr<const CollisionModel> collision;
   std::vector<ObjectConvexPolygon> ocps;
-  /// What making it cost, ms (StageTimes): the robot's model (0 when cached), the OCPs (0 when
-  /// cached), the object's collision geometry.
+  /// What making it cost this call, ms (StageTimes): the robot's model, the OCPs, the object's
+  /// collision geometry (each 0 when the workspace's models had it).
   double robotWorldMs = 0, ocpMs = 0, objectWorldMs = 0;
 };
 SearchModel makeSearchModel(const Workspace& ws, bool useConvexPieces);

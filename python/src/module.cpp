@@ -286,6 +286,7 @@ private:
     {
       WorkspaceRequest sr;
       sr.sceneFile = *startScene;
+      sr.buildModels = false; // only its posture is taken
       start = loadWorkspace(sr).initialPosture;
       if (start.size() != ws_->robot->dof())
         throw Error(*startScene + ": its robot does not match");

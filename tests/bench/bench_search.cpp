@@ -130,10 +130,10 @@ int main(int argc, char** argv)
     WorkspaceRequest wr;
     wr.objectFile = file;
     const Workspace ws = loadWorkspace(wr);
-    // Cold: no workspace cache, every plan builds the robot's and the object's collision geometry,
-    // the self-collision filter and the OCPs, as the first plan after loading does.
+    // Cold: no workspace models, every plan builds the robot's and the object's collision
+    // geometry, the self-collision filter and the OCPs, as loading the workspace does.
     Workspace cold = ws;
-    cold.cache = nullptr;
+    cold.models = nullptr;
     const Figures first = run(cold, std::min(seeds, 10), Mode::Default);
     const Figures byDefault = run(ws, seeds, Mode::Default);
     const Figures paper = run(ws, seeds, Mode::Paper);

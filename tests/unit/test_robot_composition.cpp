@@ -240,7 +240,7 @@ TEST(FloatingHand, TheBuiltInHandWithoutItsArmGraspsTheVaseAndThePhone)
     ws.robot = std::make_shared<const RobotModel>(floatingRobot(hand));
     ws.hand = std::make_shared<const HandDescription>(loadHandFile(file.string(), *ws.robot));
     ws.initialPosture = ws.robot->neutral();
-    ws.cache.reset();
+    ws.models.reset();
     ASSERT_TRUE(ws.hand->floating);
     PlanRequest req = test::testPlanRequest();
     const PlanResult r = test::planGraspBounded(ws, req);

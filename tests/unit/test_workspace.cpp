@@ -26,7 +26,7 @@ TEST(Workspace, DefaultSceneHasRobotHandTableAndVase)
   EXPECT_EQ(ws.robot->dof(), 24);
   ASSERT_EQ(ws.environment.size(), 1u);
   EXPECT_EQ(ws.object->name, "vase");
-  EXPECT_TRUE(ws.cache != nullptr);
+  EXPECT_TRUE(ws.models != nullptr);
 }
 
 TEST(Workspace, CachedWorldsAreIndependentAndMatchAFreshBuild)
@@ -35,7 +35,7 @@ TEST(Workspace, CachedWorldsAreIndependentAndMatchAFreshBuild)
   auto a = makeCollisionWorld(ws);
   auto b = makeCollisionWorld(ws); // from the cache
   Workspace uncached = ws;
-  uncached.cache = nullptr;
+  uncached.models = nullptr;
   auto fresh = makeCollisionWorld(uncached);
 
   // The self-collision filter of the robot, sampled with the documented seed.
@@ -89,7 +89,7 @@ TEST(Workspace, WorldsFollowAReplacedObjectAndRobot)
   ws.object = loadObject(test::resources() + "/objects/box.object.yaml");
   auto boxWorld = makeCollisionWorld(ws);
   Workspace uncached = ws;
-  uncached.cache = nullptr;
+  uncached.models = nullptr;
   const double toBox = makeCollisionWorld(uncached)->linkObjectDistance(palm, exact).distance;
   EXPECT_DOUBLE_EQ(boxWorld->linkObjectDistance(palm, exact).distance, toBox);
   EXPECT_NE(toBox, toVase);
@@ -104,7 +104,7 @@ TEST(Workspace, CachedSearchWorldsGiveTheSamePlansAsFreshOnes)
 {
   Workspace ws = defaultWorkspace();
   Workspace uncached = ws;
-  uncached.cache = nullptr;
+  uncached.models = nullptr;
   for (std::uint64_t seed : { 1u, 2u })
   {
     PlanRequest req = test::testPlanRequest();
@@ -125,6 +125,9 @@ TEST(Workspace, SearchModelFollowsTheObjectsPose)
   DistanceRequest exact;
   exact.useConvexPieces = false;
   const SearchModel a = makeSearchModel(ws, true);
+  // Built when the workspace was loaded, and shared: not built again for a call.
+  EXPECT_EQ(makeSearchModel(ws, true).collision.get(), a.collision.get());
+  EXPECT_EQ(a.ocpMs, 0.0);
   EXPECT_EQ(a.ocps.size(), 3u); // the vase's three regions
   EXPECT_EQ(a.collision->objectPieceCount(), 3);
   CollisionWorld aw(a.collision);
@@ -139,8 +142,18 @@ TEST(Workspace, SearchModelFollowsTheObjectsPose)
   bw.setJointValues(ws.initialPosture);
   EXPECT_GT(bw.linkObjectDistance(palm, exact).distance, before + 0.05);
   EXPECT_DOUBLE_EQ(aw.linkObjectDistance(palm, exact).distance, before);
-  // The same object again: the cached model itself, shared, not a rebuild.
-  EXPECT_EQ(makeSearchModel(ws, true).collision.get(), b.collision.get());
+  // The moved object shares the built OCPs and geometry at its new pose: the same distances as a
+  // model built from nothing for the moved object.
+  Workspace uncached = ws;
+  uncached.models = nullptr;
+  const SearchModel fresh = makeSearchModel(uncached, true);
+  EXPECT_GT(fresh.ocpMs, 0.0);
+  ASSERT_EQ(fresh.ocps.size(), b.ocps.size());
+  CollisionWorld fw(fresh.collision);
+  fw.setJointValues(ws.initialPosture);
+  EXPECT_EQ(
+    fw.linkObjectDistance(palm, exact).distance, bw.linkObjectDistance(palm, exact).distance);
+  EXPECT_EQ(fw.linkObjectDistance(palm).distance, bw.linkObjectDistance(palm).distance);
   // Without convex pieces on request.
   EXPECT_EQ(makeSearchModel(ws, false).collision->objectPieceCount(), 0);
 }
@@ -178,4 +191,22 @@ TEST(Workspace, WithObjectPlansAsLoadingTheObjectAnew)
   missing.objectFile = "/no/such/object.stl";
   EXPECT_THROW(withObject(base, missing), LoadError);
   EXPECT_THROW(withObject(base, WorkspaceRequest{}), InvalidArgument);
+}
+
+TEST(Workspace, AMovedObjectPlansAsAFreshBuildOfItDoes)
+{
+  // The models built at loading, shared by a workspace whose object was moved afterwards (the
+  // window's drags), against a workspace that builds everything for the moved object itself.
+  Workspace ws = defaultWorkspace();
+  ws.object->pose.translation() += Eigen::Vector3d(0.02, -0.03, 0.0);
+  Workspace fresh = ws;
+  fresh.models = nullptr;
+  for (std::uint64_t seed : { 1u, 3u })
+  {
+    PlanRequest req = test::testPlanRequest();
+    req.search.seed = seed;
+    EXPECT_EQ(planResultToJson(ws, test::planGraspBounded(ws, req), false),
+      planResultToJson(fresh, test::planGraspBounded(fresh, req), false))
+      << "seed " << seed;
+  }
 }

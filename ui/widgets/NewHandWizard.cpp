@@ -364,6 +364,7 @@ bool NewHandWizard::loadRobot()
     return false;
   }
   r.noEnvironment = true;
+  r.buildModels = false; // only the composed robot is taken
   try
   {
     robot_ = loadWorkspace(r).robot; // core composes and places it
