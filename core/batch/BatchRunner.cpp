@@ -154,13 +154,9 @@ private:
         r.objectFile = request_.objects[object];
         try
         {
-          auto ws = std::make_shared<const Workspace>(withObject(base(), r));
-          // The object's OCPs and collision geometry now, while the object counts as loading (a
-          // free thread takes another object's job meanwhile), not under the cache's lock in the
-          // first plan, where the object's next plans would wait for them.
-          if (ws->object && ws->hand)
-            makeSearchModel(*ws, request_.plan.search.useConvexPieces);
-          slot.ws = ws;
+          // withObject builds the object's OCPs and collision geometry (Workspace::models) while
+          // the object counts as loading: a free thread takes another object's job meanwhile.
+          slot.ws = std::make_shared<const Workspace>(withObject(base(), r));
         }
         catch (const Error& e)
         {

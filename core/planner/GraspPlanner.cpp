@@ -79,9 +79,9 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   result.torsionalFriction = request.search.torsionalFriction;
   result.styleOrder =
     request.search.style ? SearchRequest::StyleOrder::Best : request.search.styleOrder;
-  // The collision model with the object and its convex pieces, and the OCPs: built once per
-  // object and shared after that. Its time is the plan's too (timing_ms: robot_world, ocp,
-  // object_world).
+  // The collision model with the object and its convex pieces, and the OCPs: the workspace's
+  // (built when it was loaded), else built for this plan, whose time they are then
+  // (timing_ms: robot_world, ocp, object_world).
   const auto t0 = std::chrono::steady_clock::now();
   SearchModel sw = makeSearchModel(ws, request.search.useConvexPieces);
   const double setupMs =
@@ -101,7 +101,7 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   StageTimes& t = result.search.timing;
   t.robotWorldMs += sw.robotWorldMs;
   t.ocpMs += sw.ocpMs;
-  // The object's model, and what setting up took beyond its named parts (the cache's lock).
+  // The object's model, and what setting up took beyond its named parts.
   t.objectWorldMs += std::max(0.0, setupMs - sw.robotWorldMs - sw.ocpMs);
   t.totalMs += setupMs;
   return result;

@@ -29,11 +29,11 @@ TEST(Workspace, DefaultSceneHasRobotHandTableAndVase)
   EXPECT_TRUE(ws.models != nullptr);
 }
 
-TEST(Workspace, CachedWorldsAreIndependentAndMatchAFreshBuild)
+TEST(Workspace, WorldsOfTheWorkspacesModelsAreIndependentAndMatchAFreshBuild)
 {
   Workspace ws = defaultWorkspace();
   auto a = makeCollisionWorld(ws);
-  auto b = makeCollisionWorld(ws); // from the cache
+  auto b = makeCollisionWorld(ws); // over the same shared model
   Workspace uncached = ws;
   uncached.models = nullptr;
   auto fresh = makeCollisionWorld(uncached);
@@ -100,7 +100,7 @@ TEST(Workspace, WorldsFollowAReplacedObjectAndRobot)
   EXPECT_EQ(&w->model(), ws.robot.get());
 }
 
-TEST(Workspace, CachedSearchWorldsGiveTheSamePlansAsFreshOnes)
+TEST(Workspace, PlansWithTheWorkspacesModelsEqualPlansThatBuildTheirOwn)
 {
   Workspace ws = defaultWorkspace();
   Workspace uncached = ws;
