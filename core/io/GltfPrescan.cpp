@@ -246,8 +246,8 @@ private:
       std::uint64_t triangles = 0, vertices = 0;
       for (const Json& p : list(m, "primitives"))
       {
-        // assimp 5.2's glTF importer crashes on a primitive without positions, and on a strip,
-        // loop or fan with fewer corners than one segment or triangle needs (its counts underflow).
+        // assimp 5.2's glTF importer crashes on a primitive without positions, and on a strip or
+        // fan with fewer corners than one segment or triangle needs (its counts underflow).
         const Json& attributes = list(p, "attributes");
         if (!attributes.is_object() || !attributes.contains("POSITION"))
           fail("a mesh primitive has no POSITION attribute");
@@ -255,7 +255,11 @@ private:
         const std::uint64_t corners =
           p.contains("indices") ? accessorCount(p["indices"]) : positions;
         const std::uint64_t mode = count(p, "mode", 4);
-        const std::uint64_t least = mode == 2 || mode == 3 ? 2 : mode == 5 || mode == 6 ? 3 : 0;
+        // Line loops crash it outright (fuzzing found two, tests/fuzz/regressions/mesh_gltf/ and
+        // mesh_glb/): refused; a loop has no triangles to grasp anyway.
+        if (mode == 2)
+          fail("a mesh primitive is a line loop (mode 2): not supported");
+        const std::uint64_t least = mode == 3 ? 2 : mode == 5 || mode == 6 ? 3 : 0;
         if (corners < least)
           fail("a mesh primitive of mode " + std::to_string(mode) + " has " +
             std::to_string(corners) + " corners, fewer than " + std::to_string(least));
