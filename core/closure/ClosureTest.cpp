@@ -3,18 +3,13 @@
 #include "closure/ExpandingPolytope.h"
 #include "closure/HoldTest.h"
 #include "closure/WrenchHull.h"
-
-#include <chrono>
+#include "util/Elapsed.h"
 
 namespace graspbox
 {
 namespace
 {
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t0)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = SteadyClock;
 void addReason(std::string& all, const std::string& r)
 {
   if (r.empty())

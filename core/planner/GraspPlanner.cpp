@@ -3,10 +3,10 @@
 #include "collision/CollisionWorld.h"
 #include "io/JsonValues.h"
 #include "search/MissReport.h"
+#include "util/Elapsed.h"
 #include "util/Error.h"
 
 #include <algorithm>
-#include <chrono>
 #include <iomanip>
 #include <sstream>
 
@@ -82,10 +82,9 @@ PlanResult planGrasp(const Workspace& ws, const PlanRequest& request)
   // The collision model with the object and its convex pieces, and the OCPs: the workspace's
   // (built when it was loaded), else built for this plan, whose time they are then
   // (timing_ms: robot_world, ocp, object_world).
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = SteadyClock::now();
   SearchModel sw = makeSearchModel(ws, request.search.useConvexPieces);
-  const double setupMs =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  const double setupMs = msSince(t0);
   SearchProblem problem;
   problem.robot = ws.robot;
   problem.hand = ws.hand;

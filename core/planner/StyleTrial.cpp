@@ -60,7 +60,7 @@ StyleTrial tryStyleOnBox(const std::shared_ptr<const RobotModel>& robot,
   t.mass = mass.value_or(style->m_max);
   auto box = std::make_shared<CollisionModel>(robot);
   box->setObject(makeBox(t.boxEdges), {}, t.boxPose);
-  CollisionWorld world(std::shared_ptr<const CollisionModel>(std::move(box)));
+  CollisionWorld world(std::move(box));
   for (const StyleFinger& sf : style->fingers)
     t.fingers.push_back(closeOne(*robot, world, sf, request, t.q, t.contacts));
   ClosureParameters params = styleClosureParameters(hand, *style, request);

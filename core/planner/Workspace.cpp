@@ -9,12 +9,12 @@
 #include "io/UrdfLoader.h"
 #include "model/Kinematics.h"
 #include "search/GraspSearch.h"
+#include "util/Elapsed.h"
 #include "util/Error.h"
 #include "util/Format.h"
 #include "util/Paths.h"
 #include "util/Random.h"
 
-#include <chrono>
 #include <filesystem>
 #include <limits>
 #include <mutex>
@@ -420,12 +420,7 @@ bool objectMatches(const WorkspaceModels* m, const Workspace& ws)
   return robotMatches(m, ws) && m->objectModel && ws.object && sameShape(*m->object, *ws.object);
 }
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point t0)
-{
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using Clock = SteadyClock;
 
 /// The robot model with the object and the OCPs: the hand's and then the object's distance BVHs
 /// on a second core, started as early as they can be (CollisionModel::prebuildDistanceGeometry):
@@ -441,9 +436,7 @@ SearchModel buildSearchModel(
   sm.ocps = objectOcps(object);
   sm.ocpMs = msSince(t0);
   t0 = Clock::now();
-  auto model = std::make_shared<CollisionModel>(robotModel);
-  model->setObject(object.mesh,
-    useConvexPieces ? objectConvexPieces(object, sm.ocps) : std::vector<Mesh>{}, object.pose);
+  auto model = searchCollisionModel(robotModel, object, sm.ocps, useConvexPieces);
   model->prebuildDistanceGeometry({});
   sm.collision = std::move(model);
   sm.objectWorldMs = msSince(t0);

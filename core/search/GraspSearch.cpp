@@ -73,12 +73,8 @@ std::shared_ptr<const CollisionModel> modelWithObject(
   if (problem.collision->hasObject())
     return problem.collision;
   StageTimer timer(res.timing.objectWorldMs);
-  const ObjectModel& object = *problem.object;
-  auto model = std::make_shared<CollisionModel>(*problem.collision);
-  model->setObject(object.mesh,
-    request.useConvexPieces ? objectConvexPieces(object, res.ocps) : std::vector<Mesh>{},
-    object.pose);
-  return model;
+  return searchCollisionModel(
+    *problem.collision, *problem.object, res.ocps, request.useConvexPieces);
 }
 
 /// The generator of the k-th style searched: the seed's own for the first, so that its search is
@@ -197,6 +193,15 @@ std::vector<ObjectConvexPolygon> objectOcps(const ObjectModel& object)
     return { computeOcp(object.mesh) };
   }
   return split;
+}
+
+std::shared_ptr<CollisionModel> searchCollisionModel(const CollisionModel& robotModel,
+  const ObjectModel& object, const std::vector<ObjectConvexPolygon>& ocps, bool useConvexPieces)
+{
+  auto model = std::make_shared<CollisionModel>(robotModel);
+  model->setObject(object.mesh,
+    useConvexPieces ? objectConvexPieces(object, ocps) : std::vector<Mesh>{}, object.pose);
+  return model;
 }
 
 std::vector<Mesh> objectConvexPieces(

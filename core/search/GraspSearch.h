@@ -238,6 +238,12 @@ int approachableFaces(const std::vector<ObjectConvexPolygon>& ocps);
 std::vector<Mesh> objectConvexPieces(
   const ObjectModel& object, const std::vector<ObjectConvexPolygon>& ocps);
 
+/// `robotModel` (the robot and the environment) with the object added as the search queries it:
+/// its exact mesh and, with useConvexPieces, its convex pieces objectConvexPieces(object, ocps),
+/// at object.pose. A copy that shares robotModel's built geometry.
+std::shared_ptr<CollisionModel> searchCollisionModel(const CollisionModel& robotModel,
+  const ObjectModel& object, const std::vector<ObjectConvexPolygon>& ocps, bool useConvexPieces);
+
 /// Throws InvalidArgument for a missing robot, hand, object or world, or bad request values.
 SearchResult searchGrasp(const SearchProblem& problem, const SearchRequest& request);
 

@@ -4,20 +4,15 @@
 // (search/SearchTrace.h SearchEvent) and the path planner's (path/ApproachPlanner.h PathEvent),
 // OMPL's messages during a path included, all go through one of these. An event type has a
 // `double timeMs` field, which add() sets to the milliseconds since the run started.
-#include <chrono>
+#include "util/Elapsed.h"
+
 #include <utility>
 #include <vector>
 
 namespace graspbox
 {
 
-using TraceClock = std::chrono::steady_clock;
-
-/// Milliseconds from `start` to now.
-inline double msSince(TraceClock::time_point start)
-{
-  return std::chrono::duration<double, std::milli>(TraceClock::now() - start).count();
-}
+using TraceClock = SteadyClock;
 
 template<class Event>
 class EventTrace
