@@ -1,8 +1,8 @@
 #pragma once
 // The subcommands of graspbox-cli, each a small function over core.
 #include "closure/WrenchSpace.h"
+#include "io/MoveItExport.h"
 #include "path/ApproachPlanner.h"
-#include "planner/MoveItExport.h"
 #include "planner/Workspace.h"
 #include "search/GraspSearch.h"
 

@@ -1,6 +1,7 @@
 // graspbox-cli export: planned grasps in another program's format (docs/moveit.md).
 #include "Commands.h"
-#include "planner/MoveItExport.h"
+#include "io/MoveItExport.h"
+#include "planner/GraspPlanner.h"
 #include "util/AtomicFile.h"
 #include "util/Error.h"
 
@@ -60,11 +61,11 @@ int Commands::exportGrasps()
     if (!in)
       throw LoadError(export_.plan, "no such file");
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    grasps = moveItGraspsOfPlan(text, export_.plan, ws, r);
+    grasps = moveItGraspsOfPlan(text, export_.plan, planContextOf(ws), r);
   }
   else
   {
-    grasps = moveItGraspsOfBatch(export_.batch, ws, r);
+    grasps = moveItGraspsOfBatch(export_.batch, planContextOf(ws), r);
   }
   const std::string yaml = moveItGraspsToYaml(grasps, r.ros);
   if (export_.out.empty())

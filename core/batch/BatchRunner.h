@@ -2,10 +2,11 @@
 // A grasp batch on one machine: every (object, seed) pair not yet in the batch file planned on
 // `threads` threads, each object's workspace loaded once (by the first of its jobs to start) and
 // released after its last. A free thread takes the first job whose object is loaded or not being
-// loaded, so two threads load two objects at once instead of one waiting for the other's load. Each thread plans with its own state and seed on the shared const
-// workspace, so a line is the same whatever the number of threads; lines are written in job
-// order (objects as listed, seeds as listed), so the whole file is too.
-#include "batch/BatchFile.h"
+// loaded, so two threads load two objects at once instead of one waiting for the other's load. Each
+// thread plans with its own state and seed on the shared const workspace, so a line is the same
+// whatever the number of threads; lines are written in job order (objects as listed, seeds as
+// listed), so the whole file is too.
+#include "io/BatchFile.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
 

@@ -2,7 +2,7 @@
 // moveit_msgs/Grasp messages as YAML (docs/moveit.md): the fields of the message, in its order,
 // as a list of messages, the way `ros2 topic echo` (ROS 2) or `rostopic echo` (ROS 1) prints
 // them, so that a node can load them with its message YAML reader. This file knows the message
-// layout only; planner/MoveItExport fills it from a plan.
+// layout only; io/MoveItExport fills it from a plan.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -15,27 +15,27 @@ namespace graspbox
 /// moveit_msgs/GripperTranslation: a motion of the gripper along a direction.
 struct MoveItTranslation
 {
-  std::string frameId;                         ///< frame of `direction`
+  std::string frameId;                                  ///< frame of `direction`
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ(); ///< unit vector
-  double desiredDistance = 0.0;                ///< m
-  double minDistance = 0.0;                    ///< m
+  double desiredDistance = 0.0;                         ///< m
+  double minDistance = 0.0;                             ///< m
 };
 
 /// One moveit_msgs/Grasp.
 struct MoveItGrasp
 {
   std::string id;
-  std::vector<std::string> handJoints;  ///< joint_names of both postures
+  std::vector<std::string> handJoints;   ///< joint_names of both postures
   std::vector<double> preGraspPositions; ///< pre_grasp_posture (open hand), rad or m
   std::vector<double> graspPositions;    ///< grasp_posture (closed on the object)
   double postureTime = 0.5;              ///< time_from_start of each posture's one point, s
   std::string poseFrameId;               ///< grasp_pose.header.frame_id
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity(); ///< grasp_pose.pose
-  double quality = 0.0;                  ///< grasp_quality
-  MoveItTranslation approach;            ///< pre_grasp_approach
-  MoveItTranslation retreat;             ///< post_grasp_retreat
-  MoveItTranslation placeRetreat;        ///< post_place_retreat
-  double maxContactForce = 0.0;          ///< N
+  double quality = 0.0;                                   ///< grasp_quality
+  MoveItTranslation approach;                             ///< pre_grasp_approach
+  MoveItTranslation retreat;                              ///< post_grasp_retreat
+  MoveItTranslation placeRetreat;                         ///< post_place_retreat
+  double maxContactForce = 0.0;                           ///< N
   std::vector<std::string> allowedTouchObjects;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // The one facade the CLI and the GUI plan through: a Workspace in, a grasp search result (and its
-// trace) out, and the JSON forms documented in docs/cli.md.
+// trace) out (io/PlanJson.h writes its JSON document, docs/cli.md).
+#include "io/PlanJson.h"
 #include "planner/Workspace.h"
 #include "search/GraspSearch.h"
 
@@ -19,27 +20,15 @@ struct PlanRequest
   std::function<bool()> cancelled;
 };
 
-struct PlanResult
-{
-  SearchResult search;
-  SearchTrace trace;
-  /// The closure parameters the search used (mu, k, f_max, alpha, δ_f, the final test) and whether
-  /// the ellipsoid test gated, as reported in the plan JSON's "closure_parameters".
-  ClosureParameters closure;
-  bool ellipsoidPrefilter = false;
-  /// The request's contact model override ("point", "soft_finger"; "" = each style's own, from
-  /// the hand file) and gamma override.
-  std::string contactModel;
-  std::optional<double> torsionalFriction;
-  /// Best when one style was searched by request (the paper's order, or a forced style).
-  SearchRequest::StyleOrder styleOrder = SearchRequest::StyleOrder::InTurn;
-};
-
 /// Plans a grasp of the workspace's object. Throws InvalidArgument when the workspace has no hand
 /// description or no object.
 PlanResult planGrasp(const Workspace& ws, const PlanRequest& request);
 
-/// The `plan --json` document. Without timing the output is byte-identical for equal seeds.
+/// The workspace as a plan document's context (io/PlanJson.h): its robot, hand, initial posture
+/// and object pose; the pointers are the workspace's.
+PlanContext planContextOf(const Workspace& ws);
+/// The `plan --json` document of a plan in `ws`: io/PlanJson.h planResultToJson with
+/// planContextOf(ws).
 std::string planResultToJson(const Workspace& ws, const PlanResult& result, bool withTiming);
 /// Human-readable summary of the plan.
 std::string planResultToText(const Workspace& ws, const PlanResult& result);

@@ -20,10 +20,10 @@ PathProblem pathProblemFor(const Workspace& ws, const Grasp& grasp, const Eigen:
 PathResult planGraspPath(const Workspace& ws, const Grasp& grasp, const Eigen::VectorXd& start,
   const PathRequest& request);
 
-/// Reads the best grasp of a `graspbox-cli plan --json` document (keys `joints`, `palm_pose`,
-/// `intermediate_palm_pose`, `contacts`). Throws LoadError naming the file.
+/// Reads the best grasp of a `graspbox-cli plan --json` document for the workspace's robot:
+/// io/PlanJson.h loadPlanGrasp with planContextOf(ws). Throws LoadError naming the file.
 Grasp loadGraspJson(const std::string& file, const Workspace& ws);
-/// The same from the document's text; `source` names it in errors.
+/// The same from the document's text (graspFromPlanJson); `source` names it in errors.
 Grasp graspFromJson(const std::string& text, const std::string& source, const Workspace& ws);
 
 } // namespace graspbox

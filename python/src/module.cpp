@@ -3,9 +3,9 @@
 // and the documents come back as the JSON text the CLI prints; graspbox/__init__.py turns them
 // into dicts. The GIL is released while core works; core's errors become graspbox.Error with the
 // CLI's one-line message.
-#include "batch/BatchFile.h"
 #include "closure/ClosureTest.h"
 #include "geometry/Rpy.h"
+#include "io/BatchFile.h"
 #include "io/ContactsFile.h"
 #include "io/PathJson.h"
 #include "io/TraceJson.h"

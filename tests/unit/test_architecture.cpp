@@ -118,15 +118,16 @@ TEST(Architecture, ThirdPartyLibrariesStayInTheirModules)
 {
   // A public header never includes a third-party header (an outside project would need it); an
   // implementation header of the folder that owns the library may (io/JsonValues.h: the JSON
-  // helpers every document writer shares).
+  // helpers every document writer shares). JSON is read and written in io/ only: plans, paths,
+  // traces, contacts, info reports, grasp sets and batch files.
   const std::set<std::string> listed = publicHeaders();
   ASSERT_FALSE(listed.empty());
   // Which core folders may include which third-party headers (by include prefix).
-  const std::vector<std::pair<std::string, std::set<std::string>>> allowed = { { "fcl/",
-                                                                                 { "collision" } },
-    { "libqhull", { "geometry", "closure" } }, { "assimp/", { "io" } }, { "urdf", { "io" } },
-    { "yaml-cpp/", { "io" } }, { "nlohmann/", { "io", "search", "path", "planner", "batch" } },
-    { "ompl/", { "path" } }, { "boost/", { "path" } } };
+  const std::vector<std::pair<std::string, std::set<std::string>>> allowed = {
+    { "fcl/", { "collision" } }, { "libqhull", { "geometry", "closure" } }, { "assimp/", { "io" } },
+    { "urdf", { "io" } }, { "yaml-cpp/", { "io" } }, { "nlohmann/", { "io" } },
+    { "ompl/", { "path" } }, { "boost/", { "path" } }
+  };
   for (const auto& inc : coreIncludes())
     for (const auto& [prefix, folders] : allowed)
       if (inc.target.rfind(prefix, 0) == 0)

@@ -3,8 +3,8 @@
 // 3 threads, written in job order; a rerun resumes; a cut last line is dropped; a file that is not
 // JSON lines, or an object that cannot be loaded, gives a clear message.
 #include "BoundedRequests.h"
-#include "batch/BatchFile.h"
 #include "batch/BatchRunner.h"
+#include "io/BatchFile.h"
 #include "util/Error.h"
 
 #include <filesystem>

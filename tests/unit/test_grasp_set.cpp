@@ -1,9 +1,11 @@
 // Grasp sets read for inspection: a plan document gives one row per grasp (best first), a batch
 // file one per grasp of each line, one per plan without a grasp and one per failed object; a row's
-// grasp is the plan's (posture, style, contacts); a one-line batch file is a batch file, not a plan.
+// grasp is the plan's (posture, style, contacts); a one-line batch file is a batch file, not a
+// plan.
 #include "BoundedRequests.h"
-#include "batch/BatchFile.h"
-#include "planner/GraspSet.h"
+#include "io/BatchFile.h"
+#include "io/GraspSet.h"
+#include "planner/GraspPlanner.h"
 #include "util/Error.h"
 
 #include <filesystem>
@@ -44,7 +46,7 @@ TEST(GraspSet, PlanDocumentsAndBatchFilesGiveTheirRows)
     EXPECT_EQ(rows[i].style, g.styleId);
     EXPECT_DOUBLE_EQ(rows[i].epsilon, g.closure.epsilon);
     EXPECT_DOUBLE_EQ(rows[i].rho, plan.search.rho);
-    const Grasp back = graspOfRow(rows[i], ws, planFile.string());
+    const Grasp back = graspOfRow(rows[i], planContextOf(ws), planFile.string());
     EXPECT_EQ(back.styleId, g.styleId);
     EXPECT_LT((back.q - g.q).cwiseAbs().maxCoeff(), 1e-12);
     EXPECT_EQ(back.contacts.size(), g.contacts.size());
@@ -68,7 +70,7 @@ TEST(GraspSet, PlanDocumentsAndBatchFilesGiveTheirRows)
   ASSERT_EQ(all.size(), rows.size() + 1);
   EXPECT_FALSE(all.back().found);
   EXPECT_EQ(all.back().why, "/x/gone.stl: no such file");
-  EXPECT_THROW(graspOfRow(all.back(), ws, batch.string()), LoadError);
+  EXPECT_THROW(graspOfRow(all.back(), planContextOf(ws), batch.string()), LoadError);
   std::ofstream(batch, std::ios::app) << "{\"object\": 1}\n";
   try
   {

@@ -4,14 +4,15 @@
 // palm pose (in the world, and composed back from the object frame), d_r from the intermediate
 // palm pose, epsilon, f_max; the ROS 1 and ROS 2 layouts; batch files; refusals.
 #include "BoundedRequests.h"
-#include "batch/BatchFile.h"
-#include "planner/MoveItExport.h"
+#include "io/BatchFile.h"
+#include "io/MoveItExport.h"
+#include "planner/GraspPlanner.h"
 #include "util/Error.h"
 
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <gtest/gtest.h>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
@@ -63,11 +64,12 @@ TEST(MoveItExport, WorldFrameGraspsMatchThePlanAndTheHandFile)
 {
   const Planned& p = planned();
   ASSERT_TRUE(p.plan.at("found").get<bool>());
-  const YAML::Node doc =
-    YAML::Load(moveItGraspsToYaml(moveItGraspsOfPlan(p.json, "plan.json", p.ws, {}), RosVersion::Ros2));
+  const YAML::Node doc = YAML::Load(moveItGraspsToYaml(
+    moveItGraspsOfPlan(p.json, "plan.json", planContextOf(p.ws), {}), RosVersion::Ros2));
   ASSERT_TRUE(doc.IsSequence());
   ASSERT_EQ(doc.size(), p.plan.at("grasps").size());
-  const YAML::Node handFile = YAML::LoadFile(test::resources() + "/robots/graspbox_arm_hand/hand.yaml");
+  const YAML::Node handFile =
+    YAML::LoadFile(test::resources() + "/robots/graspbox_arm_hand/hand.yaml");
   for (std::size_t i = 0; i < doc.size(); ++i)
   {
     const YAML::Node m = doc[i];
@@ -100,7 +102,8 @@ TEST(MoveItExport, WorldFrameGraspsMatchThePlanAndTheHandFile)
       qw.at(2).get<double>(), qw.at(3).get<double>());
     EXPECT_NEAR(std::abs(quat(m["grasp_pose"]["pose"]["orientation"]).dot(q)), 1.0, 1e-12);
     // d_r: the unit vector from the intermediate palm position to the palm position.
-    const Eigen::Vector3d d = vec(palm.at("position")) - vec(g.at("intermediate_palm_pose").at("position"));
+    const Eigen::Vector3d d =
+      vec(palm.at("position")) - vec(g.at("intermediate_palm_pose").at("position"));
     const YAML::Node a = m["pre_grasp_approach"];
     EXPECT_LT((xyz(a["direction"]["vector"]) - d.normalized()).norm(), 1e-12);
     EXPECT_NEAR(a["desired_distance"].as<double>(), d.norm(), 1e-15);
@@ -108,7 +111,8 @@ TEST(MoveItExport, WorldFrameGraspsMatchThePlanAndTheHandFile)
     EXPECT_EQ(xyz(m["post_grasp_retreat"]["direction"]["vector"]), Eigen::Vector3d::UnitZ());
     EXPECT_DOUBLE_EQ(m["post_grasp_retreat"]["desired_distance"].as<double>(), 0.1);
     EXPECT_DOUBLE_EQ(m["grasp_quality"].as<double>(), g.at("epsilon").get<double>());
-    EXPECT_DOUBLE_EQ(m["max_contact_force"].as<double>(), g.at("closure").at("f_max").get<double>());
+    EXPECT_DOUBLE_EQ(
+      m["max_contact_force"].as<double>(), g.at("closure").at("f_max").get<double>());
     EXPECT_EQ(m["allowed_touch_objects"][0].as<std::string>(), "object");
   }
 }
@@ -119,8 +123,8 @@ TEST(MoveItExport, ObjectFrameComposesBackToTheWorldPose)
   MoveItExportRequest r;
   r.frame = MoveItExportRequest::Frame::Object;
   r.objectFrame = "vase";
-  const YAML::Node m =
-    YAML::Load(moveItGraspsToYaml(moveItGraspsOfPlan(p.json, "plan.json", p.ws, r), RosVersion::Ros2))[0];
+  const YAML::Node m = YAML::Load(moveItGraspsToYaml(
+    moveItGraspsOfPlan(p.json, "plan.json", planContextOf(p.ws), r), RosVersion::Ros2))[0];
   EXPECT_EQ(m["grasp_pose"]["header"]["frame_id"].as<std::string>(), "vase");
   // object_pose * (pose in the object frame) = the palm pose in the world.
   const nlohmann::json& op = p.plan.at("object_pose");
@@ -135,15 +139,17 @@ TEST(MoveItExport, ObjectFrameComposesBackToTheWorldPose)
   EXPECT_LT((world - vec(p.plan.at("grasps").at(0).at("palm_pose").at("position"))).norm(), 1e-9);
   // Upwards in the world, expressed in the object frame.
   EXPECT_LT((object.linear() * xyz(m["post_grasp_retreat"]["direction"]["vector"]) -
-              Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+              Eigen::Vector3d::UnitZ())
+              .norm(),
+    1e-12);
   EXPECT_EQ(m["post_grasp_retreat"]["direction"]["header"]["frame_id"].as<std::string>(), "vase");
 }
 
 TEST(MoveItExport, Ros1LayoutHasSeqAndSecsNsecs)
 {
   const Planned& p = planned();
-  const YAML::Node m = YAML::Load(
-    moveItGraspsToYaml(moveItGraspsOfPlan(p.json, "plan.json", p.ws, {}), RosVersion::Ros1))[0];
+  const YAML::Node m = YAML::Load(moveItGraspsToYaml(
+    moveItGraspsOfPlan(p.json, "plan.json", planContextOf(p.ws), {}), RosVersion::Ros1))[0];
   EXPECT_EQ(m["grasp_pose"]["header"]["seq"].as<int>(), 0);
   EXPECT_TRUE(m["grasp_pose"]["header"]["stamp"]["secs"]);
   EXPECT_FALSE(m["grasp_pose"]["header"]["stamp"]["sec"]);
@@ -161,7 +167,7 @@ TEST(MoveItExport, BatchFilesGiveEveryFoundGraspWithItsObject)
     f.appendError("/x/missing.stl", 3, "/x/missing.stl: no such file");
     f.appendPlan("/x/vase.object.yaml", 4, p.json);
   }
-  const std::vector<MoveItGrasp> g = moveItGraspsOfBatch(file.string(), p.ws, {});
+  const std::vector<MoveItGrasp> g = moveItGraspsOfBatch(file.string(), planContextOf(p.ws), {});
   ASSERT_EQ(g.size(), 2 * p.plan.at("grasps").size());
   EXPECT_EQ(g.front().id, "vase/seed-3/grasp-0");
   EXPECT_EQ(g.back().id, "vase/seed-4/grasp-" + std::to_string(p.plan.at("grasps").size() - 1));
@@ -169,12 +175,13 @@ TEST(MoveItExport, BatchFilesGiveEveryFoundGraspWithItsObject)
   std::ofstream(file, std::ios::app) << "not json\n";
   try
   {
-    moveItGraspsOfBatch(file.string(), p.ws, {});
+    moveItGraspsOfBatch(file.string(), planContextOf(p.ws), {});
     FAIL() << "accepted";
   }
   catch (const LoadError& e)
   {
-    EXPECT_NE(std::string(e.what()).find("line 4 is not a batch line"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("line 4 is not a batch line"), std::string::npos)
+      << e.what();
   }
   fs::remove(file);
 }
@@ -184,9 +191,9 @@ TEST(MoveItExport, RefusesPlansWithoutGraspsAndWorkspacesWithoutHand)
   const Planned& p = planned();
   nlohmann::json none = p.plan;
   none["found"] = false;
-  EXPECT_THROW(moveItGraspsOfPlan(none.dump(), "none.json", p.ws, {}), LoadError);
-  EXPECT_THROW(moveItGraspsOfPlan("{", "bad.json", p.ws, {}), LoadError);
+  EXPECT_THROW(moveItGraspsOfPlan(none.dump(), "none.json", planContextOf(p.ws), {}), LoadError);
+  EXPECT_THROW(moveItGraspsOfPlan("{", "bad.json", planContextOf(p.ws), {}), LoadError);
   Workspace noHand = p.ws;
   noHand.hand.reset();
-  EXPECT_THROW(moveItGraspsOfPlan(p.json, "plan.json", noHand, {}), InvalidArgument);
+  EXPECT_THROW(moveItGraspsOfPlan(p.json, "plan.json", planContextOf(noHand), {}), InvalidArgument);
 }

@@ -1,5 +1,6 @@
 #include "widgets/GraspSetPanel.h"
 
+#include "planner/GraspPlanner.h"
 #include "scene/WorkspaceScene.h"
 #include "util/Error.h"
 #include "widgets/Document.h"
@@ -32,8 +33,8 @@ enum Column
   ColumnCount
 };
 
-constexpr int kSetRowRole = Qt::UserRole;      // the set row, whatever the sorting
-constexpr int kSortRole = Qt::UserRole + 1;    // the number a numeric column sorts by
+constexpr int kSetRowRole = Qt::UserRole;   // the set row, whatever the sorting
+constexpr int kSortRole = Qt::UserRole + 1; // the number a numeric column sorts by
 
 // A cell showing `text` that sorts by `sortValue` when it has one (numbers), else by its text.
 class Cell : public QTableWidgetItem
@@ -119,8 +120,8 @@ void GraspSetPanel::open(const QString& file)
   int found = 0;
   for (const GraspSetRow& r : rows_)
     found += r.found;
-  status_->setText(QString("%1: %2 rows, %3 grasps").arg(QFileInfo(file).fileName())
-                     .arg(rows_.size()).arg(found));
+  status_->setText(
+    QString("%1: %2 rows, %3 grasps").arg(QFileInfo(file).fileName()).arg(rows_.size()).arg(found));
 }
 
 void GraspSetPanel::fillTable()
@@ -131,22 +132,22 @@ void GraspSetPanel::fillTable()
   for (int i = 0; i < static_cast<int>(rows_.size()); ++i)
   {
     const GraspSetRow& r = rows_[i];
-    const QString object = r.object.empty() ? QString("(this plan)")
-                                            : QFileInfo(QString::fromStdString(r.object)).fileName();
+    const QString object = r.object.empty()
+      ? QString("(this plan)")
+      : QFileInfo(QString::fromStdString(r.object)).fileName();
     table_->setItem(i, ObjectColumn, cell(object, {}, i));
     // Rows without a grasp sort below every grasp.
-    auto number = [&](double v, double none)
-    { return r.found ? QVariant(v) : QVariant(none); };
+    auto number = [&](double v, double none) { return r.found ? QVariant(v) : QVariant(none); };
     table_->setItem(i, SeedColumn, cell(QString::number(r.seed), QVariant(double(r.seed)), i));
-    table_->setItem(i, StyleColumn,
-      cell(r.found ? QString::number(r.style) : "-", number(r.style, 0.0), i));
+    table_->setItem(
+      i, StyleColumn, cell(r.found ? QString::number(r.style) : "-", number(r.style, 0.0), i));
     table_->setItem(i, EpsilonColumn,
       cell(r.found ? QString::number(r.epsilon, 'g', 4) : "-", number(r.epsilon, -1.0), i));
     table_->setItem(i, EllipsoidColumn,
       cell(r.found ? QString::number(r.ellipsoidValue, 'g', 4) : "-",
         number(r.ellipsoidValue, -1e300), i));
-    const QString result = r.found ? QString("found (grasp %1)").arg(r.rank + 1)
-                                   : QString::fromStdString(r.why);
+    const QString result =
+      r.found ? QString("found (grasp %1)").arg(r.rank + 1) : QString::fromStdString(r.why);
     table_->setItem(i, ResultColumn, cell(result, {}, i));
     table_->item(i, ObjectColumn)->setToolTip(QString::fromStdString(r.object));
   }
@@ -163,7 +164,8 @@ void GraspSetPanel::applyFilter()
   for (int i = 0; i < table_->rowCount(); ++i)
   {
     const GraspSetRow& r = rows_[table_->item(i, ObjectColumn)->data(kSetRowRole).toInt()];
-    const bool text = f.isEmpty() || QString::fromStdString(r.object).contains(f, Qt::CaseInsensitive) ||
+    const bool text = f.isEmpty() ||
+      QString::fromStdString(r.object).contains(f, Qt::CaseInsensitive) ||
       (r.found && QString::number(r.style) == f);
     table_->setRowHidden(i, !(text && (!foundOnly_->isChecked() || r.found)));
   }
@@ -197,7 +199,7 @@ bool GraspSetPanel::showRow(int index)
   {
     if (!r.object.empty() && r.object != doc_->workspace().objectFile)
       doc_->loadObject(QString::fromStdString(r.object));
-    const Grasp g = graspOfRow(r, doc_->workspace(), file_.toStdString());
+    const Grasp g = graspOfRow(r, planContextOf(doc_->workspace()), file_.toStdString());
     if (const HandDescription* hand = doc_->hand())
       for (int i = 0; i < static_cast<int>(hand->styles.size()); ++i)
         if (hand->styles[i].id == g.styleId)
@@ -219,8 +221,11 @@ bool GraspSetPanel::showRow(int index)
     return false;
   }
   status_->setText(QString("%1, seed %2: style %3, epsilon %4")
-                     .arg(r.object.empty() ? QString("this plan") : QFileInfo(QString::fromStdString(r.object)).fileName())
-                     .arg(r.seed).arg(r.style).arg(r.epsilon, 0, 'g', 4));
+                     .arg(r.object.empty() ? QString("this plan")
+                                           : QFileInfo(QString::fromStdString(r.object)).fileName())
+                     .arg(r.seed)
+                     .arg(r.style)
+                     .arg(r.epsilon, 0, 'g', 4));
   emit rowShown(index);
   return true;
 }

@@ -3,7 +3,7 @@
 // (core's loadGraspSet) in a sortable, filterable table (object, seed, style, epsilon, n - f,
 // result); selecting a row loads its object when it is another one and shows the grasp (posture,
 // contacts, wrench view) as a planned grasp is shown, without planning again.
-#include "planner/GraspSet.h"
+#include "io/GraspSet.h"
 
 #include <QWidget>
 

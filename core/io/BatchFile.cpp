@@ -1,4 +1,4 @@
-#include "batch/BatchFile.h"
+#include "io/BatchFile.h"
 
 #include "util/Error.h"
 
@@ -41,7 +41,8 @@ std::string readAll(int fd, const std::string& path)
 
 } // namespace
 
-std::string batchPlanLine(const std::string& object, std::uint64_t seed, const std::string& planJson)
+std::string batchPlanLine(
+  const std::string& object, std::uint64_t seed, const std::string& planJson)
 {
   nlohmann::ordered_json j;
   j["object"] = object;
@@ -50,7 +51,8 @@ std::string batchPlanLine(const std::string& object, std::uint64_t seed, const s
   return j.dump();
 }
 
-std::string batchErrorLine(const std::string& object, std::uint64_t seed, const std::string& message)
+std::string batchErrorLine(
+  const std::string& object, std::uint64_t seed, const std::string& message)
 {
   nlohmann::ordered_json j;
   j["object"] = object;
@@ -123,7 +125,8 @@ void BatchFile::record(const std::string& line, int lineNumber)
   }
   catch (const nlohmann::json::exception& e)
   {
-    throw LoadError(path_, "line " + std::to_string(lineNumber) +
+    throw LoadError(path_,
+      "line " + std::to_string(lineNumber) +
         " is not a batch line (JSON with object, seed and plan or error): " + e.what());
   }
 }
@@ -145,12 +148,14 @@ bool BatchFile::written(const std::string& object, std::uint64_t seed) const
   return written_.count({ object, seed }) > 0;
 }
 
-void BatchFile::appendPlan(const std::string& object, std::uint64_t seed, const std::string& planJson)
+void BatchFile::appendPlan(
+  const std::string& object, std::uint64_t seed, const std::string& planJson)
 {
   appendLine(batchPlanLine(object, seed, planJson));
 }
 
-void BatchFile::appendError(const std::string& object, std::uint64_t seed, const std::string& message)
+void BatchFile::appendError(
+  const std::string& object, std::uint64_t seed, const std::string& message)
 {
   appendLine(batchErrorLine(object, seed, message));
 }

@@ -1,4 +1,4 @@
-#include "planner/MoveItExport.h"
+#include "io/MoveItExport.h"
 
 #include "io/JsonValues.h"
 #include "util/Error.h"
@@ -17,14 +17,14 @@ namespace
 using nlohmann::json;
 
 // The hand's non-mimic finger joints: names and variables.
-std::vector<std::pair<std::string, int>> handJoints(const Workspace& ws)
+std::vector<std::pair<std::string, int>> handJoints(const PlanContext& context)
 {
   std::vector<std::pair<std::string, int>> out;
-  for (int v : ws.hand->handVariables())
+  for (int v : context.hand->handVariables())
   {
-    const std::string& name = ws.robot->joint(ws.robot->variableJoint(v)).name;
-    if (std::find(ws.hand->mimicJoints.begin(), ws.hand->mimicJoints.end(), name) ==
-      ws.hand->mimicJoints.end())
+    const std::string& name = context.robot->joint(context.robot->variableJoint(v)).name;
+    if (std::find(context.hand->mimicJoints.begin(), context.hand->mimicJoints.end(), name) ==
+      context.hand->mimicJoints.end())
       out.push_back({ name, v });
   }
   return out;
@@ -41,20 +41,20 @@ MoveItTranslation translation(const std::string& frame, const Eigen::Vector3d& d
   return t;
 }
 
-MoveItGrasp graspOf(const json& g, const Eigen::Isometry3d& objectPose, const Workspace& ws,
+MoveItGrasp graspOf(const json& g, const Eigen::Isometry3d& objectPose, const PlanContext& context,
   const MoveItExportRequest& r, const std::string& objectFrame)
 {
   MoveItGrasp m;
-  const GraspStyle* style = ws.hand->style(g.at("style").get<int>());
+  const GraspStyle* style = context.hand->style(g.at("style").get<int>());
   if (!style)
     throw InvalidArgument("style " + std::to_string(g.at("style").get<int>()) +
       " is not a style of the hand description");
-  const std::map<std::string, double> open = ws.hand->openPostureOf(*style);
-  for (const auto& [name, v] : handJoints(ws))
+  const std::map<std::string, double> open = context.hand->openPostureOf(*style);
+  for (const auto& [name, v] : handJoints(context))
   {
     m.handJoints.push_back(name);
     const auto it = open.find(name);
-    m.preGraspPositions.push_back(it != open.end() ? it->second : ws.initialPosture[v]);
+    m.preGraspPositions.push_back(it != open.end() ? it->second : context.initialPosture[v]);
     m.graspPositions.push_back(g.at("joints").at(name).get<double>());
   }
   m.postureTime = r.postureTime;
@@ -79,7 +79,7 @@ MoveItGrasp graspOf(const json& g, const Eigen::Isometry3d& objectPose, const Wo
   return m;
 }
 
-std::vector<MoveItGrasp> graspsOf(const json& plan, const Workspace& ws,
+std::vector<MoveItGrasp> graspsOf(const json& plan, const PlanContext& context,
   const MoveItExportRequest& r, const std::string& idPrefix, const std::string& objectFrame)
 {
   std::vector<MoveItGrasp> out;
@@ -87,30 +87,30 @@ std::vector<MoveItGrasp> graspsOf(const json& plan, const Workspace& ws,
   int rank = 0;
   for (const json& g : plan.at("grasps"))
   {
-    out.push_back(graspOf(g, objectPose, ws, r, objectFrame));
+    out.push_back(graspOf(g, objectPose, context, r, objectFrame));
     out.back().id = idPrefix + "grasp-" + std::to_string(rank++);
   }
   return out;
 }
 
-void requireHand(const Workspace& ws)
+void requireHand(const PlanContext& context)
 {
-  if (!ws.hand)
+  if (!context.hand)
     throw InvalidArgument("moveit export needs the robot's hand description");
 }
 
 } // namespace
 
 std::vector<MoveItGrasp> moveItGraspsOfPlan(const std::string& planJson, const std::string& source,
-  const Workspace& ws, const MoveItExportRequest& request, const std::string& idPrefix)
+  const PlanContext& context, const MoveItExportRequest& request, const std::string& idPrefix)
 {
-  requireHand(ws);
+  requireHand(context);
   try
   {
     const json plan = json::parse(planJson);
     if (!plan.at("found").get<bool>())
       throw LoadError(source, "the plan found no grasp");
-    return graspsOf(plan, ws, request, idPrefix, request.objectFrame);
+    return graspsOf(plan, context, request, idPrefix, request.objectFrame);
   }
   catch (const json::exception& e)
   {
@@ -123,9 +123,9 @@ std::vector<MoveItGrasp> moveItGraspsOfPlan(const std::string& planJson, const s
 }
 
 std::vector<MoveItGrasp> moveItGraspsOfBatch(
-  const std::string& batchFile, const Workspace& ws, const MoveItExportRequest& request)
+  const std::string& batchFile, const PlanContext& context, const MoveItExportRequest& request)
 {
-  requireHand(ws);
+  requireHand(context);
   std::ifstream in(batchFile, std::ios::binary);
   if (!in)
     throw LoadError(batchFile, "no such file");
@@ -145,7 +145,7 @@ std::vector<MoveItGrasp> moveItGraspsOfBatch(
       const std::string stem = name.substr(0, name.find('.')); // vase.object.yaml -> vase
       const std::string prefix =
         stem + "/seed-" + std::to_string(line.at("seed").get<std::uint64_t>()) + "/";
-      for (MoveItGrasp& g : graspsOf(line.at("plan"), ws, request, prefix, stem))
+      for (MoveItGrasp& g : graspsOf(line.at("plan"), context, request, prefix, stem))
         out.push_back(std::move(g));
     }
     catch (const json::exception& e)

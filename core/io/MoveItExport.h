@@ -1,8 +1,8 @@
 #pragma once
 // Planned grasps as moveit_msgs/Grasp (docs/moveit.md): from a `plan --json` document or a batch
-// file, with the workspace's hand for the joint names and the style's open posture.
+// file, with the plan context's hand for the joint names and the style's open posture.
 #include "io/MoveItGrasp.h"
-#include "planner/Workspace.h"
+#include "io/PlanJson.h"
 
 #include <string>
 #include <vector>
@@ -36,11 +36,11 @@ struct MoveItExportRequest
 /// the object's frame name. Throws LoadError naming `source` for a document that is not a plan
 /// or found no grasp, InvalidArgument without a hand description.
 std::vector<MoveItGrasp> moveItGraspsOfPlan(const std::string& planJson, const std::string& source,
-  const Workspace& ws, const MoveItExportRequest& request, const std::string& idPrefix = "");
+  const PlanContext& context, const MoveItExportRequest& request, const std::string& idPrefix = "");
 
 /// The grasps of every plan line of a batch file (error lines and plans without a grasp skipped),
 /// ids "<object stem>/seed-<s>/grasp-<rank>", each with its object's file stem as object frame.
 std::vector<MoveItGrasp> moveItGraspsOfBatch(
-  const std::string& batchFile, const Workspace& ws, const MoveItExportRequest& request);
+  const std::string& batchFile, const PlanContext& context, const MoveItExportRequest& request);
 
 } // namespace graspbox

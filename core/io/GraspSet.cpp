@@ -1,6 +1,5 @@
-#include "planner/GraspSet.h"
+#include "io/GraspSet.h"
 
-#include "planner/MotionPlanner.h"
 #include "util/Error.h"
 
 #include <filesystem>
@@ -114,8 +113,8 @@ std::vector<GraspSetRow> loadGraspSet(const std::string& file, std::size_t maxRo
     }
     catch (const json::exception& e)
     {
-      throw LoadError(file, "line " + std::to_string(n) +
-          " is neither a plan document nor a batch line: " + e.what());
+      throw LoadError(file,
+        "line " + std::to_string(n) + " is neither a plan document nor a batch line: " + e.what());
     }
     if (rows.size() > maxRows)
       throw LoadError(file, "more than " + std::to_string(maxRows) + " grasps");
@@ -125,11 +124,11 @@ std::vector<GraspSetRow> loadGraspSet(const std::string& file, std::size_t maxRo
   return rows;
 }
 
-Grasp graspOfRow(const GraspSetRow& row, const Workspace& ws, const std::string& source)
+Grasp graspOfRow(const GraspSetRow& row, const PlanContext& context, const std::string& source)
 {
   if (!row.found)
     throw LoadError(source, "this plan found no grasp (" + row.why + ")");
-  return graspFromJson(row.graspJson, source, ws);
+  return graspFromPlanJson(row.graspJson, source, context);
 }
 
 } // namespace graspbox

@@ -3,7 +3,7 @@
 // grasps, best first) or a batch JSON-lines file (docs/batch.md: every plan's grasps, plans that
 // found none, and objects that failed), as rows, each able to give back its Grasp without
 // planning again.
-#include "planner/Workspace.h"
+#include "io/PlanJson.h"
 #include "search/GraspSearch.h"
 
 #include <Eigen/Core>
@@ -27,8 +27,8 @@ struct GraspSetRow
   /// Why there is no grasp: the plan's status ("budget_exhausted", ...) or the line's error.
   std::string why;
   Eigen::Vector3d centerOfMass = Eigen::Vector3d::Zero(); ///< the plan's, world frame
-  double rho = 0.0;                                      ///< the plan's torque scale, m
-  double mu = 0.0, fMax = 0.0;                           ///< the grasp's test parameters
+  double rho = 0.0;                                       ///< the plan's torque scale, m
+  double mu = 0.0, fMax = 0.0;                            ///< the grasp's test parameters
   int k = 0;
   std::string graspJson; ///< the grasp's JSON object (for graspOfRow)
 };
@@ -38,9 +38,9 @@ struct GraspSetRow
 /// file (and the line of a batch file) for anything else.
 std::vector<GraspSetRow> loadGraspSet(const std::string& file, std::size_t maxRows = 1000000);
 
-/// The row's grasp (posture, palm poses, contacts, style) on `ws`, whose robot must be the one it
-/// was planned with. Throws LoadError naming `source` when the row has no grasp or its joints are
-/// not the robot's.
-Grasp graspOfRow(const GraspSetRow& row, const Workspace& ws, const std::string& source);
+/// The row's grasp (posture, palm poses, contacts, style) for `context`, whose robot must be the
+/// one it was planned with (planner/GraspPlanner.h planContextOf(ws) for a workspace). Throws
+/// LoadError naming `source` when the row has no grasp or its joints are not the robot's.
+Grasp graspOfRow(const GraspSetRow& row, const PlanContext& context, const std::string& source);
 
 } // namespace graspbox

@@ -21,9 +21,9 @@ namespace graspbox
 struct BatchObjectSummary
 {
   std::string object;
-  int plans = 0;  ///< lines with a plan
-  int found = 0;  ///< of which found a grasp
-  int errors = 0; ///< lines with an error
+  int plans = 0;            ///< lines with a plan
+  int found = 0;            ///< of which found a grasp
+  int errors = 0;           ///< lines with an error
   double bestEpsilon = 0.0; ///< of the found grasps' best grasps
 };
 
@@ -62,7 +62,8 @@ private:
 };
 
 /// The lines of a plan or an error (no trailing newline), as BatchFile writes them.
-std::string batchPlanLine(const std::string& object, std::uint64_t seed, const std::string& planJson);
+std::string batchPlanLine(
+  const std::string& object, std::uint64_t seed, const std::string& planJson);
 std::string batchErrorLine(
   const std::string& object, std::uint64_t seed, const std::string& message);
 
