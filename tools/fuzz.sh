@@ -103,8 +103,11 @@ run_target() {
   local regressions=()
   [[ -d tests/fuzz/regressions/$t ]] &&
     mapfile -t regressions < <(find "tests/fuzz/regressions/$t" -type f | sort)
+  # No quarantine while replaying: assimp is not instrumented, and a heap block it overwrites is
+  # only noticed when ASan recycles it; recycled at once, the fault shows on the input that made it.
   if ((${#regressions[@]})) &&
-    ! "$bin" "${opts[@]}" "${regressions[@]}" >"$dir/regressions.log" 2>&1; then
+    ! ASAN_OPTIONS=detect_leaks=1:quarantine_size_mb=0:thread_local_quarantine_size_kb=0 \
+      "$bin" "${opts[@]}" "${regressions[@]}" >"$dir/regressions.log" 2>&1; then
     echo "regression input fails (log: $dir/regressions.log)" >"$dir/status"
     return 0
   fi

@@ -582,6 +582,12 @@ MeshPrescan prescanPly(const std::string& file, std::uint64_t size, const InputL
       words >> e.name >> count;
       if (!parseCount(count, e.count))
         throw LoadError(file, "PLY element '" + e.name + "' has a bad count '" + count + "'");
+      // assimp 5.2 corrupts its heap on a second element of a name it knows (two vertex lists
+      // freed as one); no PLY writer declares an element twice.
+      if (std::any_of(elements.begin(), elements.end(),
+            [&](const PlyElement& other) { return other.name == e.name; }))
+        throw LoadError(file, "PLY header line " + std::to_string(number) + ": a second element '" +
+            e.name.substr(0, 40) + "'");
       elements.push_back(e);
     }
     else if (key == "property" && !elements.empty())
