@@ -12,16 +12,21 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 export PYTHONPATH=$build/python GRASPBOX_DATA_DIR=$root/resources
 r=$root/resources/objects
-elapsed() { python3 -c "import sys, time; print(round(time.time() - float(sys.argv[1]), 2))" "$1"; }
+# Seconds since $1 (date +%s%N), in the shell: a Python interpreter started to compute it would add
+# its own start-up (about 0.2 s here) to every figure.
+elapsed() { local ns=$(($(date +%s%N) - $1)); printf '%d.%02d' $((ns / 1000000000)) $((ns % 1000000000 / 10000000)); }
 run_set() { # name scene seeds samples objects...
   local name=$1 scene=$2 seeds=$3 samples=$4; shift 4
   local common=(--scene "$scene" --objects "$@" --seeds $seeds --samples "$samples")
+  local secs=()
   for t in 1 2; do
-    local s=$(date +%s.%N)
+    local s=$(date +%s%N)
     "$build/bin/graspbox-cli" batch "${common[@]}" --threads $t --out "$out/$name.$t.jsonl" 2>/dev/null | tail -1
-    echo "$name: graspbox-cli batch --threads $t: $(elapsed "$s") s"
+    secs+=("$(elapsed "$s")")
+    echo "$name: graspbox-cli batch --threads $t: ${secs[-1]} s"
   done
-  local s=$(date +%s.%N)
+  echo "$name: 1 thread / 2 threads = $(awk "BEGIN { printf \"%.3f\", ${secs[0]} / ${secs[1]} }")x"
+  local s=$(date +%s%N)
   /usr/bin/python3 -m graspbox.batch "${common[@]}" --scheduler local --workers 2 --out "$out/$name.dask.jsonl" 2>/dev/null | tail -1
   echo "$name: python3 -m graspbox.batch --scheduler local --workers 2: $(elapsed "$s") s (cluster start included)"
   cmp "$out/$name.1.jsonl" "$out/$name.2.jsonl" && cmp "$out/$name.1.jsonl" "$out/$name.dask.jsonl" \

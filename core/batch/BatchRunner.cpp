@@ -1,8 +1,10 @@
 #include "batch/BatchRunner.h"
 
+#include "batch/JobSchedule.h"
 #include "collision/CollisionWorld.h"
 #include "util/Error.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -24,15 +26,12 @@ struct Job
   std::uint64_t seed = 0;
 };
 
-// One object's workspace, loaded by the first job that needs it, dropped after its last job.
+// One object's workspace, loaded by the job that opens it (JobSchedule), released after its last.
 struct ObjectSlot
 {
   std::once_flag loaded;
   std::shared_ptr<const Workspace> ws;
   std::string error;
-  std::atomic<int> pending{ 0 };
-  bool claimed = false;             ///< a job of it was handed out (Run::pickMutex_)
-  std::atomic<bool> ready{ false }; ///< loaded (or failed to load)
 };
 
 struct Line
@@ -48,6 +47,7 @@ public:
     : request_(request)
     , out_(out)
     , slots_(request.objects.size())
+    , schedule_({}, 0, 1)
     , start_(std::chrono::steady_clock::now())
   {
     // A pair listed twice (the same object or seed named twice) is planned once.
@@ -58,21 +58,26 @@ public:
           queued.insert({ request.objects[o], seed }).second)
         {
           jobs_.push_back({ static_cast<int>(o), seed });
-          ++slots_[o].pending;
         }
         else
         {
           ++result_.skipped;
         }
     lines_.resize(jobs_.size());
-    claimed_.assign(jobs_.size(), false);
+    std::vector<int> jobObject;
+    for (const Job& j : jobs_)
+      jobObject.push_back(j.object);
+    const int window = request.window > 0 ? request.window : 4 * std::max(1, request.threads);
+    schedule_ = JobSchedule(std::move(jobObject), static_cast<int>(slots_.size()), window);
   }
 
   BatchRunResult operator()()
   {
-    if (!jobs_.empty())
-      base(); // its LoadError ends the batch before any thread starts
     const int n = std::max(1, std::min<int>(request_.threads, static_cast<int>(jobs_.size())));
+    if (!jobs_.empty())
+    {
+      base(); // its LoadError ends the batch before any thread starts
+    }
     std::vector<std::thread> threads;
     for (int t = 1; t < n; ++t)
       threads.emplace_back([this] { work(); });
@@ -93,40 +98,29 @@ private:
 
   void work()
   {
-    for (std::size_t i = pick(); i < jobs_.size() && !stopped(); i = pick())
+    while (!stopped())
     {
-      Line line = plan(jobs_[i]);
-      ObjectSlot& slot = slots_[jobs_[i].object];
-      if (--slot.pending == 0)
-        slot.ws.reset();
-      write(i, std::move(line));
-    }
-  }
-
-  // The next job to plan: the first one whose object is loaded or not yet being loaded, so that a
-  // thread does not wait for another thread's load while other objects wait too; the first
-  // unclaimed job when every object left is being loaded. jobs_.size() when none is left.
-  std::size_t pick()
-  {
-    std::lock_guard<std::mutex> lock(pickMutex_);
-    while (firstUnclaimed_ < jobs_.size() && claimed_[firstUnclaimed_])
-      ++firstUnclaimed_;
-    std::size_t chosen = firstUnclaimed_;
-    for (std::size_t i = firstUnclaimed_; i < jobs_.size(); ++i)
-    {
-      const ObjectSlot& slot = slots_[jobs_[i].object];
-      if (!claimed_[i] && (slot.ready || !slot.claimed))
+      JobSchedule::Pick pick;
       {
-        chosen = i;
-        break;
+        std::lock_guard<std::mutex> lock(pickMutex_);
+        pick = schedule_.next();
       }
+      if (pick.none)
+        return;
+      const Job& job = jobs_[pick.job];
+      const Workspace* ws = workspace(job.object);
+      const auto t0 = std::chrono::steady_clock::now();
+      Line line = plan(job, ws);
+      bool last = false;
+      {
+        std::lock_guard<std::mutex> lock(pickMutex_);
+        last = schedule_.finished(
+          pick.job, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+      if (last)
+        slots_[job.object].ws.reset();
+      write(pick.job, std::move(line));
     }
-    if (chosen < jobs_.size())
-    {
-      claimed_[chosen] = true;
-      slots_[jobs_[chosen].object].claimed = true;
-    }
-    return chosen;
   }
 
   // The robot, hand and environment without an object, loaded once for every object (the
@@ -162,15 +156,15 @@ private:
         {
           slot.error = e.what();
         }
-        slot.ready = true;
+        std::lock_guard<std::mutex> lock(pickMutex_);
+        schedule_.loaded(object);
       });
     return slot.ws.get();
   }
 
-  Line plan(const Job& job)
+  Line plan(const Job& job, const Workspace* ws)
   {
     const std::string& object = request_.objects[job.object];
-    const Workspace* ws = workspace(job.object);
     if (!ws)
       return { batchErrorLine(object, job.seed, slots_[job.object].error), false };
     PlanRequest r = request_.plan;
@@ -228,9 +222,8 @@ private:
   std::vector<std::optional<Line>> lines_;
   std::once_flag baseLoaded_;
   Workspace base_;
-  std::mutex pickMutex_;
-  std::vector<bool> claimed_;
-  std::size_t firstUnclaimed_ = 0;
+  std::mutex pickMutex_; ///< guards schedule_
+  JobSchedule schedule_;
   std::size_t flushed_ = 0;
   std::mutex mutex_;
   std::exception_ptr failure_;

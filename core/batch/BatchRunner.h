@@ -1,11 +1,13 @@
 #pragma once
 // A grasp batch on one machine: every (object, seed) pair not yet in the batch file planned on
-// `threads` threads, each object's workspace loaded once (by the first of its jobs to start) and
-// released after its last. A free thread takes the first job whose object is loaded or not being
-// loaded, so two threads load two objects at once instead of one waiting for the other's load. Each
-// thread plans with its own state and seed on the shared const workspace, so a line is the same
-// whatever the number of threads; lines are written in job order (objects as listed, seeds as
-// listed), so the whole file is too.
+// `threads` threads, each object's workspace loaded once (by the job that opens it) and released
+// after its last. A free thread takes its next job from batch/JobSchedule: a few
+// objects loaded at once, the jobs of the object whose plans take longest first, so that two
+// threads load two objects at once instead of one waiting for the other's load, and the batch does
+// not end on one thread finishing a long plan while the other has nothing left. Each thread plans
+// with its own state and seed on the shared const workspace, so a line is the same whatever the
+// number of threads and whatever order the jobs ran in; lines are written in job order (objects as
+// listed, seeds as listed), so the whole file is too.
 #include "io/BatchFile.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
@@ -33,6 +35,8 @@ struct BatchRequest
   std::vector<std::uint64_t> seeds;
   PlanRequest plan; ///< its search seed is set per job; trace and cancelled are ignored
   int threads = 1;
+  /// Objects loaded at once while loaded ones still have jobs (JobSchedule); 0: 4 x threads.
+  int window = 0;
   bool withTiming = false; ///< keep timing_ms in the plans (then lines differ between runs)
   /// Called after each line is written, from the thread that wrote it, one call at a time.
   std::function<void(const BatchProgress&)> progress;
