@@ -159,6 +159,13 @@ void Commands::addClosureOptions(CLI::App* cmd)
       "extended (the paper's nominal palm poses, then slid and tilted variants; default) or paper")
     ->check(CLI::IsMember({ "extended", "paper" }));
   cmd
+    ->add_option("--palm-ranking", plan_.palmRanking,
+      "wrist-norm (the paper's centred palm poses by wrist norm, then the variants; default) or "
+      "score (all by wrist norm + clearance to the support + the approach side; docs/search.md)")
+    ->check(CLI::IsMember({ "wrist-norm", "score" }));
+  cmd->add_flag("--approach-from-base", plan_.approachFromBase,
+    "with --palm-ranking score: prefer palm poses on the robot's side of the object");
+  cmd
     ->add_option("--contact-model", plan_.contactModel,
       "point or soft_finger (torsional friction about the normal) for every style; default: "
       "each style's from the hand file, else point")
@@ -250,6 +257,8 @@ SearchRequest Commands::searchRequest() const
     setContactModel(r, plan_.contactModel);
   r.torsionalFriction = plan_.torsionalFriction;
   setPalmCandidates(r, plan_.palmCandidates);
+  setPalmRanking(r, plan_.palmRanking);
+  r.palmScoring.approachFromBase = plan_.approachFromBase;
   setStyleOrder(r, plan_.styles);
   return r;
 }

@@ -104,6 +104,8 @@ private:
     std::string prefilter = "none";
     std::string styles = "in-turn";
     std::string palmCandidates = "extended";
+    std::string palmRanking = "wrist-norm";
+    bool approachFromBase = false;
     std::string contactModel; ///< "" = the hand file's
     std::optional<double> torsionalFriction;
     ClosureParameters closure; ///< mu, k, f_max, alpha, δ_f: the library's defaults

@@ -126,7 +126,8 @@ std::string planResultToJson(const PlanContext& context, const PlanResult& resul
         vec(c.grcPose.linear().col(hand->style(c.styleId)->grc.approachAxis()) *
           hand->style(c.styleId)->grc.approachSign()) },
       { "face", c.face }, { "rotation", c.rotation }, { "contains", c.contains },
-      { "ik", c.ikSolved }, { "wrist_norm", c.wristNorm }, { "reason", c.reason } });
+      { "ik", c.ikSolved }, { "wrist_norm", c.wristNorm }, { "clearance", c.clearance },
+      { "score", c.score }, { "reason", c.reason } });
   j["samples"] = s.samples;
   const Rejections& r = s.rejections;
   j["rejections"] = { { "style", r.style }, { "palm_pose", r.palmPose }, { "ik", r.ik },

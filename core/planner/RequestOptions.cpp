@@ -48,6 +48,14 @@ void setPalmCandidates(SearchRequest& r, const std::string& name)
                                      : SearchRequest::PalmCandidates::Extended;
 }
 
+void setPalmRanking(SearchRequest& r, const std::string& name)
+{
+  if (name != "wrist-norm" && name != "score")
+    unknown("palm ranking", name, "wrist-norm, score");
+  r.palmRanking =
+    name == "score" ? SearchRequest::PalmRanking::Score : SearchRequest::PalmRanking::WristNorm;
+}
+
 void setContactModel(SearchRequest& r, const std::string& name)
 {
   if (name != "point" && name != "soft_finger")

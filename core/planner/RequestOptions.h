@@ -18,6 +18,9 @@ void setPrefilter(SearchRequest& request, const std::string& name);
 void setStyleOrder(SearchRequest& request, const std::string& name);
 /// extended (nominal palm poses, then slid and tilted variants) or paper.
 void setPalmCandidates(SearchRequest& request, const std::string& name);
+/// wrist-norm (the paper's: centred candidates by wrist norm, then the variants) or score
+/// (PalmScoring: wrist norm, clearance and, when asked, the approach side).
+void setPalmRanking(SearchRequest& request, const std::string& name);
 /// point or soft_finger, for every style (overrides the hand file's).
 void setContactModel(SearchRequest& request, const std::string& name);
 

@@ -106,6 +106,16 @@ struct SearchRequest
     Paper,
     Extended
   } palmCandidates = PalmCandidates::Extended;
+  /// How the usable palm candidates are ordered (docs/search.md, "Palm candidates"). WristNorm:
+  /// the paper's centred candidates by wrist norm, then the variants by wrist norm. Score: all of
+  /// them by PalmCandidate::score (the wrist norm plus a clearance term and, with
+  /// approachFromBase, an approach term), lowest first.
+  enum class PalmRanking
+  {
+    WristNorm,
+    Score
+  } palmRanking = PalmRanking::WristNorm;
+  PalmScoring palmScoring;          ///< the score's options
   double tiltAngle = 0.35;          ///< rad (20 degrees): the tilted variants' turn of the approach
   double fingerOffsetRange = 0.005; ///< Δp_i uniform in [-r, r]^3, m
   double minPalmRange = 0.001;      ///< lower bound of the half range of Δp_p per axis, m

@@ -1,6 +1,7 @@
 #include "search/PalmCandidates.h"
 
 #include "collision/CollisionWorld.h"
+#include "model/Kinematics.h"
 #include "util/Format.h"
 
 #include <algorithm>
@@ -240,7 +241,46 @@ double extentAlong(const Eigen::Matrix3d& R, const Eigen::Vector3d& e, const Eig
   return s;
 }
 
-int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates, int palmLink)
+void scorePalmCandidates(const RobotModel& robot, const HandDescription& hand,
+  const GraspStyle& style, const ObjectModel& object, std::vector<PalmCandidate>& candidates,
+  const PalmScoring& scoring)
+{
+  double bottom = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& v : object.mesh.vertices)
+    bottom = std::min(bottom, (object.pose * v).z());
+  Eigen::Vector3d towardObject = Eigen::Vector3d::Zero();
+  if (scoring.approachFromBase && hand.arm.baseLinkIndex >= 0)
+  {
+    const Eigen::Vector3d base =
+      linkPose(robot, robot.neutral(), hand.arm.baseLinkIndex).translation();
+    towardObject = object.pose * object.mesh.bounds().center() - base;
+    towardObject.z() = 0.0;
+    towardObject = towardObject.norm() > 1e-9 ? towardObject.normalized() : Eigen::Vector3d::Zero();
+  }
+  const std::vector<int> links = hand.handLinks(robot);
+  for (PalmCandidate& c : candidates)
+  {
+    if (!c.ikSolved)
+      continue;
+    const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, c.q);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int l : links)
+      lowest = std::min(lowest, poses[l].translation().z());
+    c.clearance = lowest - bottom;
+    c.score = c.wristNorm + 2.0 * std::max(0.0, 1.0 - c.clearance / scoring.clearanceMargin);
+    if (towardObject.squaredNorm() > 0.0)
+    {
+      Eigen::Vector3d a =
+        c.grcPose.linear().col(style.grc.approachAxis()) * style.grc.approachSign();
+      a.z() = 0.0;
+      const double along = a.norm() > 1e-9 ? a.normalized().dot(towardObject) : 0.0;
+      c.score += 1.0 - along;
+    }
+  }
+}
+
+int rankPalmCandidates(
+  CollisionWorld& world, std::vector<PalmCandidate>& candidates, int palmLink, bool byScore)
 {
   CollisionCheckRequest envOnly;
   envOnly.object = false;
@@ -274,12 +314,14 @@ int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candid
       " at the nominal pose";
   }
   std::stable_sort(candidates.begin(), candidates.end(),
-    [](const PalmCandidate& a, const PalmCandidate& b)
+    [byScore](const PalmCandidate& a, const PalmCandidate& b)
     {
       if (a.ikSolved != b.ikSolved)
         return a.ikSolved;
       if (!a.ikSolved)
         return false;
+      if (byScore)
+        return a.score < b.score;
       const bool ca = a.variant == PalmCandidate::Variant::Centred;
       const bool cb = b.variant == PalmCandidate::Variant::Centred;
       if (ca != cb)

@@ -48,7 +48,11 @@ struct PalmCandidate
   bool ikSolved = false;
   Eigen::VectorXd q;      ///< arm IK solution at palmPose (hand in the reference posture)
   double wristNorm = 0.0; ///< || wrist joints || of q: the paper's choice among candidates
-  std::string reason;     ///< why rejected, "" when usable
+  /// Height of the hand's lowest link frame above the object's lowest point at q (the support's
+  /// height for an object at rest on it), m; and the candidate's score (scorePalmCandidates).
+  double clearance = 0.0;
+  double score = 0.0;
+  std::string reason; ///< why rejected, "" when usable
   /// The cause of a rejection, by kind (reason says it in words).
   enum class Rejection
   {
@@ -84,13 +88,31 @@ std::vector<PalmCandidate> palmCandidateVariants(const RobotModel& robot,
   const ObjectConvexPolygon& ocp, const std::vector<PalmCandidate>& centred,
   const Eigen::VectorXd& seed, Random& rng, const IkBudget& budget, double tilt);
 
+/// The terms of a palm candidate's score (docs/search.md, "Palm candidates"):
+///   score = wrist norm (rad, the paper's criterion)
+///         + 2 max(0, 1 - clearance / clearanceMargin)     (the hand near or below the support)
+///         + (approachFromBase ? 1 - a_h . u_h : 0)           (the palm on the object's far side)
+/// where a_h is the horizontal part of the approach direction d_r (unit; zero for a vertical
+/// approach) and u_h the horizontal unit vector from the arm's base (its base link at the neutral
+/// posture) to the centre of the object's bounds (no term without an arm).
+struct PalmScoring
+{
+  double clearanceMargin = 0.05; ///< m
+  bool approachFromBase = false;
+};
+
+/// Sets clearance and score of every candidate whose arm IK was solved (FK at its q).
+void scorePalmCandidates(const RobotModel& robot, const HandDescription& hand,
+  const GraspStyle& style, const ObjectModel& object, std::vector<PalmCandidate>& candidates,
+  const PalmScoring& scoring);
+
 /// Rejects the reachable candidates whose robot posture hits the environment or itself (the object
 /// is not checked: the GRC is meant to enclose it), then orders the usable ones first: the paper's
-/// centred candidates by wrist norm, then the variants by wrist norm (stable). Returns the number
-/// of usable candidates.
+/// centred candidates by wrist norm, then the variants by wrist norm (stable), or, `byScore`, all
+/// of them by score (stable). Returns the number of usable candidates.
 /// Variants are also rejected when the link `palmLink` (>= 0) touches the object (`world` holds
 /// it).
-int rankPalmCandidates(
-  CollisionWorld& world, std::vector<PalmCandidate>& candidates, int palmLink = -1);
+int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates,
+  int palmLink = -1, bool byScore = false);
 
 } // namespace graspbox

@@ -57,7 +57,10 @@ int StyleSearch::placeCandidates(
           cands, seed, variantRng, request_.ik.nominal, request_.tiltAngle);
       cands.insert(cands.end(), more.begin(), more.end());
     }
-    usable = rankPalmCandidates(world_, cands, problem_.hand->palmLinkIndex);
+    scorePalmCandidates(
+      robot, *problem_.hand, style, *problem_.object, cands, request_.palmScoring);
+    usable = rankPalmCandidates(world_, cands, problem_.hand->palmLinkIndex,
+      request_.palmRanking == SearchRequest::PalmRanking::Score);
   }
   const int first = static_cast<int>(res.palmCandidates.size());
   for (int i = 0; i < static_cast<int>(cands.size()); ++i)

@@ -31,6 +31,7 @@ _graspbox_cli()
     --prefilter) COMPREPLY=($(compgen -W "none ellipsoid" -- "$cur")); return ;;
     --styles) COMPREPLY=($(compgen -W "in-turn best" -- "$cur")); return ;;
     --palm-candidates) COMPREPLY=($(compgen -W "extended paper" -- "$cur")); return ;;
+    --palm-ranking) COMPREPLY=($(compgen -W "wrist-norm score" -- "$cur")); return ;;
     --contact-model) COMPREPLY=($(compgen -W "point soft_finger" -- "$cur")); return ;;
     --format) COMPREPLY=($(compgen -W "moveit" -- "$cur")); return ;;
     --frame) COMPREPLY=($(compgen -W "world object" -- "$cur")); return ;;
@@ -43,10 +44,10 @@ _graspbox_cli()
   local words
   case $cmd in
     info) words="$model --json --help" ;;
-    plan) words="$model --style --seed --count --samples --time --styles --palm-candidates --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trace --json --help" ;;
-    path) words="$model --grasp --start --planner --time --simplify-time --seed --style --styles --palm-candidates --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
+    plan) words="$model --style --seed --count --samples --time --styles --palm-candidates --palm-ranking --approach-from-base --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trace --json --help" ;;
+    path) words="$model --grasp --start --planner --time --simplify-time --seed --style --styles --palm-candidates --palm-ranking --approach-from-base --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
     closure) words="--contacts --final-test --json --help" ;;
-    batch) words="${model/--object /--objects } --seeds --out --threads --style --count --samples --time --timing --styles --palm-candidates --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --help" ;;
+    batch) words="${model/--object /--objects } --seeds --out --threads --style --count --samples --time --timing --styles --palm-candidates --palm-ranking --approach-from-base --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --help" ;;
     export) words="--scene --robot --hand --arm --mount --mount-xyz --mount-rpy --base-xyz --base-rpy --package-path --plan --batch --format --frame --world-frame --object-frame --retreat --ros --out --help" ;;
     hand) words="init suggest-grc --help" ;;
     hand-init) words="--robot --arm --mount --mount-xyz --mount-rpy --palm --out --styles --help" ;;

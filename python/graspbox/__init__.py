@@ -49,8 +49,8 @@ _MODEL_KEYS = (
 )
 _SEARCH_KEYS = (
     "seed", "count", "style", "samples", "time_ms", "final_test", "prefilter", "styles",
-    "palm_candidates", "contact_model", "torsional_friction", "mu", "f_max", "k", "alpha",
-    "delta_f",
+    "palm_candidates", "palm_ranking", "approach_from_base", "contact_model",
+    "torsional_friction", "mu", "f_max", "k", "alpha", "delta_f",
 )
 
 
@@ -95,7 +95,7 @@ class Workspace:
     def plan(self, seed=1, count=1, style=None, samples=None, time_ms=None, final_test=None,
              **options):
         """The ``plan --json`` dict. Further options: prefilter, styles, palm_candidates,
-        contact_model, torsional_friction, mu, f_max, k, alpha, delta_f."""
+        palm_ranking, approach_from_base, contact_model, torsional_friction, mu, f_max, k, alpha, delta_f."""
         options.update(seed=seed, count=count, style=style, samples=samples, time_ms=time_ms,
                        final_test=final_test)
         return _json.loads(self._ws.plan_json(_search_args(options, "plan")))

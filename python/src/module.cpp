@@ -96,7 +96,8 @@ struct SearchArgs
   int count = 1;
   std::optional<int> style, samples;
   std::optional<double> timeMs;
-  OptStr finalTest, prefilter, styles, palmCandidates, contactModel;
+  OptStr finalTest, prefilter, styles, palmCandidates, palmRanking, contactModel;
+  bool approachFromBase = false;
   std::optional<double> torsionalFriction, mu, fMax, alpha, deltaF;
   std::optional<int> k;
 
@@ -116,6 +117,8 @@ struct SearchArgs
     setPrefilter(r, prefilter.value_or("none"));
     setStyleOrder(r, styles.value_or("in-turn"));
     setPalmCandidates(r, palmCandidates.value_or("extended"));
+    setPalmRanking(r, palmRanking.value_or("wrist-norm"));
+    r.palmScoring.approachFromBase = approachFromBase;
     if (contactModel)
       setContactModel(r, *contactModel);
     if (torsionalFriction && !(*torsionalFriction > 0))
@@ -357,6 +360,8 @@ PYBIND11_MODULE(_graspbox, m)
     .def_readwrite("prefilter", &SearchArgs::prefilter)
     .def_readwrite("styles", &SearchArgs::styles)
     .def_readwrite("palm_candidates", &SearchArgs::palmCandidates)
+    .def_readwrite("palm_ranking", &SearchArgs::palmRanking)
+    .def_readwrite("approach_from_base", &SearchArgs::approachFromBase)
     .def_readwrite("contact_model", &SearchArgs::contactModel)
     .def_readwrite("torsional_friction", &SearchArgs::torsionalFriction)
     .def_readwrite("mu", &SearchArgs::mu)

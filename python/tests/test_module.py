@@ -59,6 +59,24 @@ def test_plan_options_reach_the_search_as_on_the_cli():
     assert got["closure_parameters"]["k"] == 6
 
 
+def test_the_palm_ranking_reaches_the_search_as_on_the_cli():
+    args = ["--object", PHONE, "--seed", "2", "--samples", "30", "--palm-ranking", "score",
+            "--approach-from-base", "--time", str(NET_MS)]
+    expected = cli_json("plan", *args)
+    got = graspbox.plan(object=PHONE, seed=2, samples=30, palm_ranking="score",
+                        approach_from_base=True, time_ms=NET_MS)
+    assert without_timing(got) == without_timing(expected)
+    usable = [c["score"] for c in got["palm_candidates"] if c["ik"]]
+    assert usable, "the phone has reachable palm poses"
+    # The usable candidates of each style's OCP come lowest score first.
+    for key in {(c["style"], c["ocp"]) for c in got["palm_candidates"]}:
+        scores = [c["score"] for c in got["palm_candidates"]
+                  if (c["style"], c["ocp"]) == key and c["ik"]]
+        assert scores == sorted(scores)
+    with pytest.raises(graspbox.Error, match="palm ranking: unknown value 'best'"):
+        graspbox.plan(palm_ranking="best")
+
+
 def test_workspace_plans_repeatedly_as_fresh_loads():
     ws = graspbox.Workspace()
     for seed in (4, 5):

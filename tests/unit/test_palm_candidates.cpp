@@ -3,6 +3,7 @@
 // frame by hand, and the paper's candidates kept first so that the paper's grasps stay the same.
 #include "BoundedRequests.h"
 #include "TestSupport.h"
+#include "collision/CollisionWorld.h"
 #include "model/Kinematics.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
@@ -183,4 +184,109 @@ TEST(PalmCandidates, AContainmentMissNamesTheGrcEdgeThatFallsShortest)
   // The phone (0.1 x 0.045 x 0.0125 m) fits some styles' GRCs in some rotations only.
   EXPECT_GT(misses, 0);
   EXPECT_GT(held, 0);
+}
+
+namespace
+{
+
+/// A reachable candidate at the workspace's initial posture whose GRC frame turns the approach
+/// axis onto `approach` (world), with wrist norm `wrist`.
+PalmCandidate candidateApproaching(
+  const Workspace& ws, const GraspStyle& style, const Eigen::Vector3d& approach, double wrist)
+{
+  PalmCandidate c;
+  c.styleId = style.id;
+  c.ikSolved = true;
+  c.q = ws.initialPosture;
+  c.wristNorm = wrist;
+  const Eigen::Vector3d axis =
+    Eigen::Vector3d::Unit(style.grc.approachAxis()) * style.grc.approachSign();
+  c.grcPose.linear() =
+    Eigen::Quaterniond::FromTwoVectors(axis, approach.normalized()).toRotationMatrix();
+  return c;
+}
+
+} // namespace
+
+TEST(PalmCandidates, TheScoreAddsClearanceAndApproachTermsWorkedByHand)
+{
+  const Workspace ws = phone();
+  const GraspStyle& style = ws.hand->styles.front();
+  const RobotModel& robot = *ws.robot;
+  // Independent of the scoring code: the hand's lowest link frame by linkPose, the object's
+  // lowest vertex, the base link at the neutral posture, the object's bounds centre.
+  double lowest = 1e9;
+  for (int l : ws.hand->handLinks(robot))
+    lowest = std::min(lowest, linkPose(robot, ws.initialPosture, l).translation().z());
+  double bottom = 1e9;
+  for (const Eigen::Vector3d& v : ws.object->mesh.vertices)
+    bottom = std::min(bottom, (ws.object->pose * v).z());
+  const double clearance = lowest - bottom;
+  const double clearanceTerm = 2.0 * std::max(0.0, 1.0 - clearance / 0.05);
+  Eigen::Vector3d u = ws.object->pose * ws.object->mesh.bounds().center() -
+    linkPose(robot, robot.neutral(), ws.hand->arm.baseLinkIndex).translation();
+  u.z() = 0.0;
+  u.normalize();
+  const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(u);
+  std::vector<PalmCandidate> c = { candidateApproaching(ws, style, u, 0.3),
+    candidateApproaching(ws, style, -u, 0.3), candidateApproaching(ws, style, side, 0.3),
+    candidateApproaching(ws, style, -Eigen::Vector3d::UnitZ(), 0.3),
+    candidateApproaching(ws, style, u + Eigen::Vector3d(0, 0, -1), 0.3) };
+  c.push_back(c.front());
+  c.back().ikSolved = false; // not reachable: not scored
+  PalmScoring scoring;
+  scorePalmCandidates(robot, *ws.hand, style, *ws.object, c, scoring);
+  for (int i = 0; i < 5; ++i)
+  {
+    EXPECT_NEAR(c[i].clearance, clearance, 1e-12);
+    EXPECT_NEAR(c[i].score, 0.3 + clearanceTerm, 1e-12) << i; // no approach term unless asked
+  }
+  EXPECT_EQ(c[5].score, 0.0);
+  scoring.approachFromBase = true;
+  scorePalmCandidates(robot, *ws.hand, style, *ws.object, c, scoring);
+  // 1 - a_h . u: from the base side 0, from the far side 2, from beside 1, from above 1 (no
+  // horizontal part), tilted down from the base side 0 (its horizontal part is u).
+  const double expected[] = { 0.0, 2.0, 1.0, 1.0, 0.0 };
+  for (int i = 0; i < 5; ++i)
+    EXPECT_NEAR(c[i].score, 0.3 + clearanceTerm + expected[i], 1e-9) << i;
+  // A larger margin raises the clearance term by the formula.
+  scoring.clearanceMargin = 10.0;
+  scoring.approachFromBase = false;
+  scorePalmCandidates(robot, *ws.hand, style, *ws.object, c, scoring);
+  EXPECT_NEAR(c[0].score, 0.3 + 2.0 * std::max(0.0, 1.0 - clearance / 10.0), 1e-12);
+}
+
+TEST(PalmCandidates, RankingByScoreOrdersEveryUsableCandidateByItsScore)
+{
+  const Workspace ws = phone();
+  const GraspStyle& style = ws.hand->styles.front();
+  auto world = makeCollisionWorld(ws, false);
+  std::vector<PalmCandidate> c;
+  const double scores[] = { 0.9, 0.2, 0.5, 0.2 };
+  for (double s : scores)
+  {
+    c.push_back(candidateApproaching(ws, style, Eigen::Vector3d::UnitX(), 1.0 - s));
+    c.back().score = s;
+    c.back().variant =
+      c.size() % 2 ? PalmCandidate::Variant::Tilted : PalmCandidate::Variant::Centred;
+  }
+  c.push_back(c.front());
+  c.back().ikSolved = false;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    c[i].ocp = static_cast<int>(i); // a marker
+  std::vector<PalmCandidate> byWrist = c, byScore = c;
+  auto order = [](const std::vector<PalmCandidate>& v)
+  {
+    std::vector<int> o;
+    for (const PalmCandidate& x : v)
+      o.push_back(x.ocp);
+    return o;
+  };
+  ASSERT_EQ(rankPalmCandidates(*world, byScore, -1, true), 4);
+  // Lowest score first (0.2, 0.2, 0.5, 0.9), equal scores in their order, the unreachable last.
+  EXPECT_EQ(order(byScore), (std::vector<int>{ 1, 3, 2, 0, 4 }));
+  // The paper's rule: the centred candidates (1, 3: wrist norm 0.8 each) first, then the tilted
+  // ones by wrist norm (0: 0.1, 2: 0.5).
+  ASSERT_EQ(rankPalmCandidates(*world, byWrist, -1, false), 4);
+  EXPECT_EQ(order(byWrist), (std::vector<int>{ 1, 3, 0, 2, 4 }));
 }
