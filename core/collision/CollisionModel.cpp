@@ -6,6 +6,7 @@
 // mesh-mesh (the primitive tessellated), whose results FCL gives in world frame and argument order.
 #include "collision/CollisionModel.h"
 
+#include "collision/MeshInside.h"
 #include "util/Error.h"
 
 #include <fcl/fcl.h>
@@ -90,6 +91,22 @@ struct BackgroundBuilds
   BackgroundBuilds& operator=(BackgroundBuilds&&) = default;
 };
 
+/// A closed mesh's inside test (MeshInsideGrid), built on first use and then shared by every
+/// copy of the shape, on any thread (std::call_once).
+class LazyInsideGrid
+{
+public:
+  bool inside(const Mesh& mesh, const Eigen::Vector3d& p) const
+  {
+    std::call_once(once_, [&] { grid_ = std::make_unique<MeshInsideGrid>(mesh); });
+    return grid_->inside(mesh, p);
+  }
+
+private:
+  mutable std::once_flag once_;
+  mutable std::unique_ptr<MeshInsideGrid> grid_;
+};
+
 /// One piece of geometry in its owner's frame (a link, an obstacle, the object).
 struct Shape
 {
@@ -98,6 +115,7 @@ struct Shape
   std::shared_ptr<const LazyBvh> bvh;                      // triangle mesh of the geometry
   Mesh mesh;                                               // the same triangles, geometry frame
   bool closed = false;                                     // mesh bounds a solid (inside tests)
+  std::shared_ptr<const LazyInsideGrid> inside;            // when closed: its inside test
   Eigen::AlignedBox3d bounds;                              // of mesh, when closed (inside tests)
   Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); // geometry frame in owner frame
 };
@@ -145,7 +163,10 @@ Shape meshShape(const Mesh& mesh, const std::string& what, bool lazy = false)
   }
   s.closed = isClosed(mesh);
   if (s.closed)
+  {
     s.bounds = mesh.bounds();
+    s.inside = std::make_shared<const LazyInsideGrid>();
+  }
   return s;
 }
 
@@ -215,6 +236,7 @@ Shape geometryShape(const Geometry& g, const std::string& what)
   s.bvh = primitiveBvh(g, s.mesh);
   s.closed = true;
   s.bounds = s.mesh.bounds();
+  s.inside = std::make_shared<const LazyInsideGrid>();
   s.primitive = true;
   s.native->computeLocalAABB();
   s.local = g.origin;
@@ -279,34 +301,6 @@ int nearestTriangle(const Mesh& m, const Eigen::Vector3d& p)
   return best;
 }
 
-/// Ray-parity inside test of point p (geometry frame) against a closed mesh.
-bool insideMesh(const Mesh& m, const Eigen::Vector3d& p)
-{
-  const Eigen::Vector3d dir = Eigen::Vector3d(0.5477, 0.3163, 0.7746).normalized();
-  int hits = 0;
-  for (const Eigen::Vector3i& f : m.triangles)
-  {
-    const Eigen::Vector3d& a = m.vertices[f[0]];
-    const Eigen::Vector3d e1 = m.vertices[f[1]] - a, e2 = m.vertices[f[2]] - a;
-    const Eigen::Vector3d h = dir.cross(e2);
-    const double det = e1.dot(h);
-    if (std::abs(det) < 1e-14)
-      continue;
-    const double inv = 1.0 / det;
-    const Eigen::Vector3d s = p - a;
-    const double u = s.dot(h) * inv;
-    if (u < 0.0 || u > 1.0)
-      continue;
-    const Eigen::Vector3d qv = s.cross(e1);
-    const double v = dir.dot(qv) * inv;
-    if (v < 0.0 || u + v > 1.0)
-      continue;
-    if (e2.dot(qv) * inv > 0.0)
-      ++hits;
-  }
-  return hits % 2 == 1;
-}
-
 /// Whether the solid of `inner` (at Ti) lies inside the closed mesh of `outer` (at To), judged by
 /// one vertex; meaningful only when their surfaces do not intersect.
 bool containedIn(
@@ -316,7 +310,8 @@ bool containedIn(
     return false;
   const Eigen::Vector3d p = To.inverse() * (Ti * inner.mesh.vertices.front());
   // A point outside the closed mesh's bounds is outside it; only points within need the count.
-  return outer.bounds.contains(p) && insideMesh(outer.mesh, p);
+  return outer.bounds.contains(p) &&
+    (outer.inside ? outer.inside->inside(outer.mesh, p) : insideMesh(outer.mesh, p));
 }
 
 struct Raw
