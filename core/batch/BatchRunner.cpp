@@ -187,6 +187,7 @@ private:
   void write(std::size_t i, Line line)
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    const bool found = line.found;
     lines_[i] = std::move(line);
     try
     {
@@ -197,7 +198,17 @@ private:
     {
       failure_ = std::current_exception();
       failed_ = true;
+      return;
     }
+    // Progress counts the plans done, not the lines written: a line waits for the ones before it
+    // (JobSchedule runs long plans first), and the count should not.
+    ++progress_.done;
+    progress_.total = static_cast<int>(jobs_.size());
+    progress_.found += found;
+    progress_.elapsedS =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (request_.progress)
+      request_.progress(progress_);
   }
 
   void writeLine(const Line& line)
@@ -205,14 +216,7 @@ private:
     // The pair is in the line; BatchFile reads it back for the summary and the resume.
     out_.appendLine(line.text);
     ++result_.planned;
-    progress_.done = result_.planned;
-    progress_.total = static_cast<int>(jobs_.size());
-    progress_.found += line.found;
-    progress_.elapsedS =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     lines_[flushed_]->text.clear();
-    if (request_.progress)
-      request_.progress(progress_);
   }
 
   const BatchRequest& request_;

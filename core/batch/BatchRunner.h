@@ -22,7 +22,7 @@ namespace graspbox
 
 struct BatchProgress
 {
-  int done = 0;  ///< jobs written this run
+  int done = 0;  ///< plans done this run (their lines are written in job order, maybe later)
   int total = 0; ///< jobs of this run (pairs already in the file excluded)
   int found = 0; ///< of the done ones, plans that found a grasp
   double elapsedS = 0.0;
@@ -38,7 +38,8 @@ struct BatchRequest
   /// Objects loaded at once while loaded ones still have jobs (JobSchedule); 0: 4 x threads.
   int window = 0;
   bool withTiming = false; ///< keep timing_ms in the plans (then lines differ between runs)
-  /// Called after each line is written, from the thread that wrote it, one call at a time.
+  /// Called after each plan is done (and the lines it let through are written), from the thread
+  /// that planned it, one call at a time.
   std::function<void(const BatchProgress&)> progress;
   /// Polled between jobs and during plans; true stops the batch after the lines in flight.
   std::function<bool()> cancelled;

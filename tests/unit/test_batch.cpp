@@ -120,6 +120,32 @@ TEST(Batch, ThreeThreadsWriteTheSameBytesAsOne)
   EXPECT_NE(lines(one)[0], lines(one)[1]); // the seeds' plans differ
 }
 
+TEST(Batch, ProgressCountsEveryPlanDoneOnceWithItsFoundTotal)
+{
+  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
+  TempDir dir;
+  BatchRequest r = request(2);
+  std::vector<BatchProgress> seen;
+  r.progress = [&](const BatchProgress& p) { seen.push_back(p); }; // one call at a time
+  const std::string text = runInto(dir.path / "p.jsonl", r);
+  const std::vector<std::string> written = lines(text);
+  ASSERT_EQ(written.size(), 6u); // 3 objects x 2 seeds
+  ASSERT_EQ(seen.size(), 6u);
+  int found = 0;
+  for (const std::string& l : written)
+    found += l.find("\"found\":true") != std::string::npos;
+  for (std::size_t k = 0; k < seen.size(); ++k)
+  {
+    EXPECT_EQ(seen[k].done, static_cast<int>(k) + 1);
+    EXPECT_EQ(seen[k].total, 6);
+    EXPECT_LE(seen[k].found, seen[k].done);
+    if (k > 0)
+      EXPECT_GE(seen[k].elapsedS, seen[k - 1].elapsedS);
+  }
+  EXPECT_EQ(seen.back().found, found);
+  EXPECT_GT(found, 0);
+}
+
 TEST(Batch, ARerunSkipsWhatIsWrittenAndDropsACutLine)
 {
   setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
