@@ -166,8 +166,9 @@ TEST(JobSchedule, RefusesABadWindowAndJobsOfNoObject)
 
 TEST(JobSchedule, ALongObjectLateInTheListNoLongerEndsTheBatchOnOneThread)
 {
-  // Per-plan seconds of the ten YCB objects on the iiwa7 + Allegro at 20 samples (measured with
-  // graspbox-cli plan, docs/PERFORMANCE.md "Batches"): the sugar box, 9th of 10, takes 1.27 s.
+  // Per-plan seconds of the ten YCB objects on the iiwa7 + Allegro, seed 1 (timing_ms.total of
+  // graspbox-cli plan --samples 20, measured in session 12): the sugar box, 9th of 10, takes 1.27
+  // s.
   const std::vector<double> seconds = { 0.063, 0.001, 0.001, 0.225, 0.250, 0.240, 0.016, 0.040,
     1.270, 0.088 };
   const int jobsEach = 5;

@@ -2,29 +2,19 @@
 // best grasp read back as the grasp that was planned; bad documents are one-line errors naming the
 // file, never a crash.
 #include "BoundedRequests.h"
+#include "TestSupport.h"
 #include "io/PlanJson.h"
 #include "planner/GraspPlanner.h"
 #include "util/Error.h"
 
-#include <filesystem>
-#include <fstream>
 #include <functional>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 using namespace graspbox;
-namespace fs = std::filesystem;
 
 namespace
 {
-
-fs::path scratch(const std::string& name)
-{
-  const fs::path d = fs::temp_directory_path() / ("graspbox_plan_json_" + std::to_string(getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
 
 struct Planned
 {
@@ -105,9 +95,8 @@ TEST(PlanJson, TheBestGraspReadsBackAsPlanned)
 {
   const Planned& p = vasePlan();
   const Grasp& g = p.plan.search.grasps.front();
-  const fs::path file = scratch("plan.json");
-  std::ofstream(file) << p.json;
-  const Grasp back = loadPlanGrasp(file.string(), planContextOf(p.ws));
+  const test::TempDir dir;
+  const Grasp back = loadPlanGrasp(dir.write("plan.json", p.json), planContextOf(p.ws));
   EXPECT_EQ(back.styleId, g.styleId);
   EXPECT_EQ(back.q, g.q); // every digit written, every digit read
   EXPECT_LT((back.palmPose.matrix() - g.palmPose.matrix()).cwiseAbs().maxCoeff(), 1e-12);
@@ -152,18 +141,11 @@ TEST(PlanJson, BadDocumentsAreOneLineErrorsNamingTheFile)
   EXPECT_NE(e.find("maxJsonDepth"), std::string::npos) << e;
   EXPECT_EQ(e.find('\n'), std::string::npos);
   // Files: missing, and larger than InputLimits::maxJsonBytes (16 MiB).
-  const fs::path missing = scratch("missing.json");
-  fs::remove(missing);
-  EXPECT_NE(
-    errorOf([&] { loadPlanGrasp(missing.string(), c); }).find("no such file"), std::string::npos);
-  const fs::path big = scratch("big.json");
-  {
-    std::ofstream out(big, std::ios::binary);
-    out << p.json;
-    out << std::string((16u << 20) + 1, ' ');
-  }
-  const std::string b = errorOf([&] { loadPlanGrasp(big.string(), c); });
-  EXPECT_EQ(b.rfind(big.string() + ": ", 0), 0u) << b;
+  const test::TempDir dir;
+  EXPECT_NE(errorOf([&] { loadPlanGrasp(dir.path("missing.json"), c); }).find("no such file"),
+    std::string::npos);
+  const std::string big = dir.write("big.json", p.json + std::string((16u << 20) + 1, ' '));
+  const std::string b = errorOf([&] { loadPlanGrasp(big, c); });
+  EXPECT_EQ(b.rfind(big + ": ", 0), 0u) << b;
   EXPECT_NE(b.find("maxJsonBytes"), std::string::npos) << b;
-  fs::remove(big);
 }
