@@ -4,6 +4,7 @@
 // pair's own order (mesh first) and, for spheres, in local frames, and penetration leaves the
 // distance uninitialised. So a distance query is either primitive-primitive (signed, GJK/EPA) or
 // mesh-mesh (the primitive tessellated), whose results FCL gives in world frame and argument order.
+// A link mesh that is convex (geometry/Mesh.h isConvex) counts as a primitive for distances.
 #include "collision/CollisionModel.h"
 
 #include "collision/MeshInside.h"
@@ -112,6 +113,7 @@ struct Shape
 {
   std::shared_ptr<fcl::CollisionGeometryd> native;         // FCL shape or BVH; null: bvh's
   bool primitive = false;                                  // native is convex: signed GJK distance
+  bool convexMesh = false;                                 // a convex mesh: collide() takes bvh
   std::shared_ptr<const LazyBvh> bvh;                      // triangle mesh of the geometry
   Mesh mesh;                                               // the same triangles, geometry frame
   bool closed = false;                                     // mesh bounds a solid (inside tests)
@@ -227,7 +229,12 @@ Shape geometryShape(const Geometry& g, const std::string& what)
     case Geometry::Kind::Mesh:
       if (!g.mesh)
         throw InvalidArgument("CollisionModel: " + what + " is a mesh geometry without a mesh");
-      s = meshShape(*g.mesh, what);
+      // A convex mesh (a fingertip's cap, a hull) is a convex shape: GJK against the object's
+      // convex pieces and the primitives instead of a BVH traversal, ten times faster.
+      // Yes/no collision queries keep its BVH, whose bounding volumes answer far pairs at once
+      // where GJK would scan every vertex.
+      s = isConvex(*g.mesh) ? convexShape(*g.mesh, what) : meshShape(*g.mesh, what);
+      s.convexMesh = s.primitive;
       s.local = g.origin;
       return s;
   }
@@ -383,7 +390,7 @@ Raw pairDistance(
 /// The geometry collide() takes: the FCL shape, or the mesh's BVH (built if it is not yet).
 const fcl::CollisionGeometryd* collisionGeometry(const Shape& s)
 {
-  return s.native ? s.native.get() : s.bvh->get();
+  return s.native && !s.convexMesh ? s.native.get() : s.bvh->get();
 }
 
 bool pairCollides(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b,
@@ -395,7 +402,7 @@ bool pairCollides(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b,
   if (res.isCollision())
     return true;
   // Two convex shapes cannot contain one another without GJK seeing it; meshes can.
-  if (containment && !(a.primitive && b.primitive))
+  if (containment && !(a.primitive && !a.convexMesh && b.primitive && !b.convexMesh))
     return containedIn(a, Ta, b, Tb) || containedIn(b, Tb, a, Ta);
   return false;
 }
@@ -425,6 +432,7 @@ struct ObjectShapes
 {
   Shape mesh;
   std::vector<Shape> pieces;
+  bool piecesEncloseMesh = false;
 };
 
 } // namespace
@@ -487,16 +495,55 @@ struct CollisionModel::Impl
         const Shape& ts = *targets[k];
         const Eigen::Isometry3d Tb = ownerPose * ts.local;
         const Raw r = pairDistance(ls, Ta, ts, Tb);
-        if (!(r.d < best.distance))
-          continue;
-        best.distance = r.d;
-        best.pointOnLink = r.pa;
-        best.pointOnObject = r.pb;
-        best.objectNormal = surfaceNormal(ts, Tb, r);
-        best.linkGeometry = static_cast<int>(g);
-        best.objectPiece = pieces ? static_cast<int>(k) : -1;
-        best.objectTriangle = r.triB;
+        if (r.d < best.distance)
+          take(best, r, ts, Tb, static_cast<int>(g), pieces ? static_cast<int>(k) : -1);
       }
+    }
+    return best;
+  }
+
+  static void take(DistanceResult& best, const Raw& r, const Shape& target,
+    const Eigen::Isometry3d& Tb, int geometry, int piece)
+  {
+    best.distance = r.d;
+    best.pointOnLink = r.pa;
+    best.pointOnObject = r.pb;
+    best.objectNormal = surfaceNormal(target, Tb, r);
+    best.linkGeometry = geometry;
+    best.objectPiece = piece;
+    best.objectTriangle = r.triB;
+  }
+
+  /// distanceTo the object's mesh, for an object whose convex pieces enclose its mesh: a
+  /// geometry's distance to the pieces bounds its distance to the mesh from below, so the
+  /// geometries are measured on the mesh in the order of their bounds and, once a bound exceeds
+  /// the nearest mesh distance found, the rest are skipped. The same answer (the first geometry on
+  /// a tie) with fewer mesh queries, which cost ten times the pieces' on a scanned object.
+  DistanceResult meshDistanceBounded(const LinkPoses& poses, int link) const
+  {
+    const std::vector<Shape>& own = shapes(link);
+    const Shape& mesh = object->mesh;
+    const Eigen::Isometry3d Tm = objectPose * mesh.local;
+    std::vector<std::pair<double, int>> bounds;
+    for (std::size_t g = 0; g < own.size(); ++g)
+    {
+      const Eigen::Isometry3d Ta = poses[link] * own[g].local;
+      double bound = std::numeric_limits<double>::infinity();
+      for (const Shape& piece : object->pieces)
+        bound = std::min(bound, pairDistance(own[g], Ta, piece, objectPose * piece.local).d);
+      bounds.emplace_back(
+        std::isnan(bound) ? -std::numeric_limits<double>::infinity() : bound, static_cast<int>(g));
+    }
+    std::sort(bounds.begin(), bounds.end());
+    constexpr double kHullSlack = 1e-9; // m: a hull's facets may pass this close inside its points
+    DistanceResult best;
+    for (const auto& [bound, g] : bounds)
+    {
+      if (bound - kHullSlack > best.distance)
+        break;
+      const Raw r = pairDistance(own[g], poses[link] * own[g].local, mesh, Tm);
+      if (r.d < best.distance || (r.d == best.distance && g < best.linkGeometry))
+        take(best, r, mesh, Tm, g, -1);
     }
     return best;
   }
@@ -614,8 +661,8 @@ void CollisionModel::clearObstacles()
   impl_->obstacles.clear();
 }
 
-void CollisionModel::setObject(
-  const Mesh& mesh, const std::vector<Mesh>& convexPieces, const Eigen::Isometry3d& pose)
+void CollisionModel::setObject(const Mesh& mesh, const std::vector<Mesh>& convexPieces,
+  const Eigen::Isometry3d& pose, bool piecesEncloseMesh)
 {
   if (!pose.matrix().allFinite())
     throw InvalidArgument("CollisionModel::setObject: non-finite pose");
@@ -624,6 +671,7 @@ void CollisionModel::setObject(
   for (std::size_t i = 0; i < convexPieces.size(); ++i)
     object->pieces.push_back(
       convexShape(convexPieces[i], "object convex piece " + std::to_string(i)));
+  object->piecesEncloseMesh = piecesEncloseMesh && !object->pieces.empty();
   impl_->object = std::move(object);
   impl_->objectPose = pose;
 }
@@ -645,6 +693,11 @@ bool CollisionModel::hasObject() const
 int CollisionModel::objectPieceCount() const
 {
   return impl_->object ? static_cast<int>(impl_->object->pieces.size()) : 0;
+}
+
+bool CollisionModel::objectPiecesEncloseMesh() const
+{
+  return impl_->object && impl_->object->piecesEncloseMesh;
 }
 
 void CollisionModel::clearObject()
@@ -699,8 +752,10 @@ DistanceResult CollisionModel::linkObjectDistance(
   impl_->checkPoses(poses, "linkObjectDistance");
   if (!impl_->object)
     return {};
-  std::vector<const Shape*> targets;
   const bool pieces = request.useConvexPieces && !impl_->object->pieces.empty();
+  if (!pieces && impl_->object->piecesEncloseMesh && impl_->shapes(link).size() > 1)
+    return impl_->meshDistanceBounded(poses, link);
+  std::vector<const Shape*> targets;
   if (pieces)
     for (const Shape& s : impl_->object->pieces)
       targets.push_back(&s);

@@ -107,9 +107,12 @@ public:
   void clearObstacles();
   /// The grasped object: its exact mesh (a BVH) and optional convex pieces (each a closed convex
   /// mesh, e.g. convex hulls of its parts), all in the object frame, placed at `pose`. Replaces
-  /// any previous object. Throws InvalidArgument for an empty or non-finite mesh or piece.
-  void setObject(
-    const Mesh& mesh, const std::vector<Mesh>& convexPieces, const Eigen::Isometry3d& pose);
+  /// any previous object. `piecesEncloseMesh`: the caller vouches that every triangle of the mesh
+  /// lies in one of the pieces (as the hulls of a partition of its triangles do), so that a link's
+  /// distance to the pieces is a lower bound of its distance to the mesh
+  /// (objectPiecesEncloseMesh). Throws InvalidArgument for an empty or non-finite mesh or piece.
+  void setObject(const Mesh& mesh, const std::vector<Mesh>& convexPieces,
+    const Eigen::Isometry3d& pose, bool piecesEncloseMesh = false);
   /// The object's pose (its built geometry kept). Throws InvalidArgument without an object.
   void setObjectPose(const Eigen::Isometry3d& pose);
   void clearObject();
@@ -129,6 +132,8 @@ public:
   bool hasObject() const;
   /// Number of the object's convex pieces (0 without an object).
   int objectPieceCount() const;
+  /// True when the object has pieces and they were set as enclosing its mesh (setObject).
+  bool objectPiecesEncloseMesh() const;
   bool isAllowed(int a, int b) const;
 
   /// Starts building, on one background thread, the BVHs that distance and collision queries

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace
 {
 
-constexpr const char* kHeader = "graspbox-self-collision 1";
+constexpr const char* kHeader = "graspbox-self-collision 2";
 
 std::string envOr(const char* name)
 {

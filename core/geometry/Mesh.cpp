@@ -125,6 +125,31 @@ bool isClosed(const Mesh& mesh)
   return true;
 }
 
+bool isConvex(const Mesh& mesh, double tolerance, double maxWork)
+{
+  const double work =
+    static_cast<double>(mesh.triangles.size()) * static_cast<double>(mesh.vertices.size());
+  if (work > maxWork || !isClosed(mesh))
+    return false;
+  const double L = boundsDiagonal(mesh);
+  if (!std::isfinite(L) || !(L > 0.0))
+    return false;
+  const double tol = tolerance * L;
+  for (const auto& t : mesh.triangles)
+  {
+    const Eigen::Vector3d& a = mesh.vertices[t[0]];
+    const Eigen::Vector3d n = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a);
+    const double len = n.norm();
+    if (!(len > 1e-12 * L * L))
+      continue; // degenerate: no plane of its own
+    const Eigen::Vector3d u = n / len;
+    for (const auto& v : mesh.vertices)
+      if (u.dot(v - a) > tol)
+        return false;
+  }
+  return true;
+}
+
 int affineDimension(const Mesh& mesh, double tolerance)
 {
   // Greedy: a far point, the farthest point from it (a line), the farthest from that line (a

@@ -51,6 +51,11 @@ struct MassProperties
 double surfaceArea(const Mesh& mesh);
 /// True when every undirected edge is used by exactly two triangles.
 bool isClosed(const Mesh& mesh);
+/// True when the mesh bounds a convex solid: closed, and no vertex more than tolerance x the
+/// bounds' diagonal outside the plane of any (non-degenerate) triangle, the triangles wound
+/// outward. Meshes of more than maxWork (triangles x vertices) tests are reported not convex
+/// rather than tested (the test is quadratic); it stops at the first vertex outside.
+bool isConvex(const Mesh& mesh, double tolerance = 1e-6, double maxWork = 2e7);
 /// Affine dimension of the vertex set: 0 (a point), 1 (collinear), 2 (coplanar), 3 (solid); -1 when
 /// there are no vertices. tolerance is relative to the bounds' diagonal (absolute for a point).
 int affineDimension(const Mesh& mesh, double tolerance = 1e-9);

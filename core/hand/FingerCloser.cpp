@@ -43,24 +43,88 @@ struct Nearest
   DistanceResult result;
 };
 
-Nearest nearest(
-  const CollisionWorld& world, const std::vector<int>& links, bool convex, int& queries)
+DistanceResult measure(const CollisionWorld& world, int link, bool convex, int& queries)
 {
-  Nearest n;
   DistanceRequest req;
   req.useConvexPieces = convex;
-  for (int l : links)
+  ++queries;
+  return world.linkObjectDistance(link, req);
+}
+
+/// The nearest of the links (the first of them on a tie). A scan that only asks whether any link
+/// touches (`touching` given) tries the link that touched last first and ends at the first that
+/// touches: while a finger is opened step by step, that one usually still does. When none
+/// touches, the answer is the nearest as without it.
+Nearest nearest(const CollisionWorld& world, const std::vector<int>& links, bool convex,
+  int& queries, int* touching = nullptr)
+{
+  Nearest n;
+  int nearestAt = -1;
+  const int first = touching && *touching >= 0 ? *touching : 0;
+  const int count = static_cast<int>(links.size());
+  for (int k = 0; k < count; ++k)
   {
-    const DistanceResult r = world.linkObjectDistance(l, req);
-    ++queries;
-    if (r.valid() && r.distance < n.distance)
+    const int i = (first + k) % count;
+    const DistanceResult r = measure(world, links[i], convex, queries);
+    if (!r.valid())
+      continue;
+    if (r.distance < n.distance || (r.distance == n.distance && i < nearestAt))
     {
       n.distance = r.distance;
-      n.link = l;
+      n.link = links[i];
       n.result = r;
+      nearestAt = i;
+    }
+    if (touching && !(r.distance > 0.0))
+    {
+      *touching = i;
+      return n;
     }
   }
   return n;
+}
+
+/// The nearest of the links on the exact mesh, as nearest(). When the convex pieces enclose the
+/// mesh, a link's distance to them bounds its distance to the mesh from below: the links are
+/// measured on the mesh in the order of their bounds, and once a bound exceeds the nearest mesh
+/// distance found the rest are skipped (the same answer with fewer mesh queries, which cost ten
+/// times the pieces' on a scanned object).
+Nearest nearestOnMesh(const CollisionWorld& world, const std::vector<int>& links, int& queries)
+{
+  if (!world.collisionModel().objectPiecesEncloseMesh())
+    return nearest(world, links, false, queries);
+  std::vector<std::pair<double, int>> bounds;
+  for (int i = 0; i < static_cast<int>(links.size()); ++i)
+  {
+    const DistanceResult r = measure(world, links[i], true, queries);
+    bounds.emplace_back(r.valid() ? r.distance : -std::numeric_limits<double>::infinity(), i);
+  }
+  std::sort(bounds.begin(), bounds.end());
+  constexpr double kHullSlack = 1e-9; // m: a hull's facets may pass this close inside its points
+  Nearest n;
+  int nearestAt = -1;
+  for (const auto& [bound, i] : bounds)
+  {
+    if (bound - kHullSlack > n.distance)
+      break;
+    const DistanceResult r = measure(world, links[i], false, queries);
+    if (r.valid() && (r.distance < n.distance || (r.distance == n.distance && i < nearestAt)))
+    {
+      n.distance = r.distance;
+      n.link = links[i];
+      n.result = r;
+      nearestAt = i;
+    }
+  }
+  return n;
+}
+
+/// nearest() on the pieces or on the mesh.
+Nearest nearestOn(const CollisionWorld& world, const std::vector<int>& links, bool exact,
+  int& queries, int* touching)
+{
+  return exact ? nearestOnMesh(world, links, queries)
+               : nearest(world, links, true, queries, touching);
 }
 
 } // namespace
@@ -111,7 +175,8 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
 
   bool exact = !request.useConvexPieces;
   const double tol = request.contactTolerance;
-  Nearest n = nearest(world, request.contactLinks, !exact, out.queries);
+  int touching = -1;
+  Nearest n = nearestOn(world, request.contactLinks, exact, out.queries, &touching);
   // A start inside the object (a sampled offset pushed the finger in): open the finger in small
   // steps until it is free, then close from there.
   const double openLimit = sign > 0 ? J.lower : J.upper;
@@ -123,7 +188,7 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
     q[request.closingVariable] -= sign * std::min(room, 0.05);
     robot.applyMimic(q);
     world.setJointValues(q);
-    n = nearest(world, request.contactLinks, !exact, out.queries);
+    n = nearestOn(world, request.contactLinks, exact, out.queries, &touching);
   }
   auto othersTouch = [&]
   {
@@ -141,7 +206,7 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
         q[v] = start[v] + (request.openPosture[v] - start[v]) * (k / 10.0);
       robot.applyMimic(q);
       world.setJointValues(q);
-      n = nearest(world, request.contactLinks, !exact, out.queries);
+      n = nearestOn(world, request.contactLinks, exact, out.queries, &touching);
     }
   }
   if (!(n.distance > 0.0))
@@ -157,7 +222,7 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
       {
         // The convex pieces are reached: measure on the real surface from here on.
         exact = true;
-        n = nearest(world, request.contactLinks, false, out.queries);
+        n = nearestOnMesh(world, request.contactLinks, out.queries);
         if (!(n.distance > 0.0))
         {
           out.reason = "penetrates the exact mesh";
@@ -184,7 +249,7 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
     q[request.closingVariable] = current + sign * step;
     robot.applyMimic(q);
     world.setJointValues(q);
-    n = nearest(world, request.contactLinks, !exact, out.queries);
+    n = nearestOn(world, request.contactLinks, exact, out.queries, &touching);
     if (!(n.distance > 0.0))
     {
       out.reason = "penetrated the object"; // only reachable through the minimum step

@@ -195,12 +195,31 @@ std::vector<ObjectConvexPolygon> objectOcps(const ObjectModel& object)
   return split;
 }
 
+namespace
+{
+/// Whether the hulls of objectConvexPieces enclose the whole mesh: one hull per OCP (none left
+/// out as flat) and the OCPs' triangles covering every triangle of the mesh.
+bool piecesEncloseMesh(
+  const ObjectModel& object, const std::vector<ObjectConvexPolygon>& ocps, std::size_t pieces)
+{
+  if (pieces != ocps.size())
+    return false;
+  std::vector<char> covered(object.mesh.triangles.size(), 0);
+  for (const ObjectConvexPolygon& o : ocps)
+    for (int t : o.triangles)
+      covered[t] = 1;
+  return std::all_of(covered.begin(), covered.end(), [](char c) { return c != 0; });
+}
+} // namespace
+
 std::shared_ptr<CollisionModel> searchCollisionModel(const CollisionModel& robotModel,
   const ObjectModel& object, const std::vector<ObjectConvexPolygon>& ocps, bool useConvexPieces)
 {
   auto model = std::make_shared<CollisionModel>(robotModel);
-  model->setObject(object.mesh,
-    useConvexPieces ? objectConvexPieces(object, ocps) : std::vector<Mesh>{}, object.pose);
+  const std::vector<Mesh> pieces =
+    useConvexPieces ? objectConvexPieces(object, ocps) : std::vector<Mesh>{};
+  model->setObject(
+    object.mesh, pieces, object.pose, piecesEncloseMesh(object, ocps, pieces.size()));
   return model;
 }
 

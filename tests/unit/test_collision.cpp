@@ -1,4 +1,5 @@
 // CollisionWorld and self-collision filtering against analytic distances and hand-built cases.
+#include "../bench/MeshDistance.h"
 #include "TestSupport.h"
 #include "collision/CollisionWorld.h"
 #include "collision/SelfCollisionFilter.h"
@@ -7,6 +8,7 @@
 #include "util/Error.h"
 #include "util/Random.h"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
@@ -497,4 +499,107 @@ TEST(SelfCollisionFilter, AdjacencySkipsFixedJointsAndGeometrylessLinks)
   // Small spheres 0.1 apart never touch: nothing is added by sampling; base-nail stays checked.
   EXPECT_EQ(computeAlwaysIgnoredPairs(m, rng, 50), expected);
   EXPECT_THROW(computeAlwaysIgnoredPairs(m, rng, 0), InvalidArgument);
+}
+
+TEST(CollisionWorld, AConvexMeshLinkMeasuresAndCollidesLikeItsVertices)
+{
+  // A sphere given as a mesh (convex, so queried as a convex shape) above a box object whose one
+  // piece is the box: the distance to the piece (GJK) and to the mesh is the lowest vertex's
+  // height above the top face, computed here vertex by vertex.
+  const Mesh ball = makeSphere(0.03);
+  ASSERT_TRUE(isConvex(ball));
+  const Mesh cube = makeBox(Eigen::Vector3d(0.2, 0.2, 0.1));
+  CollisionModel m(probe(meshGeometry(ball)));
+  m.setObject(cube, { cube }, Eigen::Isometry3d::Identity(), true);
+  m.addObstacle("floor", box(Eigen::Vector3d(1, 1, 0.1)), at(Eigen::Vector3d(0, 0, -0.2)));
+  CollisionWorld w(share(m));
+  DistanceRequest exact;
+  exact.useConvexPieces = false;
+  Random rng(7);
+  for (int k = 0; k < 12; ++k)
+  {
+    Eigen::Isometry3d T = at(Eigen::Vector3d(
+      rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), 0.08 + rng.uniform(0.001, 0.05)));
+    T.rotate(Eigen::AngleAxisd(rng.uniform(0, M_PI),
+      Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized()));
+    double low = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3d& v : ball.vertices)
+      low = std::min(low, (T * v).z());
+    placeProbe(w, T);
+    EXPECT_NEAR(w.linkObjectDistance(1).distance, low - 0.05, 1e-9) << "pose " << k;
+    EXPECT_NEAR(w.linkObjectDistance(1, exact).distance, low - 0.05, 1e-9) << "pose " << k;
+    EXPECT_FALSE(w.linkCollidesObject(1));
+  }
+  // Wholly inside the object (no triangles cross): still a collision; touching the floor too.
+  placeProbe(w, at(Eigen::Vector3d(0, 0, 0)));
+  EXPECT_TRUE(w.linkCollidesObject(1));
+  placeProbe(w, at(Eigen::Vector3d(0.3, 0, -0.14)));
+  EXPECT_FALSE(w.linkCollidesObject(1));
+  const CollisionReport rep = w.checkRobot();
+  ASSERT_TRUE(rep.inCollision);
+  EXPECT_EQ(rep.pairs[0], std::make_pair(std::string("probe"), std::string("floor")));
+  // The ball's lowest vertex, its pole, is 0.03 below the centre: 0.02 into the floor (top -0.15).
+  EXPECT_NEAR(w.linkObstacleDistance(1, 0).distance, -0.02, 1e-6);
+}
+
+TEST(CollisionWorld, AManyGeometryLinksMeshDistanceIsItsNearestGeometrysBruteForceDistance)
+{
+  // A link of three small spheres 5 cm apart above an object of two separate boxes whose pieces
+  // (the boxes) enclose its mesh: the exact distance skips the geometries whose distance to the
+  // pieces exceeds the nearest found. Expected: per sphere, its centre's distance to the mesh by
+  // brute force over the triangles minus the radius (the tessellation lies within 0.04 mm inside
+  // the sphere), the smallest of the three.
+  const double r = 0.002;
+  Link world, p;
+  world.name = "world";
+  p.name = "probe";
+  for (double x : { 0.0, 0.05, 0.1 })
+    p.collisions.push_back(sphere(r, Eigen::Vector3d(x, 0, 0)));
+  Joint j;
+  j.name = "fix";
+  j.type = JointType::Fixed;
+  j.parentLink = 0;
+  j.childLink = 1;
+  auto robot =
+    std::make_shared<RobotModel>("probe", std::vector<Link>{ world, p }, std::vector<Joint>{ j });
+  Mesh a = makeBox(Eigen::Vector3d(0.1, 0.1, 0.1));
+  Mesh b = makeBox(Eigen::Vector3d(0.06, 0.2, 0.08));
+  for (auto& v : b.vertices)
+    v += Eigen::Vector3d(0.15, 0.0, 0.01);
+  ObjectModel object;
+  object.mesh = a;
+  const int offset = static_cast<int>(a.vertices.size());
+  object.mesh.vertices.insert(object.mesh.vertices.end(), b.vertices.begin(), b.vertices.end());
+  for (Eigen::Vector3i t : b.triangles)
+    object.mesh.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+  CollisionModel m(robot);
+  m.setObject(object.mesh, { a, b }, Eigen::Isometry3d::Identity(), true);
+  ASSERT_TRUE(m.objectPiecesEncloseMesh());
+  CollisionWorld w(share(m));
+  DistanceRequest exact;
+  exact.useConvexPieces = false;
+  Random rng(3);
+  int told = 0;
+  for (int k = 0; k < 40; ++k)
+  {
+    Eigen::Isometry3d T = at(Eigen::Vector3d(
+      rng.uniform(-0.05, 0.2), rng.uniform(-0.1, 0.1), 0.16 + rng.uniform(0.0, 0.1)));
+    T.rotate(Eigen::AngleAxisd(rng.uniform(0, M_PI),
+      Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized()));
+    std::vector<double> each;
+    for (const Geometry& g : p.collisions)
+      each.push_back(bench::distanceToMesh(object, T * g.origin.translation()) - r);
+    const int nearest = static_cast<int>(std::min_element(each.begin(), each.end()) - each.begin());
+    placeProbe(w, T);
+    const DistanceResult d = w.linkObjectDistance(1, exact);
+    EXPECT_NEAR(d.distance, each[nearest], 4e-5) << "pose " << k;
+    std::vector<double> sorted = each;
+    std::sort(sorted.begin(), sorted.end());
+    if (sorted[1] - sorted[0] > 1e-3)
+    {
+      ++told;
+      EXPECT_EQ(d.linkGeometry, nearest) << "pose " << k;
+    }
+  }
+  EXPECT_GT(told, 30); // most poses tell the nearest sphere apart
 }

@@ -248,6 +248,48 @@ TEST(Mesh, OpenMeshIsNotClosed)
   EXPECT_FALSE(isClosed(fan));
 }
 
+TEST(Mesh, ConvexMeshesAreTheClosedOutwardOnesWithNoVertexOutsideAFace)
+{
+  EXPECT_TRUE(isConvex(makeBox({ 0.02, 0.03, 0.05 })));
+  EXPECT_TRUE(isConvex(makeSphere(0.01)));
+  EXPECT_TRUE(isConvex(makeCylinder(0.01, 0.04)));
+  // An hourglass: its waist's ring lies inside the planes of the wider rings' faces.
+  EXPECT_FALSE(isConvex(makeRevolution({ { 0.03, 0.0 }, { 0.01, 0.02 }, { 0.03, 0.04 } })));
+  // A box with one corner pushed in by 1 mm: that corner's neighbours lie outside the plane of
+  // the dented triangles.
+  Mesh dented = makeBox({ 0.1, 0.1, 0.1 });
+  dented.vertices[0] *= 0.98;
+  EXPECT_FALSE(isConvex(dented));
+  // Outward by as little as the tolerance allows (1e-6 x the diagonal, 0.17 um): still convex.
+  Mesh bulged = makeBox({ 0.1, 0.1, 0.1 });
+  bulged.vertices[0] *= 1.0 + 1e-7;
+  EXPECT_TRUE(isConvex(bulged));
+  // Wound inward: every vertex is outside every face.
+  Mesh inward = makeBox({ 0.1, 0.1, 0.1 });
+  for (auto& t : inward.triangles)
+    std::swap(t[1], t[2]);
+  EXPECT_FALSE(isConvex(inward));
+  Mesh open = makeBox({ 0.1, 0.1, 0.1 });
+  open.triangles.pop_back();
+  EXPECT_FALSE(isConvex(open));
+  EXPECT_FALSE(isConvex(Mesh{}));
+  // Two boxes apart: each one's vertices lie outside the other's faces.
+  Mesh two = makeBox({ 0.1, 0.1, 0.1 });
+  Mesh other = makeBox({ 0.1, 0.1, 0.1 });
+  for (auto& v : other.vertices)
+    v.x() += 0.5;
+  const int offset = static_cast<int>(two.vertices.size());
+  two.vertices.insert(two.vertices.end(), other.vertices.begin(), other.vertices.end());
+  for (Eigen::Vector3i t : other.triangles)
+    two.triangles.push_back(t + Eigen::Vector3i::Constant(offset));
+  EXPECT_FALSE(isConvex(two));
+  // Beyond the work bound (triangles x vertices) the answer is "not convex", untested.
+  const Mesh ball = makeSphere(0.01);
+  const double work = static_cast<double>(ball.triangles.size() * ball.vertices.size());
+  EXPECT_TRUE(isConvex(ball, 1e-6, work));
+  EXPECT_FALSE(isConvex(ball, 1e-6, work - 1));
+}
+
 TEST(Mesh, AffineDimension)
 {
   Mesh m;

@@ -32,13 +32,13 @@ TEST(SelfCollisionCache, ReadsBackWhatItComputedAndIgnoresAFileThatDoesNotFit)
   ASSERT_EQ(files.size(), 1u);
   EXPECT_EQ(cachedAlwaysIgnoredPairs(robot, 5, 50), computed); // from the file
   // A file naming a link the robot lacks is not trusted: recomputed and rewritten.
-  std::ofstream(files[0]) << "graspbox-self-collision 1\nno_such_link palm\n";
+  std::ofstream(files[0]) << "graspbox-self-collision 2\nno_such_link palm\n";
   EXPECT_EQ(cachedAlwaysIgnoredPairs(robot, 5, 50), computed);
   std::ifstream in(files[0]);
   std::string header, line;
   std::getline(in, header);
   std::getline(in, line);
-  EXPECT_EQ(header, "graspbox-self-collision 1");
+  EXPECT_EQ(header, "graspbox-self-collision 2");
   EXPECT_EQ(line.find("no_such_link"), std::string::npos);
   // Another seed is another entry; caching off writes nothing.
   cachedAlwaysIgnoredPairs(robot, 6, 50);
