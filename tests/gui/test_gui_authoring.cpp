@@ -6,10 +6,12 @@
 #include "geometry/Rpy.h"
 #include "hand/HandStarter.h"
 #include "io/UrdfLoader.h"
+#include "model/Kinematics.h"
 #include "model/RobotComposition.h"
 #include "planner/StyleTrial.h"
 #include "planner/Workspace.h"
 #include "scene/GraspScene.h"
+#include "scene/ObjectMoveWidget.h"
 #include "util/Paths.h"
 #include "widgets/Document.h"
 #include "widgets/HandPreview.h"
@@ -141,6 +143,67 @@ private slots:
     QTest::qWait(200);
     QVERIFY(w->screenshot().save(graspbox::test::screenshotPath("try_on_a_box.png")));
     doc()->setPosture(start);
+  }
+
+  void theMountWidgetMovesTheHandAndWritesTheMountsFields()
+  {
+    const QString robots = QString::fromStdString(resourcePath("robots/iiwa7_allegro"));
+    const QString arm = robots + "/iiwa7/iiwa7.urdf";
+    const QString hand = robots + "/allegro_hand/allegro_hand_right.urdf";
+    const Eigen::Vector3d mountXyz(0.095, 0, 0), mountRpy(0, 90, 0), baseXyz(0.1, -0.15, 0.752);
+    const Eigen::Isometry3d mount0 = poseFromXyzRpy(mountXyz, mountRpy * M_PI / 180);
+    // Where the hand is to go, in the hand root's own frame: 3 cm along its x, 2 cm along its z,
+    // turned 30 degrees about its z.
+    Eigen::Isometry3d shift = Eigen::Isometry3d::Identity();
+    shift.translate(Eigen::Vector3d(0.03, 0, 0.02));
+    shift.rotate(Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()));
+    Eigen::Isometry3d root0, rootAfterNext;
+    Eigen::Isometry3d fields;
+    bool shown = false;
+    w->runNewHandWizard(
+      [&](NewHandWizard& wz)
+      {
+        wz.setComposed(arm, hand, "ee_link", mountXyz, mountRpy, baseXyz);
+        wz.findChild<QPushButton*>("previewRobot")->click();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
+        ObjectMoveWidget* widget = wz.preview()->mountWidget();
+        QVERIFY(widget && widget->enabled());
+        shown = true;
+        const int root = wz.robot()->joint(wz.robot()->jointIndex(kMountJointName)).childLink;
+        root0 = forwardKinematics(*wz.robot(), wz.robot()->neutral())[root];
+        QVERIFY(widget->objectPose().isApprox(root0, 1e-9));
+        QTest::qWait(50);
+        QVERIFY(wz.preview()->frameImage().save(
+          graspbox::test::screenshotPath("new_hand_mount_before.png")));
+        Eigen::Isometry3d half = root0;
+        half.translate(Eigen::Vector3d(0.015, 0, 0.01));
+        widget->interact({ half, root0 * shift });
+        fields = wz.mountTransform();
+        QTest::qWait(50);
+        QVERIFY(wz.preview()->frameImage().save(
+          graspbox::test::screenshotPath("new_hand_mount_dragged.png")));
+        // Next: core composes the robot again from the fields.
+        wz.next();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::PalmPage));
+        QVERIFY(!widget->enabled());
+        const int root1 = wz.robot()->joint(wz.robot()->jointIndex(kMountJointName)).childLink;
+        rootAfterNext = forwardKinematics(*wz.robot(), wz.robot()->neutral())[root1];
+        wz.reject();
+      });
+    QVERIFY(shown);
+    // The hand's root sits at (flange) x mount: moving it by `shift` in its own frame makes the
+    // mount mount0 x shift. The fields keep 0.1 mm and 0.01 degree.
+    const Eigen::Isometry3d expected = mount0 * shift;
+    QVERIFY2((fields.translation() - expected.translation()).norm() < 1e-4,
+      qPrintable(QString("mount xyz %1 %2 %3")
+                   .arg(fields.translation().x())
+                   .arg(fields.translation().y())
+                   .arg(fields.translation().z())));
+    QVERIFY(Eigen::AngleAxisd(fields.linear().transpose() * expected.linear()).angle() < 1e-3);
+    QVERIFY((rootAfterNext.translation() - (root0 * shift).translation()).norm() < 2e-4);
+    QVERIFY(
+      Eigen::AngleAxisd(rootAfterNext.linear().transpose() * (root0 * shift).linear()).angle() <
+      1e-3);
   }
 
   void theNewHandWizardTurnsIiwa7AndAllegroIntoAnUnsavedHand()

@@ -2,6 +2,7 @@
 
 #include "model/Kinematics.h"
 #include "scene/GraspScene.h"
+#include "scene/ObjectMoveWidget.h"
 #include "widgets/FrameImage.h"
 
 #include <QEvent>
@@ -40,15 +41,84 @@ HandPreview::~HandPreview() = default;
 
 void HandPreview::setRobot(std::shared_ptr<const RobotModel> robot)
 {
+  hideMountWidget();
   robot_ = std::move(robot);
   highlighted_.clear();
+  poses_.clear();
   scene_->setHighlightedLinks({});
   scene_->setRobot(robot_);
   if (robot_)
   {
-    scene_->setRobotPose(forwardKinematics(*robot_, robot_->neutral()));
+    poses_ = forwardKinematics(*robot_, robot_->neutral());
+    scene_->setRobotPose(poses_);
     scene_->setCamera(CameraPreset::FitAll);
   }
+  redraw();
+}
+
+void HandPreview::showMountWidget(int root, MountMoved moved)
+{
+  if (!robot_ || root < 0 || root >= static_cast<int>(robot_->links().size()))
+    return;
+  if (!mount_)
+  {
+    mount_ = std::make_unique<ObjectMoveWidget>();
+    mount_->attach(window_->interactor(), scene_->renderer());
+    mount_->setCallbacks([this](const Eigen::Isometry3d& p) { moveMounted(p); },
+      [this](const Eigen::Isometry3d& p) { moveMounted(p); },
+      [this](const Eigen::Isometry3d& p)
+      {
+        moveMounted(p);
+        if (mountMoved_)
+          mountMoved_(p, true);
+      });
+  }
+  mountRoot_ = root;
+  mountMoved_ = std::move(moved);
+  // The root and every link below it.
+  mounted_ = { root };
+  for (std::size_t k = 0; k < mounted_.size(); ++k)
+    for (int j : robot_->link(mounted_[k]).childJoints)
+      mounted_.push_back(robot_->joint(j).childLink);
+  Mesh bounds; // vertices only: the widget takes their bounds
+  const Eigen::Isometry3d rootInverse = poses_[root].inverse();
+  for (int l : mounted_)
+    for (const Geometry& g : robot_->link(l).collisions)
+      for (const Eigen::Vector3d& v : g.toMesh().vertices)
+        bounds.vertices.push_back(rootInverse * poses_[l] * g.origin * v);
+  mount_->setMesh(bounds);
+  mount_->setObjectPose(poses_[root]);
+  mount_->setEnabled(true);
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& v : bounds.vertices)
+    box.extend(poses_[root] * v);
+  if (!box.isEmpty())
+    scene_->frameBox(Eigen::AlignedBox3d(
+      box.min() - Eigen::Vector3d::Constant(0.15), box.max() + Eigen::Vector3d::Constant(0.15)));
+  redraw();
+}
+
+void HandPreview::hideMountWidget()
+{
+  if (mount_)
+    mount_->setEnabled(false);
+  mountRoot_ = -1;
+  mounted_.clear();
+  mountMoved_ = nullptr;
+}
+
+void HandPreview::moveMounted(const Eigen::Isometry3d& rootPose)
+{
+  if (mountRoot_ < 0)
+    return;
+  // The hand's links moved rigidly with the root; the arm stays.
+  const Eigen::Isometry3d delta = rootPose * poses_[mountRoot_].inverse();
+  std::vector<Eigen::Isometry3d> shown = poses_;
+  for (int l : mounted_)
+    shown[l] = delta * poses_[l];
+  scene_->setRobotPose(shown);
+  if (mountMoved_ && mount_->interacting())
+    mountMoved_(rootPose, false);
   redraw();
 }
 

@@ -3,12 +3,16 @@
 // robot at its neutral posture, framed; the links the wizard names (the palm, the selected
 // finger) highlighted; a click on a link reports it (the wizard takes it as the palm link). Its
 // own GraspScene in its own VTK window: the main window's workspace stays as it is until Finish.
+// On the robot page a box widget around the hand's links moves the hand as its mount would
+// (showMountWidget): the wizard turns the hand root's new pose into the mount's fields.
 #include "model/RobotModel.h"
 
+#include <Eigen/Geometry>
 #include <QImage>
 #include <QPoint>
 #include <QWidget>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -18,6 +22,7 @@ namespace graspbox::ui
 {
 
 class GraspScene;
+class ObjectMoveWidget;
 
 class HandPreview : public QWidget
 {
@@ -40,6 +45,20 @@ public:
   /// The view's current frame, drawn now (empty before the view is shown).
   QImage frameImage();
 
+  /// Called with the world pose of the mount widget's root link while it is dragged (finished:
+  /// false) and when the drag ends (true).
+  using MountMoved = std::function<void(const Eigen::Isometry3d& rootPose, bool finished)>;
+  /// Shows a box around link `root` and the links below it (the hand: their collision geometry's
+  /// bounds in the root's frame) at the root's neutral pose; dragging it moves those links rigidly
+  /// in the view and calls `moved`. Frames the view on the box.
+  void showMountWidget(int root, MountMoved moved);
+  void hideMountWidget();
+  /// The widget, for tests that drag it as a user would (nullptr before the first show).
+  ObjectMoveWidget* mountWidget() const
+  {
+    return mount_.get();
+  }
+
 signals:
   /// A click hit link `link` of the robot (a RobotModel link index).
   void linkPicked(int link);
@@ -49,12 +68,18 @@ protected:
 
 private:
   void redraw();
+  void moveMounted(const Eigen::Isometry3d& rootPose);
 
   QVTKOpenGLWindow* window_ = nullptr;
   QWidget* container_ = nullptr;
   std::unique_ptr<GraspScene> scene_;
   std::shared_ptr<const RobotModel> robot_;
   std::vector<int> highlighted_;
+  std::unique_ptr<ObjectMoveWidget> mount_;
+  MountMoved mountMoved_;
+  int mountRoot_ = -1;
+  std::vector<int> mounted_;             ///< the root and the links below it
+  std::vector<Eigen::Isometry3d> poses_; ///< every link at the neutral posture
   QPoint pressPos_;
   bool pressed_ = false;
 };

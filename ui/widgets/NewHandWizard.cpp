@@ -3,6 +3,7 @@
 #include "geometry/Rpy.h"
 #include "hand/HandStarter.h"
 #include "io/UrdfLoader.h"
+#include "model/Kinematics.h"
 #include "model/RobotComposition.h"
 #include "widgets/ErrorLabel.h"
 #include "widgets/HandPreview.h"
@@ -191,6 +192,11 @@ QWizardPage* NewHandWizard::buildRobotPage()
   mountLink_->setToolTip("The arm link the hand's root link is mounted on");
   form->addRow("Mounted on", mountLink_);
   form->addRow("Mount (parent frame)", poseRow(page, mount_, "mount"));
+  auto* show = new QPushButton("Show in the view", page);
+  show->setObjectName("previewRobot");
+  show->setToolTip("Compose the robot and show it; drag the box around the hand to set the mount");
+  connect(show, &QPushButton::clicked, this, [this] { previewComposition(); });
+  form->addRow(QString(), show);
   form->addRow("Arm base (world)", poseRow(page, base_, "base"));
   robotError_ = makeErrorLabel(page, "robotError");
   form->addRow(robotError_);
@@ -340,6 +346,42 @@ void NewHandWizard::showError(QLabel* label, const QString& text)
 }
 
 bool NewHandWizard::loadRobot()
+{
+  return composeFromFields();
+}
+
+bool NewHandWizard::previewComposition()
+{
+  if (!composeFromFields())
+    return false;
+  if (!request_.armFile.empty())
+  {
+    const int mount = robot_->jointIndex(kMountJointName);
+    if (mount >= 0)
+      preview_->showMountWidget(robot_->joint(mount).childLink,
+        [this](const Eigen::Isometry3d& rootPose, bool) { takeMountDrag(rootPose); });
+  }
+  return true;
+}
+
+Eigen::Isometry3d NewHandWizard::mountTransform() const
+{
+  return poseOf(mount_);
+}
+
+void NewHandWizard::takeMountDrag(const Eigen::Isometry3d& rootPose)
+{
+  const int mount = robot_ ? robot_->jointIndex(kMountJointName) : -1;
+  if (mount < 0)
+    return;
+  // The fixed mount joint puts the hand's root at parent pose x mount transform.
+  const Eigen::Isometry3d parent =
+    forwardKinematics(*robot_, robot_->neutral())[robot_->joint(mount).parentLink];
+  const Eigen::Isometry3d t = parent.inverse() * rootPose;
+  setPose(mount_, t.translation(), rpyFromRotation(t.linear()) * (180.0 / M_PI));
+}
+
+bool NewHandWizard::composeFromFields()
 {
   WorkspaceRequest r;
   if (single_->isChecked())

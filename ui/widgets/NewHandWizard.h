@@ -88,6 +88,13 @@ public:
 
   bool validateCurrentPage() override;
 
+  /// "Show in the view" on the robot page: core composes the robot from the fields and the view
+  /// shows it with the mount widget around the hand; dragging the widget writes the mount's
+  /// transform into its fields. False (core's reason beside the fields) when core refuses.
+  bool previewComposition();
+  /// The mount's transform in its fields (parent frame).
+  Eigen::Isometry3d mountTransform() const;
+
 private:
   QWizardPage* buildRobotPage();
   QWizardPage* buildPalmPage();
@@ -96,6 +103,8 @@ private:
   void fillPalmPage();
   void fillFingersPage();
   bool loadRobot();
+  bool composeFromFields();
+  void takeMountDrag(const Eigen::Isometry3d& rootPose);
   bool startHand();
   bool applyTable();
   void showError(QLabel* label, const QString& text);
