@@ -136,6 +136,12 @@ Commands::Commands(CLI::App& app)
       "time limit of the path simplification in s (it ends earlier when nothing improves)")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
+  path
+    ->add_option("--grasp-tries", path_.graspTries,
+      "grasps whose approaches are tried when the best grasp's is blocked (invalid_goal): the "
+      "search goes on for this many grasps and their approaches are planned best first")
+    ->check(CLI::Range(1, 100))
+    ->capture_default_str();
   path->add_option("--seed", plan_.seed, "seed of the grasp search and the path planner");
   path->add_option("--style", plan_.style, "force a grasp style");
   addClosureOptions(path);
@@ -294,30 +300,36 @@ int Commands::path()
     if (start.size() != ws.robot->dof())
       throw Error(path_.start + ": its robot does not match");
   }
-  Grasp grasp;
-  if (!path_.grasp.empty())
-  {
-    grasp = loadGraspJson(path_.grasp, ws);
-  }
-  else
-  {
-    PlanRequest request;
-    request.search = searchRequest();
-    const PlanResult plan = planGrasp(ws, request);
-    if (!plan.search.found())
-    {
-      std::cerr << "graspbox-cli: no grasp found (" << statusName(plan.search.status)
-                << "), so no path\n";
-      return 3;
-    }
-    grasp = plan.search.grasps.front();
-  }
   PathRequest request;
   request.planner = parsePlanner(path_.planner);
   request.timeLimit = path_.time;
   request.simplifyTimeLimit = path_.simplifyTime;
   request.seed = plan_.seed;
-  const PathResult result = planGraspPath(ws, grasp, start, request);
+  PathResult result;
+  if (!path_.grasp.empty())
+    result = planGraspPath(ws, loadGraspJson(path_.grasp, ws), start, request);
+  else
+  {
+    PlanRequest planRequest;
+    planRequest.search = searchRequest();
+    const GraspPathResult r = planGraspWithPath(ws, planRequest, start, request, path_.graspTries);
+    if (!r.plan.search.found())
+    {
+      std::cerr << "graspbox-cli: no grasp found (" << statusName(r.plan.search.status)
+                << "), so no path\n";
+      return 3;
+    }
+    if (r.approachesTried > 1)
+    {
+      const std::string reached = r.path.status == PathStatus::Found
+        ? "grasp " + std::to_string(r.grasp + 1) + " of " +
+          std::to_string(r.plan.search.grasps.size()) + " reached"
+        : std::string("none reached");
+      std::cerr << "graspbox-cli: the best grasp's approach is blocked; " << r.approachesTried
+                << " grasps' approaches tried, " << reached << "\n";
+    }
+    result = r.path;
+  }
   if (!path_.trajectory.empty())
     writeFileOrThrow(path_.trajectory, trajectoryToCsv(*ws.robot, result.trajectory));
   if (json_)

@@ -115,6 +115,7 @@ private:
     std::string planner = "prm";
     double time = PathRequest{}.timeLimit;
     double simplifyTime = PathRequest{}.simplifyTimeLimit;
+    int graspTries = 3;
     std::string grasp, trajectory, start;
   } path_;
   std::vector<std::pair<CLI::App*, std::function<int()>>> handlers_;

@@ -37,7 +37,7 @@ _graspbox_cli()
     --frame) COMPREPLY=($(compgen -W "world object" -- "$cur")); return ;;
     --ros) COMPREPLY=($(compgen -W "1 2" -- "$cur")); return ;;
     --planner) COMPREPLY=($(compgen -W "prm lazyprm rrtconnect" -- "$cur")); return ;;
-    --mass | --scale | --style | --palm | --seed | --seeds | --threads | --simplify-time | --world-frame | --object-frame | --retreat | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mount | --mount-xyz | --mount-rpy | --base-xyz | --base-rpy | --mu | --f-max | --k | --alpha | --delta-f) return ;;
+    --mass | --scale | --style | --palm | --seed | --seeds | --threads | --simplify-time | --grasp-tries | --world-frame | --object-frame | --retreat | --count | --samples | --time | --object-pose | --object-rest | --torsional-friction | --mount | --mount-xyz | --mount-rpy | --base-xyz | --base-rpy | --mu | --f-max | --k | --alpha | --delta-f) return ;;
   esac
 
   local model="--scene --robot --hand --arm --mount --mount-xyz --mount-rpy --base-xyz --base-rpy --object --mass --scale --object-pose --object-rest --package-path"
@@ -45,7 +45,7 @@ _graspbox_cli()
   case $cmd in
     info) words="$model --json --help" ;;
     plan) words="$model --style --seed --count --samples --time --styles --palm-candidates --palm-ranking --approach-from-base --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trace --json --help" ;;
-    path) words="$model --grasp --start --planner --time --simplify-time --seed --style --styles --palm-candidates --palm-ranking --approach-from-base --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
+    path) words="$model --grasp --start --planner --time --simplify-time --grasp-tries --seed --style --styles --palm-candidates --palm-ranking --approach-from-base --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --trajectory --json --help" ;;
     closure) words="--contacts --final-test --json --help" ;;
     batch) words="${model/--object /--objects } --seeds --out --threads --style --count --samples --time --timing --styles --palm-candidates --palm-ranking --approach-from-base --final-test --prefilter --contact-model --torsional-friction --mu --f-max --k --alpha --delta-f --help" ;;
     export) words="--scene --robot --hand --arm --mount --mount-xyz --mount-rpy --base-xyz --base-rpy --package-path --plan --batch --format --frame --world-frame --object-frame --retreat --ros --out --help" ;;

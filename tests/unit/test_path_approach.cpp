@@ -371,3 +371,37 @@ TEST(ApproachPath, RejectsBadInput)
   EXPECT_THROW(parsePlanner("dijkstra"), InvalidArgument);
   EXPECT_EQ(parsePlanner("rrtconnect"), PathRequest::Planner::RRTConnect);
 }
+
+TEST(GraspWithPath, ABlockedApproachMovesOnToAnotherGrasp)
+{
+  // The iiwa7 + Allegro scene, seed 2: the best grasp's approach runs the wrist into the table
+  // (planned directly here: InvalidGoal). With three grasp tries the search goes on and the path
+  // reaches another grasp, whose final posture ends the trajectory.
+  setenv("GRASPBOX_DATA_DIR", test::resources().c_str(), 1);
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
+  const Workspace ws = loadWorkspace(wr);
+  PlanRequest plan = test::testPlanRequest();
+  plan.search.seed = 2;
+  PathRequest path = testPathRequest();
+  path.seed = 2;
+  const PlanResult best = test::planGraspBounded(ws, plan);
+  ASSERT_TRUE(best.search.found());
+  const PathResult direct = planGraspPath(ws, best.search.grasps[0], ws.initialPosture, path);
+  ASSERT_EQ(direct.status, PathStatus::InvalidGoal) << direct.reason;
+
+  const GraspPathResult one = planGraspWithPath(ws, plan, ws.initialPosture, path, 1);
+  EXPECT_EQ(one.path.status, PathStatus::InvalidGoal);
+  EXPECT_EQ(one.approachesTried, 1);
+  EXPECT_EQ(one.path.reason, direct.reason);
+
+  const GraspPathResult r = planGraspWithPath(ws, plan, ws.initialPosture, path, 3);
+  ASSERT_EQ(r.path.status, PathStatus::Found) << r.path.reason;
+  EXPECT_GE(r.approachesTried, 2);
+  ASSERT_GE(r.grasp, 0);
+  ASSERT_LT(r.grasp, static_cast<int>(r.plan.search.grasps.size()));
+  const Grasp& reached = r.plan.search.grasps[r.grasp];
+  EXPECT_FALSE(reached.q.isApprox(best.search.grasps[0].q, 1e-12));
+  EXPECT_TRUE(r.path.trajectory.back().q.isApprox(reached.q, 1e-9));
+  EXPECT_TRUE(r.path.trajectory.front().q.isApprox(ws.initialPosture, 1e-9));
+}
