@@ -101,17 +101,19 @@ class Workspace:
         return _json.loads(self._ws.plan_json(_search_args(options, "plan")))
 
     def path(self, grasp=None, seed=1, planner="prm", time=2.0, simplify_time=1.0, start=None,
-             **options):
+             grasp_tries=3, **options):
         """The ``path --json`` dict: the approach to ``grasp`` (a plan dict, or None to plan one
         with the search options, as ``path`` does), with OMPL's ``planner`` (prm, lazyprm,
         rrtconnect) limited to ``time`` s and its simplification to ``simplify_time`` s (the
-        CLI's --time and --simplify-time); ``start``: a scene file whose initial posture starts."""
+        CLI's --time and --simplify-time); ``start``: a scene file whose initial posture starts;
+        ``grasp_tries``: as --grasp-tries, the grasps whose approaches are tried when the best
+        one's is blocked (planning a grasp only)."""
         options.update(seed=seed)
         grasp_json = None if grasp is None else _json.dumps(grasp)
         start = None if start is None else _os.fspath(start)
         return _json.loads(self._ws.path_json(
             _search_args(options, "path"), grasp_json, planner, float(time), float(simplify_time),
-            start))
+            start, int(grasp_tries)))
 
     def with_object(self, object, **options):
         """This workspace's robot, hand and environment (shared, not loaded again) with another

@@ -227,10 +227,12 @@ public:
   }
 
   std::string path(const SearchArgs& args, const OptStr& graspJson, const std::string& planner,
-    double timeS, double simplifyS, const OptStr& startScene) const
+    double timeS, double simplifyS, const OptStr& startScene, int graspTries) const
   {
     if (!(timeS > 0) || !(simplifyS > 0))
       throw InvalidArgument("time and simplify_time must be > 0");
+    if (graspTries < 1 || graspTries > 100)
+      throw InvalidArgument("grasp_tries must be in 1..100");
     PathRequest request;
     request.planner = parsePlanner(planner);
     request.timeLimit = timeS;
@@ -244,7 +246,7 @@ public:
     std::string json;
     {
       py::gil_scoped_release release;
-      json = pathJson(planRequest, graspJson, startScene, request);
+      json = pathJson(planRequest, graspJson, startScene, request, graspTries);
     }
     stop.raiseIfInterrupted();
     return json;
@@ -282,7 +284,7 @@ public:
 
 private:
   std::string pathJson(const PlanRequest& planRequest, const OptStr& graspJson,
-    const OptStr& startScene, const PathRequest& request) const
+    const OptStr& startScene, const PathRequest& request, int graspTries) const
   {
     Eigen::VectorXd start = ws_->initialPosture;
     if (startScene)
@@ -294,20 +296,15 @@ private:
       if (start.size() != ws_->robot->dof())
         throw Error(*startScene + ": its robot does not match");
     }
-    Grasp grasp;
     if (graspJson)
-    {
-      grasp = graspFromJson(*graspJson, "grasp", *ws_);
-    }
-    else
-    {
-      const PlanResult plan = planGrasp(*ws_, planRequest);
-      if (!plan.search.found())
-        throw Error(
-          std::string("no grasp found (") + statusName(plan.search.status) + "), so no path");
-      grasp = plan.search.grasps.front();
-    }
-    return pathResultToJson(*ws_->robot, planGraspPath(*ws_, grasp, start, request), true);
+      return pathResultToJson(*ws_->robot,
+        planGraspPath(*ws_, graspFromJson(*graspJson, "grasp", *ws_), start, request), true);
+    // As graspbox-cli path: a blocked approach moves on to the next grasps.
+    const GraspPathResult r = planGraspWithPath(*ws_, planRequest, start, request, graspTries);
+    if (!r.plan.search.found())
+      throw Error(
+        std::string("no grasp found (") + statusName(r.plan.search.status) + "), so no path");
+    return pathResultToJson(*ws_->robot, r.path, true);
   }
 
   std::shared_ptr<const Workspace> ws_;
@@ -376,7 +373,8 @@ PYBIND11_MODULE(_graspbox, m)
     .def("with_object", &PyWorkspace::withObjectOf)
     .def("plan_json", &PyWorkspace::plan)
     .def("path_json", &PyWorkspace::path, py::arg("search"), py::arg("grasp_json"),
-      py::arg("planner"), py::arg("time"), py::arg("simplify_time"), py::arg("start_scene"))
+      py::arg("planner"), py::arg("time"), py::arg("simplify_time"), py::arg("start_scene"),
+      py::arg("grasp_tries"))
     .def("plan_line", &PyWorkspace::planLine, py::arg("object"), py::arg("search"),
       py::arg("with_timing"))
     .def_property_readonly("joint_names", &PyWorkspace::jointNames)

@@ -99,6 +99,20 @@ def test_path_equals_cli_path_json(tmp_path):
     assert without_timing(got) == without_timing(expected)
 
 
+def test_path_moves_on_when_the_best_grasps_approach_is_blocked():
+    # iiwa7 + Allegro, seed 2: the best grasp's approach runs the wrist into the table; with the
+    # default three grasp tries the path reaches another grasp, as graspbox-cli path does.
+    scene = os.path.join(RESOURCES, "scenes", "iiwa7_allegro.scene.yaml")
+    ws = graspbox.Workspace(scene=scene)
+    args = dict(seed=2, planner="rrtconnect", time=NET_S, simplify_time=NET_S)
+    assert ws.path(grasp_tries=1, **args)["status"] == "invalid_goal"
+    got = ws.path(**args)
+    expected = cli_json("path", "--scene", scene, "--seed", "2", "--planner", "rrtconnect",
+                        "--time", str(NET_S), "--simplify-time", str(NET_S))
+    assert got["status"] == expected["status"] == "found"
+    assert without_timing(got) == without_timing(expected)
+
+
 def test_closure_equals_cli_closure_json(tmp_path):
     # Four contacts on a unit cube's faces (docs/closure.md's format): force closure.
     contacts = {
