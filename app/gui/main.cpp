@@ -7,6 +7,7 @@
 #include "util/Version.h"
 #include "widgets/Document.h"
 #include "widgets/GraspSetPanel.h"
+#include "widgets/HandPreview.h"
 #include "widgets/MainWindow.h"
 #include "widgets/NewHandWizard.h"
 #include "widgets/PlannerPanel.h"
@@ -265,6 +266,37 @@ void measureReachability(graspbox::ui::MainWindow& window)
   std::cout << "\n";
 }
 
+// The wizard's mount widget: "Show in the view" timed (core composes, the preview's actors, the
+// widget), then 30 moves of the widget (1 mm and 0.01 rad each along the hand root's axes), each
+// timed until the preview's frame is drawn (its render is synchronous once the window is exposed).
+void measureMountDrag(
+  graspbox::ui::NewHandWizard& wz, std::vector<std::pair<std::string, double>>& steps)
+{
+  QElapsedTimer t;
+  for (t.start(); wz.preview()->frameImage().isNull() && t.elapsed() < 5000;)
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  t.restart();
+  if (!wz.previewComposition() || !wz.preview()->mountWidget())
+    return;
+  steps.push_back(
+    { "show in the view (compose, the preview, the mount widget)", t.nsecsElapsed() / 1e6 });
+  graspbox::ui::ObjectMoveWidget& widget = *wz.preview()->mountWidget();
+  Eigen::Isometry3d p = widget.objectPose();
+  std::vector<double> ms;
+  widget.beginInteraction();
+  for (int k = 0; k < 30; ++k)
+  {
+    p.translate(Eigen::Vector3d(0.001, 0, 0));
+    p.rotate(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ()));
+    t.restart();
+    widget.interactTo(p);
+    ms.push_back(t.nsecsElapsed() / 1e6);
+  }
+  widget.endInteraction();
+  std::cout << "new hand wizard, mount drag: 30 moves, " << medianMax(ms)
+            << " per move (the hand's links moved, the mount's fields set, the preview drawn)\n";
+}
+
 // New Hand wizard: the shipped iiwa7 + Allegro composed (the robot page's Next: core loads and
 // composes the URDFs), the palm chosen (Next: core's startHand), the table checked (Finish: core's
 // resolveHandDescription), then the hand opened in the window until its frame is on screen; each
@@ -278,6 +310,12 @@ void measureNewHandWizard(graspbox::ui::MainWindow& window, FrameCounter& frames
   const bool ok = window.runNewHandWizard(
     [&](graspbox::ui::NewHandWizard& wz)
     {
+      wz.setComposed(QString::fromStdString(robots + "/iiwa7/iiwa7.urdf"),
+        QString::fromStdString(robots + "/allegro_hand/allegro_hand_right.urdf"), "ee_link",
+        Eigen::Vector3d(0.095, 0, 0), Eigen::Vector3d(0, 90, 0),
+        Eigen::Vector3d(0.1, -0.15, 0.752));
+      measureMountDrag(wz, steps);
+      // The measured composition: the drag's mount set back.
       wz.setComposed(QString::fromStdString(robots + "/iiwa7/iiwa7.urdf"),
         QString::fromStdString(robots + "/allegro_hand/allegro_hand_right.urdf"), "ee_link",
         Eigen::Vector3d(0.095, 0, 0), Eigen::Vector3d(0, 90, 0),

@@ -186,6 +186,9 @@ private slots:
         wz.next();
         QCOMPARE(wz.currentId(), int(NewHandWizard::PalmPage));
         QVERIFY(!widget->enabled());
+        // The palm preselected: the hand URDF's root link (allegro_hand_right.urdf: base_link).
+        QCOMPARE(
+          wz.findChild<QListWidget*>("palmLinks")->currentItem()->text(), QString("base_link"));
         const int root1 = wz.robot()->joint(wz.robot()->jointIndex(kMountJointName)).childLink;
         rootAfterNext = forwardKinematics(*wz.robot(), wz.robot()->neutral())[root1];
         wz.reject();

@@ -64,10 +64,19 @@ void HandPreview::showMountWidget(int root, MountMoved moved)
   {
     mount_ = std::make_unique<ObjectMoveWidget>();
     mount_->attach(window_->interactor(), scene_->renderer());
-    mount_->setCallbacks([this](const Eigen::Isometry3d& p) { moveMounted(p); },
+    // While dragging, frames without multisampling (as the main view's while moving); the still
+    // frame at the end with it.
+    mount_->setCallbacks(
+      [this](const Eigen::Isometry3d& p)
+      {
+        stillSamples_ = window_->renderWindow()->GetMultiSamples();
+        window_->renderWindow()->SetMultiSamples(0);
+        moveMounted(p);
+      },
       [this](const Eigen::Isometry3d& p) { moveMounted(p); },
       [this](const Eigen::Isometry3d& p)
       {
+        window_->renderWindow()->SetMultiSamples(stillSamples_);
         moveMounted(p);
         if (mountMoved_)
           mountMoved_(p, true);

@@ -78,6 +78,7 @@ private:
   std::unique_ptr<ObjectMoveWidget> mount_;
   MountMoved mountMoved_;
   int mountRoot_ = -1;
+  int stillSamples_ = 0;                 ///< the window's multisampling, restored when a drag ends
   std::vector<int> mounted_;             ///< the root and the links below it
   std::vector<Eigen::Isometry3d> poses_; ///< every link at the neutral posture
   QPoint pressPos_;

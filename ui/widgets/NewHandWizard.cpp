@@ -432,16 +432,12 @@ void NewHandWizard::fillPalmPage()
     return;
   for (const Link& l : robot_->links())
     links_->addItem(QString::fromStdString(l.name));
-  // A hand URDF's root is usually its palm.
+  // A hand URDF's root is usually its palm: the link core mounted on the arm (read from the
+  // composed robot, not by loading the hand's URDF again).
   QString guess = keep;
-  if (guess.isEmpty() && !request_.armFile.empty())
-    try
-    {
-      guess = QString::fromStdString(loadUrdf(request_.robotFile).link(0).name);
-    }
-    catch (const std::exception&)
-    {
-    }
+  const int mount = robot_->jointIndex(kMountJointName);
+  if (guess.isEmpty() && mount >= 0)
+    guess = QString::fromStdString(robot_->link(robot_->joint(mount).childLink).name);
   if (!guess.isEmpty())
     setPalmLink(guess);
 }
