@@ -12,38 +12,24 @@ per sample and is left out.
 usage: tools/bench_palm_samples.py [--scene FILE] [--seeds N] [--shared DIR] CLI [CLI...]
 """
 import argparse
-import json
-import os
 import statistics
-import subprocess
 import sys
 
-OBJECTS = ["mustard_bottle", "cracker_box", "sugar_box", "gelatin_box", "tomato_soup_can",
-           "banana", "mug", "power_drill", "scissors", "bowl"]
+from ycb_plans import OBJECTS, add_common_options, object_file, plan
+
 STAGES = ["ik", "finger", "collision", "ellipsoid", "final_test"]
 
 
-def plan(cli, scene, obj, seed):
-    out = subprocess.run([cli, "plan", "--scene", scene, "--object", obj, "--seed", str(seed),
-                          "--samples", "100", "--time", "600000", "--json"],
-                         capture_output=True, text=True, check=False)
-    return json.loads(out.stdout)
-
-
 def main():
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     ap = argparse.ArgumentParser()
-    ap.add_argument("--scene", default=os.path.join(root, "resources/scenes/iiwa7_allegro.scene.yaml"))
-    ap.add_argument("--seeds", type=int, default=5)
-    ap.add_argument("--shared", default=os.path.join(root, "..", "shared"))
+    add_common_options(ap, seeds=5)
     ap.add_argument("cli", nargs="+")
     a = ap.parse_args()
-    models = os.path.join(a.shared, "models/objects/ycb/ycb")
     for cli in a.cli:
         per, stages, found, plans = [], {s: [] for s in STAGES}, 0, 0
         for name in OBJECTS:
             for seed in range(1, a.seeds + 1):
-                j = plan(cli, a.scene, os.path.join(models, name + ".urdf"), seed)
+                j = plan(cli, a.scene, object_file(a.shared, name), seed, samples=100)
                 plans += 1
                 found += 1 if j.get("found") else 0
                 n, t = j.get("samples", 0), j["timing_ms"]

@@ -14,12 +14,10 @@ clock). Prints per object the plans that found a grasp in each configuration.
 usage: tools/bench_search_sections.py [--scene FILE] [--seeds N] [--shared DIR] [--cli CLI]
 """
 import argparse
-import json
 import os
-import subprocess
 
-OBJECTS = ["mustard_bottle", "cracker_box", "sugar_box", "gelatin_box", "tomato_soup_can",
-           "banana", "mug", "power_drill", "scissors", "bowl"]
+from ycb_plans import OBJECTS, ROOT, add_common_options, object_file, plan
+
 CONFIGS = [
     ("paper", ["--styles", "best", "--palm-candidates", "paper", "--contact-model", "point"]),
     ("+in turn", ["--palm-candidates", "paper", "--contact-model", "point"]),
@@ -29,28 +27,21 @@ CONFIGS = [
 
 
 def found(cli, scene, obj, seed, extra):
-    out = subprocess.run([cli, "plan", "--scene", scene, "--object", obj, "--seed", str(seed),
-                          "--samples", "400", "--time", "600000", "--json"] + extra,
-                         capture_output=True, text=True, check=False)
-    return bool(json.loads(out.stdout).get("found"))
+    return bool(plan(cli, scene, obj, seed, samples=400, extra=extra).get("found"))
 
 
 def main():
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     ap = argparse.ArgumentParser()
-    ap.add_argument("--scene", default=os.path.join(root, "resources/scenes/iiwa7_allegro.scene.yaml"))
-    ap.add_argument("--seeds", type=int, default=20)
-    ap.add_argument("--shared", default=os.path.join(root, "..", "shared"))
-    ap.add_argument("--cli", default=os.path.join(root, "build/bin/graspbox-cli"))
+    add_common_options(ap, seeds=20)
+    ap.add_argument("--cli", default=os.path.join(ROOT, "build/bin/graspbox-cli"))
     a = ap.parse_args()
-    models = os.path.join(a.shared, "models/objects/ycb/ycb")
     print("| object | " + " | ".join(name for name, _ in CONFIGS) + " |")
     print("|---" * (len(CONFIGS) + 1) + "|")
     totals = [0] * len(CONFIGS)
     for name in OBJECTS:
         row = []
         for k, (_, extra) in enumerate(CONFIGS):
-            n = sum(found(a.cli, a.scene, os.path.join(models, name + ".urdf"), s, extra)
+            n = sum(found(a.cli, a.scene, object_file(a.shared, name), s, extra)
                     for s in range(1, a.seeds + 1))
             totals[k] += n
             row.append(f"{n}/{a.seeds}")

@@ -387,7 +387,8 @@ TEST(GraspWithPath, ABlockedApproachMovesOnToAnotherGrasp)
   path.seed = 2;
   const PlanResult best = test::planGraspBounded(ws, plan);
   ASSERT_TRUE(best.search.found());
-  const PathResult direct = planGraspPath(ws, best.search.grasps[0], ws.initialPosture, path);
+  const PathResult direct =
+    test::planApproachBounded(pathProblemFor(ws, best.search.grasps[0], ws.initialPosture), path);
   ASSERT_EQ(direct.status, PathStatus::InvalidGoal) << direct.reason;
 
   const GraspPathResult one = planGraspWithPath(ws, plan, ws.initialPosture, path, 1);
