@@ -8,6 +8,7 @@
 #include "collision/CollisionModel.h"
 
 #include "collision/MeshInside.h"
+#include "geometry/PatchBoxes.h"
 #include "util/Error.h"
 
 #include <fcl/fcl.h>
@@ -16,6 +17,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <future>
 #include <map>
 #include <mutex>
@@ -120,7 +122,18 @@ struct Shape
   std::shared_ptr<const LazyInsideGrid> inside;            // when closed: its inside test
   Eigen::AlignedBox3d bounds;                              // of mesh, when closed (inside tests)
   Eigen::Isometry3d local = Eigen::Isometry3d::Identity(); // geometry frame in owner frame
+  Eigen::Vector3d sphereCentre = Eigen::Vector3d::Zero();  // a sphere enclosing the geometry,
+  double sphereRadius = 0.0;                               // geometry frame (surface bounds)
 };
+
+/// The sphere around a mesh's bounds' centre through its farthest vertex.
+void encloseMesh(Shape& s)
+{
+  s.sphereCentre = s.mesh.bounds().center();
+  s.sphereRadius = 0.0;
+  for (const Eigen::Vector3d& v : s.mesh.vertices)
+    s.sphereRadius = std::max(s.sphereRadius, (v - s.sphereCentre).norm());
+}
 
 std::shared_ptr<Bvh> makeBvh(const Mesh& mesh)
 {
@@ -169,6 +182,7 @@ Shape meshShape(const Mesh& mesh, const std::string& what, bool lazy = false)
     s.bounds = mesh.bounds();
     s.inside = std::make_shared<const LazyInsideGrid>();
   }
+  encloseMesh(s);
   return s;
 }
 
@@ -247,6 +261,10 @@ Shape geometryShape(const Geometry& g, const std::string& what)
   s.primitive = true;
   s.native->computeLocalAABB();
   s.local = g.origin;
+  // The primitive itself, not its tessellation, whose faces lie inside it.
+  s.sphereRadius = g.kind == Geometry::Kind::Box ? 0.5 * g.size.norm()
+    : g.kind == Geometry::Kind::Sphere           ? g.radius
+                                                 : std::hypot(g.radius, 0.5 * g.length);
   return s;
 }
 
@@ -326,11 +344,13 @@ struct Raw
   double d = std::numeric_limits<double>::infinity();
   Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
   int triB = -1;
+  bool beyond = false; // mesh-mesh beyond upTo: d is that bound, no points
 };
 
-/// Distance between shape a at Ta and shape b at Tb (world poses of the geometry frames).
-Raw pairDistance(
-  const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b, const Eigen::Isometry3d& Tb)
+/// Distance between shape a at Ta and shape b at Tb (world poses of the geometry frames); a
+/// mesh-mesh pair exactly only up to `upTo` (DistanceRequest::exactUpTo).
+Raw pairDistance(const Shape& a, const Eigen::Isometry3d& Ta, const Shape& b,
+  const Eigen::Isometry3d& Tb, double upTo = std::numeric_limits<double>::infinity())
 {
   Raw r;
   if (a.primitive && b.primitive)
@@ -376,8 +396,11 @@ Raw pairDistance(
     return r;
   }
   fcl::DistanceRequestd req(true, false);
-  fcl::DistanceResultd res;
+  // FCL's traversal starts from the result's distance and drops volume pairs beyond it; a result
+  // never updated (no primitive pair nearer than upTo) keeps no objects.
+  fcl::DistanceResultd res(std::isinf(upTo) ? std::numeric_limits<double>::max() : upTo);
   fcl::distance(a.bvh->get(), Ta, b.bvh->get(), Tb, req, res);
+  r.beyond = res.o1 == nullptr;
   r.d = std::max(0.0, res.min_distance);
   r.pa = res.nearest_points[0];
   r.pb = res.nearest_points[1];
@@ -428,11 +451,55 @@ struct Obstacle
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity(); // owner frame in the world
 };
 
+/// Boxes around patches of the object's triangles (geometry/PatchBoxes.h), built on first use
+/// and shared by the model's copies (std::call_once, as LazyBvh).
+class LazySurfaceCover
+{
+public:
+  static constexpr int kPatchTriangles = 64;
+
+  explicit LazySurfaceCover(std::shared_ptr<const Mesh> mesh)
+    : mesh_(std::move(mesh))
+  {
+  }
+  const std::vector<Shape>& boxes() const
+  {
+    std::call_once(once_, [this] { build(); });
+    return boxes_;
+  }
+  /// True for the first caller only (CollisionModel::prebuildDistanceGeometry, as LazyBvh).
+  bool claim() const
+  {
+    return !queued_.exchange(true);
+  }
+
+private:
+  void build() const
+  {
+    PatchLimits limits;
+    limits.maxTriangles = kPatchTriangles;
+    for (const PatchBox& b : patchBoxes(*mesh_, limits))
+    {
+      Geometry g;
+      g.kind = Geometry::Kind::Box;
+      g.size = 2.0 * b.halfExtents;
+      g.origin = b.pose;
+      boxes_.push_back(geometryShape(g, "object surface patch"));
+    }
+    mesh_.reset();
+  }
+  mutable std::shared_ptr<const Mesh> mesh_;
+  mutable std::once_flag once_;
+  mutable std::vector<Shape> boxes_;
+  mutable std::atomic<bool> queued_{ false };
+};
+
 struct ObjectShapes
 {
   Shape mesh;
   std::vector<Shape> pieces;
   bool piecesEncloseMesh = false;
+  std::shared_ptr<const LazySurfaceCover> cover; ///< null for a small mesh
 };
 
 } // namespace
@@ -482,7 +549,8 @@ struct CollisionModel::Impl
 
   /// Smallest distance from the link to a set of shapes sharing one owner pose.
   DistanceResult distanceTo(const LinkPoses& poses, int link,
-    const std::vector<const Shape*>& targets, const Eigen::Isometry3d& ownerPose, bool pieces) const
+    const std::vector<const Shape*>& targets, const Eigen::Isometry3d& ownerPose, bool pieces,
+    double upTo = std::numeric_limits<double>::infinity()) const
   {
     DistanceResult best;
     const std::vector<Shape>& own = shapes(link);
@@ -494,7 +562,7 @@ struct CollisionModel::Impl
       {
         const Shape& ts = *targets[k];
         const Eigen::Isometry3d Tb = ownerPose * ts.local;
-        const Raw r = pairDistance(ls, Ta, ts, Tb);
+        const Raw r = pairDistance(ls, Ta, ts, Tb, upTo);
         if (r.d < best.distance)
           take(best, r, ts, Tb, static_cast<int>(g), pieces ? static_cast<int>(k) : -1);
       }
@@ -505,12 +573,16 @@ struct CollisionModel::Impl
   static void take(DistanceResult& best, const Raw& r, const Shape& target,
     const Eigen::Isometry3d& Tb, int geometry, int piece)
   {
+    best = DistanceResult();
     best.distance = r.d;
+    best.linkGeometry = geometry;
+    best.objectPiece = piece;
+    best.beyond = r.beyond;
+    if (r.beyond)
+      return;
     best.pointOnLink = r.pa;
     best.pointOnObject = r.pb;
     best.objectNormal = surfaceNormal(target, Tb, r);
-    best.linkGeometry = geometry;
-    best.objectPiece = piece;
     best.objectTriangle = r.triB;
   }
 
@@ -519,7 +591,7 @@ struct CollisionModel::Impl
   /// geometries are measured on the mesh in the order of their bounds and, once a bound exceeds
   /// the nearest mesh distance found, the rest are skipped. The same answer (the first geometry on
   /// a tie) with fewer mesh queries, which cost ten times the pieces' on a scanned object.
-  DistanceResult meshDistanceBounded(const LinkPoses& poses, int link) const
+  DistanceResult meshDistanceBounded(const LinkPoses& poses, int link, double upTo) const
   {
     const std::vector<Shape>& own = shapes(link);
     const Shape& mesh = object->mesh;
@@ -541,11 +613,52 @@ struct CollisionModel::Impl
     {
       if (bound - kHullSlack > best.distance)
         break;
-      const Raw r = pairDistance(own[g], poses[link] * own[g].local, mesh, Tm);
-      if (r.d < best.distance || (r.d == best.distance && g < best.linkGeometry))
+      // Exactly only up to the nearest found: a farther geometry comes back beyond it, unused.
+      const Raw r =
+        pairDistance(own[g], poses[link] * own[g].local, mesh, Tm, std::min(upTo, best.distance));
+      if (r.d < best.distance || (r.d == best.distance && !r.beyond && g < best.linkGeometry))
         take(best, r, mesh, Tm, g, -1);
     }
     return best;
+  }
+
+  /// linkObjectSurfaceBound: the (geometry, patch box) pairs in the order of their enclosing
+  /// spheres' distance, measured until a sphere bound reaches the nearest box distance found; a
+  /// search stopped early returns the smaller of what it found and the next sphere bound, which
+  /// bounds every pair not measured.
+  double surfaceBound(const LinkPoses& poses, int link, double enough) const
+  {
+    constexpr double kGjkSlack = 1e-9; // m: GJK stops this close above the true distance
+    const std::vector<Shape>& boxes = object->cover->boxes();
+    const std::vector<Shape>& own = shapes(link);
+    const Eigen::Isometry3d toObject = objectPose.inverse();
+    std::vector<Eigen::Isometry3d> Ta(own.size());
+    std::vector<std::tuple<double, int, int>> order; // sphere bound, geometry, box
+    for (std::size_t g = 0; g < own.size(); ++g)
+    {
+      Ta[g] = poses[link] * own[g].local;
+      const Eigen::Vector3d c = toObject * (Ta[g] * own[g].sphereCentre);
+      for (int b = 0; b < static_cast<int>(boxes.size()); ++b)
+        order.emplace_back(
+          (c - boxes[b].local.translation()).norm() - own[g].sphereRadius - boxes[b].sphereRadius,
+          static_cast<int>(g), b);
+    }
+    // A heap, not a sort: a query usually measures a few of the hundreds of pairs.
+    const auto later = [](const auto& x, const auto& y) { return x > y; };
+    std::make_heap(order.begin(), order.end(), later);
+    double best = std::numeric_limits<double>::infinity();
+    while (!order.empty())
+    {
+      std::pop_heap(order.begin(), order.end(), later);
+      const auto [lower, g, b] = order.back();
+      order.pop_back();
+      if (lower >= best)
+        break;
+      best = std::min(best, pairDistance(own[g], Ta[g], boxes[b], objectPose * boxes[b].local).d);
+      if (best - kGjkSlack <= enough)
+        return std::min(best, order.empty() ? best : std::get<0>(order.front())) - kGjkSlack;
+    }
+    return best - kGjkSlack;
   }
 
   /// Whether any geometry of the link touches `other` (owner pose `To`).
@@ -672,6 +785,8 @@ void CollisionModel::setObject(const Mesh& mesh, const std::vector<Mesh>& convex
     object->pieces.push_back(
       convexShape(convexPieces[i], "object convex piece " + std::to_string(i)));
   object->piecesEncloseMesh = piecesEncloseMesh && !object->pieces.empty();
+  if (static_cast<int>(mesh.triangles.size()) > kSurfaceCoverMinTriangles)
+    object->cover = std::make_shared<const LazySurfaceCover>(std::make_shared<const Mesh>(mesh));
   impl_->object = std::move(object);
   impl_->objectPose = pose;
 }
@@ -700,6 +815,20 @@ bool CollisionModel::objectPiecesEncloseMesh() const
   return impl_->object && impl_->object->piecesEncloseMesh;
 }
 
+bool CollisionModel::objectHasSurfaceCover() const
+{
+  return impl_->object && impl_->object->cover;
+}
+
+double CollisionModel::linkObjectSurfaceBound(const LinkPoses& poses, int link, double enough) const
+{
+  impl_->checkLink(link, "linkObjectSurfaceBound");
+  impl_->checkPoses(poses, "linkObjectSurfaceBound");
+  if (!objectHasSurfaceCover())
+    return std::numeric_limits<double>::infinity();
+  return impl_->surfaceBound(poses, link, enough);
+}
+
 void CollisionModel::clearObject()
 {
   impl_->object.reset();
@@ -707,7 +836,7 @@ void CollisionModel::clearObject()
 
 void CollisionModel::prebuildDistanceGeometry(const std::vector<int>& links) const
 {
-  std::vector<std::shared_ptr<const LazyBvh>> todo;
+  std::vector<std::function<void()>> todo;
   for (int l : links)
     impl_->checkLink(l, "prebuildDistanceGeometry");
   // The object first (the palm poses' collision checks need it before the fingers close); each
@@ -715,10 +844,13 @@ void CollisionModel::prebuildDistanceGeometry(const std::vector<int>& links) con
   auto add = [&todo](const std::shared_ptr<const LazyBvh>& b)
   {
     if (b && !b->ready() && b->claim())
-      todo.push_back(b);
+      todo.push_back([b] { b->get(); });
   };
   if (impl_->object)
     add(impl_->object->mesh.bvh);
+  // Then its surface cover (the fingers' first exact phase needs it).
+  if (impl_->object && impl_->object->cover && impl_->object->cover->claim())
+    todo.push_back([c = impl_->object->cover] { c->boxes(); });
   for (int l : links)
     for (const Shape& s : impl_->shapes(l))
       add(s.bvh);
@@ -735,8 +867,8 @@ void CollisionModel::prebuildDistanceGeometry(const std::vector<int>& links) con
     tasks.push_back(std::async(std::launch::async,
       [todo]
       {
-        for (const std::shared_ptr<const LazyBvh>& b : todo)
-          b->get();
+        for (const std::function<void()>& build : todo)
+          build();
       }));
   }
   catch (const std::system_error&)
@@ -754,14 +886,15 @@ DistanceResult CollisionModel::linkObjectDistance(
     return {};
   const bool pieces = request.useConvexPieces && !impl_->object->pieces.empty();
   if (!pieces && impl_->object->piecesEncloseMesh && impl_->shapes(link).size() > 1)
-    return impl_->meshDistanceBounded(poses, link);
+    return impl_->meshDistanceBounded(poses, link, request.exactUpTo);
   std::vector<const Shape*> targets;
   if (pieces)
     for (const Shape& s : impl_->object->pieces)
       targets.push_back(&s);
   else
     targets.push_back(&impl_->object->mesh);
-  return impl_->distanceTo(poses, link, targets, impl_->objectPose, pieces);
+  return impl_->distanceTo(poses, link, targets, impl_->objectPose, pieces,
+    pieces ? std::numeric_limits<double>::infinity() : request.exactUpTo);
 }
 
 bool CollisionModel::linkCollidesObject(const LinkPoses& poses, int link) const

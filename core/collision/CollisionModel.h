@@ -42,6 +42,10 @@ struct DistanceRequest
   /// Measure against the object's convex pieces (fast, signed) instead of its exact mesh. Falls
   /// back to the exact mesh when the object has no pieces.
   bool useConvexPieces = true;
+  /// On the exact mesh: measured exactly only up to this distance (m). A link farther away gets
+  /// this value as a lower bound, marked `beyond`, without points; the bounded BVH traversal
+  /// drops every pair of bounding volumes farther apart at once, which is most of a far query.
+  double exactUpTo = std::numeric_limits<double>::infinity();
 };
 
 struct DistanceResult
@@ -57,6 +61,8 @@ struct DistanceResult
   int linkGeometry = -1;   ///< index into Link::collisions of the nearest geometry
   int objectPiece = -1;    ///< convex piece used, -1 for the exact mesh (or an obstacle)
   int objectTriangle = -1; ///< triangle of the object's (obstacle's) mesh, -1 when none
+  /// The link is at least `distance` away (DistanceRequest::exactUpTo); no points or normal.
+  bool beyond = false;
   bool valid() const
   {
     return distance < std::numeric_limits<double>::infinity();
@@ -134,11 +140,17 @@ public:
   int objectPieceCount() const;
   /// True when the object has pieces and they were set as enclosing its mesh (setObject).
   bool objectPiecesEncloseMesh() const;
+  /// Objects whose mesh has more triangles than this get a surface cover (linkObjectSurfaceBound):
+  /// below it an exact distance costs little more than the cover's.
+  static constexpr int kSurfaceCoverMinTriangles = 4096;
+  /// True when the object's mesh has a surface cover.
+  bool objectHasSurfaceCover() const;
   bool isAllowed(int a, int b) const;
 
   /// Starts building, on one background thread, the BVHs that distance and collision queries
   /// between these links and the object will use and that are not built yet (the object's exact
-  /// mesh, the links' primitives' tessellations), so that they are ready when the queries come:
+  /// mesh and surface cover, the links' primitives' tessellations), so that they are ready when
+  /// the queries come:
   /// each is built once, by whichever thread comes first, and a query that needs one the thread
   /// is building waits for it. Only when the time is spent changes, never a result, which is why
   /// it is const. Destroying the model waits for the thread. Throws InvalidArgument on a bad link
@@ -150,6 +162,16 @@ public:
   /// Smallest distance between the link's collision geometries and the object.
   DistanceResult linkObjectDistance(
     const LinkPoses& poses, int link, const DistanceRequest& request = {}) const;
+  /// A lower bound of the distance between the link's collision geometries and the triangles of
+  /// the object's mesh: their distance to boxes around patches of at most 64 neighbouring
+  /// triangles (geometry/PatchBoxes.h), built on the first call and shared by copies. Tens of
+  /// times cheaper than the exact distance on a scanned mesh and, unlike the convex pieces, close
+  /// to it where the surface is concave. A bound on the distance to the surface only: a link
+  /// wholly inside the object's solid may get a large one. The search stops once the bound is at
+  /// most `enough` (a smaller lower bound then). +inf without a cover (objectHasSurfaceCover) or
+  /// for a link without geometry.
+  double linkObjectSurfaceBound(const LinkPoses& poses, int link,
+    double enough = -std::numeric_limits<double>::infinity()) const;
   /// Whether the link's geometry touches or penetrates the object's exact mesh (a link wholly
   /// inside it counts). False for a link without geometry or without an object.
   bool linkCollidesObject(const LinkPoses& poses, int link) const;

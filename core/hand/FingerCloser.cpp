@@ -43,10 +43,12 @@ struct Nearest
   DistanceResult result;
 };
 
-DistanceResult measure(const CollisionWorld& world, int link, bool convex, int& queries)
+DistanceResult measure(const CollisionWorld& world, int link, bool convex, int& queries,
+  double upTo = std::numeric_limits<double>::infinity())
 {
   DistanceRequest req;
   req.useConvexPieces = convex;
+  req.exactUpTo = upTo;
   ++queries;
   return world.linkObjectDistance(link, req);
 }
@@ -56,7 +58,7 @@ DistanceResult measure(const CollisionWorld& world, int link, bool convex, int& 
 /// touches: while a finger is opened step by step, that one usually still does. When none
 /// touches, the answer is the nearest as without it.
 Nearest nearest(const CollisionWorld& world, const std::vector<int>& links, bool convex,
-  int& queries, int* touching = nullptr)
+  int& queries, int* touching = nullptr, double upTo = std::numeric_limits<double>::infinity())
 {
   Nearest n;
   int nearestAt = -1;
@@ -65,7 +67,7 @@ Nearest nearest(const CollisionWorld& world, const std::vector<int>& links, bool
   for (int k = 0; k < count; ++k)
   {
     const int i = (first + k) % count;
-    const DistanceResult r = measure(world, links[i], convex, queries);
+    const DistanceResult r = measure(world, links[i], convex, queries, upTo);
     if (!r.valid())
       continue;
     if (r.distance < n.distance || (r.distance == n.distance && i < nearestAt))
@@ -89,10 +91,11 @@ Nearest nearest(const CollisionWorld& world, const std::vector<int>& links, bool
 /// measured on the mesh in the order of their bounds, and once a bound exceeds the nearest mesh
 /// distance found the rest are skipped (the same answer with fewer mesh queries, which cost ten
 /// times the pieces' on a scanned object).
-Nearest nearestOnMesh(const CollisionWorld& world, const std::vector<int>& links, int& queries)
+Nearest nearestOnMesh(
+  const CollisionWorld& world, const std::vector<int>& links, double upTo, int& queries)
 {
   if (!world.collisionModel().objectPiecesEncloseMesh())
-    return nearest(world, links, false, queries);
+    return nearest(world, links, false, queries, nullptr, upTo);
   std::vector<std::pair<double, int>> bounds;
   for (int i = 0; i < static_cast<int>(links.size()); ++i)
   {
@@ -107,8 +110,10 @@ Nearest nearestOnMesh(const CollisionWorld& world, const std::vector<int>& links
   {
     if (bound - kHullSlack > n.distance)
       break;
-    const DistanceResult r = measure(world, links[i], false, queries);
-    if (r.valid() && (r.distance < n.distance || (r.distance == n.distance && i < nearestAt)))
+    // Exactly only up to the nearest found: a farther link comes back beyond it, unused.
+    const DistanceResult r = measure(world, links[i], false, queries, std::min(upTo, n.distance));
+    if (r.valid() &&
+      (r.distance < n.distance || (r.distance == n.distance && !r.beyond && i < nearestAt)))
     {
       n.distance = r.distance;
       n.link = links[i];
@@ -119,11 +124,39 @@ Nearest nearestOnMesh(const CollisionWorld& world, const std::vector<int>& links
   return n;
 }
 
+/// The nearest of the links on the exact mesh, for links known to be outside the object (the
+/// closing loop, after the start was checked). When the object's surface cover bounds every link
+/// beyond the tolerance, no contact is possible at this posture: the nearest bound stands in for
+/// the distance, which keeps the next step conservative, and no mesh is measured. Grazing
+/// closings (the tip passing a rim or a handle) then cost no mesh query at all.
+Nearest nearestExact(
+  const CollisionWorld& world, const std::vector<int>& links, double tol, double upTo, int& queries)
+{
+  const CollisionModel& model = world.collisionModel();
+  if (!model.objectHasSurfaceCover())
+    return nearestOnMesh(world, links, upTo, queries);
+  Nearest bound;
+  for (int l : links)
+  {
+    ++queries;
+    const double d = model.linkObjectSurfaceBound(world.linkPoses(), l, tol);
+    if (!(d > tol))
+      return nearestOnMesh(world, links, upTo, queries);
+    if (d < bound.distance)
+    {
+      bound.distance = d;
+      bound.link = l;
+    }
+  }
+  bound.result.distance = bound.distance;
+  return bound;
+}
+
 /// nearest() on the pieces or on the mesh.
 Nearest nearestOn(const CollisionWorld& world, const std::vector<int>& links, bool exact,
-  int& queries, int* touching)
+  double upTo, int& queries, int* touching)
 {
-  return exact ? nearestOnMesh(world, links, queries)
+  return exact ? nearestOnMesh(world, links, upTo, queries)
                : nearest(world, links, true, queries, touching);
 }
 
@@ -175,8 +208,14 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
 
   bool exact = !request.useConvexPieces;
   const double tol = request.contactTolerance;
+  // On a scanned mesh (one with a surface cover) the exact distances are asked only up to a
+  // little beyond the tolerance: a farther link just gets a conservative step of that length.
+  constexpr double kExactReach = 1.25; // x tol
+  const double upTo = world.collisionModel().objectHasSurfaceCover()
+    ? kExactReach * tol
+    : std::numeric_limits<double>::infinity();
   int touching = -1;
-  Nearest n = nearestOn(world, request.contactLinks, exact, out.queries, &touching);
+  Nearest n = nearestOn(world, request.contactLinks, exact, upTo, out.queries, &touching);
   // A start inside the object (a sampled offset pushed the finger in): open the finger in small
   // steps until it is free, then close from there.
   const double openLimit = sign > 0 ? J.lower : J.upper;
@@ -188,7 +227,7 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
     q[request.closingVariable] -= sign * std::min(room, 0.05);
     robot.applyMimic(q);
     world.setJointValues(q);
-    n = nearestOn(world, request.contactLinks, exact, out.queries, &touching);
+    n = nearestOn(world, request.contactLinks, exact, upTo, out.queries, &touching);
   }
   auto othersTouch = [&]
   {
@@ -206,7 +245,7 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
         q[v] = start[v] + (request.openPosture[v] - start[v]) * (k / 10.0);
       robot.applyMimic(q);
       world.setJointValues(q);
-      n = nearestOn(world, request.contactLinks, exact, out.queries, &touching);
+      n = nearestOn(world, request.contactLinks, exact, upTo, out.queries, &touching);
     }
   }
   if (!(n.distance > 0.0))
@@ -222,7 +261,7 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
       {
         // The convex pieces are reached: measure on the real surface from here on.
         exact = true;
-        n = nearestOnMesh(world, request.contactLinks, out.queries);
+        n = nearestExact(world, request.contactLinks, tol, upTo, out.queries);
         if (!(n.distance > 0.0))
         {
           out.reason = "penetrates the exact mesh";
@@ -249,7 +288,8 @@ CloseResult closeFinger(const RobotModel& robot, CollisionWorld& world, const Ei
     q[request.closingVariable] = current + sign * step;
     robot.applyMimic(q);
     world.setJointValues(q);
-    n = nearestOn(world, request.contactLinks, exact, out.queries, &touching);
+    n = exact ? nearestExact(world, request.contactLinks, tol, upTo, out.queries)
+              : nearest(world, request.contactLinks, true, out.queries, &touching);
     if (!(n.distance > 0.0))
     {
       out.reason = "penetrated the object"; // only reachable through the minimum step

@@ -1,8 +1,11 @@
 // Closing a finger onto the object (hand/FingerCloser.h) against the analytic contact angle of a
 // one-joint finger whose tip sphere swings into a box's face, for an object of two separate boxes
 // whose convex pieces enclose its mesh (the closer then skips mesh queries by the pieces' lower
-// bounds) and for the same pieces not declared as enclosing it.
+// bounds) and for the same pieces not declared as enclosing it; and a tip sweeping past a box's
+// edge at a gap within and beyond the tolerance, on a coarse mesh and on a fine one large enough
+// for the surface cover (CollisionModel::linkObjectSurfaceBound).
 #include "../bench/MeshDistance.h"
+#include "MeshBuilders.h"
 #include "ModelBuilders.h"
 #include "TestSupport.h"
 #include "collision/CollisionWorld.h"
@@ -111,7 +114,59 @@ void expectDistalOnTheFace(const CloseResult& r)
   EXPECT_GT(bench::distanceToMesh(object, proximal) - kR, 0.02);
 }
 
+/// A box beyond the tip's circle (radius 0.11 about the joint axis) whose edge along z, at angle
+/// 0.3 rad, is `gap` outside the tip sphere's sweep: the box spans x >= Px, y >= Py from that
+/// edge, so the edge is the box's nearest point to every position of the tip.
+Mesh edgeBox(double gap, int grid)
+{
+  const double r = kTip + kR + gap;
+  const Eigen::Vector3d lo(r * std::cos(0.3), r * std::sin(0.3), -0.02);
+  const Eigen::Vector3d hi = lo + Eigen::Vector3d(0.04, 0.04, 0.04);
+  return grid > 1 ? test::gridBoxBetween(lo, hi, grid) : boxBetween(lo, hi);
+}
+
+CloseResult sweepPastTheEdge(double gap, int grid, bool enclose)
+{
+  const auto robot = finger();
+  auto model = std::make_shared<CollisionModel>(robot);
+  const Mesh mesh = edgeBox(gap, grid);
+  model->setObject(mesh, { edgeBox(gap, 1) }, Eigen::Isometry3d::Identity(), enclose);
+  EXPECT_EQ(model->objectHasSurfaceCover(), grid >= 19); // 12 * 19^2 = 4,332 triangles
+  CollisionWorld world(model);
+  CloseRequest req;
+  req.closingVariable = 0;
+  req.closingSign = 1.0;
+  req.contactLinks = { 2 };
+  req.contactTolerance = kTol;
+  return closeFinger(*robot, world, Eigen::VectorXd::Zero(1), req);
+}
+
 } // namespace
+
+TEST(FingerCloser, ATipSweepingPastAnEdgeTouchesItWithinTheToleranceOnly)
+{
+  for (int grid : { 1, 20 })
+    for (bool enclose : { true, false })
+    {
+      SCOPED_TRACE("grid " + std::to_string(grid) + (enclose ? ", enclosing pieces" : ""));
+      // 1 mm from the sweep: a contact, at a gap the brute-force distance confirms.
+      const CloseResult near = sweepPastTheEdge(1e-3, grid, enclose);
+      ASSERT_TRUE(near.contact) << near.reason;
+      ObjectModel object;
+      object.mesh = edgeBox(1e-3, grid);
+      const double q = near.q[0];
+      const Eigen::Vector3d tip(kTip * std::cos(q), kTip * std::sin(q), 0.0);
+      const double gap = bench::distanceToMesh(object, tip) - kR;
+      EXPECT_GT(gap, 1e-3 - kTessel);
+      EXPECT_LE(gap, kTol + kTessel);
+      EXPECT_NEAR(near.distance.distance, gap, kTessel);
+      // 3 mm from it: the tip passes the edge and the joint reaches its limit.
+      const CloseResult far = sweepPastTheEdge(3e-3, grid, enclose);
+      EXPECT_FALSE(far.contact);
+      EXPECT_EQ(far.reason, "joint limit reached without contact");
+      EXPECT_DOUBLE_EQ(far.q[0], 1.5);
+    }
+}
 
 TEST(FingerCloser, ClosesTheTipOntoTheFaceAtTheAnalyticAngle)
 {
