@@ -370,7 +370,16 @@ HandStarter startHand(const RobotModel& input, const HandStarterRequest& request
       hand.openPosture[robot.joint(j).name] = open[robot.joint(j).variable];
     }
     f.contactLinks = { robot.link(chains[i].contact).name };
-    f.closingJoint = f.joints.front(); // replaced below, once the palm normal is known
+    // A placeholder, replaced below once the palm normal is known; never a mimic joint (a robot
+    // composed with a hand file's couplings has them), which the description refuses.
+    for (int j : chains[i].joints)
+      if (!robot.joint(j).isMimic())
+      {
+        f.closingJoint = robot.joint(j).name;
+        break;
+      }
+    if (f.closingJoint.empty())
+      throw InvalidArgument("hand init: finger " + f.name + " has only mimic joints");
     hand.fingers.push_back(f);
   }
   resolveHandDescription(hand, robot);

@@ -1,12 +1,15 @@
 // `hand init` (hand/HandStarter.h, docs/hand-file.md "A first hand file"): what it finds in the
 // kinematic trees of the Allegro hand and of the built-in arm/hand, checked against the URDFs'
-// own numbers, the hand-written built-in hand file and forward kinematics.
+// own numbers, the hand-written built-in hand file and forward kinematics; and the shipped
+// iiwa7 + Allegro and iiwa7 + BarrettHand files against its output on their composed robots,
+// equal in everything it decides but the edits docs/hand-file.md lists.
 #include "TestSupport.h"
 #include "hand/HandStarter.h"
 #include "io/HandFile.h"
 #include "io/UrdfLoader.h"
 #include "model/Kinematics.h"
 #include "model/RobotComposition.h"
+#include "planner/Workspace.h"
 #include "util/Error.h"
 
 #include <filesystem>
@@ -109,4 +112,122 @@ TEST(HandStarter, TheStarterFileLoadsBackAndBadInputIsRefused)
   req.palmLink = "base_link";
   req.styles = { "karate" };
   EXPECT_THROW(startHand(urdf, req), InvalidArgument);
+}
+
+namespace
+{
+
+/// The scene's composed robot, its shipped hand file, and hand init's output on that robot (on the
+/// Allegro's URDF for the floating scene).
+struct ShippedAndStarter
+{
+  Workspace ws;
+  HandStarter starter;
+};
+
+ShippedAndStarter shippedAndStarter(const std::string& scene)
+{
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/" + scene;
+  wr.noEnvironment = true;
+  wr.buildModels = false;
+  ShippedAndStarter out{ loadWorkspace(wr), {} };
+  HandStarterRequest req;
+  req.palmLink = "base_link";
+  // A floating hand's robot has the six virtual joints above its palm: hand init, like the CLI,
+  // reads the hand's own URDF then.
+  out.starter =
+    out.ws.hand->floating ? startHand(loadUrdf(kAllegro), req) : startHand(*out.ws.robot, req);
+  return out;
+}
+
+/// Every finger of `shipped` has its twin in `starter` (same joints and contact links; the names
+/// may differ); the twin's index, by shipped finger.
+std::vector<int> twins(const HandDescription& shipped, const HandDescription& starter)
+{
+  std::vector<int> out;
+  for (const FingerDescription& f : shipped.fingers)
+  {
+    int twin = -1;
+    for (std::size_t k = 0; k < starter.fingers.size(); ++k)
+      if (starter.fingers[k].joints == f.joints &&
+        starter.fingers[k].contactLinks == f.contactLinks)
+        twin = static_cast<int>(k);
+    EXPECT_GE(twin, 0) << f.name;
+    out.push_back(twin);
+  }
+  return out;
+}
+
+void expectTheDocumentedAllegroEdits(const ShippedAndStarter& a);
+
+} // namespace
+
+TEST(HandStarter, TheShippedAllegroFileIsItsOutputWithTheDocumentedEdits)
+{
+  for (const char* scene : { "iiwa7_allegro.scene.yaml", "allegro_floating.scene.yaml" })
+  {
+    SCOPED_TRACE(scene);
+    expectTheDocumentedAllegroEdits(shippedAndStarter(scene));
+  }
+}
+
+namespace
+{
+void expectTheDocumentedAllegroEdits(const ShippedAndStarter& a)
+{
+  const HandDescription& shipped = *a.ws.hand;
+  const HandDescription& starter = a.starter.hand;
+  EXPECT_EQ(starter.palmLink, shipped.palmLink);
+  EXPECT_EQ(starter.arm.joints, shipped.arm.joints);
+  EXPECT_EQ(starter.floating, shipped.floating);
+  if (!shipped.floating) // a floating hand's file has no arm, so no wrist joints to compare
+    EXPECT_EQ(starter.arm.wristJoints, shipped.arm.wristJoints);
+  EXPECT_EQ(starter.openPosture, shipped.openPosture);
+  ASSERT_EQ(starter.fingers.size(), shipped.fingers.size());
+  const std::vector<int> twin = twins(shipped, starter);
+  // The edit: every closing joint one joint further out (the thumb's from its opposition joint
+  // to its middle flexion joint, the fingers' from the proximal to the middle flexion joint).
+  const std::map<std::string, std::pair<std::string, std::string>> edited = {
+    { "thumb", { "joint_12.0", "joint_14.0" } }, { "index", { "joint_1.0", "joint_2.0" } },
+    { "middle", { "joint_5.0", "joint_6.0" } }, { "ring", { "joint_9.0", "joint_10.0" } }
+  };
+  for (std::size_t i = 0; i < shipped.fingers.size(); ++i)
+  {
+    const FingerDescription& f = shipped.fingers[i];
+    ASSERT_GE(twin[i], 0);
+    EXPECT_EQ(starter.fingers[twin[i]].name, f.name);
+    EXPECT_EQ(starter.fingers[twin[i]].closingJoint, edited.at(f.name).first);
+    EXPECT_EQ(f.closingJoint, edited.at(f.name).second);
+  }
+  // The styles keep hand init's ids and kinds; their postures, GRCs and m_max are the edits.
+  std::vector<int> starterIds, shippedIds;
+  for (const GraspStyle& s : starter.styles)
+    starterIds.push_back(s.id);
+  for (const GraspStyle& s : shipped.styles)
+    shippedIds.push_back(s.id);
+  std::sort(starterIds.begin(), starterIds.end());
+  std::sort(shippedIds.begin(), shippedIds.end());
+  EXPECT_EQ(starterIds, shippedIds);
+}
+} // namespace
+
+TEST(HandStarter, ARobotWithMimicJointsGetsClosingJointsOfItsOwn)
+{
+  // The scene's iiwa7 + BarrettHand carries the hand file's couplings as mimic joints (each distal
+  // joint follows its medial one, finger 2's spread follows finger 1's). hand init on it must not
+  // take a mimic joint even as a placeholder (it threw "closing joint 'finger_2_prox_joint' is a
+  // mimic joint"), and finds the shipped file's closing joints, as on the bare URDF
+  // (BarrettHand.HandInitFindsTheShippedFilesFingersClosingJointsAndPalmSide).
+  const ShippedAndStarter b = shippedAndStarter("iiwa7_barrett.scene.yaml");
+  const RobotModel& robot = *b.ws.robot;
+  ASSERT_TRUE(robot.joint(robot.jointIndex("finger_2_prox_joint")).isMimic());
+  const std::vector<int> twin = twins(*b.ws.hand, b.starter.hand);
+  for (std::size_t i = 0; i < b.ws.hand->fingers.size(); ++i)
+  {
+    ASSERT_GE(twin[i], 0);
+    const FingerDescription& f = b.starter.hand.fingers[twin[i]];
+    EXPECT_FALSE(robot.joint(robot.jointIndex(f.closingJoint)).isMimic()) << f.name;
+    EXPECT_EQ(f.closingJoint, b.ws.hand->fingers[i].closingJoint) << f.name;
+  }
 }
