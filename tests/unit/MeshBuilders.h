@@ -1,8 +1,13 @@
 #pragma once
-// Meshes built in code for the collision and finger-closing tests.
+// Meshes and small collision models built in code for the collision, finger-closing and thread
+// tests.
+#include "ModelBuilders.h"
+#include "collision/CollisionModel.h"
 #include "geometry/Mesh.h"
 
 #include <Eigen/Core>
+
+#include <memory>
 
 namespace graspbox::test
 {
@@ -43,6 +48,22 @@ inline Mesh gridBoxBetween(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
         }
     }
   return m;
+}
+
+/// A one-link robot whose link is a sphere of `radius` at the link frame, and `object` as the
+/// model's object at the identity (no convex pieces). Queries take the link's pose directly.
+inline std::shared_ptr<CollisionModel> ballAndObject(const Mesh& object, double radius)
+{
+  Link ball = makeLink("ball");
+  Geometry g;
+  g.kind = Geometry::Kind::Sphere;
+  g.radius = radius;
+  ball.collisions.push_back(g);
+  auto robot =
+    std::make_shared<RobotModel>("ball", std::vector<Link>{ ball }, std::vector<Joint>{});
+  auto model = std::make_shared<CollisionModel>(robot);
+  model->setObject(object, {}, Eigen::Isometry3d::Identity());
+  return model;
 }
 
 } // namespace graspbox::test

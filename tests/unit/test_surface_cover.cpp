@@ -46,16 +46,7 @@ Mesh torus(int around, int tube)
 
 std::shared_ptr<CollisionModel> ballAndObject(const Mesh& object)
 {
-  Link ball = test::makeLink("ball");
-  Geometry g;
-  g.kind = Geometry::Kind::Sphere;
-  g.radius = kBall;
-  ball.collisions.push_back(g);
-  auto robot =
-    std::make_shared<RobotModel>("ball", std::vector<Link>{ ball }, std::vector<Joint>{});
-  auto model = std::make_shared<CollisionModel>(robot);
-  model->setObject(object, {}, Eigen::Isometry3d::Identity());
-  return model;
+  return test::ballAndObject(object, kBall);
 }
 
 /// Ball centres around the torus: outside it, in its hole, above and below; none inside the tube.

@@ -4,6 +4,7 @@
 // other on a workspace of their own. CI also runs this file under ThreadSanitizer
 // (tools/dev.sh test, the TSan tree), which reports any data race the threads reach.
 #include "BoundedRequests.h"
+#include "MeshBuilders.h"
 #include "io/PathJson.h"
 #include "path/ApproachPlanner.h"
 #include "planner/GraspPlanner.h"
@@ -106,4 +107,40 @@ TEST(Threads, PathsOnTwoThreadsEqualOneThread)
   t2.join();
   EXPECT_EQ(ta, a);
   EXPECT_EQ(tb, b);
+}
+
+TEST(Threads, ASurfaceCoverBuildingInTheBackgroundServesConcurrentQueries)
+{
+  // A 16k-triangle sphere (a scan's size: it gets a surface cover, built on the prebuild's thread
+  // while four threads, each with its own copy of the model, query it), against the same queries
+  // on a model of its own, one thread.
+  const Mesh scan = makeSphere(0.05, 64, 128);
+  ASSERT_GT(static_cast<int>(scan.triangles.size()), CollisionModel::kSurfaceCoverMinTriangles);
+  std::vector<LinkPoses> poses;
+  for (int k = 0; k < 16; ++k)
+    poses.push_back({ Eigen::Isometry3d(Eigen::Translation3d(0.06 + 0.002 * k, 0.01 * k, 0.0)) });
+  auto queries = [&poses](const CollisionModel& m)
+  {
+    std::vector<double> out;
+    DistanceRequest exact;
+    exact.useConvexPieces = false;
+    exact.exactUpTo = 0.02;
+    for (const LinkPoses& p : poses)
+    {
+      out.push_back(m.linkObjectSurfaceBound(p, 0));
+      out.push_back(m.linkObjectDistance(p, 0, exact).distance);
+    }
+    return out;
+  };
+  const std::vector<double> expected = queries(*test::ballAndObject(scan, 0.005));
+  const auto shared = test::ballAndObject(scan, 0.005);
+  shared->prebuildDistanceGeometry({ 0 });
+  std::vector<std::vector<double>> got(4);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < 4; ++i)
+    threads.emplace_back([&, i] { got[i] = queries(CollisionModel(*shared)); });
+  for (std::thread& t : threads)
+    t.join();
+  for (const std::vector<double>& g : got)
+    EXPECT_EQ(g, expected);
 }
