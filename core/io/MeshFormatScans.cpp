@@ -391,6 +391,37 @@ MeshPrescan prescanStl(const std::string& file, std::uint64_t size, const InputL
   return scan;
 }
 
+namespace
+{
+
+/// The material libraries assimp will read beside the OBJ: each present one a regular file within
+/// limits.maxMaterialFileBytes; returns their paths.
+std::vector<std::string> checkMaterialLibraries(
+  const std::string& file, const std::vector<std::string>& libraries, const InputLimits& limits)
+{
+  std::vector<std::string> out;
+  const fs::path dir = fs::path(file).parent_path();
+  for (const std::string& name : libraries)
+  {
+    const fs::path lib = fs::path(name).is_absolute() ? fs::path(name) : dir / name;
+    std::error_code ec;
+    if (!fs::exists(lib, ec))
+      continue; // assimp skips an absent library; the mesh still loads
+    if (!fs::is_regular_file(lib, ec))
+      throw LoadError(file, "material library '" + name + "' is not a regular file");
+    const std::uint64_t bytes = fs::file_size(lib, ec);
+    if (bytes > limits.maxMaterialFileBytes)
+      throw LoadError(file,
+        "material library '" + name + "' is " + std::to_string(bytes) +
+          " bytes, more than the limit of " + std::to_string(limits.maxMaterialFileBytes) +
+          " bytes (InputLimits::maxMaterialFileBytes)");
+    out.push_back(lib.string());
+  }
+  return out;
+}
+
+} // namespace
+
 MeshPrescan prescanObj(const std::string& file, std::uint64_t size, const InputLimits& limits)
 {
   // Line by line in pieces of 1 MiB: the first word of a line says what it is; only face lines
@@ -492,23 +523,7 @@ MeshPrescan prescanObj(const std::string& file, std::uint64_t size, const InputL
   for (std::string& lib : libraries)
     while (!lib.empty() && lib.back() == ' ')
       lib.pop_back();
-  // The material libraries assimp will read beside the OBJ.
-  const fs::path dir = fs::path(file).parent_path();
-  for (const std::string& name : libraries)
-  {
-    const fs::path lib = fs::path(name).is_absolute() ? fs::path(name) : dir / name;
-    std::error_code ec;
-    if (!fs::exists(lib, ec))
-      continue; // assimp skips an absent library; the mesh still loads
-    if (!fs::is_regular_file(lib, ec))
-      throw LoadError(file, "material library '" + name + "' is not a regular file");
-    const std::uint64_t bytes = fs::file_size(lib, ec);
-    if (bytes > limits.maxMaterialFileBytes)
-      throw LoadError(file,
-        "material library '" + name + "' is " + std::to_string(bytes) +
-          " bytes, more than the limit of " + std::to_string(limits.maxMaterialFileBytes) +
-          " bytes (InputLimits::maxMaterialFileBytes)");
-  }
+  p.sideFiles = checkMaterialLibraries(file, libraries, limits);
   return p;
 }
 

@@ -1,6 +1,7 @@
 // loadMesh: assimp import, node transforms baked, all sub-meshes merged and welded.
 #include "io/MeshLoader.h"
 
+#include "io/MeshCache.h"
 #include "io/MeshPrescan.h"
 #include "util/Error.h"
 #include "util/Log.h"
@@ -20,6 +21,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <unordered_map>
 
@@ -128,9 +130,10 @@ private:
   std::unordered_map<std::array<double, 3>, std::vector<int>, PositionHash> grid_;
 };
 
-std::vector<std::string> absentTextures(const aiScene* scene, const fs::path& dir)
+/// The texture files the materials name (embedded ones left out), each once, as written.
+std::vector<std::string> namedTextures(const aiScene* scene)
 {
-  std::vector<std::string> missing;
+  std::vector<std::string> named;
   for (unsigned m = 0; m < scene->mNumMaterials; ++m)
   {
     const aiMaterial* mat = scene->mMaterials[m];
@@ -146,12 +149,24 @@ std::vector<std::string> absentTextures(const aiScene* scene, const fs::path& di
         if (p[0] == '*') // embedded
           continue;
         std::replace(p.begin(), p.end(), '\\', '/');
-        std::error_code ec;
-        const fs::path full = fs::path(p).is_absolute() ? fs::path(p) : dir / p;
-        if (!fs::exists(full, ec) && std::find(missing.begin(), missing.end(), p) == missing.end())
-          missing.push_back(p);
+        if (std::find(named.begin(), named.end(), p) == named.end())
+          named.push_back(p);
       }
     }
+  }
+  return named;
+}
+
+/// Those of `named` absent beside the mesh (relative names from `dir`).
+std::vector<std::string> absentTextures(const std::vector<std::string>& named, const fs::path& dir)
+{
+  std::vector<std::string> missing;
+  for (const std::string& p : named)
+  {
+    std::error_code ec;
+    const fs::path full = fs::path(p).is_absolute() ? fs::path(p) : dir / p;
+    if (!fs::exists(full, ec))
+      missing.push_back(p);
   }
   return missing;
 }
@@ -370,6 +385,26 @@ bool isMeshFileName(const std::string& file)
   return std::find(known.begin(), known.end(), ext) != known.end();
 }
 
+namespace
+{
+
+/// The file read by assimp, merged, welded and cleaned; the triangles may be none.
+CachedMesh importMesh(const std::string& file, const MeshLoadOptions& options)
+{
+  Assimp::Importer importer; // no DefaultLogger is created: assimp stays silent
+  const aiScene* scene = importScene(importer, file, options);
+  checkScene(scene, file, options);
+  CachedMesh out;
+  out.stats.subMeshes = scene->mNumMeshes;
+  out.mesh = mergeScene(scene, options, out.stats);
+  dropDegenerateTriangles(out.mesh, out.stats);
+  keepUsedVertices(out.mesh);
+  out.textures = namedTextures(scene);
+  return out;
+}
+
+} // namespace
+
 Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadStats* stats)
 {
   if (!(std::isfinite(options.unitScale) && options.unitScale > 0.0))
@@ -378,21 +413,17 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
   if (!(std::isfinite(options.weldTolerance) && options.weldTolerance >= 0.0))
     throw InvalidArgument("mesh weld tolerance must be finite and >= 0");
 
-  // Every count the file claims is checked against its size and the limits before assimp runs.
-  prescanMesh(file, options.limits);
-  Assimp::Importer importer; // no DefaultLogger is created: assimp stays silent
-  const aiScene* scene = importScene(importer, file, options);
-  checkScene(scene, file, options);
+  // Every count the file claims is checked against its size and the limits before assimp runs,
+  // a cached copy or not.
+  const MeshPrescan pre = prescanMesh(file, options.limits);
+  const std::string key = meshCacheKey(file, pre.sideFiles, options);
+  std::optional<CachedMesh> cached = key.empty() ? std::nullopt : findCachedMesh(key);
+  const CachedMesh loaded = cached ? std::move(*cached) : importMesh(file, options);
 
   MeshLoadStats local;
   MeshLoadStats& st = stats ? *stats : local;
-  st = MeshLoadStats{};
-  st.subMeshes = scene->mNumMeshes;
-  Mesh mesh = mergeScene(scene, options, st);
-  dropDegenerateTriangles(mesh, st);
-  keepUsedVertices(mesh);
-
-  st.missingTextures = absentTextures(scene, fs::path(file).parent_path());
+  st = loaded.stats;
+  st.missingTextures = absentTextures(loaded.textures, fs::path(file).parent_path());
   if (!st.missingTextures.empty())
   {
     std::string list;
@@ -401,7 +432,7 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
     log::warn(file + ": materials name absent texture files " + list + " (ignored)");
   }
 
-  if (mesh.triangles.empty())
+  if (loaded.mesh.triangles.empty())
   {
     if (st.inputTriangles > 0)
       throw LoadError(
@@ -411,7 +442,9 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
   if (st.degenerateTriangles > 0)
     log::warn(file + ": dropped " + std::to_string(st.degenerateTriangles) +
       " degenerate (zero-area) triangle" + (st.degenerateTriangles == 1 ? "" : "s"));
-  return mesh;
+  if (!key.empty() && !cached)
+    storeCachedMesh(key, loaded);
+  return loaded.mesh;
 }
 
 } // namespace graspbox

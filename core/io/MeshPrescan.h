@@ -21,6 +21,9 @@ struct MeshPrescan
   std::uint64_t triangles =
     0;                        ///< triangles the file claims (polygons counted as n - 2 where known)
   std::uint64_t vertices = 0; ///< vertices the file claims (before welding)
+  /// Files beside it that the format reads and that exist (an OBJ's material libraries), as
+  /// paths usable from the working directory.
+  std::vector<std::string> sideFiles;
 };
 
 /// The extensions loadMesh accepts, lower case with the dot: .stl .obj .ply .off .dae .gltf .glb.
