@@ -22,6 +22,8 @@ namespace
 namespace fs = std::filesystem;
 
 constexpr std::size_t kMaxBytes = std::size_t(256) << 20;
+constexpr std::size_t kMaxEntries = 4096;   // a robot has tens of meshes; a fuzzer millions
+constexpr std::size_t kEntryOverhead = 256; // bytes of a slot besides its mesh and key
 
 /// "path|size|hash of the content" of one file, "" when it cannot be read. The content, not the
 /// modification time: a file rewritten within the file system's clock tick keeps its time.
@@ -54,10 +56,14 @@ std::string hexDouble(double v)
   return buf;
 }
 
-std::size_t bytesOf(const CachedMesh& e)
+/// What an entry holds: its mesh, its key and the slot around them.
+std::size_t bytesOf(const std::string& key, const CachedMesh& e)
 {
+  std::size_t texts = key.size();
+  for (const std::string& t : e.textures)
+    texts += t.size();
   return e.mesh.vertices.size() * sizeof(Eigen::Vector3d) +
-    e.mesh.triangles.size() * sizeof(Eigen::Vector3i);
+    e.mesh.triangles.size() * sizeof(Eigen::Vector3i) + texts + kEntryOverhead;
 }
 
 struct Cache
@@ -72,12 +78,12 @@ struct Cache
   std::unordered_map<std::string, Slot> slots;
   MeshCacheCounts counts;
 
-  void evictTo(std::size_t limit)
+  void evict()
   {
-    while (counts.bytes > limit && !recent.empty())
+    while ((counts.bytes > kMaxBytes || slots.size() > kMaxEntries) && !recent.empty())
     {
       const auto it = slots.find(recent.back());
-      counts.bytes -= bytesOf(it->second.entry);
+      counts.bytes -= bytesOf(it->first, it->second.entry);
       slots.erase(it);
       recent.pop_back();
     }
@@ -135,7 +141,7 @@ std::optional<CachedMesh> findCachedMesh(const std::string& key)
 
 void storeCachedMesh(const std::string& key, const CachedMesh& entry)
 {
-  if (bytesOf(entry) > kMaxBytes)
+  if (bytesOf(key, entry) > kMaxBytes)
     return;
   Cache& c = cache();
   std::lock_guard<std::mutex> lock(c.mutex);
@@ -143,8 +149,8 @@ void storeCachedMesh(const std::string& key, const CachedMesh& entry)
     return; // another thread stored it first
   c.recent.push_front(key);
   c.slots.emplace(key, Cache::Slot{ entry, c.recent.begin() });
-  c.counts.bytes += bytesOf(entry);
-  c.evictTo(kMaxBytes);
+  c.counts.bytes += bytesOf(key, entry);
+  c.evict();
 }
 
 MeshCacheCounts meshCacheCounts()

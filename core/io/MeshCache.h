@@ -4,9 +4,9 @@
 // reopened) reuses its meshes instead of parsing them again. A file is the same while its path,
 // size and content (a 64-bit hash), and those of the material libraries it reads, are; only
 // formats that read no other file for their geometry are kept (STL, PLY, OFF, OBJ: an OBJ's
-// material libraries name textures only). At most 256 MiB of vertices and triangles, the least
-// recently used dropped first. Thread safe. loadMesh (io/MeshLoader.h) is its only user: what it
-// returns, reports and logs is the same with or without a cached copy.
+// material libraries name textures only). At most 4,096 meshes and 256 MiB (vertices, triangles,
+// keys), the least recently used dropped first. Thread safe. loadMesh (io/MeshLoader.h) is its only
+// user: what it returns, reports and logs is the same with or without a cached copy.
 #include "geometry/Mesh.h"
 #include "io/MeshLoader.h"
 

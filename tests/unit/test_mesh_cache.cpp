@@ -124,3 +124,24 @@ TEST(MeshCache, FormatsReadingOtherFilesAndFailedLoadsAreNotKept)
   EXPECT_EQ(meshCacheCounts().entries, 0u);
   EXPECT_THROW(loadMesh(flat), LoadError);
 }
+
+TEST(MeshCache, KeepsAtMost4096MeshesTheLeastRecentlyUsedGoingFirst)
+{
+  test::TempDir dir;
+  clearMeshCache();
+  std::vector<std::string> files;
+  for (int i = 0; i < 4100; ++i)
+  {
+    std::string tetra = kTetra;
+    tetra.replace(tetra.find("v 0 0 1"), 7, "v 0 0 " + std::to_string(i + 1));
+    files.push_back(dir.write("t" + std::to_string(i) + ".obj", tetra));
+    loadMesh(files.back());
+  }
+  EXPECT_EQ(meshCacheCounts().entries, 4096u);
+  EXPECT_EQ(meshCacheCounts().misses, 4100u);
+  // The newest is kept (a hit, its own height), the four oldest are gone (misses).
+  EXPECT_DOUBLE_EQ(loadMesh(files.back()).bounds().max().z(), 4100.0);
+  EXPECT_EQ(meshCacheCounts().hits, 1u);
+  EXPECT_DOUBLE_EQ(loadMesh(files.front()).bounds().max().z(), 1.0);
+  EXPECT_EQ(meshCacheCounts().misses, 4101u);
+}
