@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <list>
+#include <memory>
 #include <mutex>
 #include <string_view>
 #include <unordered_map>
@@ -36,15 +37,18 @@ std::string stamp(const std::string& file)
   std::ifstream in(canonical, std::ios::binary);
   if (!in)
     return {};
-  std::vector<char> buf(std::size_t(1) << 20);
+  // 64 KiB pieces, not initialised: a zeroed 1 MiB buffer per load (mapped, cleared and, under
+  // AddressSanitizer, filled) cost more than parsing a small file.
+  constexpr std::size_t kPiece = std::size_t(1) << 16;
+  const std::unique_ptr<char[]> buf(new char[kPiece]);
   std::uint64_t size = 0, hash = 1469598103934665603ull;
   while (in)
   {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
+    in.read(buf.get(), static_cast<std::streamsize>(kPiece));
     const std::size_t n = static_cast<std::size_t>(in.gcount());
     size += n;
     hash =
-      (hash ^ std::hash<std::string_view>()(std::string_view(buf.data(), n))) * 1099511628211ull;
+      (hash ^ std::hash<std::string_view>()(std::string_view(buf.get(), n))) * 1099511628211ull;
   }
   return canonical.string() + "|" + std::to_string(size) + "|" + std::to_string(hash);
 }
