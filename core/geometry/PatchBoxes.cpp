@@ -59,13 +59,9 @@ void split(const Mesh& mesh, const Centroids& c, std::vector<int>& tris, std::si
 {
   if (end - begin <= static_cast<std::size_t>(limits.maxTriangles))
   {
-    PatchBox box =
-      boxOf(mesh, std::vector<int>(tris.begin() + begin, tris.begin() + end), limits.minHalfExtent);
-    if (end - begin == 1 || 2.0 * box.halfExtents.minCoeff() <= limits.maxDepth)
-    {
-      out.push_back(std::move(box));
-      return;
-    }
+    out.push_back(boxOf(
+      mesh, std::vector<int>(tris.begin() + begin, tris.begin() + end), limits.minHalfExtent));
+    return;
   }
   Eigen::AlignedBox3d bounds;
   for (std::size_t i = begin; i < end; ++i)
@@ -86,8 +82,8 @@ std::vector<PatchBox> patchBoxes(const Mesh& mesh, const PatchLimits& limits)
 {
   if (limits.maxTriangles < 1)
     throw InvalidArgument("patchBoxes: maxTriangles must be at least 1");
-  if (!(limits.minHalfExtent >= 0.0) || !(limits.maxDepth >= 0.0))
-    throw InvalidArgument("patchBoxes: maxDepth and minHalfExtent must be non-negative");
+  if (!(limits.minHalfExtent >= 0.0))
+    throw InvalidArgument("patchBoxes: minHalfExtent must be non-negative");
   std::vector<PatchBox> out;
   if (mesh.triangles.empty())
     return out;

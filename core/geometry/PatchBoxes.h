@@ -6,7 +6,6 @@
 
 #include <Eigen/Geometry>
 
-#include <limits>
 #include <vector>
 
 namespace graspbox
@@ -21,18 +20,16 @@ struct PatchBox
 
 struct PatchLimits
 {
-  int maxTriangles = 64;                                     ///< per patch, >= 1
-  double maxDepth = std::numeric_limits<double>::infinity(); ///< m: a box's smallest side
+  int maxTriangles = 64;       ///< per patch, >= 1
   double minHalfExtent = 1e-7; ///< m: a flat patch still gets a solid box
 };
 
 /// The triangles split recursively at the median of their centroids along the longest side of the
-/// centroids' bounds while a part holds more than `maxTriangles`, or its box is deeper than
-/// `maxDepth` and it holds more than one triangle (a patch folded over an edge of the object gets
-/// split until its pieces lie flat). Each part's box has the principal axes of its vertices and
-/// encloses every vertex of its triangles, each half extent at least `minHalfExtent`. Every
-/// triangle is in exactly one patch; the same mesh gives the same boxes. Throws InvalidArgument
-/// for maxTriangles < 1 or a negative maxDepth or minHalfExtent; an empty mesh gives no boxes.
+/// centroids' bounds while a part holds more than `maxTriangles`. Each part's box has the
+/// principal axes of its vertices and encloses every vertex of its triangles, each half extent at
+/// least `minHalfExtent`. Every triangle is in exactly one patch; the same mesh gives the same
+/// boxes. Throws InvalidArgument for maxTriangles < 1 or a negative minHalfExtent; an empty mesh
+/// gives no boxes.
 std::vector<PatchBox> patchBoxes(const Mesh& mesh, const PatchLimits& limits = {});
 
 } // namespace graspbox

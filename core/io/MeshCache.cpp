@@ -1,7 +1,5 @@
 #include "io/MeshCache.h"
 
-#include <algorithm>
-#include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -106,11 +104,6 @@ Cache& cache()
 std::string meshCacheKey(const std::string& file, const std::vector<std::string>& sideFiles,
   const MeshLoadOptions& options)
 {
-  std::string ext = fs::path(file).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (ext != ".stl" && ext != ".ply" && ext != ".off" && ext != ".obj")
-    return {};
   std::string key = stamp(file);
   if (key.empty())
     return {};

@@ -26,8 +26,8 @@ struct CachedMesh
 };
 
 /// The cache key of `file` (and its side files, e.g. an OBJ's material libraries) loaded with
-/// `options`; "" when the file's format may read other files (Collada, glTF) or its identity
-/// cannot be read.
+/// `options`; "" when its identity cannot be read. Only for formats that read no other file for
+/// their geometry (loadMesh asks for STL, PLY, OFF and OBJ only).
 std::string meshCacheKey(const std::string& file, const std::vector<std::string>& sideFiles,
   const MeshLoadOptions& options);
 std::optional<CachedMesh> findCachedMesh(const std::string& key);

@@ -416,7 +416,10 @@ Mesh loadMesh(const std::string& file, const MeshLoadOptions& options, MeshLoadS
   // Every count the file claims is checked against its size and the limits before assimp runs,
   // a cached copy or not.
   const MeshPrescan pre = prescanMesh(file, options.limits);
-  const std::string key = meshCacheKey(file, pre.sideFiles, options);
+  // Collada and glTF may read other files (external buffers, instanced documents): never kept.
+  const std::string ext = lowerExtension(file);
+  const bool keep = ext == ".stl" || ext == ".ply" || ext == ".off" || ext == ".obj";
+  const std::string key = keep ? meshCacheKey(file, pre.sideFiles, options) : std::string();
   std::optional<CachedMesh> cached = key.empty() ? std::nullopt : findCachedMesh(key);
   const CachedMesh loaded = cached ? std::move(*cached) : importMesh(file, options);
 

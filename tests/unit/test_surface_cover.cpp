@@ -114,27 +114,6 @@ TEST(PatchBoxes, EveryTriangleIsInOnePatchWhoseBoxHoldsItsVertices)
   }
 }
 
-TEST(PatchBoxes, APatchFoldedOverAnEdgeIsSplitUntilItsBoxesAreFlat)
-{
-  // A cube of 20 x 20 squares per face: with no triangle limit the first patch is the whole cube;
-  // a depth limit of 1 mm splits until every box lies in one face (2e-7 m deep).
-  const Mesh cube =
-    test::gridBoxBetween(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.1), 20);
-  PatchLimits limits;
-  limits.maxTriangles = 100000;
-  EXPECT_EQ(patchBoxes(cube, limits).size(), 1u);
-  limits.maxDepth = 1e-3;
-  const std::vector<PatchBox> flat = patchBoxes(cube, limits);
-  EXPECT_GE(flat.size(), 6u);
-  std::size_t triangles = 0;
-  for (const PatchBox& b : flat)
-  {
-    EXPECT_NEAR(b.halfExtents.minCoeff(), 1e-7, 1e-15);
-    triangles += b.triangles.size();
-  }
-  EXPECT_EQ(triangles, cube.triangles.size());
-}
-
 TEST(PatchBoxes, AFlatSquareGetsAThinSolidBoxAndBadArgumentsThrow)
 {
   Mesh square; // 0.1 x 0.06 in the plane z = 0.02, two triangles
@@ -142,7 +121,6 @@ TEST(PatchBoxes, AFlatSquareGetsAThinSolidBoxAndBadArgumentsThrow)
   square.triangles = { { 0, 1, 2 }, { 0, 2, 3 } };
   PatchLimits limits;
   limits.maxTriangles = 2;
-  limits.maxDepth = 1e-5; // deeper than the flat box: no split for depth
   limits.minHalfExtent = 1e-6;
   const std::vector<PatchBox> one = patchBoxes(square, limits);
   ASSERT_EQ(one.size(), 1u);
@@ -153,8 +131,7 @@ TEST(PatchBoxes, AFlatSquareGetsAThinSolidBoxAndBadArgumentsThrow)
   EXPECT_NEAR(h[2], 0.05, 1e-12);
   EXPECT_TRUE(one[0].pose.translation().isApprox(Eigen::Vector3d(0.05, 0.03, 0.02), 1e-12));
   EXPECT_TRUE(patchBoxes(Mesh()).empty());
-  for (auto bad :
-    { PatchLimits{ 0, 1.0, 0.0 }, PatchLimits{ 4, -1.0, 0.0 }, PatchLimits{ 4, 1.0, -1.0 } })
+  for (auto bad : { PatchLimits{ 0, 0.0 }, PatchLimits{ 4, -1.0 } })
     EXPECT_THROW(patchBoxes(square, bad), InvalidArgument);
 }
 
