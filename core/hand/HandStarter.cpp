@@ -140,6 +140,20 @@ std::pair<int, double> closingJoint(const RobotModel& robot, const FingerDescrip
   return { best, sign };
 }
 
+/// The palm's inner face along n: the farthest point of the palm's rigid group's geometry (0, the
+/// frame's origin, for a palm without geometry).
+double palmFace(const RobotModel& robot, int palm, const Eigen::Vector3d& n)
+{
+  const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, robot.neutral());
+  double face = -1e9;
+  for (int l : rigidlyAttachedLinks(robot, palm))
+    for (const Geometry& g : robot.link(l).collisions)
+      for (const Eigen::Vector3d& v :
+        g.toMesh().transformed(poses[palm].inverse() * poses[l] * g.origin).vertices)
+        face = std::max(face, v.dot(n));
+  return face < -1e8 ? 0.0 : face;
+}
+
 } // namespace
 
 Eigen::Vector3d detectPalmNormal(const RobotModel& robot, const HandDescription& hand)
@@ -169,16 +183,7 @@ GraspRectangularConvex suggestGrc(const RobotModel& robot, const HandDescription
 {
   const Eigen::VectorXd q = applyPosture(robot, robot.neutral(), style.referencePosture);
   const int palm = hand.palmLinkIndex;
-  // The palm's inner face: the highest point along n of the palm's rigid group's geometry.
-  const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, q);
-  double face = -1e9;
-  for (int l : rigidlyAttachedLinks(robot, palm))
-    for (const Geometry& g : robot.link(l).collisions)
-      for (const Eigen::Vector3d& v :
-        g.toMesh().transformed(poses[palm].inverse() * poses[l] * g.origin).vertices)
-        face = std::max(face, v.dot(palmNormal));
-  if (face < -1e8)
-    face = 0.0; // a palm without geometry: its frame's origin
+  const double face = palmFace(robot, palm, palmNormal);
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = Eigen::Vector3d::Constant(-1e9);
   for (const StyleFinger& sf : style.fingers)
   {
@@ -189,6 +194,18 @@ GraspRectangularConvex suggestGrc(const RobotModel& robot, const HandDescription
   int a = 0;
   palmNormal.cwiseAbs().maxCoeff(&a);
   const double s = palmNormal[a];
+  // Across the opposition (the other palm axis along which the contacts spread less), an object
+  // may stick out of the hand's sides: the GRC spans three widths of the hand (all its fingers'
+  // contacts in this posture).
+  const int b = (a + 1) % 3, c = (a + 2) % 3;
+  const int across = hi[b] - lo[b] <= hi[c] - lo[c] ? b : c;
+  double handLo = 1e9, handHi = -1e9;
+  for (const FingerDescription& f : hand.fingers)
+  {
+    const double x = contactPoint(robot, q, palm, f.contactLinkIndices.front())[across];
+    handLo = std::min(handLo, x);
+    handHi = std::max(handHi, x);
+  }
   // Along n: from the palm's face (enveloping) or 2 cm below the lowest contact (fingertip) to
   // the farthest contact; across: the contacts' span, at least 2 cm.
   const double far = s > 0 ? hi[a] : -lo[a];
@@ -204,7 +221,8 @@ GraspRectangularConvex suggestGrc(const RobotModel& robot, const HandDescription
     }
     else
     {
-      grc.edges[i] = std::max(0.02, hi[i] - lo[i]);
+      grc.edges[i] =
+        std::max(i == across ? 3.0 * (handHi - handLo) : 0.0, std::max(0.02, hi[i] - lo[i]));
       grc.position[i] = 0.5 * (hi[i] + lo[i]);
     }
   }
@@ -260,22 +278,158 @@ void nameFingers(
   chains = std::move(sorted);
 }
 
-/// The style of kind `kind`: its fingers, and a reference posture closing each of them by
-/// `closure` of the room its flexion joints have (joints that move the contact link along n by at
-/// least 30 % of the finger's most effective one).
-GraspStyle starterStyle(const RobotModel& robot, const HandDescription& hand,
-  const std::string& kind, const Eigen::Vector3d& n, double closure)
+/// The thumb's closing at posture q: of its joints with 0.2 rad of room that way, the one that
+/// moves its contact link fastest towards `target` (palm frame); its joint, sign and `cosine`, the
+/// cosine between that motion and the direction to the target.
+struct Opposition
+{
+  double cosine = -1.0;
+  int joint = -1;
+  double sign = 1.0;
+};
+
+Opposition closingTowards(const RobotModel& robot, const FingerDescription& thumb,
+  const Eigen::VectorXd& q, int palm, const Eigen::Vector3d& target)
+{
+  Opposition best;
+  double fastest = 0.0;
+  const int contact = thumb.contactLinkIndices.front();
+  const Eigen::Vector3d d = (target - contactPoint(robot, q, palm, contact)).normalized();
+  for (int j : thumb.jointIndices)
+  {
+    const Joint& jt = robot.joint(j);
+    if (jt.isMimic())
+      continue;
+    const Eigen::Vector3d v = tipVelocity(robot, q, palm, contact, jt.variable);
+    const double speed = v.dot(d);
+    const double s = speed >= 0.0 ? 1.0 : -1.0;
+    if (std::abs(speed) > fastest && roomFrom(jt, q[jt.variable], s) >= 0.2)
+    {
+      fastest = std::abs(speed);
+      best = { std::abs(speed) / v.norm(), j, s };
+    }
+  }
+  return best;
+}
+
+/// How directly the fingers' closing joints move their contact links towards `tip` at q: the mean
+/// cosine (sign as the closing joint's closing sign, 1 when the finger has none resolved).
+double closingTowardsTip(const RobotModel& robot, const Eigen::VectorXd& q, int palm,
+  const std::vector<const FingerDescription*>& fingers, const Eigen::Vector3d& tip)
+{
+  double sum = 0.0;
+  for (const FingerDescription* f : fingers)
+  {
+    const int contact = f->contactLinkIndices.front();
+    const Eigen::Vector3d d = (tip - contactPoint(robot, q, palm, contact)).normalized();
+    const Eigen::Vector3d v =
+      tipVelocity(robot, q, palm, contact, robot.joint(f->closingJointIndex).variable);
+    sum += v.norm() > 1e-9 ? std::abs(v.normalized().dot(d)) : 0.0;
+  }
+  return sum / static_cast<double>(fingers.size());
+}
+
+/// The mean of the contact points of `fingers` at q (palm frame).
+Eigen::Vector3d meanTip(const RobotModel& robot, const Eigen::VectorXd& q, int palm,
+  const std::vector<const FingerDescription*>& fingers)
+{
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const FingerDescription* f : fingers)
+    sum += contactPoint(robot, q, palm, f->contactLinkIndices.front());
+  return sum / static_cast<double>(fingers.size());
+}
+
+/// The thumb's opposition (docs/hand-file.md, "styles"): from a grid over the thumb's joints (5
+/// points of each range, 3 beyond four joints), the posture at which a thumb joint moves its
+/// contact link most directly towards the mean of the other fingers' contact links (their joints as
+/// in q), the link on the palm's inner side of its face and at least 3 cm from that mean; of the
+/// postures within 0.05 of the best cosine, the one nearest the open posture q. Sets the thumb's
+/// joints in q; returns its closing joint and sign there (joint -1: no posture qualifies, q
+/// unchanged).
+Opposition opposeThumb(const RobotModel& robot, int palm, double face, const Eigen::Vector3d& n,
+  const FingerDescription& thumb, const std::vector<const FingerDescription*>& others,
+  Eigen::VectorXd& q)
+{
+  std::vector<int> joints;
+  for (int j : thumb.jointIndices)
+    if (!robot.joint(j).isMimic())
+      joints.push_back(j);
+  const int levels = joints.size() <= 4 ? 5 : 3;
+  struct Candidate
+  {
+    Opposition closing;
+    double change;
+    Eigen::VectorXd q;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<int> at(joints.size(), 0);
+  for (bool more = !joints.empty(); more;)
+  {
+    Eigen::VectorXd c = q;
+    double change = 0.0;
+    for (std::size_t k = 0; k < joints.size(); ++k)
+    {
+      const Joint& jt = robot.joint(joints[k]);
+      c[jt.variable] = jt.lower + (jt.upper - jt.lower) * at[k] / (levels - 1);
+      if (jt.upper > jt.lower)
+        change += std::pow((c[jt.variable] - q[jt.variable]) / (jt.upper - jt.lower), 2);
+    }
+    robot.applyMimic(c);
+    const Eigen::Vector3d tip = contactPoint(robot, c, palm, thumb.contactLinkIndices.front());
+    const Eigen::Vector3d target = meanTip(robot, c, palm, others);
+    if (tip.dot(n) >= face && (target - tip).norm() >= 0.03)
+      if (Opposition o = closingTowards(robot, thumb, c, palm, target); o.joint >= 0)
+      {
+        o.cosine *= closingTowardsTip(robot, c, palm, others, tip);
+        candidates.push_back({ o, change, c });
+      }
+    std::size_t k = 0;
+    while (k < at.size() && ++at[k] == levels)
+      at[k++] = 0;
+    more = k < at.size();
+  }
+  double best = -1.0;
+  for (const Candidate& c : candidates)
+    best = std::max(best, c.closing.cosine);
+  const Candidate* chosen = nullptr;
+  for (const Candidate& c : candidates)
+    if (c.closing.cosine >= best - 0.05 && (!chosen || c.change < chosen->change))
+      chosen = &c;
+  if (!chosen)
+    return {};
+  q = chosen->q;
+  return chosen->closing;
+}
+
+/// The links of finger `f` that its closing joint moves and that have collision geometry, the
+/// contact link first (an enveloping style touches with any of them).
+std::vector<std::string> closingLinks(
+  const RobotModel& robot, const FingerDescription& f, int closing)
+{
+  std::vector<std::string> out;
+  for (int l = f.contactLinkIndices.front(); l >= 0;)
+  {
+    if (!robot.link(l).collisions.empty() || l == f.contactLinkIndices.front())
+      out.push_back(robot.link(l).name);
+    const int j = robot.link(l).parentJoint;
+    if (j < 0 || j == closing)
+      break;
+    l = robot.joint(j).parentLink;
+  }
+  return out;
+}
+
+/// The style of kind `kind`: id, name, type, m_max and fingers (thumb first), no posture yet.
+GraspStyle styleOfKind(const HandDescription& hand, const std::string& kind)
 {
   GraspStyle s;
-  std::vector<std::string> fingers;
+  std::size_t need = hand.fingers.size();
   if (kind == "power")
   {
     s.id = 229;
     s.name = "full palmar prehension";
     s.type = GraspType::Enveloping;
     s.m_max = 1.0;
-    for (const FingerDescription& f : hand.fingers)
-      fingers.push_back(f.name);
   }
   else if (kind == "pinch" || kind == "tripod")
   {
@@ -284,51 +438,105 @@ GraspStyle starterStyle(const RobotModel& robot, const HandDescription& hand,
     s.name = pinch ? "prehension by subterminal opposition" : "pollici-tridigital prehension";
     s.type = GraspType::Fingertip;
     s.m_max = pinch ? 0.3 : 0.5;
-    const std::size_t need = pinch ? 2 : 3;
+    need = pinch ? 2 : 3;
     if (hand.fingers.size() < need)
       throw InvalidArgument("hand init: a " + kind + " needs " + std::to_string(need) +
         " fingers, the hand has " + std::to_string(hand.fingers.size()));
-    for (std::size_t k = 0; k < need; ++k)
-      fingers.push_back(hand.fingers[k].name);
     if (pinch)
       s.contactModel = ContactModel::SoftFinger;
   }
   else
     throw InvalidArgument("hand init: unknown style kind '" + kind + "' (power, pinch, tripod)");
-  const Eigen::VectorXd open = applyPosture(robot, robot.neutral(), hand.openPosture);
-  Eigen::VectorXd q = open;
-  for (const std::string& name : fingers)
+  for (std::size_t k = 0; k < need; ++k)
   {
     StyleFinger sf;
-    sf.finger = name;
+    sf.finger = hand.fingers[k].name;
     s.fingers.push_back(sf);
-    const FingerDescription& f = hand.fingers[hand.fingerIndex(name)];
-    std::vector<std::pair<int, double>> effect;
-    double most = 0.0;
-    for (int j : f.jointIndices)
+  }
+  return s;
+}
+
+/// Finger `f` curled in q by `closure` of the room of its flexion joints (those that move the
+/// contact link along n by at least 30 % of the finger's most effective one), from `open`.
+void curlFinger(const RobotModel& robot, int palm, const FingerDescription& f,
+  const Eigen::Vector3d& n, double closure, const Eigen::VectorXd& open, Eigen::VectorXd& q)
+{
+  std::vector<std::pair<int, double>> effect;
+  double most = 0.0;
+  for (int j : f.jointIndices)
+  {
+    const Joint& jt = robot.joint(j);
+    if (jt.isMimic())
+      continue;
+    const double c =
+      tipVelocity(robot, open, palm, f.contactLinkIndices.front(), jt.variable).dot(n);
+    effect.emplace_back(j, c);
+    most = std::max(most, std::abs(c));
+  }
+  for (const auto& [j, c] : effect)
+    if (std::abs(c) >= 0.3 * most && most > 0.0)
     {
       const Joint& jt = robot.joint(j);
-      if (jt.isMimic())
-        continue;
-      const double c =
-        tipVelocity(robot, open, hand.palmLinkIndex, f.contactLinkIndices.front(), jt.variable)
-          .dot(n);
-      effect.emplace_back(j, c);
-      most = std::max(most, std::abs(c));
+      const double sign = c >= 0.0 ? 1.0 : -1.0;
+      q[jt.variable] += sign * closure * roomFrom(jt, open[jt.variable], sign);
     }
-    for (const auto& [j, c] : effect)
-      if (std::abs(c) >= 0.3 * most && most > 0.0)
-      {
-        const Joint& jt = robot.joint(j);
-        const double sign = c >= 0.0 ? 1.0 : -1.0;
-        q[jt.variable] += sign * closure * roomFrom(jt, open[jt.variable], sign);
-      }
+}
+
+/// The style of kind `kind` with its reference posture: the fingers other than the thumb curled
+/// (curlFinger), the thumb opposed to them (opposeThumb; curled too when it cannot be or the style
+/// has one finger); the thumb's closing joint and sign are the opposition's. An enveloping style
+/// touches with every link its fingers' closing joints move (closingLinks).
+GraspStyle starterStyle(const RobotModel& robot, const HandDescription& hand,
+  const std::string& kind, const Eigen::Vector3d& n, double closure)
+{
+  GraspStyle s = styleOfKind(hand, kind);
+  const int palm = hand.palmLinkIndex;
+  const Eigen::VectorXd open = applyPosture(robot, robot.neutral(), hand.openPosture);
+  Eigen::VectorXd q = open;
+  std::vector<const FingerDescription*> others;
+  for (std::size_t k = 1; k < s.fingers.size(); ++k)
+  {
+    others.push_back(&hand.fingers[hand.fingerIndex(s.fingers[k].finger)]);
+    curlFinger(robot, palm, *others.back(), n, closure, open, q);
   }
+  const FingerDescription& thumb = hand.fingers[hand.fingerIndex(s.fingers[0].finger)];
+  Opposition o;
+  if (!others.empty())
+    o = opposeThumb(robot, palm, palmFace(robot, palm, n), n, thumb, others, q);
+  if (o.joint >= 0)
+  {
+    s.fingers[0].closingJoint = robot.joint(o.joint).name;
+    s.fingers[0].closingSign = o.sign;
+  }
+  else
+    curlFinger(robot, palm, thumb, n, closure, open, q);
   robot.applyMimic(q);
   for (const FingerDescription& f : hand.fingers)
     for (int j : f.jointIndices)
       s.referencePosture[robot.joint(j).name] = q[robot.joint(j).variable];
+  if (s.type == GraspType::Enveloping)
+    for (StyleFinger& sf : s.fingers)
+    {
+      const FingerDescription& f = hand.fingers[hand.fingerIndex(sf.finger)];
+      sf.contactLinks = closingLinks(robot, f,
+        sf.closingJoint.empty() ? f.closingJointIndex : robot.jointIndex(sf.closingJoint));
+    }
   return s;
+}
+
+/// A finger that every style closes by the same joint and sign (the thumb's opposition,
+/// opposeThumb) takes that joint as its own: the file and the wizard then show what the styles use.
+void adoptStylesClosing(std::vector<GraspStyle>& styles, FingerDescription& f, double& sign)
+{
+  std::set<std::pair<std::string, double>> used;
+  for (const GraspStyle& s : styles)
+    for (const StyleFinger& sf : s.fingers)
+      if (sf.finger == f.name)
+        used.insert({ sf.closingJoint.empty() ? f.closingJoint : sf.closingJoint, sf.closingSign });
+  if (used.size() != 1)
+    return;
+  f.closingJoint = used.begin()->first;
+  sign = used.begin()->second;
 }
 
 } // namespace
@@ -396,8 +604,6 @@ HandStarter startHand(const RobotModel& input, const HandStarterRequest& request
       throw InvalidArgument("hand init: finger " + f.name + " has no joint that moves " +
         f.contactLinks.front() + " towards the palm");
     f.closingJoint = robot.joint(j).name;
-    out.notes.push_back("finger " + f.name + ": contact link " + f.contactLinks.front() +
-      ", closing joint " + f.closingJoint + (sign > 0 ? " (+)" : " (-)"));
     signs[f.name] = sign;
   }
   resolveHandDescription(hand, robot);
@@ -406,11 +612,22 @@ HandStarter startHand(const RobotModel& input, const HandStarterRequest& request
     GraspStyle s = starterStyle(robot, hand, kind, out.palmNormal, request.closure);
     for (StyleFinger& sf : s.fingers)
     {
-      sf.closingSign = signs[sf.finger];
+      if (sf.closingJoint.empty())
+        sf.closingSign = signs[sf.finger];
       sf.contactLinkIndices = hand.fingers[hand.fingerIndex(sf.finger)].contactLinkIndices;
     }
     s.grc = suggestGrc(robot, hand, s, out.palmNormal);
     hand.styles.push_back(s);
+  }
+  for (FingerDescription& f : hand.fingers)
+  {
+    const std::string measured = f.closingJoint;
+    adoptStylesClosing(hand.styles, f, signs[f.name]);
+    out.notes.push_back("finger " + f.name + ": contact link " + f.contactLinks.front() +
+      ", closing joint " + f.closingJoint + (signs[f.name] > 0 ? " (+)" : " (-)") +
+      (f.closingJoint == measured ? ""
+                                  : " as every style closes it (opposed to the other fingers; " +
+            measured + " in the open posture)"));
   }
   resolveHandDescription(hand, robot);
   return out;

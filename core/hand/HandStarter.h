@@ -39,7 +39,8 @@ struct HandStarter
 HandStarter startHand(const RobotModel& robot, const HandStarterRequest& request);
 
 /// The GRC of `style`'s reference posture: the box, axis-aligned in the palm frame, that the palm's
-/// inner face and the style's contact links enclose (docs/hand-file.md), d_r = +palmNormal.
+/// inner face and the style's contact links enclose, at least three hand widths across the thumb's
+/// opposition (docs/hand-file.md), d_r = +palmNormal.
 GraspRectangularConvex suggestGrc(const RobotModel& robot, const HandDescription& hand,
   const GraspStyle& style, const Eigen::Vector3d& palmNormal);
 

@@ -5,6 +5,7 @@ foreach(name test_gui test_gui_authoring test_gui_editing test_gui_files test_gu
     test_gui_picking test_gui_path test_gui_tools)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE graspbox_ui Qt5::Test)
+  target_compile_definitions(${name} PRIVATE GRASPBOX_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
     VTK::RenderingFreeType VTK::GUISupportQt)
 endforeach()

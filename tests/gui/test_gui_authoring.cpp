@@ -349,18 +349,22 @@ private slots:
     QVERIFY(info.waitForFinished(60000));
     QCOMPARE(info.exitCode(), 0);
     QVERIFY(info.readAllStandardOutput().contains("joint_12.0"));
+    // It grasps a YCB scan without a pose, which core puts at rest on the scene's table: the
+    // soup can, within 200 palm samples, both tests passed (the plan's own verdicts).
     QProcess plan;
     plan.start(cli,
       { "plan", "--scene", scene, "--object",
-        QString::fromStdString(resourcePath("objects/cylinder.object.yaml")), "--seed", "1",
-        "--samples", "40", "--json" });
+        QString(GRASPBOX_SOURCE_DIR "/tests/data/ycb/ycb/tomato_soup_can.urdf"), "--seed", "1",
+        "--samples", "200", "--time", "600000", "--json" });
     QVERIFY(plan.waitForFinished(120000));
-    QVERIFY2(plan.exitCode() == 0 || plan.exitCode() == 3, plan.readAllStandardError().constData());
+    QVERIFY2(plan.exitCode() == 0, plan.readAllStandardError().constData());
     const QJsonObject result = QJsonDocument::fromJson(plan.readAllStandardOutput()).object();
-    QVERIFY(result.contains("found"));
-    qInfo("the starter hand on the cylinder: found %s; %s",
-      result.value("found").toBool() ? "yes" : "no",
-      qPrintable(result.value("why").toString().left(200)));
+    QVERIFY2(result.value("found").toBool(), qPrintable(result.value("why").toString()));
+    QVERIFY(result.value("force_closure").toBool());
+    QVERIFY(result.value("holds").toBool());
+    qInfo("the wizard's hand on the soup can: style %d, epsilon %g",
+      result.value("selected_style").toObject().value("id").toInt(),
+      result.value("epsilon").toDouble());
   }
 
   void cleanupTestCase()

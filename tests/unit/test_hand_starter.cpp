@@ -3,13 +3,17 @@
 // own numbers, the hand-written built-in hand file and forward kinematics; and the shipped
 // iiwa7 + Allegro and iiwa7 + BarrettHand files against its output on their composed robots,
 // equal in everything it decides but the edits docs/hand-file.md lists.
+#include "../bench/MeshDistance.h"
+#include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "hand/HandStarter.h"
 #include "io/HandFile.h"
 #include "io/UrdfLoader.h"
 #include "model/Kinematics.h"
 #include "model/RobotComposition.h"
+#include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
+#include "search/MissReport.h"
 #include "util/Error.h"
 
 #include <filesystem>
@@ -43,22 +47,48 @@ TEST(HandStarter, FindsTheAllegrosFingersThumbAndPalmSide)
   EXPECT_EQ(h.fingers[3].contactLinks, std::vector<std::string>{ "link_11.0_tip" });
   EXPECT_EQ(h.fingers[1].joints,
     (std::vector<std::string>{ "joint_0.0", "joint_1.0", "joint_2.0", "joint_3.0" }));
-  // Each closing joint, turned by 0.1 rad its way, moves its contact link towards +x.
+  // Each finger's closing joint, turned by 0.1 rad its way, moves its contact link towards +x.
   const RobotModel robot = floatingRobot(urdf);
   const Eigen::VectorXd q0 = applyPosture(robot, robot.neutral(), h.openPosture);
   const int palm = robot.linkIndex("base_link");
+  const auto tipAt = [&](const Eigen::VectorXd& q, const std::string& finger)
+  {
+    const int tip = robot.linkIndex(h.fingers[h.fingerIndex(finger)].contactLinks.front());
+    return Eigen::Vector3d(
+      (linkPose(robot, q, palm).inverse() * linkPose(robot, q, tip)).translation());
+  };
+  const auto turned = [&](Eigen::VectorXd q, const StyleFinger& sf)
+  {
+    q[robot.joint(robot.jointIndex(sf.closingJoint)).variable] += 0.1 * sf.closingSign;
+    return q;
+  };
   for (const GraspStyle& st : h.styles)
-    for (const StyleFinger& sf : st.fingers)
+    for (std::size_t k = 1; k < st.fingers.size(); ++k)
     {
-      Eigen::VectorXd q1 = q0;
-      q1[robot.joint(robot.jointIndex(sf.closingJoint)).variable] += 0.1 * sf.closingSign;
-      const int tip = robot.linkIndex(h.fingers[h.fingerIndex(sf.finger)].contactLinks.front());
-      const double x0 =
-        (linkPose(robot, q0, palm).inverse() * linkPose(robot, q0, tip)).translation().x();
-      const double x1 =
-        (linkPose(robot, q1, palm).inverse() * linkPose(robot, q1, tip)).translation().x();
-      EXPECT_GT(x1, x0 + 1e-3) << st.id << " " << sf.finger << " " << sf.closingJoint;
+      const StyleFinger& sf = st.fingers[k];
+      EXPECT_GT(tipAt(turned(q0, sf), sf.finger).x(), tipAt(q0, sf.finger).x() + 1e-3)
+        << st.id << " " << sf.finger << " " << sf.closingJoint;
     }
+  // The thumb is opposed to them: in each style's reference posture joint_12.0 (about -x) is
+  // turned to its upper limit, 1.396 rad in the URDF (the shipped file's hand-written postures
+  // have 1.3 to 1.396), the tip is in front of the palm's face, and the thumb's closing joint,
+  // turned 0.1 rad, brings its tip more than 5 mm nearer to the other fingers' tips (their mean).
+  // Every style closing it by joint_14.0, the finger takes that joint (in the open posture
+  // joint_12.0 moves the tip fastest along +x).
+  EXPECT_EQ(h.fingers[0].closingJoint, "joint_14.0");
+  for (const GraspStyle& st : h.styles)
+  {
+    const Eigen::VectorXd q = applyPosture(robot, robot.neutral(), st.referencePosture);
+    EXPECT_NEAR(st.referencePosture.at("joint_12.0"), 1.396, 1e-9) << st.id;
+    EXPECT_EQ(st.fingers[0].closingJoint, "joint_14.0") << st.id;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::size_t k = 1; k < st.fingers.size(); ++k)
+      mean += tipAt(q, st.fingers[k].finger) / double(st.fingers.size() - 1);
+    EXPECT_GT(tipAt(q, "thumb").x(), 0.0117) << st.id;
+    EXPECT_LT((tipAt(turned(q, st.fingers[0]), "thumb") - mean).norm(),
+      (tipAt(q, "thumb") - mean).norm() - 5e-3)
+      << st.id;
+  }
   // The power GRC starts at the palm's inner face: base_link's collision boxes reach
   // x = -0.009 + 0.0414 / 2 = 0.0117 m; d_r = +x; the pinch takes soft fingers.
   ASSERT_EQ(h.styles.size(), 3u);
@@ -67,6 +97,43 @@ TEST(HandStarter, FindsTheAllegrosFingersThumbAndPalmSide)
   EXPECT_NEAR(g.position.x() - 0.5 * g.edges.x(), 0.0117, 1e-9);
   EXPECT_EQ(g.approach, Eigen::Vector3d::UnitX());
   EXPECT_EQ(h.styles[1].contactModel, std::optional<ContactModel>(ContactModel::SoftFinger));
+}
+
+TEST(HandStarter, ItsOwnIiwaAllegroFileGraspsYcbObjectsPlacedOnTheTable)
+{
+  // hand init's output on the scene's composed iiwa7 + Allegro, unedited, saved and loaded in the
+  // scene in place of the shipped file: the soup can, the mug and the gelatin box (16k-triangle
+  // scans without a pose, put at rest on the table by core) are each grasped within 200 palm
+  // samples, both tests passed, every contact within 2 mm of the mesh (brute force over its
+  // triangles). Before the thumb's opposition and the GRCs' width it grasped none of them.
+  WorkspaceRequest shippedRequest;
+  shippedRequest.sceneFile = test::resources() + "/scenes/iiwa7_allegro.scene.yaml";
+  shippedRequest.noEnvironment = true;
+  shippedRequest.buildModels = false;
+  HandStarterRequest req;
+  req.palmLink = "base_link";
+  HandStarter s = startHand(*loadWorkspace(shippedRequest).robot, req);
+  s.hand.robotFile = kAllegro;
+  const std::string file =
+    (std::filesystem::temp_directory_path() / "graspbox-starter-iiwa7.hand.yaml").string();
+  saveHandFile(s.hand, file);
+  for (const char* name : { "tomato_soup_can", "mug", "gelatin_box" })
+  {
+    WorkspaceRequest wr;
+    wr.sceneFile = shippedRequest.sceneFile;
+    wr.handFile = file;
+    wr.objectFile = test::sourceDir() + "/tests/data/ycb/ycb/" + name + ".urdf";
+    const Workspace ws = loadWorkspace(wr);
+    ASSERT_EQ(ws.robot->dof(), 7 + 16);
+    const PlanResult r = test::planWithSamples(ws, 200);
+    ASSERT_TRUE(r.search.found()) << name << ": " << whyNoGrasp(r.search);
+    const Grasp& g = r.search.grasps.front();
+    EXPECT_TRUE(g.closure.forceClosure && g.closure.holds) << name;
+    for (const Contact& c : g.contacts)
+      EXPECT_LT(bench::distanceToMesh(*ws.object, c.position), 2e-3)
+        << name << ": contact on " << ws.robot->link(c.link).name;
+  }
+  std::filesystem::remove(file);
 }
 
 TEST(HandStarter, AgreesWithTheHandWrittenBuiltInHandFile)
@@ -186,10 +253,10 @@ void expectTheDocumentedAllegroEdits(const ShippedAndStarter& a)
   EXPECT_EQ(starter.openPosture, shipped.openPosture);
   ASSERT_EQ(starter.fingers.size(), shipped.fingers.size());
   const std::vector<int> twin = twins(shipped, starter);
-  // The edit: every closing joint one joint further out (the thumb's from its opposition joint
-  // to its middle flexion joint, the fingers' from the proximal to the middle flexion joint).
+  // The edit: the fingers' closing joints one joint further out (from the proximal to the
+  // middle flexion joint); the thumb's, joint_14.0, is hand init's (its opposition).
   const std::map<std::string, std::pair<std::string, std::string>> edited = {
-    { "thumb", { "joint_12.0", "joint_14.0" } }, { "index", { "joint_1.0", "joint_2.0" } },
+    { "thumb", { "joint_14.0", "joint_14.0" } }, { "index", { "joint_1.0", "joint_2.0" } },
     { "middle", { "joint_5.0", "joint_6.0" } }, { "ring", { "joint_9.0", "joint_10.0" } }
   };
   for (std::size_t i = 0; i < shipped.fingers.size(); ++i)
@@ -209,6 +276,21 @@ void expectTheDocumentedAllegroEdits(const ShippedAndStarter& a)
   std::sort(starterIds.begin(), starterIds.end());
   std::sort(shippedIds.begin(), shippedIds.end());
   EXPECT_EQ(starterIds, shippedIds);
+  // So are their fingers, the power style's contact links (every link the closing joint moves:
+  // the thumb's from link_14.0, the fingers' from their proximal links) and the pinch's contacts.
+  for (const GraspStyle& s : shipped.styles)
+  {
+    const GraspStyle* mine = starter.style(s.id);
+    ASSERT_NE(mine, nullptr) << s.id;
+    EXPECT_EQ(mine->type, s.type) << s.id;
+    EXPECT_EQ(mine->contactModel, s.contactModel) << s.id;
+    ASSERT_EQ(mine->fingers.size(), s.fingers.size()) << s.id;
+    for (std::size_t k = 0; k < s.fingers.size(); ++k)
+    {
+      EXPECT_EQ(mine->fingers[k].finger, s.fingers[k].finger) << s.id;
+      EXPECT_EQ(mine->fingers[k].contactLinks, s.fingers[k].contactLinks) << s.id << " " << k;
+    }
+  }
 }
 } // namespace
 

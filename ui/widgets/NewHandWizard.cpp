@@ -474,6 +474,21 @@ bool NewHandWizard::startHand()
   return true;
 }
 
+namespace
+{
+/// The sign the fingers table shows for finger `r`: the one its styles close it with (the last
+/// style's where they differ), +1 when no style uses it.
+double tableSign(const HandDescription& hand, int r)
+{
+  double s = 1.0;
+  for (const GraspStyle& st : hand.styles)
+    for (const StyleFinger& sf : st.fingers)
+      if (sf.finger == hand.fingers[r].name)
+        s = sf.closingSign;
+  return s;
+}
+} // namespace
+
 void NewHandWizard::fillFingersPage()
 {
   showError(fingersError_, {});
@@ -498,12 +513,7 @@ void NewHandWizard::fillFingersPage()
     fingers_->setCellWidget(r, 3, closing);
     auto* sign = new QComboBox(fingers_);
     sign->addItems({ "+1", "-1" });
-    double s = 1.0;
-    for (const GraspStyle& st : hand_.styles)
-      for (const StyleFinger& sf : st.fingers)
-        if (sf.finger == f.name)
-          s = sf.closingSign;
-    sign->setCurrentIndex(s < 0 ? 1 : 0);
+    sign->setCurrentIndex(tableSign(hand_, r) < 0 ? 1 : 0);
     fingers_->setCellWidget(r, 4, sign);
   }
   fingers_->resizeColumnsToContents();
@@ -525,6 +535,10 @@ bool NewHandWizard::applyTable()
       qobject_cast<QComboBox*>(fingers_->cellWidget(r, 3))->currentText().toStdString();
     const double sign =
       qobject_cast<QComboBox*>(fingers_->cellWidget(r, 4))->currentIndex() == 1 ? -1.0 : 1.0;
+    // A closing joint or sign the user changed applies to every style; one left as core found it
+    // keeps each style's own (a style may close a finger by another joint than the hand's).
+    const bool edited =
+      f.closingJoint != hand_.fingers[r].closingJoint || sign != tableSign(hand_, r);
     for (GraspStyle& st : h.styles)
       for (StyleFinger& sf : st.fingers)
         if (sf.finger == old)
@@ -532,8 +546,11 @@ bool NewHandWizard::applyTable()
           sf.finger = f.name;
           if (sf.contactLinks == oldLinks)
             sf.contactLinks = f.contactLinks;
-          sf.closingJoint = f.closingJoint;
-          sf.closingSign = sign;
+          if (edited)
+          {
+            sf.closingJoint = f.closingJoint;
+            sf.closingSign = sign;
+          }
         }
   }
   try
