@@ -77,16 +77,44 @@ std::vector<Chain> fingerChains(const RobotModel& robot, int palm)
   return out;
 }
 
-/// A point of the contact link in the palm frame: its first collision geometry's origin.
+/// The contact link's point: its first collision geometry's origin (the link frame's without one).
+Eigen::Vector3d contactLocal(const Link& l)
+{
+  return l.collisions.empty() ? Eigen::Vector3d(Eigen::Vector3d::Zero())
+                              : Eigen::Vector3d(l.collisions.front().origin.translation());
+}
+
+/// The contact link's point in the palm frame at q.
 Eigen::Vector3d contactPoint(
   const RobotModel& robot, const Eigen::VectorXd& q, int palm, int contact)
 {
   const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, q);
-  const Link& l = robot.link(contact);
-  const Eigen::Vector3d local = l.collisions.empty()
-    ? Eigen::Vector3d(Eigen::Vector3d::Zero())
-    : Eigen::Vector3d(l.collisions.front().origin.translation());
-  return poses[palm].inverse() * (poses[contact] * local);
+  return poses[palm].inverse() * (poses[contact] * contactLocal(robot.link(contact)));
+}
+
+/// The contact point in the palm frame at `poses` and its derivative by each variable (3 x dof;
+/// a mimic joint's motion folded into its leader's column, as linkJacobian does): with x = R^T
+/// (p - o) for the palm's rotation R and origin o, dx = R^T (dp - do - w x (p - o)).
+struct TipJacobian
+{
+  Eigen::Vector3d point;
+  Eigen::Matrix3Xd velocity;
+};
+
+TipJacobian tipJacobian(
+  const RobotModel& robot, const std::vector<Eigen::Isometry3d>& poses, int palm, int contact)
+{
+  const Eigen::Vector3d local = contactLocal(robot.link(contact));
+  const Eigen::Vector3d p = poses[contact] * local;
+  const Eigen::MatrixXd jc = linkJacobian(robot, poses, contact, local);
+  const Eigen::MatrixXd jp = linkJacobian(robot, poses, palm);
+  const Eigen::Matrix3d rt = poses[palm].linear().transpose();
+  const Eigen::Vector3d r = p - poses[palm].translation();
+  TipJacobian out{ poses[palm].inverse() * p, Eigen::Matrix3Xd(3, jc.cols()) };
+  for (int v = 0; v < jc.cols(); ++v)
+    out.velocity.col(v) =
+      rt * (jc.block<3, 1>(0, v) - jp.block<3, 1>(0, v) - jp.block<3, 1>(3, v).cross(r));
+  return out;
 }
 
 /// How far joint variable v can move from q in direction `sign` (rad or m).
@@ -95,17 +123,11 @@ double roomFrom(const Joint& j, double q, double sign)
   return sign > 0 ? j.upper - q : q - j.lower;
 }
 
-/// d(contact point, palm frame)/dq_v at q (central difference within the limits).
+/// d(contact point, palm frame)/dq_v at q.
 Eigen::Vector3d tipVelocity(
   const RobotModel& robot, const Eigen::VectorXd& q, int palm, int contact, int v)
 {
-  const double h = 1e-5;
-  Eigen::VectorXd a = q, b = q;
-  a[v] += h;
-  b[v] -= h;
-  robot.applyMimic(a);
-  robot.applyMimic(b);
-  return (contactPoint(robot, a, palm, contact) - contactPoint(robot, b, palm, contact)) / (2 * h);
+  return tipJacobian(robot, forwardKinematics(robot, q), palm, contact).velocity.col(v);
 }
 
 Eigen::Vector3d snapToAxis(const Eigen::Vector3d& v)
@@ -289,18 +311,17 @@ struct Opposition
 };
 
 Opposition closingTowards(const RobotModel& robot, const FingerDescription& thumb,
-  const Eigen::VectorXd& q, int palm, const Eigen::Vector3d& target)
+  const Eigen::VectorXd& q, const TipJacobian& tip, const Eigen::Vector3d& target)
 {
   Opposition best;
   double fastest = 0.0;
-  const int contact = thumb.contactLinkIndices.front();
-  const Eigen::Vector3d d = (target - contactPoint(robot, q, palm, contact)).normalized();
+  const Eigen::Vector3d d = (target - tip.point).normalized();
   for (int j : thumb.jointIndices)
   {
     const Joint& jt = robot.joint(j);
     if (jt.isMimic())
       continue;
-    const Eigen::Vector3d v = tipVelocity(robot, q, palm, contact, jt.variable);
+    const Eigen::Vector3d v = tip.velocity.col(jt.variable);
     const double speed = v.dot(d);
     const double s = speed >= 0.0 ? 1.0 : -1.0;
     if (std::abs(speed) > fastest && roomFrom(jt, q[jt.variable], s) >= 0.2)
@@ -312,31 +333,64 @@ Opposition closingTowards(const RobotModel& robot, const FingerDescription& thum
   return best;
 }
 
-/// How directly the fingers' closing joints move their contact links towards `tip` at q: the mean
-/// cosine (sign as the closing joint's closing sign, 1 when the finger has none resolved).
-double closingTowardsTip(const RobotModel& robot, const Eigen::VectorXd& q, int palm,
-  const std::vector<const FingerDescription*>& fingers, const Eigen::Vector3d& tip)
+/// A finger's contact point and the velocity its closing joint gives it (palm frame).
+struct TipMotion
 {
-  double sum = 0.0;
+  Eigen::Vector3d tip;
+  Eigen::Vector3d velocity;
+};
+
+std::vector<TipMotion> tipMotions(const RobotModel& robot, const Eigen::VectorXd& q, int palm,
+  const std::vector<const FingerDescription*>& fingers)
+{
+  const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, q);
+  std::vector<TipMotion> out;
   for (const FingerDescription* f : fingers)
   {
-    const int contact = f->contactLinkIndices.front();
-    const Eigen::Vector3d d = (tip - contactPoint(robot, q, palm, contact)).normalized();
-    const Eigen::Vector3d v =
-      tipVelocity(robot, q, palm, contact, robot.joint(f->closingJointIndex).variable);
-    sum += v.norm() > 1e-9 ? std::abs(v.normalized().dot(d)) : 0.0;
+    const TipJacobian t = tipJacobian(robot, poses, palm, f->contactLinkIndices.front());
+    out.push_back({ t.point, t.velocity.col(robot.joint(f->closingJointIndex).variable) });
   }
+  return out;
+}
+
+/// How directly the fingers' closing motions point at `tip`: the mean |cosine| between each
+/// finger's motion and its direction to the tip.
+double closingTowardsTip(const std::vector<TipMotion>& fingers, const Eigen::Vector3d& tip)
+{
+  double sum = 0.0;
+  for (const TipMotion& m : fingers)
+    sum += m.velocity.norm() > 1e-9
+      ? std::abs(m.velocity.normalized().dot((tip - m.tip).normalized()))
+      : 0.0;
   return sum / static_cast<double>(fingers.size());
 }
 
-/// The mean of the contact points of `fingers` at q (palm frame).
-Eigen::Vector3d meanTip(const RobotModel& robot, const Eigen::VectorXd& q, int palm,
-  const std::vector<const FingerDescription*>& fingers)
+Eigen::Vector3d meanTip(const std::vector<TipMotion>& fingers)
 {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  for (const FingerDescription* f : fingers)
-    sum += contactPoint(robot, q, palm, f->contactLinkIndices.front());
+  for (const TipMotion& m : fingers)
+    sum += m.tip;
   return sum / static_cast<double>(fingers.size());
+}
+
+/// Whether a joint outside `finger` follows one of its joints (a mimic coupling across fingers):
+/// the other fingers' contact links then move with the thumb's grid.
+bool drivesOtherFingers(const RobotModel& robot, const FingerDescription& finger)
+{
+  const auto inFinger = [&](int j)
+  {
+    return std::find(finger.jointIndices.begin(), finger.jointIndices.end(), j) !=
+      finger.jointIndices.end();
+  };
+  for (int j = 0; j < static_cast<int>(robot.joints().size()); ++j)
+  {
+    int lead = j;
+    for (int hops = 0; robot.joint(lead).isMimic() && hops < 64; ++hops)
+      lead = robot.joint(lead).mimicJoint;
+    if (lead != j && inFinger(lead) && !inFinger(j))
+      return true;
+  }
+  return false;
 }
 
 /// The thumb's opposition (docs/hand-file.md, "styles"): from a grid over the thumb's joints (5
@@ -362,6 +416,10 @@ Opposition opposeThumb(const RobotModel& robot, int palm, double face, const Eig
     Eigen::VectorXd q;
   };
   std::vector<Candidate> candidates;
+  const bool coupled = drivesOtherFingers(robot, thumb);
+  Eigen::VectorXd followed = q; // the curled fingers' mimic joints follow their leaders
+  robot.applyMimic(followed);
+  std::vector<TipMotion> fingers = tipMotions(robot, followed, palm, others);
   std::vector<int> at(joints.size(), 0);
   for (bool more = !joints.empty(); more;)
   {
@@ -375,12 +433,15 @@ Opposition opposeThumb(const RobotModel& robot, int palm, double face, const Eig
         change += std::pow((c[jt.variable] - q[jt.variable]) / (jt.upper - jt.lower), 2);
     }
     robot.applyMimic(c);
-    const Eigen::Vector3d tip = contactPoint(robot, c, palm, thumb.contactLinkIndices.front());
-    const Eigen::Vector3d target = meanTip(robot, c, palm, others);
-    if (tip.dot(n) >= face && (target - tip).norm() >= 0.03)
-      if (Opposition o = closingTowards(robot, thumb, c, palm, target); o.joint >= 0)
+    if (coupled)
+      fingers = tipMotions(robot, c, palm, others);
+    const TipJacobian tip =
+      tipJacobian(robot, forwardKinematics(robot, c), palm, thumb.contactLinkIndices.front());
+    const Eigen::Vector3d target = meanTip(fingers);
+    if (tip.point.dot(n) >= face && (target - tip.point).norm() >= 0.03)
+      if (Opposition o = closingTowards(robot, thumb, c, tip, target); o.joint >= 0)
       {
-        o.cosine *= closingTowardsTip(robot, c, palm, others, tip);
+        o.cosine *= closingTowardsTip(fingers, tip.point);
         candidates.push_back({ o, change, c });
       }
     std::size_t k = 0;
