@@ -76,6 +76,52 @@ private:
   int swapped_ = 0;
 };
 
+/// One step of the window measured for responsiveness: `start` is called, then events are
+/// processed until `ready()`; `longestMs` is the longest the window's thread was busy in one go
+/// (the call itself, or a gap between two turns of the event loop, seen by a 0 ms timer), what a
+/// user feels as a frozen window; `readyMs` the time until ready (work on other threads included).
+struct StepTime
+{
+  double longestMs = 0.0;
+  double readyMs = 0.0;
+  bool ready = false;
+};
+
+template<class Start, class Ready>
+StepTime timeStep(Start start, Ready ready, int timeoutMs = 10000)
+{
+  QElapsedTimer clock;
+  clock.start();
+  StepTime out;
+  qint64 last = 0;
+  const auto turn = [&]
+  {
+    const qint64 now = clock.nsecsElapsed();
+    out.longestMs = std::max(out.longestMs, (now - last) / 1e6);
+    last = now;
+  };
+  start();
+  turn();
+  QTimer tick;
+  tick.setInterval(0);
+  QObject::connect(&tick, &QTimer::timeout, turn);
+  tick.start();
+  while (!(out.ready = ready()) && clock.elapsed() < timeoutMs)
+    QApplication::processEvents(QEventLoop::AllEvents);
+  tick.stop();
+  turn();
+  out.readyMs = clock.nsecsElapsed() / 1e6;
+  return out;
+}
+
+std::string describe(const StepTime& t)
+{
+  std::ostringstream out;
+  out << "longest " << t.longestMs << " ms, ready " << t.readyMs << " ms"
+      << (t.ready ? "" : " (not ready: timed out)");
+  return out.str();
+}
+
 /// Median and maximum of a list of times (ms).
 std::string medianMax(std::vector<double> ms)
 {
@@ -270,16 +316,16 @@ void measureReachability(graspbox::ui::MainWindow& window)
 // widget), then 30 moves of the widget (1 mm and 0.01 rad each along the hand root's axes), each
 // timed until the preview's frame is drawn (its render is synchronous once the window is exposed).
 void measureMountDrag(
-  graspbox::ui::NewHandWizard& wz, std::vector<std::pair<std::string, double>>& steps)
+  graspbox::ui::NewHandWizard& wz, std::vector<std::pair<std::string, StepTime>>& steps)
 {
   QElapsedTimer t;
   for (t.start(); wz.preview()->frameImage().isNull() && t.elapsed() < 5000;)
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  t.restart();
-  if (!wz.previewComposition() || !wz.preview()->mountWidget())
+  const StepTime show = timeStep([&] { wz.previewComposition(); },
+    [&] { return !wz.composing() && !wz.preview()->drawing() && wz.preview()->mountWidget(); });
+  steps.push_back({ "show in the view (compose, the preview, the mount widget)", show });
+  if (!show.ready)
     return;
-  steps.push_back(
-    { "show in the view (compose, the preview, the mount widget)", t.nsecsElapsed() / 1e6 });
   graspbox::ui::ObjectMoveWidget& widget = *wz.preview()->mountWidget();
   Eigen::Isometry3d p = widget.objectPose();
   std::vector<double> ms;
@@ -304,9 +350,8 @@ void measureMountDrag(
 void measureNewHandWizard(graspbox::ui::MainWindow& window, FrameCounter& frames)
 {
   const std::string robots = graspbox::resourcePath("robots/iiwa7_allegro");
-  std::vector<std::pair<std::string, double>> steps;
+  std::vector<std::pair<std::string, StepTime>> steps;
   QElapsedTimer t;
-  int before = 0;
   const bool ok = window.runNewHandWizard(
     [&](graspbox::ui::NewHandWizard& wz)
     {
@@ -314,35 +359,49 @@ void measureNewHandWizard(graspbox::ui::MainWindow& window, FrameCounter& frames
         QString::fromStdString(robots + "/allegro_hand/allegro_hand_right.urdf"), "ee_link",
         Eigen::Vector3d(0.095, 0, 0), Eigen::Vector3d(0, 90, 0),
         Eigen::Vector3d(0.1, -0.15, 0.752));
+      // Shown, the mount dragged (the fields changed), then Next: core composes again.
       measureMountDrag(wz, steps);
-      // The measured composition: the drag's mount set back.
-      wz.setComposed(QString::fromStdString(robots + "/iiwa7/iiwa7.urdf"),
-        QString::fromStdString(robots + "/allegro_hand/allegro_hand_right.urdf"), "ee_link",
-        Eigen::Vector3d(0.095, 0, 0), Eigen::Vector3d(0, 90, 0),
-        Eigen::Vector3d(0.1, -0.15, 0.752));
-      t.start();
-      wz.next();
-      steps.push_back({ "robot page (load and compose the URDFs)", t.nsecsElapsed() / 1e6 });
+      using Wizard = graspbox::ui::NewHandWizard;
+      steps.push_back({ "robot page (load and compose the URDFs, the preview)",
+        timeStep([&] { wz.next(); },
+          [&] { return wz.currentId() == Wizard::PalmPage && !wz.preview()->drawing(); }) });
       wz.setPalmLink("base_link");
-      t.restart();
-      wz.next();
-      steps.push_back({ "palm page (core's startHand)", t.nsecsElapsed() / 1e6 });
-      before = frames.swapped();
-      t.restart();
+      steps.push_back({ "palm page (core's startHand)",
+        timeStep([&] { wz.next(); }, [&] { return wz.currentId() == Wizard::FingersPage; }) });
+      t.start();
       wz.accept();
     });
+  // Finish: the wizard closed and core's work started, then (worker thread) the new workspace's
+  // models, the window's adoption and its robot over a few moving frames; then, separately, the
+  // view's still frame with multisampling, 120 ms later, as after any motion of the view.
+  const double closing = t.nsecsElapsed() / 1e6;
   if (!ok)
   {
     std::cout << "new hand wizard: did not finish\n";
     return;
   }
-  frames.waitPast(before);
-  steps.push_back({ "finish (check the table, open the hand, its first frame on screen)",
-    t.nsecsElapsed() / 1e6 });
-  std::cout << "new hand wizard (iiwa7 + Allegro):";
-  for (const auto& [name, ms] : steps)
-    std::cout << " " << name << " " << ms << " ms;";
-  std::cout << "\n";
+  using graspbox::ui::SceneView;
+  SceneView* view = window.sceneView();
+  int adopted = -1;
+  const QMetaObject::Connection c = QObject::connect(window.document(),
+    &graspbox::ui::Document::workspaceChanged, [&] { adopted = frames.swapped(); });
+  StepTime finish = timeStep([] {},
+    [&]
+    {
+      return !window.openingNewHand() && adopted >= 0 && !view->loading() &&
+        frames.swapped() > adopted;
+    });
+  QObject::disconnect(c);
+  finish.longestMs = std::max(finish.longestMs, closing);
+  finish.readyMs += closing;
+  steps.push_back({ "finish (check the table, open the hand, its frames on screen)", finish });
+  const int before = frames.swapped();
+  steps.push_back({ "  then the main view's still frame (its multisampling)",
+    timeStep([] {}, [&] { return !view->moving() && frames.swapped() > before; }) });
+  std::cout << "new hand wizard (iiwa7 + Allegro), each step: the window's longest busy stretch "
+               "and the time until done:\n";
+  for (const auto& [name, step] : steps)
+    std::cout << "  " << name << ": " << describe(step) << "\n";
 }
 
 int measure(graspbox::ui::MainWindow& window, const QElapsedTimer& sinceMain)

@@ -165,6 +165,10 @@ private slots:
       {
         wz.setComposed(arm, hand, "ee_link", mountXyz, mountRpy, baseXyz);
         wz.findChild<QPushButton*>("previewRobot")->click();
+        // Core composes on a worker thread: the click returns at once (its result can only come
+        // back through the event loop), the view shows the robot and the widget afterwards.
+        QVERIFY(wz.composing());
+        QTRY_VERIFY_WITH_TIMEOUT(!wz.composing(), 30000);
         QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
         ObjectMoveWidget* widget = wz.preview()->mountWidget();
         QVERIFY(widget && widget->enabled());
@@ -182,9 +186,11 @@ private slots:
         QTest::qWait(50);
         QVERIFY(wz.preview()->frameImage().save(
           graspbox::test::screenshotPath("new_hand_mount_dragged.png")));
-        // Next: core composes the robot again from the fields.
+        // Next: core composes the robot again from the fields, then the page changes.
         wz.next();
-        QCOMPARE(wz.currentId(), int(NewHandWizard::PalmPage));
+        QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
+        QVERIFY(wz.composing());
+        QTRY_COMPARE_WITH_TIMEOUT(wz.currentId(), int(NewHandWizard::PalmPage), 30000);
         QVERIFY(!widget->enabled());
         // The palm preselected: the hand URDF's root link (allegro_hand_right.urdf: base_link).
         QCOMPARE(
@@ -226,28 +232,42 @@ private slots:
     const Eigen::Vector3d mountXyz(0.095, 0, 0), mountRpy(0, 90, 0), baseXyz(0.1, -0.15, 0.752);
     QStringList errors;
     int fingerRows = 0;
+    const std::shared_ptr<const RobotModel> robotBefore = doc()->workspace().robot;
     const bool ok = w->runNewHandWizard(
       [&](NewHandWizard& wz)
       {
-        // Bad input: core's one-line reason beside the fields, the fields kept.
+        // Bad input: core's one-line reason beside the fields, the fields kept. Core composes on
+        // a worker thread; its verdict comes back through the event loop.
+        const auto composed = [&] { QTRY_VERIFY_WITH_TIMEOUT(!wz.composing(), 30000); };
         wz.setComposed(arm, broken, "ee_link", mountXyz, mountRpy, baseXyz);
         wz.next();
+        composed();
         errors << wz.errorText();
         QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
         QCOMPARE(wz.findChild<QLineEdit*>("handUrdf")->text(), broken);
         wz.setComposed(arm, hand, "no_such_link", mountXyz, mountRpy, baseXyz);
         wz.next();
+        composed();
         errors << wz.errorText();
         QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
         wz.setComposed(arm, arm, "ee_link", mountXyz, mountRpy, baseXyz); // every name clashes
         wz.next();
+        composed();
         errors << wz.errorText();
         QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
         QTest::qWait(50);
         QVERIFY(wz.grab().save(graspbox::test::screenshotPath("new_hand_robot_error.png")));
+        // Fields changed while core composes: its stale verdict is dropped, the fields' robot
+        // composed and Next taken (the broken hand's error never shown).
+        wz.setComposed(arm, broken, "ee_link", mountXyz, mountRpy, baseXyz);
+        wz.next();
+        QVERIFY(wz.composing());
         wz.setComposed(arm, hand, "ee_link", mountXyz, mountRpy, baseXyz);
         wz.next();
-        QCOMPARE(wz.currentId(), int(NewHandWizard::PalmPage));
+        QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
+        QTRY_COMPARE_WITH_TIMEOUT(wz.currentId(), int(NewHandWizard::PalmPage), 30000);
+        QVERIFY(wz.errorText().isEmpty());
+        QCOMPARE(wz.robot()->dof(), 7 + 16);
         // A palm with no finger below it: a fingertip.
         QVERIFY(wz.setPalmLink("link_3.0_tip"));
         wz.next();
@@ -311,6 +331,13 @@ private slots:
         wz.accept();
       });
     QVERIFY(ok);
+    // Finish: core builds the new workspace on a worker thread, the window adopts it afterwards
+    // and shows its robot over a few frames.
+    QVERIFY(w->openingNewHand());
+    QVERIFY(doc()->workspace().robot == robotBefore); // the current workspace meanwhile
+    QTRY_VERIFY_WITH_TIMEOUT(!w->openingNewHand(), 30000);
+    QVERIFY(w->sceneView()->loading());
+    QTRY_VERIFY_WITH_TIMEOUT(!w->sceneView()->loading(), 30000);
     QCOMPARE(errors.size(), 4);
     QVERIFY2(errors[0].contains(broken), qPrintable(errors[0]));
     QVERIFY2(errors[1].contains("no_such_link"), qPrintable(errors[1]));

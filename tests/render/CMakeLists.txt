@@ -31,6 +31,7 @@ gtest_discover_tests(test_render_support DISCOVERY_MODE PRE_TEST PROPERTIES LABE
 
 add_executable(test_scene_update test_scene_update.cpp)
 target_link_libraries(test_scene_update PRIVATE graspbox_scene GTest::gtest_main)
+target_compile_definitions(test_scene_update PRIVATE GRASPBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_scene_update DISCOVERY_MODE PRE_TEST PROPERTIES LABELS render TIMEOUT 300)
 
 foreach(scenario ${GRASPBOX_SCENARIOS})

@@ -2,14 +2,23 @@
 // a GRC following the palm): the same actors at new poses instead of new ones. Checked against a
 // second way of getting there: a scene that showed other contacts or boxes first and was then
 // given the final ones draws exactly the image of a scene built with the final ones only. Needs an
-// X display (Xvfb in CI).
+// X display (Xvfb in CI). Also: a robot shown in batches of actors (RobotReveal's steps) against
+// one shown at once, and the polydata cache shared by the wizard's preview and the main view.
+#include "io/UrdfLoader.h"
+#include "model/Kinematics.h"
 #include "scene/GraspScene.h"
 #include "scene/ImageCompare.h"
+#include "scene/PolyDataCache.h"
+#include "scene/VtkMesh.h"
 
+#include <vtkPolyData.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
+#include <thread>
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -162,4 +171,95 @@ TEST(SceneUpdate, BoxesMovedInPlaceDrawLikeBoxesShownFresh)
     moved.setGrcs(longer);
     EXPECT_LE(differingPixels(render(fresh, "long"), render(moved, "long_moved")), allowed);
   }
+}
+
+namespace
+{
+/// The built-in arm and hand (its visual meshes shared by its links' geometries).
+std::shared_ptr<const graspbox::RobotModel> builtInRobot()
+{
+  return std::make_shared<const graspbox::RobotModel>(
+    graspbox::loadUrdf(GRASPBOX_SOURCE_DIR "/resources/robots/graspbox_arm_hand/arm_hand.urdf"));
+}
+
+void showRobot(GraspScene& scene, const std::shared_ptr<const graspbox::RobotModel>& robot)
+{
+  scene.setRobot(robot);
+  scene.setRobotPose(graspbox::forwardKinematics(*robot, robot->neutral()));
+  scene.setCamera(
+    Eigen::Vector3d(1.6, -1.4, 1.3), Eigen::Vector3d(0.3, 0, 0.4), Eigen::Vector3d::UnitZ(), 30.0);
+}
+} // namespace
+
+TEST(SceneUpdate, ARobotShownInBatchesDrawsLikeOneShownAtOnce)
+{
+  // RobotReveal's steps: the first actors only, then all; the last picture is the one of a scene
+  // that showed the robot at once. The actors' triangles, counted from the robot's own meshes.
+  if (!haveDisplay())
+    GTEST_SKIP() << "no DISPLAY";
+  const auto robot = builtInRobot();
+  GraspScene fresh, batched;
+  showRobot(fresh, robot);
+  showRobot(batched, robot);
+  std::vector<std::size_t> expected;
+  for (const graspbox::Link& l : robot->links())
+    for (const graspbox::Geometry& g : l.visuals)
+      expected.push_back(g.kind == graspbox::Geometry::Kind::Mesh && g.mesh
+          ? g.mesh->triangles.size()
+          : g.toMesh().triangles.size());
+  ASSERT_EQ(batched.robotActorTriangles(), expected);
+  ASSERT_GT(expected.size(), 4u);
+  const RgbImage all = render(fresh, "robot_all");
+  batched.setRobotActorsShown(0);
+  const RgbImage none = render(batched, "robot_none");
+  batched.setRobotActorsShown(3);
+  const RgbImage some = render(batched, "robot_some");
+  // Hiding the robot layer and showing it again keeps the batch: still the first three.
+  batched.setLayerVisible(Layer::Robot, false);
+  batched.setLayerVisible(Layer::Robot, true);
+  EXPECT_EQ(differingPixels(render(batched, "robot_some_again"), some), 0);
+  batched.setRobotActorsShown(-1);
+  const RgbImage last = render(batched, "robot_last");
+  EXPECT_GT(differingPixels(all, none), 1000); // the robot is in the picture
+  EXPECT_GT(differingPixels(some, none), 10);  // the first actors are drawn
+  EXPECT_GT(differingPixels(all, some), 100);  // not yet the others
+  EXPECT_EQ(differingPixels(all, last), 0);
+}
+
+TEST(PolyDataCache, OneConversionPerMeshWhileItLivesFromAnyThread)
+{
+  // Four threads prepare the same robot (the Allegro hand: mesh visuals) at once: each mesh is
+  // converted into one polydata that every later request gets; a copy of a mesh (another object,
+  // equal contents) gets its own, with the points and triangles of toPolyData; a mesh that is
+  // gone no longer counts.
+  const auto robot = std::make_shared<const graspbox::RobotModel>(graspbox::loadUrdf(
+    GRASPBOX_SOURCE_DIR "/resources/robots/iiwa7_allegro/allegro_hand/allegro_hand_right.urdf"));
+  std::vector<std::shared_ptr<const graspbox::Mesh>> meshes;
+  for (const graspbox::Link& l : robot->links())
+    for (const graspbox::Geometry& g : l.visuals)
+      if (g.kind == graspbox::Geometry::Kind::Mesh && g.mesh &&
+        std::find(meshes.begin(), meshes.end(), g.mesh) == meshes.end())
+        meshes.push_back(g.mesh);
+  ASSERT_GT(meshes.size(), 3u);
+  const std::size_t before = polyDataCacheSize();
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&] { preparePolyData(*robot); });
+  for (std::thread& t : threads)
+    t.join();
+  EXPECT_EQ(polyDataCacheSize(), before + meshes.size());
+  for (const auto& m : meshes)
+  {
+    vtkSmartPointer<vtkPolyData> p = sharedPolyData(m);
+    EXPECT_EQ(p.Get(), sharedPolyData(m).Get());
+    const auto copy = std::make_shared<const graspbox::Mesh>(*m);
+    vtkSmartPointer<vtkPolyData> q = sharedPolyData(copy);
+    EXPECT_NE(p.Get(), q.Get());
+    const vtkSmartPointer<vtkPolyData> direct = toPolyData(*m);
+    EXPECT_EQ(p->GetNumberOfPoints(), direct->GetNumberOfPoints());
+    EXPECT_EQ(p->GetNumberOfPolys(), static_cast<vtkIdType>(m->triangles.size()));
+    EXPECT_EQ(q->GetNumberOfPolys(), p->GetNumberOfPolys());
+  }
+  // The copies are gone: only the robot's meshes count.
+  EXPECT_EQ(polyDataCacheSize(), before + meshes.size());
 }

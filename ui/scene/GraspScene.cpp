@@ -1,6 +1,7 @@
 #include "scene/GraspScene.h"
 
 #include "scene/Palette.h"
+#include "scene/PolyDataCache.h"
 #include "scene/VtkMesh.h"
 #include "scene/WindowCapture.h"
 #include "util/Error.h"
@@ -196,6 +197,7 @@ struct GraspScene::Impl
     vtkSmartPointer<vtkActor> actor;
   };
   std::vector<LinkActor> robotActors;
+  int robotShown = -1; ///< setRobotActorsShown: the first n of robotActors drawn, -1 all
   std::vector<Eigen::Isometry3d> robotPoses;
   std::vector<int> highlighted;
   std::array<std::vector<vtkSmartPointer<vtkProp>>, static_cast<size_t>(Layer::Count)> props;
@@ -274,19 +276,13 @@ struct GraspScene::Impl
   void addModel(Layer layer, const RobotModel& model, const std::vector<Eigen::Isometry3d>& poses,
     std::vector<LinkActor>* keep)
   {
-    std::map<const Mesh*, vtkSmartPointer<vtkPolyData>> cache;
     for (int l = 0; l < static_cast<int>(model.links().size()); ++l)
     {
       for (const Geometry& g : model.link(l).visuals)
       {
         vtkSmartPointer<vtkPolyData> poly;
         if (g.kind == Geometry::Kind::Mesh && g.mesh)
-        {
-          auto& c = cache[g.mesh.get()];
-          if (!c)
-            c = toPolyData(*g.mesh);
-          poly = c;
-        }
+          poly = sharedPolyData(g.mesh);
         else
         {
           poly = toPolyData(g.toMesh(), g.kind != Geometry::Kind::Box);
@@ -468,6 +464,7 @@ void GraspScene::setRobot(std::shared_ptr<const RobotModel> robot)
 {
   d_->clear(Layer::Robot);
   d_->robotActors.clear();
+  d_->robotShown = -1;
   d_->robot = std::move(robot);
   if (d_->robot)
     d_->addModel(Layer::Robot, *d_->robot, d_->robotPoses, &d_->robotActors);
@@ -837,6 +834,27 @@ void GraspScene::setLayerVisible(Layer layer, bool visible)
     d_->wrench->SetDraw(visible && d_->wrenchHasData);
   for (auto& p : d_->props[i])
     p->SetVisibility(visible);
+  if (layer == Layer::Robot)
+    setRobotActorsShown(d_->robotShown);
+}
+
+void GraspScene::setRobotActorsShown(int count)
+{
+  d_->robotShown = count;
+  const bool layer = d_->visible[static_cast<size_t>(Layer::Robot)];
+  for (int k = 0; k < static_cast<int>(d_->robotActors.size()); ++k)
+    d_->robotActors[k].actor->SetVisibility(layer && (count < 0 || k < count));
+}
+
+std::vector<std::size_t> GraspScene::robotActorTriangles() const
+{
+  std::vector<std::size_t> out;
+  for (const auto& la : d_->robotActors)
+  {
+    auto* data = vtkPolyData::SafeDownCast(la.actor->GetMapper()->GetInput());
+    out.push_back(data ? static_cast<std::size_t>(data->GetNumberOfPolys()) : 0);
+  }
+  return out;
 }
 
 bool GraspScene::layerVisible(Layer layer) const

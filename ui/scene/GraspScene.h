@@ -121,6 +121,12 @@ public:
 
   /// Shows the robot's visual geometry; call setRobotPose after it.
   void setRobot(std::shared_ptr<const RobotModel> robot);
+  /// Draws only the first `count` of the robot's actors (link order; -1: all, as setRobot leaves
+  /// it): a robot shown over several frames, since an actor's triangles go to the graphics card in
+  /// the first frame that draws it.
+  void setRobotActorsShown(int count);
+  /// The triangles of each of the robot's actors, in link order.
+  std::vector<std::size_t> robotActorTriangles() const;
   /// World poses of every link (forwardKinematics' output).
   void setRobotPose(const std::vector<Eigen::Isometry3d>& linkPoses);
   /// Adds a static model (e.g. the table) with its link poses.

@@ -45,7 +45,11 @@ void Document::adoptNewHand(const WorkspaceRequest& robot, HandDescription hand,
   std::shared_ptr<const RobotModel> loaded)
 {
   // Throws before anything changes.
-  Workspace ws = withNewHand(ws_, robot, std::move(hand), std::move(loaded));
+  adoptNewHandWorkspace(robot, withNewHand(ws_, robot, std::move(hand), std::move(loaded)));
+}
+
+void Document::adoptNewHandWorkspace(const WorkspaceRequest& robot, Workspace ws)
+{
   ws_ = std::move(ws);
   WorkspaceRequest r = robotRequestOf(robot);
   r.objectFile = ws_.objectFile;

@@ -76,6 +76,9 @@ public:
   /// `loaded`: the robot already loaded for `robot` (core's withNewHand then skips the URDFs).
   void adoptNewHand(const WorkspaceRequest& robot, HandDescription hand,
     std::shared_ptr<const RobotModel> loaded = nullptr);
+  /// The same with the workspace core's withNewHand made (on a worker thread, from a copy of
+  /// workspace()): only the window's part.
+  void adoptNewHandWorkspace(const WorkspaceRequest& robot, Workspace ws);
   /// Replaces only the object; `mass` (kg) and `unitScale` (mesh units -> m) override the file's
   /// (WorkspaceRequest mass, unitScale) and are kept for reload(). An object without a pose is put
   /// at rest on the scene's support, as loadWorkspace puts it (core's withObject). Throws on

@@ -4,6 +4,7 @@
 #include "scene/GraspScene.h"
 #include "scene/ObjectMoveWidget.h"
 #include "widgets/FrameImage.h"
+#include "widgets/RobotReveal.h"
 
 #include <QEvent>
 #include <QMouseEvent>
@@ -29,12 +30,24 @@ HandPreview::HandPreview(QWidget* parent)
   container_->setToolTip("The robot being described: the palm link and the selected finger are "
                          "highlighted; click a link to make it the palm link");
   auto renderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  // No multisampling: a frame of this small side view draws in well under one of the window's
+  // frames (a multisampled one, on software OpenGL, in about two), so every wizard step and every
+  // move of the mount widget stays responsive.
+  renderWindow->SetMultiSamples(0);
   window_->setRenderWindow(renderWindow);
   scene_->attachTo(renderWindow);
   window_->interactor()->SetInteractorStyle(
     vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New());
   window_->installEventFilter(this);
   layout->addWidget(container_);
+  reveal_ = new RobotReveal(
+    *scene_, [this] { redraw(); }, this);
+  connect(reveal_, &RobotReveal::finished, this, &HandPreview::robotDrawn);
+}
+
+bool HandPreview::drawing() const
+{
+  return reveal_->running();
 }
 
 HandPreview::~HandPreview() = default;
@@ -53,7 +66,7 @@ void HandPreview::setRobot(std::shared_ptr<const RobotModel> robot)
     scene_->setRobotPose(poses_);
     scene_->setCamera(CameraPreset::FitAll);
   }
-  redraw();
+  reveal_->start(); // the links over a few frames, robotDrawn() after the last
 }
 
 void HandPreview::showMountWidget(int root, MountMoved moved)
@@ -64,19 +77,10 @@ void HandPreview::showMountWidget(int root, MountMoved moved)
   {
     mount_ = std::make_unique<ObjectMoveWidget>();
     mount_->attach(window_->interactor(), scene_->renderer());
-    // While dragging, frames without multisampling (as the main view's while moving); the still
-    // frame at the end with it.
-    mount_->setCallbacks(
-      [this](const Eigen::Isometry3d& p)
-      {
-        stillSamples_ = window_->renderWindow()->GetMultiSamples();
-        window_->renderWindow()->SetMultiSamples(0);
-        moveMounted(p);
-      },
+    mount_->setCallbacks([this](const Eigen::Isometry3d& p) { moveMounted(p); },
       [this](const Eigen::Isometry3d& p) { moveMounted(p); },
       [this](const Eigen::Isometry3d& p)
       {
-        window_->renderWindow()->SetMultiSamples(stillSamples_);
         moveMounted(p);
         if (mountMoved_)
           mountMoved_(p, true);
@@ -153,6 +157,7 @@ void HandPreview::setHighlightedLinks(const std::vector<int>& links)
 
 int HandPreview::pickAt(const QPoint& pos)
 {
+  reveal_->finishNow();
   const double ratio = window_->devicePixelRatio();
   const PickResult r = scene_->pick(pos.x() * ratio, (window_->height() - 1 - pos.y()) * ratio);
   if (r.kind != PickResult::Kind::Link)
@@ -183,6 +188,7 @@ QImage HandPreview::frameImage()
 {
   if (!window_->isExposed())
     return {};
+  reveal_->finishNow();
   window_->renderWindow()->Render();
   return frameOf(window_->renderWindow());
 }

@@ -23,6 +23,7 @@ namespace graspbox::ui
 
 class GraspScene;
 class ObjectMoveWidget;
+class RobotReveal;
 
 class HandPreview : public QWidget
 {
@@ -31,8 +32,11 @@ public:
   explicit HandPreview(QWidget* parent = nullptr);
   ~HandPreview() override;
 
-  /// Shows `robot` at its neutral posture and frames it; nullptr clears the view.
+  /// Shows `robot` at its neutral posture and frames it, its links drawn over a few frames (the
+  /// window's thread free in between); nullptr clears the view.
   void setRobot(std::shared_ptr<const RobotModel> robot);
+  /// The robot's links are still appearing (setRobot).
+  bool drawing() const;
   /// Highlights these RobotModel links (none: an empty list), frames them (their origins, 10 cm
   /// around) and redraws.
   void setHighlightedLinks(const std::vector<int>& links);
@@ -62,6 +66,8 @@ public:
 signals:
   /// A click hit link `link` of the robot (a RobotModel link index).
   void linkPicked(int link);
+  /// setRobot's robot is drawn in full (its last batch of links on screen).
+  void robotDrawn();
 
 protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -78,9 +84,9 @@ private:
   std::unique_ptr<ObjectMoveWidget> mount_;
   MountMoved mountMoved_;
   int mountRoot_ = -1;
-  int stillSamples_ = 0;                 ///< the window's multisampling, restored when a drag ends
   std::vector<int> mounted_;             ///< the root and the links below it
   std::vector<Eigen::Isometry3d> poses_; ///< every link at the neutral posture
+  RobotReveal* reveal_ = nullptr;
   QPoint pressPos_;
   bool pressed_ = false;
 };

@@ -43,6 +43,7 @@
 #include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
+#include <QThread>
 #include <QTimer>
 #include <QUndoStack>
 #include <QUndoView>
@@ -143,6 +144,11 @@ MainWindow::MainWindow(QWidget* parent)
 
 MainWindow::~MainWindow()
 {
+  if (opener_)
+  {
+    opener_->wait(); // its result goes nowhere once the window is gone
+    delete opener_;
+  }
   log::setSink(nullptr);
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
@@ -168,8 +174,10 @@ void MainWindow::buildPanels()
   connect(styles_, &StylePanel::viewHandRequested, this,
     [this] { view_->setCamera(CameraPreset::Hand); });
   reachability_ = new ReachabilityOverlay(doc_, view_, this);
-  connect(styles_, &StylePanel::reachabilityToggled, reachability_, &ReachabilityOverlay::setEnabled);
-  connect(reachability_, &ReachabilityOverlay::updated, styles_, &StylePanel::setReachabilitySummary);
+  connect(
+    styles_, &StylePanel::reachabilityToggled, reachability_, &ReachabilityOverlay::setEnabled);
+  connect(
+    reachability_, &ReachabilityOverlay::updated, styles_, &StylePanel::setReachabilitySummary);
   styleTools_ = new StyleTools(doc_, view_, this);
   auto* styleBox = new QWidget(this);
   auto* styleLayout = new QVBoxLayout(styleBox);
@@ -287,8 +295,7 @@ void MainWindow::buildFileMenu()
     [this]
     {
       const QString f = QFileDialog::getOpenFileName(this, "Open grasps",
-        QSettings().value("lastFolder").toString(),
-        "Grasp sets (*.json *.jsonl);;All files (*)");
+        QSettings().value("lastFolder").toString(), "Grasp sets (*.json *.jsonl);;All files (*)");
       if (!f.isEmpty())
         openGrasps(f);
     });
@@ -330,7 +337,6 @@ void MainWindow::buildFileMenu()
   file->addSeparator();
   QAction* quit = file->addAction("&Quit", qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
-
 }
 
 void MainWindow::buildEditAndViewMenus()
@@ -393,7 +399,6 @@ void MainWindow::buildEditAndViewMenus()
     connect(
       a, &QAction::toggled, this, [this, layer](bool on) { view_->setLayerVisible(layer, on); });
   }
-
 }
 
 void MainWindow::showError(const QString& title, const QString& message)
@@ -553,20 +558,49 @@ bool MainWindow::runNewHandWizard(const std::function<void(NewHandWizard&)>& dri
 bool MainWindow::openNewHand(const WorkspaceRequest& robot, const HandDescription& hand,
   std::shared_ptr<const RobotModel> loaded)
 {
-  try
-  {
-    doc_->adoptNewHand(robot, hand, std::move(loaded));
-  }
-  catch (const std::exception& e)
-  {
-    showError("Cannot open the new hand", e.what());
+  if (opener_)
     return false;
+  // Core builds the new workspace's models (the robot's collision model and self-collision
+  // filter, the object's) from a copy of the current workspace, which stays usable meanwhile.
+  auto base = std::make_shared<const Workspace>(doc_->workspace());
+  statusBar()->showMessage("Opening the new hand...");
+  opener_ = QThread::create(
+    [this, base, robot, hand, loaded]
+    {
+      std::shared_ptr<Workspace> ws;
+      QString error;
+      try
+      {
+        ws = std::make_shared<Workspace>(withNewHand(*base, robot, hand, loaded));
+      }
+      catch (const std::exception& e)
+      {
+        error = e.what();
+      }
+      QMetaObject::invokeMethod(
+        this, [this, robot, ws, error] { takeNewHand(robot, ws, error); }, Qt::QueuedConnection);
+    });
+  opener_->start();
+  return true;
+}
+
+void MainWindow::takeNewHand(
+  const WorkspaceRequest& robot, std::shared_ptr<Workspace> ws, const QString& error)
+{
+  opener_->wait();
+  opener_->deleteLater();
+  opener_ = nullptr;
+  if (!ws)
+  {
+    statusBar()->clearMessage();
+    showError("Cannot open the new hand", error);
+    return;
   }
+  doc_->adoptNewHandWorkspace(robot, std::move(*ws));
   styleDock_->show();
   styleDock_->raise();
   statusBar()->showMessage(
     "New hand: check the styles' m_max and postures, then File > Save Hand File As", 10000);
-  return true;
 }
 
 bool MainWindow::sceneSaveNeedsName() const
@@ -580,8 +614,9 @@ bool MainWindow::sceneSaveNeedsName() const
 
 QString MainWindow::askSceneFile()
 {
-  const QString start = sceneSaveNeedsName() ? QSettings().value("lastFolder").toString() + "/my.scene.yaml"
-                                             : doc_->sceneFile();
+  const QString start = sceneSaveNeedsName()
+    ? QSettings().value("lastFolder").toString() + "/my.scene.yaml"
+    : doc_->sceneFile();
   return QFileDialog::getSaveFileName(
     this, "Save scene", start, "Scene files (*.scene.yaml);;All files (*)");
 }

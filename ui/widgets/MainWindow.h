@@ -19,6 +19,7 @@ class QDockWidget;
 class QDragEnterEvent;
 class QDropEvent;
 class QFileSystemWatcher;
+class QThread;
 class QTimer;
 class QMenu;
 class QPixmap;
@@ -28,6 +29,7 @@ namespace graspbox
 {
 class RobotModel;
 struct HandDescription;
+struct Workspace;
 struct WorkspaceRequest;
 } // namespace graspbox
 
@@ -123,9 +125,16 @@ public:
   /// instead of a modal loop. False when cancelled or core refused (a dialog says why).
   bool runNewHandWizard(const std::function<void(NewHandWizard&)>& drive = {});
   /// Opens a new hand description on the robot `robot` names as the current workspace, unsaved
-  /// (`loaded`: that robot already loaded, not floated).
+  /// (`loaded`: that robot already loaded, not floated). Core builds the new workspace's models
+  /// on a worker thread and the window adopts it when done (openingNewHand() until then; a dialog
+  /// with core's reason if it refuses, the current workspace kept). False when another is still
+  /// being opened.
   bool openNewHand(const WorkspaceRequest& robot, const HandDescription& hand,
     std::shared_ptr<const RobotModel> loaded = nullptr);
+  bool openingNewHand() const
+  {
+    return opener_ != nullptr;
+  }
   /// Saves the scene where it was loaded from (Save As when it is a built-in scene, not writable,
   /// or none). On failure shows an error dialog, keeps the edits and returns false.
   bool saveScene();
@@ -134,8 +143,9 @@ public:
   bool saveSceneAs(const QString& file);
   /// Selects the grasp style with this id and shows its editor; false when there is none.
   bool selectStyle(int id);
-  /// When the styles or the object's edits are unsaved, asks Save / Discard / Cancel for each. True when the caller may go on
-  /// (saved, discarded or nothing to save), false on Cancel or a failed save.
+  /// When the styles or the object's edits are unsaved, asks Save / Discard / Cancel for each. True
+  /// when the caller may go on (saved, discarded or nothing to save), false on Cancel or a failed
+  /// save.
   bool maybeSave();
 
 public slots:
@@ -147,6 +157,10 @@ protected:
   void dropEvent(QDropEvent* event) override;
 
 private:
+  void takeNewHand(
+    const WorkspaceRequest& robot, std::shared_ptr<Workspace> ws, const QString& error);
+  QThread* opener_ = nullptr; ///< core building a new hand's workspace (openNewHand)
+
   void buildPanels();
   void buildMenus();
   void buildFileMenu();

@@ -5,6 +5,7 @@
 #include "io/UrdfLoader.h"
 #include "model/Kinematics.h"
 #include "model/RobotComposition.h"
+#include "scene/PolyDataCache.h"
 #include "widgets/ErrorLabel.h"
 #include "widgets/HandPreview.h"
 
@@ -23,10 +24,13 @@
 #include <QPushButton>
 #include <QRadioButton>
 #include <QTableWidget>
+#include <QThread>
+#include <QTimer>
 #include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace graspbox::ui
 {
@@ -134,6 +138,12 @@ NewHandWizard::NewHandWizard(QWidget* parent)
   connect(
     fingers_, &QTableWidget::currentCellChanged, this, [this](int row) { highlightFinger(row); });
   connect(preview_, &HandPreview::linkPicked, this, &NewHandWizard::takePickedLink);
+  connect(preview_, &HandPreview::robotDrawn, this,
+    [this]
+    {
+      if (finishing_)
+        QTimer::singleShot(0, this, &NewHandWizard::finishComposition);
+    });
 }
 
 void NewHandWizard::highlightPalm()
@@ -169,7 +179,14 @@ void NewHandWizard::takePickedLink(int link)
   setPalmLink(QString::fromStdString(robot_->link(link).name));
 }
 
-NewHandWizard::~NewHandWizard() = default;
+NewHandWizard::~NewHandWizard()
+{
+  if (composer_)
+  {
+    composer_->wait(); // its queued result goes nowhere once this is gone
+    delete composer_;
+  }
+}
 
 QWizardPage* NewHandWizard::buildRobotPage()
 {
@@ -200,6 +217,10 @@ QWizardPage* NewHandWizard::buildRobotPage()
   form->addRow("Arm base (world)", poseRow(page, base_, "base"));
   robotError_ = makeErrorLabel(page, "robotError");
   form->addRow(robotError_);
+  robotBusy_ = new QLabel("Core is composing the robot...", page);
+  robotBusy_->setObjectName("robotBusy");
+  robotBusy_->hide();
+  form->addRow(robotBusy_);
   connect(armFile_, &QLineEdit::editingFinished, this, &NewHandWizard::fillArmLinks);
   return page;
 }
@@ -329,7 +350,11 @@ bool NewHandWizard::validateCurrentPage()
   switch (currentId())
   {
     case RobotPage:
-      return loadRobot();
+      if (composedFromFields())
+        return true;
+      // Core composes on a worker thread; Next goes on when it is done (takeComposition).
+      startComposition(AfterComposing::Next);
+      return false;
     case PalmPage:
       return startHand();
     case FingersPage:
@@ -345,23 +370,17 @@ void NewHandWizard::showError(QLabel* label, const QString& text)
   label->setVisible(!text.isEmpty());
 }
 
-bool NewHandWizard::loadRobot()
-{
-  return composeFromFields();
-}
-
 bool NewHandWizard::previewComposition()
 {
-  if (!composeFromFields())
-    return false;
-  if (!request_.armFile.empty())
-  {
-    const int mount = robot_->jointIndex(kMountJointName);
-    if (mount >= 0)
-      preview_->showMountWidget(robot_->joint(mount).childLink,
-        [this](const Eigen::Isometry3d& rootPose, bool) { takeMountDrag(rootPose); });
-  }
-  return true;
+  return startComposition(AfterComposing::Show);
+}
+
+void NewHandWizard::showMountWidget()
+{
+  const int mount = robot_ && !request_.armFile.empty() ? robot_->jointIndex(kMountJointName) : -1;
+  if (mount >= 0)
+    preview_->showMountWidget(robot_->joint(mount).childLink,
+      [this](const Eigen::Isometry3d& rootPose, bool) { takeMountDrag(rootPose); });
 }
 
 Eigen::Isometry3d NewHandWizard::mountTransform() const
@@ -381,7 +400,7 @@ void NewHandWizard::takeMountDrag(const Eigen::Isometry3d& rootPose)
   setPose(mount_, t.translation(), rpyFromRotation(t.linear()) * (180.0 / M_PI));
 }
 
-bool NewHandWizard::composeFromFields()
+std::optional<WorkspaceRequest> NewHandWizard::requestFromFields()
 {
   WorkspaceRequest r;
   if (single_->isChecked())
@@ -396,31 +415,132 @@ bool NewHandWizard::composeFromFields()
     if (r.armFile.empty())
     {
       showError(robotError_, "Choose the arm's URDF (or One URDF).");
-      return false;
+      return std::nullopt;
     }
   }
   if (r.robotFile.empty())
   {
     showError(
       robotError_, single_->isChecked() ? "Choose the robot's URDF." : "Choose the hand's URDF.");
-    return false;
+    return std::nullopt;
   }
-  r.noEnvironment = true;
-  r.buildModels = false; // only the composed robot is taken
-  try
+  return r;
+}
+
+namespace
+{
+/// The same robot composition (files, mount, base): what the wizard composed is still current.
+bool sameComposition(const WorkspaceRequest& a, const WorkspaceRequest& b)
+{
+  const auto samePose =
+    [](const std::optional<Eigen::Isometry3d>& x, const std::optional<Eigen::Isometry3d>& y)
+  { return x.has_value() == y.has_value() && (!x || x->matrix() == y->matrix()); };
+  return a.robotFile == b.robotFile && a.armFile == b.armFile && a.mount.link == b.mount.link &&
+    a.mount.transform.matrix() == b.mount.transform.matrix() && samePose(a.basePose, b.basePose);
+}
+} // namespace
+
+bool NewHandWizard::composedFromFields()
+{
+  if (!robot_ || composer_)
+    return false;
+  const std::optional<WorkspaceRequest> r = requestFromFields();
+  return r && sameComposition(*r, request_);
+}
+
+bool NewHandWizard::startComposition(AfterComposing then)
+{
+  std::optional<WorkspaceRequest> r = requestFromFields();
+  if (!r)
+    return false;
+  then_ = std::max(then_, then);
+  if (composer_)
   {
-    robot_ = loadWorkspace(r).robot; // core composes and places it
+    fieldsChanged_ = fieldsChanged_ || !sameComposition(*r, composing_);
+    return true;
+  }
+  if (robot_ && sameComposition(*r, request_))
+  {
+    takeComposition(robot_, {}, request_); // composed already: only what comes after
+    return true;
+  }
+  r->noEnvironment = true;
+  r->buildModels = false; // only the composed robot is taken
+  composing_ = *r;
+  showError(robotError_, {});
+  robotBusy_->show();
+  // Core composes and places the robot; its meshes become VTK data there too, so the window's
+  // thread only makes the preview's actors.
+  composer_ = QThread::create(
+    [this, request = *r]
+    {
+      std::shared_ptr<const RobotModel> robot;
+      QString error;
+      try
+      {
+        robot = loadWorkspace(request).robot;
+        preparePolyData(*robot);
+      }
+      catch (const std::exception& e)
+      {
+        error = e.what();
+      }
+      QMetaObject::invokeMethod(
+        this, [this, robot, error, request] { takeComposition(robot, error, request); },
+        Qt::QueuedConnection);
+    });
+  composer_->start();
+  return true;
+}
+
+void NewHandWizard::takeComposition(
+  std::shared_ptr<const RobotModel> robot, const QString& error, const WorkspaceRequest& request)
+{
+  if (composer_)
+  {
+    composer_->wait();
+    composer_->deleteLater();
+    composer_ = nullptr;
+  }
+  const AfterComposing then = std::exchange(then_, AfterComposing::Nothing);
+  if (std::exchange(fieldsChanged_, false))
+  {
+    startComposition(then); // the fields changed meanwhile: this robot is stale
+    return;
+  }
+  robotBusy_->hide();
+  if (!error.isEmpty())
+  {
+    showError(robotError_, error);
+    emit compositionFinished(false);
+    return;
+  }
+  showError(robotError_, {});
+  // What comes after runs once the preview has drawn the robot (HandPreview::robotDrawn), in a
+  // turn of the event loop of its own: each of these turns draws a frame.
+  finishing_ = true;
+  afterComposing_ = then;
+  if (robot != robot_)
+  {
+    robot_ = std::move(robot);
+    request_ = request;
+    request_.noEnvironment = false;
     preview_->setRobot(robot_);
   }
-  catch (const std::exception& e)
-  {
-    showError(robotError_, e.what());
-    return false;
-  }
-  r.noEnvironment = false;
-  request_ = r;
-  showError(robotError_, {});
-  return true;
+  else
+    QTimer::singleShot(0, this, &NewHandWizard::finishComposition);
+}
+
+void NewHandWizard::finishComposition()
+{
+  if (!finishing_)
+    return;
+  finishing_ = false;
+  if (afterComposing_ == AfterComposing::Show)
+    showMountWidget();
+  emit compositionFinished(true);
+  if (afterComposing_ == AfterComposing::Next && currentId() == RobotPage)
+    next();
 }
 
 void NewHandWizard::fillPalmPage()

@@ -2,13 +2,14 @@
 // File > New Hand...: a wizard from URDFs to a first hand description, calling core for every
 // step (the window never re-implements them): the robot (one URDF, or an arm URDF and a hand URDF
 // with the mount's parent link from a list, its transform and the arm base's pose in fields;
-// core's loadWorkspace composes them), the palm link from the robot's links and the style kinds to
-// start with (core's startHand, as `graspbox-cli hand init`), then what core found (fingers,
-// contact links, closing joints and signs) in an editable table checked by core's
-// resolveHandDescription. A step core refuses shows core's one-line reason beside its fields and
-// keeps what the user entered. Beside the pages a HandPreview shows the robot, the palm link and
-// the selected finger highlighted; a click on a link picks the palm. The result (request() and
-// hand()) is opened by the window as an unsaved workspace (Document::adoptNewHand).
+// core's loadWorkspace composes them on a worker thread, the window's thread staying free), the
+// palm link from the robot's links and the style kinds to start with (core's startHand, as
+// `graspbox-cli hand init`), then what core found (fingers, contact links, closing joints and
+// signs) in an editable table checked by core's resolveHandDescription. A step core refuses shows
+// core's one-line reason beside its fields and keeps what the user entered. Beside the pages a
+// HandPreview shows the robot, the palm link and the selected finger highlighted; a click on a
+// link picks the palm. The result (request() and hand()) is opened by the window as an unsaved
+// workspace (MainWindow::openNewHand, core's part on a worker thread too).
 #include "hand/HandDescription.h"
 #include "planner/Workspace.h"
 
@@ -26,6 +27,7 @@ class QListWidget;
 class QPlainTextEdit;
 class QRadioButton;
 class QTableWidget;
+class QThread;
 
 namespace graspbox::ui
 {
@@ -88,22 +90,47 @@ public:
 
   bool validateCurrentPage() override;
 
-  /// "Show in the view" on the robot page: core composes the robot from the fields and the view
-  /// shows it with the mount widget around the hand; dragging the widget writes the mount's
-  /// transform into its fields. False (core's reason beside the fields) when core refuses.
+  /// "Show in the view" on the robot page: core composes the robot from the fields on a worker
+  /// thread and the view then shows it with the mount widget around the hand; dragging the widget
+  /// writes the mount's transform into its fields. False when a field is missing (the reason
+  /// beside the fields); core's refusal comes with compositionFinished(false).
   bool previewComposition();
+  /// Core is composing the robot on a worker thread: the robot page's Next and "Show in the view"
+  /// act when it is done (compositionFinished); the window's thread stays free meanwhile.
+  bool composing() const
+  {
+    return composer_ != nullptr || finishing_;
+  }
   /// The mount's transform in its fields (parent frame).
   Eigen::Isometry3d mountTransform() const;
 
+signals:
+  /// Core composed the robot from the fields (ok; the preview shows it) or refused (its reason is
+  /// beside the fields).
+  void compositionFinished(bool ok);
+
 private:
+  /// What to do once core has composed the robot: nothing more, show the mount widget, or go on
+  /// to the palm page.
+  enum class AfterComposing
+  {
+    Nothing,
+    Show,
+    Next
+  };
   QWizardPage* buildRobotPage();
   QWizardPage* buildPalmPage();
   QWizardPage* buildFingersPage();
   void fillArmLinks();
   void fillPalmPage();
   void fillFingersPage();
-  bool loadRobot();
-  bool composeFromFields();
+  std::optional<WorkspaceRequest> requestFromFields();
+  bool composedFromFields();
+  bool startComposition(AfterComposing then);
+  void takeComposition(
+    std::shared_ptr<const RobotModel> robot, const QString& error, const WorkspaceRequest& request);
+  void finishComposition();
+  void showMountWidget();
   void takeMountDrag(const Eigen::Isometry3d& rootPose);
   bool startHand();
   bool applyTable();
@@ -121,6 +148,7 @@ private:
   QDoubleSpinBox* mount_[6] = {}; ///< x, y, z (m), roll, pitch, yaw (deg)
   QDoubleSpinBox* base_[6] = {};
   QLabel* robotError_ = nullptr;
+  QLabel* robotBusy_ = nullptr;
   QListWidget* links_ = nullptr;
   QCheckBox* kinds_[3] = {};
   QLabel* palmError_ = nullptr;
@@ -132,6 +160,12 @@ private:
 
   WorkspaceRequest request_;
   std::shared_ptr<const RobotModel> robot_;
+  QThread* composer_ = nullptr; ///< core composing `composing_` (loadWorkspace, the actors' data)
+  WorkspaceRequest composing_;
+  AfterComposing then_ = AfterComposing::Nothing;
+  bool fieldsChanged_ = false; ///< composing_ is stale: compose again when it is done
+  bool finishing_ = false;     ///< composed; afterComposing_ runs once the preview has drawn it
+  AfterComposing afterComposing_ = AfterComposing::Nothing;
   HandDescription hand_;
   Eigen::Vector3d palmNormal_ = Eigen::Vector3d::UnitZ();
 };

@@ -12,6 +12,7 @@
 #include "scene/WorkspaceScene.h"
 #include "widgets/Document.h"
 #include "widgets/FrameImage.h"
+#include "widgets/RobotReveal.h"
 
 #include <QApplication>
 #include <QMouseEvent>
@@ -82,6 +83,9 @@ SceneView::SceneView(Document* doc, QWidget* parent)
     });
   window_->interactor()->AddObserver(vtkCommand::MouseWheelForwardEvent, wheel, 1.0f);
   window_->interactor()->AddObserver(vtkCommand::MouseWheelBackwardEvent, wheel, 1.0f);
+  reveal_ = new RobotReveal(
+    *scene_, [this] { render(); }, this);
+  connect(reveal_, &RobotReveal::finished, this, [this] { setMoving(Motion::Loading, false); });
   stillTimer_ = new QTimer(this);
   stillTimer_->setSingleShot(true);
   stillTimer_->setInterval(120);
@@ -158,7 +162,9 @@ void SceneView::onWorkspaceChanged()
   placePalmTarget();
   placeObjectWidget();
   scene_->setCamera(CameraPreset::Iso);
-  render();
+  // The robot's actors over a few moving frames, the still frame after them.
+  setMoving(Motion::Loading, true);
+  reveal_->start();
 }
 
 void SceneView::showObjectOcps(bool recompute)
@@ -489,6 +495,11 @@ void SceneView::setMoving(Motion what, bool moving)
     stillTimer_->start(); // the still frame, unless something moves again first
 }
 
+bool SceneView::loading() const
+{
+  return reveal_->running();
+}
+
 bool SceneView::moving() const
 {
   return motions_ != 0 || stillTimer_->isActive();
@@ -513,12 +524,14 @@ void SceneView::render()
 
 QImage SceneView::frameImage()
 {
+  reveal_->finishNow();
   render();
   return frameOf(window_->renderWindow());
 }
 
 bool SceneView::grab(const QString& file, QString* error)
 {
+  reveal_->finishNow();
   render();
   const RgbImage frame = captureWindow(window_->renderWindow()); // the frame just drawn
   if (frame.width <= 0 || !writePng(file.toLocal8Bit().constData(), frame, nullptr))

@@ -32,6 +32,7 @@ class GraspScene;
 struct PickResult;
 class GrcBoxWidget;
 class PalmTargetWidget;
+class RobotReveal;
 class ObjectMoveWidget;
 struct ObjectState;
 enum class CameraPreset;
@@ -126,6 +127,7 @@ public:
     Stepper = 2, ///< the search stepper playing, or its slider dragged
     Path = 4,    ///< the path player playing, or its time slider dragged
     Widget = 8,  ///< a drag of the GRC box or the palm target
+    Loading = 16, ///< a new workspace's robot appearing over a few frames (RobotReveal)
   };
   /// `what` started or stopped moving. While anything moves, frames go without multisampling
   /// (unless smoothWhileMoving); 120 ms after the last stops, the still frame is drawn with it.
@@ -136,6 +138,8 @@ public:
   void renderStep(Motion what);
   /// Something moves, or has stopped less than 120 ms ago (the still frame is not drawn yet).
   bool moving() const;
+  /// A new workspace's robot is still appearing (RobotReveal).
+  bool loading() const;
   /// The native window VTK draws into (for tests that click into the view, and --measure).
   QVTKOpenGLWindow* vtkWindow() const
   {
@@ -184,6 +188,7 @@ private:
 
   Document* doc_;
   std::unique_ptr<GraspScene> scene_;
+  RobotReveal* reveal_ = nullptr;
   std::unique_ptr<GrcBoxWidget> box_;
   std::unique_ptr<PalmTargetWidget> target_;
   bool targetWanted_ = false;
