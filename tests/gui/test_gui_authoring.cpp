@@ -197,6 +197,16 @@ private slots:
           wz.findChild<QListWidget*>("palmLinks")->currentItem()->text(), QString("base_link"));
         const int root1 = wz.robot()->joint(wz.robot()->jointIndex(kMountJointName)).childLink;
         rootAfterNext = forwardKinematics(*wz.robot(), wz.robot()->neutral())[root1];
+        // Back, Show in the view again (the fields' robot is composed already: no worker), and
+        // Next without a drag: the widget belongs to the robot page and is gone on the next.
+        wz.back();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::RobotPage));
+        wz.findChild<QPushButton*>("previewRobot")->click();
+        QTRY_VERIFY_WITH_TIMEOUT(!wz.composing(), 30000);
+        QVERIFY(widget->enabled());
+        wz.next();
+        QCOMPARE(wz.currentId(), int(NewHandWizard::PalmPage));
+        QVERIFY(!widget->enabled());
         wz.reject();
       });
     QVERIFY(shown);

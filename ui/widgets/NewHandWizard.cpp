@@ -129,6 +129,8 @@ NewHandWizard::NewHandWizard(QWidget* parent)
   connect(this, &QWizard::currentIdChanged, this,
     [this](int id)
     {
+      if (id != RobotPage)
+        preview_->hideMountWidget(); // the mount is set on the robot page only
       if (id == PalmPage)
         fillPalmPage();
       else if (id == FingersPage)
