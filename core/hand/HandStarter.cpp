@@ -162,18 +162,27 @@ std::pair<int, double> closingJoint(const RobotModel& robot, const FingerDescrip
   return { best, sign };
 }
 
-/// The palm's inner face along n: the farthest point of the palm's rigid group's geometry (0, the
-/// frame's origin, for a palm without geometry).
-double palmFace(const RobotModel& robot, int palm, const Eigen::Vector3d& n)
+/// The palm's extent along `axis` (palm frame): the lowest and highest points of its rigid group's
+/// geometry; (0, 0), the frame's origin, for a palm without geometry.
+std::pair<double, double> palmExtent(const RobotModel& robot, int palm, const Eigen::Vector3d& axis)
 {
   const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, robot.neutral());
-  double face = -1e9;
+  double lo = 1e9, hi = -1e9;
   for (int l : rigidlyAttachedLinks(robot, palm))
     for (const Geometry& g : robot.link(l).collisions)
       for (const Eigen::Vector3d& v :
         g.toMesh().transformed(poses[palm].inverse() * poses[l] * g.origin).vertices)
-        face = std::max(face, v.dot(n));
-  return face < -1e8 ? 0.0 : face;
+      {
+        lo = std::min(lo, v.dot(axis));
+        hi = std::max(hi, v.dot(axis));
+      }
+  return hi < lo ? std::make_pair(0.0, 0.0) : std::make_pair(lo, hi);
+}
+
+/// The palm's inner face along n: the farthest point of its geometry that way.
+double palmFace(const RobotModel& robot, int palm, const Eigen::Vector3d& n)
+{
+  return palmExtent(robot, palm, n).second;
 }
 
 } // namespace
@@ -217,11 +226,11 @@ GraspRectangularConvex suggestGrc(const RobotModel& robot, const HandDescription
   palmNormal.cwiseAbs().maxCoeff(&a);
   const double s = palmNormal[a];
   // Across the opposition (the other palm axis along which the contacts spread less), an object
-  // may stick out of the hand's sides: the GRC spans three widths of the hand (all its fingers'
-  // contacts in this posture).
+  // may stick out of the hand's sides: the GRC spans three widths of the hand (its palm and all
+  // its fingers' contacts in this posture).
   const int b = (a + 1) % 3, c = (a + 2) % 3;
   const int across = hi[b] - lo[b] <= hi[c] - lo[c] ? b : c;
-  double handLo = 1e9, handHi = -1e9;
+  auto [handLo, handHi] = palmExtent(robot, palm, Eigen::Vector3d::Unit(across));
   for (const FingerDescription& f : hand.fingers)
   {
     const double x = contactPoint(robot, q, palm, f.contactLinkIndices.front())[across];

@@ -97,6 +97,11 @@ TEST(HandStarter, FindsTheAllegrosFingersThumbAndPalmSide)
   EXPECT_NEAR(g.position.x() - 0.5 * g.edges.x(), 0.0117, 1e-9);
   EXPECT_EQ(g.approach, Eigen::Vector3d::UnitX());
   EXPECT_EQ(h.styles[1].contactModel, std::optional<ContactModel>(ContactModel::SoftFinger));
+  // Across the thumb's opposition (palm y: the fingers' tips spread along z between thumb and
+  // fingers), every GRC is three hand widths: the palm's widest collision box is 0.112 m along y
+  // in the URDF, wider than the fingertips' span, so 0.336 m.
+  for (const GraspStyle& st : h.styles)
+    EXPECT_NEAR(st.grc.edges.y(), 3 * 0.112, 1e-9) << st.id;
 }
 
 TEST(HandStarter, ItsOwnIiwaAllegroFileGraspsYcbObjectsPlacedOnTheTable)
