@@ -348,6 +348,7 @@ private slots:
     QTRY_VERIFY_WITH_TIMEOUT(!w->openingNewHand(), 30000);
     QVERIFY(w->sceneView()->loading());
     QTRY_VERIFY_WITH_TIMEOUT(!w->sceneView()->loading(), 30000);
+    QVERIFY(w->screenshot().save(graspbox::test::screenshotPath("new_hand_opened.png")));
     QCOMPARE(errors.size(), 4);
     QVERIFY2(errors[0].contains(broken), qPrintable(errors[0]));
     QVERIFY2(errors[1].contains("no_such_link"), qPrintable(errors[1]));
