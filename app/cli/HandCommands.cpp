@@ -39,7 +39,7 @@ void Commands::addHandCommands(CLI::App& app)
   init->add_option("--palm", handInit_.palm, "the palm link (its frame is the GRCs' frame)")
     ->required();
   init->add_option("--out", handInit_.out, "the hand file to write")->required();
-  init->add_option("--styles", handInit_.styles, "style kinds: power, pinch, tripod")
+  init->add_option("--styles", handInit_.styles, "style kinds: power, pinch, tripod, lateral")
     ->delimiter(',');
   handlers_.push_back({ init, [this] { return this->handInit(); } });
   CLI::App* grc = hand->add_subcommand(

@@ -226,17 +226,11 @@ GraspRectangularConvex suggestGrc(const RobotModel& robot, const HandDescription
   palmNormal.cwiseAbs().maxCoeff(&a);
   const double s = palmNormal[a];
   // Across the opposition (the other palm axis along which the contacts spread less), an object
-  // may stick out of the hand's sides: the GRC spans three widths of the hand (its palm and all
-  // its fingers' contacts in this posture).
+  // may stick out of the hand's sides: the GRC spans three widths of the palm (its geometry's
+  // extent that way).
   const int b = (a + 1) % 3, c = (a + 2) % 3;
   const int across = hi[b] - lo[b] <= hi[c] - lo[c] ? b : c;
-  auto [handLo, handHi] = palmExtent(robot, palm, Eigen::Vector3d::Unit(across));
-  for (const FingerDescription& f : hand.fingers)
-  {
-    const double x = contactPoint(robot, q, palm, f.contactLinkIndices.front())[across];
-    handLo = std::min(handLo, x);
-    handHi = std::max(handHi, x);
-  }
+  const auto [handLo, handHi] = palmExtent(robot, palm, Eigen::Vector3d::Unit(across));
   // Along n: from the palm's face (enveloping) or 2 cm below the lowest contact (fingertip) to
   // the farthest contact; across: the contacts' span, at least 2 cm.
   const double far = s > 0 ? hi[a] : -lo[a];
@@ -349,15 +343,23 @@ struct TipMotion
   Eigen::Vector3d velocity;
 };
 
-std::vector<TipMotion> tipMotions(const RobotModel& robot, const Eigen::VectorXd& q, int palm,
-  const std::vector<const FingerDescription*>& fingers)
+/// A finger the thumb is opposed to: the link it touches with and the joint that closes it.
+struct Opposed
+{
+  const FingerDescription* finger;
+  int contact;
+  int closing;
+};
+
+std::vector<TipMotion> tipMotions(
+  const RobotModel& robot, const Eigen::VectorXd& q, int palm, const std::vector<Opposed>& fingers)
 {
   const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot, q);
   std::vector<TipMotion> out;
-  for (const FingerDescription* f : fingers)
+  for (const Opposed& f : fingers)
   {
-    const TipJacobian t = tipJacobian(robot, poses, palm, f->contactLinkIndices.front());
-    out.push_back({ t.point, t.velocity.col(robot.joint(f->closingJointIndex).variable) });
+    const TipJacobian t = tipJacobian(robot, poses, palm, f.contact);
+    out.push_back({ t.point, t.velocity.col(robot.joint(f.closing).variable) });
   }
   return out;
 }
@@ -410,8 +412,7 @@ bool drivesOtherFingers(const RobotModel& robot, const FingerDescription& finger
 /// joints in q; returns its closing joint and sign there (joint -1: no posture qualifies, q
 /// unchanged).
 Opposition opposeThumb(const RobotModel& robot, int palm, double face, const Eigen::Vector3d& n,
-  const FingerDescription& thumb, const std::vector<const FingerDescription*>& others,
-  Eigen::VectorXd& q)
+  const FingerDescription& thumb, const std::vector<Opposed>& others, Eigen::VectorXd& q)
 {
   std::vector<int> joints;
   for (int j : thumb.jointIndices)
@@ -501,22 +502,25 @@ GraspStyle styleOfKind(const HandDescription& hand, const std::string& kind)
     s.type = GraspType::Enveloping;
     s.m_max = 1.0;
   }
-  else if (kind == "pinch" || kind == "tripod")
+  else if (kind == "pinch" || kind == "tripod" || kind == "lateral")
   {
-    const bool pinch = kind == "pinch";
-    s.id = pinch ? 213 : 221;
-    s.name = pinch ? "prehension by subterminal opposition" : "pollici-tridigital prehension";
+    const bool tripod = kind == "tripod", lateral = kind == "lateral";
+    s.id = tripod ? 221 : lateral ? 214 : 213;
+    s.name = tripod ? "pollici-tridigital prehension"
+      : lateral     ? "prehension by subtermino-lateral opposition"
+                    : "prehension by subterminal opposition";
     s.type = GraspType::Fingertip;
-    s.m_max = pinch ? 0.3 : 0.5;
-    need = pinch ? 2 : 3;
+    s.m_max = tripod ? 0.5 : 0.3;
+    need = tripod ? 3 : 2;
     if (hand.fingers.size() < need)
       throw InvalidArgument("hand init: a " + kind + " needs " + std::to_string(need) +
         " fingers, the hand has " + std::to_string(hand.fingers.size()));
-    if (pinch)
+    if (!tripod)
       s.contactModel = ContactModel::SoftFinger;
   }
   else
-    throw InvalidArgument("hand init: unknown style kind '" + kind + "' (power, pinch, tripod)");
+    throw InvalidArgument(
+      "hand init: unknown style kind '" + kind + "' (power, pinch, tripod, lateral)");
   for (std::size_t k = 0; k < need; ++k)
   {
     StyleFinger sf;
@@ -528,10 +532,12 @@ GraspStyle styleOfKind(const HandDescription& hand, const std::string& kind)
 
 /// Finger `f` curled in q by `closure` of the room of its flexion joints (those that move the
 /// contact link along n by at least 30 % of the finger's most effective one), from `open`.
-void curlFinger(const RobotModel& robot, int palm, const FingerDescription& f,
-  const Eigen::Vector3d& n, double closure, const Eigen::VectorXd& open, Eigen::VectorXd& q)
+/// Finger `f`'s flexion joints, palm outwards, with the sign that flexes each: the joints that move
+/// the contact link along n by at least 30 % of the finger's most effective one, at `open`.
+std::vector<std::pair<int, double>> flexionJoints(const RobotModel& robot, int palm,
+  const FingerDescription& f, const Eigen::Vector3d& n, const Eigen::VectorXd& open)
 {
-  std::vector<std::pair<int, double>> effect;
+  std::vector<std::pair<int, double>> effect, out;
   double most = 0.0;
   for (int j : f.jointIndices)
   {
@@ -545,16 +551,68 @@ void curlFinger(const RobotModel& robot, int palm, const FingerDescription& f,
   }
   for (const auto& [j, c] : effect)
     if (std::abs(c) >= 0.3 * most && most > 0.0)
+      out.emplace_back(j, c >= 0.0 ? 1.0 : -1.0);
+  return out;
+}
+
+void curlFinger(const RobotModel& robot, int palm, const FingerDescription& f,
+  const Eigen::Vector3d& n, double closure, const Eigen::VectorXd& open, Eigen::VectorXd& q)
+{
+  for (const auto& [j, sign] : flexionJoints(robot, palm, f, n, open))
+  {
+    const Joint& jt = robot.joint(j);
+    q[jt.variable] += sign * closure * roomFrom(jt, open[jt.variable], sign);
+  }
+}
+
+/// The lateral style's index (docs/hand-file.md, "styles"): curled by twice `closure` (at most
+/// 0.9) so that its side faces the thumb; it touches with its middle phalanx (the child link of
+/// its second flexion joint) and closes sideways: by the joint that does not flex it (its
+/// abduction; any joint for a finger of flexion joints only) that moves that link fastest towards
+/// the thumb's contact link in the open posture, with 0.2 rad of room that way.
+Opposed lateralIndex(const RobotModel& robot, int palm, const FingerDescription& index,
+  const FingerDescription& thumb, const Eigen::Vector3d& n, double closure,
+  const Eigen::VectorXd& open, Eigen::VectorXd& q, StyleFinger& sf)
+{
+  const std::vector<std::pair<int, double>> flexion = flexionJoints(robot, palm, index, n, open);
+  curlFinger(robot, palm, index, n, std::min(0.9, 2.0 * closure), open, q);
+  Opposed out{ &index, index.contactLinkIndices.front(), index.closingJointIndex };
+  if (flexion.size() >= 2)
+    out.contact = robot.joint(flexion[1].first).childLink;
+  Eigen::VectorXd c = q;
+  robot.applyMimic(c);
+  const TipJacobian side = tipJacobian(robot, forwardKinematics(robot, c), palm, out.contact);
+  const Eigen::Vector3d d =
+    (contactPoint(robot, open, palm, thumb.contactLinkIndices.front()) - side.point).normalized();
+  double fastest = 0.0;
+  const auto flexes = [&](int j)
+  {
+    return std::any_of(flexion.begin(), flexion.end(),
+      [j](const std::pair<int, double>& f) { return f.first == j; });
+  };
+  for (int j : index.jointIndices)
+  {
+    const Joint& jt = robot.joint(j);
+    // Sideways: a joint that does not flex the finger (its abduction), when it has one.
+    const bool sideways = flexion.size() < index.jointIndices.size() ? !flexes(j) : true;
+    const double speed = jt.isMimic() || !sideways ? 0.0 : side.velocity.col(jt.variable).dot(d);
+    const double sign = speed >= 0.0 ? 1.0 : -1.0;
+    if (std::abs(speed) > fastest && roomFrom(jt, c[jt.variable], sign) >= 0.2)
     {
-      const Joint& jt = robot.joint(j);
-      const double sign = c >= 0.0 ? 1.0 : -1.0;
-      q[jt.variable] += sign * closure * roomFrom(jt, open[jt.variable], sign);
+      fastest = std::abs(speed);
+      out.closing = j;
+      sf.closingJoint = jt.name;
+      sf.closingSign = sign;
     }
+  }
+  sf.contactLinks = { robot.link(out.contact).name };
+  return out;
 }
 
 /// The style of kind `kind` with its reference posture: the fingers other than the thumb curled
-/// (curlFinger), the thumb opposed to them (opposeThumb; curled too when it cannot be or the style
-/// has one finger); the thumb's closing joint and sign are the opposition's. An enveloping style
+/// (curlFinger; the lateral style's index by lateralIndex), the thumb opposed to them (opposeThumb;
+/// curled too when it cannot be or the style has one finger); the thumb's closing joint and sign
+/// are the opposition's. An enveloping style
 /// touches with every link its fingers' closing joints move (closingLinks).
 GraspStyle starterStyle(const RobotModel& robot, const HandDescription& hand,
   const std::string& kind, const Eigen::Vector3d& n, double closure)
@@ -563,13 +621,19 @@ GraspStyle starterStyle(const RobotModel& robot, const HandDescription& hand,
   const int palm = hand.palmLinkIndex;
   const Eigen::VectorXd open = applyPosture(robot, robot.neutral(), hand.openPosture);
   Eigen::VectorXd q = open;
-  std::vector<const FingerDescription*> others;
+  const FingerDescription& thumb = hand.fingers[hand.fingerIndex(s.fingers[0].finger)];
+  std::vector<Opposed> others;
   for (std::size_t k = 1; k < s.fingers.size(); ++k)
   {
-    others.push_back(&hand.fingers[hand.fingerIndex(s.fingers[k].finger)]);
-    curlFinger(robot, palm, *others.back(), n, closure, open, q);
+    const FingerDescription& f = hand.fingers[hand.fingerIndex(s.fingers[k].finger)];
+    if (kind == "lateral")
+      others.push_back(lateralIndex(robot, palm, f, thumb, n, closure, open, q, s.fingers[k]));
+    else
+    {
+      others.push_back({ &f, f.contactLinkIndices.front(), f.closingJointIndex });
+      curlFinger(robot, palm, f, n, closure, open, q);
+    }
   }
-  const FingerDescription& thumb = hand.fingers[hand.fingerIndex(s.fingers[0].finger)];
   Opposition o;
   if (!others.empty())
     o = opposeThumb(robot, palm, palmFace(robot, palm, n), n, thumb, others, q);
@@ -685,6 +749,8 @@ HandStarter startHand(const RobotModel& input, const HandStarterRequest& request
       if (sf.closingJoint.empty())
         sf.closingSign = signs[sf.finger];
       sf.contactLinkIndices = hand.fingers[hand.fingerIndex(sf.finger)].contactLinkIndices;
+      if (!sf.contactLinks.empty()) // the style's own (the lateral index's side, 229's phalanges)
+        sf.contactLinkIndices = { robot.linkIndex(sf.contactLinks.front()) };
     }
     s.grc = suggestGrc(robot, hand, s, out.palmNormal);
     hand.styles.push_back(s);

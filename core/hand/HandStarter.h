@@ -20,7 +20,8 @@ struct HandStarterRequest
 {
   std::string palmLink;
   /// Style kinds to suggest: "power" (229, every finger and the palm), "pinch" (213, thumb and
-  /// index, soft fingers), "tripod" (221, thumb, index and middle).
+  /// index, soft fingers), "tripod" (221, thumb, index and middle), "lateral" (214, the thumb tip
+  /// against the side of the index's middle phalanx, soft fingers; not asked by default).
   std::vector<std::string> styles = { "power", "pinch", "tripod" };
   /// The palm's inner normal in the palm frame; default: detected (HandStarter::palmNormal).
   std::optional<Eigen::Vector3d> palmNormal;
@@ -39,7 +40,7 @@ struct HandStarter
 HandStarter startHand(const RobotModel& robot, const HandStarterRequest& request);
 
 /// The GRC of `style`'s reference posture: the box, axis-aligned in the palm frame, that the palm's
-/// inner face and the style's contact links enclose, at least three hand widths across the thumb's
+/// inner face and the style's contact links enclose, at least three palm widths across the thumb's
 /// opposition (docs/hand-file.md), d_r = +palmNormal.
 GraspRectangularConvex suggestGrc(const RobotModel& robot, const HandDescription& hand,
   const GraspStyle& style, const Eigen::Vector3d& palmNormal);

@@ -98,8 +98,8 @@ TEST(HandStarter, FindsTheAllegrosFingersThumbAndPalmSide)
   EXPECT_EQ(g.approach, Eigen::Vector3d::UnitX());
   EXPECT_EQ(h.styles[1].contactModel, std::optional<ContactModel>(ContactModel::SoftFinger));
   // Across the thumb's opposition (palm y: the fingers' tips spread along z between thumb and
-  // fingers), every GRC is three hand widths: the palm's widest collision box is 0.112 m along y
-  // in the URDF, wider than the fingertips' span, so 0.336 m.
+  // fingers), every GRC is three palm widths: the palm's widest collision box is 0.112 m along y
+  // in the URDF, so 0.336 m.
   for (const GraspStyle& st : h.styles)
     EXPECT_NEAR(st.grc.edges.y(), 3 * 0.112, 1e-9) << st.id;
 }
@@ -158,6 +158,28 @@ TEST(HandStarter, AgreesWithTheHandWrittenBuiltInHandFile)
   {
     EXPECT_EQ(s.hand.fingers[i].contactLinks, written.fingers[i].contactLinks) << i;
     EXPECT_EQ(s.hand.fingers[i].joints, written.fingers[i].joints) << i;
+  }
+  // The thumb, opposed, closes by thumb_abd, as the hand-written file has it.
+  EXPECT_EQ(s.hand.fingers[0].closingJoint, written.fingers[0].closingJoint);
+  // The lateral kind: the thumb tip against the side of the index's middle phalanx, the index
+  // closing sideways, by its abduction towards the thumb: the hand-written style 214 (from the
+  // paper's Table I) has the same fingers, contact links, closing joints and signs.
+  req.styles = { "lateral" };
+  const HandStarter lateral = startHand(robot, req);
+  ASSERT_EQ(lateral.hand.styles.size(), 1u);
+  const GraspStyle& mine = lateral.hand.styles[0];
+  const GraspStyle* theirs = written.style(214);
+  ASSERT_NE(theirs, nullptr);
+  EXPECT_EQ(mine.id, 214);
+  EXPECT_EQ(mine.type, GraspType::Fingertip);
+  EXPECT_EQ(mine.contactModel, std::optional<ContactModel>(ContactModel::SoftFinger));
+  ASSERT_EQ(mine.fingers.size(), theirs->fingers.size());
+  for (std::size_t k = 0; k < mine.fingers.size(); ++k)
+  {
+    EXPECT_EQ(mine.fingers[k].finger, theirs->fingers[k].finger) << k;
+    EXPECT_EQ(mine.fingers[k].contactLinks, theirs->fingers[k].contactLinks) << k;
+    EXPECT_EQ(mine.fingers[k].closingJoint, theirs->fingers[k].closingJoint) << k;
+    EXPECT_EQ(mine.fingers[k].closingSign, theirs->fingers[k].closingSign) << k;
   }
 }
 

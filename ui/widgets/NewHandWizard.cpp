@@ -37,9 +37,11 @@ namespace graspbox::ui
 
 namespace
 {
-const char* const kKinds[3] = { "power", "pinch", "tripod" };
-const char* const kKindLabels[3] = { "power (229: every finger and the palm)",
-  "pinch (213: thumb and index, soft fingers)", "tripod (221: thumb, index and middle)" };
+const char* const kKinds[4] = { "power", "pinch", "tripod", "lateral" };
+const char* const kKindLabels[4] = { "power (229: every finger and the palm)",
+  "pinch (213: thumb and index, soft fingers)", "tripod (221: thumb, index and middle)",
+  "lateral (214: the thumb against the side of the index)" };
+constexpr int kKindCount = 4;
 
 /// A line edit with a "..." button that picks a URDF.
 QWidget* fileRow(QWidget* parent, QLineEdit*& edit, const char* name)
@@ -237,11 +239,11 @@ QWizardPage* NewHandWizard::buildPalmPage()
   links_ = new QListWidget(page);
   links_->setObjectName("palmLinks");
   layout->addWidget(links_, 1);
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < kKindCount; ++i)
   {
     kinds_[i] = new QCheckBox(kKindLabels[i], page);
     kinds_[i]->setObjectName(QString("kind_%1").arg(kKinds[i]));
-    kinds_[i]->setChecked(true);
+    kinds_[i]->setChecked(std::string(kKinds[i]) != "lateral"); // as hand init's default
     layout->addWidget(kinds_[i]);
   }
   palmError_ = makeErrorLabel(page, "palmError");
@@ -335,7 +337,7 @@ bool NewHandWizard::setPalmLink(const QString& link)
 
 void NewHandWizard::setStyleKinds(const QStringList& kinds)
 {
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < kKindCount; ++i)
     kinds_[i]->setChecked(kinds.contains(kKinds[i]));
 }
 
@@ -574,7 +576,7 @@ bool NewHandWizard::startHand()
   HandStarterRequest req;
   req.palmLink = links_->currentItem()->text().toStdString();
   req.styles.clear();
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < kKindCount; ++i)
     if (kinds_[i]->isChecked())
       req.styles.push_back(kKinds[i]);
   try

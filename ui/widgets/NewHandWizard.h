@@ -150,7 +150,7 @@ private:
   QLabel* robotError_ = nullptr;
   QLabel* robotBusy_ = nullptr;
   QListWidget* links_ = nullptr;
-  QCheckBox* kinds_[3] = {};
+  QCheckBox* kinds_[4] = {}; ///< power, pinch, tripod, lateral
   QLabel* palmError_ = nullptr;
   QTableWidget* fingers_ = nullptr;
   QLabel* armInfo_ = nullptr;
