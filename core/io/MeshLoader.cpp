@@ -196,6 +196,30 @@ void keepOnlyImporterFor(Assimp::Importer& importer, const std::string& ext)
       delete other;
 }
 
+/// Each mesh's primitive types as its faces have them (points, lines, triangles, polygons); a face
+/// without indices (assimp's PLY reader made them of a binary file whose lists it misread) is a
+/// load error.
+void checkFacesAndPrimitiveTypes(aiScene* scene, const std::string& file)
+{
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+  {
+    aiMesh* mesh = scene->mMeshes[m];
+    unsigned types = 0;
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+    {
+      const unsigned n = mesh->mFaces[f].mNumIndices;
+      if (n == 0)
+        throw LoadError(
+          file, "cannot be read as a mesh: face " + std::to_string(f) + " has no vertices as read");
+      types |= n == 1 ? aiPrimitiveType_POINT
+        : n == 2      ? aiPrimitiveType_LINE
+        : n == 3      ? aiPrimitiveType_TRIANGLE
+                      : aiPrimitiveType_POLYGON;
+    }
+    mesh->mPrimitiveTypes = types;
+  }
+}
+
 const aiScene* importScene(
   Assimp::Importer& importer, const std::string& file, const MeshLoadOptions& options)
 {
@@ -207,12 +231,24 @@ const aiScene* importScene(
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, !options.colladaUpAxis);
   // No aiProcess_JoinIdenticalVertices: mergeScene welds positions itself, and assimp's joining
   // took most of the load time of a large mesh (about 25 s and 2 GB for 1 M unindexed triangles).
-  const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate |
-    aiProcess_PreTransformVertices | aiProcess_ValidateDataStructure;
+  const unsigned steps =
+    aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_PreTransformVertices;
   const aiScene* scene = nullptr;
   try
   {
-    scene = importer.ReadFile(file, flags);
+    // Read and validated first, the steps after: a reader may leave faces without indices (a
+    // binary PLY did), on which the triangulation step asserts, an abort in the system's assimp;
+    // refused here, and the primitive types recomputed from the faces.
+    scene = importer.ReadFile(file, aiProcess_ValidateDataStructure);
+    if (scene)
+    {
+      checkFacesAndPrimitiveTypes(const_cast<aiScene*>(scene), file);
+      scene = importer.ApplyPostProcessing(steps);
+    }
+  }
+  catch (const LoadError&)
+  {
+    throw;
   }
   catch (const std::exception& e)
   {
