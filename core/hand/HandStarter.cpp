@@ -305,7 +305,8 @@ void nameFingers(
 
 /// The thumb's closing at posture q: of its joints with 0.2 rad of room that way, the one that
 /// moves its contact link fastest towards `target` (palm frame); its joint, sign and `cosine`, the
-/// cosine between that motion and the direction to the target.
+/// cosine between that motion and the direction to the target (opposeThumb's score once it is
+/// multiplied by the fingers' closingTowardsTip).
 struct Opposition
 {
   double cosine = -1.0;
@@ -346,7 +347,6 @@ struct TipMotion
 /// A finger the thumb is opposed to: the link it touches with and the joint that closes it.
 struct Opposed
 {
-  const FingerDescription* finger;
   int contact;
   int closing;
 };
@@ -404,11 +404,12 @@ bool drivesOtherFingers(const RobotModel& robot, const FingerDescription& finger
   return false;
 }
 
-/// The thumb's opposition (docs/hand-file.md, "styles"): from a grid over the thumb's joints (5
-/// points of each range, 3 beyond four joints), the posture at which a thumb joint moves its
-/// contact link most directly towards the mean of the other fingers' contact links (their joints as
-/// in q), the link on the palm's inner side of its face and at least 3 cm from that mean; of the
-/// postures within 0.05 of the best cosine, the one nearest the open posture q. Sets the thumb's
+/// The thumb's opposition (docs/hand-file.md, "the thumb's opposition"): from a grid over the
+/// thumb's joints (5 points of each range, 3 beyond four joints), with its contact link in front of
+/// the palm's face and at least 3 cm from the mean of the other fingers' contact links (their
+/// joints as in q), the posture of the best score: how directly the thumb closes towards that mean
+/// (closingTowards) times how directly the fingers close towards the thumb (closingTowardsTip); of
+/// the postures within 0.05 of the best, the one nearest the open posture q. Sets the thumb's
 /// joints in q; returns its closing joint and sign there (joint -1: no posture qualifies, q
 /// unchanged).
 Opposition opposeThumb(const RobotModel& robot, int palm, double face, const Eigen::Vector3d& n,
@@ -530,8 +531,6 @@ GraspStyle styleOfKind(const HandDescription& hand, const std::string& kind)
   return s;
 }
 
-/// Finger `f` curled in q by `closure` of the room of its flexion joints (those that move the
-/// contact link along n by at least 30 % of the finger's most effective one), from `open`.
 /// Finger `f`'s flexion joints, palm outwards, with the sign that flexes each: the joints that move
 /// the contact link along n by at least 30 % of the finger's most effective one, at `open`.
 std::vector<std::pair<int, double>> flexionJoints(const RobotModel& robot, int palm,
@@ -555,6 +554,7 @@ std::vector<std::pair<int, double>> flexionJoints(const RobotModel& robot, int p
   return out;
 }
 
+/// Finger `f` curled in q by `closure` of the room of its flexion joints, from `open`.
 void curlFinger(const RobotModel& robot, int palm, const FingerDescription& f,
   const Eigen::Vector3d& n, double closure, const Eigen::VectorXd& open, Eigen::VectorXd& q)
 {
@@ -576,7 +576,7 @@ Opposed lateralIndex(const RobotModel& robot, int palm, const FingerDescription&
 {
   const std::vector<std::pair<int, double>> flexion = flexionJoints(robot, palm, index, n, open);
   curlFinger(robot, palm, index, n, std::min(0.9, 2.0 * closure), open, q);
-  Opposed out{ &index, index.contactLinkIndices.front(), index.closingJointIndex };
+  Opposed out{ index.contactLinkIndices.front(), index.closingJointIndex };
   if (flexion.size() >= 2)
     out.contact = robot.joint(flexion[1].first).childLink;
   Eigen::VectorXd c = q;
@@ -612,8 +612,8 @@ Opposed lateralIndex(const RobotModel& robot, int palm, const FingerDescription&
 /// The style of kind `kind` with its reference posture: the fingers other than the thumb curled
 /// (curlFinger; the lateral style's index by lateralIndex), the thumb opposed to them (opposeThumb;
 /// curled too when it cannot be or the style has one finger); the thumb's closing joint and sign
-/// are the opposition's. An enveloping style
-/// touches with every link its fingers' closing joints move (closingLinks).
+/// are the opposition's. An enveloping style touches with every link its fingers' closing joints
+/// move (closingLinks).
 GraspStyle starterStyle(const RobotModel& robot, const HandDescription& hand,
   const std::string& kind, const Eigen::Vector3d& n, double closure)
 {
@@ -630,7 +630,7 @@ GraspStyle starterStyle(const RobotModel& robot, const HandDescription& hand,
       others.push_back(lateralIndex(robot, palm, f, thumb, n, closure, open, q, s.fingers[k]));
     else
     {
-      others.push_back({ &f, f.contactLinkIndices.front(), f.closingJointIndex });
+      others.push_back({ f.contactLinkIndices.front(), f.closingJointIndex });
       curlFinger(robot, palm, f, n, closure, open, q);
     }
   }

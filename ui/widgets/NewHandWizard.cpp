@@ -516,7 +516,6 @@ void NewHandWizard::takeComposition(
   if (!error.isEmpty())
   {
     showError(robotError_, error);
-    emit compositionFinished(false);
     return;
   }
   showError(robotError_, {});
@@ -542,7 +541,6 @@ void NewHandWizard::finishComposition()
   finishing_ = false;
   if (afterComposing_ == AfterComposing::Show)
     showMountWidget();
-  emit compositionFinished(true);
   if (afterComposing_ == AfterComposing::Next && currentId() == RobotPage)
     next();
 }

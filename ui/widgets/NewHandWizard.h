@@ -93,21 +93,16 @@ public:
   /// "Show in the view" on the robot page: core composes the robot from the fields on a worker
   /// thread and the view then shows it with the mount widget around the hand; dragging the widget
   /// writes the mount's transform into its fields. False when a field is missing (the reason
-  /// beside the fields); core's refusal comes with compositionFinished(false).
+  /// beside the fields); core's refusal shows beside them once it is done (composing()).
   bool previewComposition();
   /// Core is composing the robot on a worker thread: the robot page's Next and "Show in the view"
-  /// act when it is done (compositionFinished); the window's thread stays free meanwhile.
+  /// act when it is done; the window's thread stays free meanwhile.
   bool composing() const
   {
     return composer_ != nullptr || finishing_;
   }
   /// The mount's transform in its fields (parent frame).
   Eigen::Isometry3d mountTransform() const;
-
-signals:
-  /// Core composed the robot from the fields (ok; the preview shows it) or refused (its reason is
-  /// beside the fields).
-  void compositionFinished(bool ok);
 
 private:
   /// What to do once core has composed the robot: nothing more, show the mount widget, or go on
