@@ -23,6 +23,8 @@ const char* variantName(PalmCandidate::Variant variant)
       return "slid";
     case PalmCandidate::Variant::Tilted:
       return "tilted";
+    case PalmCandidate::Variant::Raised:
+      return "raised";
     case PalmCandidate::Variant::Centred:
       break;
   }

@@ -29,7 +29,7 @@ struct PalmPoseCauses
 
 /// "+x", "-x", "+y", "-y", "+z" or "-z": an OCP face as PalmCandidate::face numbers it.
 const char* ocpFaceName(int face);
-/// "centred", "slid" or "tilted".
+/// "centred", "slid", "tilted" or "raised".
 const char* variantName(PalmCandidate::Variant variant);
 
 /// The palm candidates' rejections of `result`, by cause; with `styleId`, of that style's only.

@@ -230,6 +230,24 @@ std::vector<PalmCandidate> palmCandidateVariants(const RobotModel& robot,
       out.push_back(v);
     }
   }
+  // After the others, so that theirs draw what they drew before this variant existed.
+  for (const PalmCandidate& c : centred)
+  {
+    if (!c.contains || c.rejection == PalmCandidate::Rejection::TouchingFace)
+      continue;
+    // From above: the GRC backed off along d_r until its far face is level with the OCP's far
+    // face, so that a GRC deeper than the object no longer reaches into what it stands on.
+    const Eigen::Vector3d dr = c.grcPose.linear().col(ga) * g.approachSign();
+    const double depthRoom = g.edges[ga] - extentAlong(ocpAxes, ocp.e_o, dr);
+    if (dr.dot(up) > -0.5 || depthRoom <= 2e-3)
+      continue;
+    PalmCandidate v = c;
+    v.variant = PalmCandidate::Variant::Raised;
+    Eigen::Isometry3d grc = c.grcPose;
+    grc.translation() -= 0.5 * depthRoom * dr;
+    completeVariant(v, grc, robot, hand, style, ocpAxes, ocp.e_o, seed, rng, budget);
+    out.push_back(v);
+  }
   return out;
 }
 

@@ -34,11 +34,14 @@ struct PalmCandidate
   /// clear of what the object stands on.
   /// Tilted: the approach turned by SearchRequest::tiltAngle about the face's most horizontal axis,
   /// towards coming from above (docs/search.md, "Palm candidates").
+  /// Raised: an approach from above with the GRC backed off along d_r until its far face is level
+  /// with the OCP's, so that a GRC deeper than the object stays out of what the object stands on.
   enum class Variant
   {
     Centred,
     Slid,
-    Tilted
+    Tilted,
+    Raised
   } variant = Variant::Centred;
   bool contains = false; ///< the GRC slid along d_r can contain the OCP
   Eigen::Isometry3d grcPose = Eigen::Isometry3d::Identity();  ///< world, GRC centred on the OCP

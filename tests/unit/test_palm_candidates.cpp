@@ -1,12 +1,15 @@
 // Palm candidates beyond the paper's (search/PalmCandidates.h, docs/search.md "Palm candidates"):
-// slid and tilted variants of the nominal poses, checked with the OCP's corners put into the GRC's
-// frame by hand, and the paper's candidates kept first so that the paper's grasps stay the same.
+// slid, tilted and raised variants of the nominal poses, checked with the OCP's corners put into
+// the GRC's frame by hand, and the paper's candidates kept first so that the paper's grasps stay
+// the same.
+#include "../bench/MeshDistance.h"
 #include "BoundedRequests.h"
 #include "TestSupport.h"
 #include "collision/CollisionWorld.h"
 #include "model/Kinematics.h"
 #include "planner/GraspPlanner.h"
 #include "planner/Workspace.h"
+#include "search/MissReport.h"
 #include "search/PalmCandidates.h"
 
 #include <algorithm>
@@ -289,4 +292,57 @@ TEST(PalmCandidates, RankingByScoreOrdersEveryUsableCandidateByItsScore)
   // ones by wrist norm (0: 0.1, 2: 0.5).
   ASSERT_EQ(rankPalmCandidates(*world, byWrist, -1, false), 4);
   EXPECT_EQ(order(byWrist), (std::vector<int>{ 1, 3, 0, 2, 4 }));
+}
+
+TEST(PalmCandidates, AFlatObjectOnTheTableIsGraspedFromAboveByARaisedGrc)
+{
+  // The YCB gelatin box (0.089 x 0.073 x 0.030 m, a 16k-triangle scan without a pose) put at rest
+  // on the table (top at z = 0.75, resources/scenes/table.urdf) under the free-floating Allegro.
+  // The tripod's GRC is 0.07 m deep: centred on the box, its far face lies 2 cm inside the table
+  // and so do the fingertips of every approach from above. The raised twin of each such pose has
+  // its far face on the table top and is usable; a grasp from one of them passes both tests.
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/allegro_floating.scene.yaml";
+  wr.objectFile = test::sourceDir() + "/tests/data/ycb/ycb/gelatin_box.urdf";
+  const Workspace ws = loadWorkspace(wr);
+  PlanRequest request = test::testPlanRequest();
+  request.search.maxSamples = 100;
+  request.search.style = 221;
+  const PlanResult r = test::planGraspBounded(ws, request);
+  const GraspStyle& style = *ws.hand->style(221);
+  const int ga = style.grc.approachAxis();
+  int fromAbove = 0;
+  for (const PalmCandidate& c : r.search.palmCandidates)
+  {
+    const Eigen::Vector3d dr = c.grcPose.linear().col(ga) * style.grc.approachSign();
+    if (c.variant != PalmCandidate::Variant::Centred || !c.contains || dr.z() > -0.9)
+      continue;
+    ++fromAbove;
+    EXPECT_EQ(c.rejection, PalmCandidate::Rejection::Collision);
+    EXPECT_EQ(c.collisionPair.second, "table/table") << c.collisionPair.first;
+    const PalmCandidate* twin = nullptr;
+    for (const PalmCandidate& v : r.search.palmCandidates)
+      if (v.variant == PalmCandidate::Variant::Raised && v.face == c.face &&
+        v.rotation == c.rotation)
+        twin = &v;
+    ASSERT_NE(twin, nullptr) << "face " << c.face << " rotation " << c.rotation;
+    EXPECT_EQ(twin->rejection, PalmCandidate::Rejection::None) << twin->reason;
+    // Same orientation, backed off along d_r until the GRC's far face is level with the OCP's
+    // farthest corner along d_r (the corners by hand), which the rest put on the table top.
+    EXPECT_TRUE(twin->grcPose.linear().isApprox(c.grcPose.linear(), 1e-12));
+    double farthest = -1e9;
+    for (const Eigen::Vector3d& p : corners(*ws.object, r.search.ocps[c.ocp]))
+      farthest = std::max(farthest, dr.dot(p));
+    const double farFace = dr.dot(twin->grcPose.translation()) + 0.5 * style.grc.edges[ga];
+    EXPECT_NEAR(farFace, farthest, 1e-12);
+    EXPECT_NEAR(twin->grcPose.translation().z() - 0.5 * style.grc.edges[ga], 0.75, 3e-3);
+    EXPECT_LT(dr.dot(twin->grcPose.translation() - c.grcPose.translation()), -0.015);
+  }
+  EXPECT_EQ(fromAbove, 4); // the top face: the box fits the GRC's face in every rotation
+  ASSERT_TRUE(r.search.found()) << whyNoGrasp(r.search);
+  const Grasp& g = r.search.grasps.front();
+  EXPECT_EQ(r.search.palmCandidates[g.candidate].variant, PalmCandidate::Variant::Raised);
+  EXPECT_TRUE(g.closure.forceClosure && g.closure.holds);
+  for (const Contact& c : g.contacts)
+    EXPECT_LT(bench::distanceToMesh(*ws.object, c.position), 2e-3) << ws.robot->link(c.link).name;
 }
