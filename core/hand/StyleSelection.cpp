@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace graspbox
@@ -28,6 +29,57 @@ StyleFit fitStyle(const GraspStyle& style, const ObjectConvexPolygon& ocp, int o
   fit.score = fit.b.norm();
   return fit;
 }
+
+StyleFit fitStyleAtEnd(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex)
+{
+  if (style.type != GraspType::Fingertip)
+    throw InvalidArgument(
+      "style " + std::to_string(style.id) + ": only a fingertip style can hold an OCP's end");
+  StyleFit fit;
+  fit.ocp = ocpIndex;
+  fit.atEnd = true;
+  Eigen::Vector3d eo = ocp.e_o;
+  std::sort(eo.data(), eo.data() + 3, std::greater<double>());
+  fit.b = style.grc.approachFaceEdges() - eo.tail<2>();
+  fit.fits = (fit.b.array() > 0.0).all();
+  fit.score = fit.b.norm();
+  return fit;
+}
+
+namespace
+{
+
+/// The end rule (header comment): keeps the fingertip styles within m_max whose approach face
+/// holds some OCP's smallest face. Only called when eq. (1) kept no style and none is forced.
+void keepStylesAtAnEnd(
+  const HandDescription& hand, const std::vector<ObjectConvexPolygon>& ocps, StyleSelection& sel)
+{
+  for (std::size_t i = 0; i < hand.styles.size(); ++i)
+  {
+    const GraspStyle& style = hand.styles[i];
+    StyleVerdict& v = sel.verdicts[i];
+    if (style.type != GraspType::Fingertip || v.rejection != StyleVerdict::Rejection::NoFit)
+      continue;
+    std::optional<StyleFit> best;
+    for (int j = 0; j < static_cast<int>(ocps.size()); ++j)
+    {
+      const StyleFit f = fitStyleAtEnd(style, ocps[j], j);
+      if (f.fits && (!best || f.score < best->score))
+        best = f;
+    }
+    if (!best)
+      continue;
+    v.kept = true;
+    v.atEnd = true;
+    v.rejection = StyleVerdict::Rejection::None;
+    v.score = best->score;
+    v.bestOcp = best->ocp;
+    v.reason = "no style fits by eq. (1); holds the end of OCP " + std::to_string(best->ocp) +
+      " (approach face around its smallest face) with ||b|| = " + formatNumber(best->score) + " m";
+  }
+}
+
+} // namespace
 
 StyleSelection selectStyle(const HandDescription& hand,
   const std::vector<ObjectConvexPolygon>& ocps, double mass, std::optional<int> forcedStyle)
@@ -103,6 +155,10 @@ StyleSelection selectStyle(const HandDescription& hand,
     }
     sel.verdicts.push_back(std::move(v));
   }
+  if (!forcedStyle &&
+    std::none_of(
+      sel.verdicts.begin(), sel.verdicts.end(), [](const StyleVerdict& v) { return v.kept; }))
+    keepStylesAtAnEnd(hand, ocps, sel);
   for (int i = 0; i < static_cast<int>(sel.verdicts.size()); ++i)
     if (sel.verdicts[i].kept)
       sel.ranking.push_back(i);

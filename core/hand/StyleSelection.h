@@ -9,6 +9,11 @@
 // the OCP over the compared edges, ||b_ij|| (the fingers of the reference posture wrap the GRC;
 // the more room around the OCP, the further they must close), as the authors' own implementation
 // does (score = ||sort(GRC) - sort(e_o)||, smallest wins). Ties go to the lower style id.
+// Beyond the paper, only when no style fits any OCP by eq. (1): a fingertip style is kept "at an
+// end" when its approach face holds the OCP's smallest face (the two smallest edges, sorted), the
+// OCP being deeper along d_r than the hand can enclose; its fingertips then hold the OCP's near
+// end (docs/search.md, "Styles at an end"). A box standing 0.21 m tall and 0.16 m wide is held so
+// across its 0.07 m. The paper's objects all fit a style by eq. (1), so their selection is theirs.
 #include "geometry/ObjectConvexPolygon.h"
 #include "hand/HandDescription.h"
 
@@ -28,13 +33,15 @@ struct StyleFit
   Eigen::VectorXd b;  ///< b_ij over the compared edges (3 for enveloping, 2 for fingertip)
   bool fits = false;  ///< every component > 0
   double score = 0.0; ///< ||b_ij||, m
+  bool atEnd = false; ///< compared with the OCP's two smallest edges (fitStyleAtEnd)
 };
 
 struct StyleVerdict
 {
   int styleId = 0;
   std::string name;
-  bool kept = false; ///< fits at least one OCP and the mass is within m_max
+  bool kept = false;  ///< fits at least one OCP and the mass is within m_max
+  bool atEnd = false; ///< kept by the end rule (no style fitting by eq. 1), header comment
   /// Why it was rejected (None when kept): not the forced style, the mass above m_max, or no OCP
   /// inside its GRC (eq. 1).
   enum class Rejection
@@ -61,9 +68,14 @@ struct StyleSelection
 /// b_ij and whether style `style` fits `ocp`.
 StyleFit fitStyle(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex);
 
-/// Runs eq. (1) for every style and OCP. With `forcedStyle`, only that style may be selected (it is
-/// still selected when its fit fails, with the reason recorded as "forced"); throws InvalidArgument
-/// when the hand has no style of that id. Throws InvalidArgument when mass <= 0.
+/// A fingertip style's approach face against the OCP's two smallest edges (sorted, decreasing):
+/// b = approach face edges - (e_o2, e_o3). Throws InvalidArgument for an enveloping style.
+StyleFit fitStyleAtEnd(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex);
+
+/// Runs eq. (1) for every style and OCP, then the end rule when it keeps no style. With
+/// `forcedStyle`, only that style may be selected (it is still selected when its fit fails, with
+/// the reason recorded as "forced"); throws InvalidArgument when the hand has no style of that id.
+/// Throws InvalidArgument when mass <= 0.
 StyleSelection selectStyle(const HandDescription& hand,
   const std::vector<ObjectConvexPolygon>& ocps, double mass,
   std::optional<int> forcedStyle = std::nullopt);

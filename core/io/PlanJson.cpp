@@ -87,7 +87,8 @@ std::string planResultToJson(const PlanContext& context, const PlanResult& resul
           { "reason", a.reason } };
       }
     j["styles"].push_back({ { "id", v.styleId }, { "name", v.name }, { "kept", v.kept },
-      { "reason", v.reason }, { "score", v.score }, { "ocp", v.bestOcp }, { "outcome", outcome } });
+      { "at_end", v.atEnd }, { "reason", v.reason }, { "score", v.score }, { "ocp", v.bestOcp },
+      { "outcome", outcome } });
   }
   j["ocps"] = json::array();
   const Eigen::Isometry3d T = context.objectPose.value_or(Eigen::Isometry3d::Identity());

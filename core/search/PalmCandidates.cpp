@@ -297,8 +297,8 @@ void scorePalmCandidates(const RobotModel& robot, const HandDescription& hand,
   }
 }
 
-int rankPalmCandidates(
-  CollisionWorld& world, std::vector<PalmCandidate>& candidates, int palmLink, bool byScore)
+int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates, int palmLink,
+  bool byScore, bool palmCheckOnCentred)
 {
   CollisionCheckRequest envOnly;
   envOnly.object = false;
@@ -310,9 +310,10 @@ int rankPalmCandidates(
     world.setJointValues(c.q);
     const CollisionReport rep = world.checkRobot(envOnly);
     // A variant moves the palm off the OCP's centre: it may sink it into the object's other
-    // regions, which the GRC does not enclose.
-    if (!rep.inCollision && c.variant != PalmCandidate::Variant::Centred && palmLink >= 0 &&
-      world.linkCollidesObject(palmLink))
+    // regions, which the GRC does not enclose; a centred pose of a style held at an OCP's end
+    // may put it into that OCP, deeper than the GRC.
+    const bool checkPalm = c.variant != PalmCandidate::Variant::Centred || palmCheckOnCentred;
+    if (!rep.inCollision && checkPalm && palmLink >= 0 && world.linkCollidesObject(palmLink))
     {
       c.ikSolved = false;
       c.rejection = PalmCandidate::Rejection::Collision;

@@ -114,8 +114,8 @@ void scorePalmCandidates(const RobotModel& robot, const HandDescription& hand,
 /// centred candidates by wrist norm, then the variants by wrist norm (stable), or, `byScore`, all
 /// of them by score (stable). Returns the number of usable candidates.
 /// Variants are also rejected when the link `palmLink` (>= 0) touches the object (`world` holds
-/// it).
+/// it), and so are the centred candidates with `palmCheckOnCentred`.
 int rankPalmCandidates(CollisionWorld& world, std::vector<PalmCandidate>& candidates,
-  int palmLink = -1, bool byScore = false);
+  int palmLink = -1, bool byScore = false, bool palmCheckOnCentred = false);
 
 } // namespace graspbox

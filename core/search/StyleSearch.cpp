@@ -36,7 +36,7 @@ StyleSearch::StyleSearch(const SearchProblem& problem,
 }
 
 int StyleSearch::placeCandidates(
-  const GraspStyle& style, int ocpIndex, Random& rng, SearchResult& res)
+  const GraspStyle& style, int ocpIndex, bool atEnd, Random& rng, SearchResult& res)
 {
   const RobotModel& robot = *problem_.robot;
   const Eigen::VectorXd seed = applyPosture(robot, problem_.start, style.referencePosture);
@@ -59,8 +59,10 @@ int StyleSearch::placeCandidates(
     }
     scorePalmCandidates(
       robot, *problem_.hand, style, *problem_.object, cands, request_.palmScoring);
+    // A style kept by the end rule is not the paper's: its centred poses, which put the palm into
+    // an OCP deeper than the GRC, are checked for the palm as the variants are.
     usable = rankPalmCandidates(world_, cands, problem_.hand->palmLinkIndex,
-      request_.palmRanking == SearchRequest::PalmRanking::Score);
+      request_.palmRanking == SearchRequest::PalmRanking::Score, atEnd);
   }
   const int first = static_cast<int>(res.palmCandidates.size());
   for (int i = 0; i < static_cast<int>(cands.size()); ++i)
@@ -128,7 +130,8 @@ StyleAttempt StyleSearch::prepare(const StyleVerdict& verdict, Random& rng, Sear
       "style " + std::to_string(a.styleId) + " on OCP " + std::to_string(a.ocp))
     .value(verdict.score);
   a.firstCandidate = static_cast<int>(res.palmCandidates.size());
-  a.usableCandidates = placeCandidates(*problem_.hand->style(a.styleId), a.ocp, rng, res);
+  a.usableCandidates =
+    placeCandidates(*problem_.hand->style(a.styleId), a.ocp, verdict.atEnd, rng, res);
   a.status = SearchStatus::NoPalmPose;
   a.reason = "no nominal palm pose is usable";
   return a;

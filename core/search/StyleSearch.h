@@ -45,7 +45,8 @@ public:
 private:
   struct Sampling; // the per-style state of the sampling loop
   /// Nominal candidates of the style appended to res.palmCandidates; returns the usable count.
-  int placeCandidates(const GraspStyle& style, int ocpIndex, Random& rng, SearchResult& res);
+  int placeCandidates(
+    const GraspStyle& style, int ocpIndex, bool atEnd, Random& rng, SearchResult& res);
   SearchStatus samplingLoop(
     Sampling& s, StyleAttempt& a, const StyleShare& share, Random& rng, SearchResult& res);
   /// One palm sample from candidate `ci`; true when it gave a grasp.

@@ -346,3 +346,57 @@ TEST(PalmCandidates, AFlatObjectOnTheTableIsGraspedFromAboveByARaisedGrc)
   for (const Contact& c : g.contacts)
     EXPECT_LT(bench::distanceToMesh(*ws.object, c.position), 2e-3) << ws.robot->link(c.link).name;
 }
+
+TEST(PalmCandidates, TheYcbCrackerBoxIsHeldAcrossItsThicknessByAStyleAtItsEnd)
+{
+  // The YCB cracker box (0.214 x 0.164 x 0.072 m, 0.411 kg, a 16k-triangle scan without a pose,
+  // put at rest standing on the table by core) under the free-floating Allegro: no style fits it by
+  // eq. (1), the tripod 221 holds its end (StyleSelection). Its centred poses from above put the
+  // palm into the box (a 0.214 m deep OCP, the GRC 0.07 m deep): rejected, as variants are, when
+  // the palm touches the object. A grasp within 200 samples holds the box across its 0.072 m.
+  GRASPBOX_REQUIRE_SHARED(shared);
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/allegro_floating.scene.yaml";
+  wr.objectFile = shared + "/models/objects/ycb/ycb/cracker_box.urdf";
+  const Workspace ws = loadWorkspace(wr);
+  const PlanResult r = test::planWithSamples(ws, 200);
+  const StyleSelection& sel = r.search.selection;
+  ASSERT_GE(sel.selected, 0);
+  EXPECT_EQ(sel.verdicts[sel.selected].styleId, 221);
+  EXPECT_TRUE(sel.verdicts[sel.selected].atEnd);
+  const ObjectConvexPolygon& ocp = r.search.ocps.at(0);
+  int smallest = 0;
+  for (int a = 1; a < 3; ++a)
+    if (ocp.e_o[a] < ocp.e_o[smallest])
+      smallest = a;
+  const Eigen::Vector3d thin = ws.object->pose.linear() * ocp.R_o.col(smallest);
+  const Eigen::Vector3d tall = ws.object->pose.linear() * ocp.R_o.col(0);
+  EXPECT_GT(std::abs(tall.z()), 0.99); // standing: its 0.214 m edge vertical
+  int palmInside = 0;
+  for (const PalmCandidate& c : r.search.palmCandidates)
+  {
+    const GraspStyle& style = *ws.hand->style(c.styleId);
+    const Eigen::Vector3d dr =
+      c.grcPose.linear().col(style.grc.approachAxis()) * style.grc.approachSign();
+    if (c.variant == PalmCandidate::Variant::Centred && c.contains && dr.z() < -0.9)
+    {
+      ++palmInside;
+      EXPECT_EQ(c.collisionPair, std::make_pair(std::string("palm"), std::string("object")));
+    }
+  }
+  EXPECT_GT(palmInside, 0);
+  ASSERT_TRUE(r.search.found()) << whyNoGrasp(r.search);
+  const Grasp& g = r.search.grasps.front();
+  EXPECT_TRUE(g.closure.forceClosure && g.closure.holds);
+  int front = 0, back = 0;
+  for (const Contact& c : g.contacts)
+  {
+    EXPECT_LT(bench::distanceToMesh(*ws.object, c.position), 2e-3) << ws.robot->link(c.link).name;
+    // On the two large faces (normals along the box's thin axis), both sides held.
+    const double along = c.normal.dot(thin);
+    EXPECT_GT(std::abs(along), 0.9) << ws.robot->link(c.link).name;
+    (along > 0 ? front : back) += 1;
+  }
+  EXPECT_GT(front, 0);
+  EXPECT_GT(back, 0);
+}

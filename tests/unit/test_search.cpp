@@ -10,6 +10,7 @@
 #include "planner/Workspace.h"
 #include "util/Error.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <gtest/gtest.h>
 
@@ -89,6 +90,54 @@ TEST(StyleSelection, HeavyObjectRejectsEveryStyleByMass)
     EXPECT_NE(v.reason.find("m_max"), std::string::npos) << v.reason;
   EXPECT_THROW(selectStyle(*ws.hand, { small }, 0.0), InvalidArgument);
   EXPECT_THROW(selectStyle(*ws.hand, { small }, 0.1, 999), InvalidArgument);
+}
+
+TEST(StyleSelection, WhenNoStyleFitsAFingertipStyleHoldsTheEndOfADeepOcp)
+{
+  // The floating Allegro's styles (resources/robots/allegro/allegro_floating.hand.yaml): 229
+  // enveloping (0.10, 0.30, 0.12); 221 approach face (0.25, 0.09), m_max 1 kg; 213 approach face
+  // (0.25, 0.10), m_max 0.5 kg. The YCB cracker box, 0.214 x 0.164 x 0.072 m and 0.411 kg, fits
+  // none by eq. (1): 229's middle edge 0.12 < 0.164, the approach faces' 0.09 and 0.10 < 0.164.
+  WorkspaceRequest wr;
+  wr.sceneFile = test::resources() + "/scenes/allegro_floating.scene.yaml";
+  wr.noEnvironment = true;
+  wr.buildModels = false;
+  const Workspace ws = loadWorkspace(wr);
+  ObjectConvexPolygon box;
+  box.e_o = Eigen::Vector3d(0.072, 0.214, 0.164); // any order: the rule sorts
+  const StyleSelection sel = selectStyle(*ws.hand, { box }, 0.411);
+  ASSERT_GE(sel.selected, 0);
+  // By hand: 221, b = (0.25 - 0.164, 0.09 - 0.072) = (0.086, 0.018), ||b|| = 0.08786;
+  //          213, b = (0.25 - 0.164, 0.10 - 0.072) = (0.086, 0.028), ||b|| = 0.09044.
+  const StyleVerdict& best = sel.verdicts[sel.selected];
+  EXPECT_EQ(best.styleId, 221);
+  EXPECT_TRUE(best.atEnd);
+  EXPECT_NEAR(best.score, std::hypot(0.086, 0.018), 1e-12);
+  ASSERT_EQ(sel.ranking.size(), 2u);
+  const StyleVerdict& second = sel.verdicts[sel.ranking[1]];
+  EXPECT_EQ(second.styleId, 213);
+  EXPECT_NEAR(second.score, std::hypot(0.086, 0.028), 1e-12);
+  for (const StyleVerdict& v : sel.verdicts)
+    if (v.styleId == 229)
+    {
+      EXPECT_FALSE(v.kept);
+      EXPECT_FALSE(v.atEnd);
+      EXPECT_EQ(v.rejection, StyleVerdict::Rejection::NoFit);
+    }
+  // A heavier box (0.7 kg) leaves 213 out by m_max, the end rule does not bring it back.
+  const StyleSelection heavy = selectStyle(*ws.hand, { box }, 0.7);
+  ASSERT_EQ(heavy.ranking.size(), 1u);
+  EXPECT_EQ(heavy.verdicts[heavy.ranking[0]].styleId, 221);
+  // One more OCP that 221 holds by eq. (1): the paper's rule keeps styles, the end rule is not
+  // used.
+  ObjectConvexPolygon small;
+  small.e_o = Eigen::Vector3d(0.05, 0.04, 0.03);
+  const StyleSelection paper = selectStyle(*ws.hand, { box, small }, 0.411);
+  ASSERT_GE(paper.selected, 0);
+  for (const StyleVerdict& v : paper.verdicts)
+    EXPECT_FALSE(v.atEnd) << v.styleId;
+  EXPECT_EQ(paper.verdicts[paper.selected].bestOcp, 1);
+  EXPECT_THROW(fitStyleAtEnd(*ws.hand->style(229), box, 0), InvalidArgument);
 }
 
 TEST(GraspSearch, SameSeedGivesByteIdenticalJson)
