@@ -5,10 +5,40 @@
 #include "model/Kinematics.h"
 #include "search/PalmIk.h"
 
+#include <Eigen/SVD>
+
 #include <algorithm>
+#include <optional>
 
 namespace graspbox
 {
+
+namespace
+{
+
+/// The projector onto the directions in which the finger's variables move its tip at `poses`,
+/// when they span fewer than three (a finger of one or two independent joints reaches a curve or
+/// a surface only); nullopt when they span all three.
+std::optional<Eigen::Matrix3d> tipSubspace(const RobotModel& robot,
+  const std::vector<Eigen::Isometry3d>& poses, int tip, const std::vector<int>& variables)
+{
+  const Eigen::MatrixXd full = linkJacobian(robot, poses, tip);
+  Eigen::MatrixXd J(3, static_cast<Eigen::Index>(variables.size()));
+  for (std::size_t k = 0; k < variables.size(); ++k)
+    J.col(static_cast<Eigen::Index>(k)) = full.block<3, 1>(0, variables[k]);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU);
+  const Eigen::VectorXd& sv = svd.singularValues();
+  int rank = 0;
+  for (Eigen::Index i = 0; i < sv.size(); ++i)
+    if (sv[i] > 1e-9 * std::max(sv[0], 1e-12))
+      ++rank;
+  if (rank >= 3)
+    return std::nullopt;
+  const Eigen::MatrixXd U = svd.matrixU().leftCols(rank);
+  return Eigen::Matrix3d(U * U.transpose());
+}
+
+} // namespace
 
 FingerPlacer::FingerPlacer(const RobotModel& robot, const HandDescription& hand,
   const GraspStyle& style, CollisionWorld& world, const SearchRequest& request,
@@ -56,11 +86,17 @@ bool FingerPlacer::placeOne(int fi, const Eigen::Matrix3d& palmAxes, FingerPlace
   const Finger& finger = fingers_[fi];
   site.finger = fi;
   const int tip = sf.contactLinkIndices.front();
-  const Eigen::Vector3d nominalTip = forwardKinematics(robot_, out.q)[tip].translation();
+  const std::vector<Eigen::Isometry3d> poses = forwardKinematics(robot_, out.q);
+  const Eigen::Vector3d nominalTip = poses[tip].translation();
+  // Δp_i of a finger that cannot move its tip in three directions is drawn within those it can
+  // (the draw projected onto them), so that its IK has a target it can reach.
+  const std::optional<Eigen::Matrix3d> reachable =
+    tipSubspace(robot_, poses, tip, finger.variables);
   for (int t = 0; t < request_.fingerTries; ++t)
   {
-    const Eigen::Vector3d dpi =
-      rng.uniformInBox(Eigen::Vector3d::Constant(request_.fingerOffsetRange));
+    Eigen::Vector3d dpi = rng.uniformInBox(Eigen::Vector3d::Constant(request_.fingerOffsetRange));
+    if (reachable)
+      dpi = palmAxes.transpose() * (*reachable * (palmAxes * dpi));
     IkRequest req;
     req.tipLink = tip;
     req.target.translation() = nominalTip + palmAxes * dpi;

@@ -13,9 +13,11 @@
 #include "model/RobotComposition.h"
 #include "planner/GraspPlanner.h"
 #include "search/MissReport.h"
+#include "search/SearchTrace.h"
 #include "planner/Workspace.h"
 #include "util/Error.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -245,4 +247,73 @@ TEST(BarrettHand, HandInitFindsTheShippedFilesFingersClosingJointsAndPalmSide)
     for (const StyleFinger& f : st.fingers)
       EXPECT_EQ(f.closingSign, s.hand.styles.front().fingers.front().closingSign) << st.id;
   }
+}
+
+TEST(BarrettHand, EachFingersOffsetIsDrawnWhereItsTipCanMove)
+{
+  // Finger 3 has one independent joint (its distal follows the medial), fingers 1 and 2 two (the
+  // spread, shared, and the medial): a tip target drawn in a 1 cm cube around the nominal tip is
+  // off the curve or surface they reach, and the finger IK fails on most draws. So Δp_i is drawn
+  // within the tip's directions of motion. Checked against the tip's velocities by central finite
+  // differences of forward kinematics (mimic joints following), at the posture each draw starts
+  // from (the palm sample's, then each placed finger's), on a soup-can search's trace.
+  WorkspaceRequest wr;
+  wr.sceneFile = kScene;
+  wr.objectFile = test::sourceDir() + "/tests/data/ycb/ycb/tomato_soup_can.urdf";
+  const Workspace ws = loadWorkspace(wr);
+  const RobotModel& robot = *ws.robot;
+  PlanRequest request = test::testPlanRequest();
+  request.search.maxSamples = 40;
+  request.search.count = 40;
+  request.trace = true;
+  const PlanResult r = test::planGraspBounded(ws, request);
+  const SearchTrace& trace = r.trace;
+  const GraspStyle& style = *ws.hand->style(r.search.styleId);
+  auto tipVelocity = [&](const Eigen::VectorXd& q, int tip, int variable)
+  {
+    const double h = 1e-6;
+    Eigen::VectorXd a = q, b = q;
+    a[variable] += h;
+    b[variable] -= h;
+    robot.applyMimic(a);
+    robot.applyMimic(b);
+    return Eigen::Vector3d(
+      (forwardKinematics(robot, a)[tip].translation() - forwardKinematics(robot, b)[tip].translation()) /
+      (2 * h));
+  };
+  Eigen::VectorXd start;
+  int draws = 0, failedIk = 0;
+  for (const SearchEvent& e : trace)
+  {
+    if (e.style != style.id)
+      continue;
+    if (e.stage == SearchStage::PalmSample && e.ok)
+      start = e.q;
+    if (e.stage != SearchStage::Finger || start.size() == 0)
+      continue;
+    const StyleFinger& sf = style.fingers[e.finger];
+    const FingerDescription& fd = ws.hand->fingers[sf.fingerIndex];
+    std::vector<int> leaders; // the finger's independent variables
+    for (int v : fd.variables)
+      if (const int l = resolveMimic(robot, v).leader;
+          std::find(leaders.begin(), leaders.end(), l) == leaders.end())
+        leaders.push_back(l);
+    std::vector<Eigen::Vector3d> moves;
+    for (int l : leaders)
+      moves.push_back(tipVelocity(start, sf.contactLinkIndices.front(), l));
+    const Eigen::Matrix3d palm = forwardKinematics(robot, start)[ws.hand->palmLinkIndex].linear();
+    const Eigen::Vector3d d = palm * e.delta;
+    ++draws;
+    failedIk += e.reason == "finger IK failed" ? 1 : 0;
+    if (moves.size() == 1) // along the one direction
+      EXPECT_LT(d.cross(moves[0].normalized()).norm(), 1e-6 * std::max(d.norm(), 1e-3));
+    else if (moves.size() == 2) // in the plane of the two
+      EXPECT_LT(std::abs(d.dot(moves[0].cross(moves[1]).normalized())), 1e-6);
+    if (e.ok)
+      start = e.q;
+  }
+  EXPECT_GT(draws, 60);
+  // Without the projection most draws of finger 3 failed their IK (of 400 samples on the power
+  // drill, 3,000 finger IK failures); now few do.
+  EXPECT_LT(failedIk, draws / 5);
 }
