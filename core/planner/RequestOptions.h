@@ -16,7 +16,7 @@ void setFinalTest(ClosureParameters& params, const std::string& name);
 void setPrefilter(SearchRequest& request, const std::string& name);
 /// in-turn (every kept style, best first) or best (the paper's single best style).
 void setStyleOrder(SearchRequest& request, const std::string& name);
-/// extended (nominal palm poses, then slid and tilted variants) or paper.
+/// extended (nominal palm poses, then slid, tilted and raised variants) or paper.
 void setPalmCandidates(SearchRequest& request, const std::string& name);
 /// wrist-norm (the paper's: centred candidates by wrist norm, then the variants) or score
 /// (PalmScoring: wrist norm, clearance and, when asked, the approach side).
