@@ -162,7 +162,8 @@ void Commands::addClosureOptions(CLI::App* cmd)
     ->check(CLI::IsMember({ "in-turn", "best" }));
   cmd
     ->add_option("--palm-candidates", plan_.palmCandidates,
-      "extended (the paper's nominal palm poses, then slid, tilted and raised variants; default) or paper")
+      "extended (the paper's nominal palm poses, then slid, tilted and raised variants; "
+      "default) or paper")
     ->check(CLI::IsMember({ "extended", "paper" }));
   cmd
     ->add_option("--palm-ranking", plan_.palmRanking,

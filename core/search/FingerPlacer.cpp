@@ -28,9 +28,10 @@ std::optional<Eigen::Matrix3d> tipSubspace(const RobotModel& robot,
     J.col(static_cast<Eigen::Index>(k)) = full.block<3, 1>(0, variables[k]);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU);
   const Eigen::VectorXd& sv = svd.singularValues();
+  const double largest = sv.size() > 0 ? sv[0] : 0.0;
   int rank = 0;
   for (Eigen::Index i = 0; i < sv.size(); ++i)
-    if (sv[i] > 1e-9 * std::max(sv[0], 1e-12))
+    if (sv[i] > 1e-9 * std::max(largest, 1e-12))
       ++rank;
   if (rank >= 3)
     return std::nullopt;

@@ -100,7 +100,8 @@ struct SearchRequest
   double timeBudgetMs =
     10000.0; ///< wall-clock budget (ends the search early: then not deterministic)
   /// Paper: the nominal palm poses of Fig. 5 only (the GRC centred on the OCP). Extended: also
-  /// slid, tilted and raised variants of each (PalmCandidate::Variant), tried after the paper's ones.
+  /// slid, tilted and raised variants of each (PalmCandidate::Variant), tried after the paper's
+  /// ones.
   enum class PalmCandidates
   {
     Paper,

@@ -277,9 +277,9 @@ TEST(BarrettHand, EachFingersOffsetIsDrawnWhereItsTipCanMove)
     b[variable] -= h;
     robot.applyMimic(a);
     robot.applyMimic(b);
-    return Eigen::Vector3d(
-      (forwardKinematics(robot, a)[tip].translation() - forwardKinematics(robot, b)[tip].translation()) /
-      (2 * h));
+    const Eigen::Vector3d pa = forwardKinematics(robot, a)[tip].translation();
+    const Eigen::Vector3d pb = forwardKinematics(robot, b)[tip].translation();
+    return Eigen::Vector3d((pa - pb) / (2 * h));
   };
   Eigen::VectorXd start;
   int draws = 0, failedIk = 0;
