@@ -7,47 +7,32 @@
 #include <cmath>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 namespace graspbox
 {
 
-StyleFit fitStyle(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex)
-{
-  StyleFit fit;
-  fit.ocp = ocpIndex;
-  Eigen::Vector3d eo = ocp.e_o;
-  std::sort(eo.data(), eo.data() + 3, std::greater<double>());
-  if (style.type == GraspType::Enveloping)
-  {
-    fit.b = style.grc.sortedEdges() - eo;
-  }
-  else
-  {
-    fit.b = style.grc.approachFaceEdges() - eo.head<2>();
-  }
-  fit.fits = (fit.b.array() > 0.0).all();
-  fit.score = fit.b.norm();
-  return fit;
-}
-
-StyleFit fitStyleAtEnd(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex)
-{
-  if (style.type != GraspType::Fingertip)
-    throw InvalidArgument(
-      "style " + std::to_string(style.id) + ": only a fingertip style can hold an OCP's end");
-  StyleFit fit;
-  fit.ocp = ocpIndex;
-  fit.atEnd = true;
-  Eigen::Vector3d eo = ocp.e_o;
-  std::sort(eo.data(), eo.data() + 3, std::greater<double>());
-  fit.b = style.grc.approachFaceEdges() - eo.tail<2>();
-  fit.fits = (fit.b.array() > 0.0).all();
-  fit.score = fit.b.norm();
-  return fit;
-}
-
 namespace
 {
+
+/// The OCP's edges, sorted decreasing.
+Eigen::Vector3d sortedOcpEdges(const ObjectConvexPolygon& ocp)
+{
+  Eigen::Vector3d eo = ocp.e_o;
+  std::sort(eo.data(), eo.data() + 3, std::greater<double>());
+  return eo;
+}
+
+/// A fit of OCP `ocpIndex` with slack `b`.
+StyleFit fitOf(int ocpIndex, Eigen::VectorXd b)
+{
+  StyleFit fit;
+  fit.ocp = ocpIndex;
+  fit.b = std::move(b);
+  fit.fits = (fit.b.array() > 0.0).all();
+  fit.score = fit.b.norm();
+  return fit;
+}
 
 /// The end rule (header comment): keeps the fingertip styles within m_max whose approach face
 /// holds some OCP's smallest face. Only called when eq. (1) kept no style and none is forced.
@@ -80,6 +65,22 @@ void keepStylesAtAnEnd(
 }
 
 } // namespace
+
+StyleFit fitStyle(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex)
+{
+  const Eigen::Vector3d eo = sortedOcpEdges(ocp);
+  if (style.type == GraspType::Enveloping)
+    return fitOf(ocpIndex, style.grc.sortedEdges() - eo);
+  return fitOf(ocpIndex, style.grc.approachFaceEdges() - eo.head<2>());
+}
+
+StyleFit fitStyleAtEnd(const GraspStyle& style, const ObjectConvexPolygon& ocp, int ocpIndex)
+{
+  if (style.type != GraspType::Fingertip)
+    throw InvalidArgument(
+      "style " + std::to_string(style.id) + ": only a fingertip style can hold an OCP's end");
+  return fitOf(ocpIndex, style.grc.approachFaceEdges() - sortedOcpEdges(ocp).tail<2>());
+}
 
 StyleSelection selectStyle(const HandDescription& hand,
   const std::vector<ObjectConvexPolygon>& ocps, double mass, std::optional<int> forcedStyle)

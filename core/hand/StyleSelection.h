@@ -33,7 +33,6 @@ struct StyleFit
   Eigen::VectorXd b;  ///< b_ij over the compared edges (3 for enveloping, 2 for fingertip)
   bool fits = false;  ///< every component > 0
   double score = 0.0; ///< ||b_ij||, m
-  bool atEnd = false; ///< compared with the OCP's two smallest edges (fitStyleAtEnd)
 };
 
 struct StyleVerdict

@@ -313,7 +313,7 @@ TEST(BarrettHand, EachFingersOffsetIsDrawnWhereItsTipCanMove)
       start = e.q;
   }
   EXPECT_GT(draws, 60);
-  // Without the projection most draws of finger 3 failed their IK (of 400 samples on the power
-  // drill, 3,000 finger IK failures); now few do.
+  // Without the projection most draws failed their IK (here 123 of about 147; on the power drill,
+  // seed 2, 1,262 of 1,548); now few do.
   EXPECT_LT(failedIk, draws / 5);
 }
